@@ -1,0 +1,116 @@
+# VTK Obscurance: obscurance-based volume rendering as external VTK modules.
+#
+# Two ways in:
+#  * standalone (the usual one): `cmake -S . -B build`; the modules are described by
+#    Filters/obscurance-filters.module and Rendering/vtk.module;
+#  * dropped into VTK's Remote/ tree: VTK's module scan finds the top-level vtk.module
+#    (the Filters module) and Rendering/vtk.module, and adds this directory for the former.
+cmake_minimum_required(VERSION 3.16)
+
+if (DEFINED _vtk_build_module AND _vtk_build_module STREQUAL "Obscurance::Filters")
+  # Inside VTK's own module build: this directory stands for the Filters module.
+  add_subdirectory(Filters)
+  return ()
+endif ()
+
+project(VTKObscurance VERSION 0.1.0 LANGUAGES C CXX)
+
+include(GNUInstallDirs)
+include(CTest)
+
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+# Wrapping needs shared libraries (a static build gives a warning and no Python module).
+set(BUILD_SHARED_LIBS ON)
+# Installed libraries and Python modules find our libraries without ldconfig.
+set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+# VTK first: OpenVDB's FindTBB defines only TBB::tbb, which breaks a later VTK lookup.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+  FiltersCore ImagingCore ImagingGeneral ImagingSources
+  IOImage IOXML
+  RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
+  InteractionStyle TestingRendering
+  Python WrappingPythonCore)
+find_package(glm CONFIG REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# OpenVDB: on when found, linked privately.
+list(APPEND CMAKE_MODULE_PATH "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB")
+find_package(OpenVDB QUIET)
+option(OBSCURANCE_USE_OPENVDB "Build the OpenVDB sparse-storage support" ${OpenVDB_FOUND})
+if (OBSCURANCE_USE_OPENVDB AND NOT OpenVDB_FOUND)
+  message(FATAL_ERROR "OBSCURANCE_USE_OPENVDB is ON but OpenVDB was not found")
+endif ()
+
+# The top-level vtk.module (for VTK's Remote/ tree) and the standalone description of the
+# same module must not drift apart.
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/vtk.module" _obscurance_remote_module)
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/Filters/obscurance-filters.module" _obscurance_module)
+if (NOT _obscurance_remote_module STREQUAL _obscurance_module)
+  message(FATAL_ERROR "vtk.module and Filters/obscurance-filters.module differ")
+endif ()
+
+vtk_module_scan(
+  MODULE_FILES
+    "${CMAKE_CURRENT_SOURCE_DIR}/Filters/obscurance-filters.module"
+  REQUEST_MODULES Obscurance::Filters
+  PROVIDES_MODULES obscurance_modules
+  ENABLE_TESTS OFF)
+
+vtk_module_build(
+  MODULES             ${obscurance_modules}
+  INSTALL_EXPORT      VTKObscurance
+  ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vtkobscurance"
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/VTKObscurance"
+  LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/vtkobscurance"
+  HIERARCHY_DESTINATION "${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/VTKObscurance"
+  VERSION             "${PROJECT_VERSION}"
+  SOVERSION           "1"
+  ENABLE_WRAPPING     ON
+  TEST_DIRECTORY_NAME "NONE")
+
+# Python: the package `vtkobscurance`, installed where /usr/bin/python3 looks.
+set(OBSCURANCE_PYTHON_DESTINATION
+  "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+  CACHE STRING "Where the vtkobscurance Python package is installed, relative to the prefix")
+if (CMAKE_INSTALL_LIBDIR MATCHES "/")
+  # Debian's multiarch libdir: the Python path is plain lib/.
+  set(OBSCURANCE_PYTHON_DESTINATION
+    "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+    CACHE STRING "" FORCE)
+endif ()
+vtk_module_wrap_python(
+  MODULES             ${obscurance_modules}
+  TARGET              VTKObscurance::Python
+  INSTALL_EXPORT      VTKObscurancePython
+  PYTHON_PACKAGE      "vtkobscurance"
+  MODULE_DESTINATION  "${OBSCURANCE_PYTHON_DESTINATION}"
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/VTKObscurance"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  BUILD_STATIC        OFF)
+add_subdirectory(Wrapping/Python)
+
+# A CMake package so that other projects can find_package(VTKObscurance).
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/VTKObscuranceConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/VTKObscuranceConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/VTKObscurance")
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/VTKObscuranceConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_BINARY_DIR}/VTKObscuranceConfig.cmake"
+  "${CMAKE_BINARY_DIR}/VTKObscuranceConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/VTKObscurance")
+
+add_subdirectory(Examples)
+add_subdirectory(Benchmarks)
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

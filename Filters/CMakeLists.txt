@@ -1,0 +1,22 @@
+# Obscurance::Filters: everything that computes (no OpenGL, usable on batch and MPI nodes).
+set(classes
+  vtkImageObscurance)
+
+set(private_classes
+  vtkObscuranceDirections)
+
+set(private_headers
+  vtkObscuranceLineGeometry.h)
+
+vtk_module_add_module(Obscurance::Filters
+  CLASSES ${classes}
+  PRIVATE_CLASSES ${private_classes}
+  PRIVATE_HEADERS ${private_headers})
+
+# Our sources use C++17 (OpenVDB needs it); VTK's public headers stay C++11-clean.
+vtk_module_set_properties(Obscurance::Filters CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+vtk_module_link(Obscurance::Filters PRIVATE glm::glm)
+if (OBSCURANCE_USE_OPENVDB)
+  vtk_module_link(Obscurance::Filters PRIVATE OpenVDB::openvdb)
+  vtk_module_definitions(Obscurance::Filters PRIVATE OBSCURANCE_HAVE_OPENVDB=1)
+endif ()

@@ -1,0 +1,945 @@
+#include "vtkImageObscurance.h"
+
+#include "vtkObscuranceDirections.h"
+#include "vtkObscuranceLineGeometry.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+vtkStandardNewMacro(vtkImageObscurance);
+vtkCxxSetObjectMacro(vtkImageObscurance, OpacityTransferFunction, vtkPiecewiseFunction);
+vtkCxxSetObjectMacro(vtkImageObscurance, ColorTransferFunction, vtkColorTransferFunction);
+
+namespace
+{
+// 8 and 16-bit integers index lookup tables; wider types get per-voxel arrays.
+template <typename T>
+constexpr bool UsesLookupTable()
+{
+  return std::is_integral<T>::value && sizeof(T) <= 2;
+}
+
+template <typename T>
+bool IsNaN(T value)
+{
+  return value != value; // false for integers, folded away by the compiler
+}
+
+/// Density of a voxel: the input scalar itself.
+template <typename T>
+struct IntensityDensity
+{
+  using Type = T;
+  const T* Scalars;
+  int Stride;
+  T operator()(vtkIdType voxel) const { return this->Scalars[voxel * this->Stride]; }
+};
+
+/// Density of a voxel: a per-value opacity table (8/16-bit inputs).
+template <typename T>
+struct TableDensity
+{
+  using Type = float;
+  const T* Scalars;
+  int Stride;
+  const float* Table; // indexed by value - lowest value of T
+  float operator()(vtkIdType voxel) const
+  {
+    return this->Table[static_cast<long>(this->Scalars[voxel * this->Stride]) -
+      static_cast<long>(std::numeric_limits<T>::lowest())];
+  }
+};
+
+/// Density of a voxel: a precomputed per-voxel float (opacity of wide types).
+struct ArrayDensity
+{
+  using Type = float;
+  const float* Values;
+  float operator()(vtkIdType voxel) const { return this->Values[voxel]; }
+};
+
+/// Where a voxel's colour is found: a per-value table (8/16-bit) or a per-voxel array.
+template <typename T, bool ByValue = UsesLookupTable<T>()>
+struct ColourIndex
+{
+  const T* Scalars;
+  int Stride;
+  vtkIdType operator()(vtkIdType voxel) const
+  {
+    return static_cast<vtkIdType>(this->Scalars[voxel * this->Stride]) -
+      static_cast<vtkIdType>(std::numeric_limits<T>::lowest());
+  }
+};
+template <typename T>
+struct ColourIndex<T, false>
+{
+  const T* Scalars;
+  int Stride;
+  vtkIdType operator()(vtkIdType voxel) const { return voxel; }
+};
+
+/**
+ * Tabulated contributions for one direction pair.  A voxel pair `steps` apart along the
+ * major axis differs by floor(steps |slope_c|) or one more on each minor axis, so four
+ * entries per step cover every distance; rounding corner cases fall back to direct
+ * evaluation.  Rho < 0 marks "farther than dmax": the direction counts as unoccluded.
+ */
+class RhoTable
+{
+public:
+  void Build(const vtkObscuranceLineGeometry& line, const double spacing[3], double dmax,
+    int function, int maxSteps)
+  {
+    this->Line = &line;
+    this->DMax = dmax;
+    this->Function = function;
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Spacing[c] = spacing[c];
+    }
+    this->MaxSteps = maxSteps;
+    this->Base[0].resize(maxSteps + 1);
+    this->Base[1].resize(maxSteps + 1);
+    this->Rho.resize(4 * (static_cast<std::size_t>(maxSteps) + 1));
+    for (int steps = 0; steps <= maxSteps; ++steps)
+    {
+      for (int c = 0; c < 2; ++c)
+      {
+        this->Base[c][steps] = static_cast<int>(std::floor(steps * std::abs(line.Slope[c])));
+      }
+      for (int e = 0; e < 4; ++e)
+      {
+        this->Rho[4 * steps + e] = this->Evaluate(steps, this->Base[0][steps] + (e >> 1),
+          this->Base[1][steps] + (e & 1));
+      }
+    }
+  }
+
+  int GetMaxSteps() const { return this->MaxSteps; }
+
+  /// Rho for an occluder at major-axis positions tOccluded -> tOccluder, or -1 beyond dmax.
+  double Lookup(int tOccluded, int tOccluder) const
+  {
+    const int steps = std::abs(tOccluder - tOccluded);
+    if (steps > this->MaxSteps)
+    {
+      return -1.0;
+    }
+    const int da = std::abs(this->Line->OffsetAt(0, tOccluder) - this->Line->OffsetAt(0, tOccluded));
+    const int db = std::abs(this->Line->OffsetAt(1, tOccluder) - this->Line->OffsetAt(1, tOccluded));
+    const int ea = da - this->Base[0][steps];
+    const int eb = db - this->Base[1][steps];
+    if (((ea | eb) & ~1) == 0)
+    {
+      return this->Rho[4 * steps + 2 * ea + eb];
+    }
+    return this->Evaluate(steps, da, db);
+  }
+
+private:
+  double Evaluate(int steps, int da, int db) const
+  {
+    const double dm = steps * this->Spacing[this->Line->Major];
+    const double d1 = da * this->Spacing[this->Line->Minor[0]];
+    const double d2 = db * this->Spacing[this->Line->Minor[1]];
+    const double d = std::sqrt(dm * dm + d1 * d1 + d2 * d2);
+    if (!(d <= this->DMax))
+    {
+      return -1.0;
+    }
+    const double x = d / this->DMax;
+    switch (this->Function)
+    {
+      case vtkImageObscurance::AllOrNothing:
+        return 0.0;
+      case vtkImageObscurance::Linear:
+        return x;
+      case vtkImageObscurance::Exponential:
+        return 1.0 - std::exp(-x);
+      default:
+        return std::sqrt(x);
+    }
+  }
+
+  const vtkObscuranceLineGeometry* Line = nullptr;
+  double Spacing[3] = { 1, 1, 1 };
+  double DMax = 1;
+  int Function = vtkImageObscurance::SquareRoot;
+  int MaxSteps = 0;
+  std::vector<int> Base[2];
+  std::vector<double> Rho;
+};
+
+/// Extents and strides shared by every line of a direction.
+struct SweepBox
+{
+  int Extent[6];
+  vtkIdType Stride[3];
+
+  void Set(const int extent[6])
+  {
+    std::copy(extent, extent + 6, this->Extent);
+    this->Stride[0] = 1;
+    this->Stride[1] = extent[1] - extent[0] + 1;
+    this->Stride[2] = this->Stride[1] * (extent[3] - extent[2] + 1);
+  }
+  int Lo(int axis) const { return this->Extent[2 * axis]; }
+  int Hi(int axis) const { return this->Extent[2 * axis + 1]; }
+};
+
+/// Everything one direction pair needs, shared read-only by the threads.
+struct DirectionPair
+{
+  vtkObscuranceLineGeometry Line;
+  RhoTable Rho;
+  SweepBox In, Out;
+  std::vector<vtkIdType> InDelta, OutDelta; // per major-axis position (from In.Lo(m))
+};
+
+/// Per-thread line buffers, sized for the longest line.
+template <typename D>
+struct LineBuffers
+{
+  std::vector<D> Density;
+  std::vector<int> Stack;
+  std::vector<double> Deficit;    // sum of (1 - rho) over the two directions
+  std::vector<double> ColourDeficit; // sum of (ambient - rho C), 3 per position
+  std::vector<vtkIdType> Colour;
+  void Reserve(std::size_t n, bool spectral)
+  {
+    if (this->Density.size() < n)
+    {
+      this->Density.resize(n);
+      this->Stack.resize(n);
+      this->Deficit.resize(n);
+      this->Colour.resize(spectral ? n : 0);
+      this->ColourDeficit.resize(spectral ? 3 * n : 0);
+    }
+  }
+};
+
+/**
+ * Sweeps every line of one direction pair that meets the output extent, for a range of
+ * keys along the second minor axis.  Lines with different keys share no voxel, so
+ * threads write disjoint accumulator entries.
+ */
+template <typename Density, typename Colours, bool WithColour>
+class PairSweep
+{
+public:
+  using D = typename Density::Type;
+
+  const DirectionPair* Pair;
+  Density GetDensity;
+  Colours GetColour;
+  const float* ColourTable;  // RGB per colour index
+  const double* Ambient;
+  float* Obscurance;         // accumulated deficit, output extent
+  float* Spectral;           // accumulated colour deficit, output extent
+  int KeyRange[2];           // first minor axis keys
+  vtkSMPThreadLocal<LineBuffers<D>> Buffers;
+
+  void Initialize() {}
+  void Reduce() {}
+
+  void operator()(vtkIdType keyB0, vtkIdType keyB1)
+  {
+    const DirectionPair& p = *this->Pair;
+    const vtkObscuranceLineGeometry& line = p.Line;
+    const int m = line.Major;
+    const int a = line.Minor[0];
+    const int b = line.Minor[1];
+    const int maxSteps = p.Rho.GetMaxSteps();
+    LineBuffers<D>& buf = this->Buffers.Local();
+    buf.Reserve(static_cast<std::size_t>(p.In.Hi(m) - p.In.Lo(m) + 1), WithColour);
+
+    for (int keyB = static_cast<int>(keyB0); keyB < keyB1; ++keyB)
+    {
+      for (int keyA = this->KeyRange[0]; keyA <= this->KeyRange[1]; ++keyA)
+      {
+        int o0 = p.Out.Lo(m), o1 = p.Out.Hi(m);
+        line.Clip(0, keyA, p.Out.Lo(a), p.Out.Hi(a), o0, o1);
+        line.Clip(1, keyB, p.Out.Lo(b), p.Out.Hi(b), o0, o1);
+        if (o0 > o1)
+        {
+          continue;
+        }
+        // Only occluders within maxSteps of an output voxel matter.
+        int w0 = std::max(p.In.Lo(m), o0 - maxSteps);
+        int w1 = std::min(p.In.Hi(m), o1 + maxSteps);
+        line.Clip(0, keyA, p.In.Lo(a), p.In.Hi(a), w0, w1);
+        line.Clip(1, keyB, p.In.Lo(b), p.In.Hi(b), w0, w1);
+        this->SweepLine(buf, keyA, keyB, w0, w1, o0, o1);
+      }
+    }
+  }
+
+private:
+  void SweepLine(LineBuffers<D>& buf, int keyA, int keyB, int w0, int w1, int o0, int o1)
+  {
+    const DirectionPair& p = *this->Pair;
+    const vtkObscuranceLineGeometry& line = p.Line;
+    const int m = line.Major;
+    const int a = line.Minor[0];
+    const int b = line.Minor[1];
+    const int n = w1 - w0 + 1;
+    const vtkIdType inBase = static_cast<vtkIdType>(keyA - p.In.Lo(a)) * p.In.Stride[a] +
+      static_cast<vtkIdType>(keyB - p.In.Lo(b)) * p.In.Stride[b];
+    const vtkIdType* inDelta = p.InDelta.data() + (w0 - p.In.Lo(m));
+    D* density = buf.Density.data();
+    for (int k = 0; k < n; ++k)
+    {
+      density[k] = this->GetDensity(inBase + inDelta[k]);
+    }
+    if (WithColour)
+    {
+      for (int k = 0; k < n; ++k)
+      {
+        buf.Colour[k] = this->GetColour(inBase + inDelta[k]);
+      }
+    }
+    const int first = o0 - w0; // output positions within the window
+    const int last = o1 - w0;
+    std::fill(buf.Deficit.begin() + first, buf.Deficit.begin() + last + 1, 0.0);
+    if (WithColour)
+    {
+      std::fill(buf.ColourDeficit.begin() + 3 * first, buf.ColourDeficit.begin() + 3 * last + 3, 0.0);
+    }
+
+    // Forward (t increasing) and backward sweeps: the stack holds the voxels still waiting
+    // for an occluder, densities non-increasing from bottom to top.
+    for (int direction = 0; direction < 2; ++direction)
+    {
+      const int step = direction == 0 ? 1 : -1;
+      int k = direction == 0 ? 0 : n - 1;
+      int top = 0;
+      int* stack = buf.Stack.data();
+      for (int i = 0; i < n; ++i, k += step)
+      {
+        const D value = density[k];
+        while (top > 0 && density[stack[top - 1]] < value)
+        {
+          const int s = stack[--top];
+          if (s >= first && s <= last)
+          {
+            this->Occlude(buf, s, k, w0);
+          }
+        }
+        if (!IsNaN(value)) // NaN never occludes and is never occluded
+        {
+          stack[top++] = k;
+        }
+      }
+    }
+
+    const vtkIdType outBase = static_cast<vtkIdType>(keyA - p.Out.Lo(a)) * p.Out.Stride[a] +
+      static_cast<vtkIdType>(keyB - p.Out.Lo(b)) * p.Out.Stride[b];
+    const vtkIdType* outDelta = p.OutDelta.data() + (o0 - p.Out.Lo(m));
+    for (int k = first; k <= last; ++k)
+    {
+      const vtkIdType voxel = outBase + outDelta[k - first];
+      this->Obscurance[voxel] += static_cast<float>(buf.Deficit[k]);
+      if (WithColour)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          this->Spectral[3 * voxel + c] += static_cast<float>(buf.ColourDeficit[3 * k + c]);
+        }
+      }
+    }
+  }
+
+  void Occlude(LineBuffers<D>& buf, int occluded, int occluder, int w0)
+  {
+    const double rho = this->Pair->Rho.Lookup(w0 + occluded, w0 + occluder);
+    if (rho < 0.0)
+    {
+      return; // beyond dmax: the direction counts as open (no deficit)
+    }
+    buf.Deficit[occluded] += 1.0 - rho;
+    if (WithColour)
+    {
+      const float* rgb = this->ColourTable + 3 * buf.Colour[occluder];
+      for (int c = 0; c < 3; ++c)
+      {
+        buf.ColourDeficit[3 * occluded + c] += this->Ambient[c] - rho * rgb[c];
+      }
+    }
+  }
+};
+
+/// Runs all direction pairs for one density/colour source.
+struct SweepSettings
+{
+  const std::vector<glm::dvec3>* Directions;
+  double Spacing[3];
+  double MaxDistance;
+  int Function;
+  int InExtent[6];
+  int OutExtent[6];
+  const float* ColourTable;
+  const double* Ambient;
+  float* Obscurance;
+  float* Spectral;
+  vtkImageObscurance* Filter;
+};
+
+template <bool SpectralOn, typename Density, typename Colours>
+bool SweepAll(const SweepSettings& s, Density density, Colours colours)
+{
+  const auto& directions = *s.Directions;
+  const std::size_t pairs = directions.size() / 2;
+  const glm::dvec3 spacing(s.Spacing[0], s.Spacing[1], s.Spacing[2]);
+  DirectionPair pair;
+  pair.In.Set(s.InExtent);
+  pair.Out.Set(s.OutExtent);
+  for (std::size_t d = 0; d < pairs; ++d)
+  {
+    const glm::dvec3 u = directions[2 * d];
+    const int m = vtkObscuranceLineGeometry::MajorAxis(u / spacing);
+    pair.Line.Build(u, spacing, pair.In.Lo(m), pair.In.Hi(m));
+    const vtkObscuranceLineGeometry& line = pair.Line;
+    const int a = line.Minor[0];
+    const int b = line.Minor[1];
+
+    const double stepsLimit = std::floor(s.MaxDistance / s.Spacing[m]);
+    const int maxSteps = static_cast<int>(
+      std::min<double>(stepsLimit, pair.In.Hi(m) - pair.In.Lo(m)));
+    pair.Rho.Build(line, s.Spacing, s.MaxDistance, s.Function, maxSteps);
+
+    pair.InDelta.resize(pair.In.Hi(m) - pair.In.Lo(m) + 1);
+    for (int t = pair.In.Lo(m); t <= pair.In.Hi(m); ++t)
+    {
+      pair.InDelta[t - pair.In.Lo(m)] = (t - pair.In.Lo(m)) * pair.In.Stride[m] +
+        static_cast<vtkIdType>(line.OffsetAt(0, t)) * pair.In.Stride[a] +
+        static_cast<vtkIdType>(line.OffsetAt(1, t)) * pair.In.Stride[b];
+    }
+    pair.OutDelta.resize(pair.Out.Hi(m) - pair.Out.Lo(m) + 1);
+    for (int t = pair.Out.Lo(m); t <= pair.Out.Hi(m); ++t)
+    {
+      pair.OutDelta[t - pair.Out.Lo(m)] = (t - pair.Out.Lo(m)) * pair.Out.Stride[m] +
+        static_cast<vtkIdType>(line.OffsetAt(0, t)) * pair.Out.Stride[a] +
+        static_cast<vtkIdType>(line.OffsetAt(1, t)) * pair.Out.Stride[b];
+    }
+
+    // Keys of the lines that meet the output extent.
+    int minA, maxA, minB, maxB;
+    line.OffsetRange(0, pair.Out.Lo(m), pair.Out.Hi(m), minA, maxA);
+    line.OffsetRange(1, pair.Out.Lo(m), pair.Out.Hi(m), minB, maxB);
+
+    PairSweep<Density, Colours, SpectralOn> sweep;
+    sweep.Pair = &pair;
+    sweep.GetDensity = density;
+    sweep.GetColour = colours;
+    sweep.ColourTable = s.ColourTable;
+    sweep.Ambient = s.Ambient;
+    sweep.Obscurance = s.Obscurance;
+    sweep.Spectral = s.Spectral;
+    sweep.KeyRange[0] = pair.Out.Lo(a) - maxA;
+    sweep.KeyRange[1] = pair.Out.Hi(a) - minA;
+    vtkSMPTools::For(pair.Out.Lo(b) - maxB, pair.Out.Hi(b) - minB + 1, sweep);
+
+    s.Filter->UpdateProgress(static_cast<double>(d + 1) / pairs);
+    if (s.Filter->GetAbortExecute())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Picks density and colour sources for the scalar type and mode, then sweeps.
+struct Dispatcher
+{
+  SweepSettings Settings;
+  int Mode;
+  vtkPiecewiseFunction* Opacity;
+  vtkColorTransferFunction* Colour;
+  int Stride;
+  std::vector<float> OpacityValues; // per voxel or per value
+  std::vector<float> ColourValues;  // RGB per voxel or per value
+  vtkIdType NaNCount = 0;
+
+  template <typename T>
+  bool Run(const T* scalars, vtkIdType voxels)
+  {
+    this->CountNaN(scalars, voxels);
+    if (this->Colour)
+    {
+      this->BuildColours(scalars, voxels);
+      this->Settings.ColourTable = this->ColourValues.data();
+      return this->RunWithColours<true>(scalars, voxels);
+    }
+    return this->RunWithColours<false>(scalars, voxels);
+  }
+
+private:
+  template <bool SpectralOn, typename T>
+  bool RunWithColours(const T* scalars, vtkIdType voxels)
+  {
+    const ColourIndex<T> colours{ scalars, this->Stride };
+    if (this->Mode == vtkImageObscurance::Intensity)
+    {
+      return SweepAll<SpectralOn>(
+        this->Settings, IntensityDensity<T>{ scalars, this->Stride }, colours);
+    }
+    this->BuildOpacities(scalars, voxels);
+    if constexpr (UsesLookupTable<T>())
+    {
+      return SweepAll<SpectralOn>(this->Settings,
+        TableDensity<T>{ scalars, this->Stride, this->OpacityValues.data() }, colours);
+    }
+    else
+    {
+      return SweepAll<SpectralOn>(
+        this->Settings, ArrayDensity{ this->OpacityValues.data() }, colours);
+    }
+  }
+
+  template <typename T>
+  void CountNaN(const T* scalars, vtkIdType voxels)
+  {
+    if constexpr (std::is_integral<T>::value)
+    {
+      return;
+    }
+    std::atomic<vtkIdType> count(0);
+    const int stride = this->Stride;
+    vtkSMPTools::For(0, voxels, [&](vtkIdType begin, vtkIdType end) {
+      vtkIdType local = 0;
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        local += IsNaN(scalars[i * stride]) ? 1 : 0;
+      }
+      count += local;
+    });
+    this->NaNCount = count;
+  }
+
+  /// Evaluates `value -> out[0..width)` for every value (8/16-bit) or every voxel.
+  template <typename T, typename Evaluate>
+  void Tabulate(const T* scalars, vtkIdType voxels, int width, std::vector<float>& out,
+    Evaluate evaluate)
+  {
+    if constexpr (UsesLookupTable<T>())
+    {
+      const long lowest = static_cast<long>(std::numeric_limits<T>::lowest());
+      const long count = static_cast<long>(std::numeric_limits<T>::max()) - lowest + 1;
+      out.resize(static_cast<std::size_t>(count) * width);
+      for (long v = 0; v < count; ++v)
+      {
+        evaluate(static_cast<double>(v + lowest), out.data() + v * width);
+      }
+      return;
+    }
+    out.resize(static_cast<std::size_t>(voxels) * width);
+    const int stride = this->Stride;
+    vtkSMPTools::For(0, voxels, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        evaluate(static_cast<double>(scalars[i * stride]), out.data() + i * width);
+      }
+    });
+  }
+
+  template <typename T>
+  void BuildOpacities(const T* scalars, vtkIdType voxels)
+  {
+    // vtkPiecewiseFunction::GetValue is const-safe for concurrent reads once built.
+    this->Opacity->GetValue(0.0);
+    vtkPiecewiseFunction* opacity = this->Opacity;
+    this->Tabulate(scalars, voxels, 1, this->OpacityValues, [opacity](double value, float* out) {
+      *out = std::isnan(value) ? std::numeric_limits<float>::quiet_NaN()
+                               : static_cast<float>(opacity->GetValue(value));
+    });
+  }
+
+  template <typename T>
+  void BuildColours(const T* scalars, vtkIdType voxels)
+  {
+    double rgb[3];
+    this->Colour->GetColor(0.0, rgb);
+    vtkColorTransferFunction* colour = this->Colour;
+    this->Tabulate(scalars, voxels, 3, this->ColourValues, [colour](double value, float* out) {
+      double c[3] = { 0, 0, 0 };
+      if (!std::isnan(value))
+      {
+        colour->GetColor(value, c);
+      }
+      for (int j = 0; j < 3; ++j)
+      {
+        out[j] = static_cast<float>(c[j]);
+      }
+    });
+  }
+};
+
+bool IsFinite(double value)
+{
+  return std::isfinite(value);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkImageObscurance::vtkImageObscurance()
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+//------------------------------------------------------------------------------
+vtkImageObscurance::~vtkImageObscurance()
+{
+  this->SetOpacityTransferFunction(nullptr);
+  this->SetColorTransferFunction(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkImageObscurance::SetMaxDistance(double dmax)
+{
+  if (this->MaxDistance != dmax || this->AutomaticMaxDistance)
+  {
+    this->MaxDistance = dmax;
+    this->AutomaticMaxDistance = false;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkImageObscurance::GetDistanceFunctionAsString()
+{
+  switch (this->DistanceFunction)
+  {
+    case AllOrNothing:
+      return "AllOrNothing";
+    case Linear:
+      return "Linear";
+    case Exponential:
+      return "Exponential";
+    default:
+      return "SquareRoot";
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkImageObscurance::GetDirections(int count, vtkDoubleArray* directions)
+{
+  if (!directions)
+  {
+    return false;
+  }
+  directions->SetNumberOfComponents(3);
+  directions->SetNumberOfTuples(0);
+  const std::vector<glm::dvec3> generated = vtkObscuranceDirections::Generate(count);
+  if (generated.empty())
+  {
+    return false;
+  }
+  directions->SetNumberOfTuples(static_cast<vtkIdType>(generated.size()));
+  for (std::size_t i = 0; i < generated.size(); ++i)
+  {
+    directions->SetTuple3(static_cast<vtkIdType>(i), generated[i].x, generated[i].y, generated[i].z);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+double vtkImageObscurance::ResolveMaxDistance(const double spacing[3]) const
+{
+  if (!this->AutomaticMaxDistance)
+  {
+    return this->MaxDistance;
+  }
+  return 64.0 * std::min({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
+}
+
+//------------------------------------------------------------------------------
+bool vtkImageObscurance::ValidateParameters(const double spacing[3])
+{
+  if (!vtkObscuranceDirections::IsValidCount(this->NumberOfDirections))
+  {
+    vtkErrorMacro("NumberOfDirections must be 12, 42, 162, 642 or 2562, not "
+      << this->NumberOfDirections);
+    return false;
+  }
+  for (int j = 0; j < 3; ++j)
+  {
+    if (!(spacing[j] > 0.0) || !IsFinite(spacing[j]))
+    {
+      vtkErrorMacro("Input spacing must be positive and finite, got ("
+        << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << ")");
+      return false;
+    }
+  }
+  const double dmax = this->ResolveMaxDistance(spacing);
+  if (!(dmax > 0.0) || !IsFinite(dmax))
+  {
+    vtkErrorMacro("MaxDistance must be positive and finite, got " << dmax);
+    return false;
+  }
+  if (this->DensityMode == Opacity && !this->OpacityTransferFunction)
+  {
+    vtkErrorMacro("DensityMode is Opacity but no OpacityTransferFunction is set");
+    return false;
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    if (!IsFinite(this->AmbientColor[c]))
+    {
+      vtkErrorMacro("AmbientColor must be finite");
+      return false;
+    }
+  }
+  if (this->InputComponent < 0)
+  {
+    vtkErrorMacro("InputComponent must be non-negative, got " << this->InputComponent);
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkImageObscurance::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkDataObject::SetPointDataActiveScalarInfo(outputVector->GetInformationObject(0), VTK_FLOAT, 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkImageObscurance::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  int whole[6];
+  int extent[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  double spacing[3] = { 1, 1, 1 };
+  if (inInfo->Has(vtkDataObject::SPACING()))
+  {
+    inInfo->Get(vtkDataObject::SPACING(), spacing);
+  }
+  // Occluders farther than dmax do not count, so a halo of dmax gives exact pieces.
+  const double dmax = this->ResolveMaxDistance(spacing);
+  for (int j = 0; j < 3; ++j)
+  {
+    const double size = static_cast<double>(whole[2 * j + 1]) - whole[2 * j];
+    double halo = (spacing[j] > 0 && dmax > 0) ? std::ceil(dmax / spacing[j]) : size;
+    halo = std::isfinite(halo) ? std::min(halo, size) : size;
+    extent[2 * j] = std::max(whole[2 * j], extent[2 * j] - static_cast<int>(halo));
+    extent[2 * j + 1] = std::min(whole[2 * j + 1], extent[2 * j + 1] + static_cast<int>(halo));
+  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkImageObscurance::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  this->NumberOfNaNVoxels = 0;
+  if (!input || !output)
+  {
+    vtkErrorMacro("Input and output must be vtkImageData");
+    return 0;
+  }
+  output->Initialize();
+
+  int outExtent[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), outExtent);
+  const int* inExtent = input->GetExtent();
+  for (int j = 0; j < 3; ++j)
+  {
+    if (inExtent[2 * j] > inExtent[2 * j + 1] || outExtent[2 * j] > outExtent[2 * j + 1])
+    {
+      vtkErrorMacro("Input has no voxels (zero-length axis " << j << ")");
+      return 0;
+    }
+    if (outExtent[2 * j] < inExtent[2 * j] || outExtent[2 * j + 1] > inExtent[2 * j + 1])
+    {
+      vtkErrorMacro("Input extent does not cover the requested output extent");
+      return 0;
+    }
+  }
+
+  double spacing[3];
+  input->GetSpacing(spacing);
+  if (!this->ValidateParameters(spacing))
+  {
+    return 0;
+  }
+  const double dmax = this->ResolveMaxDistance(spacing);
+  if (this->AutomaticMaxDistance)
+  {
+    this->MaxDistance = dmax; // report the value used, without touching MTime
+  }
+
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);
+  if (!scalars)
+  {
+    vtkErrorMacro("No input array to process (set point scalars or SetInputArrayToProcess)");
+    return 0;
+  }
+  if (this->InputComponent >= scalars->GetNumberOfComponents())
+  {
+    vtkErrorMacro("InputComponent " << this->InputComponent << " does not exist: the array '"
+                                    << (scalars->GetName() ? scalars->GetName() : "")
+                                    << "' has " << scalars->GetNumberOfComponents()
+                                    << " components");
+    return 0;
+  }
+  const vtkIdType inVoxels = input->GetNumberOfPoints();
+  if (scalars->GetNumberOfTuples() != inVoxels)
+  {
+    vtkErrorMacro("The input array must have one tuple per point");
+    return 0;
+  }
+
+  // Lines are swept over the whole input extent; each line's window is limited to dmax
+  // around the output voxels it carries, so a larger input costs nothing extra.
+  SweepSettings settings;
+  std::copy(inExtent, inExtent + 6, settings.InExtent);
+  std::copy(outExtent, outExtent + 6, settings.OutExtent);
+
+  const vtkIdType outVoxels = static_cast<vtkIdType>(outExtent[1] - outExtent[0] + 1) *
+    (outExtent[3] - outExtent[2] + 1) * (outExtent[5] - outExtent[4] + 1);
+  output->SetExtent(outExtent);
+  output->SetOrigin(input->GetOrigin());
+  output->SetSpacing(spacing);
+  output->SetDirectionMatrix(input->GetDirectionMatrix());
+
+  vtkNew<vtkFloatArray> obscurance;
+  obscurance->SetName("Obscurance");
+  if (!obscurance->Allocate(outVoxels))
+  {
+    vtkErrorMacro("Cannot allocate the obscurance output (" << outVoxels << " voxels)");
+    return 0;
+  }
+  obscurance->SetNumberOfTuples(outVoxels);
+  obscurance->FillValue(0.0f);
+  vtkNew<vtkFloatArray> spectral;
+  const bool colourOn = this->ColorTransferFunction != nullptr;
+  if (colourOn)
+  {
+    spectral->SetName("SpectralObscurance");
+    spectral->SetNumberOfComponents(3);
+    if (!spectral->Allocate(3 * outVoxels))
+    {
+      vtkErrorMacro("Cannot allocate the spectral obscurance output");
+      return 0;
+    }
+    spectral->SetNumberOfTuples(outVoxels);
+    spectral->FillValue(0.0f);
+  }
+
+  const std::vector<glm::dvec3> directions =
+    vtkObscuranceDirections::Generate(this->NumberOfDirections);
+  settings.Directions = &directions;
+  std::copy(spacing, spacing + 3, settings.Spacing);
+  settings.MaxDistance = dmax;
+  settings.Function = this->DistanceFunction;
+  settings.ColourTable = nullptr;
+  settings.Ambient = this->AmbientColor;
+  settings.Obscurance = obscurance->GetPointer(0);
+  settings.Spectral = colourOn ? spectral->GetPointer(0) : nullptr;
+  settings.Filter = this;
+
+  Dispatcher dispatcher;
+  dispatcher.Settings = settings;
+  dispatcher.Mode = this->DensityMode;
+  dispatcher.Opacity = this->OpacityTransferFunction;
+  dispatcher.Colour = this->ColorTransferFunction;
+  dispatcher.Stride = scalars->GetNumberOfComponents();
+
+  bool completed = false;
+  switch (scalars->GetDataType())
+  {
+    vtkTemplateMacro(completed = dispatcher.Run(
+                       static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)) + this->InputComponent,
+                       inVoxels));
+    default:
+      vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString());
+      return 0;
+  }
+  this->NumberOfNaNVoxels = dispatcher.NaNCount;
+  if (!completed)
+  {
+    output->Initialize();
+    return 1; // aborted: no result, no error
+  }
+  if (this->NumberOfNaNVoxels > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfNaNVoxels
+                    << " NaN voxels: they never occlude and get obscurance 1");
+  }
+
+  // Accumulators hold the deficit sum(1 - rho); the obscurance is one minus its mean.
+  const double inverse = 1.0 / static_cast<double>(directions.size());
+  float* o = obscurance->GetPointer(0);
+  float* w = colourOn ? spectral->GetPointer(0) : nullptr;
+  const double* ambient = this->AmbientColor;
+  vtkSMPTools::For(0, outVoxels, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const double value = 1.0 - o[i] * inverse;
+      o[i] = static_cast<float>(std::min(1.0, std::max(0.0, value)));
+      if (w)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          w[3 * i + c] = static_cast<float>(ambient[c] - w[3 * i + c] * inverse);
+        }
+      }
+    }
+  });
+  output->GetPointData()->SetScalars(obscurance);
+  if (colourOn)
+  {
+    output->GetPointData()->AddArray(spectral);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkImageObscurance::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfDirections: " << this->NumberOfDirections << "\n";
+  os << indent << "MaxDistance: " << this->MaxDistance << "\n";
+  os << indent << "AutomaticMaxDistance: " << (this->AutomaticMaxDistance ? "On" : "Off") << "\n";
+  os << indent << "DistanceFunction: " << this->GetDistanceFunctionAsString() << "\n";
+  os << indent << "DensityMode: " << (this->DensityMode == Opacity ? "Opacity" : "Intensity")
+     << "\n";
+  os << indent << "OpacityTransferFunction: " << this->OpacityTransferFunction << "\n";
+  os << indent << "ColorTransferFunction: " << this->ColorTransferFunction << "\n";
+  os << indent << "AmbientColor: (" << this->AmbientColor[0] << ", " << this->AmbientColor[1]
+     << ", " << this->AmbientColor[2] << ")\n";
+  os << indent << "InputComponent: " << this->InputComponent << "\n";
+  os << indent << "NumberOfNaNVoxels: " << this->NumberOfNaNVoxels << "\n";
+}

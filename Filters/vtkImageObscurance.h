@@ -1,0 +1,195 @@
+/**
+ * @class   vtkImageObscurance
+ * @brief   Per-voxel obscurance (and spectral obscurance) of a volume.
+ *
+ * Computes the obscurance volume of Ruiz et al., "Obscurance-based Volume Rendering
+ * Framework" (2008), section 3: for every voxel, the mean over a set of world-space
+ * directions of rho(d), d being the distance to the nearest occluder along the direction
+ * (the first voxel of strictly higher density on the voxel's Bresenham line), or 1 when
+ * there is no occluder within MaxDistance.
+ *
+ * Definition, exactly as implemented:
+ * - Directions: the vertices of an icosahedron subdivided k times (12, 42, 162, 642, 2562).
+ * - Lines: for a direction u, v = u / spacing; the major axis m = argmax |v_j| (lowest
+ *   index on ties), slope_j = v_j / v_m.  Voxel i (global structured index) lies on the line
+ *   with key o_j = i_j - floor(i_m * slope_j + 0.5); its k-th successor along u is
+ *   q_m = i_m + sign(v_m) k, q_j = o_j + floor(q_m * slope_j + 0.5).
+ * - q occludes i iff density(q) > density(i); d = |spacing * (q - i)|.
+ * - rho: AllOrNothing 0, Linear d/dmax, Exponential 1 - exp(-d/dmax), SquareRoot sqrt(d/dmax).
+ * - Spectral obscurance (only with a ColorTransferFunction): the mean over directions of
+ *   rho(d) C(q) for an occluded direction, AmbientColor otherwise.
+ *
+ * The algorithm is the nearest-occluder stack sweep of the paper: every line is swept once
+ * per antipodal direction pair, so the cost is proportional to voxels x directions and does
+ * not depend on MaxDistance.  Lines run in parallel with vtkSMPTools.
+ *
+ * Output: the input's geometry with the point arrays "Obscurance" (float, active scalars)
+ * and, only when a colour function is set, "SpectralObscurance" (float, 3 components).
+ *
+ * Streaming: the filter asks for its output extent grown by ceil(MaxDistance / spacing_j)
+ * voxels on each axis and uses the global line definition, so piecewise results equal the
+ * whole-volume result.
+ *
+ * Input array: the first component of the point scalars by default; choose another with
+ * SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name) and
+ * SetInputComponent().  Any VTK scalar type; Intensity densities compare in the input's own
+ * type.  NaN voxels never occlude and get obscurance 1 (reported in one warning).
+ *
+ * @warning Memory: besides input and output, Opacity mode with a non 8/16-bit input keeps
+ * one float per voxel (the opacities), and spectral mode with such an input keeps three
+ * (the colours).  8 and 16-bit integer inputs use lookup tables instead.
+ *
+ * @sa vtkPiecewiseFunction vtkColorTransferFunction
+ */
+#ifndef vtkImageObscurance_h
+#define vtkImageObscurance_h
+
+#include "vtkImageAlgorithm.h"
+#include "vtkObscuranceFiltersModule.h" // for export macro
+
+class vtkColorTransferFunction;
+class vtkDoubleArray;
+class vtkPiecewiseFunction;
+
+class VTKOBSCURANCEFILTERS_EXPORT vtkImageObscurance : public vtkImageAlgorithm
+{
+public:
+  static vtkImageObscurance* New();
+  vtkTypeMacro(vtkImageObscurance, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// How the distance to the nearest occluder becomes a contribution.
+  enum DistanceFunctions
+  {
+    AllOrNothing = 0, ///< rho = 0: ambient occlusion
+    Linear = 1,       ///< rho = d / dmax: vicinity shading
+    Exponential = 2,  ///< rho = 1 - exp(-d / dmax)
+    SquareRoot = 3    ///< rho = sqrt(d / dmax)
+  };
+
+  /// What is compared to decide occlusion.
+  enum DensityModes
+  {
+    Intensity = 0, ///< the input scalar itself (independent of any transfer function)
+    Opacity = 1    ///< the scalar's opacity under OpacityTransferFunction
+  };
+
+  ///@{
+  /**
+   * Number of directions: 12, 42, 162, 642 or 2562 (icosphere levels 0..4).  Any other
+   * value makes RequestData fail with an error.  Default 42 (the paper's minimum for a
+   * final image; 12 is enough while editing, 162 is its high quality setting).
+   */
+  vtkSetMacro(NumberOfDirections, int);
+  vtkGetMacro(NumberOfDirections, int);
+  ///@}
+
+  ///@{
+  /**
+   * Maximum occluder distance dmax in world units.  Setting it turns
+   * AutomaticMaxDistance off.  Must be positive and finite: anything else makes
+   * RequestData fail with an error.  Default: automatic (64 times the smallest spacing).
+   */
+  virtual void SetMaxDistance(double dmax);
+  vtkGetMacro(MaxDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * When on (the default), MaxDistance is 64 times the input's smallest spacing, resolved
+   * when the pipeline runs (GetMaxDistance() then returns the value used).
+   */
+  vtkSetMacro(AutomaticMaxDistance, bool);
+  vtkGetMacro(AutomaticMaxDistance, bool);
+  vtkBooleanMacro(AutomaticMaxDistance, bool);
+  ///@}
+
+  ///@{
+  /// The rho function.  Default SquareRoot; values are clamped to the enum's range.
+  vtkSetClampMacro(DistanceFunction, int, AllOrNothing, SquareRoot);
+  vtkGetMacro(DistanceFunction, int);
+  void SetDistanceFunctionToAllOrNothing() { this->SetDistanceFunction(AllOrNothing); }
+  void SetDistanceFunctionToLinear() { this->SetDistanceFunction(Linear); }
+  void SetDistanceFunctionToExponential() { this->SetDistanceFunction(Exponential); }
+  void SetDistanceFunctionToSquareRoot() { this->SetDistanceFunction(SquareRoot); }
+  const char* GetDistanceFunctionAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Density used for the occlusion test.  Default Intensity.  Opacity needs an
+   * OpacityTransferFunction (RequestData fails without one).
+   */
+  vtkSetClampMacro(DensityMode, int, Intensity, Opacity);
+  vtkGetMacro(DensityMode, int);
+  void SetDensityModeToIntensity() { this->SetDensityMode(Intensity); }
+  void SetDensityModeToOpacity() { this->SetDensityMode(Opacity); }
+  ///@}
+
+  ///@{
+  /// Scalar-to-opacity function for the Opacity density mode.  Default none.
+  virtual void SetOpacityTransferFunction(vtkPiecewiseFunction*);
+  vtkGetObjectMacro(OpacityTransferFunction, vtkPiecewiseFunction);
+  ///@}
+
+  ///@{
+  /**
+   * Scalar-to-colour function.  When set, the output also carries SpectralObscurance (colour
+   * bleeding: occluders tint what they occlude).  Default none (no colour work at all).
+   */
+  virtual void SetColorTransferFunction(vtkColorTransferFunction*);
+  vtkGetObjectMacro(ColorTransferFunction, vtkColorTransferFunction);
+  ///@}
+
+  ///@{
+  /// Colour of unoccluded directions in spectral obscurance.  Default white (1, 1, 1).
+  vtkSetVector3Macro(AmbientColor, double);
+  vtkGetVector3Macro(AmbientColor, double);
+  ///@}
+
+  ///@{
+  /// Component of the input array used as the scalar.  Default 0; must exist.
+  vtkSetMacro(InputComponent, int);
+  vtkGetMacro(InputComponent, int);
+  ///@}
+
+  /**
+   * The unit directions used for a given count (12, 42, 162, 642, 2562), as a 3-component
+   * array in antipodal pairs (tuple 2j+1 is the opposite of tuple 2j).  Returns false and
+   * leaves the array empty for any other count.
+   */
+  static bool GetDirections(int count, vtkDoubleArray* directions);
+
+  /// Number of NaN voxels seen by the last execution (they never occlude, O = 1).
+  vtkGetMacro(NumberOfNaNVoxels, vtkIdType);
+
+protected:
+  vtkImageObscurance();
+  ~vtkImageObscurance() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// MaxDistance for the given spacing, resolving the automatic default.
+  double ResolveMaxDistance(const double spacing[3]) const;
+  /// Checks the parameters that do not need the input; reports the first problem.
+  bool ValidateParameters(const double spacing[3]);
+
+  int NumberOfDirections = 42;
+  double MaxDistance = 64.0;
+  bool AutomaticMaxDistance = true;
+  int DistanceFunction = SquareRoot;
+  int DensityMode = Intensity;
+  vtkPiecewiseFunction* OpacityTransferFunction = nullptr;
+  vtkColorTransferFunction* ColorTransferFunction = nullptr;
+  double AmbientColor[3] = { 1.0, 1.0, 1.0 };
+  int InputComponent = 0;
+  vtkIdType NumberOfNaNVoxels = 0;
+
+private:
+  vtkImageObscurance(const vtkImageObscurance&) = delete;
+  void operator=(const vtkImageObscurance&) = delete;
+};
+
+#endif

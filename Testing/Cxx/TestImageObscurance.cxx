@@ -1,0 +1,500 @@
+// vtkImageObscurance against the brute-force reference written from the definition, plus
+// known values, streaming and bad input.
+#include "ObscuranceReference.h"
+#include "ObscuranceTestUtilities.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkImageDataStreamer.h"
+#include "vtkImageObscurance.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+using ObscuranceTest::MakeImage;
+using ObscuranceTest::MaxAbsDifference;
+
+namespace
+{
+const char* FunctionName(int f)
+{
+  static const char* names[] = { "AllOrNothing", "Linear", "Exponential", "SquareRoot" };
+  return names[f];
+}
+
+struct Case
+{
+  int Directions = 42;
+  double MaxDistance = 64.0;
+  int Function = vtkImageObscurance::SquareRoot;
+  vtkPiecewiseFunction* Opacity = nullptr;
+  vtkColorTransferFunction* Colour = nullptr;
+};
+
+/// Runs filter and reference on `image`; returns the filter output for further checks.
+vtkSmartPointer<vtkImageData> CheckAgainstReference(vtkImageData* image, const Case& c,
+  double tolerance = 1e-5)
+{
+  vtkNew<vtkImageObscurance> filter;
+  filter->SetInputData(image);
+  filter->SetNumberOfDirections(c.Directions);
+  filter->SetMaxDistance(c.MaxDistance);
+  filter->SetDistanceFunction(c.Function);
+  if (c.Opacity)
+  {
+    filter->SetDensityModeToOpacity();
+    filter->SetOpacityTransferFunction(c.Opacity);
+  }
+  filter->SetColorTransferFunction(c.Colour);
+  filter->Update();
+  vtkImageData* out = filter->GetOutput();
+  vtkDataArray* o = out->GetPointData()->GetArray("Obscurance");
+  REQUIRE(o);
+  REQUIRE(o->GetNumberOfTuples() == image->GetNumberOfPoints());
+
+  ObscuranceReference::Parameters p;
+  p.NumberOfDirections = c.Directions;
+  p.MaxDistance = c.MaxDistance;
+  p.DistanceFunction = c.Function;
+  p.OpacityMode = c.Opacity != nullptr;
+  p.Opacity = c.Opacity;
+  p.Colour = c.Colour;
+  const auto reference = ObscuranceReference::Compute(image, p);
+  INFO("directions " << c.Directions << ", dmax " << c.MaxDistance << ", rho "
+                     << FunctionName(c.Function) << ", opacity " << (c.Opacity != nullptr)
+                     << ", colour " << (c.Colour != nullptr));
+  CHECK(MaxAbsDifference(o, reference.Obscurance) <= tolerance);
+  vtkDataArray* w = out->GetPointData()->GetArray("SpectralObscurance");
+  if (c.Colour)
+  {
+    REQUIRE(w);
+    REQUIRE(w->GetNumberOfComponents() == 3);
+    CHECK(MaxAbsDifference(w, reference.SpectralObscurance, 3) <= tolerance);
+  }
+  else
+  {
+    CHECK(w == nullptr);
+  }
+  auto result = vtkSmartPointer<vtkImageData>::New();
+  result->DeepCopy(out);
+  return result;
+}
+
+vtkSmartPointer<vtkPiecewiseFunction> Ramp(double lo, double hi)
+{
+  auto f = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  f->AddPoint(lo, 0.0);
+  f->AddPoint(0.5 * (lo + hi), 0.3);
+  f->AddPoint(hi, 1.0);
+  return f;
+}
+
+vtkSmartPointer<vtkColorTransferFunction> Rainbow(double lo, double hi)
+{
+  auto f = vtkSmartPointer<vtkColorTransferFunction>::New();
+  f->AddRGBPoint(lo, 0.1, 0.9, 0.2);
+  f->AddRGBPoint(0.5 * (lo + hi), 0.2, 0.3, 1.0);
+  f->AddRGBPoint(hi, 1.0, 1.0, 0.9);
+  return f;
+}
+}
+
+TEST_CASE("obscurance equals the definition: random volumes with ties, every rho")
+{
+  const int extent[6] = { 0, 8, 0, 7, 0, 6 };
+  auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(7, 4));
+  for (int f = 0; f <= 3; ++f)
+  {
+    for (double dmax : { 2.5, 5.0, 64.0 })
+    {
+      Case c;
+      c.Function = f;
+      c.MaxDistance = dmax;
+      c.Directions = 42;
+      CheckAgainstReference(image, c);
+    }
+  }
+}
+
+TEST_CASE("obscurance equals the definition: 12, 162 and 642 directions")
+{
+  const int extent[6] = { 0, 6, 0, 7, 0, 5 };
+  auto image = MakeImage(extent, VTK_SHORT, ObscuranceTest::RandomLevels(11, 5));
+  for (int nd : { 12, 162, 642 })
+  {
+    Case c;
+    c.Directions = nd;
+    c.MaxDistance = 4.0;
+    CheckAgainstReference(image, c);
+  }
+}
+
+TEST_CASE("obscurance equals the definition: anisotropic spacing, offset extent, origin")
+{
+  const int extent[6] = { 3, 12, -4, 5, 7, 13 };
+  const double spacing[3] = { 1.0, 1.5, 3.2 };
+  const double origin[3] = { -12.5, 4.0, 100.0 };
+  auto image =
+    MakeImage(extent, VTK_FLOAT, ObscuranceTest::RandomLevels(3, 6), 1, spacing, origin);
+  for (int f = 0; f <= 3; ++f)
+  {
+    Case c;
+    c.Function = f;
+    c.MaxDistance = 7.0;
+    c.Directions = 162;
+    auto out = CheckAgainstReference(image, c);
+    CHECK(out->GetSpacing()[2] == 3.2);
+    CHECK(out->GetOrigin()[0] == -12.5);
+    CHECK(out->GetExtent()[2] == -4);
+  }
+}
+
+TEST_CASE("obscurance equals the definition: every scalar type")
+{
+  const int extent[6] = { 0, 6, 0, 5, 0, 4 };
+  for (int type : { VTK_CHAR, VTK_SIGNED_CHAR, VTK_UNSIGNED_CHAR, VTK_SHORT, VTK_UNSIGNED_SHORT,
+         VTK_INT, VTK_UNSIGNED_INT, VTK_LONG, VTK_UNSIGNED_LONG, VTK_LONG_LONG,
+         VTK_UNSIGNED_LONG_LONG, VTK_FLOAT, VTK_DOUBLE })
+  {
+    INFO("type " << type);
+    auto image = MakeImage(extent, type, ObscuranceTest::RandomLevels(type, 7));
+    Case c;
+    c.MaxDistance = 3.5;
+    c.Function = vtkImageObscurance::Linear;
+    CheckAgainstReference(image, c);
+  }
+}
+
+TEST_CASE("obscurance equals the definition: Opacity density mode")
+{
+  const int extent[6] = { 0, 7, 0, 7, 0, 7 };
+  auto ramp = Ramp(0, 200);
+  for (int type : { VTK_UNSIGNED_CHAR, VTK_SHORT, VTK_FLOAT, VTK_INT })
+  {
+    INFO("type " << type);
+    auto image = MakeImage(extent, type, [](int x, int y, int z, int) {
+      return static_cast<double>((x * 37 + y * 11 + z * 53) % 240);
+    });
+    Case c;
+    c.Opacity = ramp;
+    c.MaxDistance = 5.0;
+    CheckAgainstReference(image, c);
+  }
+}
+
+TEST_CASE("spectral obscurance equals the definition")
+{
+  const int extent[6] = { 0, 7, 0, 6, 0, 5 };
+  auto colour = Rainbow(0, 4);
+  for (int type : { VTK_UNSIGNED_CHAR, VTK_DOUBLE })
+  {
+    auto image = MakeImage(extent, type, ObscuranceTest::RandomLevels(5, 5));
+    for (int f = 0; f <= 3; ++f)
+    {
+      Case c;
+      c.Colour = colour;
+      c.Function = f;
+      c.MaxDistance = 4.0;
+      CheckAgainstReference(image, c);
+    }
+  }
+}
+
+TEST_CASE("obscurance: known values")
+{
+  SECTION("a constant volume is open everywhere")
+  {
+    const int extent[6] = { 0, 9, 0, 9, 0, 9 };
+    auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, [](int, int, int, int) { return 7.0; });
+    vtkNew<vtkImageObscurance> filter;
+    filter->SetInputData(image);
+    filter->Update();
+    vtkDataArray* o = filter->GetOutput()->GetPointData()->GetScalars();
+    REQUIRE(o->GetRange()[0] == 1.0);
+    REQUIRE(o->GetRange()[1] == 1.0);
+  }
+  SECTION("voxels inside a homogeneous block are fully open")
+  {
+    const int extent[6] = { 0, 19, 0, 19, 0, 19 };
+    auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, [](int x, int y, int z, int) {
+      return (x >= 5 && x < 15 && y >= 5 && y < 15 && z >= 5 && z < 15) ? 200.0 : 0.0;
+    });
+    vtkNew<vtkImageObscurance> filter;
+    filter->SetInputData(image);
+    filter->SetNumberOfDirections(162);
+    filter->Update();
+    vtkDataArray* o = filter->GetOutput()->GetPointData()->GetScalars();
+    for (int z = 5; z < 15; ++z)
+      for (int y = 5; y < 15; ++y)
+        for (int x = 5; x < 15; ++x)
+          REQUIRE(o->GetTuple1(x + 20 * (y + 20 * z)) == 1.0);
+    // An empty voxel beside the block is partly occluded.
+    CHECK(o->GetTuple1(4 + 20 * (10 + 20 * 10)) < 1.0);
+  }
+  SECTION("an empty voxel in a concave corner is darker than one by a wall's middle")
+  {
+    // Three walls meeting at the origin corner (left, right, floor).
+    const int n = 24;
+    const int extent[6] = { 0, n - 1, 0, n - 1, 0, n - 1 };
+    auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, [](int x, int y, int z, int) {
+      return (x < 2 || y < 2 || z < 2) ? 255.0 : 0.0;
+    });
+    vtkNew<vtkImageObscurance> filter;
+    filter->SetInputData(image);
+    filter->SetNumberOfDirections(162);
+    filter->SetMaxDistance(16);
+    filter->Update();
+    vtkDataArray* o = filter->GetOutput()->GetPointData()->GetScalars();
+    auto at = [&](int x, int y, int z) { return o->GetTuple1(x + n * (y + n * z)); };
+    CHECK(at(2, 2, 2) < at(12, 2, 12));
+    CHECK(at(12, 2, 12) < at(12, 12, 12));
+    CHECK(at(2, 2, 2) < 0.7);
+  }
+}
+
+TEST_CASE("obscurance: streamed pieces equal the whole volume")
+{
+  const int extent[6] = { 0, 23, 0, 19, 0, 17 };
+  const double spacing[3] = { 1.0, 1.5, 0.8 };
+  auto image =
+    MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(21, 9), 1, spacing);
+  auto colour = Rainbow(0, 8);
+  vtkNew<vtkImageObscurance> whole;
+  whole->SetInputData(image);
+  whole->SetMaxDistance(4.0);
+  whole->SetColorTransferFunction(colour);
+  whole->Update();
+  vtkPointData* reference = whole->GetOutput()->GetPointData();
+  auto at = [&](const char* name, const int ijk[3], int c) {
+    return reference->GetArray(name)->GetComponent(whole->GetOutput()->ComputePointId(const_cast<int*>(ijk)), c);
+  };
+
+  SECTION("vtkImageDataStreamer, 8 pieces")
+  {
+    vtkNew<vtkImageObscurance> piecewise;
+    piecewise->SetInputData(image);
+    piecewise->SetMaxDistance(4.0);
+    vtkNew<vtkImageDataStreamer> streamer;
+    streamer->SetInputConnection(piecewise->GetOutputPort());
+    streamer->SetNumberOfStreamDivisions(8);
+    streamer->Update();
+    vtkDataArray* b = streamer->GetOutput()->GetPointData()->GetScalars();
+    REQUIRE(b);
+    REQUIRE(b->GetNumberOfTuples() == image->GetNumberOfPoints());
+    double worst = 0;
+    for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+      worst = std::max(worst, std::abs(reference->GetScalars()->GetTuple1(i) - b->GetTuple1(i)));
+    CHECK(worst <= 1e-6);
+  }
+  SECTION("update extents, both arrays")
+  {
+    vtkNew<vtkImageObscurance> piecewise;
+    piecewise->SetInputData(image);
+    piecewise->SetMaxDistance(4.0);
+    piecewise->SetColorTransferFunction(colour);
+    double worst = 0;
+    vtkIdType covered = 0;
+    for (int zPiece = 0; zPiece < 2; ++zPiece)
+      for (int yPiece = 0; yPiece < 2; ++yPiece)
+        for (int xPiece = 0; xPiece < 2; ++xPiece)
+        {
+          const int pieceExtent[6] = { xPiece * 12, xPiece * 12 + 11, yPiece * 10, yPiece * 10 + 9,
+            zPiece * 9, zPiece * 9 + 8 };
+          piecewise->UpdateExtent(pieceExtent);
+          vtkImageData* out = piecewise->GetOutput();
+          const int* e = out->GetExtent();
+          REQUIRE(std::equal(e, e + 6, pieceExtent));
+          for (int z = e[4]; z <= e[5]; ++z)
+            for (int y = e[2]; y <= e[3]; ++y)
+              for (int x = e[0]; x <= e[1]; ++x, ++covered)
+              {
+                int ijk[3] = { x, y, z };
+                const vtkIdType id = out->ComputePointId(ijk);
+                for (const char* name : { "Obscurance", "SpectralObscurance" })
+                {
+                  vtkDataArray* a = out->GetPointData()->GetArray(name);
+                  REQUIRE(a);
+                  for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+                    worst = std::max(worst, std::abs(a->GetComponent(id, c) - at(name, ijk, c)));
+                }
+              }
+        }
+    CHECK(covered == image->GetNumberOfPoints());
+    CHECK(worst <= 1e-6);
+  }
+}
+
+TEST_CASE("obscurance: single threaded equals multithreaded")
+{
+  const int extent[6] = { 0, 30, 0, 25, 0, 20 };
+  auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(99, 12));
+  auto run = [&](int threads) {
+    vtkSMPTools::Initialize(threads);
+    vtkNew<vtkImageObscurance> filter;
+    filter->SetInputData(image);
+    filter->SetMaxDistance(10);
+    filter->Update();
+    auto copy = vtkSmartPointer<vtkImageData>::New();
+    copy->DeepCopy(filter->GetOutput());
+    return copy;
+  };
+  auto one = run(1);
+  auto many = run(0);
+  vtkSMPTools::Initialize(0);
+  vtkDataArray* a = one->GetPointData()->GetScalars();
+  vtkDataArray* b = many->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    REQUIRE(a->GetTuple1(i) == b->GetTuple1(i));
+  }
+}
+
+TEST_CASE("obscurance: thin and tiny volumes")
+{
+  for (auto extent : { std::array<int, 6>{ 0, 0, 0, 0, 0, 0 }, std::array<int, 6>{ 0, 0, 0, 0, 0, 15 },
+         std::array<int, 6>{ 0, 15, 0, 0, 0, 0 }, std::array<int, 6>{ 0, 9, 0, 8, 4, 4 } })
+  {
+    auto image = MakeImage(extent.data(), VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(4, 3));
+    Case c;
+    c.MaxDistance = 6;
+    c.Directions = 162;
+    CheckAgainstReference(image, c);
+  }
+}
+
+TEST_CASE("obscurance: NaN voxels never occlude, get 1, and are counted in one warning")
+{
+  const int extent[6] = { 0, 7, 0, 7, 0, 7 };
+  auto image = MakeImage(extent, VTK_FLOAT, [](int x, int y, int z, int) {
+    if ((x + 2 * y + 3 * z) % 7 == 0)
+      return std::numeric_limits<double>::quiet_NaN();
+    return static_cast<double>((x * y + z) % 5);
+  });
+  vtkNew<vtkImageObscurance> filter;
+  ObscuranceTest::EventCounter events(filter);
+  filter->SetInputData(image);
+  filter->SetMaxDistance(5);
+  filter->Update();
+  CHECK(events.Warnings == 1);
+  CHECK(events.LastWarning.find("NaN") != std::string::npos);
+  CHECK(filter->GetNumberOfNaNVoxels() > 0);
+  ObscuranceReference::Parameters p;
+  p.MaxDistance = 5;
+  const auto reference = ObscuranceReference::Compute(image, p);
+  vtkDataArray* o = filter->GetOutput()->GetPointData()->GetScalars();
+  CHECK(MaxAbsDifference(o, reference.Obscurance) <= 1e-5);
+  vtkDataArray* s = image->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < s->GetNumberOfTuples(); ++i)
+    if (std::isnan(s->GetTuple1(i)))
+      REQUIRE(o->GetTuple1(i) == 1.0);
+}
+
+TEST_CASE("obscurance: a chosen component of a multi-component array")
+{
+  const int extent[6] = { 0, 6, 0, 6, 0, 6 };
+  auto image = MakeImage(extent, VTK_UNSIGNED_SHORT, [](int x, int y, int z, int c) {
+    return c == 1 ? static_cast<double>((x * 3 + y * 5 + z * 7) % 6) : 1000.0 * x;
+  }, 2);
+  auto single = MakeImage(extent, VTK_UNSIGNED_SHORT, [](int x, int y, int z, int) {
+    return static_cast<double>((x * 3 + y * 5 + z * 7) % 6);
+  });
+  auto run = [](vtkImageData* input, int component) {
+    vtkNew<vtkImageObscurance> filter;
+    filter->SetInputData(input);
+    filter->SetInputComponent(component);
+    filter->SetMaxDistance(4);
+    filter->Update();
+    auto copy = vtkSmartPointer<vtkImageData>::New();
+    copy->DeepCopy(filter->GetOutput());
+    return copy;
+  };
+  auto a = run(image, 1);
+  auto b = run(single, 0);
+  vtkDataArray* oa = a->GetPointData()->GetScalars();
+  vtkDataArray* ob = b->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < oa->GetNumberOfTuples(); ++i)
+    REQUIRE(oa->GetTuple1(i) == ob->GetTuple1(i));
+}
+
+TEST_CASE("obscurance: bad parameters and input give an error, not a crash")
+{
+  const int extent[6] = { 0, 4, 0, 4, 0, 4 };
+  auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(1, 3));
+  auto expectError = [&](const std::function<void(vtkImageObscurance*)>& configure,
+                       const std::string& words, vtkImageData* input) {
+    vtkNew<vtkImageObscurance> filter;
+    ObscuranceTest::EventCounter events(filter);
+    filter->SetInputData(input);
+    configure(filter);
+    filter->Update();
+    INFO("expected an error mentioning '" << words << "', got '" << events.LastError << "'");
+    CHECK(events.Errors >= 1);
+    CHECK(events.LastError.find(words) != std::string::npos);
+    CHECK(filter->GetOutput()->GetPointData()->GetArray("Obscurance") == nullptr);
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  expectError([](vtkImageObscurance* f) { f->SetMaxDistance(0); }, "MaxDistance", image);
+  expectError([](vtkImageObscurance* f) { f->SetMaxDistance(-3); }, "MaxDistance", image);
+  expectError([=](vtkImageObscurance* f) { f->SetMaxDistance(nan); }, "MaxDistance", image);
+  expectError([=](vtkImageObscurance* f) { f->SetMaxDistance(inf); }, "MaxDistance", image);
+  for (int nd : { 0, 13, 100, 10242, -12 })
+    expectError([=](vtkImageObscurance* f) { f->SetNumberOfDirections(nd); }, "NumberOfDirections",
+      image);
+  expectError([](vtkImageObscurance* f) { f->SetDensityModeToOpacity(); }, "OpacityTransferFunction",
+    image);
+  expectError([=](vtkImageObscurance* f) { f->SetAmbientColor(nan, 1, 1); }, "AmbientColor", image);
+  expectError([](vtkImageObscurance* f) { f->SetInputComponent(3); }, "InputComponent", image);
+
+  auto noScalars = vtkSmartPointer<vtkImageData>::New();
+  noScalars->SetExtent(0, 3, 0, 3, 0, 3);
+  expectError([](vtkImageObscurance*) {}, "input array", noScalars);
+
+  auto empty = vtkSmartPointer<vtkImageData>::New();
+  empty->SetExtent(0, -1, 0, 3, 0, 3);
+  empty->AllocateScalars(VTK_FLOAT, 1);
+  expectError([](vtkImageObscurance*) {}, "no voxels", empty);
+
+  auto badSpacing = MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(1, 3));
+  badSpacing->SetSpacing(1, 0, 1);
+  expectError([](vtkImageObscurance*) {}, "spacing", badSpacing);
+}
+
+TEST_CASE("obscurance: a crop of a real volume equals the definition")
+{
+  const std::string path = std::string(OBSCURANCE_DATA_DIR) + "/headsq_quarter_ct.vti";
+  if (!vtksys::SystemTools::FileExists(path))
+  {
+    WARN("skipped: " << path << " not found (the real volumes are optional)");
+    return;
+  }
+  vtkNew<vtkXMLImageDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* full = reader->GetOutput();
+  // A 14^3 crop around the head's centre (int16, anisotropic 3.2 x 3.2 x 1.5 spacing).
+  const int* e = full->GetExtent();
+  const int cx = (e[0] + e[1]) / 2, cy = (e[2] + e[3]) / 2, cz = (e[4] + e[5]) / 2;
+  const int crop[6] = { cx - 7, cx + 6, cy - 7, cy + 6, cz - 7, cz + 6 };
+  vtkDataArray* source = full->GetPointData()->GetScalars();
+  auto image = MakeImage(crop, source->GetDataType(), [&](int x, int y, int z, int) {
+    int ijk[3] = { x, y, z };
+    return source->GetTuple1(full->ComputePointId(ijk));
+  }, 1, full->GetSpacing());
+  Case c;
+  c.MaxDistance = 20;
+  c.Directions = 42;
+  CheckAgainstReference(image, c);
+  auto ramp = Ramp(500, 1500);
+  c.Opacity = ramp;
+  CheckAgainstReference(image, c);
+}
