@@ -54,6 +54,7 @@ struct IntensityDensity
   const T* Scalars;
   int Stride;
   T operator()(vtkIdType voxel) const { return this->Scalars[voxel * this->Stride]; }
+  const void* Address(vtkIdType voxel) const { return this->Scalars + voxel * this->Stride; }
 };
 
 /// Density of a voxel: a per-value opacity table (8/16-bit inputs).
@@ -69,6 +70,7 @@ struct TableDensity
     return this->Table[static_cast<long>(this->Scalars[voxel * this->Stride]) -
       static_cast<long>(std::numeric_limits<T>::lowest())];
   }
+  const void* Address(vtkIdType voxel) const { return this->Scalars + voxel * this->Stride; }
 };
 
 /// Density of a voxel: a precomputed per-voxel float (opacity of wide types).
@@ -77,6 +79,7 @@ struct ArrayDensity
   using Type = float;
   const float* Values;
   float operator()(vtkIdType voxel) const { return this->Values[voxel]; }
+  const void* Address(vtkIdType voxel) const { return this->Values + voxel; }
 };
 
 /// Where a voxel's colour is found: a per-value table (8/16-bit) or a per-voxel array.
@@ -217,26 +220,56 @@ struct DirectionPair
   std::vector<vtkIdType> InDelta, OutDelta; // per major-axis position (from In.Lo(m))
 };
 
-/// Per-thread line buffers, sized for the longest line.
-template <typename D>
-struct LineBuffers
+/**
+ * Lines are processed in bundles of adjacent keys along the first minor axis.  A bundle
+ * reads and writes whole cache lines at each major-axis position, instead of one voxel per
+ * line at strides of a slice, which would alias in the caches (power-of-two strides).
+ */
+constexpr int BundleSize = 64;
+
+/// Rows (major-axis positions) to prefetch ahead: successive rows are a slice apart.
+constexpr int PrefetchDistance = 6;
+
+/// Prefetches `bytes` bytes from `address` (a row of a bundle).
+inline void PrefetchRange(const void* address, std::size_t bytes)
 {
+  const char* p = static_cast<const char*>(address);
+  for (std::size_t offset = 0; offset < bytes + 64; offset += 64)
+  {
+    __builtin_prefetch(p + offset);
+  }
+}
+
+/// Per-thread buffers for one bundle, each line at a stride of the longest line.
+template <typename D>
+struct BundleBuffers
+{
+  std::size_t Length = 0;
   std::vector<D> Density;
   std::vector<int> Stack;
-  std::vector<double> Deficit;    // sum of (1 - rho) over the two directions
-  std::vector<double> ColourDeficit; // sum of (ambient - rho C), 3 per position
+  std::vector<float> Deficit;       // sum over both directions of (1 - rho)
+  std::vector<float> ColourDeficit; // sum of (ambient - rho C), 3 per position
   std::vector<vtkIdType> Colour;
-  void Reserve(std::size_t n, bool spectral)
+  void Reserve(std::size_t length, bool colour)
   {
-    if (this->Density.size() < n)
+    if (this->Length < length)
     {
+      this->Length = length;
+      const std::size_t n = length * BundleSize;
       this->Density.resize(n);
-      this->Stack.resize(n);
+      this->Stack.resize(length);
       this->Deficit.resize(n);
-      this->Colour.resize(spectral ? n : 0);
-      this->ColourDeficit.resize(spectral ? 3 * n : 0);
+      this->Colour.resize(colour ? n : 0);
+      this->ColourDeficit.resize(colour ? 3 * n : 0);
     }
   }
+};
+
+/// The part of one line of a bundle that matters: its window and its output positions.
+struct LineSpan
+{
+  int W0, W1; // swept window (global major-axis indices)
+  int O0, O1; // output positions within the window
 };
 
 /**
@@ -253,17 +286,30 @@ public:
   const DirectionPair* Pair;
   Density GetDensity;
   Colours GetColour;
-  const float* ColourTable;  // RGB per colour index
+  const float* ColourTable; // RGB per colour index
   const double* Ambient;
-  float* Obscurance;         // accumulated deficit, output extent
-  float* Spectral;           // accumulated colour deficit, output extent
-  int KeyRange[2];           // first minor axis keys
-  vtkSMPThreadLocal<LineBuffers<D>> Buffers;
-
-  void Initialize() {}
-  void Reduce() {}
+  float* Obscurance;        // accumulated deficit, output extent
+  float* Spectral;          // accumulated colour deficit, output extent
+  int KeyRange[2];          // first minor axis keys
+  vtkSMPThreadLocal<BundleBuffers<D>> Buffers;
 
   void operator()(vtkIdType keyB0, vtkIdType keyB1)
+  {
+    const DirectionPair& p = *this->Pair;
+    const int m = p.Line.Major;
+    BundleBuffers<D>& buf = this->Buffers.Local();
+    buf.Reserve(static_cast<std::size_t>(p.In.Hi(m) - p.In.Lo(m) + 1), WithColour);
+    for (int keyB = static_cast<int>(keyB0); keyB < keyB1; ++keyB)
+    {
+      for (int keyA = this->KeyRange[0]; keyA <= this->KeyRange[1]; keyA += BundleSize)
+      {
+        this->SweepBundle(buf, keyA, keyB, std::min(BundleSize, this->KeyRange[1] - keyA + 1));
+      }
+    }
+  }
+
+private:
+  void SweepBundle(BundleBuffers<D>& buf, int keyA0, int keyB, int count)
   {
     const DirectionPair& p = *this->Pair;
     const vtkObscuranceLineGeometry& line = p.Line;
@@ -271,119 +317,163 @@ public:
     const int a = line.Minor[0];
     const int b = line.Minor[1];
     const int maxSteps = p.Rho.GetMaxSteps();
-    LineBuffers<D>& buf = this->Buffers.Local();
-    buf.Reserve(static_cast<std::size_t>(p.In.Hi(m) - p.In.Lo(m) + 1), WithColour);
+    const std::size_t length = buf.Length;
 
-    for (int keyB = static_cast<int>(keyB0); keyB < keyB1; ++keyB)
+    // Windows of the bundle's lines; only occluders within maxSteps of an output voxel matter.
+    LineSpan spans[BundleSize];
+    int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
+    int outLo = lo, outHi = hi;
+    for (int j = 0; j < count; ++j)
     {
-      for (int keyA = this->KeyRange[0]; keyA <= this->KeyRange[1]; ++keyA)
+      LineSpan& span = spans[j];
+      span.O0 = p.Out.Lo(m);
+      span.O1 = p.Out.Hi(m);
+      line.Clip(0, keyA0 + j, p.Out.Lo(a), p.Out.Hi(a), span.O0, span.O1);
+      line.Clip(1, keyB, p.Out.Lo(b), p.Out.Hi(b), span.O0, span.O1);
+      if (span.O0 > span.O1)
       {
-        int o0 = p.Out.Lo(m), o1 = p.Out.Hi(m);
-        line.Clip(0, keyA, p.Out.Lo(a), p.Out.Hi(a), o0, o1);
-        line.Clip(1, keyB, p.Out.Lo(b), p.Out.Hi(b), o0, o1);
-        if (o0 > o1)
+        span.W0 = 1;
+        span.W1 = 0; // empty
+        continue;
+      }
+      span.W0 = std::max(p.In.Lo(m), span.O0 - maxSteps);
+      span.W1 = std::min(p.In.Hi(m), span.O1 + maxSteps);
+      line.Clip(0, keyA0 + j, p.In.Lo(a), p.In.Hi(a), span.W0, span.W1);
+      line.Clip(1, keyB, p.In.Lo(b), p.In.Hi(b), span.W0, span.W1);
+      lo = std::min(lo, span.W0);
+      hi = std::max(hi, span.W1);
+      outLo = std::min(outLo, span.O0);
+      outHi = std::max(outHi, span.O1);
+    }
+    if (lo > hi)
+    {
+      return;
+    }
+
+    // Gather, one major-axis position at a time (adjacent lines are adjacent voxels).
+    const vtkIdType inBase = static_cast<vtkIdType>(keyA0 - p.In.Lo(a)) * p.In.Stride[a] +
+      static_cast<vtkIdType>(keyB - p.In.Lo(b)) * p.In.Stride[b];
+    const vtkIdType inStep = p.In.Stride[a];
+    // Rows are far apart only when the bundle runs along x (a == 0); then prefetch them.
+    const bool prefetch = a == 0;
+    for (int t = lo; t <= hi; ++t)
+    {
+      const vtkIdType row = inBase + p.InDelta[t - p.In.Lo(m)];
+      if (prefetch && t + PrefetchDistance <= hi)
+      {
+        const vtkIdType ahead = inBase + p.InDelta[t + PrefetchDistance - p.In.Lo(m)];
+        const char* first = static_cast<const char*>(this->GetDensity.Address(ahead));
+        const char* last = static_cast<const char*>(this->GetDensity.Address(ahead + count - 1));
+        PrefetchRange(first, static_cast<std::size_t>(last - first));
+      }
+      for (int j = 0; j < count; ++j)
+      {
+        if (t >= spans[j].W0 && t <= spans[j].W1)
         {
-          continue;
+          const std::size_t slot = j * length + (t - spans[j].W0);
+          buf.Density[slot] = this->GetDensity(row + j * inStep);
+          if (WithColour)
+          {
+            buf.Colour[slot] = this->GetColour(row + j * inStep);
+          }
         }
-        // Only occluders within maxSteps of an output voxel matter.
-        int w0 = std::max(p.In.Lo(m), o0 - maxSteps);
-        int w1 = std::min(p.In.Hi(m), o1 + maxSteps);
-        line.Clip(0, keyA, p.In.Lo(a), p.In.Hi(a), w0, w1);
-        line.Clip(1, keyB, p.In.Lo(b), p.In.Hi(b), w0, w1);
-        this->SweepLine(buf, keyA, keyB, w0, w1, o0, o1);
+      }
+    }
+
+    for (int j = 0; j < count; ++j)
+    {
+      if (spans[j].W0 <= spans[j].W1)
+      {
+        this->SweepLine(buf, j, spans[j]);
+      }
+    }
+
+    // Scatter the deficits into the accumulators, again position by position.
+    const vtkIdType outBase = static_cast<vtkIdType>(keyA0 - p.Out.Lo(a)) * p.Out.Stride[a] +
+      static_cast<vtkIdType>(keyB - p.Out.Lo(b)) * p.Out.Stride[b];
+    const vtkIdType outStep = p.Out.Stride[a];
+    for (int t = outLo; t <= outHi; ++t)
+    {
+      const vtkIdType row = outBase + p.OutDelta[t - p.Out.Lo(m)];
+      if (prefetch && t + PrefetchDistance <= outHi)
+      {
+        const vtkIdType ahead = outBase + p.OutDelta[t + PrefetchDistance - p.Out.Lo(m)];
+        PrefetchRange(this->Obscurance + ahead, count * sizeof(float));
+      }
+      for (int j = 0; j < count; ++j)
+      {
+        if (t >= spans[j].O0 && t <= spans[j].O1)
+        {
+          const std::size_t slot = j * length + (t - spans[j].W0);
+          const vtkIdType voxel = row + j * outStep;
+          this->Obscurance[voxel] += buf.Deficit[slot];
+          if (WithColour)
+          {
+            for (int c = 0; c < 3; ++c)
+            {
+              this->Spectral[3 * voxel + c] += buf.ColourDeficit[3 * slot + c];
+            }
+          }
+        }
       }
     }
   }
 
-private:
-  void SweepLine(LineBuffers<D>& buf, int keyA, int keyB, int w0, int w1, int o0, int o1)
+  /// Forward and backward stack sweeps of one line of the bundle.
+  void SweepLine(BundleBuffers<D>& buf, int j, const LineSpan& span)
   {
-    const DirectionPair& p = *this->Pair;
-    const vtkObscuranceLineGeometry& line = p.Line;
-    const int m = line.Major;
-    const int a = line.Minor[0];
-    const int b = line.Minor[1];
-    const int n = w1 - w0 + 1;
-    const vtkIdType inBase = static_cast<vtkIdType>(keyA - p.In.Lo(a)) * p.In.Stride[a] +
-      static_cast<vtkIdType>(keyB - p.In.Lo(b)) * p.In.Stride[b];
-    const vtkIdType* inDelta = p.InDelta.data() + (w0 - p.In.Lo(m));
-    D* density = buf.Density.data();
-    for (int k = 0; k < n; ++k)
-    {
-      density[k] = this->GetDensity(inBase + inDelta[k]);
-    }
+    const std::size_t offset = j * buf.Length;
+    const D* density = buf.Density.data() + offset;
+    float* deficit = buf.Deficit.data() + offset;
+    float* colourDeficit = WithColour ? buf.ColourDeficit.data() + 3 * offset : nullptr;
+    const vtkIdType* colour = WithColour ? buf.Colour.data() + offset : nullptr;
+    const int n = span.W1 - span.W0 + 1;
+    const int first = span.O0 - span.W0; // output positions within the window
+    const int last = span.O1 - span.W0;
+    std::fill(deficit + first, deficit + last + 1, 0.0f);
     if (WithColour)
     {
-      for (int k = 0; k < n; ++k)
-      {
-        buf.Colour[k] = this->GetColour(inBase + inDelta[k]);
-      }
+      std::fill(colourDeficit + 3 * first, colourDeficit + 3 * last + 3, 0.0f);
     }
-    const int first = o0 - w0; // output positions within the window
-    const int last = o1 - w0;
-    std::fill(buf.Deficit.begin() + first, buf.Deficit.begin() + last + 1, 0.0);
-    if (WithColour)
-    {
-      std::fill(buf.ColourDeficit.begin() + 3 * first, buf.ColourDeficit.begin() + 3 * last + 3, 0.0);
-    }
+    const RhoTable& rho = this->Pair->Rho;
+    int* stack = buf.Stack.data();
 
-    // Forward (t increasing) and backward sweeps: the stack holds the voxels still waiting
-    // for an occluder, densities non-increasing from bottom to top.
+    // The stack holds the voxels still waiting for an occluder, densities non-increasing
+    // from bottom to top; a denser voxel is the nearest occluder of all it pops.
     for (int direction = 0; direction < 2; ++direction)
     {
       const int step = direction == 0 ? 1 : -1;
       int k = direction == 0 ? 0 : n - 1;
       int top = 0;
-      int* stack = buf.Stack.data();
       for (int i = 0; i < n; ++i, k += step)
       {
         const D value = density[k];
         while (top > 0 && density[stack[top - 1]] < value)
         {
           const int s = stack[--top];
-          if (s >= first && s <= last)
+          if (s < first || s > last)
           {
-            this->Occlude(buf, s, k, w0);
+            continue;
+          }
+          const double r = rho.Lookup(span.W0 + s, span.W0 + k);
+          if (r < 0.0)
+          {
+            continue; // beyond dmax: the direction counts as open
+          }
+          deficit[s] += static_cast<float>(1.0 - r);
+          if (WithColour)
+          {
+            const float* rgb = this->ColourTable + 3 * colour[k];
+            for (int c = 0; c < 3; ++c)
+            {
+              colourDeficit[3 * s + c] += static_cast<float>(this->Ambient[c] - r * rgb[c]);
+            }
           }
         }
         if (!IsNaN(value)) // NaN never occludes and is never occluded
         {
           stack[top++] = k;
         }
-      }
-    }
-
-    const vtkIdType outBase = static_cast<vtkIdType>(keyA - p.Out.Lo(a)) * p.Out.Stride[a] +
-      static_cast<vtkIdType>(keyB - p.Out.Lo(b)) * p.Out.Stride[b];
-    const vtkIdType* outDelta = p.OutDelta.data() + (o0 - p.Out.Lo(m));
-    for (int k = first; k <= last; ++k)
-    {
-      const vtkIdType voxel = outBase + outDelta[k - first];
-      this->Obscurance[voxel] += static_cast<float>(buf.Deficit[k]);
-      if (WithColour)
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          this->Spectral[3 * voxel + c] += static_cast<float>(buf.ColourDeficit[3 * k + c]);
-        }
-      }
-    }
-  }
-
-  void Occlude(LineBuffers<D>& buf, int occluded, int occluder, int w0)
-  {
-    const double rho = this->Pair->Rho.Lookup(w0 + occluded, w0 + occluder);
-    if (rho < 0.0)
-    {
-      return; // beyond dmax: the direction counts as open (no deficit)
-    }
-    buf.Deficit[occluded] += 1.0 - rho;
-    if (WithColour)
-    {
-      const float* rgb = this->ColourTable + 3 * buf.Colour[occluder];
-      for (int c = 0; c < 3; ++c)
-      {
-        buf.ColourDeficit[3 * occluded + c] += this->Ambient[c] - rho * rgb[c];
       }
     }
   }
