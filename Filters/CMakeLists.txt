@@ -1,12 +1,16 @@
 # Obscurance::Filters: everything that computes (no OpenGL, usable on batch and MPI nodes).
 set(classes
-  vtkImageObscurance)
+  vtkImageConcentricSpheresSource
+  vtkImageCubePhantomSource
+  vtkImageObscurance
+  vtkImageVesselTreeSource)
 
 set(private_classes
   vtkObscuranceDirections)
 
 set(private_headers
-  vtkObscuranceLineGeometry.h)
+  vtkObscuranceLineGeometry.h
+  vtkPhantomSourceHelpers.h)
 
 vtk_module_add_module(Obscurance::Filters
   CLASSES ${classes}

@@ -15,7 +15,8 @@ set_target_properties(ObscuranceReference PROPERTIES CXX_STANDARD 17 POSITION_IN
 
 set(unit_tests
   Cxx/TestObscuranceDirections.cxx
-  Cxx/TestImageObscurance.cxx)
+  Cxx/TestImageObscurance.cxx
+  Cxx/TestPhantomSources.cxx)
 add_executable(ObscuranceUnitTests Cxx/UnitTestMain.cxx ${unit_tests})
 target_link_libraries(ObscuranceUnitTests PRIVATE
   Obscurance::Filters ObscuranceReference Catch2::Catch2

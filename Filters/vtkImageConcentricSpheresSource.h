@@ -1,0 +1,84 @@
+/**
+ * @class   vtkImageConcentricSpheresSource
+ * @brief   Three nested spheres of increasing density: the phantom of Ruiz et al. 2008, Fig. 2.
+ *
+ * The paper uses this model to contrast obscurances with local volumetric shadowing: an
+ * obscurance only sees the distance to the first denser voxel (the next sphere inwards),
+ * whereas shadowing integrates everything in between.  Nested shells of strictly increasing
+ * density make every shell occlude the ones outside it and nothing else.
+ *
+ * Geometry: an N x N x N volume (extent [0, N-1], spacing 1, origin 0) with centre
+ * c = ((N - 1) / 2, ...) and half-size h = (N - 1) / 2.  A voxel at distance r from c gets
+ * Densities[2] if r <= Radii[2] h (innermost), else Densities[1] if r <= Radii[1] h, else
+ * Densities[0] if r <= Radii[0] h (outermost), else 0.  The steps are sharp on purpose:
+ * obscurance compares densities, and a ramp would make every voxel occlude its neighbours.
+ *
+ * Output: unsigned char point scalars named "scalars", generated for the requested update
+ * extent only (the source streams), slices in parallel with vtkSMPTools.
+ *
+ * Usage: `spheres->SetRadii(0.9, 0.6, 0.3); spheres->SetDensities(64, 128, 255);`
+ *
+ * @warning Radii must satisfy 1 >= Radii[0] > Radii[1] > Radii[2] > 0 and densities
+ * 0 <= Densities[0] < Densities[1] < Densities[2] <= 255; otherwise RequestData reports an
+ * error and produces no output.
+ *
+ * @sa vtkImageCubePhantomSource vtkImageVesselTreeSource vtkImageObscurance
+ */
+#ifndef vtkImageConcentricSpheresSource_h
+#define vtkImageConcentricSpheresSource_h
+
+#include "vtkImageAlgorithm.h"
+#include "vtkObscuranceFiltersModule.h" // for export macro
+
+class VTKOBSCURANCEFILTERS_EXPORT vtkImageConcentricSpheresSource : public vtkImageAlgorithm
+{
+public:
+  static vtkImageConcentricSpheresSource* New();
+  vtkTypeMacro(vtkImageConcentricSpheresSource, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Voxels per side N.  Default 64, clamped to [2, 4096].
+  vtkSetClampMacro(Size, int, 2, 4096);
+  vtkGetMacro(Size, int);
+  ///@}
+
+  ///@{
+  /**
+   * Sphere radii, outer to inner, as fractions of the half-size (N - 1) / 2.  Default
+   * (0.9, 0.6, 0.3).  Must be strictly decreasing and in (0, 1]: checked in RequestData.
+   */
+  vtkSetVector3Macro(Radii, double);
+  vtkGetVector3Macro(Radii, double);
+  ///@}
+
+  ///@{
+  /**
+   * Densities d1 < d2 < d3 of the outer, middle and inner sphere; the background is 0.
+   * Default (64, 128, 255).  Must be strictly increasing and in [0, 255]: checked in
+   * RequestData.
+   */
+  vtkSetVector3Macro(Densities, int);
+  vtkGetVector3Macro(Densities, int);
+  ///@}
+
+  /// Whether Radii and Densities are valid (see the class warning); reports nothing.
+  bool HasValidParameters() const;
+
+protected:
+  vtkImageConcentricSpheresSource();
+  ~vtkImageConcentricSpheresSource() override = default;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Size = 64;
+  double Radii[3] = { 0.9, 0.6, 0.3 };
+  int Densities[3] = { 64, 128, 255 };
+
+private:
+  vtkImageConcentricSpheresSource(const vtkImageConcentricSpheresSource&) = delete;
+  void operator=(const vtkImageConcentricSpheresSource&) = delete;
+};
+
+#endif
