@@ -270,6 +270,7 @@ struct LineSpan
 {
   int W0, W1; // swept window (global major-axis indices)
   int O0, O1; // output positions within the window
+  int D0, D1; // output positions with an occluder within dmax (the only ones to write)
 };
 
 /**
@@ -380,11 +381,25 @@ private:
       }
     }
 
+    // Most lines of a sparse volume are constant: nothing occludes anything there.
+    outLo = std::numeric_limits<int>::max();
+    outHi = std::numeric_limits<int>::min();
     for (int j = 0; j < count; ++j)
     {
-      if (spans[j].W0 <= spans[j].W1)
+      LineSpan& span = spans[j];
+      span.D0 = 1;
+      span.D1 = 0;
+      if (span.W0 <= span.W1)
       {
-        this->SweepLine(buf, j, spans[j]);
+        const D* density = buf.Density.data() + j * length;
+        const int n = span.W1 - span.W0 + 1;
+        const D value = density[0];
+        if (!std::all_of(density + 1, density + n, [value](D v) { return v == value; }))
+        {
+          this->SweepLine(buf, j, span);
+          outLo = std::min(outLo, span.D0);
+          outHi = std::max(outHi, span.D1);
+        }
       }
     }
 
@@ -402,7 +417,7 @@ private:
       }
       for (int j = 0; j < count; ++j)
       {
-        if (t >= spans[j].O0 && t <= spans[j].O1)
+        if (t >= spans[j].D0 && t <= spans[j].D1)
         {
           const std::size_t slot = j * length + (t - spans[j].W0);
           const vtkIdType voxel = row + j * outStep;
@@ -420,7 +435,7 @@ private:
   }
 
   /// Forward and backward stack sweeps of one line of the bundle.
-  void SweepLine(BundleBuffers<D>& buf, int j, const LineSpan& span)
+  void SweepLine(BundleBuffers<D>& buf, int j, LineSpan& span)
   {
     const std::size_t offset = j * buf.Length;
     const D* density = buf.Density.data() + offset;
@@ -437,6 +452,8 @@ private:
     }
     const RhoTable& rho = this->Pair->Rho;
     int* stack = buf.Stack.data();
+    int occludedFirst = std::numeric_limits<int>::max();
+    int occludedLast = std::numeric_limits<int>::min();
 
     // The stack holds the voxels still waiting for an occluder, densities non-increasing
     // from bottom to top; a denser voxel is the nearest occluder of all it pops.
@@ -461,6 +478,8 @@ private:
             continue; // beyond dmax: the direction counts as open
           }
           deficit[s] += static_cast<float>(1.0 - r);
+          occludedFirst = std::min(occludedFirst, s);
+          occludedLast = std::max(occludedLast, s);
           if (WithColour)
           {
             const float* rgb = this->ColourTable + 3 * colour[k];
@@ -475,6 +494,11 @@ private:
           stack[top++] = k;
         }
       }
+    }
+    if (occludedFirst <= occludedLast)
+    {
+      span.D0 = span.W0 + occludedFirst;
+      span.D1 = span.W0 + occludedLast;
     }
   }
 };
