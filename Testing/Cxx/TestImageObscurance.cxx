@@ -3,7 +3,12 @@
 #include "ObscuranceReference.h"
 #include "ObscuranceTestUtilities.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkImageConcentricSpheresSource.h"
+#include "vtkImageCubePhantomSource.h"
+#include "vtkImageVesselTreeSource.h"
+#include "vtkPolyData.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkImageDataStreamer.h"
@@ -497,4 +502,123 @@ TEST_CASE("obscurance: a crop of a real volume equals the definition")
   auto ramp = Ramp(500, 1500);
   c.Opacity = ramp;
   CheckAgainstReference(image, c);
+}
+
+TEST_CASE("obscurance equals the definition on the phantoms")
+{
+  SECTION("cube phantom, with colour bleeding")
+  {
+    vtkNew<vtkImageCubePhantomSource> cube;
+    cube->SetSize(14);
+    cube->Update();
+    vtkNew<vtkColorTransferFunction> colours;
+    colours->AddRGBPoint(0, 1, 1, 1);
+    colours->AddRGBPoint(vtkImageCubePhantomSource::LeftWallLabel, 0, 1, 0);
+    colours->AddRGBPoint(vtkImageCubePhantomSource::RightWallLabel, 0, 0, 1);
+    colours->AddRGBPoint(vtkImageCubePhantomSource::FloorLabel, 1, 1, 1);
+    for (int f = 0; f <= 3; ++f)
+    {
+      Case c;
+      c.Function = f;
+      c.MaxDistance = 8;
+      c.Colour = colours;
+      CheckAgainstReference(cube->GetOutput(), c);
+    }
+  }
+  SECTION("concentric spheres")
+  {
+    vtkNew<vtkImageConcentricSpheresSource> spheres;
+    spheres->SetSize(15);
+    spheres->Update();
+    Case c;
+    c.MaxDistance = 6;
+    c.Directions = 162;
+    CheckAgainstReference(spheres->GetOutput(), c);
+  }
+  SECTION("vessel tree")
+  {
+    vtkNew<vtkImageVesselTreeSource> vessels;
+    vessels->SetSize(20);
+    vessels->SetBackgroundNoise(3);
+    vessels->Update();
+    Case c;
+    c.MaxDistance = 10;
+    CheckAgainstReference(vessels->GetOutput(), c);
+  }
+}
+
+TEST_CASE("obscurance: the cube phantom's corner is darker than a wall's middle")
+{
+  vtkNew<vtkImageCubePhantomSource> cube;
+  cube->SetSize(32);
+  vtkNew<vtkImageObscurance> filter;
+  filter->SetInputConnection(cube->GetOutputPort());
+  filter->SetNumberOfDirections(162);
+  filter->SetMaxDistance(16);
+  filter->Update();
+  vtkImageData* out = filter->GetOutput();
+  const int t = cube->GetEffectiveWallThickness();
+  auto at = [&](int x, int y, int z) {
+    int ijk[3] = { x, y, z };
+    return out->GetPointData()->GetScalars()->GetTuple1(out->ComputePointId(ijk));
+  };
+  CHECK(at(t, t, t) < at(16, t, 16));  // corner vs middle of the right wall
+  CHECK(at(t, t, t) < at(t, 16, 16));  // corner vs middle of the left wall
+  CHECK(at(16, t, 16) < at(20, 20, 20)); // beside a wall vs in the open
+}
+
+TEST_CASE("obscurance: progress events and AbortExecute")
+{
+  const int extent[6] = { 0, 15, 0, 15, 0, 15 };
+  auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(8, 4));
+  SECTION("progress rises to 1")
+  {
+    vtkNew<vtkImageObscurance> filter;
+    filter->SetInputData(image);
+    filter->SetNumberOfDirections(42);
+    std::vector<double> seen;
+    vtkNew<vtkCallbackCommand> progress;
+    progress->SetClientData(&seen);
+    progress->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
+      static_cast<std::vector<double>*>(data)->push_back(
+        static_cast<vtkAlgorithm*>(caller)->GetProgress());
+    });
+    filter->AddObserver(vtkCommand::ProgressEvent, progress);
+    filter->Update();
+    REQUIRE(seen.size() >= 21);
+    CHECK(std::is_sorted(seen.begin(), seen.end()));
+    CHECK(seen.back() == 1.0);
+  }
+  SECTION("aborting from a progress observer stops the run and leaves no result")
+  {
+    vtkNew<vtkImageObscurance> filter;
+    filter->SetInputData(image);
+    filter->SetNumberOfDirections(642);
+    int calls = 0;
+    vtkNew<vtkCallbackCommand> abort;
+    abort->SetClientData(&calls);
+    abort->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
+      auto* algorithm = static_cast<vtkAlgorithm*>(caller);
+      if (++*static_cast<int*>(data) == 3 && algorithm->GetProgress() < 1.0)
+      {
+        algorithm->SetAbortExecute(1);
+      }
+    });
+    filter->AddObserver(vtkCommand::ProgressEvent, abort);
+    filter->Update();
+    CHECK(calls < 10); // 321 direction pairs, stopped after the third
+    CHECK(filter->GetOutput()->GetPointData()->GetArray("Obscurance") == nullptr);
+  }
+}
+
+TEST_CASE("obscurance: a non-image input is refused without a crash")
+{
+  vtkNew<vtkImageObscurance> filter;
+  vtkNew<vtkPolyData> poly;
+  filter->SetInputData(poly);
+  const int previous = vtkObject::GetGlobalWarningDisplay();
+  vtkObject::GlobalWarningDisplayOff(); // the pipeline reports the type mismatch itself
+  filter->Update();
+  vtkObject::SetGlobalWarningDisplay(previous);
+  CHECK(filter->GetOutput()->GetPointData()->GetArray("Obscurance") == nullptr);
 }
