@@ -22,6 +22,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -289,8 +293,10 @@ public:
   Colours GetColour;
   const float* ColourTable; // RGB per colour index
   const double* Ambient;
-  float* Obscurance;        // accumulated deficit, output extent
-  float* Spectral;          // accumulated colour deficit, output extent
+  std::uint32_t* Obscurance; // fixed-point deficit sums, output extent
+  std::int32_t* Spectral;    // fixed-point colour deficit sums, 3 per voxel
+  double ObscuranceScale;    // fixed-point units per unit of deficit
+  double SpectralScale;
   int KeyRange[2];          // first minor axis keys
   vtkSMPThreadLocal<BundleBuffers<D>> Buffers;
 
@@ -413,7 +419,7 @@ private:
       if (prefetch && t + PrefetchDistance <= outHi)
       {
         const vtkIdType ahead = outBase + p.OutDelta[t + PrefetchDistance - p.Out.Lo(m)];
-        PrefetchRange(this->Obscurance + ahead, count * sizeof(float));
+        PrefetchRange(this->Obscurance + ahead, count * sizeof(std::uint32_t));
       }
       for (int j = 0; j < count; ++j)
       {
@@ -421,12 +427,14 @@ private:
         {
           const std::size_t slot = j * length + (t - spans[j].W0);
           const vtkIdType voxel = row + j * outStep;
-          this->Obscurance[voxel] += buf.Deficit[slot];
+          this->Obscurance[voxel] +=
+            static_cast<std::uint32_t>(buf.Deficit[slot] * this->ObscuranceScale + 0.5);
           if (WithColour)
           {
             for (int c = 0; c < 3; ++c)
             {
-              this->Spectral[3 * voxel + c] += buf.ColourDeficit[3 * slot + c];
+              this->Spectral[3 * voxel + c] += static_cast<std::int32_t>(
+                std::lround(buf.ColourDeficit[3 * slot + c] * this->SpectralScale));
             }
           }
         }
@@ -514,8 +522,10 @@ struct SweepSettings
   int OutExtent[6];
   const float* ColourTable;
   const double* Ambient;
-  float* Obscurance;
-  float* Spectral;
+  std::uint32_t* Obscurance;
+  std::int32_t* Spectral;
+  double ObscuranceScale;
+  double SpectralScale;
   vtkImageObscurance* Filter;
 };
 
@@ -570,6 +580,8 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
     sweep.Ambient = s.Ambient;
     sweep.Obscurance = s.Obscurance;
     sweep.Spectral = s.Spectral;
+    sweep.ObscuranceScale = s.ObscuranceScale;
+    sweep.SpectralScale = s.SpectralScale;
     sweep.KeyRange[0] = pair.Out.Lo(a) - maxA;
     sweep.KeyRange[1] = pair.Out.Hi(a) - minA;
     vtkSMPTools::For(pair.Out.Lo(b) - maxB, pair.Out.Hi(b) - minB + 1, sweep);
@@ -581,6 +593,40 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
     }
   }
   return true;
+}
+
+/**
+ * The accumulators are fixed point: integer sums are exact and do not depend on the order
+ * of the directions.  The scale spends the whole 32-bit range on the largest possible sum,
+ * so that even 2562 directions keep the mean within about 1e-9 of the exact value.
+ */
+double ObscuranceScaleFor(std::size_t directions)
+{
+  const double n = static_cast<double>(directions);
+  return (4294967295.0 - n) / n; // each direction adds at most 1 (plus rounding)
+}
+
+double SpectralScaleFor(
+  const std::vector<float>& colours, const double* ambient, std::size_t directions)
+{
+  double largest = 0.0;
+  for (float c : colours)
+  {
+    largest = std::max(largest, static_cast<double>(std::abs(c)));
+  }
+  double bound = 0.0; // |ambient - rho C| for one direction
+  for (int c = 0; c < 3; ++c)
+  {
+    bound = std::max(bound, std::abs(ambient[c]) + largest);
+  }
+  const double n = static_cast<double>(directions);
+  return bound > 0.0 ? (2147483647.0 - n) / (n * bound) : 1.0;
+}
+
+/// A zero-filled buffer that becomes a vtkFloatArray's storage once the sums are converted.
+void* AllocateAccumulators(vtkIdType values)
+{
+  return std::calloc(static_cast<std::size_t>(values), sizeof(float));
 }
 
 /// Picks density and colour sources for the scalar type and mode, then sweeps.
@@ -603,6 +649,8 @@ struct Dispatcher
     {
       this->BuildColours(scalars, voxels);
       this->Settings.ColourTable = this->ColourValues.data();
+      this->Settings.SpectralScale = SpectralScaleFor(this->ColourValues,
+        this->Settings.Ambient, this->Settings.Directions->size());
       return this->RunWithColours<true>(scalars, voxels);
     }
     return this->RunWithColours<false>(scalars, voxels);
@@ -948,28 +996,15 @@ int vtkImageObscurance::RequestData(
   output->SetSpacing(spacing);
   output->SetDirectionMatrix(input->GetDirectionMatrix());
 
-  vtkNew<vtkFloatArray> obscurance;
-  obscurance->SetName("Obscurance");
-  if (!obscurance->Allocate(outVoxels))
-  {
-    vtkErrorMacro("Cannot allocate the obscurance output (" << outVoxels << " voxels)");
-    return 0;
-  }
-  obscurance->SetNumberOfTuples(outVoxels);
-  obscurance->FillValue(0.0f);
-  vtkNew<vtkFloatArray> spectral;
+  // Fixed-point sums first; they become the float outputs in place (same 4 bytes a value).
   const bool colourOn = this->ColorTransferFunction != nullptr;
-  if (colourOn)
+  std::unique_ptr<void, decltype(&std::free)> sums(AllocateAccumulators(outVoxels), &std::free);
+  std::unique_ptr<void, decltype(&std::free)> colourSums(
+    colourOn ? AllocateAccumulators(3 * outVoxels) : nullptr, &std::free);
+  if (!sums || (colourOn && !colourSums))
   {
-    spectral->SetName("SpectralObscurance");
-    spectral->SetNumberOfComponents(3);
-    if (!spectral->Allocate(3 * outVoxels))
-    {
-      vtkErrorMacro("Cannot allocate the spectral obscurance output");
-      return 0;
-    }
-    spectral->SetNumberOfTuples(outVoxels);
-    spectral->FillValue(0.0f);
+    vtkErrorMacro("Cannot allocate the output for " << outVoxels << " voxels");
+    return 0;
   }
 
   const std::vector<glm::dvec3> directions =
@@ -980,8 +1015,10 @@ int vtkImageObscurance::RequestData(
   settings.Function = this->DistanceFunction;
   settings.ColourTable = nullptr;
   settings.Ambient = this->AmbientColor;
-  settings.Obscurance = obscurance->GetPointer(0);
-  settings.Spectral = colourOn ? spectral->GetPointer(0) : nullptr;
+  settings.Obscurance = static_cast<std::uint32_t*>(sums.get());
+  settings.Spectral = static_cast<std::int32_t*>(colourSums.get());
+  settings.ObscuranceScale = ObscuranceScaleFor(directions.size());
+  settings.SpectralScale = 1.0;
   settings.Filter = this;
 
   Dispatcher dispatcher;
@@ -1013,28 +1050,43 @@ int vtkImageObscurance::RequestData(
                     << " NaN voxels: they never occlude and get obscurance 1");
   }
 
-  // Accumulators hold the deficit sum(1 - rho); the obscurance is one minus its mean.
-  const double inverse = 1.0 / static_cast<double>(directions.size());
-  float* o = obscurance->GetPointer(0);
-  float* w = colourOn ? spectral->GetPointer(0) : nullptr;
+  // The sums hold sum(1 - rho) (and sum(ambient - rho C)); the results are one (the
+  // ambient colour) minus their means.  Converted in place, through memcpy to stay within
+  // the aliasing rules.
+  const double nd = static_cast<double>(directions.size());
+  const double obscuranceUnit = 1.0 / (dispatcher.Settings.ObscuranceScale * nd);
+  const double colourUnit = 1.0 / (dispatcher.Settings.SpectralScale * nd);
+  char* o = static_cast<char*>(sums.get());
+  char* w = static_cast<char*>(colourSums.get());
   const double* ambient = this->AmbientColor;
   vtkSMPTools::For(0, outVoxels, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
-      const double value = 1.0 - o[i] * inverse;
-      o[i] = static_cast<float>(std::min(1.0, std::max(0.0, value)));
-      if (w)
+      std::uint32_t sum;
+      std::memcpy(&sum, o + 4 * i, 4);
+      const float value = static_cast<float>(std::max(0.0, 1.0 - sum * obscuranceUnit));
+      std::memcpy(o + 4 * i, &value, 4);
+      for (int c = 0; w && c < 3; ++c)
       {
-        for (int c = 0; c < 3; ++c)
-        {
-          w[3 * i + c] = static_cast<float>(ambient[c] - w[3 * i + c] * inverse);
-        }
+        std::int32_t colourSum;
+        std::memcpy(&colourSum, w + 4 * (3 * i + c), 4);
+        const float colour = static_cast<float>(ambient[c] - colourSum * colourUnit);
+        std::memcpy(w + 4 * (3 * i + c), &colour, 4);
       }
     }
   });
+  vtkNew<vtkFloatArray> obscurance;
+  obscurance->SetName("Obscurance");
+  obscurance->SetArray(static_cast<float*>(sums.release()), outVoxels, 0,
+    vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   output->GetPointData()->SetScalars(obscurance);
   if (colourOn)
   {
+    vtkNew<vtkFloatArray> spectral;
+    spectral->SetName("SpectralObscurance");
+    spectral->SetNumberOfComponents(3);
+    spectral->SetArray(static_cast<float*>(colourSums.release()), 3 * outVoxels, 0,
+      vtkAbstractArray::VTK_DATA_ARRAY_FREE);
     output->GetPointData()->AddArray(spectral);
   }
   return 1;

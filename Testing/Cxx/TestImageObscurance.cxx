@@ -622,3 +622,19 @@ TEST_CASE("obscurance: a non-image input is refused without a crash")
   vtkObject::SetGlobalWarningDisplay(previous);
   CHECK(filter->GetOutput()->GetPointData()->GetArray("Obscurance") == nullptr);
 }
+
+TEST_CASE("obscurance: 2562 directions stay within 1e-6 of the double-precision definition")
+{
+  const int extent[6] = { 0, 7, 0, 6, 0, 5 };
+  auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(17, 3));
+  auto colour = Rainbow(0, 2);
+  for (int f : { vtkImageObscurance::AllOrNothing, vtkImageObscurance::SquareRoot })
+  {
+    Case c;
+    c.Directions = 2562;
+    c.MaxDistance = 5;
+    c.Function = f;
+    c.Colour = colour;
+    CheckAgainstReference(image, c, 1e-6);
+  }
+}
