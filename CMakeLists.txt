@@ -23,8 +23,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 # Wrapping needs shared libraries (a static build gives a warning and no Python module).
 set(BUILD_SHARED_LIBS ON)
-# Installed libraries and Python modules find our libraries without ldconfig.
-set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+# Installed libraries find each other without ldconfig, whatever the prefix given to
+# `cmake --install --prefix` (the Python modules get their own $ORIGIN path from VTK).
+set(CMAKE_INSTALL_RPATH "$ORIGIN")
 if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif ()

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the project needs (only those missing), configures the build
+# directory (only if not configured yet) and builds it with -j2.
+#
+#   scripts/setup.sh            # build directory: <repository>/build
+#   OBSCURANCE_BUILD_DIR=/tmp/b scripts/setup.sh
+#
+# Quiet and about a second when everything is already there; works from any directory.
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${OBSCURANCE_BUILD_DIR:-$root/build}
+
+packages=(
+  cmake ninja-build g++
+  libvtk9-dev python3-vtk9 vtk9
+  libopenvdb-dev libboost-iostreams-dev python3-imath
+  libglm-dev catch2
+  xvfb xauth libgl1-mesa-dri
+  python3-numpy python3-matplotlib
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$package" 2>/dev/null || true)
+  [ "$status" = installed ] || missing+=("$package")
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "setup: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+    sudo=(sudo)
+  fi
+  "${sudo[@]}" apt-get update -qq
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >/dev/null
+fi
+
+# /usr/bin/python3 is the interpreter that can import Debian's vtkmodules (see PLATFORM.md).
+if [ ! -f "$build/build.ninja" ]; then
+  cmake -S "$root" -B "$build" -G Ninja -DPython3_EXECUTABLE=/usr/bin/python3
+fi
+cmake --build "$build" -j2
