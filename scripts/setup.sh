@@ -30,7 +30,10 @@ if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
   sudo=()
   if [ "$(id -u)" -ne 0 ]; then
-    command -v sudo >/dev/null || { echo "setup: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+    if ! command -v sudo >/dev/null; then
+      echo "setup: need root (or sudo) to install: ${missing[*]}" >&2
+      exit 1
+    fi
     sudo=(sudo)
   fi
   "${sudo[@]}" apt-get update -qq
@@ -38,7 +41,7 @@ if [ ${#missing[@]} -gt 0 ]; then
     "${missing[@]}" >/dev/null
 fi
 
-# /usr/bin/python3 is the interpreter that can import Debian's vtkmodules (see PLATFORM.md).
+# Pinned: another python3 earlier on PATH (a venv, a conda) cannot import Debian's vtkmodules.
 if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DPython3_EXECUTABLE=/usr/bin/python3
 fi

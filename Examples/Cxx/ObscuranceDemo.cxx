@@ -1,5 +1,5 @@
-// ObscuranceDemo: renders a small scene offscreen with vtkGPUVolumeRayCastMapper (plain VTK
-// shading), computes its obscurance with vtkImageObscurance and writes PNG images plus a
+// ObscuranceDemo: renders two phantoms offscreen with vtkGPUVolumeRayCastMapper (plain VTK
+// shading), computes their obscurance with vtkImageObscurance and writes PNG images plus a
 // timing report.  Run `ObscuranceDemo --help` for the options; scripts/demo.sh runs it
 // (under Xvfb when there is no X display).
 #include "vtkCamera.h"
@@ -7,11 +7,13 @@
 #include "vtkDataArray.h"
 #include "vtkExtractVOI.h"
 #include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkImageCubePhantomSource.h"
 #include "vtkImageData.h"
 #include "vtkImageObscurance.h"
 #include "vtkImagePermute.h"
 #include "vtkImageResize.h"
 #include "vtkImageShiftScale.h"
+#include "vtkImageVesselTreeSource.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
@@ -24,11 +26,8 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtksys/SystemTools.hxx"
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <functional>
 #include <iomanip>
@@ -43,20 +42,22 @@ namespace
 struct Options
 {
   std::string Output = "out/demo";
-  int Size = 512;       // image width and height in pixels
-  int Volume = 128;     // voxels along each axis
-  int Directions = 42;  // obscurance directions
+  int Size = 512;      // image width and height in pixels
+  int Volume = 128;    // voxels along each axis
+  int Directions = 42; // obscurance directions
 };
 
 void PrintHelp(const char* program)
 {
   std::cout << "Usage: " << program << " [options]\n"
-            << "Renders a small scene offscreen (GPU ray casting, plain VTK shading), computes\n"
-            << "its obscurance with vtkImageObscurance and writes into the output folder:\n"
-            << "  volume.png           the shaded volume rendering\n"
-            << "  density-slice.png    the middle y slice of the volume (x right, z up)\n"
-            << "  obscurance-slice.png the same slice of the obscurance (black 0, white 1)\n"
-            << "  report.md            the seconds each step took\n"
+            << "Renders two phantoms offscreen (GPU ray casting, plain VTK shading), computes\n"
+            << "their obscurance with vtkImageObscurance and writes into the output folder,\n"
+            << "for SCENE = cube (vtkImageCubePhantomSource) and vessels\n"
+            << "(vtkImageVesselTreeSource):\n"
+            << "  SCENE-volume.png            the shaded volume rendering\n"
+            << "  SCENE-density-slice.png     a y slice of the volume (x right, z up)\n"
+            << "  SCENE-obscurance-slice.png  the same slice of the obscurance (black 0, white 1)\n"
+            << "and report.md, the seconds each step took.\n"
             << "Options:\n"
             << "  --output DIR      output folder, created if needed (default out/demo)\n"
             << "  --size N          image width and height in pixels, 16..4096 (default 512)\n"
@@ -121,54 +122,72 @@ bool ParseOptions(int argc, char* argv[], Options& options, int& status)
   return true;
 }
 
-/**
- * The demo scene, n^3 unsigned char voxels, z up: a floor slab and a back wall (density 80)
- * with three solid spheres in the y = 0.5 plane: one resting on the floor (200), one sunk
- * into it (255) and one hovering just above that one (160), so that there are contact regions
- * where obscurance is low.  Edges are one voxel wide ramps, which keeps VTK's gradient shading
- * free of staircase bands.  Stands in for the phantom sources until they are merged.
- */
-vtkSmartPointer<vtkImageData> MakeScene(int n)
+/// One phantom with its look: what main() renders and computes.
+struct Scene
 {
-  struct Sphere
-  {
-    double Centre[3], Radius; // in units of the volume's edge
-    double Density;
-  };
-  const Sphere spheres[] = { { { 0.30, 0.50, 0.32 }, 0.20, 200 },
-    { { 0.70, 0.50, 0.18 }, 0.15, 255 }, { { 0.66, 0.50, 0.47 }, 0.11, 160 } };
-  // 0 outside, 1 inside, linear across the voxel that a boundary at signed distance s crosses.
-  auto coverage = [n](double s) { return std::min(1.0, std::max(0.0, 0.5 + s * n)); };
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-  auto* voxel = static_cast<unsigned char*>(image->GetScalarPointer());
-  for (int z = 0; z < n; ++z)
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x, ++voxel)
-      {
-        const double p[3] = { (x + 0.5) / n, (y + 0.5) / n, (z + 0.5) / n };
-        double value = 80.0 * std::max(coverage(0.10 - p[2]), coverage(p[1] - 0.90));
-        for (const Sphere& s : spheres)
-        {
-          const double d = std::sqrt((p[0] - s.Centre[0]) * (p[0] - s.Centre[0]) +
-            (p[1] - s.Centre[1]) * (p[1] - s.Centre[1]) + (p[2] - s.Centre[2]) * (p[2] - s.Centre[2]));
-          value = std::max(value, s.Density * coverage(s.Radius - d));
-        }
-        *voxel = static_cast<unsigned char>(value + 0.5);
-      }
-  image->GetPointData()->GetScalars()->SetName("density");
-  return image;
+  std::string Name;
+  std::string Description;
+  vtkSmartPointer<vtkImageAlgorithm> Source;
+  vtkSmartPointer<vtkVolumeProperty> Property;
+  double ViewDirection[3]; // from the volume's centre towards the camera
+  double Zoom;
+  int SliceY;        // the y slice written as PNG
+  double MaxDensity; // maps to white in the density slice
+};
+
+/// The paper's cube phantom (Fig. 4): three walls meeting at the origin, seen from the
+/// opposite corner, coloured as in the paper.  Labels: nearest-neighbour interpolation, or
+/// the floor (3) would get fringes of the walls' labels (1, 2) on its surface.
+Scene CubeScene(int n)
+{
+  vtkNew<vtkImageCubePhantomSource> cube;
+  cube->SetSize(n);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(0.5, 1.0);
+  opacity->AddPoint(3.0, 1.0);
+  vtkNew<vtkColorTransferFunction> colour;
+  colour->AddRGBPoint(1.0, 0.2, 0.8, 0.2); // left wall: green
+  colour->AddRGBPoint(2.0, 0.2, 0.3, 0.9); // right wall: blue
+  colour->AddRGBPoint(3.0, 1.0, 1.0, 1.0); // floor: white
+  vtkNew<vtkVolumeProperty> property;
+  property->SetScalarOpacity(opacity);
+  property->SetColor(colour);
+  property->SetInterpolationTypeToNearest();
+  return { "cube", "vtkImageCubePhantomSource (labels 0..3)", cube, property, { 1.0, 1.0, 0.8 },
+    1.2, n / 2, 3.0 };
 }
 
-/// Writes the middle y slice (an x-z image, z up) of `image`'s active scalars as an 8-bit
-/// grey PNG of size x size pixels, mapping [low, high] to [0, 255].
-void WriteMidSlice(vtkImageData* image, double low, double high, int size,
+/// The synthetic angiography: a vessel tree with an aneurysm, sliced through the aneurysm.
+Scene VesselScene(int n)
+{
+  vtkNew<vtkImageVesselTreeSource> vessels;
+  vessels->SetSize(n);
+  double aneurysm[3];
+  vessels->GetAneurysmCenter(aneurysm);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(40.0, 0.0);
+  opacity->AddPoint(120.0, 0.6);
+  opacity->AddPoint(255.0, 1.0);
+  vtkNew<vtkColorTransferFunction> colour;
+  colour->AddRGBPoint(40.0, 0.6, 0.1, 0.1);
+  colour->AddRGBPoint(220.0, 1.0, 0.85, 0.75);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetScalarOpacity(opacity);
+  property->SetColor(colour);
+  property->SetInterpolationTypeToLinear();
+  return { "vessels", "vtkImageVesselTreeSource (uint8, vessels 220)", vessels, property,
+    { 0.3, -1.0, 0.25 }, 1.6, static_cast<int>(aneurysm[1] + 0.5), 255.0 };
+}
+
+/// Writes the y slice `y` (an x-z image, z up) of `image`'s active scalars as an 8-bit grey
+/// PNG of size x size pixels, mapping [low, high] to [0, 255].
+void WriteSlice(vtkImageData* image, int y, double low, double high, int size,
   const std::string& file)
 {
   int extent[6];
   image->GetExtent(extent);
-  const int y = (extent[2] + extent[3]) / 2;
   vtkNew<vtkExtractVOI> slice;
   slice->SetInputData(image);
   slice->SetVOI(extent[0], extent[1], y, y, extent[4], extent[5]);
@@ -204,6 +223,102 @@ std::string RendererName(vtkRenderWindow* window)
   }
   return "unknown";
 }
+
+using Timings = std::vector<std::pair<std::string, double>>;
+
+/// Runs `work` and appends its wall-clock seconds to `timings` under `step`.
+void Timed(Timings& timings, const std::string& step, const std::function<void()>& work)
+{
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
+  timings.emplace_back(step, seconds.count());
+}
+
+/// Computes, renders and writes one scene; appends its lines to `report`.  False on failure.
+bool RunScene(Scene& scene, const Options& options, const std::string& out, Timings& timings,
+  std::ostream& report)
+{
+  const std::string& name = scene.Name;
+  Timed(timings, name + ": generate the phantom", [&] { scene.Source->Update(); });
+  vtkImageData* image = scene.Source->GetOutput();
+
+  vtkNew<vtkImageObscurance> obscurance;
+  obscurance->SetInputData(image);
+  obscurance->SetNumberOfDirections(options.Directions);
+  Timed(timings, name + ": vtkImageObscurance", [&] { obscurance->Update(); });
+  vtkDataArray* values = obscurance->GetOutput()->GetPointData()->GetArray("Obscurance");
+  if (obscurance->GetErrorCode() != 0 || !values)
+  {
+    std::cerr << name << ": vtkImageObscurance failed\n";
+    return false;
+  }
+
+  // Plain VTK shading: the reference look that obscurance shading is compared with.
+  scene.Property->ShadeOn();
+  scene.Property->SetAmbient(0.2);
+  scene.Property->SetDiffuse(0.8);
+  scene.Property->SetSpecular(0.2);
+  vtkNew<vtkGPUVolumeRayCastMapper> mapper;
+  mapper->SetInputData(image);
+  // Half-voxel steps: longer ones give wood-grain bands on flat walls and rings on thin
+  // vessels.
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->SetSampleDistance(0.5);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(scene.Property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  renderer->SetBackground(0.1, 0.1, 0.12);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(options.Size, options.Size);
+  window->AddRenderer(renderer);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double centre[3];
+  image->GetCenter(centre);
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(centre[0] + scene.ViewDirection[0], centre[1] + scene.ViewDirection[1],
+    centre[2] + scene.ViewDirection[2]);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  renderer->ResetCamera();
+  camera->Zoom(scene.Zoom);
+
+  Timed(timings, name + ": first frame (context, textures, shaders)", [&] { window->Render(); });
+  if (!mapper->IsRenderSupported(window, scene.Property))
+  {
+    std::cerr << "vtkGPUVolumeRayCastMapper is not supported by this OpenGL context\n";
+    return false;
+  }
+  Timed(timings, name + ": second frame (ray casting only)", [&] { window->Render(); });
+
+  Timed(timings, name + ": write the PNG images", [&] {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    grab->ReadFrontBufferOff();
+    grab->ShouldRerenderOff(); // the second frame is still in the back buffer
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->SetFileName((out + "/" + name + "-volume.png").c_str());
+    writer->Write();
+    WriteSlice(image, scene.SliceY, 0.0, scene.MaxDensity, options.Size,
+      out + "/" + name + "-density-slice.png");
+    WriteSlice(obscurance->GetOutput(), scene.SliceY, 0.0, 1.0, options.Size,
+      out + "/" + name + "-obscurance-slice.png");
+  });
+
+  double range[2];
+  values->GetRange(range);
+  report << "- " << name << ": " << scene.Description << ", " << options.Volume
+         << "^3; obscurance range " << range[0] << " .. " << range[1] << "; slices at y = "
+         << scene.SliceY << "\n";
+  if (name == "cube") // the same for every scene
+  {
+    report << "- OpenGL renderer: " << RendererName(window) << "\n";
+  }
+  return true;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -228,105 +343,22 @@ int main(int argc, char* argv[])
   }
   const std::string out = vtksys::SystemTools::CollapseFullPath(options.Output);
 
-  std::vector<std::pair<std::string, double>> timings;
-  auto timed = [&timings](const std::string& step, const std::function<void()>& work) {
-    const auto start = std::chrono::steady_clock::now();
-    work();
-    const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
-    timings.emplace_back(step, seconds.count());
-  };
-
-  vtkSmartPointer<vtkImageData> scene;
-  timed("build the scene volume", [&] { scene = MakeScene(options.Volume); });
-
-  vtkNew<vtkImageObscurance> obscurance;
-  obscurance->SetInputData(scene);
-  obscurance->SetNumberOfDirections(options.Directions);
-  timed("vtkImageObscurance", [&] { obscurance->Update(); });
-  if (obscurance->GetErrorCode() != 0 ||
-    !obscurance->GetOutput()->GetPointData()->GetArray("Obscurance"))
-  {
-    std::cerr << "vtkImageObscurance failed\n";
-    return EXIT_FAILURE;
-  }
-
-  // Plain VTK shading: the reference look that obscurance shading is compared with.
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0, 0.0);
-  opacity->AddPoint(40, 0.0);
-  opacity->AddPoint(80, 0.4);
-  opacity->AddPoint(255, 0.9);
-  vtkNew<vtkColorTransferFunction> colour;
-  colour->AddRGBPoint(80, 0.75, 0.72, 0.68);
-  colour->AddRGBPoint(160, 0.30, 0.55, 0.90);
-  colour->AddRGBPoint(200, 0.90, 0.45, 0.25);
-  colour->AddRGBPoint(255, 0.95, 0.85, 0.30);
-  vtkNew<vtkVolumeProperty> property;
-  property->SetScalarOpacity(opacity);
-  property->SetColor(colour);
-  property->SetInterpolationTypeToLinear();
-  property->ShadeOn();
-  property->SetAmbient(0.2);
-  property->SetDiffuse(0.8);
-  property->SetSpecular(0.2);
-
-  vtkNew<vtkGPUVolumeRayCastMapper> mapper;
-  mapper->SetInputData(scene);
-  // Half-voxel steps: the automatic distance gives wood-grain bands on the flat walls.
-  mapper->AutoAdjustSampleDistancesOff();
-  mapper->SetSampleDistance(0.5);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddVolume(volume);
-  renderer->SetBackground(0.1, 0.1, 0.12);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(options.Size, options.Size);
-  window->AddRenderer(renderer);
-  // From the front (-y), a little to the right and above, z up.
-  vtkCamera* camera = renderer->GetActiveCamera();
-  const double c = 0.5 * (options.Volume - 1);
-  camera->SetFocalPoint(c, c, c);
-  camera->SetPosition(c + 0.8 * c, c - 2.5 * c, c + 1.2 * c);
-  camera->SetViewUp(0.0, 0.0, 1.0);
-  renderer->ResetCamera();
-  camera->Zoom(1.2);
-
-  timed("first frame (context, textures, shader compilation)", [&] { window->Render(); });
-  if (!mapper->IsRenderSupported(window, property))
-  {
-    std::cerr << "vtkGPUVolumeRayCastMapper is not supported by this OpenGL context\n";
-    return EXIT_FAILURE;
-  }
-  timed("second frame (ray casting only)", [&] { window->Render(); });
-
-  timed("write the PNG images", [&] {
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->ReadFrontBufferOff();
-    grab->ShouldRerenderOff(); // the second frame is still in the back buffer
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetInputConnection(grab->GetOutputPort());
-    writer->SetFileName((out + "/volume.png").c_str());
-    writer->Write();
-    WriteMidSlice(scene, 0.0, 255.0, options.Size, out + "/density-slice.png");
-    WriteMidSlice(obscurance->GetOutput(), 0.0, 1.0, options.Size, out + "/obscurance-slice.png");
-  });
-
-  double range[2];
-  obscurance->GetOutput()->GetPointData()->GetArray("Obscurance")->GetRange(range);
   std::ostringstream report;
   report << std::fixed << std::setprecision(3) << "# ObscuranceDemo\n\n"
-         << "- scene: " << options.Volume << "^3 unsigned char voxels (slabs and spheres)\n"
-         << "- image: " << options.Size << "x" << options.Size
-         << ", vtkGPUVolumeRayCastMapper, plain shading\n"
-         << "- OpenGL renderer: " << RendererName(window) << "\n"
-         << "- obscurance: " << options.Directions << " directions, MaxDistance "
-         << obscurance->GetMaxDistance() << ", " << obscurance->GetDistanceFunctionAsString()
-         << "; range " << range[0] << " .. " << range[1] << "\n\n"
-         << "| step | seconds |\n|---|---|\n";
+         << "- images: " << options.Size << "x" << options.Size
+         << ", vtkGPUVolumeRayCastMapper, plain shading, sample distance 0.5 voxel\n"
+         << "- obscurance: vtkImageObscurance defaults except " << options.Directions
+         << " directions (MaxDistance 64 voxels, SquareRoot, Intensity)\n";
+  Timings timings;
+  Scene scenes[] = { CubeScene(options.Volume), VesselScene(options.Volume) };
+  for (Scene& scene : scenes)
+  {
+    if (!RunScene(scene, options, out, timings, report))
+    {
+      return EXIT_FAILURE;
+    }
+  }
+  report << "\n| step | seconds |\n|---|---|\n";
   for (const auto& timing : timings)
   {
     report << "| " << timing.first << " | " << timing.second << " |\n";

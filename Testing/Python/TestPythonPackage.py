@@ -147,7 +147,8 @@ class TestPackage(unittest.TestCase):
 
     def test_imported_from_pythonpath(self):
         # Not some other installed copy (e.g. under /usr/local).
-        paths = [os.path.realpath(p) for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
+        entries = os.environ.get("PYTHONPATH", "").split(os.pathsep)
+        paths = [os.path.realpath(p) for p in entries if p]
         where = os.path.realpath(vtkobscurance.__file__)
         self.assertTrue(any(where.startswith(p + os.sep) for p in paths), where)
 
@@ -170,8 +171,11 @@ class TestPackage(unittest.TestCase):
                 self.assertIn(name, str(instance))  # PrintSelf
 
     def test_sources_run_at_a_small_size(self):
+        ran = []
         for name, cls in our_classes().items():
-            if not (issubclass(cls, vtkAlgorithm) and hasattr(cls, "SetSize")) or name in NEEDS_SETUP:
+            if name in NEEDS_SETUP or not issubclass(cls, vtkAlgorithm):
+                continue
+            if not hasattr(cls, "SetSize"):
                 continue
             with self.subTest(name):
                 source = cls()
@@ -184,10 +188,13 @@ class TestPackage(unittest.TestCase):
                 output = source.GetOutputDataObject(0)
                 self.assertGreater(output.GetNumberOfPoints(), 0)
                 self.assertIsNotNone(output.GetPointData().GetScalars())
+                ran.append(name)
+        print("sources run:", ", ".join(ran) or "none")
 
     def test_image_filters_run_on_a_small_image(self):
         rng = np.random.default_rng(1)
         image = make_image(rng.integers(0, 8, size=(10, 11, 12)).astype(np.uint8))
+        ran = []
         for name, cls in our_classes().items():
             if not issubclass(cls, vtkImageAlgorithm) or name in NEEDS_SETUP:
                 continue
@@ -201,6 +208,8 @@ class TestPackage(unittest.TestCase):
                 self.assertEqual(errors.messages, [])
                 self.assertEqual(f.GetOutputDataObject(0).GetNumberOfPoints(),
                                  image.GetNumberOfPoints())
+                ran.append(name)
+        print("filters run:", ", ".join(ran) or "none")
 
 
 class TestImageObscurance(unittest.TestCase):
