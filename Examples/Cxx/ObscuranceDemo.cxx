@@ -1,0 +1,369 @@
+// ObscuranceDemo: renders two phantoms offscreen with vtkGPUVolumeRayCastMapper (plain VTK
+// shading), computes their obscurance with vtkImageObscurance and writes PNG images plus a
+// timing report.  Run `ObscuranceDemo --help` for the options; scripts/demo.sh runs it
+// (under Xvfb when there is no X display).
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkExtractVOI.h"
+#include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkImageCubePhantomSource.h"
+#include "vtkImageData.h"
+#include "vtkImageObscurance.h"
+#include "vtkImagePermute.h"
+#include "vtkImageResize.h"
+#include "vtkImageShiftScale.h"
+#include "vtkImageVesselTreeSource.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace
+{
+struct Options
+{
+  std::string Output = "out/demo";
+  int Size = 512;      // image width and height in pixels
+  int Volume = 128;    // voxels along each axis
+  int Directions = 42; // obscurance directions
+};
+
+void PrintHelp(const char* program)
+{
+  std::cout << "Usage: " << program << " [options]\n"
+            << "Renders two phantoms offscreen (GPU ray casting, plain VTK shading), computes\n"
+            << "their obscurance with vtkImageObscurance and writes into the output folder,\n"
+            << "for SCENE = cube (vtkImageCubePhantomSource) and vessels\n"
+            << "(vtkImageVesselTreeSource):\n"
+            << "  SCENE-volume.png            the shaded volume rendering\n"
+            << "  SCENE-density-slice.png     a y slice of the volume (x right, z up)\n"
+            << "  SCENE-obscurance-slice.png  the same slice of the obscurance (black 0, white 1)\n"
+            << "and report.md, the seconds each step took.\n"
+            << "Options:\n"
+            << "  --output DIR      output folder, created if needed (default out/demo)\n"
+            << "  --size N          image width and height in pixels, 16..4096 (default 512)\n"
+            << "  --volume N        voxels along each axis, 16..512 (default 128)\n"
+            << "  --directions N    obscurance directions: 12, 42, 162, 642 or 2562 (default 42)\n"
+            << "  --help            this text\n"
+            << "Needs an X display (run it under xvfb-run without one, as scripts/demo.sh does).\n";
+}
+
+/// Parses the command line; returns false (after a message) when the program should stop.
+bool ParseOptions(int argc, char* argv[], Options& options, int& status)
+{
+  status = EXIT_SUCCESS;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    auto integer = [&](int low, int high, int& value) {
+      char* end = nullptr;
+      const long parsed = i + 1 < argc ? std::strtol(argv[i + 1], &end, 10) : 0;
+      if (i + 1 >= argc || *end != '\0' || parsed < low || parsed > high)
+      {
+        std::cerr << arg << " needs an integer in " << low << ".." << high << "\n";
+        return false;
+      }
+      value = static_cast<int>(parsed);
+      ++i;
+      return true;
+    };
+    bool ok = true;
+    if (arg == "--help" || arg == "-h")
+    {
+      PrintHelp(argv[0]);
+      return false;
+    }
+    else if (arg == "--output" && i + 1 < argc)
+    {
+      options.Output = argv[++i];
+    }
+    else if (arg == "--size")
+    {
+      ok = integer(16, 4096, options.Size);
+    }
+    else if (arg == "--volume")
+    {
+      ok = integer(16, 512, options.Volume);
+    }
+    else if (arg == "--directions")
+    {
+      ok = integer(12, 2562, options.Directions);
+    }
+    else
+    {
+      std::cerr << "Unknown or incomplete option " << arg << " (see --help)\n";
+      ok = false;
+    }
+    if (!ok)
+    {
+      status = EXIT_FAILURE;
+      return false;
+    }
+  }
+  return true;
+}
+
+/// One phantom with its look: what main() renders and computes.
+struct Scene
+{
+  std::string Name;
+  std::string Description;
+  vtkSmartPointer<vtkImageAlgorithm> Source;
+  vtkSmartPointer<vtkVolumeProperty> Property;
+  double ViewDirection[3]; // from the volume's centre towards the camera
+  double Zoom;
+  int SliceY;        // the y slice written as PNG
+  double MaxDensity; // maps to white in the density slice
+};
+
+/// The paper's cube phantom (Fig. 4): three walls meeting at the origin, seen from the
+/// opposite corner, coloured as in the paper.  Labels: nearest-neighbour interpolation, or
+/// the floor (3) would get fringes of the walls' labels (1, 2) on its surface.
+Scene CubeScene(int n)
+{
+  vtkNew<vtkImageCubePhantomSource> cube;
+  cube->SetSize(n);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(0.5, 1.0);
+  opacity->AddPoint(3.0, 1.0);
+  vtkNew<vtkColorTransferFunction> colour;
+  colour->AddRGBPoint(1.0, 0.2, 0.8, 0.2); // left wall: green
+  colour->AddRGBPoint(2.0, 0.2, 0.3, 0.9); // right wall: blue
+  colour->AddRGBPoint(3.0, 1.0, 1.0, 1.0); // floor: white
+  vtkNew<vtkVolumeProperty> property;
+  property->SetScalarOpacity(opacity);
+  property->SetColor(colour);
+  property->SetInterpolationTypeToNearest();
+  return { "cube", "vtkImageCubePhantomSource (labels 0..3)", cube, property, { 1.0, 1.0, 0.8 },
+    1.2, n / 2, 3.0 };
+}
+
+/// The synthetic angiography: a vessel tree with an aneurysm, sliced through the aneurysm.
+Scene VesselScene(int n)
+{
+  vtkNew<vtkImageVesselTreeSource> vessels;
+  vessels->SetSize(n);
+  double aneurysm[3];
+  vessels->GetAneurysmCenter(aneurysm);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(40.0, 0.0);
+  opacity->AddPoint(120.0, 0.6);
+  opacity->AddPoint(255.0, 1.0);
+  vtkNew<vtkColorTransferFunction> colour;
+  colour->AddRGBPoint(40.0, 0.6, 0.1, 0.1);
+  colour->AddRGBPoint(220.0, 1.0, 0.85, 0.75);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetScalarOpacity(opacity);
+  property->SetColor(colour);
+  property->SetInterpolationTypeToLinear();
+  return { "vessels", "vtkImageVesselTreeSource (uint8, vessels 220)", vessels, property,
+    { 0.3, -1.0, 0.25 }, 1.6, static_cast<int>(aneurysm[1] + 0.5), 255.0 };
+}
+
+/// Writes the y slice `y` (an x-z image, z up) of `image`'s active scalars as an 8-bit grey
+/// PNG of size x size pixels, mapping [low, high] to [0, 255].
+void WriteSlice(vtkImageData* image, int y, double low, double high, int size,
+  const std::string& file)
+{
+  int extent[6];
+  image->GetExtent(extent);
+  vtkNew<vtkExtractVOI> slice;
+  slice->SetInputData(image);
+  slice->SetVOI(extent[0], extent[1], y, y, extent[4], extent[5]);
+  vtkNew<vtkImagePermute> xz; // PNG writes x-y images
+  xz->SetInputConnection(slice->GetOutputPort());
+  xz->SetFilteredAxes(0, 2, 1);
+  vtkNew<vtkImageShiftScale> grey;
+  grey->SetInputConnection(xz->GetOutputPort());
+  grey->SetShift(-low);
+  grey->SetScale(255.0 / (high - low));
+  grey->SetOutputScalarTypeToUnsignedChar();
+  grey->ClampOverflowOn();
+  vtkNew<vtkImageResize> resize;
+  resize->SetInputConnection(grey->GetOutputPort());
+  resize->SetOutputDimensions(size, size, 1);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(resize->GetOutputPort());
+  writer->SetFileName(file.c_str());
+  writer->Write();
+}
+
+/// The "OpenGL renderer string" line of the window's capabilities (e.g. llvmpipe).
+std::string RendererName(vtkRenderWindow* window)
+{
+  std::istringstream capabilities(window->ReportCapabilities());
+  for (std::string line; std::getline(capabilities, line);)
+  {
+    if (line.find("renderer string") != std::string::npos)
+    {
+      const auto start = line.find_first_not_of(' ', line.find(':') + 1);
+      return start == std::string::npos ? "unknown" : line.substr(start);
+    }
+  }
+  return "unknown";
+}
+
+using Timings = std::vector<std::pair<std::string, double>>;
+
+/// Runs `work` and appends its wall-clock seconds to `timings` under `step`.
+void Timed(Timings& timings, const std::string& step, const std::function<void()>& work)
+{
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
+  timings.emplace_back(step, seconds.count());
+}
+
+/// Computes, renders and writes one scene; appends its lines to `report`.  False on failure.
+bool RunScene(Scene& scene, const Options& options, const std::string& out, Timings& timings,
+  std::ostream& report)
+{
+  const std::string& name = scene.Name;
+  Timed(timings, name + ": generate the phantom", [&] { scene.Source->Update(); });
+  vtkImageData* image = scene.Source->GetOutput();
+
+  vtkNew<vtkImageObscurance> obscurance;
+  obscurance->SetInputData(image);
+  obscurance->SetNumberOfDirections(options.Directions);
+  Timed(timings, name + ": vtkImageObscurance", [&] { obscurance->Update(); });
+  vtkDataArray* values = obscurance->GetOutput()->GetPointData()->GetArray("Obscurance");
+  if (obscurance->GetErrorCode() != 0 || !values)
+  {
+    std::cerr << name << ": vtkImageObscurance failed\n";
+    return false;
+  }
+
+  // Plain VTK shading: the reference look that obscurance shading is compared with.
+  scene.Property->ShadeOn();
+  scene.Property->SetAmbient(0.2);
+  scene.Property->SetDiffuse(0.8);
+  scene.Property->SetSpecular(0.2);
+  vtkNew<vtkGPUVolumeRayCastMapper> mapper;
+  mapper->SetInputData(image);
+  // Half-voxel steps: longer ones give wood-grain bands on flat walls and rings on thin
+  // vessels.
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->SetSampleDistance(0.5);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(scene.Property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  renderer->SetBackground(0.1, 0.1, 0.12);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(options.Size, options.Size);
+  window->AddRenderer(renderer);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double centre[3];
+  image->GetCenter(centre);
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(centre[0] + scene.ViewDirection[0], centre[1] + scene.ViewDirection[1],
+    centre[2] + scene.ViewDirection[2]);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  renderer->ResetCamera();
+  camera->Zoom(scene.Zoom);
+
+  Timed(timings, name + ": first frame (context, textures, shaders)", [&] { window->Render(); });
+  if (!mapper->IsRenderSupported(window, scene.Property))
+  {
+    std::cerr << "vtkGPUVolumeRayCastMapper is not supported by this OpenGL context\n";
+    return false;
+  }
+  Timed(timings, name + ": second frame (ray casting only)", [&] { window->Render(); });
+
+  Timed(timings, name + ": write the PNG images", [&] {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    grab->ReadFrontBufferOff();
+    grab->ShouldRerenderOff(); // the second frame is still in the back buffer
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->SetFileName((out + "/" + name + "-volume.png").c_str());
+    writer->Write();
+    WriteSlice(image, scene.SliceY, 0.0, scene.MaxDensity, options.Size,
+      out + "/" + name + "-density-slice.png");
+    WriteSlice(obscurance->GetOutput(), scene.SliceY, 0.0, 1.0, options.Size,
+      out + "/" + name + "-obscurance-slice.png");
+  });
+
+  double range[2];
+  values->GetRange(range);
+  report << "- " << name << ": " << scene.Description << ", " << options.Volume
+         << "^3; obscurance range " << range[0] << " .. " << range[1] << "; slices at y = "
+         << scene.SliceY << "\n";
+  if (name == "cube") // the same for every scene
+  {
+    report << "- OpenGL renderer: " << RendererName(window) << "\n";
+  }
+  return true;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Options options;
+  int status = EXIT_SUCCESS;
+  if (!ParseOptions(argc, argv, options, status))
+  {
+    return status;
+  }
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    std::cerr << "No X display (DISPLAY is unset): run this under xvfb-run, or use "
+                 "scripts/demo.sh, which does.\n";
+    return EXIT_FAILURE;
+  }
+  if (!vtksys::SystemTools::MakeDirectory(options.Output))
+  {
+    std::cerr << "Cannot create the output folder " << options.Output << "\n";
+    return EXIT_FAILURE;
+  }
+  const std::string out = vtksys::SystemTools::CollapseFullPath(options.Output);
+
+  std::ostringstream report;
+  report << std::fixed << std::setprecision(3) << "# ObscuranceDemo\n\n"
+         << "- images: " << options.Size << "x" << options.Size
+         << ", vtkGPUVolumeRayCastMapper, plain shading, sample distance 0.5 voxel\n"
+         << "- obscurance: vtkImageObscurance defaults except " << options.Directions
+         << " directions (MaxDistance 64 voxels, SquareRoot, Intensity)\n";
+  Timings timings;
+  Scene scenes[] = { CubeScene(options.Volume), VesselScene(options.Volume) };
+  for (Scene& scene : scenes)
+  {
+    if (!RunScene(scene, options, out, timings, report))
+    {
+      return EXIT_FAILURE;
+    }
+  }
+  report << "\n| step | seconds |\n|---|---|\n";
+  for (const auto& timing : timings)
+  {
+    report << "| " << timing.first << " | " << timing.second << " |\n";
+  }
+  std::ofstream(out + "/report.md") << report.str();
+  std::cout << report.str() << "\nImages and report written to:\n" << out << "\n";
+  return EXIT_SUCCESS;
+}
