@@ -225,46 +225,38 @@ struct DirectionPair
 };
 
 /**
- * Lines are processed in bundles of adjacent keys along the first minor axis.  A bundle
- * reads and writes whole cache lines at each major-axis position, instead of one voxel per
- * line at strides of a slice, which would alias in the caches (power-of-two strides).
+ * Lines are processed in bundles of adjacent keys along the first minor axis.  At each
+ * major-axis position (a row) the voxels of a bundle are adjacent when that axis is x, so
+ * the gather and the scatter move whole cache lines per row, instead of one voxel per line
+ * at the stride of a slice, which aliases in the caches (power-of-two strides).  The bundle
+ * buffers are row-major (position, then line): a row where every line is inside the volume
+ * is one branch-free copy.
  */
 constexpr int BundleSize = 64;
 
-/// Rows (major-axis positions) to prefetch ahead: successive rows are a slice apart.
-constexpr int PrefetchDistance = 6;
-
-/// Prefetches `bytes` bytes from `address` (a row of a bundle).
-inline void PrefetchRange(const void* address, std::size_t bytes)
-{
-  const char* p = static_cast<const char*>(address);
-  for (std::size_t offset = 0; offset < bytes + 64; offset += 64)
-  {
-    __builtin_prefetch(p + offset);
-  }
-}
-
-/// Per-thread buffers for one bundle, each line at a stride of the longest line.
+/// Per-thread buffers for one bundle.
 template <typename D>
 struct BundleBuffers
 {
-  std::size_t Length = 0;
-  std::vector<D> Density;
-  std::vector<int> Stack;
-  std::vector<float> Deficit;       // sum over both directions of (1 - rho)
-  std::vector<float> ColourDeficit; // sum of (ambient - rho C), 3 per position
-  std::vector<vtkIdType> Colour;
-  void Reserve(std::size_t length, bool colour)
+  std::size_t Rows = 0;
+  std::vector<D> Density;           // [row][line]
+  std::vector<float> Deficit;       // [row][line]: sum over both directions of (1 - rho)
+  std::vector<float> ColourDeficit; // [row][line][rgb]: sum of (ambient - rho C)
+  std::vector<vtkIdType> Colour;    // [row][line]: where the voxel's colour is
+  std::vector<D> StackValue;        // the stack: densities and positions
+  std::vector<int> StackPosition;
+  void Reserve(std::size_t rows, bool colour)
   {
-    if (this->Length < length)
+    if (this->Rows < rows)
     {
-      this->Length = length;
-      const std::size_t n = length * BundleSize;
+      this->Rows = rows;
+      const std::size_t n = rows * BundleSize;
       this->Density.resize(n);
-      this->Stack.resize(length);
       this->Deficit.resize(n);
       this->Colour.resize(colour ? n : 0);
       this->ColourDeficit.resize(colour ? 3 * n : 0);
+      this->StackValue.resize(rows);
+      this->StackPosition.resize(rows);
     }
   }
 };
@@ -272,9 +264,8 @@ struct BundleBuffers
 /// The part of one line of a bundle that matters: its window and its output positions.
 struct LineSpan
 {
-  int W0, W1; // swept window (global major-axis indices)
+  int W0, W1; // swept window (global major-axis indices); empty when W0 > W1
   int O0, O1; // output positions within the window
-  int D0, D1; // output positions with an occluder within dmax (the only ones to write)
 };
 
 /**
@@ -297,7 +288,7 @@ public:
   std::int32_t* Spectral;    // fixed-point colour deficit sums, 3 per voxel
   double ObscuranceScale;    // fixed-point units per unit of deficit
   double SpectralScale;
-  int KeyRange[2];          // first minor axis keys
+  int KeyRange[2]; // first minor axis keys
   vtkSMPThreadLocal<BundleBuffers<D>> Buffers;
 
   void operator()(vtkIdType keyB0, vtkIdType keyB1)
@@ -324,12 +315,13 @@ private:
     const int a = line.Minor[0];
     const int b = line.Minor[1];
     const int maxSteps = p.Rho.GetMaxSteps();
-    const std::size_t length = buf.Length;
 
-    // Windows of the bundle's lines; only occluders within maxSteps of an output voxel matter.
+    // Windows of the bundle's lines; only occluders within maxSteps of an output voxel
+    // matter.  Rows where every line is inside are "full" rows.
     LineSpan spans[BundleSize];
     int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
-    int outLo = lo, outHi = hi;
+    int fullLo = std::numeric_limits<int>::min(), fullHi = std::numeric_limits<int>::max();
+    int fullOutLo = fullLo, fullOutHi = fullHi;
     for (int j = 0; j < count; ++j)
     {
       LineSpan& span = spans[j];
@@ -340,7 +332,9 @@ private:
       if (span.O0 > span.O1)
       {
         span.W0 = 1;
-        span.W1 = 0; // empty
+        span.W1 = 0;
+        fullLo = std::numeric_limits<int>::max(); // no full rows in this bundle
+        fullOutLo = std::numeric_limits<int>::max();
         continue;
       }
       span.W0 = std::max(p.In.Lo(m), span.O0 - maxSteps);
@@ -349,92 +343,100 @@ private:
       line.Clip(1, keyB, p.In.Lo(b), p.In.Hi(b), span.W0, span.W1);
       lo = std::min(lo, span.W0);
       hi = std::max(hi, span.W1);
-      outLo = std::min(outLo, span.O0);
-      outHi = std::max(outHi, span.O1);
+      fullLo = std::max(fullLo, span.W0);
+      fullHi = std::min(fullHi, span.W1);
+      fullOutLo = std::max(fullOutLo, span.O0);
+      fullOutHi = std::min(fullOutHi, span.O1);
     }
     if (lo > hi)
     {
       return;
     }
 
-    // Gather, one major-axis position at a time (adjacent lines are adjacent voxels).
+    // Gather, one row at a time.
     const vtkIdType inBase = static_cast<vtkIdType>(keyA0 - p.In.Lo(a)) * p.In.Stride[a] +
       static_cast<vtkIdType>(keyB - p.In.Lo(b)) * p.In.Stride[b];
     const vtkIdType inStep = p.In.Stride[a];
-    // Rows are far apart only when the bundle runs along x (a == 0); then prefetch them.
-    const bool prefetch = a == 0;
     for (int t = lo; t <= hi; ++t)
     {
       const vtkIdType row = inBase + p.InDelta[t - p.In.Lo(m)];
-      if (prefetch && t + PrefetchDistance <= hi)
-      {
-        const vtkIdType ahead = inBase + p.InDelta[t + PrefetchDistance - p.In.Lo(m)];
-        const char* first = static_cast<const char*>(this->GetDensity.Address(ahead));
-        const char* last = static_cast<const char*>(this->GetDensity.Address(ahead + count - 1));
-        PrefetchRange(first, static_cast<std::size_t>(last - first));
-      }
+      const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
+      D* density = buf.Density.data() + slot;
+      vtkIdType* colour = WithColour ? buf.Colour.data() + slot : nullptr;
+      const bool full = t >= fullLo && t <= fullHi;
       for (int j = 0; j < count; ++j)
       {
-        if (t >= spans[j].W0 && t <= spans[j].W1)
+        if (full || (t >= spans[j].W0 && t <= spans[j].W1))
         {
-          const std::size_t slot = j * length + (t - spans[j].W0);
-          buf.Density[slot] = this->GetDensity(row + j * inStep);
+          density[j] = this->GetDensity(row + j * inStep);
           if (WithColour)
           {
-            buf.Colour[slot] = this->GetColour(row + j * inStep);
+            colour[j] = this->GetColour(row + j * inStep);
           }
         }
       }
     }
 
-    // Most lines of a sparse volume are constant: nothing occludes anything there.
-    outLo = std::numeric_limits<int>::max();
-    outHi = std::numeric_limits<int>::min();
+    // Sweep the lines.  Most lines of a sparse volume are constant: nothing occludes there.
+    int touchedLo = std::numeric_limits<int>::max();
+    int touchedHi = std::numeric_limits<int>::min();
     for (int j = 0; j < count; ++j)
     {
-      LineSpan& span = spans[j];
-      span.D0 = 1;
-      span.D1 = 0;
-      if (span.W0 <= span.W1)
+      const LineSpan& span = spans[j];
+      if (span.W0 > span.W1)
       {
-        const D* density = buf.Density.data() + j * length;
-        const int n = span.W1 - span.W0 + 1;
-        const D value = density[0];
-        if (!std::all_of(density + 1, density + n, [value](D v) { return v == value; }))
+        continue;
+      }
+      const D* density = buf.Density.data() + static_cast<std::size_t>(span.W0 - lo) * BundleSize + j;
+      const int n = span.W1 - span.W0 + 1;
+      const D value = density[0];
+      int k = 1;
+      while (k < n && density[k * BundleSize] == value)
+      {
+        ++k;
+      }
+      if (k < n)
+      {
+        if (touchedLo > touchedHi)
         {
-          this->SweepLine(buf, j, span);
-          outLo = std::min(outLo, span.D0);
-          outHi = std::max(outHi, span.D1);
+          this->ClearDeficits(buf, lo, lo, hi);
         }
+        touchedLo = std::min(touchedLo, span.O0);
+        touchedHi = std::max(touchedHi, span.O1);
+        this->SweepLine(buf, j, span, lo);
       }
     }
+    if (touchedLo > touchedHi)
+    {
+      return;
+    }
 
-    // Scatter the deficits into the accumulators, again position by position.
+    // Scatter the deficits into the accumulators, again row by row (lines never occluded
+    // add zeros).
     const vtkIdType outBase = static_cast<vtkIdType>(keyA0 - p.Out.Lo(a)) * p.Out.Stride[a] +
       static_cast<vtkIdType>(keyB - p.Out.Lo(b)) * p.Out.Stride[b];
     const vtkIdType outStep = p.Out.Stride[a];
-    for (int t = outLo; t <= outHi; ++t)
+    const float scale = static_cast<float>(this->ObscuranceScale);
+    const float colourScale = static_cast<float>(this->SpectralScale);
+    for (int t = touchedLo; t <= touchedHi; ++t)
     {
       const vtkIdType row = outBase + p.OutDelta[t - p.Out.Lo(m)];
-      if (prefetch && t + PrefetchDistance <= outHi)
-      {
-        const vtkIdType ahead = outBase + p.OutDelta[t + PrefetchDistance - p.Out.Lo(m)];
-        PrefetchRange(this->Obscurance + ahead, count * sizeof(std::uint32_t));
-      }
+      const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
+      const float* deficit = buf.Deficit.data() + slot;
+      const bool full = t >= fullOutLo && t <= fullOutHi;
       for (int j = 0; j < count; ++j)
       {
-        if (t >= spans[j].D0 && t <= spans[j].D1)
+        if (full || (t >= spans[j].O0 && t <= spans[j].O1))
         {
-          const std::size_t slot = j * length + (t - spans[j].W0);
           const vtkIdType voxel = row + j * outStep;
-          this->Obscurance[voxel] +=
-            static_cast<std::uint32_t>(buf.Deficit[slot] * this->ObscuranceScale + 0.5);
+          this->Obscurance[voxel] += static_cast<std::uint32_t>(deficit[j] * scale + 0.5f);
           if (WithColour)
           {
+            const float* colourDeficit = buf.ColourDeficit.data() + 3 * (slot + j);
             for (int c = 0; c < 3; ++c)
             {
-              this->Spectral[3 * voxel + c] += static_cast<std::int32_t>(
-                std::lround(buf.ColourDeficit[3 * slot + c] * this->SpectralScale));
+              const float q = colourDeficit[c] * colourScale;
+              this->Spectral[3 * voxel + c] += static_cast<std::int32_t>(q + (q < 0 ? -0.5f : 0.5f));
             }
           }
         }
@@ -442,26 +444,32 @@ private:
     }
   }
 
-  /// Forward and backward stack sweeps of one line of the bundle.
-  void SweepLine(BundleBuffers<D>& buf, int j, LineSpan& span)
+  /// Zeroes the deficit rows [from, to] of the bundle.
+  void ClearDeficits(BundleBuffers<D>& buf, int lo, int from, int to)
   {
-    const std::size_t offset = j * buf.Length;
-    const D* density = buf.Density.data() + offset;
-    float* deficit = buf.Deficit.data() + offset;
-    float* colourDeficit = WithColour ? buf.ColourDeficit.data() + 3 * offset : nullptr;
-    const vtkIdType* colour = WithColour ? buf.Colour.data() + offset : nullptr;
+    const std::size_t first = static_cast<std::size_t>(from - lo) * BundleSize;
+    const std::size_t last = static_cast<std::size_t>(to - lo + 1) * BundleSize;
+    std::fill(buf.Deficit.begin() + first, buf.Deficit.begin() + last, 0.0f);
+    if (WithColour)
+    {
+      std::fill(buf.ColourDeficit.begin() + 3 * first, buf.ColourDeficit.begin() + 3 * last, 0.0f);
+    }
+  }
+
+  /// Forward and backward stack sweeps of line j of the bundle.
+  void SweepLine(BundleBuffers<D>& buf, int j, const LineSpan& span, int lo)
+  {
+    const std::size_t base = static_cast<std::size_t>(span.W0 - lo) * BundleSize + j;
+    const D* density = buf.Density.data() + base;
+    float* deficit = buf.Deficit.data() + base;
+    float* colourDeficit = WithColour ? buf.ColourDeficit.data() + 3 * base : nullptr;
+    const vtkIdType* colour = WithColour ? buf.Colour.data() + base : nullptr;
     const int n = span.W1 - span.W0 + 1;
     const int first = span.O0 - span.W0; // output positions within the window
     const int last = span.O1 - span.W0;
-    std::fill(deficit + first, deficit + last + 1, 0.0f);
-    if (WithColour)
-    {
-      std::fill(colourDeficit + 3 * first, colourDeficit + 3 * last + 3, 0.0f);
-    }
     const RhoTable& rho = this->Pair->Rho;
-    int* stack = buf.Stack.data();
-    int occludedFirst = std::numeric_limits<int>::max();
-    int occludedLast = std::numeric_limits<int>::min();
+    D* stackValue = buf.StackValue.data();
+    int* stackPosition = buf.StackPosition.data();
 
     // The stack holds the voxels still waiting for an occluder, densities non-increasing
     // from bottom to top; a denser voxel is the nearest occluder of all it pops.
@@ -472,10 +480,10 @@ private:
       int top = 0;
       for (int i = 0; i < n; ++i, k += step)
       {
-        const D value = density[k];
-        while (top > 0 && density[stack[top - 1]] < value)
+        const D value = density[static_cast<std::size_t>(k) * BundleSize];
+        while (top > 0 && stackValue[top - 1] < value)
         {
-          const int s = stack[--top];
+          const int s = stackPosition[--top];
           if (s < first || s > last)
           {
             continue;
@@ -485,28 +493,23 @@ private:
           {
             continue; // beyond dmax: the direction counts as open
           }
-          deficit[s] += static_cast<float>(1.0 - r);
-          occludedFirst = std::min(occludedFirst, s);
-          occludedLast = std::max(occludedLast, s);
+          const std::size_t at = static_cast<std::size_t>(s) * BundleSize;
+          deficit[at] += static_cast<float>(1.0 - r);
           if (WithColour)
           {
-            const float* rgb = this->ColourTable + 3 * colour[k];
+            const float* rgb = this->ColourTable + 3 * colour[static_cast<std::size_t>(k) * BundleSize];
             for (int c = 0; c < 3; ++c)
             {
-              colourDeficit[3 * s + c] += static_cast<float>(this->Ambient[c] - r * rgb[c]);
+              colourDeficit[3 * at + c] += static_cast<float>(this->Ambient[c] - r * rgb[c]);
             }
           }
         }
         if (!IsNaN(value)) // NaN never occludes and is never occluded
         {
-          stack[top++] = k;
+          stackValue[top] = value;
+          stackPosition[top++] = k;
         }
       }
-    }
-    if (occludedFirst <= occludedLast)
-    {
-      span.D0 = span.W0 + occludedFirst;
-      span.D1 = span.W0 + occludedLast;
     }
   }
 };
@@ -603,7 +606,9 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
 double ObscuranceScaleFor(std::size_t directions)
 {
   const double n = static_cast<double>(directions);
-  return (4294967295.0 - n) / n; // each direction adds at most 1 (plus rounding)
+  // Each direction adds at most 1; the margin covers the rounding of single-precision
+  // products and conversions.
+  return 4294967295.0 * (1.0 - 1e-5) / n;
 }
 
 double SpectralScaleFor(
@@ -620,7 +625,7 @@ double SpectralScaleFor(
     bound = std::max(bound, std::abs(ambient[c]) + largest);
   }
   const double n = static_cast<double>(directions);
-  return bound > 0.0 ? (2147483647.0 - n) / (n * bound) : 1.0;
+  return bound > 0.0 ? 2147483647.0 * (1.0 - 1e-5) / (n * bound) : 1.0;
 }
 
 /// A zero-filled buffer that becomes a vtkFloatArray's storage once the sums are converted.

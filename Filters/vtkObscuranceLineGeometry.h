@@ -18,7 +18,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <vector>
 
 struct vtkObscuranceLineGeometry
@@ -28,6 +27,10 @@ struct vtkObscuranceLineGeometry
   double Slope[2] = { 0, 0 };
   int Lo = 0, Hi = -1;          ///< global major-axis range covered by Offset
   std::vector<int> Offset[2];   ///< floor(t * slope + 0.5) for t in [Lo, Hi]
+  /// Offsets step by 0 or 1 (|slope| <= 1), so each value in [MinOffset, MaxOffset] holds
+  /// for a run of positions: its first and last t, for constant-time clipping.
+  std::vector<int> FirstT[2], LastT[2];
+  int MinOffset[2] = { 0, 0 }, MaxOffset[2] = { 0, 0 };
 
   /// Major axis of a world direction for the given spacing (lowest index on ties).
   static int MajorAxis(const glm::dvec3& v)
@@ -59,6 +62,17 @@ struct vtkObscuranceLineGeometry
       {
         this->Offset[c][t - lo] = static_cast<int>(std::floor(t * this->Slope[c] + 0.5));
       }
+      this->MinOffset[c] = std::min(this->Offset[c].front(), this->Offset[c].back());
+      this->MaxOffset[c] = std::max(this->Offset[c].front(), this->Offset[c].back());
+      const std::size_t values = static_cast<std::size_t>(this->MaxOffset[c] - this->MinOffset[c] + 1);
+      this->FirstT[c].assign(values, hi + 1);
+      this->LastT[c].assign(values, lo - 1);
+      for (int t = lo; t <= hi; ++t)
+      {
+        const std::size_t v = static_cast<std::size_t>(this->Offset[c][t - lo] - this->MinOffset[c]);
+        this->FirstT[c][v] = std::min(this->FirstT[c][v], t);
+        this->LastT[c][v] = std::max(this->LastT[c][v], t);
+      }
     }
   }
 
@@ -77,27 +91,20 @@ struct vtkObscuranceLineGeometry
    */
   void Clip(int c, int key, int lo, int hi, int& t0, int& t1) const
   {
-    if (t0 > t1)
+    // Offsets wanted: [lo - key, hi - key], within those that occur.
+    const int vLo = std::max(lo - key, this->MinOffset[c]);
+    const int vHi = std::min(hi - key, this->MaxOffset[c]);
+    if (vLo > vHi)
     {
+      t1 = t0 - 1;
       return;
     }
-    const int* first = this->Offset[c].data() + (t0 - this->Lo);
-    const int* last = this->Offset[c].data() + (t1 - this->Lo) + 1;
-    const int* begin;
-    const int* end;
-    if (this->Slope[c] >= 0)
-    {
-      begin = std::lower_bound(first, last, lo - key);
-      end = std::upper_bound(first, last, hi - key);
-    }
-    else
-    {
-      begin = std::lower_bound(first, last, hi - key, std::greater<int>());
-      end = std::upper_bound(first, last, lo - key, std::greater<int>());
-    }
-    const int base = t0;
-    t0 = base + static_cast<int>(begin - first);
-    t1 = base + static_cast<int>(end - first) - 1;
+    const int* first = this->FirstT[c].data() - this->MinOffset[c];
+    const int* last = this->LastT[c].data() - this->MinOffset[c];
+    // Increasing offsets run from vLo to vHi along t; decreasing ones from vHi to vLo.
+    const bool increasing = this->Slope[c] >= 0;
+    t0 = std::max(t0, increasing ? first[vLo] : first[vHi]);
+    t1 = std::min(t1, increasing ? last[vHi] : last[vLo]);
   }
 };
 
