@@ -234,6 +234,109 @@ struct DirectionPair
  */
 constexpr int BundleSize = 64;
 
+/**
+ * Bricks of 8^3 voxels that hold a single density.  A bundle whose rows cross only such
+ * bricks, all of one density, is constant: nothing occludes anything there, and it is
+ * skipped without reading its voxels (most of a sparse volume).
+ */
+template <typename D>
+class UniformBricks
+{
+public:
+  static constexpr int Shift = 3;
+
+  template <typename Density>
+  void Build(const SweepBox& box, const Density& density)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      this->Lo[j] = box.Lo(j);
+      this->Dims[j] = ((box.Hi(j) - box.Lo(j)) >> Shift) + 1;
+    }
+    const std::size_t count =
+      static_cast<std::size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
+    this->Uniform.assign(count, 1);
+    this->Value.assign(count, D());
+    std::vector<char> seen(count, 0);
+    // One z-brick layer per task: bricks of different layers are disjoint.
+    vtkSMPTools::For(0, this->Dims[2], [&](vtkIdType k0, vtkIdType k1) {
+      for (int z = static_cast<int>(k0) << Shift; z < (static_cast<int>(k1) << Shift) &&
+           z <= box.Hi(2) - box.Lo(2);
+           ++z)
+        for (int y = 0; y <= box.Hi(1) - box.Lo(1); ++y)
+        {
+          const vtkIdType row = z * box.Stride[2] + y * box.Stride[1];
+          for (int x = 0; x <= box.Hi(0) - box.Lo(0); ++x)
+          {
+            const std::size_t brick = this->Index(x >> Shift, y >> Shift, z >> Shift);
+            const D value = density(row + x);
+            if (!seen[brick])
+            {
+              seen[brick] = 1;
+              this->Value[brick] = value;
+            }
+            if (!(value == this->Value[brick])) // NaN is never uniform
+            {
+              this->Uniform[brick] = 0;
+            }
+          }
+        }
+    });
+  }
+
+  /// True when every voxel of the bundle's rows [t0, t1] lies in uniform bricks of one value.
+  bool BundleIsConstant(const vtkObscuranceLineGeometry& line, int keyA0, int count, int keyB,
+    int t0, int t1, const SweepBox& box) const
+  {
+    const int m = line.Major, a = line.Minor[0], b = line.Minor[1];
+    int previous[3] = { -1, -1, -1 };
+    bool first = true;
+    D value = D();
+    for (int t = t0; t <= t1; ++t)
+    {
+      const int bm = (t - this->Lo[m]) >> Shift;
+      const int aLo = std::max(box.Lo(a), keyA0 + line.OffsetAt(0, t));
+      const int aHi = std::min(box.Hi(a), keyA0 + count - 1 + line.OffsetAt(0, t));
+      const int bb = (keyB + line.OffsetAt(1, t) - this->Lo[b]) >> Shift;
+      if (aLo > aHi || (bm == previous[0] && bb == previous[1] &&
+                         ((aLo - this->Lo[a]) >> Shift) == previous[2]))
+      {
+        continue;
+      }
+      previous[0] = bm;
+      previous[1] = bb;
+      previous[2] = (aLo - this->Lo[a]) >> Shift;
+      for (int ba = (aLo - this->Lo[a]) >> Shift; ba <= (aHi - this->Lo[a]) >> Shift; ++ba)
+      {
+        int brick[3];
+        brick[m] = bm;
+        brick[a] = ba;
+        brick[b] = bb;
+        const std::size_t index = this->Index(brick[0], brick[1], brick[2]);
+        if (!this->Uniform[index] || (!first && !(this->Value[index] == value)))
+        {
+          return false;
+        }
+        value = this->Value[index];
+        first = false;
+      }
+    }
+    return true;
+  }
+
+private:
+  std::size_t Index(int x, int y, int z) const
+  {
+    return static_cast<std::size_t>(x) +
+      static_cast<std::size_t>(this->Dims[0]) * (y + static_cast<std::size_t>(this->Dims[1]) * z);
+  }
+
+  int Lo[3] = { 0, 0, 0 };
+  int Dims[3] = { 1, 1, 1 };
+  std::vector<char> Uniform;
+  std::vector<D> Value;
+};
+
 /// Per-thread buffers for one bundle.
 template <typename D>
 struct BundleBuffers
@@ -289,6 +392,7 @@ public:
   double ObscuranceScale;    // fixed-point units per unit of deficit
   double SpectralScale;
   int KeyRange[2]; // first minor axis keys
+  const UniformBricks<D>* Bricks;
   vtkSMPThreadLocal<BundleBuffers<D>> Buffers;
 
   void operator()(vtkIdType keyB0, vtkIdType keyB1)
@@ -348,7 +452,7 @@ private:
       fullOutLo = std::max(fullOutLo, span.O0);
       fullOutHi = std::min(fullOutHi, span.O1);
     }
-    if (lo > hi)
+    if (lo > hi || this->Bricks->BundleIsConstant(line, keyA0, count, keyB, lo, hi, p.In))
     {
       return;
     }
@@ -541,6 +645,8 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
   DirectionPair pair;
   pair.In.Set(s.InExtent);
   pair.Out.Set(s.OutExtent);
+  UniformBricks<typename Density::Type> bricks;
+  bricks.Build(pair.In, density);
   for (std::size_t d = 0; d < pairs; ++d)
   {
     const glm::dvec3 u = directions[2 * d];
@@ -587,6 +693,7 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
     sweep.SpectralScale = s.SpectralScale;
     sweep.KeyRange[0] = pair.Out.Lo(a) - maxA;
     sweep.KeyRange[1] = pair.Out.Hi(a) - minA;
+    sweep.Bricks = &bricks;
     vtkSMPTools::For(pair.Out.Lo(b) - maxB, pair.Out.Hi(b) - minB + 1, sweep);
 
     s.Filter->UpdateProgress(static_cast<double>(d + 1) / pairs);

@@ -638,3 +638,23 @@ TEST_CASE("obscurance: 2562 directions stay within 1e-6 of the double-precision 
     CheckAgainstReference(image, c, 1e-6);
   }
 }
+
+TEST_CASE("obscurance equals the definition on piecewise-constant blocks (empty-space skipping)")
+{
+  // Constant 8^3 blocks (the filter skips uniform bricks): aligned with the extent's start
+  // and shifted against it, with sparse single-voxel spikes.
+  for (int shift : { 0, 3 })
+  {
+    const int extent[6] = { shift, shift + 23, -shift, 20 - shift, 2, 26 };
+    auto image = MakeImage(extent, VTK_SHORT, [shift](int x, int y, int z, int) {
+      if ((x * 7 + y * 13 + z * 3) % 97 == 0)
+        return 50.0; // a spike
+      const int bx = (x - shift) / 8, by = (y + shift) / 8, bz = (z - 2) / 8;
+      return static_cast<double>((bx * 5 + by * 3 + bz * 7) % 3) * 10.0;
+    });
+    INFO("shift " << shift);
+    Case c;
+    c.MaxDistance = 9;
+    CheckAgainstReference(image, c);
+  }
+}
