@@ -232,7 +232,10 @@ struct DirectionPair
  * buffers are row-major (position, then line): a row where every line is inside the volume
  * is one branch-free copy.
  */
-constexpr int BundleSize = 64;
+constexpr int BundleSize = 32;
+
+/// Rows to prefetch ahead in a bundle's gather and scatter (rows are up to a slice apart).
+constexpr int PrefetchDistance = 4;
 
 /**
  * Bricks of 8^3 voxels that hold a single density.  A bundle whose rows cross only such
@@ -464,6 +467,12 @@ private:
     for (int t = lo; t <= hi; ++t)
     {
       const vtkIdType row = inBase + p.InDelta[t - p.In.Lo(m)];
+      if (t + PrefetchDistance <= hi)
+      {
+        const vtkIdType ahead = inBase + p.InDelta[t + PrefetchDistance - p.In.Lo(m)];
+        __builtin_prefetch(this->GetDensity.Address(ahead));
+        __builtin_prefetch(this->GetDensity.Address(ahead + (count - 1) * inStep));
+      }
       const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
       D* density = buf.Density.data() + slot;
       vtkIdType* colour = WithColour ? buf.Colour.data() + slot : nullptr;
@@ -525,6 +534,15 @@ private:
     for (int t = touchedLo; t <= touchedHi; ++t)
     {
       const vtkIdType row = outBase + p.OutDelta[t - p.Out.Lo(m)];
+      if (t + PrefetchDistance <= touchedHi)
+      {
+        const vtkIdType ahead = outBase + p.OutDelta[t + PrefetchDistance - p.Out.Lo(m)];
+        for (int j = 0; j < count; j += 16)
+        {
+          __builtin_prefetch(this->Obscurance + ahead + j * outStep, 1);
+        }
+        __builtin_prefetch(this->Obscurance + ahead + (count - 1) * outStep, 1);
+      }
       const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
       const float* deficit = buf.Deficit.data() + slot;
       const bool full = t >= fullOutLo && t <= fullOutHi;
