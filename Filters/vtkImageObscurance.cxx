@@ -858,8 +858,7 @@ private:
   template <typename T>
   void BuildOpacities(const T* scalars, vtkIdType voxels)
   {
-    // vtkPiecewiseFunction::GetValue is const-safe for concurrent reads once built.
-    this->Opacity->GetValue(0.0);
+    // In VTK 9.1 GetValue and GetColor only read the nodes, so the threads may share them.
     vtkPiecewiseFunction* opacity = this->Opacity;
     this->Tabulate(scalars, voxels, 1, this->OpacityValues, [opacity](double value, float* out) {
       *out = std::isnan(value) ? std::numeric_limits<float>::quiet_NaN()
@@ -870,8 +869,6 @@ private:
   template <typename T>
   void BuildColours(const T* scalars, vtkIdType voxels)
   {
-    double rgb[3];
-    this->Colour->GetColor(0.0, rgb);
     vtkColorTransferFunction* colour = this->Colour;
     this->Tabulate(scalars, voxels, 3, this->ColourValues, [colour](double value, float* out) {
       double c[3] = { 0, 0, 0 };
