@@ -145,16 +145,14 @@ public:
 
   int GetMaxSteps() const { return this->MaxSteps; }
 
-  /// Rho for an occluder at major-axis positions tOccluded -> tOccluder, or -1 beyond dmax.
-  double Lookup(int tOccluded, int tOccluder) const
+  /// Rho for an occluder `steps` away along the major axis and (da, db) on the minor axes,
+  /// or -1 beyond dmax.
+  double LookupOffsets(int steps, int da, int db) const
   {
-    const int steps = std::abs(tOccluder - tOccluded);
     if (steps > this->MaxSteps)
     {
       return -1.0;
     }
-    const int da = std::abs(this->Line->OffsetAt(0, tOccluder) - this->Line->OffsetAt(0, tOccluded));
-    const int db = std::abs(this->Line->OffsetAt(1, tOccluder) - this->Line->OffsetAt(1, tOccluded));
     const int ea = da - this->Base[0][steps];
     const int eb = db - this->Base[1][steps];
     if (((ea | eb) & ~1) == 0)
@@ -590,6 +588,9 @@ private:
     const int first = span.O0 - span.W0; // output positions within the window
     const int last = span.O1 - span.W0;
     const RhoTable& rho = this->Pair->Rho;
+    const vtkObscuranceLineGeometry& line = this->Pair->Line;
+    const int* offsetA = line.Offset[0].data() + (span.W0 - line.Lo); // by window position
+    const int* offsetB = line.Offset[1].data() + (span.W0 - line.Lo);
     D* stackValue = buf.StackValue.data();
     int* stackPosition = buf.StackPosition.data();
 
@@ -610,7 +611,8 @@ private:
           {
             continue;
           }
-          const double r = rho.Lookup(span.W0 + s, span.W0 + k);
+          const double r = rho.LookupOffsets(
+            std::abs(k - s), std::abs(offsetA[k] - offsetA[s]), std::abs(offsetB[k] - offsetB[s]));
           if (r < 0.0)
           {
             continue; // beyond dmax: the direction counts as open
