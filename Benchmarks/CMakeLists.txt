@@ -1,0 +1,14 @@
+# --- BenchmarkSaliency: vtkImageSaliency and vtkViewpointSaliency against their targets ---
+# A program, not a test: its numbers depend on the machine.  Run it by hand.
+if (NOT DEFINED OBSCURANCE_DATA_DIR)
+  set(OBSCURANCE_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data"
+    CACHE PATH "Folder with the real test volumes (optional)")
+endif ()
+add_executable(BenchmarkSaliency BenchmarkSaliency.cxx)
+target_link_libraries(BenchmarkSaliency PRIVATE
+  Obscurance::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::vtksys)
+target_compile_definitions(BenchmarkSaliency PRIVATE
+  "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
+set_target_properties(BenchmarkSaliency PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+# --- end BenchmarkSaliency ---

@@ -3,7 +3,10 @@ set(classes
   vtkImageConcentricSpheresSource
   vtkImageCubePhantomSource
   vtkImageObscurance
-  vtkImageVesselTreeSource)
+  vtkImageSaliency
+  vtkImageSaliencyOpacity
+  vtkImageVesselTreeSource
+  vtkViewpointSaliency)
 
 set(private_classes
   vtkObscuranceDirections)
@@ -23,4 +26,10 @@ vtk_module_link(Obscurance::Filters PRIVATE glm::glm)
 if (OBSCURANCE_USE_OPENVDB)
   vtk_module_link(Obscurance::Filters PRIVATE OpenVDB::openvdb)
   vtk_module_definitions(Obscurance::Filters PRIVATE OBSCURANCE_HAVE_OPENVDB=1)
+endif ()
+
+# The saliency kernels vectorise their square roots only when sqrt need not set errno (we
+# never read errno).
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(vtkImageSaliency.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 endif ()

@@ -12,11 +12,16 @@ target_include_directories(ObscuranceReference PUBLIC "${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(ObscuranceReference PUBLIC
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore)
 set_target_properties(ObscuranceReference PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
+# Brute-force saliency and viewpoint saliency (vtkImageSaliency, vtkViewpointSaliency).
+target_sources(ObscuranceReference PRIVATE Reference/SaliencyReference.cxx)
 
 set(unit_tests
   Cxx/TestObscuranceDirections.cxx
   Cxx/TestImageObscurance.cxx
-  Cxx/TestPhantomSources.cxx)
+  Cxx/TestPhantomSources.cxx
+  Cxx/TestImageSaliency.cxx
+  Cxx/TestViewpointSaliency.cxx
+  Cxx/TestImageSaliencyOpacity.cxx)
 add_executable(ObscuranceUnitTests Cxx/UnitTestMain.cxx ${unit_tests})
 target_link_libraries(ObscuranceUnitTests PRIVATE
   Obscurance::Filters ObscuranceReference Catch2::Catch2

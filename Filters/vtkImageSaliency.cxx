@@ -1,0 +1,812 @@
+#include "vtkImageSaliency.h"
+
+#include "vtkArrayDispatch.h"
+#include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+vtkStandardNewMacro(vtkImageSaliency);
+
+// The row kernels read five rows and write eight fields through separate pointers; GCC
+// would otherwise give up vectorising them for want of alias checks.
+#if defined(__GNUC__) && !defined(__clang__)
+#define SALIENCY_IVDEP _Pragma("GCC ivdep")
+#else
+#define SALIENCY_IVDEP
+#endif
+
+// The two row kernels are most of the work; on x86-64 they get an AVX2 clone, picked at
+// run time, besides the baseline (SSE2) one.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define SALIENCY_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SALIENCY_CLONES
+#endif
+
+namespace
+{
+constexpr int MaxRadius = 2;
+
+double Weight(int function, double distance)
+{
+  switch (function)
+  {
+    case vtkImageSaliency::Distance:
+      return distance;
+    case vtkImageSaliency::InverseDistance:
+      return distance > 0.0 ? 1.0 / distance : 0.0;
+    default:
+      return 1.0;
+  }
+}
+
+/// Where each per-slice field of the decomposition (see Kernel) lies among a slice's fields.
+struct Fields
+{
+  /// Rx_c, c = 0..R (for A); Py_c, c = 0..R (for B); Qz_c, c = 1..R (for C).
+  static int Count(int radius) { return 3 * radius + 2; }
+  static int Rx(int c) { return c; }
+  static int Py(int radius, int c) { return radius + 1 + c; }
+  static int Qz(int radius, int c) { return 2 * radius + 1 + c; }
+};
+
+/**
+ * The kernel split by the cube's symmetries.  With a = |dx|, b = |dy|, c = |dz| and
+ * W(a, b, c) = w(|r|), the sums over the cube are, per slice z + dz (c = |dz|),
+ *   Rx_c = sum_{dy, dx} W dx O,  Py_c = sum_{dy, dx} W dy O,  Qz_c = sum_{dy, dx} W O,
+ * and then A = sx sum_dz Rx_c, B = sy sum_dz Py_c, C = sz sum_dz dz Qz_c.  Each input
+ * slice's fields serve the 2R + 1 output slices around it.
+ */
+struct Kernel
+{
+  int Radius = 2;
+  float W[MaxRadius + 1][MaxRadius + 1][MaxRadius + 1] = {}; // [c][b][a]
+  double Scale[3] = { 1, 1, 1 }; // s_j, divided by M_jj when normalising
+
+  void Build(int radius, int function, const double spacing[3], bool normalize)
+  {
+    this->Radius = radius;
+    for (int c = 0; c <= radius; ++c)
+      for (int b = 0; b <= radius; ++b)
+        for (int a = 0; a <= radius; ++a)
+        {
+          const double d = std::sqrt(a * a * spacing[0] * spacing[0] +
+            b * b * spacing[1] * spacing[1] + c * c * spacing[2] * spacing[2]);
+          this->W[c][b][a] = static_cast<float>(Weight(function, d));
+        }
+    double m[3] = { 1, 1, 1 };
+    if (normalize)
+    {
+      vtkImageSaliency::ComputeNormalization(radius, function, spacing, m);
+    }
+    for (int j = 0; j < 3; ++j)
+    {
+      this->Scale[j] = spacing[j] / m[j];
+    }
+  }
+};
+
+/**
+ * Stage 1 for one row: the 3R + 2 fields at every x of the row.  rows[dy + R][R + i + dx]
+ * is O(x0 + i + dx, y + dy) (clamped); out[f][i] receives field f; scratch holds
+ * 2 R (nx + 2 R) floats.
+ */
+template <int R>
+SALIENCY_CLONES void SliceRow(
+  const float* const* rows, int nx, const Kernel& kernel, float* const* out, float* scratch)
+{
+  float w[R + 1][R + 1][R + 1];
+  for (int c = 0; c <= R; ++c)
+    for (int b = 0; b <= R; ++b)
+      for (int a = 0; a <= R; ++a)
+        w[c][b][a] = kernel.W[c][b][a];
+  // Rows +b and -b summed (sum[b]) and subtracted (difference[b]), once per row.
+  const int width = nx + 2 * R;
+  const float* sum[R + 1];
+  const float* difference[R + 1];
+  sum[0] = rows[R] + R;
+  difference[0] = nullptr;
+  for (int b = 1; b <= R; ++b)
+  {
+    float* s = scratch + (2 * b - 2) * static_cast<std::size_t>(width);
+    float* d = s + width;
+    const float* up = rows[R + b];
+    const float* down = rows[R - b];
+    for (int i = 0; i < width; ++i)
+    {
+      s[i] = up[i] + down[i];
+      d[i] = up[i] - down[i];
+    }
+    sum[b] = s + R;
+    difference[b] = d + R;
+  }
+  float* field[3 * R + 2];
+  for (int f = 0; f < 3 * R + 2; ++f)
+  {
+    field[f] = out[f];
+  }
+  SALIENCY_IVDEP
+  for (int i = 0; i < nx; ++i)
+  {
+    // Along x: odd (ox) and even (ex) combinations of the row sums, even ones (ed) of the
+    // row differences.
+    float ox[R + 1][R + 1];
+    float ex[R + 1][R + 1];
+    float ed[R + 1][R + 1];
+    for (int b = 0; b <= R; ++b)
+    {
+      ex[b][0] = sum[b][i];
+      ed[b][0] = b > 0 ? difference[b][i] : 0.0f;
+      for (int a = 1; a <= R; ++a)
+      {
+        ox[b][a] = sum[b][i + a] - sum[b][i - a];
+        ex[b][a] = sum[b][i + a] + sum[b][i - a];
+        ed[b][a] = b > 0 ? difference[b][i + a] + difference[b][i - a] : 0.0f;
+      }
+    }
+    for (int c = 0; c <= R; ++c)
+    {
+      float rx = 0.0f;
+      float py = 0.0f;
+      float qz = 0.0f;
+      for (int b = 0; b <= R; ++b)
+      {
+        for (int a = 1; a <= R; ++a)
+        {
+          rx += (w[c][b][a] * a) * ox[b][a];
+        }
+        if (b > 0)
+        {
+          float e = w[c][b][0] * ed[b][0];
+          for (int a = 1; a <= R; ++a)
+          {
+            e += w[c][b][a] * ed[b][a];
+          }
+          py += b * e;
+        }
+        if (c > 0)
+        {
+          for (int a = 0; a <= R; ++a)
+          {
+            qz += w[c][b][a] * ex[b][a];
+          }
+        }
+      }
+      field[c][i] = rx;
+      field[R + 1 + c][i] = py;
+      if (c > 0)
+      {
+        field[2 * R + 1 + c][i] = qz;
+      }
+    }
+  }
+}
+
+/**
+ * Stage 2 for one row: the gradient from the fields of the 2R + 1 slices around it, and
+ * 2 |gradient|.  Returns the largest bit pattern of the row's saliencies (see below).  Opposite
+ * slices are paired first, so that a field symmetric in z (a constant one in particular) cancels
+ * exactly.
+ */
+template <int R>
+SALIENCY_CLONES std::uint32_t CombineRow(const float* const* rx, const float* const* py,
+  const float* const* qz, std::size_t offset, int nx, const float scale[3], float* saliency,
+  float* gradient)
+{
+  const float* x[2 * R + 1];
+  const float* y[2 * R + 1];
+  const float* z[2 * R + 1];
+  for (int k = 0; k < 2 * R + 1; ++k)
+  {
+    x[k] = rx[k] + offset;
+    y[k] = py[k] + offset;
+    z[k] = k == R ? nullptr : qz[k] + offset;
+  }
+  const float sx = scale[0];
+  const float sy = scale[1];
+  const float sz = scale[2];
+  SALIENCY_IVDEP
+  for (int i = 0; i < nx; ++i)
+  {
+    float a = x[R][i];
+    float b = y[R][i];
+    float c = 0.0f;
+    for (int k = 1; k <= R; ++k)
+    {
+      a += x[R + k][i] + x[R - k][i];
+      b += y[R + k][i] + y[R - k][i];
+      c += k * (z[R + k][i] - z[R - k][i]);
+    }
+    a *= sx;
+    b *= sy;
+    c *= sz;
+    saliency[i] = 2.0f * std::sqrt(a * a + b * b + c * c);
+  }
+  // Non-negative floats order like their bit patterns as unsigned integers, and infinity
+  // and NaN (of either sign) lie above every finite one: an integer maximum (which
+  // vectorises) finds both the row maximum and the non-finite values.
+  std::uint32_t top = 0;
+  for (int i = 0; i < nx; ++i)
+  {
+    std::uint32_t bits;
+    std::memcpy(&bits, saliency + i, sizeof(bits));
+    top = std::max(top, bits);
+  }
+  if (gradient)
+  {
+    for (int i = 0; i < nx; ++i)
+    {
+      float a = x[R][i];
+      float b = y[R][i];
+      float c = 0.0f;
+      for (int k = 1; k <= R; ++k)
+      {
+        a += x[R + k][i] + x[R - k][i];
+        b += y[R + k][i] + y[R - k][i];
+        c += k * (z[R + k][i] - z[R - k][i]);
+      }
+      gradient[3 * i] = a * sx;
+      gradient[3 * i + 1] = b * sy;
+      gradient[3 * i + 2] = c * sz;
+    }
+  }
+  return top;
+}
+
+/// Loads one slice of the input array, converted to float, into a padded buffer.
+struct SliceLoader
+{
+  // Region: rows Y0..Y1 of slice Z; padded columns i = 0..Width-1 hold x = clamp(X0 - R + i).
+  int X0, Width, Radius, WholeX[2];
+  int Y0, Y1, Z;
+  int InExtent[6];
+  float* Buffer; // (Y1 - Y0 + 1) rows of Width
+  bool Luminance;
+
+  template <typename ArrayT>
+  void operator()(ArrayT* array) const
+  {
+    const auto values = vtk::DataArrayValueRange(array);
+    const vtkIdType nx = this->InExtent[1] - this->InExtent[0] + 1;
+    const vtkIdType ny = this->InExtent[3] - this->InExtent[2] + 1;
+    vtkSMPTools::For(this->Y0, this->Y1 + 1, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType y = begin; y < end; ++y)
+      {
+        float* out = this->Buffer + (y - this->Y0) * this->Width;
+        const vtkIdType base =
+          ((this->Z - this->InExtent[4]) * ny + (y - this->InExtent[2])) * nx - this->InExtent[0];
+        // Columns beyond the whole extent replicate the border voxel.
+        const int first = this->X0 - this->Radius;
+        const int lo = std::max(0, this->WholeX[0] - first);
+        const int hi = std::min(this->Width - 1, this->WholeX[1] - first);
+        if (this->Luminance)
+        {
+          for (int i = lo; i <= hi; ++i)
+          {
+            const vtkIdType id = 3 * (base + first + i);
+            out[i] = static_cast<float>(0.2126 * static_cast<double>(values[id]) +
+              0.7152 * static_cast<double>(values[id + 1]) +
+              0.0722 * static_cast<double>(values[id + 2]));
+          }
+        }
+        else
+        {
+          for (int i = lo; i <= hi; ++i)
+          {
+            out[i] = static_cast<float>(values[base + first + i]);
+          }
+        }
+        std::fill(out, out + lo, out[lo]);
+        std::fill(out + hi + 1, out + this->Width, out[hi]);
+      }
+    });
+  }
+};
+
+int Clamp(int value, int lo, int hi)
+{
+  return std::min(hi, std::max(lo, value));
+}
+
+/// Everything the slice loop needs.
+struct GradientJob
+{
+  vtkImageSaliency* Filter;
+  vtkDataArray* Input;
+  bool Luminance;
+  int InExtent[6];
+  int Whole[6];
+  int Target[6]; // voxels whose saliency is computed
+  int Out[6];    // voxels whose gradient is output
+  Kernel K;
+  float* Saliency; // Target-sized
+  float* Gradient; // Out-sized, 3 components, or null
+  float Maximum = 0.0f;
+  vtkIdType NonFinite = 0;
+
+  bool Run()
+  {
+    const int R = this->K.Radius;
+    const int nx = this->Target[1] - this->Target[0] + 1;
+    const int ny = this->Target[3] - this->Target[2] + 1;
+    const int width = nx + 2 * R;
+    const int loadY0 = std::max(this->Whole[2], this->Target[2] - R);
+    const int loadY1 = std::min(this->Whole[3], this->Target[3] + R);
+    const int zFirst = std::max(this->Whole[4], this->Target[4] - R);
+    const int zLast = std::min(this->Whole[5], this->Target[5] + R);
+    const int ringSize = 2 * R + 1;
+    const int fieldCount = Fields::Count(R);
+    const std::size_t plane = static_cast<std::size_t>(nx) * ny;
+
+    std::vector<float> slice(static_cast<std::size_t>(loadY1 - loadY0 + 1) * width);
+    std::vector<float> ring(ringSize * fieldCount * plane);
+    auto fieldAt = [&](int z, int f) {
+      return ring.data() + ((z - zFirst) % ringSize * fieldCount + f) * plane;
+    };
+
+    SliceLoader loader;
+    loader.X0 = this->Target[0];
+    loader.Width = width;
+    loader.Radius = R;
+    loader.WholeX[0] = this->Whole[0];
+    loader.WholeX[1] = this->Whole[1];
+    loader.Y0 = loadY0;
+    loader.Y1 = loadY1;
+    std::copy(this->InExtent, this->InExtent + 6, loader.InExtent);
+    loader.Buffer = slice.data();
+    loader.Luminance = this->Luminance;
+
+    vtkSMPThreadLocal<float> maximum(0.0f);
+    vtkSMPThreadLocal<vtkIdType> nonFinite(0);
+    int next = this->Target[4]; // next output slice
+    for (int z = zFirst; z <= zLast; ++z)
+    {
+      loader.Z = z;
+      if (!vtkArrayDispatch::Dispatch::Execute(this->Input, loader))
+      {
+        loader(this->Input); // unusual array types: through the vtkDataArray API
+      }
+      this->SliceFields(z, slice.data(), loadY0, width, fieldAt);
+      while (next <= this->Target[5] && std::min(this->Whole[5], next + R) <= z)
+      {
+        this->Combine(next, fieldAt, maximum, nonFinite);
+        ++next;
+      }
+      this->Filter->UpdateProgress(static_cast<double>(z - zFirst + 1) / (zLast - zFirst + 1));
+      if (this->Filter->GetAbortExecute())
+      {
+        return false;
+      }
+    }
+    for (float m : maximum)
+    {
+      this->Maximum = std::max(this->Maximum, m);
+    }
+    for (vtkIdType n : nonFinite)
+    {
+      this->NonFinite += n;
+    }
+    return true;
+  }
+
+  template <typename FieldAt>
+  void SliceFields(int z, const float* slice, int loadY0, int width, FieldAt& fieldAt)
+  {
+    const int R = this->K.Radius;
+    const int nx = this->Target[1] - this->Target[0] + 1;
+    const int fieldCount = Fields::Count(R);
+    vtkSMPTools::For(this->Target[2], this->Target[3] + 1, [&](vtkIdType begin, vtkIdType end) {
+      const float* rows[2 * MaxRadius + 1];
+      float* out[3 * MaxRadius + 2];
+      std::vector<float>& scratch = this->Scratch.Local();
+      scratch.resize(2 * static_cast<std::size_t>(R) * (nx + 2 * R));
+      for (vtkIdType y = begin; y < end; ++y)
+      {
+        for (int dy = -R; dy <= R; ++dy)
+        {
+          const int yy = Clamp(static_cast<int>(y) + dy, this->Whole[2], this->Whole[3]);
+          rows[dy + R] = slice + static_cast<std::size_t>(yy - loadY0) * width;
+        }
+        const std::size_t offset = static_cast<std::size_t>(y - this->Target[2]) * nx;
+        for (int f = 0; f < fieldCount; ++f)
+        {
+          out[f] = fieldAt(z, f) + offset;
+        }
+        if (R == 2)
+        {
+          SliceRow<2>(rows, nx, this->K, out, scratch.data());
+        }
+        else
+        {
+          SliceRow<1>(rows, nx, this->K, out, scratch.data());
+        }
+      }
+    });
+  }
+
+  template <typename FieldAt>
+  void Combine(int z, FieldAt& fieldAt, vtkSMPThreadLocal<float>& maximum,
+    vtkSMPThreadLocal<vtkIdType>& nonFinite)
+  {
+    const int R = this->K.Radius;
+    const int nx = this->Target[1] - this->Target[0] + 1;
+    const int ny = this->Target[3] - this->Target[2] + 1;
+    const float* rx[2 * MaxRadius + 1];
+    const float* py[2 * MaxRadius + 1];
+    const float* qz[2 * MaxRadius + 1];
+    for (int dz = -R; dz <= R; ++dz)
+    {
+      const int zz = Clamp(z + dz, this->Whole[4], this->Whole[5]);
+      const int c = std::abs(dz);
+      rx[dz + R] = fieldAt(zz, Fields::Rx(c));
+      py[dz + R] = fieldAt(zz, Fields::Py(R, c));
+      qz[dz + R] = c > 0 ? fieldAt(zz, Fields::Qz(R, c)) : nullptr;
+    }
+    const float scale[3] = { static_cast<float>(this->K.Scale[0]),
+      static_cast<float>(this->K.Scale[1]), static_cast<float>(this->K.Scale[2]) };
+    const bool gradientSlice = this->Gradient && z >= this->Out[4] && z <= this->Out[5];
+    float* saliency = this->Saliency + static_cast<std::size_t>(z - this->Target[4]) * nx * ny;
+    const int outNx = this->Out[1] - this->Out[0] + 1;
+    const int outNy = this->Out[3] - this->Out[2] + 1;
+
+    vtkSMPTools::For(this->Target[2], this->Target[3] + 1, [&](vtkIdType begin, vtkIdType end) {
+      float& localMaximum = maximum.Local();
+      vtkIdType& localNonFinite = nonFinite.Local();
+      std::vector<float>& g = this->RowGradient.Local();
+      for (vtkIdType y = begin; y < end; ++y)
+      {
+        const std::size_t offset = static_cast<std::size_t>(y - this->Target[2]) * nx;
+        const bool gradientRow = gradientSlice && y >= this->Out[2] && y <= this->Out[3];
+        g.resize(gradientRow ? 3 * static_cast<std::size_t>(nx) : 0);
+        float* row = saliency + offset;
+        const std::uint32_t top = R == 2
+          ? CombineRow<2>(rx, py, qz, offset, nx, scale, row, gradientRow ? g.data() : nullptr)
+          : CombineRow<1>(rx, py, qz, offset, nx, scale, row, gradientRow ? g.data() : nullptr);
+        float rowMaximum;
+        std::memcpy(&rowMaximum, &top, sizeof(rowMaximum));
+        if (top >= 0x7f800000u) // infinite or NaN voxels in the row
+        {
+          rowMaximum = 0.0f;
+          for (int i = 0; i < nx; ++i)
+          {
+            if (!(row[i] <= std::numeric_limits<float>::max()))
+            {
+              ++localNonFinite;
+              row[i] = 0.0f;
+              if (gradientRow)
+              {
+                g[3 * i] = g[3 * i + 1] = g[3 * i + 2] = 0.0f;
+              }
+            }
+            rowMaximum = std::max(rowMaximum, row[i]);
+          }
+        }
+        localMaximum = std::max(localMaximum, rowMaximum);
+        if (gradientRow)
+        {
+          const std::size_t id = static_cast<std::size_t>(outNx) *
+            ((y - this->Out[2]) + static_cast<std::size_t>(outNy) * (z - this->Out[4]));
+          const float* first = g.data() + 3 * (this->Out[0] - this->Target[0]);
+          std::copy(first, first + 3 * outNx, this->Gradient + 3 * id);
+        }
+      }
+    });
+  }
+
+  vtkSMPThreadLocal<std::vector<float>> RowGradient;
+  vtkSMPThreadLocal<std::vector<float>> Scratch;
+};
+
+bool SameExtent(const int a[6], const int b[6])
+{
+  return std::equal(a, a + 6, b);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkImageSaliency::vtkImageSaliency()
+{
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Obscurance");
+}
+
+//------------------------------------------------------------------------------
+const char* vtkImageSaliency::GetWeightFunctionAsString()
+{
+  switch (this->WeightFunction)
+  {
+    case Distance:
+      return "Distance";
+    case InverseDistance:
+      return "InverseDistance";
+    default:
+      return "Uniform";
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkImageSaliency::ComputeNormalization(
+  int radius, int weightFunction, const double spacing[3], double normalization[3])
+{
+  if (radius < 1 || radius > MaxRadius)
+  {
+    return false;
+  }
+  for (int j = 0; j < 3; ++j)
+  {
+    if (!(spacing[j] > 0.0) || !std::isfinite(spacing[j]))
+    {
+      return false;
+    }
+    normalization[j] = 0.0;
+  }
+  for (int dz = -radius; dz <= radius; ++dz)
+    for (int dy = -radius; dy <= radius; ++dy)
+      for (int dx = -radius; dx <= radius; ++dx)
+      {
+        const double r[3] = { dx * spacing[0], dy * spacing[1], dz * spacing[2] };
+        const double w = Weight(weightFunction, std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]));
+        for (int j = 0; j < 3; ++j)
+        {
+          normalization[j] += w * r[j] * r[j];
+        }
+      }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkImageSaliency::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkDataObject::SetPointDataActiveScalarInfo(outputVector->GetInformationObject(0), VTK_FLOAT, 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkImageSaliency::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  int whole[6];
+  int extent[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  if (this->ScaleToUnitRange)
+  {
+    // The [0, 1] scale is the maximum over the whole volume.
+    std::copy(whole, whole + 6, extent);
+  }
+  else
+  {
+    // An invalid radius fails later in RequestData; any halo will do until then.
+    const int halo = std::min(MaxRadius, std::max(0, this->NeighborhoodRadius));
+    for (int j = 0; j < 3; ++j)
+    {
+      extent[2 * j] = std::max(whole[2 * j], extent[2 * j] - halo);
+      extent[2 * j + 1] = std::min(whole[2 * j + 1], extent[2 * j + 1] + halo);
+    }
+  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkImageSaliency::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  this->SaliencyMaximum = 0.0;
+  this->NumberOfNonFiniteVoxels = 0;
+  if (!input || !output)
+  {
+    vtkErrorMacro("Input and output must be vtkImageData");
+    return 0;
+  }
+  output->Initialize();
+
+  if (this->NeighborhoodRadius < 1 || this->NeighborhoodRadius > MaxRadius)
+  {
+    vtkErrorMacro("NeighborhoodRadius must be 1 (3^3 voxels) or 2 (5^3 voxels), not "
+      << this->NeighborhoodRadius);
+    return 0;
+  }
+  const int R = this->NeighborhoodRadius;
+
+  int outExtent[6];
+  int whole[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), outExtent);
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  const int* inExtent = input->GetExtent();
+  int target[6];
+  std::copy(this->ScaleToUnitRange ? whole : outExtent,
+    (this->ScaleToUnitRange ? whole : outExtent) + 6, target);
+  for (int j = 0; j < 3; ++j)
+  {
+    if (inExtent[2 * j] > inExtent[2 * j + 1] || outExtent[2 * j] > outExtent[2 * j + 1])
+    {
+      vtkErrorMacro("Input has no voxels (zero-length axis " << j << ")");
+      return 0;
+    }
+    const int needLo = std::max(whole[2 * j], target[2 * j] - R);
+    const int needHi = std::min(whole[2 * j + 1], target[2 * j + 1] + R);
+    if (outExtent[2 * j] < whole[2 * j] || outExtent[2 * j + 1] > whole[2 * j + 1] ||
+      needLo < inExtent[2 * j] || needHi > inExtent[2 * j + 1])
+    {
+      vtkErrorMacro("Input extent does not cover the requested output extent and its halo");
+      return 0;
+    }
+  }
+
+  double spacing[3];
+  input->GetSpacing(spacing);
+  for (int j = 0; j < 3; ++j)
+  {
+    if (!(spacing[j] > 0.0) || !std::isfinite(spacing[j]))
+    {
+      vtkErrorMacro("Input spacing must be positive and finite, got ("
+        << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << ")");
+      return 0;
+    }
+  }
+
+  vtkDataArray* obscurance = this->GetInputArrayToProcess(0, inputVector);
+  if (!obscurance)
+  {
+    vtkErrorMacro("No obscurance array: the input has no point array '"
+      << (this->GetInputArrayInformation(0)->Get(vtkDataObject::FIELD_NAME())
+             ? this->GetInputArrayInformation(0)->Get(vtkDataObject::FIELD_NAME())
+             : "")
+      << "' (run vtkImageObscurance first, or choose the array with SetInputArrayToProcess)");
+    return 0;
+  }
+  const int components = obscurance->GetNumberOfComponents();
+  if (components != 1 && components != 3)
+  {
+    vtkErrorMacro("The obscurance array '" << (obscurance->GetName() ? obscurance->GetName() : "")
+                                           << "' has " << components
+                                           << " components: expected 1 (Obscurance) or 3 "
+                                              "(SpectralObscurance, reduced by luminance)");
+    return 0;
+  }
+  if (obscurance->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    vtkErrorMacro("The obscurance array must have one tuple per point");
+    return 0;
+  }
+
+  output->SetExtent(outExtent);
+  output->SetOrigin(input->GetOrigin());
+  output->SetSpacing(spacing);
+  output->SetDirectionMatrix(input->GetDirectionMatrix());
+  const vtkIdType outVoxels = output->GetNumberOfPoints();
+
+  vtkNew<vtkFloatArray> saliency;
+  saliency->SetName("Saliency");
+  saliency->SetNumberOfTuples(outVoxels);
+  vtkNew<vtkFloatArray> gradient;
+  if (this->OutputGradient)
+  {
+    gradient->SetName("ObscuranceGradient");
+    gradient->SetNumberOfComponents(3);
+    gradient->SetNumberOfTuples(outVoxels);
+  }
+
+  // The whole volume is computed when only a piece is output (ScaleToUnitRange).
+  const bool direct = SameExtent(target, outExtent);
+  std::vector<float> wholeSaliency;
+  if (!direct)
+  {
+    wholeSaliency.resize(static_cast<std::size_t>(target[1] - target[0] + 1) *
+      (target[3] - target[2] + 1) * (target[5] - target[4] + 1));
+  }
+
+  GradientJob job;
+  job.Filter = this;
+  job.Input = obscurance;
+  job.Luminance = components == 3;
+  std::copy(inExtent, inExtent + 6, job.InExtent);
+  std::copy(whole, whole + 6, job.Whole);
+  std::copy(target, target + 6, job.Target);
+  std::copy(outExtent, outExtent + 6, job.Out);
+  job.K.Build(R, this->WeightFunction, spacing, this->NormalizeGradient);
+  job.Saliency = direct ? saliency->GetPointer(0) : wholeSaliency.data();
+  job.Gradient = this->OutputGradient ? gradient->GetPointer(0) : nullptr;
+  if (!job.Run())
+  {
+    output->Initialize();
+    return 1; // aborted: no result, no error
+  }
+  this->SaliencyMaximum = job.Maximum;
+  this->NumberOfNonFiniteVoxels = job.NonFinite;
+  if (job.NonFinite > 0)
+  {
+    vtkWarningMacro(<< job.NonFinite
+                    << " voxels have a non-finite obscurance gradient: their saliency is 0");
+  }
+
+  if (this->ScaleToUnitRange)
+  {
+    // Dividing by the maximum itself (not multiplying by its inverse) makes it exactly 1.
+    const float maximum = job.Maximum;
+    const bool zero = !(maximum > 0.0f);
+    float* out = saliency->GetPointer(0);
+    const float* in = job.Saliency;
+    const int nx = outExtent[1] - outExtent[0] + 1;
+    const int ny = outExtent[3] - outExtent[2] + 1;
+    const vtkIdType tx = target[1] - target[0] + 1;
+    const vtkIdType ty = target[3] - target[2] + 1;
+    if (direct)
+    {
+      vtkSMPTools::For(0, outVoxels, [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType id = begin; id < end; ++id)
+        {
+          out[id] = zero ? 0.0f : out[id] / maximum;
+        }
+      });
+    }
+    else
+    {
+      // Rows of the piece inside the whole volume's buffer.
+      vtkSMPTools::For(0, static_cast<vtkIdType>(ny) * (outExtent[5] - outExtent[4] + 1),
+        [&](vtkIdType begin, vtkIdType end) {
+          for (vtkIdType row = begin; row < end; ++row)
+          {
+            const vtkIdType y = row % ny + outExtent[2] - target[2];
+            const vtkIdType z = row / ny + outExtent[4] - target[4];
+            const float* source = in + (outExtent[0] - target[0]) + tx * (y + ty * z);
+            float* destination = out + row * nx;
+            for (int i = 0; i < nx; ++i)
+            {
+              destination[i] = zero ? 0.0f : source[i] / maximum;
+            }
+          }
+        });
+    }
+    vtkNew<vtkDoubleArray> scale;
+    scale->SetName("SaliencyMaximum");
+    scale->SetNumberOfTuples(1);
+    scale->SetValue(0, this->SaliencyMaximum);
+    output->GetFieldData()->AddArray(scale);
+  }
+
+  output->GetPointData()->SetScalars(saliency);
+  if (this->OutputGradient)
+  {
+    output->GetPointData()->AddArray(gradient);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkImageSaliency::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NeighborhoodRadius: " << this->NeighborhoodRadius << "\n";
+  os << indent << "WeightFunction: " << this->GetWeightFunctionAsString() << "\n";
+  os << indent << "NormalizeGradient: " << (this->NormalizeGradient ? "On" : "Off") << "\n";
+  os << indent << "ScaleToUnitRange: " << (this->ScaleToUnitRange ? "On" : "Off") << "\n";
+  os << indent << "OutputGradient: " << (this->OutputGradient ? "On" : "Off") << "\n";
+  os << indent << "SaliencyMaximum: " << this->SaliencyMaximum << "\n";
+  os << indent << "NumberOfNonFiniteVoxels: " << this->NumberOfNonFiniteVoxels << "\n";
+}

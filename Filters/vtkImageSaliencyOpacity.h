@@ -1,0 +1,120 @@
+/**
+ * @class   vtkImageSaliencyOpacity
+ * @brief   Saliency-driven opacity (Ruiz et al. 2008, sec. 5.2, Figs. 6 and 7), on the CPU.
+ *
+ * For every voxel, alpha = OpacityTransferFunction(scalar) and S is its saliency in [0, 1]
+ * (vtkImageSaliency with ScaleToUnitRange on).  The modulated opacity is
+ * - Multiply: alpha S (Fig. 6 c, e, g: "multiplying the opacity by the saliency");
+ * - ThresholdGain: 0 where S < Threshold, min(1, alpha Gain) elsewhere (Fig. 7: Threshold
+ *   0.2 with Gain 1 keeps the opacity of the salient voxels, Gain 2 doubles it).
+ * alpha is clamped to [0, 1] first and the result is clamped to [0, 1]; a NaN scalar or
+ * saliency gives 0.  ModulateOpacity() is that formula, for anyone who needs it per sample
+ * (the GPU shading in Obscurance::Rendering uses the same parameter names and formula).
+ *
+ * Inputs: port 0 is the volume: array 0 (default: the active point scalars), component
+ * InputComponent.  Port 1 (optional, SetSaliencyInputConnection) is the saliency image:
+ * array 1, the point array "Saliency" by default, one component.  Without a port 1
+ * connection the saliency array is looked up on the volume.  Both inputs must cover the
+ * output extent, which is the requested update extent (the filter streams, no halo).
+ *
+ * Output: the volume's geometry and point arrays, plus "ModulatedOpacity" (float, one
+ * component), which becomes the active scalars.  Errors (no opacity function, missing or
+ * multi-component arrays, extents that do not cover the output) make RequestData fail with
+ * a message.
+ *
+ * @sa vtkImageSaliency vtkViewpointSaliency
+ */
+#ifndef vtkImageSaliencyOpacity_h
+#define vtkImageSaliencyOpacity_h
+
+#include "vtkImageAlgorithm.h"
+#include "vtkObscuranceFiltersModule.h" // for export macro
+
+class vtkAlgorithmOutput;
+class vtkPiecewiseFunction;
+
+class VTKOBSCURANCEFILTERS_EXPORT vtkImageSaliencyOpacity : public vtkImageAlgorithm
+{
+public:
+  static vtkImageSaliencyOpacity* New();
+  vtkTypeMacro(vtkImageSaliencyOpacity, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// How saliency changes the opacity.
+  enum Modes
+  {
+    Multiply = 0,     ///< alpha S
+    ThresholdGain = 1 ///< S < Threshold: 0; otherwise min(1, alpha Gain)
+  };
+
+  ///@{
+  /// The modulation.  Default Multiply; values are clamped to the enum's range.
+  vtkSetClampMacro(Mode, int, Multiply, ThresholdGain);
+  vtkGetMacro(Mode, int);
+  void SetModeToMultiply() { this->SetMode(Multiply); }
+  void SetModeToThresholdGain() { this->SetMode(ThresholdGain); }
+  const char* GetModeAsString();
+  ///@}
+
+  ///@{
+  /// ThresholdGain: voxels of saliency below this become transparent.  Default 0.2 (the
+  /// paper's); clamped to [0, 1].
+  vtkSetClampMacro(Threshold, double, 0.0, 1.0);
+  vtkGetMacro(Threshold, double);
+  ///@}
+
+  ///@{
+  /// ThresholdGain: opacity factor of the voxels at or above the threshold.  Default 1
+  /// (keep); 2 doubles (the paper's Fig. 7 c).  Clamped to [0, 1e6].
+  vtkSetClampMacro(Gain, double, 0.0, 1.0e6);
+  vtkGetMacro(Gain, double);
+  ///@}
+
+  /// Includes the opacity function's modification time (editing it re-executes the filter).
+  vtkMTimeType GetMTime() override;
+
+  ///@{
+  /// Scalar-to-opacity function.  Required; default none.
+  virtual void SetOpacityTransferFunction(vtkPiecewiseFunction*);
+  vtkGetObjectMacro(OpacityTransferFunction, vtkPiecewiseFunction);
+  ///@}
+
+  ///@{
+  /// Component of the volume's array used as the scalar.  Default 0; must exist.
+  vtkSetClampMacro(InputComponent, int, 0, VTK_INT_MAX);
+  vtkGetMacro(InputComponent, int);
+  ///@}
+
+  ///@{
+  /// The saliency image (port 1, optional: without it the volume must carry the array).
+  void SetSaliencyInputConnection(vtkAlgorithmOutput* output);
+  void SetSaliencyInputData(vtkDataObject* data);
+  ///@}
+
+  /**
+   * The modulated opacity of one sample: `opacity` (clamped to [0, 1]) and `saliency`
+   * under `mode`, `threshold` and `gain` as described above; 0 for NaN inputs.
+   */
+  static double ModulateOpacity(
+    double opacity, double saliency, int mode, double threshold, double gain);
+
+protected:
+  vtkImageSaliencyOpacity();
+  ~vtkImageSaliencyOpacity() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Mode = Multiply;
+  double Threshold = 0.2;
+  double Gain = 1.0;
+  vtkPiecewiseFunction* OpacityTransferFunction = nullptr;
+  int InputComponent = 0;
+
+private:
+  vtkImageSaliencyOpacity(const vtkImageSaliencyOpacity&) = delete;
+  void operator=(const vtkImageSaliencyOpacity&) = delete;
+};
+
+#endif
