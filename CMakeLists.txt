@@ -110,6 +110,11 @@ install(FILES
   "${CMAKE_BINARY_DIR}/VTKObscuranceConfigVersion.cmake"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/VTKObscurance")
 
+# Real volumes make benchmarks and some tests meaningful; those tests skip with a message
+# without them.
+set(OBSCURANCE_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data"
+  CACHE PATH "Folder with the real test volumes (optional)")
+
 add_subdirectory(Examples)
 add_subdirectory(Benchmarks)
 if (BUILD_TESTING)

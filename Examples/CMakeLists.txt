@@ -10,3 +10,17 @@ target_link_libraries(ObscuranceDemo PRIVATE
 # Without this the OpenGL overrides (vtkGPUVolumeRayCastMapper's included) are not registered.
 vtk_module_autoinit(TARGETS ObscuranceDemo
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+
+# Colour-coded saliency map (vtkImageSaliency, vtkViewpointSaliency), run by the tests at a
+# small size; like every rendering test it needs the display that scripts/test.sh provides.
+if (BUILD_TESTING)
+  set(_saliency_example "${CMAKE_CURRENT_SOURCE_DIR}/Python/saliency_map.py")
+  set(_saliency_pythonpath "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
+  add_test(NAME "example: saliency_map.py --help"
+    COMMAND "${Python3_EXECUTABLE}" "${_saliency_example}" --help)
+  add_test(NAME "example: saliency_map.py"
+    COMMAND "${Python3_EXECUTABLE}" "${_saliency_example}" --size 48 --directions 12
+      --viewpoints 12 --width 256 -o "${CMAKE_CURRENT_BINARY_DIR}/saliency_map.png")
+  set_tests_properties("example: saliency_map.py --help" "example: saliency_map.py" PROPERTIES
+    ENVIRONMENT "${_saliency_pythonpath}" TIMEOUT 120)
+endif ()

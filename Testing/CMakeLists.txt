@@ -6,20 +6,22 @@ endif ()
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-# Real volumes make some tests meaningful; those tests skip with a message without them.
-set(OBSCURANCE_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data"
-  CACHE PATH "Folder with the real test volumes (optional)")
 
 add_library(ObscuranceReference STATIC Reference/ObscuranceReference.cxx)
 target_include_directories(ObscuranceReference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Reference")
 target_link_libraries(ObscuranceReference PUBLIC
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore)
 set_target_properties(ObscuranceReference PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
+# Brute-force saliency and viewpoint saliency (vtkImageSaliency, vtkViewpointSaliency).
+target_sources(ObscuranceReference PRIVATE Reference/SaliencyReference.cxx)
 
 set(unit_tests
   Cxx/TestObscuranceDirections.cxx
   Cxx/TestImageObscurance.cxx
-  Cxx/TestPhantomSources.cxx)
+  Cxx/TestPhantomSources.cxx
+  Cxx/TestImageSaliency.cxx
+  Cxx/TestViewpointSaliency.cxx
+  Cxx/TestImageSaliencyOpacity.cxx)
 add_executable(ObscuranceUnitTests Cxx/UnitTestMain.cxx ${unit_tests})
 target_link_libraries(ObscuranceUnitTests PRIVATE
   Obscurance::Filters ObscuranceReference Catch2::Catch2
