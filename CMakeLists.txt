@@ -6,6 +6,9 @@
 #  * dropped into VTK's Remote/ tree: VTK's module scan finds the top-level vtk.module
 #    (the Filters module) and Rendering/vtk.module, and adds this directory for the former.
 cmake_minimum_required(VERSION 3.16)
+if (POLICY CMP0110)
+  cmake_policy(SET CMP0110 NEW) # test names such as "render: TestX"
+endif ()
 
 if (DEFINED _vtk_build_module AND _vtk_build_module STREQUAL "Obscurance::Filters")
   # Inside VTK's own module build: this directory stands for the Filters module.

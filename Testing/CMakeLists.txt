@@ -1,8 +1,5 @@
 # Tests: Catch2 unit tests (numerics against brute-force references), VTK regression-image
 # tests (rendered under Xvfb), Python tests, and an install/consumer test.
-if (POLICY CMP0110)
-  cmake_policy(SET CMP0110 NEW) # test names like "render: TestX"
-endif ()
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 

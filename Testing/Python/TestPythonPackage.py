@@ -28,7 +28,9 @@ from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkImageAlgorithm
 import vtkobscurance
 
 # Classes that cannot run with their default parameters: name -> reason.
-NEEDS_SETUP = {}
+NEEDS_SETUP = {
+    "vtkImageSaliencyOpacity": "needs an OpacityTransferFunction (tested in C++)",
+}
 
 ARGS = None  # command line (--version, --readme), set in main
 
@@ -194,6 +196,11 @@ class TestPackage(unittest.TestCase):
     def test_image_filters_run_on_a_small_image(self):
         rng = np.random.default_rng(1)
         image = make_image(rng.integers(0, 8, size=(10, 11, 12)).astype(np.uint8))
+        # Filters downstream of vtkImageObscurance (vtkImageSaliency) read its array.
+        obscurance = numpy_to_vtk(rng.random(image.GetNumberOfPoints()).astype(np.float32),
+                                  deep=True)
+        obscurance.SetName("Obscurance")
+        image.GetPointData().AddArray(obscurance)
         ran = []
         for name, cls in our_classes().items():
             if not issubclass(cls, vtkImageAlgorithm) or name in NEEDS_SETUP:
@@ -210,6 +217,44 @@ class TestPackage(unittest.TestCase):
                                  image.GetNumberOfPoints())
                 ran.append(name)
         print("filters run:", ", ".join(ran) or "none")
+
+
+class TestSaliency(unittest.TestCase):
+    def test_obscurance_saliency_and_views(self):
+        # The paper's chain: obscurance -> saliency (scaled to [0, 1]) -> salient views.
+        from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+        cube = vtkobscurance.vtkImageCubePhantomSource()
+        cube.SetSize(24)
+        obscurance = vtkobscurance.vtkImageObscurance()
+        obscurance.SetInputConnection(cube.GetOutputPort())
+        obscurance.SetNumberOfDirections(12)
+        obscurance.SetMaxDistance(8.0)
+        saliency = vtkobscurance.vtkImageSaliency()
+        saliency.SetInputConnection(obscurance.GetOutputPort())
+        errors = ErrorCatcher(saliency)
+        saliency.Update()
+        self.assertEqual(errors.messages, [])
+        values = vtk_to_numpy(saliency.GetOutput().GetPointData().GetArray("Saliency"))
+        self.assertTrue(np.all(np.isfinite(values)))
+        self.assertAlmostEqual(float(values.max()), 1.0, places=6)
+        self.assertGreaterEqual(float(values.min()), 0.0)
+
+        opacity = vtkPiecewiseFunction()
+        opacity.AddPoint(0, 0.0)
+        opacity.AddPoint(1, 1.0)
+        views = vtkobscurance.vtkViewpointSaliency()
+        views.SetInputConnection(cube.GetOutputPort())
+        views.SetSaliencyInputConnection(saliency.GetOutputPort())
+        views.SetOpacityTransferFunction(opacity)
+        views.SetNumberOfViewpoints(12)
+        views.Update()
+        table = views.GetOutput()
+        self.assertEqual(table.GetNumberOfRows(), 12)
+        best = views.GetMostSalientView()
+        worst = views.GetLeastSalientView()
+        self.assertNotEqual(best, worst)
+        column = table.GetColumnByName("Saliency")
+        self.assertGreaterEqual(column.GetValue(best), column.GetValue(worst))
 
 
 class TestImageObscurance(unittest.TestCase):
