@@ -1,0 +1,574 @@
+// Helpers shared by the benchmark programs: volumes (real files or synthetic stand-ins),
+// timing, statistics, process memory and a small JSON writer.  Header-only on purpose: the
+// programs are standalone tools, not a library.
+#ifndef BenchmarkCommon_h
+#define BenchmarkCommon_h
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVersion.h"
+#include "vtkXMLImageDataReader.h"
+
+#include <vtksys/SystemInformation.hxx>
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <sys/resource.h> // getrusage
+#include <unistd.h>       // readlink
+
+// The phantom sources are written on another branch; use them when they are in the module.
+#if __has_include("vtkImageVesselTreeSource.h")
+#include "vtkImageVesselTreeSource.h"
+#define OBSCURANCE_BENCH_HAVE_VESSEL_TREE 1
+#endif
+#if __has_include("vtkImageCubePhantomSource.h")
+#include "vtkImageCubePhantomSource.h"
+#define OBSCURANCE_BENCH_HAVE_CUBE_PHANTOM 1
+#endif
+
+namespace Bench
+{
+//------------------------------------------------------------------------------
+// Volumes
+
+/// A loaded or generated volume and where it came from.
+struct Volume
+{
+  std::string Name;   // short name: "aneurism", "stanford_cthead", "cube128", ...
+  std::string Source; // file path, or a description of the generator
+  bool Synthetic = false;
+  vtkSmartPointer<vtkImageData> Image;
+
+  vtkIdType Voxels() const { return this->Image ? this->Image->GetNumberOfPoints() : 0; }
+  vtkDataArray* Scalars() const { return this->Image->GetPointData()->GetScalars(); }
+  double Bytes() const
+  {
+    vtkDataArray* s = this->Scalars();
+    return static_cast<double>(s->GetNumberOfTuples()) * s->GetNumberOfComponents() *
+      s->GetDataTypeSize();
+  }
+  std::string Describe() const
+  {
+    const int* e = this->Image->GetExtent();
+    const double* sp = this->Image->GetSpacing();
+    std::ostringstream os;
+    os << (e[1] - e[0] + 1) << "x" << (e[3] - e[2] + 1) << "x" << (e[5] - e[4] + 1) << " "
+       << this->Scalars()->GetDataTypeAsString() << ", spacing " << sp[0] << "," << sp[1] << ","
+       << sp[2];
+    return os.str();
+  }
+};
+
+/// Reads a .vti file; on failure returns an empty volume and says why in `error`.
+inline Volume ReadVolume(const std::string& path, const std::string& name, std::string& error)
+{
+  Volume volume;
+  volume.Name = name;
+  volume.Source = path;
+  if (!vtksys::SystemTools::FileExists(path, true))
+  {
+    error = "file not found: " + path;
+    return volume;
+  }
+  vtkNew<vtkXMLImageDataReader> reader;
+  if (!reader->CanReadFile(path.c_str()))
+  {
+    error = "not a VTK XML image file: " + path;
+    return volume;
+  }
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  vtkPointData* pd = image ? image->GetPointData() : nullptr;
+  if (!pd || (!pd->GetArray("scalars") && !pd->GetScalars()))
+  {
+    error = "no point scalars in " + path;
+    return volume;
+  }
+  if (pd->GetArray("scalars"))
+  {
+    pd->SetActiveScalars("scalars");
+  }
+  volume.Image = vtkSmartPointer<vtkImageData>::New();
+  volume.Image->ShallowCopy(image); // the reader (and its buffers) go away with this scope
+  return volume;
+}
+
+/// A simple vessel-like uint8 volume: a random binary tree of tapered tubes and a sphere.
+// TODO: drop this once vtkImageVesselTreeSource (branch helper-phantoms) is merged; it is
+// used only when that class is not part of the module.
+inline vtkSmartPointer<vtkImageData> SimpleVessels(int size, unsigned seed)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(size, size, size);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  image->GetPointData()->GetScalars()->SetName("scalars");
+  auto* v = static_cast<unsigned char*>(image->GetScalarPointer());
+  const vtkIdType n = static_cast<vtkIdType>(size) * size * size;
+  std::fill(v, v + n, static_cast<unsigned char>(0));
+  struct Tube
+  {
+    std::array<double, 3> A, B;
+    double R;
+  };
+  std::vector<Tube> tubes;
+  std::mt19937 engine(seed);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::function<void(std::array<double, 3>, std::array<double, 3>, double, double, int)> grow =
+    [&](std::array<double, 3> start, std::array<double, 3> dir, double length, double radius,
+      int level) {
+      std::array<double, 3> end;
+      for (int j = 0; j < 3; ++j)
+      {
+        end[j] = std::min(size - 1.0, std::max(0.0, start[j] + length * dir[j]));
+      }
+      tubes.push_back({ start, end, radius });
+      if (level == 0)
+      {
+        return;
+      }
+      for (int child = 0; child < 2; ++child)
+      {
+        std::array<double, 3> d;
+        double norm = 0;
+        for (int j = 0; j < 3; ++j)
+        {
+          d[j] = dir[j] + 0.7 * uniform(engine);
+          norm += d[j] * d[j];
+        }
+        for (int j = 0; j < 3; ++j)
+        {
+          d[j] /= std::sqrt(norm);
+        }
+        grow(end, d, 0.75 * length, radius * 0.79, level - 1);
+      }
+    };
+  grow({ { 0.5 * size, 0.5 * size, 0.0 } }, { { 0.0, 0.0, 1.0 } }, 0.3 * size, 0.03 * size, 5);
+  // Voxels take the brightest tube, with a 1.5-voxel smooth wall.
+  auto paint = [&](const Tube& t, bool sphere) {
+    int lo[3], hi[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      lo[j] = std::max(0, static_cast<int>(std::min(t.A[j], t.B[j]) - t.R - 2));
+      hi[j] = std::min(size - 1, static_cast<int>(std::max(t.A[j], t.B[j]) + t.R + 2));
+    }
+    double ab[3], len2 = 0;
+    for (int j = 0; j < 3; ++j)
+    {
+      ab[j] = t.B[j] - t.A[j];
+      len2 += ab[j] * ab[j];
+    }
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int x = lo[0]; x <= hi[0]; ++x)
+        {
+          const double p[3] = { x - t.A[0], y - t.A[1], z - t.A[2] };
+          double s = 0;
+          if (!sphere && len2 > 0)
+          {
+            s = std::min(1.0, std::max(0.0, (p[0] * ab[0] + p[1] * ab[1] + p[2] * ab[2]) / len2));
+          }
+          double d2 = 0;
+          for (int j = 0; j < 3; ++j)
+          {
+            const double dj = p[j] - s * ab[j];
+            d2 += dj * dj;
+          }
+          const double w = std::min(1.0, std::max(0.0, (t.R + 0.75 - std::sqrt(d2)) / 1.5));
+          const auto value = static_cast<unsigned char>(220.0 * w * w * (3 - 2 * w) + 0.5);
+          unsigned char& voxel = v[x + static_cast<vtkIdType>(size) * (y + size * z)];
+          voxel = std::max(voxel, value);
+        }
+  };
+  for (const Tube& t : tubes)
+  {
+    paint(t, false);
+  }
+  const Tube& host = tubes[tubes.size() / 4];
+  paint({ { 0.5 * (host.A[0] + host.B[0]) + host.R, 0.5 * (host.A[1] + host.B[1]),
+            0.5 * (host.A[2] + host.B[2]) },
+          host.A, 2.5 * host.R },
+    true);
+  return image;
+}
+
+/// The paper's cube phantom stand-in: three walls (labels 1, 2, 3) meeting at the origin.
+// TODO: drop this once vtkImageCubePhantomSource (branch helper-phantoms) is merged.
+inline vtkSmartPointer<vtkImageData> SimpleCube(int size)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(size, size, size);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  image->GetPointData()->GetScalars()->SetName("scalars");
+  auto* v = static_cast<unsigned char*>(image->GetScalarPointer());
+  const int t = std::max(1, size / 16);
+  for (int z = 0; z < size; ++z)
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x)
+      {
+        unsigned char label = 0;
+        if (z < t)
+          label = 3;
+        else if (x < t)
+          label = 1;
+        else if (y < t)
+          label = 2;
+        *v++ = label;
+      }
+  return image;
+}
+
+/// A synthetic vessel volume of `size`^3 voxels (the aneurism's stand-in).
+inline Volume VesselPhantom(int size, int seed)
+{
+  Volume volume;
+  volume.Synthetic = true;
+  std::ostringstream name;
+  name << "vessels" << size;
+  volume.Name = name.str();
+#ifdef OBSCURANCE_BENCH_HAVE_VESSEL_TREE
+  vtkNew<vtkImageVesselTreeSource> source;
+  source->SetSize(size);
+  source->SetSeed(seed);
+  source->Update();
+  volume.Image = vtkSmartPointer<vtkImageData>::New();
+  volume.Image->ShallowCopy(source->GetOutput());
+  volume.Source = "vtkImageVesselTreeSource Size " + std::to_string(size) + " Seed " +
+    std::to_string(seed);
+#else
+  volume.Image = SimpleVessels(size, static_cast<unsigned>(seed));
+  volume.Source = "simple synthetic vessel tree (vtkImageVesselTreeSource not available), size " +
+    std::to_string(size);
+#endif
+  return volume;
+}
+
+/// The cube phantom of the paper's Fig. 4.
+inline Volume CubePhantom(int size)
+{
+  Volume volume;
+  volume.Synthetic = true;
+  volume.Name = "cube" + std::to_string(size);
+#ifdef OBSCURANCE_BENCH_HAVE_CUBE_PHANTOM
+  vtkNew<vtkImageCubePhantomSource> source;
+  source->SetSize(size);
+  source->Update();
+  volume.Image = vtkSmartPointer<vtkImageData>::New();
+  volume.Image->ShallowCopy(source->GetOutput());
+  volume.Source = "vtkImageCubePhantomSource Size " + std::to_string(size);
+#else
+  volume.Image = SimpleCube(size);
+  volume.Source = "simple three-wall cube (vtkImageCubePhantomSource not available), size " +
+    std::to_string(size);
+#endif
+  return volume;
+}
+
+//------------------------------------------------------------------------------
+// Timing and statistics
+
+inline double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+}
+
+/// CPU seconds (user + system, all threads) used by this process so far.
+inline double CpuSeconds()
+{
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+    1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+/// Seconds taken by `work`.
+template <typename F>
+double Time(F&& work)
+{
+  const double start = Now();
+  work();
+  return Now() - start;
+}
+
+inline double Median(std::vector<double> values)
+{
+  if (values.empty())
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+/// Linear-interpolated quantile (q in [0, 1]) of values (sorted in place).
+inline double Quantile(std::vector<double>& values, double q)
+{
+  if (values.empty())
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  std::sort(values.begin(), values.end());
+  const double position = q * (values.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(values.size() - 1, below + 1);
+  const double f = position - below;
+  return values[below] * (1 - f) + values[above] * f;
+}
+
+//------------------------------------------------------------------------------
+// Process memory
+
+/// A "VmXXX:" value of /proc/self/status in KiB, or -1 when it cannot be read.
+inline long ProcStatusKiB(const char* key)
+{
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  const std::string prefix = std::string(key) + ":";
+  while (std::getline(status, line))
+  {
+    if (line.compare(0, prefix.size(), prefix) == 0)
+    {
+      return std::stol(line.substr(prefix.size()));
+    }
+  }
+  return -1;
+}
+
+/// Resets VmHWM to the current RSS (Linux >= 4.0); false when the kernel refuses.
+inline bool ResetPeakMemory()
+{
+  std::ofstream clear("/proc/self/clear_refs");
+  clear << "5";
+  clear.close();
+  return static_cast<bool>(clear);
+}
+
+/// The absolute path of the running program (for re-executing it).
+inline std::string SelfPath(const char* argv0)
+{
+  std::vector<char> buffer(4096, '\0');
+  const auto length = readlink("/proc/self/exe", buffer.data(), buffer.size() - 1);
+  return length > 0 ? std::string(buffer.data(), length) : std::string(argv0);
+}
+
+inline std::string ShellQuote(const std::string& text)
+{
+  std::string quoted = "'";
+  for (char c : text)
+  {
+    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  }
+  return quoted + "'";
+}
+
+/// Runs a shell command and returns its standard output; `status` gets its exit status.
+inline std::string Capture(const std::string& command, int& status)
+{
+  std::string output;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe)
+  {
+    status = -1;
+    return output;
+  }
+  char buffer[4096];
+  std::size_t n;
+  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0)
+  {
+    output.append(buffer, n);
+  }
+  status = pclose(pipe);
+  return output;
+}
+
+//------------------------------------------------------------------------------
+// Machine description
+
+inline std::string Today()
+{
+  const std::time_t t = std::time(nullptr);
+  char text[64];
+  std::strftime(text, sizeof(text), "%Y-%m-%d %H:%M %Z", std::localtime(&t));
+  return text;
+}
+
+inline std::string CpuModel()
+{
+  std::ifstream info("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(info, line))
+  {
+    if (line.compare(0, 10, "model name") == 0)
+    {
+      const auto colon = line.find(':');
+      return colon == std::string::npos ? line : line.substr(colon + 2);
+    }
+  }
+  return "unknown";
+}
+
+inline std::string OsName()
+{
+  std::ifstream release("/etc/os-release");
+  std::string line;
+  while (std::getline(release, line))
+  {
+    if (line.compare(0, 12, "PRETTY_NAME=") == 0)
+    {
+      std::string value = line.substr(12);
+      value.erase(std::remove(value.begin(), value.end(), '"'), value.end());
+      return value;
+    }
+  }
+  return "unknown";
+}
+
+inline double TotalMemoryGiB()
+{
+  vtksys::SystemInformation info;
+  info.RunMemoryCheck();
+  return info.GetTotalPhysicalMemory() / 1024.0;
+}
+
+inline double LoadAverage()
+{
+  std::ifstream load("/proc/loadavg");
+  double value = -1;
+  load >> value;
+  return value;
+}
+
+//------------------------------------------------------------------------------
+// JSON
+
+inline std::string JsonString(const std::string& text)
+{
+  std::ostringstream os;
+  os << '"';
+  for (char c : text)
+  {
+    switch (c)
+    {
+      case '"':
+        os << "\\\"";
+        break;
+      case '\\':
+        os << "\\\\";
+        break;
+      case '\n':
+        os << "\\n";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20)
+        {
+          os << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c)
+             << std::dec;
+        }
+        else
+        {
+          os << c;
+        }
+    }
+  }
+  os << '"';
+  return os.str();
+}
+
+inline std::string JsonNumber(double value)
+{
+  if (!std::isfinite(value))
+  {
+    return "null";
+  }
+  std::ostringstream os;
+  os << std::setprecision(9) << value;
+  return os.str();
+}
+
+inline std::string JsonArray(const std::vector<double>& values)
+{
+  std::string text = "[";
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    text += (i ? ", " : "") + JsonNumber(values[i]);
+  }
+  return text + "]";
+}
+
+/// A JSON object built member by member (values are already JSON text).
+class JsonObject
+{
+public:
+  JsonObject& Add(const std::string& key, const std::string& json)
+  {
+    this->Members.emplace_back(key, json);
+    return *this;
+  }
+  JsonObject& Number(const std::string& key, double value)
+  {
+    return this->Add(key, JsonNumber(value));
+  }
+  JsonObject& String(const std::string& key, const std::string& value)
+  {
+    return this->Add(key, JsonString(value));
+  }
+  JsonObject& Bool(const std::string& key, bool value)
+  {
+    return this->Add(key, value ? "true" : "false");
+  }
+  std::string Text(int indent = 0) const
+  {
+    const std::string pad(indent + 2, ' ');
+    std::string text = "{\n";
+    for (std::size_t i = 0; i < this->Members.size(); ++i)
+    {
+      text += pad + JsonString(this->Members[i].first) + ": " + this->Members[i].second +
+        (i + 1 < this->Members.size() ? ",\n" : "\n");
+    }
+    return text + std::string(indent, ' ') + "}";
+  }
+
+private:
+  std::vector<std::pair<std::string, std::string>> Members;
+};
+
+/// The machine and build, for the record.
+inline JsonObject MachineJson()
+{
+  JsonObject machine;
+  machine.String("date", Today())
+    .String("cpu", CpuModel())
+    .Number("logical_cores", static_cast<double>(std::thread::hardware_concurrency()))
+    .Number("memory_gib", TotalMemoryGiB())
+    .String("os", OsName())
+    .String("vtk", vtkVersion::GetVTKVersion())
+    .String("smp_backend", vtkSMPTools::GetBackend())
+    .Number("smp_threads", vtkSMPTools::GetEstimatedNumberOfThreads())
+    .Number("load_average_at_start", LoadAverage());
+  return machine;
+}
+}
+
+#endif
