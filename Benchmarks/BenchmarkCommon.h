@@ -5,7 +5,9 @@
 #define BenchmarkCommon_h
 
 #include "vtkDataArray.h"
+#include "vtkImageCubePhantomSource.h"
 #include "vtkImageData.h"
+#include "vtkImageVesselTreeSource.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
@@ -24,10 +26,8 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
-#include <functional>
 #include <iomanip>
 #include <limits>
-#include <random>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -36,15 +36,6 @@
 #include <sys/resource.h> // getrusage
 #include <unistd.h>       // readlink
 
-// The phantom sources are written on another branch; use them when they are in the module.
-#if __has_include("vtkImageVesselTreeSource.h")
-#include "vtkImageVesselTreeSource.h"
-#define OBSCURANCE_BENCH_HAVE_VESSEL_TREE 1
-#endif
-#if __has_include("vtkImageCubePhantomSource.h")
-#include "vtkImageCubePhantomSource.h"
-#define OBSCURANCE_BENCH_HAVE_CUBE_PHANTOM 1
-#endif
 
 namespace Bench
 {
@@ -114,130 +105,6 @@ inline Volume ReadVolume(const std::string& path, const std::string& name, std::
   return volume;
 }
 
-/// A simple vessel-like uint8 volume: a random binary tree of tapered tubes and a sphere.
-// TODO: drop this once vtkImageVesselTreeSource (branch helper-phantoms) is merged; it is
-// used only when that class is not part of the module.
-inline vtkSmartPointer<vtkImageData> SimpleVessels(int size, unsigned seed)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(size, size, size);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-  image->GetPointData()->GetScalars()->SetName("scalars");
-  auto* v = static_cast<unsigned char*>(image->GetScalarPointer());
-  const vtkIdType n = static_cast<vtkIdType>(size) * size * size;
-  std::fill(v, v + n, static_cast<unsigned char>(0));
-  struct Tube
-  {
-    std::array<double, 3> A, B;
-    double R;
-  };
-  std::vector<Tube> tubes;
-  std::mt19937 engine(seed);
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  std::function<void(std::array<double, 3>, std::array<double, 3>, double, double, int)> grow =
-    [&](std::array<double, 3> start, std::array<double, 3> dir, double length, double radius,
-      int level) {
-      std::array<double, 3> end;
-      for (int j = 0; j < 3; ++j)
-      {
-        end[j] = std::min(size - 1.0, std::max(0.0, start[j] + length * dir[j]));
-      }
-      tubes.push_back({ start, end, radius });
-      if (level == 0)
-      {
-        return;
-      }
-      for (int child = 0; child < 2; ++child)
-      {
-        std::array<double, 3> d;
-        double norm = 0;
-        for (int j = 0; j < 3; ++j)
-        {
-          d[j] = dir[j] + 0.7 * uniform(engine);
-          norm += d[j] * d[j];
-        }
-        for (int j = 0; j < 3; ++j)
-        {
-          d[j] /= std::sqrt(norm);
-        }
-        grow(end, d, 0.75 * length, radius * 0.79, level - 1);
-      }
-    };
-  grow({ { 0.5 * size, 0.5 * size, 0.0 } }, { { 0.0, 0.0, 1.0 } }, 0.3 * size, 0.03 * size, 5);
-  // Voxels take the brightest tube, with a 1.5-voxel smooth wall.
-  auto paint = [&](const Tube& t, bool sphere) {
-    int lo[3], hi[3];
-    for (int j = 0; j < 3; ++j)
-    {
-      lo[j] = std::max(0, static_cast<int>(std::min(t.A[j], t.B[j]) - t.R - 2));
-      hi[j] = std::min(size - 1, static_cast<int>(std::max(t.A[j], t.B[j]) + t.R + 2));
-    }
-    double ab[3], len2 = 0;
-    for (int j = 0; j < 3; ++j)
-    {
-      ab[j] = t.B[j] - t.A[j];
-      len2 += ab[j] * ab[j];
-    }
-    for (int z = lo[2]; z <= hi[2]; ++z)
-      for (int y = lo[1]; y <= hi[1]; ++y)
-        for (int x = lo[0]; x <= hi[0]; ++x)
-        {
-          const double p[3] = { x - t.A[0], y - t.A[1], z - t.A[2] };
-          double s = 0;
-          if (!sphere && len2 > 0)
-          {
-            s = std::min(1.0, std::max(0.0, (p[0] * ab[0] + p[1] * ab[1] + p[2] * ab[2]) / len2));
-          }
-          double d2 = 0;
-          for (int j = 0; j < 3; ++j)
-          {
-            const double dj = p[j] - s * ab[j];
-            d2 += dj * dj;
-          }
-          const double w = std::min(1.0, std::max(0.0, (t.R + 0.75 - std::sqrt(d2)) / 1.5));
-          const auto value = static_cast<unsigned char>(220.0 * w * w * (3 - 2 * w) + 0.5);
-          unsigned char& voxel = v[x + static_cast<vtkIdType>(size) * (y + size * z)];
-          voxel = std::max(voxel, value);
-        }
-  };
-  for (const Tube& t : tubes)
-  {
-    paint(t, false);
-  }
-  const Tube& host = tubes[tubes.size() / 4];
-  paint({ { 0.5 * (host.A[0] + host.B[0]) + host.R, 0.5 * (host.A[1] + host.B[1]),
-            0.5 * (host.A[2] + host.B[2]) },
-          host.A, 2.5 * host.R },
-    true);
-  return image;
-}
-
-/// The paper's cube phantom stand-in: three walls (labels 1, 2, 3) meeting at the origin.
-// TODO: drop this once vtkImageCubePhantomSource (branch helper-phantoms) is merged.
-inline vtkSmartPointer<vtkImageData> SimpleCube(int size)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(size, size, size);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-  image->GetPointData()->GetScalars()->SetName("scalars");
-  auto* v = static_cast<unsigned char*>(image->GetScalarPointer());
-  const int t = std::max(1, size / 16);
-  for (int z = 0; z < size; ++z)
-    for (int y = 0; y < size; ++y)
-      for (int x = 0; x < size; ++x)
-      {
-        unsigned char label = 0;
-        if (z < t)
-          label = 3;
-        else if (x < t)
-          label = 1;
-        else if (y < t)
-          label = 2;
-        *v++ = label;
-      }
-  return image;
-}
-
 /// A synthetic vessel volume of `size`^3 voxels (the aneurism's stand-in).
 inline Volume VesselPhantom(int size, int seed)
 {
@@ -246,7 +113,6 @@ inline Volume VesselPhantom(int size, int seed)
   std::ostringstream name;
   name << "vessels" << size;
   volume.Name = name.str();
-#ifdef OBSCURANCE_BENCH_HAVE_VESSEL_TREE
   vtkNew<vtkImageVesselTreeSource> source;
   source->SetSize(size);
   source->SetSeed(seed);
@@ -255,11 +121,6 @@ inline Volume VesselPhantom(int size, int seed)
   volume.Image->ShallowCopy(source->GetOutput());
   volume.Source = "vtkImageVesselTreeSource Size " + std::to_string(size) + " Seed " +
     std::to_string(seed);
-#else
-  volume.Image = SimpleVessels(size, static_cast<unsigned>(seed));
-  volume.Source = "simple synthetic vessel tree (vtkImageVesselTreeSource not available), size " +
-    std::to_string(size);
-#endif
   return volume;
 }
 
@@ -269,18 +130,12 @@ inline Volume CubePhantom(int size)
   Volume volume;
   volume.Synthetic = true;
   volume.Name = "cube" + std::to_string(size);
-#ifdef OBSCURANCE_BENCH_HAVE_CUBE_PHANTOM
   vtkNew<vtkImageCubePhantomSource> source;
   source->SetSize(size);
   source->Update();
   volume.Image = vtkSmartPointer<vtkImageData>::New();
   volume.Image->ShallowCopy(source->GetOutput());
   volume.Source = "vtkImageCubePhantomSource Size " + std::to_string(size);
-#else
-  volume.Image = SimpleCube(size);
-  volume.Source = "simple three-wall cube (vtkImageCubePhantomSource not available), size " +
-    std::to_string(size);
-#endif
   return volume;
 }
 

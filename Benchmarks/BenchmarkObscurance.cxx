@@ -22,8 +22,10 @@
 #include "vtkFloatArray.h"
 
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <stdexcept>
 
 #ifndef OBSCURANCE_DATA_DIR
@@ -43,6 +45,8 @@ struct Options
   bool Quick = false;
   int Block = 48;
   std::string Json;
+  std::vector<std::string> Tests = { "directions", "spectral", "dmax", "threads", "memory",
+    "reference" };
   // --single (child) mode
   bool Single = false;
   std::string SingleVolume;
@@ -62,6 +66,8 @@ void Usage(std::ostream& os)
         "  --repeat N       runs per timing, the median is reported (default 5)\n"
         "  --quick          fewer runs, fewer memory probes, a 24^3 reference block\n"
         "  --block N        side of the centred reference block (default 48)\n"
+        "  --tests LIST     which measurements (default all: directions,spectral,dmax,\n"
+        "                   threads,memory,reference)\n"
         "  --json FILE      also write the results as JSON\n"
         "  --help           this text\n\n"
         "Without the data folder the aneurism is replaced by a synthetic 256^3 vessel tree\n"
@@ -112,6 +118,8 @@ bool ParseOptions(int argc, char* argv[], Options& o)
       o.Block = std::max(2, std::stoi(value()));
     else if (a == "--json")
       o.Json = value();
+    else if (a == "--tests")
+      o.Tests = Split(value());
     else if (a == "--single")
       o.Single = true;
     else if (a == "--volume")
@@ -125,6 +133,14 @@ bool ParseOptions(int argc, char* argv[], Options& o)
     else
     {
       throw std::invalid_argument("unknown option " + a + " (see --help)");
+    }
+  }
+  const std::vector<std::string> known = Options().Tests;
+  for (const std::string& test : o.Tests)
+  {
+    if (std::find(known.begin(), known.end(), test) == known.end())
+    {
+      throw std::invalid_argument("unknown test " + test + " (see --help)");
     }
   }
   if (o.Quick)
@@ -465,7 +481,7 @@ struct VolumeBenchmark
     return r;
   }
 
-  void SpectralAndMaxDistance()
+  void Spectral()
   {
     auto colours = MakeColours(this->Volume.Image);
     Runner scalar(this->Volume.Image, 42, 64.0, nullptr);
@@ -476,7 +492,12 @@ struct VolumeBenchmark
     s.Target = "<= 1.50x";
     s.Pass = s.Value <= 1.5;
     this->Rows.push_back(s);
+  }
 
+  void MaxDistance()
+  {
+    Runner scalar(this->Volume.Image, 42, 64.0, nullptr);
+    scalar.Run();
     for (double dmax : { 8.0, 256.0 })
     {
       Runner other(this->Volume.Image, 42, dmax, nullptr);
@@ -777,11 +798,21 @@ int main(int argc, char* argv[])
     Bench::JsonObject extra;
     try
     {
-      b.Directions();
-      b.SpectralAndMaxDistance();
-      b.Threads();
-      b.Memory();
-      b.Reference(extra);
+      auto wanted = [&](const char* test) {
+        return std::find(o.Tests.begin(), o.Tests.end(), test) != o.Tests.end();
+      };
+      if (wanted("directions"))
+        b.Directions();
+      if (wanted("spectral"))
+        b.Spectral();
+      if (wanted("dmax"))
+        b.MaxDistance();
+      if (wanted("threads"))
+        b.Threads();
+      if (wanted("memory"))
+        b.Memory();
+      if (wanted("reference"))
+        b.Reference(extra);
     }
     catch (const std::exception& e)
     {
