@@ -118,6 +118,7 @@ install(FILES
 set(OBSCURANCE_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data"
   CACHE PATH "Folder with the real test volumes (optional)")
 
+add_subdirectory(Testing/Reference)
 add_subdirectory(Examples)
 add_subdirectory(Benchmarks)
 if (BUILD_TESTING)

@@ -1,3 +1,17 @@
+# Benchmarks: standalone programs, not tests (they take minutes and their numbers depend on
+# the machine).  Run them by hand; see docs/benchmarks/ and docs/error-vs-runtime.md.
+
+foreach (program IN ITEMS BenchmarkObscurance ErrorVsRuntime)
+  add_executable(${program} ${program}.cxx BenchmarkCommon.h)
+  target_link_libraries(${program} PRIVATE
+    Obscurance::Filters ObscuranceReference
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::IOXML VTK::RenderingCore
+    VTK::vtksys)
+  target_compile_definitions(${program} PRIVATE
+    "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
+  set_target_properties(${program} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+endforeach ()
+
 # --- BenchmarkSaliency: vtkImageSaliency and vtkViewpointSaliency against their targets ---
 # A program, not a test: its numbers depend on the machine.  Run it by hand.
 add_executable(BenchmarkSaliency BenchmarkSaliency.cxx)

@@ -3,15 +3,6 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-
-add_library(ObscuranceReference STATIC Reference/ObscuranceReference.cxx)
-target_include_directories(ObscuranceReference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Reference")
-target_link_libraries(ObscuranceReference PUBLIC
-  VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore)
-set_target_properties(ObscuranceReference PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
-# Brute-force saliency and viewpoint saliency (vtkImageSaliency, vtkViewpointSaliency).
-target_sources(ObscuranceReference PRIVATE Reference/SaliencyReference.cxx)
-
 set(unit_tests
   Cxx/TestObscuranceDirections.cxx
   Cxx/TestImageObscurance.cxx
