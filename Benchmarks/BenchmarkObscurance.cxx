@@ -3,7 +3,7 @@
 // brute-force reference (speed and agreement).
 //
 //   BenchmarkObscurance [--data DIR] [--volumes a,b,c] [--repeat N] [--quick]
-//                       [--block N] [--json FILE]
+//                       [--block N] [--tests LIST] [--json FILE]
 //
 // Every configuration uses Intensity density, SquareRoot rho and dmax 64 unless said
 // otherwise.  Timings are medians of --repeat runs; ratios are medians of per-round ratios of

@@ -118,7 +118,7 @@ def plot(results, path):
     axes.set_title(f"Obscurance error against {reference} directions vs run time\n"
                    "(labels: number of directions; Intensity, SquareRoot, dmax 64)")
     axes.grid(True, which="both", linewidth=0.3)
-    axes.legend(fontsize=7, ncol=1, loc="upper right")
+    axes.legend(fontsize=7, ncol=1, loc="lower left")
     figure.tight_layout()
     figure.savefig(path)
     plt.close(figure)
@@ -163,6 +163,8 @@ def interpretation(results):
         for a, b in zip(rows, rows[1:]):
             if a["rmse"] > 0 and b["rmse"] > 0 and b["directions"] < reference:
                 rates.append(a["rmse"] / b["rmse"])
+    largest = max((r["directions"] for v in results["volumes"] for r in v["results"]),
+                  default=0)
     if rates:
         rates.sort()
         median = rates[len(rates) // 2]
@@ -170,7 +172,26 @@ def interpretation(results):
                      f"the RMSE by {min(rates):.1f} to {max(rates):.1f} (median {median:.1f}), "
                      f"so the error falls roughly like time^-{math.log(median, 4):.2f}.  The "
                      f"direction set is fixed, so the error of a count is a deterministic "
-                     f"bias, the same on every run, not noise that averages out.")
+                     f"bias, the same on every run, not noise that averages out.  The "
+                     f"{reference}-direction result has an error of its own, by the same trend "
+                     f"about 1/{median:.1f} of the {largest}-direction error: the figures for "
+                     f"{largest} directions may understate the true error by up to that "
+                     f"fraction.")
+    # The filter's documentation: 12 while editing, 42 for a final image, 162 high quality.
+    for count, use in ((12, "while editing"), (42, "for a final image")):
+        p99 = [r["p99_abs"] for v in results["volumes"] for r in v["results"]
+               if r["directions"] == count]
+        if p99:
+            lines.append(f"- vtkImageObscurance's documentation suggests {count} directions "
+                         f"{use}; here their 99th percentile is {min(p99):.3f} to "
+                         f"{max(p99):.3f}, "
+                         + ("within" if max(p99) <= (EDIT_LEVEL if count == 12 else FINAL_LEVEL)
+                            else "above")
+                         + f" the {EDIT_LEVEL if count == 12 else FINAL_LEVEL} level used "
+                         "here for that purpose.")
+    lines.append("- The errors are over all voxels, empty background included; a rendering "
+                 "shows only the voxels that the transfer function makes visible, whose error "
+                 "can be larger or smaller than these figures.")
     return lines
 
 
