@@ -59,7 +59,8 @@ endif ()
 vtk_module_scan(
   MODULE_FILES
     "${CMAKE_CURRENT_SOURCE_DIR}/Filters/obscurance-filters.module"
-  REQUEST_MODULES Obscurance::Filters
+    "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
+  REQUEST_MODULES Obscurance::Filters Obscurance::Rendering
   PROVIDES_MODULES obscurance_modules
   ENABLE_TESTS OFF)
 

@@ -25,3 +25,6 @@ target_compile_definitions(ObscuranceUnitTests PRIVATE
   "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
 set_target_properties(ObscuranceUnitTests PROPERTIES CXX_STANDARD 17)
 catch_discover_tests(ObscuranceUnitTests TEST_PREFIX "unit: ")
+
+# --- Obscurance shading (Rendering/) ---------------------------------------------------------
+add_subdirectory(Cxx/RenderingTests)

@@ -1,0 +1,306 @@
+/**
+ * @class   vtkObscuranceVolumeShading
+ * @brief   Obscurance shading for a vtkVolume drawn by vtkGPUVolumeRayCastMapper.
+ *
+ * Applies the obscurance-based illumination of Ruiz et al., "Obscurance-based Volume
+ * Rendering Framework" (2008), section 5.1, to an existing VTK volume rendering, without a
+ * forked mapper: the object uploads the obscurance (and, when present, the spectral
+ * obscurance and the saliency) as 3D textures and installs vtkShaderProperty replacements
+ * on the volume.  Attach it to a vtkVolume whose mapper is a vtkGPUVolumeRayCastMapper, or
+ * a vtkSmartVolumeMapper that renders in GPU mode:
+ *
+ * @code
+ * vtkNew<vtkImageObscurance> obscurance;      // from Obscurance::Filters
+ * obscurance->SetInputConnection(reader->GetOutputPort());
+ * obscurance->Update();
+ * vtkNew<vtkObscuranceVolumeShading> shading;
+ * shading->SetVolume(volume);                  // mapper: vtkGPUVolumeRayCastMapper
+ * shading->SetObscuranceImage(obscurance->GetOutput());
+ * renderWindow->Render();                      // installs itself on the first frame
+ * shading->SetLowHigh(0.4, 0.6);               // next frame, no shader rebuild
+ * renderWindow->Render();
+ * @endcode
+ *
+ * Installation is automatic: once Volume and ObscuranceImage are set (and Enabled is on),
+ * the object observes the GPU mapper and, at the start of each of its renders, checks the
+ * set-up, uploads what changed, installs or updates the shader replacements and binds its
+ * textures.  Turning Enabled off, or clearing Volume or ObscuranceImage, removes every
+ * replacement and uniform it added: the volume renders exactly as before.
+ *
+ * Shading, for a sample x with VTK's Blinn-Phong colour C(x) (ambient + kd N.L +
+ * ks (N.H)^n, or the unlit colour when the volume property's Shade is off) and the
+ * obscurance O'(x) after the Low/High mapping:
+ * - Modulate (eq. 5): C(x) O'(x).  With AmbientOnly, only VTK's ambient term is multiplied
+ *   by O'(x) (the whole colour when Shade is off, since it has no other term).  The default
+ *   is the paper's equation (AmbientOnly off): obscurance stands in for the ambient light,
+ *   but the paper multiplies the whole local lighting by it, which also darkens highlights
+ *   in occluded creases; AmbientOnly is the classic ambient-occlusion variant, lighter and
+ *   with unchanged highlights.
+ * - Spectral: colour bleeding, C(x) times the RGB spectral obscurance (each channel through
+ *   the Low/High mapping); AmbientOnly applies as for Modulate.  Needs the
+ *   SpectralObscurance array; without it Spectral renders as Modulate (with a warning).
+ * - ObscuranceOnly (Fig. 5): the grey obscurance O'(x), unlit, with the volume's opacity.
+ *
+ * Low/High (section 5.1): O < Low becomes 0, O > High becomes 1, values in between keep
+ * their value; Low == High gives a hard split.
+ *
+ * Saliency-driven opacity (section 5.2, Fig. 7), with a saliency S in [0, 1]: Multiply gives
+ * opacity x S; ThresholdGain makes samples with S < SaliencyThreshold transparent and
+ * multiplies the opacity of the others by SaliencyGain (clamped to 1).  The opacity is the
+ * sample's opacity after VTK's transfer functions (and gradient opacity).
+ *
+ * What needs a shader rebuild and what does not:
+ * - Mode, Low, High, SaliencyThreshold, SaliencyGain, and switching between Multiply and
+ *   ThresholdGain are uniforms: they show on the next frame without a rebuild.
+ * - Features enter the shader only while enabled, so toggling them rebuilds it once: the
+ *   spectral texture (only when the SpectralObscurance array is present), saliency (only
+ *   with a saliency array and a SaliencyOpacityMode other than NoSaliency), AmbientOnly.
+ *
+ * Textures are bound on every frame, the first one and those after a rebuild included: the
+ * object activates them on the mapper's VolumeMapperRenderStartEvent and passes their texture
+ * units as custom uniforms, which the mapper uploads on every draw (it does not raise
+ * UpdateShaderEvent on frames where it rebuilds the shader).
+ *
+ * Requirements, checked before each frame (a failed check is reported with vtkErrorMacro
+ * once, and the volume then renders without obscurance until the set-up is fixed):
+ * - the mapper is a vtkOpenGLGPUVolumeRayCastMapper (directly, or the GPU mapper of a
+ *   vtkSmartVolumeMapper), with a single vtkImageData input of point scalars;
+ * - ObscuranceImage has a one-component point array ObscuranceArrayName with the
+ *   dimensions of the mapper's input (optional arrays likewise);
+ * - the mapper does not split the volume into blocks (SetPartitions): the obscurance is
+ *   sampled at the volume's texture coordinate, which is relative to one block.
+ *
+ * Values are read as given: obscurance, spectral obscurance and saliency are expected in
+ * [0, 1] and are clamped to it; they are stored as 8-bit normalised textures (the output
+ * is an 8-bit image; 1 stays exactly 1, so O = 1 reproduces the plain rendering).
+ *
+ * @warning With a vtkSmartVolumeMapper, both its GPU mappers are observed; when it falls back
+ * to its low-resolution GPU mapper (input larger than its GPU memory budget) the resampled
+ * volume no longer has the obscurance's dimensions and the shading is refused for those
+ * frames; its CPU mode ignores shader properties altogether.  A mapper shared by several
+ * volumes is not supported.  One render window at a time: rendering the volume in another
+ * window moves the textures there.  The shader replacements own VTK's
+ * //VTK::ComputeLighting::Dec tag (pre-replacement) and the computeLighting signature
+ * (post-replacement): another replacement of the same text on the same volume is
+ * overwritten.
+ *
+ * @sa vtkImageObscurance vtkGPUVolumeRayCastMapper vtkShaderProperty
+ */
+#ifndef vtkObscuranceVolumeShading_h
+#define vtkObscuranceVolumeShading_h
+
+#include "vtkObject.h"
+#include "vtkObscuranceRenderingModule.h" // for export macro
+#include "vtkSystemIncludes.h"             // for VTK_LINEAR_INTERPOLATION
+
+#include <string> // for std::string members
+
+class vtkImageData;
+class vtkVolume;
+class vtkWindow;
+
+class VTKOBSCURANCERENDERING_EXPORT vtkObscuranceVolumeShading : public vtkObject
+{
+public:
+  static vtkObscuranceVolumeShading* New();
+  vtkTypeMacro(vtkObscuranceVolumeShading, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// How the obscurance changes a sample's colour.
+  enum ShadingModes
+  {
+    Modulate = 0,      ///< shaded colour x O (eq. 5)
+    Spectral = 1,      ///< shaded colour x RGB spectral obscurance (colour bleeding)
+    ObscuranceOnly = 2 ///< the grey obscurance itself, with the volume's opacity (Fig. 5)
+  };
+
+  /**
+   * How the saliency changes a sample's opacity (Multiply and ThresholdGain as in the CPU
+   * saliency filter).  The off state is NoSaliency, not None: X11's headers define a None
+   * macro, and None is a Python keyword.
+   */
+  enum SaliencyOpacityModes
+  {
+    NoSaliency = 0,   ///< saliency not used
+    Multiply = 1,     ///< opacity x S
+    ThresholdGain = 2 ///< 0 where S < threshold, min(1, opacity x gain) elsewhere
+  };
+
+  ///@{
+  /**
+   * The volume to shade.  Its mapper must be a vtkGPUVolumeRayCastMapper or a
+   * vtkSmartVolumeMapper (its GPU mapper is used); a mapper set later is picked up.
+   * Default none.
+   */
+  virtual void SetVolume(vtkVolume* volume);
+  vtkGetObjectMacro(Volume, vtkVolume);
+  ///@}
+
+  ///@{
+  /**
+   * The obscurance image, e.g. vtkImageObscurance's output: a point array
+   * ObscuranceArrayName (one component, in [0, 1]) with the dimensions of the mapper's input,
+   * and optionally SpectralObscuranceArrayName (three components) and SaliencyArrayName.
+   * The image is read when it (or its arrays) changed, at the start of the next frame: update
+   * the filter that produces it first.  Default none.
+   */
+  virtual void SetObscuranceImage(vtkImageData* image);
+  vtkGetObjectMacro(ObscuranceImage, vtkImageData);
+  ///@}
+
+  ///@{
+  /**
+   * An image holding the saliency (point array SaliencyArrayName, one component in [0, 1],
+   * the volume's dimensions), e.g. the saliency filter's output.  When not set, the
+   * SaliencyArrayName array of ObscuranceImage is used if it has one.  Default none.
+   */
+  virtual void SetSaliencyImage(vtkImageData* image);
+  vtkGetObjectMacro(SaliencyImage, vtkImageData);
+  ///@}
+
+  ///@{
+  /// Array names.  Defaults "Obscurance", "SpectralObscurance" and "Saliency".
+  vtkSetStdStringFromCharMacro(ObscuranceArrayName);
+  vtkGetCharFromStdStringMacro(ObscuranceArrayName);
+  vtkSetStdStringFromCharMacro(SpectralObscuranceArrayName);
+  vtkGetCharFromStdStringMacro(SpectralObscuranceArrayName);
+  vtkSetStdStringFromCharMacro(SaliencyArrayName);
+  vtkGetCharFromStdStringMacro(SaliencyArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * How the obscurance textures are sampled: VTK_LINEAR_INTERPOLATION (the default) or
+   * VTK_NEAREST_INTERPOLATION.  Independent of the volume property's interpolation: a label
+   * volume drawn with nearest interpolation still gets a smooth obscurance, and its surface
+   * samples blend the obscurance of the voxels on both sides of the boundary.
+   */
+  vtkSetClampMacro(InterpolationType, int, VTK_NEAREST_INTERPOLATION, VTK_LINEAR_INTERPOLATION);
+  vtkGetMacro(InterpolationType, int);
+  void SetInterpolationTypeToNearest() { this->SetInterpolationType(VTK_NEAREST_INTERPOLATION); }
+  void SetInterpolationTypeToLinear() { this->SetInterpolationType(VTK_LINEAR_INTERPOLATION); }
+  ///@}
+
+  ///@{
+  /**
+   * On (the default): shade the volume with obscurance.  Off: every shader replacement and
+   * uniform this object added is removed and the volume renders as without it.
+   */
+  vtkSetMacro(Enabled, bool);
+  vtkGetMacro(Enabled, bool);
+  vtkBooleanMacro(Enabled, bool);
+  ///@}
+
+  ///@{
+  /// The shading mode.  Default Modulate.  A uniform: switching needs no shader rebuild.
+  vtkSetClampMacro(Mode, int, Modulate, ObscuranceOnly);
+  vtkGetMacro(Mode, int);
+  void SetModeToModulate() { this->SetMode(Modulate); }
+  void SetModeToSpectral() { this->SetMode(Spectral); }
+  void SetModeToObscuranceOnly() { this->SetMode(ObscuranceOnly); }
+  const char* GetModeAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Off (the default): the whole shaded colour is multiplied by the obscurance (eq. 5).
+   * On: only VTK's ambient term is (see the class description).  Changing it rebuilds the
+   * shader once.
+   */
+  vtkSetMacro(AmbientOnly, bool);
+  vtkGetMacro(AmbientOnly, bool);
+  vtkBooleanMacro(AmbientOnly, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Low and High thresholds of section 5.1, in [0, 1] with Low <= High.  Defaults 0 and 1
+   * (obscurance unchanged).  Each setter clamps its value to [0, 1] and to the other
+   * threshold (SetLow never moves High, SetHigh never moves Low); SetLowHigh sets both
+   * (High clamped to [0, 1] first, then Low to [0, High]).  Uniforms: no shader rebuild.
+   */
+  virtual void SetLow(double low);
+  vtkGetMacro(Low, double);
+  virtual void SetHigh(double high);
+  vtkGetMacro(High, double);
+  void SetLowHigh(double low, double high);
+  ///@}
+
+  ///@{
+  /**
+   * How the saliency scales the opacity.  Default NoSaliency.  Multiply and ThresholdGain need a
+   * saliency array (SaliencyImage, or ObscuranceImage's SaliencyArrayName array); without
+   * one they have no effect (with a warning).  Leaving or entering NoSaliency rebuilds the
+   * shader; Multiply <-> ThresholdGain does not.
+   */
+  vtkSetClampMacro(SaliencyOpacityMode, int, NoSaliency, ThresholdGain);
+  vtkGetMacro(SaliencyOpacityMode, int);
+  void SetSaliencyOpacityModeToNone() { this->SetSaliencyOpacityMode(NoSaliency); }
+  void SetSaliencyOpacityModeToMultiply() { this->SetSaliencyOpacityMode(Multiply); }
+  void SetSaliencyOpacityModeToThresholdGain() { this->SetSaliencyOpacityMode(ThresholdGain); }
+  const char* GetSaliencyOpacityModeAsString();
+  ///@}
+
+  ///@{
+  /// ThresholdGain: samples with saliency below it become transparent.  Default 0.2, [0, 1].
+  vtkSetClampMacro(SaliencyThreshold, double, 0.0, 1.0);
+  vtkGetMacro(SaliencyThreshold, double);
+  ///@}
+
+  ///@{
+  /// ThresholdGain: opacity factor of the other samples.  Default 1, clamped to [0, 1000].
+  vtkSetClampMacro(SaliencyGain, double, 0.0, 1000.0);
+  vtkGetMacro(SaliencyGain, double);
+  ///@}
+
+  /**
+   * True while the obscurance is applied: after a frame in which every requirement held
+   * and the replacements were installed.  False before the first frame, when disabled, or
+   * after a refusal (see the class description).
+   */
+  bool IsActive() const;
+
+  /// The reason of the last refusal, empty when none.
+  const char* GetRefusalReason() const;
+
+  /// Release the textures (called by VTK when the window goes away; safe to call anytime).
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+protected:
+  vtkObscuranceVolumeShading();
+  ~vtkObscuranceVolumeShading() override;
+
+  vtkVolume* Volume = nullptr;
+  vtkImageData* ObscuranceImage = nullptr;
+  vtkImageData* SaliencyImage = nullptr;
+  std::string ObscuranceArrayName = "Obscurance";
+  std::string SpectralObscuranceArrayName = "SpectralObscurance";
+  std::string SaliencyArrayName = "Saliency";
+  int InterpolationType = VTK_LINEAR_INTERPOLATION;
+  bool Enabled = true;
+  int Mode = Modulate;
+  bool AmbientOnly = false;
+  double Low = 0.0;
+  double High = 1.0;
+  int SaliencyOpacityMode = NoSaliency;
+  double SaliencyThreshold = 0.2;
+  double SaliencyGain = 1.0;
+
+private:
+  vtkObscuranceVolumeShading(const vtkObscuranceVolumeShading&) = delete;
+  void operator=(const vtkObscuranceVolumeShading&) = delete;
+
+  void OnVolumeModified(vtkObject*, unsigned long, void*);
+  void OnRenderStart(vtkObject*, unsigned long, void*);
+  void OnRenderEnd(vtkObject*, unsigned long, void*);
+  void UpdateObservers();
+  /// Removes every replacement and uniform this object added.
+  void Uninstall();
+  /// Reports `why` (once per reason) and renders without obscurance.
+  void Refuse(const std::string& why);
+
+  class vtkInternals;
+  vtkInternals* Internals;
+};
+
+#endif
