@@ -60,3 +60,15 @@ add_test(NAME "python: vtkObscuranceVolumeShading"
 set_tests_properties("python: vtkObscuranceVolumeShading" PROPERTIES
   LABELS "python;obscurance-shading"
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
+
+# The rendering example: --help, and a small run that writes its PNGs into the -T folder.
+add_test(NAME "example: ObscuranceRenderingExample --help"
+  COMMAND ObscuranceRenderingExample --help)
+add_test(NAME "example: ObscuranceRenderingExample"
+  COMMAND ObscuranceRenderingExample --size 48 --width 128 --directions 12 --mode spectral
+    --output "${obscurance_shading_test_output}/ObscuranceRenderingExample")
+set_tests_properties("example: ObscuranceRenderingExample --help"
+  "example: ObscuranceRenderingExample" PROPERTIES
+  LABELS "example;obscurance-shading"
+  TIMEOUT 120
+  FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|")
