@@ -160,8 +160,8 @@ struct Scene
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkObscuranceVolumeShading> Shading;
 
-  void Setup(vtkImageData* input, vtkColorTransferFunction* colour,
-    vtkPiecewiseFunction* opacity, vtkImageData* obscurance, const Options& options)
+  void Setup(vtkImageData* input, vtkColorTransferFunction* colour, vtkPiecewiseFunction* opacity,
+    vtkImageData* obscurance, const Options& options)
   {
     this->Mapper->SetInputData(input);
     this->Mapper->AutoAdjustSampleDistancesOff();
@@ -343,15 +343,13 @@ int main(int argc, char* argv[])
 
   std::printf("Obscurance shading frame time (median of %d frames, %dx%d, renderer: %s)\n",
     options.Frames, options.Width, options.Height, renderer.c_str());
-  std::printf("%-8s %6s | %10s %12s %7s | %12s %14s %9s | %s\n", "phantom", "volume",
-    "plain ms", "obscurance", "ratio", "plain cpu ms", "obscurance cpu", "cpu ratio",
-    "active");
+  std::printf("%-8s %6s | %10s %12s %7s | %12s %14s %9s | %s\n", "phantom", "volume", "plain ms",
+    "obscurance", "ratio", "plain cpu ms", "obscurance cpu", "cpu ratio", "active");
   for (const auto& r : results)
   {
-    std::printf("%-8s %4d^3 | %10.1f %12.1f %7.3f | %12.1f %14.1f %9.3f | %s\n",
-      r.Phantom.c_str(), r.Size, r.PlainMs, r.ObscuranceMs, r.ObscuranceMs / r.PlainMs,
-      r.PlainCpuMs, r.ObscuranceCpuMs, r.ObscuranceCpuMs / r.PlainCpuMs,
-      r.Active ? "yes" : "NO");
+    std::printf("%-8s %4d^3 | %10.1f %12.1f %7.3f | %12.1f %14.1f %9.3f | %s\n", r.Phantom.c_str(),
+      r.Size, r.PlainMs, r.ObscuranceMs, r.ObscuranceMs / r.PlainMs, r.PlainCpuMs,
+      r.ObscuranceCpuMs, r.ObscuranceCpuMs / r.PlainCpuMs, r.Active ? "yes" : "NO");
   }
 
   if (!options.Json.empty())
@@ -366,8 +364,7 @@ int main(int argc, char* argv[])
       const auto& r = results[i];
       out << "    {\"phantom\": \"" << r.Phantom << "\", \"size\": " << r.Size
           << ", \"plain_ms\": " << r.PlainMs << ", \"obscurance_ms\": " << r.ObscuranceMs
-          << ", \"ratio\": " << r.ObscuranceMs / r.PlainMs
-          << ", \"plain_cpu_ms\": " << r.PlainCpuMs
+          << ", \"ratio\": " << r.ObscuranceMs / r.PlainMs << ", \"plain_cpu_ms\": " << r.PlainCpuMs
           << ", \"obscurance_cpu_ms\": " << r.ObscuranceCpuMs
           << ", \"cpu_ratio\": " << r.ObscuranceCpuMs / r.PlainCpuMs
           << ", \"first_frame_ms\": " << r.FirstFrameMs

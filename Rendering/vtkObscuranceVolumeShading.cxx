@@ -55,7 +55,8 @@ std::map<std::string, std::string> ParseSections(const char* text)
   std::string name;
   std::string body;
   bool inSection = false;
-  auto flush = [&]() {
+  auto flush = [&]()
+  {
     if (inSection)
     {
       while (!body.empty() && (body.back() == '\n' || body.back() == ' '))
@@ -121,29 +122,31 @@ inline unsigned char ToUnorm8(double value, unsigned char nanValue)
 }
 
 /// Writes component `component` of `array` into every `stride`-th byte of `texels`.
-void Interleave(vtkDataArray* array, int component, unsigned char nanValue, int stride,
-  int offset, std::vector<unsigned char>& texels)
+void Interleave(vtkDataArray* array, int component, unsigned char nanValue, int stride, int offset,
+  std::vector<unsigned char>& texels)
 {
   const vtkIdType n = array->GetNumberOfTuples();
   const int numComps = array->GetNumberOfComponents();
   vtkFloatArray* floats = vtkFloatArray::SafeDownCast(array);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    if (floats)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const float* values = floats->GetPointer(0);
-      for (vtkIdType i = begin; i < end; ++i)
+      if (floats)
       {
-        texels[i * stride + offset] = ToUnorm8(values[i * numComps + component], nanValue);
+        const float* values = floats->GetPointer(0);
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          texels[i * stride + offset] = ToUnorm8(values[i * numComps + component], nanValue);
+        }
       }
-    }
-    else
-    {
-      for (vtkIdType i = begin; i < end; ++i)
+      else
       {
-        texels[i * stride + offset] = ToUnorm8(array->GetComponent(i, component), nanValue);
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          texels[i * stride + offset] = ToUnorm8(array->GetComponent(i, component), nanValue);
+        }
       }
-    }
-  });
+    });
 }
 
 vtkDataArray* FindPointArray(vtkImageData* image, const std::string& name)
@@ -246,7 +249,7 @@ public:
 
   // Textures (one render window at a time).
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
-  vtkSmartPointer<vtkTextureObject> FieldTexture; // R: obscurance, G: saliency (when on)
+  vtkSmartPointer<vtkTextureObject> FieldTexture;    // R: obscurance, G: saliency (when on)
   vtkSmartPointer<vtkTextureObject> SpectralTexture; // RGB spectral obscurance
   UploadKey FieldKey;
   UploadKey SpectralKey;
@@ -413,8 +416,8 @@ void vtkObscuranceVolumeShading::UpdateObservers()
       internals->ObservedVolume->RemoveObserver(internals->VolumeTag);
     }
     internals->ObservedVolume = this->Volume;
-    internals->VolumeTag = this->Volume ? this->Volume->AddObserver(vtkCommand::ModifiedEvent,
-                                            this, &vtkObscuranceVolumeShading::OnVolumeModified)
+    internals->VolumeTag = this->Volume ? this->Volume->AddObserver(vtkCommand::ModifiedEvent, this,
+                                            &vtkObscuranceVolumeShading::OnVolumeModified)
                                         : 0;
   }
 
@@ -461,8 +464,8 @@ void vtkObscuranceVolumeShading::UpdateObservers()
     {
       vtkInternals::ObservedMapper observed;
       observed.Mapper = gpu;
-      observed.StartTag = gpu->AddObserver(vtkCommand::VolumeMapperRenderStartEvent, this,
-        &vtkObscuranceVolumeShading::OnRenderStart);
+      observed.StartTag = gpu->AddObserver(
+        vtkCommand::VolumeMapperRenderStartEvent, this, &vtkObscuranceVolumeShading::OnRenderStart);
       observed.EndTag = gpu->AddObserver(
         vtkCommand::VolumeMapperRenderEndEvent, this, &vtkObscuranceVolumeShading::OnRenderEnd);
       internals->ObservedMappers.push_back(observed);
@@ -531,8 +534,8 @@ void vtkObscuranceVolumeShading::vtkInternals::Install(
   std::map<std::string, bool> placeholders = { { "Spectral", features.Spectral },
     { "SaliencyOpacity", features.Saliency }, { "AmbientOnlyDeclarations", features.AmbientOnly },
     { "AmbientOnlySetup", features.AmbientOnly }, { "ModulateAll", !features.AmbientOnly } };
-  replacements.emplace_back(
-    internals->Section("MatchLightingTag"), true, internals->Fill("Declarations", placeholders), false);
+  replacements.emplace_back(internals->Section("MatchLightingTag"), true,
+    internals->Fill("Declarations", placeholders), false);
   replacements.emplace_back(internals->Section("MatchLightingSignature"), false,
     internals->Section("RenamedLightingSignature"), false);
   // Custom uniforms are declared as ints; a sampler is an int uniform in the API but must be
@@ -560,11 +563,13 @@ void vtkObscuranceVolumeShading::vtkInternals::Install(
   }
 
   vtkUniforms* uniforms = property->GetFragmentCustomUniforms();
-  auto addInt = [&](const char* name) {
+  auto addInt = [&](const char* name)
+  {
     uniforms->SetUniformi(name, 0);
     internals->InstalledUniforms.emplace_back(name);
   };
-  auto addFloat = [&](const char* name) {
+  auto addFloat = [&](const char* name)
+  {
     uniforms->SetUniformf(name, 0.f);
     internals->InstalledUniforms.emplace_back(name);
   };
@@ -620,8 +625,10 @@ bool vtkObscuranceVolumeShading::vtkInternals::Upload(vtkOpenGLRenderWindow* win
   }
 
   auto upload = [&](vtkSmartPointer<vtkTextureObject>& texture, UploadKey& key,
-                  const UploadKey& wanted, const std::vector<std::pair<vtkDataArray*, int>>& channels,
-                  const std::vector<unsigned char>& nanValues) -> bool {
+                  const UploadKey& wanted,
+                  const std::vector<std::pair<vtkDataArray*, int>>& channels,
+                  const std::vector<unsigned char>& nanValues) -> bool
+  {
     if (texture && key == wanted)
     {
       return true;
@@ -638,8 +645,8 @@ bool vtkObscuranceVolumeShading::vtkInternals::Upload(vtkOpenGLRenderWindow* win
     texture->SetWrapS(vtkTextureObject::ClampToEdge);
     texture->SetWrapT(vtkTextureObject::ClampToEdge);
     texture->SetWrapR(vtkTextureObject::ClampToEdge);
-    if (!texture->Create3DFromRaw(dims[0], dims[1], dims[2], numComps, VTK_UNSIGNED_CHAR,
-          texels.data()))
+    if (!texture->Create3DFromRaw(
+          dims[0], dims[1], dims[2], numComps, VTK_UNSIGNED_CHAR, texels.data()))
     {
       texture = nullptr;
       key = UploadKey();
@@ -680,9 +687,10 @@ bool vtkObscuranceVolumeShading::vtkInternals::Upload(vtkOpenGLRenderWindow* win
     internals->SpectralKey = UploadKey();
   }
 
-  const int filter =
-    interpolation == VTK_NEAREST_INTERPOLATION ? vtkTextureObject::Nearest : vtkTextureObject::Linear;
-  for (vtkTextureObject* texture : { internals->FieldTexture.Get(), internals->SpectralTexture.Get() })
+  const int filter = interpolation == VTK_NEAREST_INTERPOLATION ? vtkTextureObject::Nearest
+                                                                : vtkTextureObject::Linear;
+  for (vtkTextureObject* texture :
+    { internals->FieldTexture.Get(), internals->SpectralTexture.Get() })
   {
     if (texture)
     {
@@ -753,8 +761,8 @@ void vtkObscuranceVolumeShading::OnRenderStart(vtkObject* caller, unsigned long,
     // which throws (vtkVolumeTexture::ClearBlocks).  The blocks are loaded when drawn anyway.
     volumeTexture->UploadTime.Modified();
     std::ostringstream why;
-    why << "the mapper splits the volume into " << partitions[0] << " x " << partitions[1]
-        << " x " << partitions[2]
+    why << "the mapper splits the volume into " << partitions[0] << " x " << partitions[1] << " x "
+        << partitions[2]
         << " blocks (vtkOpenGLGPUVolumeRayCastMapper::SetPartitions); obscurance shading "
            "samples its textures at the block's texture coordinate and needs a single block";
     this->Refuse(why.str());
@@ -773,8 +781,8 @@ void vtkObscuranceVolumeShading::OnRenderStart(vtkObject* caller, unsigned long,
   vtkDataArray* obscurance = FindPointArray(this->ObscuranceImage, this->ObscuranceArrayName);
   if (!obscurance || obscurance->GetNumberOfComponents() != 1)
   {
-    this->Refuse("ObscuranceImage has no one-component point array '" +
-      this->ObscuranceArrayName + "'");
+    this->Refuse(
+      "ObscuranceImage has no one-component point array '" + this->ObscuranceArrayName + "'");
     return;
   }
   if (dims[0] != textureSize[0] || dims[1] != textureSize[1] || dims[2] != textureSize[2])
@@ -789,12 +797,11 @@ void vtkObscuranceVolumeShading::OnRenderStart(vtkObject* caller, unsigned long,
     this->Refuse(why.str());
     return;
   }
-  vtkDataArray* spectral =
-    FindPointArray(this->ObscuranceImage, this->SpectralObscuranceArrayName);
+  vtkDataArray* spectral = FindPointArray(this->ObscuranceImage, this->SpectralObscuranceArrayName);
   if (spectral && spectral->GetNumberOfComponents() != 3)
   {
-    this->Refuse("the point array '" + this->SpectralObscuranceArrayName +
-      "' must have three components");
+    this->Refuse(
+      "the point array '" + this->SpectralObscuranceArrayName + "' must have three components");
     return;
   }
   vtkDataArray* saliency = nullptr;
@@ -830,8 +837,7 @@ void vtkObscuranceVolumeShading::OnRenderStart(vtkObject* caller, unsigned long,
   features.AmbientOnly = this->AmbientOnly;
 
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!internals->Upload(window, obscurance, spectral, saliency, dims,
-        this->InterpolationType))
+  if (!internals->Upload(window, obscurance, spectral, saliency, dims, this->InterpolationType))
   {
     this->Refuse("could not create the obscurance textures");
     return;
@@ -893,7 +899,8 @@ void vtkObscuranceVolumeShading::OnRenderEnd(vtkObject*, unsigned long, void*)
   {
     return;
   }
-  for (vtkTextureObject* texture : { internals->FieldTexture.Get(), internals->SpectralTexture.Get() })
+  for (vtkTextureObject* texture :
+    { internals->FieldTexture.Get(), internals->SpectralTexture.Get() })
   {
     if (texture)
     {

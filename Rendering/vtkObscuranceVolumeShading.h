@@ -91,7 +91,7 @@
 
 #include "vtkObject.h"
 #include "vtkObscuranceRenderingModule.h" // for export macro
-#include "vtkSystemIncludes.h"             // for VTK_LINEAR_INTERPOLATION
+#include "vtkSystemIncludes.h"            // for VTK_LINEAR_INTERPOLATION
 
 #include <string> // for std::string members
 

@@ -35,11 +35,11 @@ namespace
 {
 struct Options
 {
-  std::string Input;              // a .vti file; empty: a phantom
+  std::string Input;               // a .vti file; empty: a phantom
   std::string Phantom = "vessels"; // vessels, cube, spheres
   int Size = 128;
-  std::string Preset;             // angio, ct, cube, spheres; default from the input
-  std::string Mode = "modulate";  // modulate, spectral, obscurance
+  std::string Preset;            // angio, ct, cube, spheres; default from the input
+  std::string Mode = "modulate"; // modulate, spectral, obscurance
   bool AmbientOnly = false;
   double Low = 0.0;
   double High = 1.0;
@@ -54,8 +54,7 @@ void Usage(const char* program)
     << "Usage: " << program << " [options]\n\n"
     << "Renders a volume with VTK's shading (left) and with obscurance shading (right) and\n"
     << "writes PREFIX-plain.png, PREFIX-obscurance.png and PREFIX-side-by-side.png.\n"
-    << "Needs an X display (none: xvfb-run -a -s \"-screen 0 1280x1024x24\" " << program
-    << ").\n\n"
+    << "Needs an X display (none: xvfb-run -a -s \"-screen 0 1280x1024x24\" " << program << ").\n\n"
     << "  --input FILE.vti     a volume (point scalars), e.g. ../shared/data/aneurism.vti or\n"
     << "                       headsq_quarter_ct.vti; default: a phantom\n"
     << "  --phantom NAME       vessels (aneurism-like, default), cube (Fig. 4), spheres\n"
@@ -84,27 +83,49 @@ bool Parse(int argc, char* argv[], Options& o)
       std::exit(EXIT_SUCCESS);
     }
     else if (a == "--input" && v)
+    {
       o.Input = argv[++i];
+    }
     else if (a == "--phantom" && v)
+    {
       o.Phantom = argv[++i];
+    }
     else if (a == "--size" && v)
+    {
       o.Size = std::atoi(argv[++i]);
+    }
     else if (a == "--preset" && v)
+    {
       o.Preset = argv[++i];
+    }
     else if (a == "--mode" && v)
+    {
       o.Mode = argv[++i];
+    }
     else if (a == "--ambient-only")
+    {
       o.AmbientOnly = true;
+    }
     else if (a == "--low" && v)
+    {
       o.Low = std::atof(argv[++i]);
+    }
     else if (a == "--high" && v)
+    {
       o.High = std::atof(argv[++i]);
+    }
     else if (a == "--directions" && v)
+    {
       o.Directions = std::atoi(argv[++i]);
+    }
     else if (a == "--width" && v)
+    {
       o.Width = std::atoi(argv[++i]);
+    }
     else if (a == "--output" && v)
+    {
       o.Output = argv[++i];
+    }
     else
     {
       std::cerr << "Unknown or incomplete option: " << a << "\n";
@@ -363,8 +384,7 @@ int main(int argc, char* argv[])
   window->Render();
   if (!shading->IsActive())
   {
-    std::cerr << "The obscurance shading was not applied: " << shading->GetRefusalReason()
-              << "\n";
+    std::cerr << "The obscurance shading was not applied: " << shading->GetRefusalReason() << "\n";
     return EXIT_FAILURE;
   }
 

@@ -27,8 +27,8 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <string>
@@ -53,11 +53,13 @@ public:
   explicit MessageCatcher(vtkObject* object)
   {
     this->Callback->SetClientData(this);
-    this->Callback->SetCallback([](vtkObject*, unsigned long event, void* client, void* data) {
-      auto* self = static_cast<MessageCatcher*>(client);
-      const std::string text = data ? static_cast<const char*>(data) : "";
-      (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings).push_back(text);
-    });
+    this->Callback->SetCallback(
+      [](vtkObject*, unsigned long event, void* client, void* data)
+      {
+        auto* self = static_cast<MessageCatcher*>(client);
+        const std::string text = data ? static_cast<const char*>(data) : "";
+        (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings).push_back(text);
+      });
     object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
     object->AddObserver(vtkCommand::WarningEvent, this->Callback);
   }
@@ -87,14 +89,16 @@ public:
   explicit ShaderEventCounter(vtkObject* mapper)
   {
     this->Callback->SetClientData(this);
-    this->Callback->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
-      auto* self = static_cast<ShaderEventCounter*>(client);
-      ++self->Count;
-      if (auto* program = static_cast<vtkShaderProgram*>(data))
+    this->Callback->SetCallback(
+      [](vtkObject*, unsigned long, void* client, void* data)
       {
-        self->Program = program;
-      }
-    });
+        auto* self = static_cast<ShaderEventCounter*>(client);
+        ++self->Count;
+        if (auto* program = static_cast<vtkShaderProgram*>(data))
+        {
+          self->Program = program;
+        }
+      });
     mapper->AddObserver(vtkCommand::UpdateShaderEvent, this->Callback);
   }
   int Count = 0;
@@ -221,8 +225,7 @@ inline void VesselTransferFunctions(vtkColorTransferFunction* colour, vtkPiecewi
 
 /// Obscurance of `input` (Opacity density through `opacity`; spectral with `colour`).
 inline vtkSmartPointer<vtkImageData> ComputeObscurance(vtkImageData* input, int rho,
-  vtkPiecewiseFunction* opacity, vtkColorTransferFunction* colour = nullptr,
-  int directions = 42)
+  vtkPiecewiseFunction* opacity, vtkColorTransferFunction* colour = nullptr, int directions = 42)
 {
   vtkNew<vtkImageObscurance> obscurance;
   obscurance->SetInputData(input);
@@ -243,7 +246,8 @@ inline vtkSmartPointer<vtkImageData> ConstantObscurance(
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->CopyStructure(like);
   const vtkIdType n = image->GetNumberOfPoints();
-  auto add = [&](const char* name, int comps, float v) {
+  auto add = [&](const char* name, int comps, float v)
+  {
     vtkNew<vtkFloatArray> array;
     array->SetName(name);
     array->SetNumberOfComponents(comps);

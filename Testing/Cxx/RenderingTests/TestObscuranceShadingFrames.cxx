@@ -66,10 +66,12 @@ int TestObscuranceShadingFrames(int, char*[])
   const std::vector<Step> uniformSteps = {
     { "Low/High 0.5, 0.8", [&] { view.Shading->SetLowHigh(0.5, 0.8); } },
     { "Low = High = 0.7", [&] { view.Shading->SetLowHigh(0.7, 0.7); } },
-    { "ObscuranceOnly", [&] {
-       view.Shading->SetLowHigh(0.0, 1.0);
-       view.Shading->SetModeToObscuranceOnly();
-     } },
+    { "ObscuranceOnly",
+      [&]
+      {
+        view.Shading->SetLowHigh(0.0, 1.0);
+        view.Shading->SetModeToObscuranceOnly();
+      } },
     { "Modulate", [&] { view.Shading->SetModeToModulate(); } },
   };
   auto previous = first;

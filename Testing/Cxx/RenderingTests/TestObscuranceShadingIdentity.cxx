@@ -29,7 +29,8 @@ int TestObscuranceShadingIdentity(int, char*[])
   bool ok = true;
 
   // Renders plain then with obscurance and compares.
-  auto same = [&](const std::string& what) {
+  auto same = [&](const std::string& what)
+  {
     view.Shading->EnabledOff();
     window->Render();
     const auto plain = Capture(window);
@@ -94,8 +95,8 @@ int TestObscuranceShadingIdentity(int, char*[])
     "the smart mapper rendered on the GPU");
 
   // ... and real obscurance does change its image.
-  auto obscurance = ComputeObscurance(vessels, vtkImageObscurance::SquareRoot, view.Opacity,
-    nullptr, 12);
+  auto obscurance =
+    ComputeObscurance(vessels, vtkImageObscurance::SquareRoot, view.Opacity, nullptr, 12);
   view.Shading->SetObscuranceImage(obscurance);
   view.Shading->EnabledOff();
   window->Render();

@@ -42,9 +42,9 @@ int TestObscuranceShadingRefusal(int, char*[])
   window->Render();
   ok &= Check(messages.ErrorContains("2 x 1 x 1 blocks"), "block splitting is refused");
   ok &= Check(!view.Shading->IsActive(), "refused: not active");
-  ok &= Check(std::string(view.Shading->GetRefusalReason()).find("SetPartitions") !=
-      std::string::npos,
-    "the reason names SetPartitions");
+  ok &=
+    Check(std::string(view.Shading->GetRefusalReason()).find("SetPartitions") != std::string::npos,
+      "the reason names SetPartitions");
   const auto partitioned = Capture(window);
   view.Shading->EnabledOff();
   window->Render();
