@@ -98,3 +98,6 @@ add_test(NAME "install: consumer project and Python package"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/InstallTest.cmake")
 set_tests_properties("install: consumer project and Python package" PROPERTIES
   LABELS install TIMEOUT 300)
+
+# --- Obscurance shading (Rendering/) ---------------------------------------------------------
+add_subdirectory(Cxx/RenderingTests)
