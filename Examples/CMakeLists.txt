@@ -4,7 +4,7 @@
 # The demo that scripts/demo.sh runs.
 add_executable(ObscuranceDemo Cxx/ObscuranceDemo.cxx)
 target_link_libraries(ObscuranceDemo PRIVATE
-  Obscurance::Filters
+  Obscurance::Filters Obscurance::Rendering
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 # Without this the OpenGL overrides (vtkGPUVolumeRayCastMapper's included) are not registered.

@@ -377,7 +377,7 @@ struct LineSpan
  * keys along the second minor axis.  Lines with different keys share no voxel, so
  * threads write disjoint accumulator entries.
  */
-template <typename Density, typename Colours, bool WithColour>
+template <typename Density, typename Colours, bool WithColour, bool ColourByDensity>
 class PairSweep
 {
 public:
@@ -480,7 +480,7 @@ private:
         if (full || (t >= spans[j].W0 && t <= spans[j].W1))
         {
           density[j] = this->GetDensity(row + j * inStep);
-          if (WithColour)
+          if (WithColour && !ColourByDensity)
           {
             colour[j] = this->GetColour(row + j * inStep);
           }
@@ -621,7 +621,17 @@ private:
           deficit[at] += static_cast<float>(1.0 - r);
           if (WithColour)
           {
-            const float* rgb = this->ColourTable + 3 * colour[static_cast<std::size_t>(k) * BundleSize];
+            vtkIdType index;
+            if constexpr (ColourByDensity)
+            {
+              index = static_cast<vtkIdType>(value) -
+                static_cast<vtkIdType>(std::numeric_limits<D>::lowest());
+            }
+            else
+            {
+              index = colour[static_cast<std::size_t>(k) * BundleSize];
+            }
+            const float* rgb = this->ColourTable + 3 * index;
             for (int c = 0; c < 3; ++c)
             {
               colourDeficit[3 * at + c] += static_cast<float>(this->Ambient[c] - r * rgb[c]);
@@ -656,7 +666,7 @@ struct SweepSettings
   vtkImageObscurance* Filter;
 };
 
-template <bool SpectralOn, typename Density, typename Colours>
+template <bool SpectralOn, bool ColourByDensity, typename Density, typename Colours>
 bool SweepAll(const SweepSettings& s, Density density, Colours colours)
 {
   const auto& directions = *s.Directions;
@@ -701,7 +711,7 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
     line.OffsetRange(0, pair.Out.Lo(m), pair.Out.Hi(m), minA, maxA);
     line.OffsetRange(1, pair.Out.Lo(m), pair.Out.Hi(m), minB, maxB);
 
-    PairSweep<Density, Colours, SpectralOn> sweep;
+    PairSweep<Density, Colours, SpectralOn, ColourByDensity> sweep;
     sweep.Pair = &pair;
     sweep.GetDensity = density;
     sweep.GetColour = colours;
@@ -795,18 +805,19 @@ private:
     const ColourIndex<T> colours{ scalars, this->Stride };
     if (this->Mode == vtkImageObscurance::Intensity)
     {
-      return SweepAll<SpectralOn>(
+      // An 8/16-bit intensity is its own colour-table index: no colour gather.
+      return SweepAll<SpectralOn, UsesLookupTable<T>()>(
         this->Settings, IntensityDensity<T>{ scalars, this->Stride }, colours);
     }
     this->BuildOpacities(scalars, voxels);
     if constexpr (UsesLookupTable<T>())
     {
-      return SweepAll<SpectralOn>(this->Settings,
+      return SweepAll<SpectralOn, false>(this->Settings,
         TableDensity<T>{ scalars, this->Stride, this->OpacityValues.data() }, colours);
     }
     else
     {
-      return SweepAll<SpectralOn>(
+      return SweepAll<SpectralOn, false>(
         this->Settings, ArrayDensity{ this->OpacityValues.data() }, colours);
     }
   }

@@ -1,6 +1,6 @@
-// ObscuranceDemo: renders two phantoms offscreen with vtkGPUVolumeRayCastMapper (plain VTK
-// shading), computes their obscurance with vtkImageObscurance and writes PNG images plus a
-// timing report.  Run `ObscuranceDemo --help` for the options; scripts/demo.sh runs it
+// ObscuranceDemo: renders two phantoms offscreen with vtkGPUVolumeRayCastMapper, with plain
+// VTK shading and with obscurance shading (vtkImageObscurance + vtkObscuranceVolumeShading),
+// and writes PNG images plus a timing report.  Run `ObscuranceDemo --help` for the options; scripts/demo.sh runs it
 // (under Xvfb when there is no X display).
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -15,6 +15,7 @@
 #include "vtkImageShiftScale.h"
 #include "vtkImageVesselTreeSource.h"
 #include "vtkNew.h"
+#include "vtkObscuranceVolumeShading.h"
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -50,11 +51,13 @@ struct Options
 void PrintHelp(const char* program)
 {
   std::cout << "Usage: " << program << " [options]\n"
-            << "Renders two phantoms offscreen (GPU ray casting, plain VTK shading), computes\n"
-            << "their obscurance with vtkImageObscurance and writes into the output folder,\n"
+            << "Renders two phantoms offscreen (GPU ray casting, plain VTK shading and obscurance\n"
+            << "shading), computes their obscurance with vtkImageObscurance and writes into the\n"
+            << "output folder,\n"
             << "for SCENE = cube (vtkImageCubePhantomSource) and vessels\n"
             << "(vtkImageVesselTreeSource):\n"
-            << "  SCENE-volume.png            the shaded volume rendering\n"
+            << "  SCENE-volume.png            the volume rendering with plain VTK shading\n"
+            << "  SCENE-volume-obscurance.png the same view with obscurance shading (eq. 5)\n"
             << "  SCENE-density-slice.png     a y slice of the volume (x right, z up)\n"
             << "  SCENE-obscurance-slice.png  the same slice of the obscurance (black 0, white 1)\n"
             << "and report.md, the seconds each step took.\n"
@@ -301,6 +304,24 @@ bool RunScene(Scene& scene, const Options& options, const std::string& out, Timi
     vtkNew<vtkPNGWriter> writer;
     writer->SetInputConnection(grab->GetOutputPort());
     writer->SetFileName((out + "/" + name + "-volume.png").c_str());
+    writer->Write();
+  });
+
+  // The same view with obscurance shading (eq. 5: the shaded colour times O).
+  vtkNew<vtkObscuranceVolumeShading> shading;
+  shading->SetVolume(volume);
+  shading->SetObscuranceImage(obscurance->GetOutput());
+  Timed(timings, name + ": first frame with obscurance (uploads, shader rebuild)",
+    [&] { window->Render(); });
+  Timed(timings, name + ": second frame with obscurance", [&] { window->Render(); });
+  Timed(timings, name + ": write the PNG images", [&] {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    grab->ReadFrontBufferOff();
+    grab->ShouldRerenderOff();
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->SetFileName((out + "/" + name + "-volume-obscurance.png").c_str());
     writer->Write();
     WriteSlice(image, scene.SliceY, 0.0, scene.MaxDensity, options.Size,
       out + "/" + name + "-density-slice.png");
