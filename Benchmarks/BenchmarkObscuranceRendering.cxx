@@ -195,6 +195,8 @@ struct Result
   double ObscuranceMs = 0.0;
   double PlainCpuMs = 0.0;
   double ObscuranceCpuMs = 0.0;
+  double PlainMinMs = 0.0; // the least disturbed frames: robust on a shared machine
+  double ObscuranceMinMs = 0.0;
   double FirstFrameMs = 0.0;
   double ObscuranceSeconds = 0.0;
   bool Active = false;
@@ -334,6 +336,8 @@ int main(int argc, char* argv[])
       }
       result.PlainMs = Median(wall[0]);
       result.ObscuranceMs = Median(wall[1]);
+      result.PlainMinMs = *std::min_element(wall[0].begin(), wall[0].end());
+      result.ObscuranceMinMs = *std::min_element(wall[1].begin(), wall[1].end());
       result.PlainCpuMs = Median(cpu[0]);
       result.ObscuranceCpuMs = Median(cpu[1]);
       results.push_back(result);
@@ -343,14 +347,18 @@ int main(int argc, char* argv[])
 
   std::printf("Obscurance shading frame time (median of %d frames, %dx%d, renderer: %s)\n",
     options.Frames, options.Width, options.Height, renderer.c_str());
-  std::printf("%-8s %6s | %10s %12s %7s | %12s %14s %9s | %s\n", "phantom", "volume", "plain ms",
-    "obscurance", "ratio", "plain cpu ms", "obscurance cpu", "cpu ratio", "active");
+  std::printf("%-8s %6s | %10s %12s %7s | %9s | %12s %14s %9s | %s\n", "phantom", "volume",
+    "plain ms", "obscurance", "ratio", "min ratio", "plain cpu ms", "obscurance cpu", "cpu ratio",
+    "active");
   for (const auto& r : results)
   {
-    std::printf("%-8s %4d^3 | %10.1f %12.1f %7.3f | %12.1f %14.1f %9.3f | %s\n", r.Phantom.c_str(),
-      r.Size, r.PlainMs, r.ObscuranceMs, r.ObscuranceMs / r.PlainMs, r.PlainCpuMs,
-      r.ObscuranceCpuMs, r.ObscuranceCpuMs / r.PlainCpuMs, r.Active ? "yes" : "NO");
+    std::printf("%-8s %4d^3 | %10.1f %12.1f %7.3f | %9.3f | %12.1f %14.1f %9.3f | %s\n",
+      r.Phantom.c_str(), r.Size, r.PlainMs, r.ObscuranceMs, r.ObscuranceMs / r.PlainMs,
+      r.ObscuranceMinMs / r.PlainMinMs, r.PlainCpuMs, r.ObscuranceCpuMs,
+      r.ObscuranceCpuMs / r.PlainCpuMs, r.Active ? "yes" : "NO");
   }
+  std::printf("ratio: of the median frame times; min ratio: of the fastest frames; cpu: process "
+              "CPU time, all threads\n");
 
   if (!options.Json.empty())
   {
@@ -364,7 +372,10 @@ int main(int argc, char* argv[])
       const auto& r = results[i];
       out << "    {\"phantom\": \"" << r.Phantom << "\", \"size\": " << r.Size
           << ", \"plain_ms\": " << r.PlainMs << ", \"obscurance_ms\": " << r.ObscuranceMs
-          << ", \"ratio\": " << r.ObscuranceMs / r.PlainMs << ", \"plain_cpu_ms\": " << r.PlainCpuMs
+          << ", \"ratio\": " << r.ObscuranceMs / r.PlainMs << ", \"plain_min_ms\": " << r.PlainMinMs
+          << ", \"obscurance_min_ms\": " << r.ObscuranceMinMs
+          << ", \"min_ratio\": " << r.ObscuranceMinMs / r.PlainMinMs
+          << ", \"plain_cpu_ms\": " << r.PlainCpuMs
           << ", \"obscurance_cpu_ms\": " << r.ObscuranceCpuMs
           << ", \"cpu_ratio\": " << r.ObscuranceCpuMs / r.PlainCpuMs
           << ", \"first_frame_ms\": " << r.FirstFrameMs
