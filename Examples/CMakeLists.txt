@@ -7,6 +7,8 @@ target_link_libraries(ObscuranceDemo PRIVATE
   Obscurance::Filters Obscurance::Rendering
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+target_link_libraries(ObscuranceDemo PRIVATE VTK::IOXML VTK::ImagingCore)
+target_compile_definitions(ObscuranceDemo PRIVATE "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
 # Without this the OpenGL overrides (vtkGPUVolumeRayCastMapper's included) are not registered.
 vtk_module_autoinit(TARGETS ObscuranceDemo
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

@@ -7,6 +7,7 @@
 #include "vtkDataArray.h"
 #include "vtkExtractVOI.h"
 #include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkImageCast.h"
 #include "vtkImageCubePhantomSource.h"
 #include "vtkImageData.h"
 #include "vtkImageObscurance.h"
@@ -25,6 +26,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
+#include "vtkXMLImageDataReader.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <chrono>
@@ -46,6 +48,7 @@ struct Options
   int Size = 512;      // image width and height in pixels
   int Volume = 128;    // voxels along each axis
   int Directions = 42; // obscurance directions
+  std::string Data = OBSCURANCE_DATA_DIR; // real volumes, optional
 };
 
 void PrintHelp(const char* program)
@@ -54,8 +57,9 @@ void PrintHelp(const char* program)
             << "Renders two phantoms offscreen (GPU ray casting, plain VTK shading and obscurance\n"
             << "shading), computes their obscurance with vtkImageObscurance and writes into the\n"
             << "output folder,\n"
-            << "for SCENE = cube (vtkImageCubePhantomSource) and vessels\n"
-            << "(vtkImageVesselTreeSource):\n"
+            << "for SCENE = cube (vtkImageCubePhantomSource), vessels (vtkImageVesselTreeSource)\n"
+            << "and, when the data folder has them, aneurism and cthead (aneurism.vti,\n"
+            << "stanford_cthead.vti):\n"
             << "  SCENE-volume.png            the volume rendering with plain VTK shading\n"
             << "  SCENE-volume-obscurance.png the same view with obscurance shading (eq. 5)\n"
             << "  SCENE-density-slice.png     a y slice of the volume (x right, z up)\n"
@@ -66,6 +70,7 @@ void PrintHelp(const char* program)
             << "  --size N          image width and height in pixels, 16..4096 (default 512)\n"
             << "  --volume N        voxels along each axis, 16..512 (default 128)\n"
             << "  --directions N    obscurance directions: 12, 42, 162, 642 or 2562 (default 42)\n"
+            << "  --data DIR        folder with the real volumes (default " OBSCURANCE_DATA_DIR ")\n"
             << "  --help            this text\n"
             << "Needs an X display (run it under xvfb-run without one, as scripts/demo.sh does).\n";
 }
@@ -98,6 +103,10 @@ bool ParseOptions(int argc, char* argv[], Options& options, int& status)
     else if (arg == "--output" && i + 1 < argc)
     {
       options.Output = argv[++i];
+    }
+    else if (arg == "--data" && i + 1 < argc)
+    {
+      options.Data = argv[++i];
     }
     else if (arg == "--size")
     {
@@ -159,6 +168,53 @@ Scene CubeScene(int n)
   property->SetInterpolationTypeToNearest();
   return { "cube", "vtkImageCubePhantomSource (labels 0..3)", cube, property, { 1.0, 1.0, 0.8 },
     1.2, n / 2, 3.0 };
+}
+
+/**
+ * A real volume from the shared data folder (the aneurism, the CT head), when present.  The
+ * transfer function is derived from the scalar range: transparent below 35% of it, then a
+ * ramp to 80% opacity at 60%, red to bone white.
+ */
+bool DataScene(const std::string& folder, const std::string& file, const std::string& name,
+  const double view[3], Scene& scene)
+{
+  const std::string path = folder + "/" + file;
+  if (!vtksys::SystemTools::FileExists(path, true))
+  {
+    return false;
+  }
+  vtkNew<vtkXMLImageDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  if (!image->GetPointData()->GetScalars())
+  {
+    return false;
+  }
+  double range[2];
+  image->GetPointData()->GetScalars()->GetRange(range);
+  const double span = range[1] - range[0];
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(range[0] + 0.35 * span, 0.0);
+  opacity->AddPoint(range[0] + 0.60 * span, 0.8);
+  opacity->AddPoint(range[1], 0.9);
+  vtkNew<vtkColorTransferFunction> colour;
+  colour->AddRGBPoint(range[0] + 0.35 * span, 0.7, 0.2, 0.15);
+  colour->AddRGBPoint(range[0] + 0.70 * span, 1.0, 0.95, 0.85);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetScalarOpacity(opacity);
+  property->SetColor(colour);
+  property->SetInterpolationTypeToLinear();
+  // A pass-through image filter makes the reader's output a vtkImageAlgorithm's.
+  vtkNew<vtkImageCast> source;
+  source->SetInputConnection(reader->GetOutputPort());
+  source->SetOutputScalarType(image->GetPointData()->GetScalars()->GetDataType());
+  const int* dims = image->GetDimensions();
+  scene = { name, file + " (" + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
+      std::to_string(dims[2]) + ", " + image->GetPointData()->GetScalars()->GetDataTypeAsString() +
+      ")",
+    source, property, { view[0], view[1], view[2] }, 1.3, dims[1] / 2, range[1] };
+  return true;
 }
 
 /// The synthetic angiography: a vessel tree with an aneurysm, sliced through the aneurysm.
@@ -371,7 +427,18 @@ int main(int argc, char* argv[])
          << "- obscurance: vtkImageObscurance defaults except " << options.Directions
          << " directions (MaxDistance 64 voxels, SquareRoot, Intensity)\n";
   Timings timings;
-  Scene scenes[] = { CubeScene(options.Volume), VesselScene(options.Volume) };
+  std::vector<Scene> scenes = { CubeScene(options.Volume), VesselScene(options.Volume) };
+  // The real volumes, when the shared data folder is there (the phantoms stand in otherwise).
+  const double side[3] = { 0.3, -1.0, 0.25 }, front[3] = { 0.0, -1.0, 0.3 };
+  Scene scene;
+  if (DataScene(options.Data, "aneurism.vti", "aneurism", side, scene))
+  {
+    scenes.push_back(scene);
+  }
+  if (DataScene(options.Data, "stanford_cthead.vti", "cthead", front, scene))
+  {
+    scenes.push_back(scene);
+  }
   for (Scene& scene : scenes)
   {
     if (!RunScene(scene, options, out, timings, report))
