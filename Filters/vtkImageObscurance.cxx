@@ -233,7 +233,7 @@ struct DirectionPair
 constexpr int BundleSize = 32;
 
 /// Rows to prefetch ahead in a bundle's gather and scatter (rows are up to a slice apart).
-constexpr int PrefetchDistance = 4;
+constexpr int PrefetchDistance = 8;
 
 /**
  * Bricks of 8^3 voxels that hold a single density.  A bundle whose rows cross only such
