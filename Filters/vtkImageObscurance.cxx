@@ -349,7 +349,8 @@ struct BundleBuffers
   std::vector<vtkIdType> Colour;    // [row][line]: where the voxel's colour is
   std::vector<D> StackValue;        // the stack: densities and positions
   std::vector<int> StackPosition;
-  void Reserve(std::size_t rows, bool colour)
+  /// `colour`: spectral output; `colourIndices`: colours looked up by voxel, not by density.
+  void Reserve(std::size_t rows, bool colour, bool colourIndices)
   {
     if (this->Rows < rows)
     {
@@ -357,7 +358,7 @@ struct BundleBuffers
       const std::size_t n = rows * BundleSize;
       this->Density.resize(n);
       this->Deficit.resize(n);
-      this->Colour.resize(colour ? n : 0);
+      this->Colour.resize(colourIndices ? n : 0);
       this->ColourDeficit.resize(colour ? 3 * n : 0);
       this->StackValue.resize(rows);
       this->StackPosition.resize(rows);
@@ -401,7 +402,8 @@ public:
     const DirectionPair& p = *this->Pair;
     const int m = p.Line.Major;
     BundleBuffers<D>& buf = this->Buffers.Local();
-    buf.Reserve(static_cast<std::size_t>(p.In.Hi(m) - p.In.Lo(m) + 1), WithColour);
+    buf.Reserve(static_cast<std::size_t>(p.In.Hi(m) - p.In.Lo(m) + 1), WithColour,
+      WithColour && !ColourByDensity);
     for (int keyB = static_cast<int>(keyB0); keyB < keyB1; ++keyB)
     {
       for (int keyA = this->KeyRange[0]; keyA <= this->KeyRange[1]; keyA += BundleSize)
@@ -473,7 +475,7 @@ private:
       }
       const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
       D* density = buf.Density.data() + slot;
-      vtkIdType* colour = WithColour ? buf.Colour.data() + slot : nullptr;
+      vtkIdType* colour = WithColour && !ColourByDensity ? buf.Colour.data() + slot : nullptr;
       const bool full = t >= fullLo && t <= fullHi;
       for (int j = 0; j < count; ++j)
       {
@@ -583,7 +585,7 @@ private:
     const D* density = buf.Density.data() + base;
     float* deficit = buf.Deficit.data() + base;
     float* colourDeficit = WithColour ? buf.ColourDeficit.data() + 3 * base : nullptr;
-    const vtkIdType* colour = WithColour ? buf.Colour.data() + base : nullptr;
+    const vtkIdType* colour = WithColour && !ColourByDensity ? buf.Colour.data() + base : nullptr;
     const int n = span.W1 - span.W0 + 1;
     const int first = span.O0 - span.W0; // output positions within the window
     const int last = span.O1 - span.W0;
