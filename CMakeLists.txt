@@ -37,7 +37,7 @@ endif ()
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
   FiltersCore ImagingCore ImagingGeneral ImagingSources
-  IOImage IOXML
+  IOCore IOImage IOXML
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   InteractionStyle TestingRendering
   Python WrappingPythonCore)
@@ -60,11 +60,19 @@ if (NOT _obscurance_remote_module STREQUAL _obscurance_module)
   message(FATAL_ERROR "vtk.module and Filters/obscurance-filters.module differ")
 endif ()
 
+# Obscurance::IO (OpenVDB files) only when OpenVDB is used.
+set(obscurance_module_files
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters/obscurance-filters.module"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module")
+set(obscurance_requested_modules Obscurance::Filters Obscurance::Rendering)
+if (OBSCURANCE_USE_OPENVDB)
+  list(APPEND obscurance_module_files "${CMAKE_CURRENT_SOURCE_DIR}/IO/vtk.module")
+  list(APPEND obscurance_requested_modules Obscurance::IO)
+endif ()
+
 vtk_module_scan(
-  MODULE_FILES
-    "${CMAKE_CURRENT_SOURCE_DIR}/Filters/obscurance-filters.module"
-    "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
-  REQUEST_MODULES Obscurance::Filters Obscurance::Rendering
+  MODULE_FILES ${obscurance_module_files}
+  REQUEST_MODULES ${obscurance_requested_modules}
   PROVIDES_MODULES obscurance_modules
   ENABLE_TESTS OFF)
 

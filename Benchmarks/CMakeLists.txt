@@ -35,3 +35,15 @@ set_target_properties(BenchmarkObscuranceRendering PROPERTIES CXX_STANDARD 17)
 vtk_module_autoinit(TARGETS BenchmarkObscuranceRendering
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 # --- end BenchmarkObscuranceRendering ---------------------------------------------------------
+
+# --- BenchmarkVDBIO (IO/: vtkObscuranceVDBWriter/Reader vs .vti) -----------------------------
+if (OBSCURANCE_USE_OPENVDB)
+  add_executable(BenchmarkVDBIO BenchmarkVDBIO.cxx BenchmarkCommon.h)
+  target_link_libraries(BenchmarkVDBIO PRIVATE
+    Obscurance::Filters Obscurance::IO
+    VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::vtksys)
+  target_compile_definitions(BenchmarkVDBIO PRIVATE
+    "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
+  set_target_properties(BenchmarkVDBIO PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+endif ()
+# --- end BenchmarkVDBIO ----------------------------------------------------------------------

@@ -10,6 +10,9 @@ set(unit_tests
   Cxx/TestImageSaliency.cxx
   Cxx/TestViewpointSaliency.cxx
   Cxx/TestImageSaliencyOpacity.cxx)
+if (OBSCURANCE_USE_OPENVDB)
+  list(APPEND unit_tests Cxx/TestObscuranceVDBIO.cxx)
+endif ()
 add_executable(ObscuranceUnitTests Cxx/UnitTestMain.cxx ${unit_tests})
 target_link_libraries(ObscuranceUnitTests PRIVATE
   Obscurance::Filters ObscuranceReference Catch2::Catch2
@@ -17,6 +20,10 @@ target_link_libraries(ObscuranceUnitTests PRIVATE
 target_compile_definitions(ObscuranceUnitTests PRIVATE
   "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
 set_target_properties(ObscuranceUnitTests PROPERTIES CXX_STANDARD 17)
+if (OBSCURANCE_USE_OPENVDB)
+  # The VDB tests also write foreign files and inspect files with OpenVDB itself.
+  target_link_libraries(ObscuranceUnitTests PRIVATE Obscurance::IO OpenVDB::openvdb)
+endif ()
 catch_discover_tests(ObscuranceUnitTests TEST_PREFIX "unit: ")
 
 # --- VTK regression-image tests -------------------------------------------------------------
@@ -81,6 +88,14 @@ add_test(NAME "python: TestPythonPackage"
 set_tests_properties("python: TestPythonPackage" PROPERTIES
   LABELS python TIMEOUT 120
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
+
+if (OBSCURANCE_USE_OPENVDB)
+  add_test(NAME "python: TestObscuranceVDBIO"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestObscuranceVDBIO.py")
+  set_tests_properties("python: TestObscuranceVDBIO" PROPERTIES
+    LABELS "python;vdb" TIMEOUT 120
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
+endif ()
 
 # --- Install ---------------------------------------------------------------------------------
 # Installs the build into a temporary prefix, builds Examples/Consumer against it with

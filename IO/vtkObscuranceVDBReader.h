@@ -1,0 +1,138 @@
+/**
+ * @class vtkObscuranceVDBReader
+ * @brief Reads named grids of an OpenVDB file into point arrays of one vtkImageData.
+ *
+ * Every chosen grid becomes a float point array named after the grid: an
+ * `openvdb::FloatGrid` a 1-component array, an `openvdb::Vec3SGrid` a 3-component one.
+ * Active voxels keep their values; inactive voxels (and voxels outside a grid's data)
+ * get that grid's background, whatever value the file stored for them.  The
+ * sparse-to-dense conversion is OpenVDB's parallel `tools::copyToDense`.
+ *
+ * Conventions (those of vtkObscuranceVDBWriter, see docs/openvdb.md):
+ * - The grid's index space is the image's structured index space.
+ * - Spacing, origin and direction matrix come from the grid transform, which must be
+ *   linear without shear (scale, rotation, reflection, translation); other transforms
+ *   (frustum, shear) are refused with an error, since vtkImageData cannot represent them.
+ *   All chosen grids must have the same transform.
+ * - Whole extent: the union, over the chosen grids, of each grid's extent, which is the
+ *   extent recorded by vtkObscuranceVDBWriter (metadata `vtk_extent_min/max`) or, for
+ *   grids without it (other writers), the index bounding box of its active voxels.
+ *   Grids that are entirely inactive and carry no extent do not widen it; if no chosen
+ *   grid has an extent the output is an empty image.
+ * - Active scalars: the grid named ScalarsGridName (which must be a FloatGrid), else the
+ *   grid the writer marked (`vtk_active_scalars`), else the first FloatGrid.
+ * - The reader produces sub-extents: a smaller update extent reads only the tree nodes
+ *   that intersect it.
+ *
+ * Grids: those added with AddGridName; when none was added, every FloatGrid and
+ * Vec3SGrid of the file (grids of other types are skipped with a warning).  A chosen grid
+ * that is missing or of another type is an error.
+ *
+ * Bad files: a missing, foreign (not OpenVDB), truncated or corrupt file, or one whose
+ * grids cannot be represented, fails RequestInformation / RequestData with an error
+ * message; nothing is output.  Files written by vtkObscuranceVDBWriter carry a checksum
+ * that is verified first (VerifyChecksum), which catches every truncation and flipped bit.
+ *
+ * Query API: after UpdateInformation(), GetNumberOfFileGrids() and GetFileGridName(i) /
+ * GetFileGridType(i) / GetFileGridNumberOfComponents(i) describe every grid of the file.
+ *
+ * @sa vtkObscuranceVDBWriter
+ */
+#ifndef vtkObscuranceVDBReader_h
+#define vtkObscuranceVDBReader_h
+
+#include "vtkImageAlgorithm.h"
+#include "vtkObscuranceIOModule.h" // For export macro
+
+#include <memory> // For the private state
+#include <string> // For the grid names
+#include <vector> // For the grid names
+
+class VTKOBSCURANCEIO_EXPORT vtkObscuranceVDBReader : public vtkImageAlgorithm
+{
+public:
+  static vtkObscuranceVDBReader* New();
+  vtkTypeMacro(vtkObscuranceVDBReader, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The .vdb file to read.  Default: none (an error).
+   */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /**
+   * The grids to read, by name.  Default: none added, which reads every FloatGrid and
+   * Vec3SGrid of the file.
+   */
+  void AddGridName(const char* name);
+  void ClearGridNames();
+  int GetNumberOfGridNames() const;
+  const char* GetGridName(int index) const;
+  ///@}
+
+  ///@{
+  /**
+   * The grid whose array becomes the active scalars; it is read even when not added
+   * with AddGridName, and must be a FloatGrid.  Default: none (see the class comment).
+   */
+  vtkSetStringMacro(ScalarsGridName);
+  vtkGetStringMacro(ScalarsGridName);
+  ///@}
+
+  ///@{
+  /**
+   * Verify the checksum of files written by vtkObscuranceVDBWriter before reading them
+   * (it costs one extra pass over the file).  Files without a checksum are read
+   * unverified either way.  Default: on.
+   */
+  vtkSetMacro(VerifyChecksum, bool);
+  vtkGetMacro(VerifyChecksum, bool);
+  vtkBooleanMacro(VerifyChecksum, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The grids of the file, known after UpdateInformation() (or Update()): their number,
+   * names, OpenVDB value type names ("float", "vec3s", "int32", ...) and the number of
+   * components they read as (1, 3, or 0 for a type this reader does not read).
+   * Out-of-range indices give nullptr / 0.
+   */
+  int GetNumberOfFileGrids() const;
+  const char* GetFileGridName(int index) const;
+  const char* GetFileGridType(int index) const;
+  int GetFileGridNumberOfComponents(int index) const;
+  bool HasFileGrid(const char* name) const;
+  ///@}
+
+  /**
+   * True when FileName looks like an OpenVDB file (its magic number); opens nothing else.
+   */
+  static bool CanReadFile(const char* fileName);
+
+protected:
+  vtkObscuranceVDBReader();
+  ~vtkObscuranceVDBReader() override;
+
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  char* FileName = nullptr;
+  char* ScalarsGridName = nullptr;
+  bool VerifyChecksum = true;
+  std::vector<std::string> GridNames;
+
+private:
+  vtkObscuranceVDBReader(const vtkObscuranceVDBReader&) = delete;
+  void operator=(const vtkObscuranceVDBReader&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

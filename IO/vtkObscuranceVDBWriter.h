@@ -1,0 +1,122 @@
+/**
+ * @class vtkObscuranceVDBWriter
+ * @brief Writes point arrays of a vtkImageData as named sparse grids of one OpenVDB file.
+ *
+ * Each chosen point array becomes one grid named after the array: a 1-component array an
+ * `openvdb::FloatGrid`, a 3-component array an `openvdb::Vec3SGrid` (spectral obscurance).
+ * A voxel is *inactive* (not stored) when its value lies within Tolerance of
+ * BackgroundValue: |v - BackgroundValue| <= Tolerance, for a 3-component array in every
+ * component.  Every other voxel is active and keeps its value exactly (NaN included), so
+ * that vtkObscuranceVDBReader gives back the active voxels bit for bit and BackgroundValue
+ * for the others.  The dense-to-sparse conversion is OpenVDB's parallel
+ * `tools::copyFromDense`.
+ *
+ * Conventions (shared with vtkObscuranceVDBReader, see docs/openvdb.md):
+ * - Index space is VTK's structured index space: the voxel at structured coordinates
+ *   (i, j, k) of the image's extent is the grid voxel (i, j, k), so an extent that does
+ *   not start at 0 keeps its offset.
+ * - The grid transform maps index to world exactly as the image does:
+ *   world = Origin + DirectionMatrix * (Spacing * ijk).  Axis-aligned images get a
+ *   scale-translate map, others an affine map; anisotropic spacing is kept.
+ * - Types: a float array is stored as is; every other numeric type is converted to float
+ *   with static_cast (exact for 8- and 16-bit integers and for integers up to 2^24 in
+ *   magnitude; doubles are rounded to the nearest float).
+ * - Grid metadata: `vtk_array_name` (the array name), `vtk_source_type` (the VTK type
+ *   name of the array before conversion), `vtk_extent_min` / `vtk_extent_max` (the
+ *   image's extent, so that the reader restores it even where the border is inactive),
+ *   `vtk_active_scalars` (true on the grid of the active scalars).
+ * - The file carries a checksum (file metadata `vtk_file_checksum`) that the reader
+ *   verifies, so that a truncated or bit-flipped file is refused instead of read.
+ *
+ * Arrays: those added with AddArrayName, in that order; when none was added, every point
+ * array with 1 or 3 components (others are skipped with a warning; an unnamed array is
+ * written as `array<index>`).  A chosen array that is missing or has another number of
+ * components is an error.  Write() returns 0 and ErrorCode is set on every error.
+ *
+ * @sa vtkObscuranceVDBReader
+ */
+#ifndef vtkObscuranceVDBWriter_h
+#define vtkObscuranceVDBWriter_h
+
+#include "vtkObscuranceIOModule.h" // For export macro
+#include "vtkWriter.h"
+
+#include <string> // For the array names
+#include <vector> // For the array names
+
+class vtkImageData;
+
+class VTKOBSCURANCEIO_EXPORT vtkObscuranceVDBWriter : public vtkWriter
+{
+public:
+  static vtkObscuranceVDBWriter* New();
+  vtkTypeMacro(vtkObscuranceVDBWriter, vtkWriter);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The .vdb file to write.  Default: none (an error at Write()).
+   */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /**
+   * The point arrays to write, by name, in file order.  Default: none added, which
+   * writes every point array with 1 or 3 components.
+   */
+  void AddArrayName(const char* name);
+  void ClearArrayNames();
+  int GetNumberOfArrayNames() const;
+  const char* GetArrayName(int index) const;
+  ///@}
+
+  ///@{
+  /**
+   * The background of every grid: the value of inactive voxels (all three components for
+   * a 3-component array).  Any finite number.  Default: 0.
+   */
+  vtkSetMacro(BackgroundValue, double);
+  vtkGetMacro(BackgroundValue, double);
+  ///@}
+
+  ///@{
+  /**
+   * Voxels with |value - BackgroundValue| <= Tolerance (in every component) become
+   * inactive and read back as BackgroundValue.  0 (the default) keeps every voxel that
+   * differs from the background; larger values make sparser files of noisy scans.
+   * Range [0, VTK_DOUBLE_MAX].
+   */
+  vtkSetClampMacro(Tolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  /**
+   * Writes the file.  Returns 1 on success, 0 on any error (reported with vtkErrorMacro
+   * and in ErrorCode), also when the input is not a vtkImageData.
+   */
+  int Write() override;
+
+  vtkImageData* GetInput();
+
+protected:
+  vtkObscuranceVDBWriter();
+  ~vtkObscuranceVDBWriter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  void WriteData() override;
+
+  char* FileName = nullptr;
+  double BackgroundValue = 0.0;
+  double Tolerance = 0.0;
+  std::vector<std::string> ArrayNames;
+
+private:
+  vtkObscuranceVDBWriter(const vtkObscuranceVDBWriter&) = delete;
+  void operator=(const vtkObscuranceVDBWriter&) = delete;
+
+  bool WriteSucceeded = false;
+};
+
+#endif

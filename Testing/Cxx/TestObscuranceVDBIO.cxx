@@ -1,0 +1,867 @@
+// vtkObscuranceVDBWriter / vtkObscuranceVDBReader: exact round trips (random, synthetic,
+// filter outputs, real volumes), the file conventions checked with OpenVDB directly,
+// foreign files, and bad input (missing, foreign, truncated and bit-flipped files).
+#include "ObscuranceTestUtilities.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkImageCubePhantomSource.h"
+#include "vtkImageObscurance.h"
+#include "vtkImageVesselTreeSource.h"
+#include "vtkMatrix3x3.h"
+#include "vtkObscuranceVDBReader.h"
+#include "vtkObscuranceVDBWriter.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTypeInt16Array.h"
+#include "vtkTypeUInt8Array.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <openvdb/io/File.h>
+#include <openvdb/openvdb.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+
+using ObscuranceTest::EventCounter;
+using ObscuranceTest::MakeImage;
+
+namespace
+{
+namespace fs = std::filesystem;
+
+// A scratch folder per test process.
+std::string Scratch(const std::string& name)
+{
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() /
+      ("vtkobscurance-vdbio-" + std::to_string(static_cast<long>(::getpid())));
+    fs::create_directories(d);
+    return d;
+  }();
+  return (dir / name).string();
+}
+
+struct WriteResult
+{
+  int Status = 0;
+  int Errors = 0;
+  std::string LastError;
+};
+
+WriteResult Write(vtkDataObject* data, const std::string& file,
+  const std::function<void(vtkObscuranceVDBWriter*)>& configure = {})
+{
+  vtkNew<vtkObscuranceVDBWriter> writer;
+  EventCounter events(writer);
+  writer->SetInputData(data);
+  writer->SetFileName(file.c_str());
+  if (configure)
+  {
+    configure(writer);
+  }
+  WriteResult r;
+  r.Status = writer->Write();
+  r.Errors = events.Errors;
+  r.LastError = events.LastError;
+  return r;
+}
+
+struct ReadResult
+{
+  vtkSmartPointer<vtkImageData> Image; // null on failure
+  int Errors = 0;
+  int Warnings = 0;
+  std::string LastError;
+};
+
+ReadResult Read(const std::string& file,
+  const std::function<void(vtkObscuranceVDBReader*)>& configure = {})
+{
+  vtkNew<vtkObscuranceVDBReader> reader;
+  EventCounter events(reader);
+  EventCounter executiveEvents(reader->GetExecutive());
+  reader->SetFileName(file.c_str());
+  if (configure)
+  {
+    configure(reader);
+  }
+  const int ok = reader->GetExecutive()->Update();
+  ReadResult r;
+  r.Errors = events.Errors;
+  r.Warnings = events.Warnings;
+  r.LastError = events.LastError;
+  if (ok)
+  {
+    r.Image = reader->GetOutput();
+  }
+  return r;
+}
+
+// Reference semantics: inactive iff every component is within tolerance of the
+// background (compared in float); active voxels keep their float value exactly.
+void CheckRoundTrip(vtkDataArray* original, vtkDataArray* read, double background,
+  double tolerance = 0.0)
+{
+  REQUIRE(read);
+  REQUIRE(read->GetNumberOfTuples() == original->GetNumberOfTuples());
+  REQUIRE(read->GetNumberOfComponents() == original->GetNumberOfComponents());
+  REQUIRE(read->GetDataType() == VTK_FLOAT);
+  const int nc = original->GetNumberOfComponents();
+  const float bg = static_cast<float>(background);
+  vtkIdType mismatches = 0;
+  for (vtkIdType t = 0; t < original->GetNumberOfTuples(); ++t)
+  {
+    bool inactive = true;
+    for (int c = 0; c < nc; ++c)
+    {
+      const float v = static_cast<float>(original->GetComponent(t, c));
+      inactive = inactive && std::abs(double(v) - double(bg)) <= tolerance;
+    }
+    for (int c = 0; c < nc; ++c)
+    {
+      const float expected = inactive ? bg : static_cast<float>(original->GetComponent(t, c));
+      const float got = static_cast<float>(read->GetComponent(t, c));
+      const bool same = std::isnan(expected) ? std::isnan(got) : expected == got;
+      mismatches += same ? 0 : 1;
+    }
+  }
+  CHECK(mismatches == 0);
+}
+
+openvdb::GridPtrVecPtr ReadWithOpenVDB(const std::string& file)
+{
+  openvdb::initialize();
+  openvdb::io::File f(file);
+  f.open(false);
+  auto grids = f.getGrids();
+  f.close();
+  return grids;
+}
+
+std::vector<char> Bytes(const std::string& file)
+{
+  std::ifstream in(file, std::ios::binary);
+  return std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void Save(const std::string& file, const std::vector<char>& bytes, std::size_t size)
+{
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(size));
+}
+
+bool SameArrays(vtkImageData* a, vtkImageData* b)
+{
+  if (!a || !b || a->GetPointData()->GetNumberOfArrays() != b->GetPointData()->GetNumberOfArrays())
+    return false;
+  int ea[6], eb[6];
+  a->GetExtent(ea);
+  b->GetExtent(eb);
+  if (!std::equal(ea, ea + 6, eb))
+    return false;
+  for (int i = 0; i < a->GetPointData()->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* x = a->GetPointData()->GetArray(i);
+    vtkDataArray* y = b->GetPointData()->GetArray(x->GetName());
+    if (!y || y->GetNumberOfValues() != x->GetNumberOfValues())
+      return false;
+    auto* fx = vtkArrayDownCast<vtkFloatArray>(x);
+    auto* fy = vtkArrayDownCast<vtkFloatArray>(y);
+    if (!fx || !fy ||
+      std::memcmp(fx->GetPointer(0), fy->GetPointer(0), sizeof(float) * x->GetNumberOfValues()))
+      return false;
+  }
+  return true;
+}
+
+// A sparse random volume: mostly background, some random values, with an extent offset.
+vtkSmartPointer<vtkImageData> SparseRandom(unsigned seed, const int extent[6], int components,
+  double background = 0.0)
+{
+  auto engine = std::make_shared<std::mt19937>(seed);
+  return MakeImage(
+    extent, VTK_FLOAT,
+    [engine, background](int, int, int, int) {
+      std::uniform_real_distribution<double> u(0.0, 1.0);
+      return u(*engine) < 0.7 ? background : u(*engine) * 100.0 - 50.0;
+    },
+    components);
+}
+}
+
+TEST_CASE("VDB round trip of random float volumes is exact for active voxels", "[vdbio]")
+{
+  const int extents[][6] = { { 0, 20, 0, 17, 0, 9 }, { -5, 12, 3, 30, 100, 104 },
+    { 0, 0, 0, 0, 0, 0 }, { 7, 7, -3, 40, 2, 2 } };
+  const double spacing[3] = { 0.5, 1.25, 3.0 }, origin[3] = { -10.0, 2.5, 1000.0 };
+  unsigned seed = 1;
+  for (const auto& extent : extents)
+    for (double background : { 0.0, -7.5 })
+    {
+      auto image = SparseRandom(seed++, extent, 1, background);
+      image->SetSpacing(spacing);
+      image->SetOrigin(origin);
+      const std::string file = Scratch("random.vdb");
+      const auto w = Write(image, file, [&](vtkObscuranceVDBWriter* writer) {
+        writer->SetBackgroundValue(background);
+      });
+      REQUIRE(w.Status == 1);
+      REQUIRE(w.Errors == 0);
+      const auto r = Read(file);
+      REQUIRE(r.Errors == 0);
+      REQUIRE(r.Image);
+      int e[6];
+      r.Image->GetExtent(e);
+      CHECK(std::equal(e, e + 6, extent));
+      for (int k = 0; k < 3; ++k)
+      {
+        CHECK(r.Image->GetSpacing()[k] == Approx(spacing[k]).epsilon(1e-12));
+        CHECK(r.Image->GetOrigin()[k] == Approx(origin[k]).epsilon(1e-12));
+      }
+      CHECK(std::string(r.Image->GetPointData()->GetScalars()->GetName()) == "scalars");
+      CheckRoundTrip(image->GetPointData()->GetScalars(),
+        r.Image->GetPointData()->GetScalars(), background);
+
+      // The file itself, seen by OpenVDB: only the non-background voxels are active, and
+      // the transform maps index to world as the image does.
+      auto grids = ReadWithOpenVDB(file);
+      REQUIRE(grids->size() == 1);
+      auto grid = openvdb::gridPtrCast<openvdb::FloatGrid>(grids->front());
+      REQUIRE(grid);
+      vtkIdType active = 0;
+      vtkDataArray* s = image->GetPointData()->GetScalars();
+      for (vtkIdType i = 0; i < s->GetNumberOfTuples(); ++i)
+        active += static_cast<float>(s->GetTuple1(i)) != static_cast<float>(background);
+      CHECK(static_cast<vtkIdType>(grid->activeVoxelCount()) == active);
+      CHECK(grid->background() == static_cast<float>(background));
+      const openvdb::Vec3d w0 = grid->indexToWorld(openvdb::Vec3d(extent[0], extent[2], extent[4]));
+      double p[3];
+      image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], p);
+      for (int k = 0; k < 3; ++k)
+        CHECK(w0[k] == Approx(p[k]).epsilon(1e-12));
+      CHECK(grid->metaValue<std::string>("vtk_array_name") == "scalars");
+      CHECK(grid->metaValue<std::string>("vtk_source_type") == "float");
+    }
+}
+
+TEST_CASE("VDB writer converts other types to float by static_cast", "[vdbio]")
+{
+  const int extent[6] = { 0, 9, 0, 8, 0, 7 };
+  auto engine = std::make_shared<std::mt19937>(5);
+  auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, [engine](int, int, int, int) {
+    return static_cast<double>(std::uniform_int_distribution<int>(0, 3)(*engine) * 60);
+  });
+  auto addArray = [&](vtkDataArray* a, const char* name, std::function<double(vtkIdType)> v) {
+    a->SetName(name);
+    a->SetNumberOfTuples(image->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+      a->SetTuple1(i, v(i));
+    image->GetPointData()->AddArray(a);
+  };
+  vtkNew<vtkTypeInt16Array> shorts;
+  addArray(shorts, "int16", [](vtkIdType i) { return (i % 7 == 0) ? 0.0 : -30000.0 + 13 * i; });
+  vtkNew<vtkDoubleArray> doubles;
+  addArray(doubles, "double", [](vtkIdType i) { return (i % 3) ? 0.0 : 1.0 / (1 + i); });
+
+  const std::string file = Scratch("types.vdb");
+  REQUIRE(Write(image, file).Status == 1);
+  const auto r = Read(file);
+  REQUIRE(r.Image);
+  for (const char* name : { "scalars", "int16", "double" })
+  {
+    INFO(name);
+    CheckRoundTrip(image->GetPointData()->GetArray(name), r.Image->GetPointData()->GetArray(name),
+      0.0);
+  }
+  auto grids = ReadWithOpenVDB(file);
+  std::map<std::string, std::string> types;
+  for (auto& g : *grids)
+    types[g->getName()] = g->metaValue<std::string>("vtk_source_type");
+  CHECK(types["scalars"] == "unsigned char");
+  CHECK(types["int16"] == "short");
+  CHECK(types["double"] == "double");
+}
+
+TEST_CASE("VDB round trip of obscurance and spectral obscurance", "[vdbio]")
+{
+  vtkNew<vtkImageVesselTreeSource> vessels;
+  vessels->SetSize(32);
+  vtkNew<vtkColorTransferFunction> colour;
+  colour->AddRGBPoint(0.0, 1.0, 0.2, 0.1);
+  colour->AddRGBPoint(1.0, 0.1, 0.3, 1.0);
+  vtkNew<vtkImageObscurance> obscurance;
+  obscurance->SetInputConnection(vessels->GetOutputPort());
+  obscurance->SetNumberOfDirections(12);
+  obscurance->SetMaxDistance(6.0);
+  obscurance->SetColorTransferFunction(colour);
+  obscurance->Update();
+  vtkImageData* o = obscurance->GetOutput();
+  REQUIRE(o->GetPointData()->GetArray("SpectralObscurance"));
+
+  // Background 1 (unoccluded) is the natural one for obscurance: most voxels drop out.
+  for (double background : { 0.0, 1.0 })
+  {
+    const std::string file = Scratch("obscurance.vdb");
+    const auto w = Write(o, file, [&](vtkObscuranceVDBWriter* writer) {
+      writer->AddArrayName("Obscurance");
+      writer->AddArrayName("SpectralObscurance");
+      writer->SetBackgroundValue(background);
+    });
+    REQUIRE(w.Status == 1);
+    const auto r = Read(file);
+    REQUIRE(r.Image);
+    CHECK(r.Image->GetPointData()->GetNumberOfArrays() == 2);
+    CHECK(std::string(r.Image->GetPointData()->GetScalars()->GetName()) == "Obscurance");
+    for (const char* name : { "Obscurance", "SpectralObscurance" })
+    {
+      INFO(name << " background " << background);
+      CheckRoundTrip(
+        o->GetPointData()->GetArray(name), r.Image->GetPointData()->GetArray(name), background);
+    }
+    auto grids = ReadWithOpenVDB(file);
+    REQUIRE(grids->size() == 2);
+    CHECK((*grids)[0]->isType<openvdb::FloatGrid>());
+    CHECK((*grids)[1]->isType<openvdb::Vec3SGrid>());
+    if (background == 1.0)
+    {
+      CHECK((*grids)[0]->activeVoxelCount() < static_cast<openvdb::Index64>(o->GetNumberOfPoints()));
+    }
+  }
+}
+
+TEST_CASE("VDB file with several grids: selection, query API, active scalars", "[vdbio]")
+{
+  const int extent[6] = { 2, 15, 0, 11, -4, 6 };
+  auto image = SparseRandom(11, extent, 1);
+  auto vec = SparseRandom(12, extent, 3);
+  vec->GetPointData()->GetScalars()->SetName("colour");
+  image->GetPointData()->AddArray(vec->GetPointData()->GetScalars());
+  auto other = SparseRandom(13, extent, 1);
+  other->GetPointData()->GetScalars()->SetName("saliency");
+  image->GetPointData()->AddArray(other->GetPointData()->GetScalars());
+  vtkNew<vtkFloatArray> pair; // 2 components: skipped with a warning by default
+  pair->SetName("pair");
+  pair->SetNumberOfComponents(2);
+  pair->SetNumberOfTuples(image->GetNumberOfPoints());
+  pair->Fill(1.0);
+  image->GetPointData()->AddArray(pair);
+
+  const std::string file = Scratch("several.vdb");
+  {
+    vtkNew<vtkObscuranceVDBWriter> writer;
+    EventCounter events(writer);
+    writer->SetInputData(image);
+    writer->SetFileName(file.c_str());
+    REQUIRE(writer->Write() == 1);
+    CHECK(events.Errors == 0);
+    CHECK(events.Warnings == 1);
+    CHECK(events.LastWarning.find("pair") != std::string::npos);
+  }
+  vtkNew<vtkObscuranceVDBReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->UpdateInformation();
+  REQUIRE(reader->GetNumberOfFileGrids() == 3);
+  CHECK(std::string(reader->GetFileGridName(0)) == "scalars");
+  CHECK(std::string(reader->GetFileGridName(1)) == "colour");
+  CHECK(std::string(reader->GetFileGridName(2)) == "saliency");
+  CHECK(std::string(reader->GetFileGridType(0)) == "float");
+  CHECK(std::string(reader->GetFileGridType(1)) == "vec3s");
+  CHECK(reader->GetFileGridNumberOfComponents(0) == 1);
+  CHECK(reader->GetFileGridNumberOfComponents(1) == 3);
+  CHECK(reader->GetFileGridName(3) == nullptr);
+  CHECK(reader->GetFileGridType(-1) == nullptr);
+  CHECK(reader->HasFileGrid("saliency"));
+  CHECK_FALSE(reader->HasFileGrid("pair"));
+  reader->Update();
+  vtkImageData* all = reader->GetOutput();
+  CHECK(all->GetPointData()->GetNumberOfArrays() == 3);
+  CHECK(std::string(all->GetPointData()->GetScalars()->GetName()) == "scalars");
+  for (const char* name : { "scalars", "colour", "saliency" })
+    CheckRoundTrip(image->GetPointData()->GetArray(name), all->GetPointData()->GetArray(name), 0);
+
+  // A subset, in the given order, with the active scalars chosen by name.
+  const auto r = Read(file, [](vtkObscuranceVDBReader* rd) {
+    rd->AddGridName("colour");
+    rd->SetScalarsGridName("saliency");
+  });
+  REQUIRE(r.Image);
+  CHECK(r.Image->GetPointData()->GetNumberOfArrays() == 2);
+  CHECK(std::string(r.Image->GetPointData()->GetScalars()->GetName()) == "saliency");
+  CHECK(r.Image->GetPointData()->GetArray("scalars") == nullptr);
+  CheckRoundTrip(image->GetPointData()->GetArray("colour"),
+    r.Image->GetPointData()->GetArray("colour"), 0);
+
+  // Writer selection: only the named arrays, in order; errors for wrong names/components.
+  REQUIRE(Write(image, file, [](vtkObscuranceVDBWriter* w) {
+    w->AddArrayName("saliency");
+    w->AddArrayName("colour");
+  }).Status == 1);
+  auto grids = ReadWithOpenVDB(file);
+  REQUIRE(grids->size() == 2);
+  CHECK((*grids)[0]->getName() == "saliency");
+  CHECK((*grids)[1]->getName() == "colour");
+  // Not the active scalars of the input: the reader takes the first float grid.
+  const auto s = Read(file);
+  REQUIRE(s.Image);
+  CHECK(std::string(s.Image->GetPointData()->GetScalars()->GetName()) == "saliency");
+
+  auto missing = Write(image, file, [](vtkObscuranceVDBWriter* w) { w->AddArrayName("nope"); });
+  CHECK(missing.Status == 0);
+  CHECK(missing.LastError.find("nope") != std::string::npos);
+  auto two = Write(image, file, [](vtkObscuranceVDBWriter* w) { w->AddArrayName("pair"); });
+  CHECK(two.Status == 0);
+  CHECK(two.LastError.find("2 components") != std::string::npos);
+}
+
+TEST_CASE("VDB grids of different extents read into their union", "[vdbio]")
+{
+  // Two images of different extents, same lattice, written to one file by OpenVDB
+  // (our writer writes one image): the reader's whole extent is the union.
+  const int ea[6] = { 0, 9, 0, 9, 0, 9 }, eb[6] = { 5, 19, -3, 4, 8, 12 };
+  auto a = SparseRandom(21, ea, 1);
+  auto b = SparseRandom(22, eb, 1);
+  const std::string fa = Scratch("a.vdb"), fb = Scratch("b.vdb"), both = Scratch("ab.vdb");
+  REQUIRE(Write(a, fa).Status == 1);
+  REQUIRE(Write(b, fb).Status == 1);
+  auto ga = ReadWithOpenVDB(fa)->front();
+  auto gb = ReadWithOpenVDB(fb)->front();
+  ga->setName("a");
+  gb->setName("b");
+  openvdb::io::File(both).write({ ga, gb });
+
+  const auto r = Read(both);
+  REQUIRE(r.Image);
+  int e[6];
+  r.Image->GetExtent(e);
+  const int expected[6] = { 0, 19, -3, 9, 0, 12 };
+  CHECK(std::equal(e, e + 6, expected));
+  vtkDataArray* ra = r.Image->GetPointData()->GetArray("a");
+  vtkDataArray* rb = r.Image->GetPointData()->GetArray("b");
+  REQUIRE(ra);
+  REQUIRE(rb);
+  vtkIdType bad = 0;
+  for (int z = e[4]; z <= e[5]; ++z)
+    for (int y = e[2]; y <= e[3]; ++y)
+      for (int x = e[0]; x <= e[1]; ++x)
+      {
+        int ijk[3] = { x, y, z };
+        const vtkIdType id = r.Image->ComputePointId(ijk);
+        auto expect = [&](vtkImageData* src, const int* se) {
+          const bool inside = x >= se[0] && x <= se[1] && y >= se[2] && y <= se[3] &&
+            z >= se[4] && z <= se[5];
+          return inside ? src->GetScalarComponentAsDouble(x, y, z, 0) : 0.0;
+        };
+        bad += ra->GetTuple1(id) != expect(a, ea);
+        bad += rb->GetTuple1(id) != expect(b, eb);
+      }
+  CHECK(bad == 0);
+}
+
+TEST_CASE("VDB background tolerance: within tolerance inactive, others exact", "[vdbio]")
+{
+  const int extent[6] = { 0, 11, 0, 9, 0, 7 };
+  auto engine = std::make_shared<std::mt19937>(31);
+  // Values near the background 2 (noise) and far from it, and nearly constant blocks that
+  // OpenVDB's own tolerance would merge into tiles.
+  auto image = MakeImage(extent, VTK_FLOAT, [engine](int x, int, int, int) {
+    std::uniform_real_distribution<double> u(-0.2, 0.2);
+    return x < 4 ? 2.0 + u(*engine) : (x < 8 ? 5.0 + 0.01 * u(*engine) : 9.0 + u(*engine));
+  });
+  auto vec = MakeImage(
+    extent, VTK_FLOAT,
+    [engine](int x, int, int, int c) {
+      // (2.05, 7, 2): first component within the tolerance, second not: active.
+      std::uniform_real_distribution<double> u(-0.05, 0.05);
+      return x < 6 ? 2.0 + u(*engine) : (c == 1 ? 7.0 : 2.0 + u(*engine));
+    },
+    3);
+  vec->GetPointData()->GetScalars()->SetName("vec");
+  image->GetPointData()->AddArray(vec->GetPointData()->GetScalars());
+
+  for (double tolerance : { 0.0, 0.1, 0.25, 1e30 })
+  {
+    INFO("tolerance " << tolerance);
+    const std::string file = Scratch("tolerance.vdb");
+    REQUIRE(Write(image, file, [&](vtkObscuranceVDBWriter* w) {
+      w->SetBackgroundValue(2.0);
+      w->SetTolerance(tolerance);
+    }).Status == 1);
+    const auto r = Read(file);
+    REQUIRE(r.Image);
+    CheckRoundTrip(image->GetPointData()->GetScalars(), r.Image->GetPointData()->GetScalars(),
+      2.0, tolerance);
+    CheckRoundTrip(image->GetPointData()->GetArray("vec"), r.Image->GetPointData()->GetArray("vec"),
+      2.0, tolerance);
+    // A huge tolerance leaves nothing active, and the extent is still the image's.
+    if (tolerance == 1e30)
+    {
+      for (auto& g : *ReadWithOpenVDB(file))
+        CHECK(g->activeVoxelCount() == 0);
+      int e[6];
+      r.Image->GetExtent(e);
+      CHECK(std::equal(e, e + 6, extent));
+    }
+  }
+  vtkNew<vtkObscuranceVDBWriter> writer;
+  writer->SetTolerance(-1.0);
+  CHECK(writer->GetTolerance() == 0.0); // clamped
+}
+
+TEST_CASE("VDB round trip keeps NaN and infinities", "[vdbio]")
+{
+  const int extent[6] = { 0, 7, 0, 7, 0, 7 };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  auto image = MakeImage(extent, VTK_FLOAT, [&](int x, int y, int z, int) {
+    return (x + y + z) % 5 == 0 ? nan : ((x * y) % 7 == 1 ? -inf : (z == 3 ? 4.0 : 0.0));
+  });
+  auto vec = MakeImage(
+    extent, VTK_FLOAT, [&](int x, int y, int, int c) { return (x == y && c == 1) ? nan : 0.0; }, 3);
+  vec->GetPointData()->GetScalars()->SetName("vec");
+  image->GetPointData()->AddArray(vec->GetPointData()->GetScalars());
+  const std::string file = Scratch("nan.vdb");
+  REQUIRE(Write(image, file).Status == 1);
+  const auto r = Read(file);
+  REQUIRE(r.Image);
+  CheckRoundTrip(image->GetPointData()->GetScalars(), r.Image->GetPointData()->GetScalars(), 0.0);
+  CheckRoundTrip(image->GetPointData()->GetArray("vec"), r.Image->GetPointData()->GetArray("vec"),
+    0.0);
+
+  auto bad = Write(image, file, [&](vtkObscuranceVDBWriter* w) { w->SetBackgroundValue(nan); });
+  CHECK(bad.Status == 0);
+  CHECK(bad.LastError.find("BackgroundValue") != std::string::npos);
+}
+
+TEST_CASE("VDB round trip of a rotated image (direction matrix)", "[vdbio]")
+{
+  const int extent[6] = { -2, 9, 0, 6, 1, 5 };
+  auto image = SparseRandom(41, extent, 1);
+  image->SetSpacing(0.3, 0.7, 1.9);
+  image->SetOrigin(5.0, -1.0, 2.0);
+  const double c = std::cos(0.4), s = std::sin(0.4);
+  const double rotation[9] = { c, -s, 0, s, c, 0, 0, 0, 1 }; // about z
+  image->SetDirectionMatrix(rotation);
+  const std::string file = Scratch("rotated.vdb");
+  REQUIRE(Write(image, file).Status == 1);
+  const auto r = Read(file);
+  REQUIRE(r.Image);
+  CheckRoundTrip(image->GetPointData()->GetScalars(), r.Image->GetPointData()->GetScalars(), 0.0);
+  for (int k = 0; k < 3; ++k)
+  {
+    CHECK(r.Image->GetSpacing()[k] == Approx(image->GetSpacing()[k]).epsilon(1e-12));
+    CHECK(r.Image->GetOrigin()[k] == Approx(image->GetOrigin()[k]).epsilon(1e-12));
+  }
+  for (int i = 0; i < 9; ++i)
+    CHECK(r.Image->GetDirectionMatrix()->GetData()[i] == Approx(rotation[i]).margin(1e-12));
+  // World positions agree voxel for voxel.
+  auto grid = ReadWithOpenVDB(file)->front();
+  const openvdb::Vec3d w = grid->indexToWorld(openvdb::Vec3d(9, 6, 5));
+  double p[3];
+  image->TransformIndexToPhysicalPoint(9, 6, 5, p);
+  for (int k = 0; k < 3; ++k)
+    CHECK(w[k] == Approx(p[k]).epsilon(1e-12));
+
+  // A sheared direction matrix cannot be read back as an image: refused when writing.
+  const double shear[9] = { 1, 0.5, 0, 0, 1, 0, 0, 0, 1 };
+  image->SetDirectionMatrix(shear);
+  auto sheared = Write(image, file);
+  CHECK(sheared.Status == 0);
+  CHECK(sheared.LastError.find("orthonormal") != std::string::npos);
+}
+
+TEST_CASE("VDB reader produces sub-extents", "[vdbio]")
+{
+  const int extent[6] = { 0, 40, 0, 33, 0, 20 };
+  auto image = SparseRandom(51, extent, 1);
+  image->SetSpacing(1.0, 2.0, 0.5);
+  const std::string file = Scratch("sub.vdb");
+  REQUIRE(Write(image, file).Status == 1);
+  vtkNew<vtkObscuranceVDBReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->UpdateInformation();
+  const int sub[6] = { 3, 29, 10, 10, 4, 19 };
+  reader->UpdateExtent(sub);
+  vtkImageData* out = reader->GetOutput();
+  int e[6];
+  out->GetExtent(e);
+  REQUIRE(std::equal(e, e + 6, sub));
+  vtkIdType bad = 0;
+  for (int z = sub[4]; z <= sub[5]; ++z)
+    for (int y = sub[2]; y <= sub[3]; ++y)
+      for (int x = sub[0]; x <= sub[1]; ++x)
+        bad += out->GetScalarComponentAsDouble(x, y, z, 0) !=
+          static_cast<float>(image->GetScalarComponentAsDouble(x, y, z, 0));
+  CHECK(bad == 0);
+}
+
+TEST_CASE("VDB reader on foreign OpenVDB files", "[vdbio]")
+{
+  openvdb::initialize();
+  const std::string file = Scratch("foreign.vdb");
+  // A float grid with no VTK metadata, inactive voxels holding non-background values, a
+  // tile, and an Int32Grid; extent = active bounding box.
+  auto density = openvdb::FloatGrid::create(0.5f);
+  density->setName("density");
+  density->setTransform(openvdb::math::Transform::createLinearTransform(0.25));
+  auto acc = density->getAccessor();
+  acc.setValueOn(openvdb::Coord(-3, 4, 10), 7.0f);
+  acc.setValueOn(openvdb::Coord(12, -6, 11), -1.0f);
+  acc.setValueOff(openvdb::Coord(0, 0, 10), 99.0f); // inactive: must read as background
+  density->tree().addTile(1, openvdb::Coord(0, 0, 16), 3.0f, true); // an active 8^3 tile
+  auto labels = openvdb::Int32Grid::create(0);
+  labels->setName("labels");
+  labels->setTransform(density->transform().copy());
+  labels->tree().setValueOn(openvdb::Coord(1, 1, 1), 3);
+  openvdb::io::File(file).write({ density, labels });
+
+  vtkNew<vtkObscuranceVDBReader> reader;
+  EventCounter events(reader);
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  CHECK(events.Errors == 0);
+  CHECK(events.Warnings == 1); // labels skipped
+  CHECK(events.LastWarning.find("int32") != std::string::npos);
+  CHECK(reader->GetNumberOfFileGrids() == 2);
+  CHECK(std::string(reader->GetFileGridType(1)) == "int32");
+  CHECK(reader->GetFileGridNumberOfComponents(1) == 0);
+  vtkImageData* out = reader->GetOutput();
+  int e[6];
+  out->GetExtent(e);
+  const int expected[6] = { -3, 12, -6, 7, 10, 23 };
+  CHECK(std::equal(e, e + 6, expected));
+  CHECK(out->GetSpacing()[0] == 0.25);
+  CHECK(out->GetScalarComponentAsDouble(-3, 4, 10, 0) == 7.0);
+  CHECK(out->GetScalarComponentAsDouble(12, -6, 11, 0) == -1.0);
+  CHECK(out->GetScalarComponentAsDouble(0, 0, 10, 0) == 0.5);
+  CHECK(out->GetScalarComponentAsDouble(5, 5, 20, 0) == 3.0);
+  CHECK(out->GetScalarComponentAsDouble(5, 5, 12, 0) == 0.5);
+  CHECK(std::string(out->GetPointData()->GetScalars()->GetName()) == "density");
+
+  // Asked for by name, the Int32Grid is an error; so is a Vec3 grid as the scalars.
+  auto asked = Read(file, [](vtkObscuranceVDBReader* r) { r->AddGridName("labels"); });
+  CHECK_FALSE(asked.Image);
+  CHECK(asked.LastError.find("int32") != std::string::npos);
+  auto missing = Read(file, [](vtkObscuranceVDBReader* r) { r->AddGridName("velocity"); });
+  CHECK_FALSE(missing.Image);
+  CHECK(missing.LastError.find("velocity") != std::string::npos);
+  CHECK(missing.LastError.find("density") != std::string::npos); // lists what is there
+
+  auto velocity = openvdb::Vec3SGrid::create();
+  velocity->setName("velocity");
+  velocity->setTransform(density->transform().copy());
+  velocity->tree().setValueOn(openvdb::Coord(0, 0, 0), openvdb::Vec3s(1, 2, 3));
+  openvdb::io::File(file).write({ density, velocity });
+  auto vecScalars = Read(file, [](vtkObscuranceVDBReader* r) { r->SetScalarsGridName("velocity"); });
+  CHECK_FALSE(vecScalars.Image);
+  CHECK(vecScalars.LastError.find("vec3s") != std::string::npos);
+
+  // Transforms vtkImageData cannot hold, or that differ between grids.
+  auto frustum = density->deepCopy();
+  frustum->setTransform(openvdb::math::Transform::createFrustumTransform(
+    openvdb::BBoxd(openvdb::Vec3d(0), openvdb::Vec3d(10)), 0.5, 1.0, 1.0));
+  openvdb::io::File(file).write({ frustum });
+  auto nonlinear = Read(file);
+  CHECK_FALSE(nonlinear.Image);
+  CHECK(nonlinear.LastError.find("not linear") != std::string::npos);
+
+  auto sheared = density->deepCopy();
+  openvdb::Mat4d m = openvdb::Mat4d::identity();
+  m(1, 0) = 0.5;
+  sheared->setTransform(openvdb::math::Transform::createLinearTransform(m));
+  openvdb::io::File(file).write({ sheared });
+  auto shear = Read(file);
+  CHECK_FALSE(shear.Image);
+  CHECK(shear.LastError.find("shear") != std::string::npos);
+
+  auto coarse = density->deepCopy();
+  coarse->setName("coarse");
+  coarse->setTransform(openvdb::math::Transform::createLinearTransform(0.5));
+  openvdb::io::File(file).write({ density, coarse });
+  auto mixed = Read(file);
+  CHECK_FALSE(mixed.Image);
+  CHECK(mixed.LastError.find("transforms differ") != std::string::npos);
+  auto one = Read(file, [](vtkObscuranceVDBReader* r) { r->AddGridName("coarse"); });
+  REQUIRE(one.Image);
+  CHECK(one.Image->GetSpacing()[1] == 0.5);
+
+  // Nothing readable at all.
+  openvdb::io::File(file).write({ labels });
+  auto none = Read(file);
+  CHECK_FALSE(none.Image);
+  CHECK(none.LastError.find("no float or vec3s grid") != std::string::npos);
+}
+
+TEST_CASE("VDB bad input: clear errors, no crash", "[vdbio]")
+{
+  const int extent[6] = { 0, 4, 0, 4, 0, 4 };
+  auto image = SparseRandom(61, extent, 1);
+
+  auto missing = Read(Scratch("does-not-exist.vdb"));
+  CHECK_FALSE(missing.Image);
+  CHECK(missing.LastError.find("no such file") != std::string::npos);
+
+  const std::string text = Scratch("foreign.txt");
+  {
+    std::ofstream(text) << "# vtk DataFile Version 3.0\nnot a vdb\n";
+  }
+  auto foreign = Read(text);
+  CHECK_FALSE(foreign.Image);
+  CHECK(foreign.LastError.find("not an OpenVDB file") != std::string::npos);
+  CHECK_FALSE(vtkObscuranceVDBReader::CanReadFile(text.c_str()));
+  const std::string empty = Scratch("empty.vdb");
+  Save(empty, {}, 0);
+  CHECK_FALSE(Read(empty).Image);
+
+  auto noName = Read("");
+  CHECK_FALSE(noName.Image);
+  CHECK(noName.LastError.find("FileName") != std::string::npos);
+
+  // The writer: no file name, an unwritable place, a non-image input, no input.
+  auto noFile = Write(image, "");
+  CHECK(noFile.Status == 0);
+  CHECK(noFile.LastError.find("FileName") != std::string::npos);
+  auto unwritable = Write(image, Scratch("no-such-dir/x.vdb"));
+  CHECK(unwritable.Status == 0);
+  CHECK(unwritable.Errors >= 1);
+  vtkNew<vtkPolyData> poly;
+  auto notImage = Write(poly, Scratch("poly.vdb"));
+  CHECK(notImage.Status == 0);
+  CHECK(notImage.LastError.find("not a vtkImageData") != std::string::npos);
+  {
+    vtkNew<vtkObscuranceVDBWriter> writer;
+    EventCounter events(writer);
+    writer->SetFileName(Scratch("none.vdb").c_str());
+    CHECK(writer->Write() == 0);
+    CHECK(events.Errors >= 1);
+  }
+  vtkNew<vtkImageData> noArrays;
+  noArrays->SetDimensions(3, 3, 3);
+  auto nothing = Write(noArrays, Scratch("nothing.vdb"));
+  CHECK(nothing.Status == 0);
+  CHECK(nothing.LastError.find("Nothing to write") != std::string::npos);
+}
+
+TEST_CASE("VDB truncated and bit-flipped files are refused", "[vdbio][corrupt]")
+{
+  // A file with a float and a vec3 grid of a small phantom (a few kB).
+  vtkNew<vtkImageCubePhantomSource> cube;
+  cube->SetSize(16);
+  cube->Update();
+  vtkNew<vtkImageData> image;
+  image->DeepCopy(cube->GetOutput());
+  auto vec = SparseRandom(71, image->GetExtent(), 3);
+  vec->GetPointData()->GetScalars()->SetName("colour");
+  image->GetPointData()->AddArray(vec->GetPointData()->GetScalars());
+  const std::string good = Scratch("good.vdb"), bad = Scratch("bad.vdb");
+  REQUIRE(Write(image, good).Status == 1);
+  const auto original = Read(good);
+  REQUIRE(original.Image);
+  const std::vector<char> bytes = Bytes(good);
+  INFO("file size " << bytes.size());
+  REQUIRE(bytes.size() > 1000);
+
+  // Offsets: every byte of the header and metadata, then evenly spread, then the end.
+  std::vector<std::size_t> cuts;
+  for (std::size_t i = 0; i < std::min<std::size_t>(bytes.size(), 400); ++i)
+    cuts.push_back(i);
+  for (std::size_t i = 400; i < bytes.size(); i += std::max<std::size_t>(1, bytes.size() / 300))
+    cuts.push_back(i);
+  cuts.push_back(bytes.size() - 1);
+
+  for (bool verify : { true, false })
+  {
+    int refused = 0, crashes = 0;
+    for (std::size_t cut : cuts)
+    {
+      Save(bad, bytes, cut);
+      const auto r = Read(bad, [&](vtkObscuranceVDBReader* rd) { rd->SetVerifyChecksum(verify); });
+      if (!r.Image)
+      {
+        ++refused;
+        crashes += r.Errors == 0; // a failure must say why
+      }
+    }
+    INFO("verify checksum " << verify);
+    CHECK(crashes == 0);
+    if (verify)
+    {
+      CHECK(refused == static_cast<int>(cuts.size())); // every truncation is caught
+    }
+  }
+
+  // Flipped bits: with the checksum every flip is refused or (a flip in the checksum's
+  // own record name, which makes the file look foreign) reads the original data; without
+  // it OpenVDB reads many of them as other data, but must not crash.
+  std::mt19937 engine(2008);
+  std::vector<std::pair<std::size_t, int>> flips;
+  for (std::size_t i = 0; i < std::min<std::size_t>(bytes.size(), 300); ++i)
+    flips.emplace_back(i, static_cast<int>(engine() % 8));
+  for (int n = 0; n < 300; ++n)
+    flips.emplace_back(engine() % bytes.size(), static_cast<int>(engine() % 8));
+  for (bool verify : { true, false })
+  {
+    int refused = 0, silent = 0, unexplained = 0;
+    for (const auto& flip : flips)
+    {
+      std::vector<char> copy = bytes;
+      copy[flip.first] = static_cast<char>(copy[flip.first] ^ (1 << flip.second));
+      Save(bad, copy, copy.size());
+      const auto r = Read(bad, [&](vtkObscuranceVDBReader* rd) { rd->SetVerifyChecksum(verify); });
+      if (!r.Image)
+      {
+        ++refused;
+        unexplained += r.Errors == 0;
+      }
+      else if (!SameArrays(r.Image, original.Image))
+      {
+        ++silent;
+      }
+    }
+    INFO("verify checksum " << verify << ": " << refused << " refused, " << silent
+                            << " read as other data, of " << flips.size());
+    CHECK(unexplained == 0);
+    if (verify)
+    {
+      CHECK(silent == 0);
+      CHECK(refused >= static_cast<int>(flips.size()) - 20);
+    }
+    else
+    {
+      WARN("without the checksum: " << refused << " refused, " << silent
+                                    << " read as other data, of " << flips.size() << " flips");
+    }
+  }
+}
+
+TEST_CASE("VDB round trip of the real volumes", "[vdbio][data]")
+{
+  const std::string dir = OBSCURANCE_DATA_DIR;
+  for (const char* name : { "tooth.vti", "headsq_quarter_ct.vti", "hydrogen_orbital.vti" })
+  {
+    const std::string path = dir + "/" + name;
+    if (!vtksys::SystemTools::FileExists(path, true))
+    {
+      WARN("skipped: " << path << " is absent (set OBSCURANCE_DATA_DIR)");
+      continue;
+    }
+    INFO(name);
+    vtkNew<vtkXMLImageDataReader> xml;
+    xml->SetFileName(path.c_str());
+    xml->Update();
+    vtkImageData* image = xml->GetOutput();
+    const std::string file = Scratch("real.vdb");
+    REQUIRE(Write(image, file).Status == 1);
+    const auto r = Read(file);
+    REQUIRE(r.Image);
+    CheckRoundTrip(image->GetPointData()->GetScalars(), r.Image->GetPointData()->GetScalars(), 0.0);
+    for (int k = 0; k < 3; ++k)
+      CHECK(r.Image->GetSpacing()[k] == Approx(image->GetSpacing()[k]).epsilon(1e-12));
+  }
+}
