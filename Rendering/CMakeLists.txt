@@ -1,6 +1,8 @@
 # Obscurance::Rendering: obscurance shading for vtkGPUVolumeRayCastMapper through
 # vtkShaderProperty replacements (no forked mapper).
 set(classes
+  vtkObscuranceTransferFunctionPresets
+  vtkObscuranceTransferFunctionReader
   vtkObscuranceVolumeShading)
 
 # The GLSL lives in .glsl files and is embedded at build time as C strings: shader code is

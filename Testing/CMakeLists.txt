@@ -9,10 +9,12 @@ set(unit_tests
   Cxx/TestPhantomSources.cxx
   Cxx/TestImageSaliency.cxx
   Cxx/TestViewpointSaliency.cxx
-  Cxx/TestImageSaliencyOpacity.cxx)
+  Cxx/TestImageSaliencyOpacity.cxx
+  Cxx/TestTransferFunctionPresets.cxx
+  Cxx/TestTransferFunctionReader.cxx)
 add_executable(ObscuranceUnitTests Cxx/UnitTestMain.cxx ${unit_tests})
 target_link_libraries(ObscuranceUnitTests PRIVATE
-  Obscurance::Filters ObscuranceReference Catch2::Catch2
+  Obscurance::Filters Obscurance::Rendering ObscuranceReference Catch2::Catch2
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOXML)
 target_compile_definitions(ObscuranceUnitTests PRIVATE
   "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
