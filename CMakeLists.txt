@@ -121,6 +121,7 @@ set(OBSCURANCE_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data"
 
 add_subdirectory(Testing/Reference)
 add_subdirectory(Examples)
+add_subdirectory(Applications/CommandLine)
 add_subdirectory(Benchmarks)
 if (BUILD_TESTING)
   add_subdirectory(Testing)

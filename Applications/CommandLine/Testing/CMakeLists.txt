@@ -1,0 +1,84 @@
+# Tests of the `obscurance` program: the option parser (Catch2), runs of the program on small
+# volumes in every input format written by make_test_volumes.py (outputs re-read and compared
+# with the library's result by check_cli.py), every render mode, and the error messages for
+# bad files and flags (ExpectFailure.cmake: non-zero status and the expected message).
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_executable(TestCommandLineOptions TestCommandLineOptions.cxx)
+target_link_libraries(TestCommandLineOptions PRIVATE ObscuranceCommandLineOptions Catch2::Catch2)
+set_target_properties(TestCommandLineOptions PROPERTIES CXX_STANDARD 17)
+catch_discover_tests(TestCommandLineOptions TEST_PREFIX "cli unit: " PROPERTIES LABELS cli)
+
+set(_cli_data "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-data")
+set(_cli_work "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-work")
+set(_cli_env "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
+
+add_test(NAME "cli: --help" COMMAND obscurance --help)
+set_tests_properties("cli: --help" PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "Usage: obscurance .*--best-view.*--preset NAME")
+add_test(NAME "cli: --version" COMMAND obscurance --version)
+set_tests_properties("cli: --version" PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "obscurance \\(VTK Obscurance\\) ${PROJECT_VERSION}")
+
+add_test(NAME "cli: generate test volumes"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/make_test_volumes.py" "${_cli_data}")
+set_tests_properties("cli: generate test volumes" PROPERTIES
+  LABELS cli FIXTURES_SETUP cli_volumes ENVIRONMENT "${_cli_env}" TIMEOUT 60)
+
+# Each input format, raw data, spectral obscurance and saliency: outputs against the library.
+foreach (case IN ITEMS vti mha mhd nrrd raw raw-big-endian dicom spectral-saliency render)
+  add_test(NAME "cli: ${case}"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_cli.py"
+      --exe "$<TARGET_FILE:obscurance>" --data "${_cli_data}" --work "${_cli_work}" ${case})
+  set_tests_properties("cli: ${case}" PROPERTIES
+    LABELS cli FIXTURES_REQUIRED cli_volumes ENVIRONMENT "${_cli_env}" TIMEOUT 180
+    FAIL_REGULAR_EXPRESSION "FAIL: ")
+endforeach ()
+set_tests_properties("cli: render" PROPERTIES LABELS "cli;rendering" TIMEOUT 300)
+
+# Bad files and flags: a clear message naming the file or flag, and a non-zero status.
+function (obscurance_expect_failure name expect)
+  list(JOIN ARGN "|" _arguments)
+  add_test(NAME "cli error: ${name}"
+    COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=$<TARGET_FILE:obscurance>|${_arguments}"
+      "-DEXPECT=${expect}" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+  set_tests_properties("cli error: ${name}" PROPERTIES
+    LABELS cli FIXTURES_REQUIRED cli_volumes TIMEOUT 60)
+endfunction ()
+set(_out "${_cli_work}/error-out.vti")
+obscurance_expect_failure("missing file" "missing\\.vti: no such file"
+  "${_cli_data}/missing.vti" --output "${_out}")
+obscurance_expect_failure("truncated .vti" "truncated\\.vti: cannot read it as VTK XML image"
+  "${_cli_data}/truncated.vti" --output "${_out}")
+obscurance_expect_failure("not a .vti" "garbage\\.vti: not a VTK XML image"
+  "${_cli_data}/garbage.vti" --output "${_out}")
+obscurance_expect_failure("unknown extension" "vol\\.xyz: unknown file type '\\.xyz'"
+  "${_cli_data}/vol.xyz" --output "${_out}")
+obscurance_expect_failure("wrong raw size" "the raw file holds 11536 bytes, but --raw-dims 20,18,15"
+  "${_cli_data}/vol-le16.raw" --raw-dims 20,18,15 --raw-type uint16 --raw-header-bytes 16
+  --output "${_out}")
+obscurance_expect_failure("empty DICOM folder" "empty-dicom: cannot read it as DICOM"
+  "${_cli_data}/empty-dicom" --output "${_out}")
+obscurance_expect_failure("bad transfer-function file" "bad\\.tf:3:13: expected a number, found 'seven'"
+  "${_cli_data}/vol.vti" --tf "${_cli_data}/bad.tf" --output "${_out}")
+obscurance_expect_failure("missing transfer-function file" "--tf .*nothing\\.tf: cannot open"
+  "${_cli_data}/vol.vti" --tf "${_cli_data}/nothing.tf" --output "${_out}")
+obscurance_expect_failure(".vdb without OpenVDB support" "vol\\.vdb: \\.vdb files need OpenVDB support"
+  "${_cli_data}/vol.vti" --output "${_cli_work}/vol.vdb")
+obscurance_expect_failure("missing array" "no point array 'nope' \\(it has: density\\)"
+  "${_cli_data}/vol.vti" --array nope --output "${_out}")
+obscurance_expect_failure("missing component" "--component 2: the array 'density' has 1 component"
+  "${_cli_data}/vol.vti" --component 2 --output "${_out}")
+obscurance_expect_failure("missing output folder" "the folder .*no-such-folder does not exist"
+  "${_cli_data}/vol.vti" --output "${_cli_work}/no-such-folder/out.vti")
+obscurance_expect_failure("no obscurance to reuse" "has no one-component point array 'Obscurance'"
+  "${_cli_data}/vol.vti" --use-input-obscurance --output "${_out}")
+obscurance_expect_failure("unknown flag" "unknown option '--bogus'" "${_cli_data}/vol.vti" --bogus)
+obscurance_expect_failure("missing value" "--directions: missing value"
+  "${_cli_data}/vol.vti" --output "${_out}" --directions)
+obscurance_expect_failure("out of range" "--directions: expected 12, 42, 162, 642 or 2562, got '7'"
+  "${_cli_data}/vol.vti" --output "${_out}" --directions 7)
+obscurance_expect_failure("NaN" "--dmax: expected a finite number in \\(0, .*got 'nan'"
+  "${_cli_data}/vol.vti" --output "${_out}" --dmax nan)
+obscurance_expect_failure("nothing to do" "nothing to do" "${_cli_data}/vol.vti")

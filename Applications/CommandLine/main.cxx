@@ -1,0 +1,30 @@
+// obscurance: the command-line renderer of VTK Obscurance.  `obscurance --help` lists the
+// options; ObscuranceCommandLineOptions.cxx parses them, ObscuranceCommandLineRun.cxx runs.
+#include "ObscuranceCommandLineOptions.h"
+#include "ObscuranceCommandLineRun.h"
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+int main(int argc, char* argv[])
+{
+  const std::vector<std::string> arguments(argv + 1, argv + argc);
+  ObscuranceCommandLineOptions options;
+  std::string error;
+  switch (ParseObscuranceCommandLine(arguments, options, error))
+  {
+    case ParseOutcome::Help:
+      std::cout << ObscuranceCommandLineHelp("obscurance");
+      return ObscuranceExitSuccess;
+    case ParseOutcome::Version:
+      std::cout << "obscurance (VTK Obscurance) " OBSCURANCE_VERSION "\n";
+      return ObscuranceExitSuccess;
+    case ParseOutcome::Error:
+      std::cerr << "obscurance: error: " << error << "\nRun 'obscurance --help' for the options.\n";
+      return ObscuranceExitBadOptions;
+    case ParseOutcome::Run:
+      break;
+  }
+  return RunObscuranceCommand(options);
+}
