@@ -1,25 +1,22 @@
 #!/usr/bin/env bash
-# Builds (scripts/setup.sh), then renders the demo scene offscreen and writes PNG images and a
-# timing report; the last line printed is the output folder (default <repository>/out/demo).
-# Without an X display the demo runs under Xvfb.
+# Builds (scripts/setup.sh), then renders the gallery of the paper's figures with the
+# `obscurance` program (scripts/gallery.py): docs/gallery.md and its images in docs/gallery/.
+# The scenes are the cube and vessel phantoms plus, when ../shared/data has them, the
+# aneurism and the CT head.  The last line printed is the gallery's path.  Without an X
+# display it runs under Xvfb.
 #
-#   scripts/demo.sh                          # 512x512 images in out/demo
-#   scripts/demo.sh --output /tmp/d --size 256
-#   scripts/demo.sh --help                   # the demo program's options
+#   scripts/demo.sh                          # docs/gallery.md, 320x320 images
+#   scripts/demo.sh --output /tmp/g --size 256
+#   scripts/demo.sh --quick                  # phantoms only, small: a smoke test
+#   scripts/demo.sh --help                   # the gallery's options
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build=${OBSCURANCE_BUILD_DIR:-$root/build}
-"$root/scripts/setup.sh" >&2 # stdout is the demo's own: its report and folder
+export OBSCURANCE_BUILD_DIR=${OBSCURANCE_BUILD_DIR:-$root/build}
+"$root/scripts/setup.sh" >&2 # stdout is the gallery's own
 
-args=("$@")
-case " $* " in
-  *" --output "* | *" -o "*) ;;
-  *) args=(--output "$root/out/demo" "${args[@]}") ;;
-esac
-
-demo=("$build/bin/ObscuranceDemo" "${args[@]}")
+gallery=(/usr/bin/python3 "$root/scripts/gallery.py" --build "$OBSCURANCE_BUILD_DIR" "$@")
 if [ -z "${DISPLAY:-}" ]; then
-  exec xvfb-run -a -s "-screen 0 1280x1024x24" "${demo[@]}"
+  exec xvfb-run -a -s "-screen 0 1280x1024x24" "${gallery[@]}"
 fi
-exec "${demo[@]}"
+exec "${gallery[@]}"

@@ -64,7 +64,7 @@ TEST_CASE("Presets: every preset is a valid, monotone, transparent-background fu
     {
       const double x = nominal[0] + (nominal[1] - nominal[0]) * i / 200.0;
       const double a = opacity->GetValue(x);
-      CHECK(a >= previous);
+      CHECK(a >= previous - 1e-12); // equal points interpolate to within rounding
       CHECK(a <= 1.0);
       previous = a;
       double rgb[3];

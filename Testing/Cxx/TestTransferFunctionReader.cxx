@@ -134,7 +134,7 @@ TEST_CASE("Transfer-function file: relative units and Read()", "[tf-file]")
 
   vtkNew<Reader> reader;
   ObscuranceTest::EventCounter events(reader);
-  reader->SetInputString(text);
+  reader->SetInputString(text.c_str());
   reader->ReadFromInputStringOn();
   CHECK_FALSE(reader->Read()); // no scalar range
   CHECK(events.Errors == 1);
