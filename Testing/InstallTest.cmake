@@ -36,6 +36,13 @@ foreach (line IN LISTS includes)
   endif ()
 endforeach ()
 
+# The installed command-line program runs from bin/ (finds the installed libraries).
+run("run the installed obscurance program" "${prefix}/bin/obscurance" --phantom cube
+  --phantom-size 12 --directions 12 --output "${WORK_DIR}/cube.vti")
+if (NOT EXISTS "${WORK_DIR}/cube.vti")
+  message(FATAL_ERROR "the installed obscurance program wrote no output")
+endif ()
+
 run("configure the consumer" "${CMAKE_COMMAND}" -S "${CONSUMER_DIR}" -B "${WORK_DIR}/consumer"
   -G "${GENERATOR}" "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}" -DCMAKE_BUILD_TYPE=Release
   "-DCMAKE_PREFIX_PATH=${prefix}")

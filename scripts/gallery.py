@@ -16,6 +16,7 @@ import os
 import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -26,7 +27,8 @@ class Gallery:
         self.exe = os.path.join(args.build, "bin", "obscurance")
         self.out = os.path.abspath(args.output)
         self.images = os.path.join(self.out, "gallery")
-        self.work = os.path.join(self.out, "gallery", "work")
+        # Volumes and reports of the runs: large, kept out of the output folder.
+        self.work = tempfile.mkdtemp(prefix="obscurance-gallery-")
         self.size = args.size
         self.phantom = args.phantom_size
         self.lines = []
@@ -42,6 +44,7 @@ class Gallery:
         result = subprocess.run(command, capture_output=True, text=True)
         if result.returncode != 0:
             sys.stderr.write(result.stdout + result.stderr)
+            shutil.rmtree(self.work, ignore_errors=True)
             raise SystemExit("obscurance failed (status %d)" % result.returncode)
         with open(report) as f:
             return json.load(f)
@@ -110,7 +113,7 @@ def main():
     g = Gallery(args)
     if not os.path.exists(g.exe):
         raise SystemExit("no %s: build the project first (scripts/setup.sh)" % g.exe)
-    os.makedirs(g.work, exist_ok=True)
+    os.makedirs(g.images, exist_ok=True)
     started = time.time()
     all_scenes = scenes(args)
     directions = "12" if args.quick else "42"
@@ -228,7 +231,8 @@ def main():
            "(threshold 0.2, Fig. 7)." % sal_title)
     for view in ("best", "worst"):
         g.run("saliency-" + view, [volumes[sal_name], "--use-input-obscurance"] + sal_look + [
-            "--%s-view" % view, "--viewpoints", "42", "--zoom", "1.4", "--png", g.png("saliency-" + view),
+            "--%s-view" % view, "--viewpoints", "42", "--zoom", "1.4",
+            "--png", g.png("saliency-" + view),
             "--mode", "saliency-map,obscurance,saliency"])
     g.table([("saliency-best-saliency-map", "saliency, most salient view"),
              ("saliency-worst-saliency-map", "saliency, least salient view"),

@@ -659,8 +659,8 @@ Obscurance (vtkImageObscurance):
                             transfer function's colours
   --ambient R,G,B           colour of unoccluded directions, in [0, 1] (default 1,1,1)
 Saliency (vtkImageSaliency, vtkViewpointSaliency):
-  --saliency                compute the saliency (also implied by the saliency modes, the
-                            view choices and --output)
+  --saliency                compute the saliency (also implied by the saliency modes and
+                            the view choices); --output then writes it
   --saliency-radius R       1 or 2 (default)
   --saliency-weight W       distance (default), inverse-distance, uniform
   --viewpoints K            viewpoints ranked by --best-view/--worst-view: 12, 42, 162

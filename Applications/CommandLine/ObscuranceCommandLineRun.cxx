@@ -454,6 +454,7 @@ void Command::Read()
     raw->SetDataSpacing(o.RawSpacing[0], o.RawSpacing[1], o.RawSpacing[2]);
     raw->SetDataOrigin(o.RawOrigin[0], o.RawOrigin[1], o.RawOrigin[2]);
     raw->SetHeaderSize(static_cast<unsigned long>(o.RawHeaderBytes));
+    raw->FileLowerLeftOn(); // the file's first row is y = 0, as in VTK's own images
     if (o.RawBigEndian)
     {
       raw->SetDataByteOrderToBigEndian();

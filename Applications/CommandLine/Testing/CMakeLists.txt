@@ -16,7 +16,7 @@ set(_cli_env "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
 
 add_test(NAME "cli: --help" COMMAND obscurance --help)
 set_tests_properties("cli: --help" PROPERTIES LABELS cli
-  PASS_REGULAR_EXPRESSION "Usage: obscurance .*--best-view.*--preset NAME")
+  PASS_REGULAR_EXPRESSION "Usage: obscurance .*--preset NAME.*--best-view")
 add_test(NAME "cli: --version" COMMAND obscurance --version)
 set_tests_properties("cli: --version" PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "obscurance \\(VTK Obscurance\\) ${PROJECT_VERSION}")

@@ -125,7 +125,7 @@ def main():
     with open(os.path.join(out, "vol-le16.raw"), "wb") as f:
         f.write(b"HEADER-16-BYTES!" + (v.astype("<u2") * 10).tobytes())
     with open(os.path.join(out, "vol-be16.raw"), "wb") as f:
-        f.write((v.astype(">i2") - 100).tobytes())
+        f.write((v.astype(np.int16) - 100).astype(">i2").tobytes())
 
     os.makedirs(os.path.join(out, "dicom"), exist_ok=True)
     os.makedirs(os.path.join(out, "empty-dicom"), exist_ok=True)
