@@ -667,7 +667,7 @@ Saliency (vtkImageSaliency, vtkViewpointSaliency):
                             (default), 642, 2562
 Outputs:
   --output FILE             .vti (or .vdb): the volume with the arrays Obscurance and, when
-                            computed, SpectralObscurance and Saliency
+                            computed, SpectralObscurance and Saliency (LZ4-compressed)
   --png FILE                render to FILE; with several modes, FILE-MODE.png for each
   --mode M[,M...]           plain, obscurance (default), obscurance-only, low-high (Fig. 1),
                             spectral, saliency (opacity x saliency, Fig. 7), saliency-map

@@ -133,13 +133,12 @@ public:
       auto bar = static_cast<ProgressBar*>(self);
       if (event == vtkCommand::ProgressEvent && data)
       {
-        bar->Show(*static_cast<double*>(data));
+        bar->Show(caller, *static_cast<double*>(data));
       }
       else if (event == vtkCommand::EndEvent)
       {
         bar->Finish();
       }
-      (void)caller;
     });
   }
   void Watch(vtkAlgorithm* algorithm, const std::string& label)
@@ -151,14 +150,18 @@ public:
     this->Labels.emplace_back(algorithm, label);
     algorithm->AddObserver(vtkCommand::ProgressEvent, this->Callback);
     algorithm->AddObserver(vtkCommand::EndEvent, this->Callback);
-    algorithm->AddObserver(vtkCommand::StartEvent, this->Callback);
-    this->Current = label;
   }
-  void SetLabel(const std::string& label) { this->Current = label; }
 
 private:
-  void Show(double fraction)
+  void Show(vtkObject* caller, double fraction)
   {
+    for (const auto& entry : this->Labels)
+    {
+      if (entry.first == caller)
+      {
+        this->Current = entry.second;
+      }
+    }
     const int percent = std::max(0, std::min(100, static_cast<int>(fraction * 100.0)));
     if (percent == this->Shown)
     {
@@ -183,7 +186,7 @@ private:
   bool Enabled;
   int Shown = -1;
   std::string Current;
-  std::vector<std::pair<vtkAlgorithm*, std::string>> Labels;
+  std::vector<std::pair<vtkObject*, std::string>> Labels; // who reports, under which name
   vtkNew<vtkCallbackCommand> Callback;
 };
 
@@ -841,6 +844,8 @@ void Command::WriteOutput()
   writer->SetFileName(o.Output.c_str());
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
+  // LZ4: several times faster than VTK's default zlib on float arrays, a little larger.
+  writer->SetCompressorTypeToLZ4();
   int written = 0;
   Timed(this->Steps, "write " + vtksys::SystemTools::GetFilenameName(o.Output),
     [&] { written = writer->Write(); });
