@@ -11,7 +11,7 @@ set_target_properties(TestCommandLineOptions PROPERTIES CXX_STANDARD 17)
 catch_discover_tests(TestCommandLineOptions TEST_PREFIX "cli unit: " PROPERTIES LABELS cli)
 
 set(_cli_data "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-data")
-set(_cli_work "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-work")
+set(_cli_work "${_cli_data}/work") # made by make_test_volumes.py
 set(_cli_env "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
 
 add_test(NAME "cli: --help" COMMAND obscurance --help)
@@ -82,3 +82,15 @@ obscurance_expect_failure("out of range" "--directions: expected 12, 42, 162, 64
 obscurance_expect_failure("NaN" "--dmax: expected a finite number in \\(0, .*got 'nan'"
   "${_cli_data}/vol.vti" --output "${_out}" --dmax nan)
 obscurance_expect_failure("nothing to do" "nothing to do" "${_cli_data}/vol.vti")
+
+# Extreme but valid parameters run to the end (the values themselves are checked against the
+# library in check_cli.py and in the filter's own tests).
+add_test(NAME "cli: extreme parameters"
+  COMMAND obscurance --phantom cube --phantom-size 8 --directions 2562 --dmax 1e-300
+    --saliency --saliency-radius 1 --output "${_cli_work}/extreme-small.vti")
+add_test(NAME "cli: extreme parameters, large dmax"
+  COMMAND obscurance --phantom spheres --phantom-size 8 --directions 12 --dmax 1e30
+    --rho exponential --spectral --ambient 0,0,0 --density opacity
+    --output "${_cli_work}/extreme-large.vti")
+set_tests_properties("cli: extreme parameters" "cli: extreme parameters, large dmax" PROPERTIES
+  LABELS cli FIXTURES_REQUIRED cli_volumes TIMEOUT 60 PASS_REGULAR_EXPRESSION "wrote .*extreme")

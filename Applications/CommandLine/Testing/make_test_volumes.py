@@ -7,7 +7,8 @@ The same 20x18x16 volume (three overlapping blobs over a ramp, spacing 1, 1.25, 
 into vol.vti, vol.mha, vol.mhd (+ vol.raw), vol.nrrd (written by hand: VTK has no NRRD
 writer), vol-le16.raw (uint16, 16-byte header), vol-be16.raw (int16, big endian) and dicom/
 (one uint16 DICOM file per slice, written by hand: VTK 9.1 has no DICOM writer).  Bad files:
-truncated.vti, garbage.vti, vol.xyz, empty-dicom/; transfer-function files good.tf, bad.tf.
+truncated.vti, garbage.vti, vol.xyz, empty-dicom/; transfer-function files good.tf, bad.tf;
+an empty work/ folder for the tests' outputs.
 """
 import os
 import struct
@@ -93,7 +94,7 @@ def write_dicom(path, pixels, z_index):
 
 def main():
     out = sys.argv[1]
-    os.makedirs(out, exist_ok=True)
+    os.makedirs(os.path.join(out, "work"), exist_ok=True)  # for the tests' outputs
     v = volume()
     np.save(os.path.join(out, "vol.npy"), v)
 
