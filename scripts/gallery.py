@@ -91,7 +91,9 @@ def scenes(args):
     if data and os.path.exists(os.path.join(data, "stanford_cthead.vti")):
         found.append(("cthead", "stanford_cthead.vti (256x256x113 CT, uint16, spacing 1,1,2)",
                       [os.path.join(data, "stanford_cthead.vti")], ["--preset", "ct-bone"],
-                      ["--azimuth", "-30", "--elevation", "10", "--zoom", "1.2"]))
+                      # Its slices run from the top of the head down: --roll 180.
+                      ["--azimuth", "-30", "--elevation", "-10", "--roll", "180",
+                       "--zoom", "1.2"]))
     return found
 
 

@@ -439,6 +439,10 @@ ParseOutcome ParseObscuranceCommandLine(const std::vector<std::string>& argument
        anglesGiven = true;
        return parse.Number(f, v, -90.0, 90.0, o.Elevation);
      } },
+    { "--roll",
+      [&](const std::string& f, const std::string& v) {
+        return parse.Number(f, v, -360.0, 360.0, o.Roll);
+      } },
     { "--zoom",
       [&](const std::string& f, const std::string& v) {
         return parse.Number(f, v, 0.01, 100.0, o.Zoom);
@@ -676,6 +680,8 @@ Outputs:
   --azimuth A               degrees about the up axis, -360..360 (default 30); the view
                             starts in front (from -y, z up)
   --elevation E             degrees, -90..90 (default 20)
+  --roll R                  degrees about the view direction, -360..360 (default 0; 180
+                            turns a volume whose z axis points down upright)
   --best-view, --worst-view the most or least salient of --viewpoints viewpoints
   --zoom Z                  camera zoom, 0.01..100 (default 1)
   --background R,G,B        in [0, 1] (default 0.1,0.1,0.12)

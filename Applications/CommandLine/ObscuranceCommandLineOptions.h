@@ -74,6 +74,7 @@ struct ObscuranceCommandLineOptions
   ViewChoice View = ViewChoice::Angles;
   double Azimuth = 30.0;
   double Elevation = 20.0;
+  double Roll = 0.0; ///< degrees about the view direction (180: upside down)
   double Zoom = 1.0;
   double Background[3] = { 0.1, 0.1, 0.12 };
   double Low = 0.0;

@@ -897,6 +897,7 @@ void Command::Render()
     camera->Elevation(o.Elevation);
     camera->OrthogonalizeViewUp();
   }
+  camera->Roll(o.Roll);
   camera->Zoom(o.Zoom);
   renderer->ResetCameraClippingRange();
 

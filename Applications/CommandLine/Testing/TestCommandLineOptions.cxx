@@ -74,7 +74,7 @@ TEST_CASE("Options: every option reaches the struct", "[cli]")
     "--ambient", "1,0.5,0", "--saliency", "--saliency-radius", "1", "--saliency-weight",
     "uniform", "--viewpoints", "42", "--output", "out.VTI", "--png", "img.png", "--mode",
     "plain,spectral", "--mode", "saliency-map", "--size", "320x200", "--azimuth", "-45",
-    "--elevation", "89.5", "--zoom", "1.5", "--background", "0,0,0", "--low", "0.25",
+    "--elevation", "89.5", "--roll", "180", "--zoom", "1.5", "--background", "0,0,0", "--low", "0.25",
     "--high=0.75", "--ambient-only", "--saliency-opacity", "multiply", "--saliency-threshold",
     "0.3", "--saliency-gain", "2", "--sample-distance", "0.25", "--report-json", "r.json",
     "--quiet", "--no-progress" };
@@ -111,6 +111,7 @@ TEST_CASE("Options: every option reaches the struct", "[cli]")
   CHECK(o.Height == 200);
   CHECK(o.Azimuth == -45.0);
   CHECK(o.Elevation == 89.5);
+  CHECK(o.Roll == 180.0);
   CHECK(o.Zoom == 1.5);
   CHECK(o.Background[0] == 0.0);
   CHECK(o.Low == 0.25);
@@ -179,6 +180,7 @@ TEST_CASE("Options: bad flags and values name what is wrong", "[cli]")
   ExpectError(with({ "--azimuth", "400" }), "--azimuth");
   ExpectError(with({ "--elevation", "NaN" }), "--elevation");
   ExpectError(with({ "--zoom", "0" }), "--zoom");
+  ExpectError(with({ "--roll", "-inf" }), "--roll");
   ExpectError(with({ "--low", "0.8", "--high", "0.2" }), "--low 0.8 is above --high 0.2");
   ExpectError(with({ "--low", "1.5" }), "--low");
   ExpectError(with({ "--mode", "xray" }), "--mode: unknown mode 'xray'");
