@@ -439,6 +439,10 @@ ParseOutcome ParseObscuranceCommandLine(const std::vector<std::string>& argument
        anglesGiven = true;
        return parse.Number(f, v, -90.0, 90.0, o.Elevation);
      } },
+    { "--roll",
+      [&](const std::string& f, const std::string& v) {
+        return parse.Number(f, v, -360.0, 360.0, o.Roll);
+      } },
     { "--zoom",
       [&](const std::string& f, const std::string& v) {
         return parse.Number(f, v, 0.01, 100.0, o.Zoom);
@@ -659,15 +663,15 @@ Obscurance (vtkImageObscurance):
                             transfer function's colours
   --ambient R,G,B           colour of unoccluded directions, in [0, 1] (default 1,1,1)
 Saliency (vtkImageSaliency, vtkViewpointSaliency):
-  --saliency                compute the saliency (also implied by the saliency modes, the
-                            view choices and --output)
+  --saliency                compute the saliency (also implied by the saliency modes and
+                            the view choices); --output then writes it
   --saliency-radius R       1 or 2 (default)
   --saliency-weight W       distance (default), inverse-distance, uniform
   --viewpoints K            viewpoints ranked by --best-view/--worst-view: 12, 42, 162
                             (default), 642, 2562
 Outputs:
   --output FILE             .vti (or .vdb): the volume with the arrays Obscurance and, when
-                            computed, SpectralObscurance and Saliency
+                            computed, SpectralObscurance and Saliency (LZ4-compressed)
   --png FILE                render to FILE; with several modes, FILE-MODE.png for each
   --mode M[,M...]           plain, obscurance (default), obscurance-only, low-high (Fig. 1),
                             spectral, saliency (opacity x saliency, Fig. 7), saliency-map
@@ -676,6 +680,8 @@ Outputs:
   --azimuth A               degrees about the up axis, -360..360 (default 30); the view
                             starts in front (from -y, z up)
   --elevation E             degrees, -90..90 (default 20)
+  --roll R                  degrees about the view direction, -360..360 (default 0; 180
+                            turns a volume whose z axis points down upright)
   --best-view, --worst-view the most or least salient of --viewpoints viewpoints
   --zoom Z                  camera zoom, 0.01..100 (default 1)
   --background R,G,B        in [0, 1] (default 0.1,0.1,0.12)
