@@ -35,3 +35,13 @@ set_target_properties(BenchmarkObscuranceRendering PROPERTIES CXX_STANDARD 17)
 vtk_module_autoinit(TARGETS BenchmarkObscuranceRendering
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 # --- end BenchmarkObscuranceRendering ---------------------------------------------------------
+
+# --- BenchmarkStreaming: memory and time against the number of pieces -----------------------
+# A program, not a test: minutes at 512^3 and more.  See docs/benchmarks/streaming.md.
+add_executable(BenchmarkStreaming BenchmarkStreaming.cxx BenchmarkCommon.h)
+target_link_libraries(BenchmarkStreaming PRIVATE
+  Obscurance::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem
+  VTK::IOXML VTK::vtksys)
+set_target_properties(BenchmarkStreaming PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+# --- end BenchmarkStreaming -------------------------------------------------------------------

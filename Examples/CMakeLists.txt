@@ -38,3 +38,27 @@ set_target_properties(ObscuranceRenderingExample PROPERTIES CXX_STANDARD 17)
 vtk_module_autoinit(TARGETS ObscuranceRenderingExample
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 # --- end ObscuranceRenderingExample -----------------------------------------------------------
+
+# --- ObscuranceMPI: a piece per MPI rank through VTK's distributed pipeline ----------------
+# Optional: built when VTK has its MPI modules (Debian's does) and MPI is found.
+find_package(MPI QUIET COMPONENTS C)
+find_package(VTK QUIET COMPONENTS ParallelCore ParallelMPI IOParallelXML)
+if (MPI_C_FOUND AND TARGET VTK::ParallelMPI AND TARGET VTK::IOParallelXML)
+  set(_obscurance_mpi_default ON)
+else ()
+  set(_obscurance_mpi_default OFF)
+endif ()
+option(OBSCURANCE_BUILD_MPI "Build the MPI example ObscuranceMPI (and its mpirun test)"
+  ${_obscurance_mpi_default})
+if (OBSCURANCE_BUILD_MPI)
+  if (NOT _obscurance_mpi_default)
+    message(FATAL_ERROR "OBSCURANCE_BUILD_MPI is ON but MPI or VTK::ParallelMPI was not found")
+  endif ()
+  add_executable(ObscuranceMPI Cxx/ObscuranceMPI.cxx)
+  target_link_libraries(ObscuranceMPI PRIVATE
+    Obscurance::Filters
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML
+    VTK::IOParallelXML VTK::ParallelCore VTK::ParallelMPI)
+  set_target_properties(ObscuranceMPI PROPERTIES CXX_STANDARD 17)
+endif ()
+# --- end ObscuranceMPI ------------------------------------------------------------------------

@@ -13,6 +13,7 @@ set(private_classes
 
 set(private_headers
   vtkObscuranceLineGeometry.h
+  vtkObscurancePieceRequest.h
   vtkPhantomSourceHelpers.h)
 
 vtk_module_add_module(Obscurance::Filters

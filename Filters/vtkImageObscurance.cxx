@@ -2,6 +2,7 @@
 
 #include "vtkObscuranceDirections.h"
 #include "vtkObscuranceLineGeometry.h"
+#include "vtkObscurancePieceRequest.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
@@ -1040,7 +1041,8 @@ int vtkImageObscurance::RequestUpdateExtent(
   int whole[6];
   int extent[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  // A piece asked for by number becomes its extent (see vtkObscurancePieceRequest.h).
+  vtkObscurancePieceRequest::ResolveOutputExtent(outInfo, whole, extent);
   double spacing[3] = { 1, 1, 1 };
   if (inInfo->Has(vtkDataObject::SPACING()))
   {
@@ -1056,7 +1058,7 @@ int vtkImageObscurance::RequestUpdateExtent(
     extent[2 * j] = std::max(whole[2 * j], extent[2 * j] - static_cast<int>(halo));
     extent[2 * j + 1] = std::min(whole[2 * j + 1], extent[2 * j + 1] + static_cast<int>(halo));
   }
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  vtkObscurancePieceRequest::RequestInputExtent(inInfo, extent);
   return 1;
 }
 

@@ -1,5 +1,7 @@
 #include "vtkImageSaliency.h"
 
+#include "vtkObscurancePieceRequest.h"
+
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
@@ -588,8 +590,9 @@ int vtkImageSaliency::RequestUpdateExtent(
   int whole[6];
   int extent[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
-  if (this->ScaleToUnitRange)
+  // A piece asked for by number becomes its extent (see vtkObscurancePieceRequest.h).
+  vtkObscurancePieceRequest::ResolveOutputExtent(outInfo, whole, extent);
+  if (this->NeedsWholeVolume())
   {
     // The [0, 1] scale is the maximum over the whole volume.
     std::copy(whole, whole + 6, extent);
@@ -604,7 +607,7 @@ int vtkImageSaliency::RequestUpdateExtent(
       extent[2 * j + 1] = std::min(whole[2 * j + 1], extent[2 * j + 1] + halo);
     }
   }
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  vtkObscurancePieceRequest::RequestInputExtent(inInfo, extent);
   return 1;
 }
 
@@ -639,8 +642,8 @@ int vtkImageSaliency::RequestData(
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
   const int* inExtent = input->GetExtent();
   int target[6];
-  std::copy(this->ScaleToUnitRange ? whole : outExtent,
-    (this->ScaleToUnitRange ? whole : outExtent) + 6, target);
+  const bool wholeVolume = this->NeedsWholeVolume();
+  std::copy(wholeVolume ? whole : outExtent, (wholeVolume ? whole : outExtent) + 6, target);
   for (int j = 0; j < 3; ++j)
   {
     if (inExtent[2 * j] > inExtent[2 * j + 1] || outExtent[2 * j] > outExtent[2 * j + 1])
@@ -748,8 +751,13 @@ int vtkImageSaliency::RequestData(
   if (this->ScaleToUnitRange)
   {
     // Dividing by the maximum itself (not multiplying by its inverse) makes it exactly 1.
-    const float maximum = job.Maximum;
+    // A fixed ScaleMaximum may be below some values: those are clamped to 1.
+    const double scaleMaximum = wholeVolume ? job.Maximum : this->ScaleMaximum;
+    const float maximum = static_cast<float>(scaleMaximum);
     const bool zero = !(maximum > 0.0f);
+    const auto scaled = [zero, maximum](float value) {
+      return zero ? 0.0f : std::min(1.0f, value / maximum);
+    };
     float* out = saliency->GetPointer(0);
     const float* in = job.Saliency;
     const int nx = outExtent[1] - outExtent[0] + 1;
@@ -761,7 +769,7 @@ int vtkImageSaliency::RequestData(
       vtkSMPTools::For(0, outVoxels, [&](vtkIdType begin, vtkIdType end) {
         for (vtkIdType id = begin; id < end; ++id)
         {
-          out[id] = zero ? 0.0f : out[id] / maximum;
+          out[id] = scaled(out[id]);
         }
       });
     }
@@ -778,7 +786,7 @@ int vtkImageSaliency::RequestData(
             float* destination = out + row * nx;
             for (int i = 0; i < nx; ++i)
             {
-              destination[i] = zero ? 0.0f : source[i] / maximum;
+              destination[i] = scaled(source[i]);
             }
           }
         });
@@ -786,7 +794,7 @@ int vtkImageSaliency::RequestData(
     vtkNew<vtkDoubleArray> scale;
     scale->SetName("SaliencyMaximum");
     scale->SetNumberOfTuples(1);
-    scale->SetValue(0, this->SaliencyMaximum);
+    scale->SetValue(0, scaleMaximum);
     output->GetFieldData()->AddArray(scale);
   }
 
@@ -806,6 +814,7 @@ void vtkImageSaliency::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "WeightFunction: " << this->GetWeightFunctionAsString() << "\n";
   os << indent << "NormalizeGradient: " << (this->NormalizeGradient ? "On" : "Off") << "\n";
   os << indent << "ScaleToUnitRange: " << (this->ScaleToUnitRange ? "On" : "Off") << "\n";
+  os << indent << "ScaleMaximum: " << this->ScaleMaximum << "\n";
   os << indent << "OutputGradient: " << (this->OutputGradient ? "On" : "Off") << "\n";
   os << indent << "SaliencyMaximum: " << this->SaliencyMaximum << "\n";
   os << indent << "NumberOfNonFiniteVoxels: " << this->NumberOfNonFiniteVoxels << "\n";

@@ -43,6 +43,15 @@
  * whoever needs [0, 1] divides by the global maximum.  A volume of zero saliency (a constant
  * field) gives 0 everywhere, never NaN.
  *
+ * Streaming with the [0, 1] scale (ScaleMaximum): when ScaleMaximum > 0 the saliency is
+ * divided by that fixed value instead of the whole volume's maximum and clamped to 1, so the
+ * filter needs only the output extent grown by R, as with ScaleToUnitRange off, and every
+ * piece equals the same voxels of the whole-volume result.  With ScaleMaximum set to the
+ * whole volume's unscaled maximum the result is the default [0, 1] scaling; that maximum
+ * comes from a first streamed pass with ScaleToUnitRange off (the largest
+ * GetSaliencyMaximum() over the pieces), from an earlier run on the same kind of data, or
+ * from a lower-resolution preview.  See docs/large-volumes.md.
+ *
  * Input: the point array "Obscurance" by default; choose another one with
  * SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name).  One
  * component is used as is; three components (SpectralObscurance) are reduced to their
@@ -52,8 +61,9 @@
  *
  * Output: the input's geometry with the point array "Saliency" (float, active scalars) and,
  * when OutputGradient is on, "ObscuranceGradient" (float, 3 components, never scaled).  With
- * ScaleToUnitRange on, the field array "SaliencyMaximum" holds the unscaled maximum (the
- * scale factor), so that the unscaled value is Saliency x SaliencyMaximum.
+ * ScaleToUnitRange on, the field array "SaliencyMaximum" holds the scale factor (the unscaled
+ * maximum, or ScaleMaximum when set), so that the unscaled value is Saliency x SaliencyMaximum
+ * (except where a fixed ScaleMaximum clamped it to 1).
  *
  * Non-finite inputs: a voxel whose gradient is not finite (a NaN or infinite obscurance
  * among the neighbours it uses; the centre voxel itself never enters the sums) gets
@@ -65,7 +75,8 @@
  * for R = 2; rows run in parallel with vtkSMPTools.
  *
  * @warning Memory: besides input and output, (2R + 1) (3R + 2) + 1 float slices and, when
- * ScaleToUnitRange is on and only a piece is requested, one float per voxel of the volume.
+ * ScaleToUnitRange is on with ScaleMaximum 0 and only a piece is requested, one float per
+ * voxel of the volume.
  *
  * @sa vtkImageObscurance vtkViewpointSaliency vtkImageSaliencyOpacity
  */
@@ -131,6 +142,17 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The unscaled saliency that maps to 1 when ScaleToUnitRange is on; larger values are
+   * clamped to 1.  Default 0: the maximum over the whole volume, which makes every piece ask
+   * for the whole input.  Any value > 0 makes the filter stream with a halo of R (see the
+   * class description).  Clamped to [0, VTK_DOUBLE_MAX]; ignored when ScaleToUnitRange is off.
+   */
+  vtkSetClampMacro(ScaleMaximum, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ScaleMaximum, double);
+  ///@}
+
+  ///@{
   /// Also output the gradient as "ObscuranceGradient".  Default off.
   vtkSetMacro(OutputGradient, bool);
   vtkGetMacro(OutputGradient, bool);
@@ -139,7 +161,8 @@ public:
 
   /**
    * The largest unscaled saliency seen by the last execution: over the whole volume when
-   * ScaleToUnitRange is on, over the output extent otherwise.  0 before any execution.
+   * ScaleToUnitRange is on and ScaleMaximum is 0, over the output extent otherwise.  0 before
+   * any execution.
    */
   vtkGetMacro(SaliencyMaximum, double);
 
@@ -166,11 +189,15 @@ protected:
   int WeightFunction = Distance;
   bool NormalizeGradient = true;
   bool ScaleToUnitRange = true;
+  double ScaleMaximum = 0.0;
   bool OutputGradient = false;
   double SaliencyMaximum = 0.0;
   vtkIdType NumberOfNonFiniteVoxels = 0;
 
 private:
+  /// True when the scale is the whole volume's maximum (every piece needs the whole input).
+  bool NeedsWholeVolume() const { return this->ScaleToUnitRange && !(this->ScaleMaximum > 0.0); }
+
   vtkImageSaliency(const vtkImageSaliency&) = delete;
   void operator=(const vtkImageSaliency&) = delete;
 };

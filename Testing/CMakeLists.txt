@@ -9,7 +9,8 @@ set(unit_tests
   Cxx/TestPhantomSources.cxx
   Cxx/TestImageSaliency.cxx
   Cxx/TestViewpointSaliency.cxx
-  Cxx/TestImageSaliencyOpacity.cxx)
+  Cxx/TestImageSaliencyOpacity.cxx
+  Cxx/TestStreaming.cxx)
 add_executable(ObscuranceUnitTests Cxx/UnitTestMain.cxx ${unit_tests})
 target_link_libraries(ObscuranceUnitTests PRIVATE
   Obscurance::Filters ObscuranceReference Catch2::Catch2
@@ -72,6 +73,72 @@ add_test(NAME "example: ObscuranceDemo"
     --output "${CMAKE_BINARY_DIR}/Testing/Temporary/ObscuranceDemo")
 set_tests_properties("example: ObscuranceDemo" PROPERTIES
   LABELS rendering TIMEOUT 120 FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ")
+
+# --- MPI (Examples/Cxx/ObscuranceMPI.cxx, built when MPI and VTK::ParallelMPI are found) -------
+# Two ranks, a piece each, gathered on rank 0 and compared with a serial run; the written
+# .pvti is read back and compared too.
+if (TARGET ObscuranceMPI)
+  set(_mpi_environment
+    # Open MPI refuses root without these; oversubscribing lets 2 ranks share 1 core.
+    OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    OMPI_MCA_rmaps_base_oversubscribe=1)
+  set(_mpirun "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS}
+    $<TARGET_FILE:ObscuranceMPI> ${MPIEXEC_POSTFLAGS})
+  set(_mpi_output "${CMAKE_BINARY_DIR}/Testing/Temporary/ObscuranceMPI")
+  file(MAKE_DIRECTORY "${_mpi_output}")
+  set(_mpi_tests "mpi: ObscuranceMPI --help")
+  add_test(NAME "mpi: ObscuranceMPI --help" COMMAND ObscuranceMPI --help)
+  add_test(NAME "mpi: 2 ranks, obscurance equals serial"
+    COMMAND ${_mpirun} --size 40 --noise 20 --directions 12 --max-distance 6 --threads 1
+      --check --output "${_mpi_output}/vessels.pvti")
+  add_test(NAME "mpi: 2 ranks, obscurance and saliency equal serial"
+    COMMAND ${_mpirun} --size 36 --directions 12 --max-distance 5 --saliency --threads 1
+      --check --output "${_mpi_output}/vessels-saliency.pvti")
+  list(APPEND _mpi_tests "mpi: 2 ranks, obscurance equals serial"
+    "mpi: 2 ranks, obscurance and saliency equal serial")
+  set(_mpi_ct "${OBSCURANCE_DATA_DIR}/headsq_quarter_ct.vti")
+  if (EXISTS "${_mpi_ct}")
+    # A real CT (int16, anisotropic spacing), each rank reading only its extent and halo.
+    add_test(NAME "mpi: 2 ranks, saliency of a real CT equals serial"
+      COMMAND ${_mpirun} --input "${_mpi_ct}" --directions 12 --max-distance 12 --saliency
+        --threads 1 --check)
+    list(APPEND _mpi_tests "mpi: 2 ranks, saliency of a real CT equals serial")
+  else ()
+    message(STATUS "MPI test on a real CT skipped: ${_mpi_ct} not found")
+  endif ()
+  # The Python twin (Debian's python3-vtk9 has vtkmodules.vtkParallelMPI; MPI from mpi4py).
+  execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import mpi4py"
+    RESULT_VARIABLE _no_mpi4py OUTPUT_QUIET ERROR_QUIET)
+  if (_no_mpi4py)
+    message(STATUS "Python MPI test skipped: mpi4py not found (Debian: python3-mpi4py)")
+  else ()
+  add_test(NAME "mpi: 2 ranks, Python obscurance_mpi.py equals serial"
+    COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS}
+      "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/obscurance_mpi.py"
+      ${MPIEXEC_POSTFLAGS} --size 24 --noise 20 --directions 12 --max-distance 4 --saliency
+      --check --output "${_mpi_output}/python.pvti")
+  list(APPEND _mpi_tests "mpi: 2 ranks, Python obscurance_mpi.py equals serial")
+  endif ()
+  list(APPEND _mpi_environment
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}" VTK_SMP_MAX_THREADS=1)
+  set_tests_properties(${_mpi_tests} PROPERTIES
+    LABELS mpi TIMEOUT 180 ENVIRONMENT "${_mpi_environment}"
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ")
+  # Bad input: a non-zero exit status and the message, on every rank, within the timeout.
+  foreach (_case IN ITEMS
+      "bad arguments|--directions|unknown or incomplete option"
+      "a missing input|--input,${_mpi_output}/missing.vti|the pipeline failed")
+    string(REPLACE "|" ";" _case "${_case}")
+    list(GET _case 0 _what)
+    list(GET _case 1 _arguments)
+    list(GET _case 2 _message)
+    add_test(NAME "mpi: ${_what} fail cleanly"
+      COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${_mpirun}" "-DARGUMENTS=${_arguments}"
+        "-DEXPECTED=${_message}" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+    set_tests_properties("mpi: ${_what} fail cleanly" PROPERTIES
+      LABELS mpi TIMEOUT 60 ENVIRONMENT "${_mpi_environment}")
+  endforeach ()
+endif ()
 
 # --- Python ----------------------------------------------------------------------------------
 # The package from the build tree, with the interpreter that can import Debian's vtkmodules.

@@ -1,0 +1,68 @@
+/**
+ * @file    vtkObscurancePieceRequest.h
+ * @brief   Piece requests for the halo filters (private header).
+ *
+ * A distributed pipeline (vtkMPIController, ParaView's pvbatch) asks each rank for piece p of
+ * n by number (UPDATE_PIECE_NUMBER, UPDATE_NUMBER_OF_PIECES, UPDATE_NUMBER_OF_GHOST_LEVELS).
+ * VTK 9.1's executive turns such a request into an extent only at sources that can produce
+ * sub-extents; a filter receives the numbers with its output's UPDATE_EXTENT still the whole
+ * extent.  Worse, the numbers also travel upstream, and the source then produces piece p of
+ * its own whole extent, overriding the halo a filter asked for.  These helpers make a filter
+ * honour the piece (the block the executive would give a source, grown by the requested
+ * ghost levels) and pass upstream a plain extent request (piece 0 of 1, no ghost levels) for
+ * that block grown by the filter's halo, which the source then produces exactly.
+ */
+#ifndef vtkObscurancePieceRequest_h
+#define vtkObscurancePieceRequest_h
+
+#include "vtkExtentTranslator.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+
+namespace vtkObscurancePieceRequest
+{
+/**
+ * The output extent that `outInfo` requests: its UPDATE_EXTENT, or, when it names a piece of
+ * several, that piece of `whole` grown by the requested ghost levels (clamped to `whole`).
+ * In the latter case the extent is written back as the output's UPDATE_EXTENT, so that
+ * RequestData and the executive's checks see the piece.
+ */
+inline void ResolveOutputExtent(vtkInformation* outInfo, const int whole[6], int extent[6])
+{
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  const int pieces = outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES())
+    ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  if (pieces <= 1)
+  {
+    outInfo->Get(SDDP::UPDATE_EXTENT(), extent);
+    return;
+  }
+  const int piece =
+    outInfo->Has(SDDP::UPDATE_PIECE_NUMBER()) ? outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()) : 0;
+  const int ghosts = outInfo->Has(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    : 0;
+  vtkNew<vtkExtentTranslator> translator;
+  int wholeCopy[6];
+  std::copy(whole, whole + 6, wholeCopy);
+  translator->PieceToExtentThreadSafe(
+    piece, pieces, ghosts, wholeCopy, extent, vtkExtentTranslator::BLOCK_MODE, 0);
+  outInfo->Set(SDDP::UPDATE_EXTENT(), extent, 6);
+}
+
+/// Asks the input for exactly `extent`: piece 0 of 1, no ghost levels.
+inline void RequestInputExtent(vtkInformation* inInfo, const int extent[6])
+{
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  inInfo->Set(SDDP::UPDATE_EXTENT(), extent, 6);
+  inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
+  inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
+  inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+}
+}
+
+#endif
