@@ -52,6 +52,10 @@
  * GetSaliencyMaximum() over the pieces), from an earlier run on the same kind of data, or
  * from a lower-resolution preview.  See docs/large-volumes.md.
  *
+ * Pieces by number (UpdatePiece(p, n, ghosts), as MPI ranks and pvbatch ask): the output is
+ * the block VTK's executive would give a source, grown by the ghost levels, and the input is
+ * asked for it (plus R, or the whole extent) as a plain extent.
+ *
  * Input: the point array "Obscurance" by default; choose another one with
  * SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name).  One
  * component is used as is; three components (SpectralObscurance) are reduced to their
