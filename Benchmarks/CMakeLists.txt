@@ -47,3 +47,13 @@ if (OBSCURANCE_USE_OPENVDB)
   set_target_properties(BenchmarkVDBIO PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 endif ()
 # --- end BenchmarkVDBIO ----------------------------------------------------------------------
+
+# --- BenchmarkStreaming: memory and time against the number of pieces -----------------------
+# A program, not a test: minutes at 512^3 and more.  See docs/benchmarks/streaming.md.
+add_executable(BenchmarkStreaming BenchmarkStreaming.cxx BenchmarkCommon.h)
+target_link_libraries(BenchmarkStreaming PRIVATE
+  Obscurance::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem
+  VTK::IOXML VTK::vtksys)
+set_target_properties(BenchmarkStreaming PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+# --- end BenchmarkStreaming -------------------------------------------------------------------
