@@ -35,3 +35,14 @@ set_target_properties(BenchmarkObscuranceRendering PROPERTIES CXX_STANDARD 17)
 vtk_module_autoinit(TARGETS BenchmarkObscuranceRendering
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 # --- end BenchmarkObscuranceRendering ---------------------------------------------------------
+
+# --- BenchmarkSparseObscurance (vtkSparseImageObscurance: 1024^3 target, 256^3 vs dense) ---
+# A program, not a test: its numbers depend on the machine.  Run it by hand; see
+# docs/benchmarks/sparse-obscurance.md.
+add_executable(BenchmarkSparseObscurance BenchmarkSparseObscurance.cxx BenchmarkCommon.h)
+target_link_libraries(BenchmarkSparseObscurance PRIVATE
+  Obscurance::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem VTK::IOXML
+  VTK::vtksys)
+set_target_properties(BenchmarkSparseObscurance PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+# --- end BenchmarkSparseObscurance ---

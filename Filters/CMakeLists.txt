@@ -6,10 +6,12 @@ set(classes
   vtkImageSaliency
   vtkImageSaliencyOpacity
   vtkImageVesselTreeSource
+  vtkSparseImageObscurance
   vtkViewpointSaliency)
 
 set(private_classes
-  vtkObscuranceDirections)
+  vtkObscuranceDirections
+  vtkSparseObscuranceVDB)
 
 set(private_headers
   vtkObscuranceLineGeometry.h

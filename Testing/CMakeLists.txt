@@ -9,11 +9,19 @@ set(unit_tests
   Cxx/TestPhantomSources.cxx
   Cxx/TestImageSaliency.cxx
   Cxx/TestViewpointSaliency.cxx
-  Cxx/TestImageSaliencyOpacity.cxx)
+  Cxx/TestImageSaliencyOpacity.cxx
+  Cxx/TestSparseImageObscurance.cxx)
+if (OBSCURANCE_USE_OPENVDB)
+  # Reads vtkSparseImageObscurance's .vdb back with OpenVDB itself.
+  list(APPEND unit_tests Cxx/TestSparseObscuranceVDB.cxx)
+endif ()
 add_executable(ObscuranceUnitTests Cxx/UnitTestMain.cxx ${unit_tests})
 target_link_libraries(ObscuranceUnitTests PRIVATE
   Obscurance::Filters ObscuranceReference Catch2::Catch2
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOXML)
+if (OBSCURANCE_USE_OPENVDB)
+  target_link_libraries(ObscuranceUnitTests PRIVATE OpenVDB::openvdb)
+endif ()
 target_compile_definitions(ObscuranceUnitTests PRIVATE
   "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
 set_target_properties(ObscuranceUnitTests PROPERTIES CXX_STANDARD 17)
@@ -79,6 +87,14 @@ add_test(NAME "python: TestPythonPackage"
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPythonPackage.py"
     --version "${PROJECT_VERSION}" --readme "${CMAKE_SOURCE_DIR}/README.md")
 set_tests_properties("python: TestPythonPackage" PROPERTIES
+  LABELS python TIMEOUT 120
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
+
+# vtkSparseImageObscurance from Python.
+add_test(NAME "python: TestSparseObscurance"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSparseObscurance.py"
+    --output-dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties("python: TestSparseObscurance" PROPERTIES
   LABELS python TIMEOUT 120
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
 

@@ -1,0 +1,239 @@
+/**
+ * @class   vtkSparseImageObscurance
+ * @brief   Obscurance of the visible voxels only, with storage proportional to them.
+ *
+ * Computes the obscurance of vtkImageObscurance (same definition, same directions, lines,
+ * distances and rho) for the *active* voxels only: those whose density is strictly above
+ * Threshold.  A voxel at or below the threshold can never occlude an active one (an
+ * occluder must be denser than the voxel it occludes), so along every line only the active
+ * voxels matter, and their distances stay exact: the values on the active voxels equal the
+ * dense filter's.  Inactive voxels (and NaN voxels) get no value.
+ *
+ * Cost and memory: per direction pair the active voxels are bucketed by line (the key of
+ * vtkImageObscurance's Bresenham lines) and each line's active voxels are swept with the
+ * nearest-occluder stack, so the time is proportional to active voxels x directions (plus
+ * one scan of the input) and empty space costs nothing at all.  The filter keeps about 40
+ * bytes per active voxel (besides the input), independent of the volume's size.
+ *
+ * Streaming: with SlabThickness > 0 the filter asks its input for slabs of that many z
+ * slices, one after the other (the pipeline re-executes the upstream for each slab), and
+ * keeps only the active voxels of each: a 1024^3 source never exists as a whole.
+ *
+ * Output (vtkPolyData, one point per active voxel, no cells, in increasing voxel-index
+ * order: x fastest, then y, then z):
+ * - points: the voxel centres in world coordinates (origin, spacing and direction matrix
+ *   of the input);
+ * - point array "Obscurance" (float, the active scalars);
+ * - point array "VoxelIndex" (int, 3 components): the voxel's global structured index.
+ *
+ * CopyToImage() fills a dense vtkImageData of any sub-extent from the result, and WriteVDB()
+ * saves it as an OpenVDB FloatGrid (when the project is built with OpenVDB).
+ *
+ * Parameters are those of vtkImageObscurance (NumberOfDirections, MaxDistance,
+ * AutomaticMaxDistance, DistanceFunction, DensityMode, OpacityTransferFunction,
+ * InputComponent, input array selection) plus Threshold, SlabThickness and InactiveValue.
+ * Spectral obscurance is not computed by this filter (use vtkImageObscurance).
+ *
+ * Bad parameters or input (NaN threshold, dmax <= 0, a wrong number of directions, Opacity
+ * mode without a function, a missing array or component, non-positive spacing, an axis of
+ * more than 65535 voxels) give a vtkErrorMacro message and a failed RequestData.
+ *
+ * @sa vtkImageObscurance
+ */
+#ifndef vtkSparseImageObscurance_h
+#define vtkSparseImageObscurance_h
+
+#include "vtkObscuranceFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkImageData;
+class vtkPiecewiseFunction;
+
+class VTKOBSCURANCEFILTERS_EXPORT vtkSparseImageObscurance : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSparseImageObscurance* New();
+  vtkTypeMacro(vtkSparseImageObscurance, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Same values as vtkImageObscurance::DistanceFunctions.
+  enum DistanceFunctions
+  {
+    AllOrNothing = 0, ///< rho = 0
+    Linear = 1,       ///< rho = d / dmax
+    Exponential = 2,  ///< rho = 1 - exp(-d / dmax)
+    SquareRoot = 3    ///< rho = sqrt(d / dmax)
+  };
+
+  /// Same values as vtkImageObscurance::DensityModes.
+  enum DensityModes
+  {
+    Intensity = 0, ///< the input scalar itself
+    Opacity = 1    ///< the scalar's opacity under OpacityTransferFunction
+  };
+
+  ///@{
+  /**
+   * Voxels whose density is strictly greater than Threshold are active.  In Intensity mode
+   * the scalar (converted to double) is compared, in Opacity mode its opacity.  Default 0
+   * (everything but empty space); any value but NaN (-inf makes every voxel active, +inf
+   * none).  NaN makes RequestData fail with an error.
+   */
+  vtkSetMacro(Threshold, double);
+  vtkGetMacro(Threshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * Number of directions: 12, 42, 162, 642 or 2562; anything else makes RequestData fail.
+   * Default 42.
+   */
+  vtkSetMacro(NumberOfDirections, int);
+  vtkGetMacro(NumberOfDirections, int);
+  ///@}
+
+  ///@{
+  /**
+   * Maximum occluder distance dmax in world units, positive and finite.  Setting it turns
+   * AutomaticMaxDistance off.  Default: automatic (64 times the smallest spacing).
+   */
+  virtual void SetMaxDistance(double dmax);
+  vtkGetMacro(MaxDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * When on (the default), MaxDistance is 64 times the input's smallest spacing, resolved
+   * when the filter runs (GetMaxDistance() then returns the value used).
+   */
+  vtkSetMacro(AutomaticMaxDistance, bool);
+  vtkGetMacro(AutomaticMaxDistance, bool);
+  vtkBooleanMacro(AutomaticMaxDistance, bool);
+  ///@}
+
+  ///@{
+  /// The rho function.  Default SquareRoot; clamped to the enum's range.
+  vtkSetClampMacro(DistanceFunction, int, AllOrNothing, SquareRoot);
+  vtkGetMacro(DistanceFunction, int);
+  void SetDistanceFunctionToAllOrNothing() { this->SetDistanceFunction(AllOrNothing); }
+  void SetDistanceFunctionToLinear() { this->SetDistanceFunction(Linear); }
+  void SetDistanceFunctionToExponential() { this->SetDistanceFunction(Exponential); }
+  void SetDistanceFunctionToSquareRoot() { this->SetDistanceFunction(SquareRoot); }
+  const char* GetDistanceFunctionAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Density used for the threshold and the occlusion test.  Default Intensity.  Opacity
+   * needs an OpacityTransferFunction (RequestData fails without one).
+   */
+  vtkSetClampMacro(DensityMode, int, Intensity, Opacity);
+  vtkGetMacro(DensityMode, int);
+  void SetDensityModeToIntensity() { this->SetDensityMode(Intensity); }
+  void SetDensityModeToOpacity() { this->SetDensityMode(Opacity); }
+  ///@}
+
+  ///@{
+  /// Scalar-to-opacity function for the Opacity density mode.  Default none.
+  virtual void SetOpacityTransferFunction(vtkPiecewiseFunction*);
+  vtkGetObjectMacro(OpacityTransferFunction, vtkPiecewiseFunction);
+  ///@}
+
+  ///@{
+  /// Component of the input array used as the scalar.  Default 0; must exist.
+  vtkSetMacro(InputComponent, int);
+  vtkGetMacro(InputComponent, int);
+  ///@}
+
+  ///@{
+  /**
+   * Thickness in z slices of the slabs requested from the input one after the other; 0
+   * (the default) asks for the whole extent at once.  Streaming only pays off when the
+   * upstream produces requested extents (a source or a reader); with an image already in
+   * memory it changes nothing.  Clamped to [0, VTK_INT_MAX].
+   */
+  vtkSetClampMacro(SlabThickness, int, 0, VTK_INT_MAX);
+  vtkGetMacro(SlabThickness, int);
+  ///@}
+
+  ///@{
+  /**
+   * Value CopyToImage() and WriteVDB() give to the voxels that have no result (inactive
+   * voxels): the background.  Default 1 (unoccluded); any float.
+   */
+  vtkSetMacro(InactiveValue, float);
+  vtkGetMacro(InactiveValue, float);
+  ///@}
+
+  /// Active voxels found by the last execution (the output's number of points).
+  vtkGetMacro(NumberOfActiveVoxels, vtkIdType);
+
+  /// Voxels of the input's whole extent seen by the last execution.
+  vtkGetMacro(NumberOfInputVoxels, vtkIdType);
+
+  /**
+   * Largest number of bytes the last execution held at once in its own buffers and its
+   * output (the input excluded): proportional to the active voxels, plus a few arrays per
+   * volume side.
+   */
+  vtkGetMacro(PeakMemoryBytes, vtkTypeInt64);
+
+  /// Bytes of the output (points and arrays) of the last execution.
+  vtkTypeInt64 GetOutputMemoryBytes();
+
+  /**
+   * Writes the last result into `image`: allocates its point scalars "Obscurance" (float)
+   * for the image's current extent, gives it the input's origin, spacing and direction
+   * matrix, sets the active voxels' values and InactiveValue elsewhere.  The extent may be
+   * any part of the input's whole extent (or reach outside it).  Returns false with an
+   * error when there is no result (run Update() first) or the image's extent is empty.
+   */
+  bool CopyToImage(vtkImageData* image);
+
+  /**
+   * Saves the last result as an OpenVDB file holding one FloatGrid named "obscurance"
+   * (background InactiveValue, active voxels = the active voxels, index-to-world transform
+   * of the input).  Returns false with an error when there is no result, the file cannot be
+   * written or the project was built without OpenVDB.
+   */
+  bool WriteVDB(const char* fileName);
+
+  /// True when WriteVDB() is available (the project was built with OpenVDB).
+  static bool HasVDBSupport();
+
+protected:
+  vtkSparseImageObscurance();
+  ~vtkSparseImageObscurance() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double ResolveMaxDistance(const double spacing[3]) const;
+  bool ValidateParameters(const double spacing[3]);
+  /// Stops a streaming loop after an error or an abort.
+  int StopStreaming(vtkInformation* request, int result);
+
+  double Threshold = 0.0;
+  int NumberOfDirections = 42;
+  double MaxDistance = 64.0;
+  bool AutomaticMaxDistance = true;
+  int DistanceFunction = SquareRoot;
+  int DensityMode = Intensity;
+  vtkPiecewiseFunction* OpacityTransferFunction = nullptr;
+  int InputComponent = 0;
+  int SlabThickness = 0;
+  float InactiveValue = 1.0f;
+  vtkIdType NumberOfActiveVoxels = 0;
+  vtkIdType NumberOfInputVoxels = 0;
+  vtkTypeInt64 PeakMemoryBytes = 0;
+
+private:
+  vtkSparseImageObscurance(const vtkSparseImageObscurance&) = delete;
+  void operator=(const vtkSparseImageObscurance&) = delete;
+
+  class vtkInternals;
+  vtkInternals* Internals;
+};
+
+#endif
