@@ -414,10 +414,10 @@ TEST_CASE("sparse obscurance: CopyToImage fills any sub-extent")
   auto sparse = MakeSparse(s);
   sparse->SetInputData(image);
   sparse->SetInactiveValue(-1.0f);
+  ObscuranceTest::EventCounter events(sparse);
   {
     vtkNew<vtkImageData> target;
     target->SetExtent(0, 3, 0, 3, 0, 3);
-    ObscuranceTest::EventCounter events(sparse);
     CHECK_FALSE(sparse->CopyToImage(target)); // no result yet
     CHECK(events.Errors == 1);
   }
@@ -453,6 +453,7 @@ TEST_CASE("sparse obscurance: CopyToImage fills any sub-extent")
   vtkNew<vtkImageData> empty;
   empty->SetExtent(0, -1, 0, 0, 0, 0);
   CHECK_FALSE(sparse->CopyToImage(empty));
+  CHECK(events.Errors == 2);
 }
 
 TEST_CASE("sparse obscurance: WriteVDB reports what it cannot do")
@@ -523,13 +524,12 @@ TEST_CASE("sparse obscurance: bad parameters and input give an error, not a cras
   filter->SetInputData(image);
   filter->SetThreshold(nan);
   filter->SetSlabThickness(2);
-  {
-    ObscuranceTest::EventCounter events(filter);
-    filter->Update();
-    CHECK(events.Errors == 1);
-  }
+  ObscuranceTest::EventCounter events(filter);
+  filter->Update();
+  CHECK(events.Errors == 1);
   filter->SetThreshold(0.0);
   filter->Update();
+  CHECK(events.Errors == 1);
   CHECK(filter->GetOutput()->GetNumberOfPoints() > 0);
 }
 
