@@ -25,6 +25,10 @@
 #include <iostream>
 #include <stdexcept>
 
+#ifndef OBSCURANCE_DATA_DIR
+#define OBSCURANCE_DATA_DIR "../shared/data"
+#endif
+
 namespace
 {
 constexpr double GiB = 1024.0 * 1024.0 * 1024.0;
@@ -41,6 +45,7 @@ struct Options
   int Repeat = 3;
   int Seed = 1;
   bool SkipLarge = false;
+  std::string DataDir = OBSCURANCE_DATA_DIR;
   std::string Json;
 };
 
@@ -57,7 +62,9 @@ void Usage(std::ostream& os)
         "  --slab N         z slices per streamed slab of the large run (default 64)\n"
         "  --repeat N       interleaved sparse/dense rounds at the check size (default 3)\n"
         "  --seed N         phantom seed (default 1)\n"
-        "  --skip-large     only the comparison with the dense filter\n"
+        "  --skip-large     only the comparisons with the dense filter\n"
+        "  --data DIR       folder with aneurism.vti, compared too when present\n"
+        "                   (default " OBSCURANCE_DATA_DIR ")\n"
         "  --json FILE      also write the results as JSON\n"
         "  --help           this text\n";
 }
@@ -95,6 +102,8 @@ bool ParseOptions(int argc, char* argv[], Options& o)
       o.Repeat = std::max(1, std::stoi(value()));
     else if (a == "--seed")
       o.Seed = std::stoi(value());
+    else if (a == "--data")
+      o.DataDir = value();
     else if (a == "--skip-large")
       o.SkipLarge = true;
     else if (a == "--json")
@@ -200,18 +209,16 @@ Bench::JsonObject Large(const Options& o, bool& pass)
   return json;
 }
 
-Bench::JsonObject Check(const Options& o, bool& pass)
+/// Sparse vs dense on `image` (threshold `threshold`): agreement and interleaved times.
+Bench::JsonObject Check(
+  const Options& o, vtkImageData* image, const std::string& name, double threshold, bool& pass)
 {
-  std::cout << "\nCheck: " << o.CheckSize << "^3 vessel tree, sparse vs dense, " << o.Repeat
-            << " interleaved rounds\n";
-  vtkNew<vtkImageVesselTreeSource> source;
-  source->SetSize(o.CheckSize);
-  source->SetSeed(o.Seed);
-  source->Update();
-  vtkImageData* image = source->GetOutput();
+  std::cout << "\nCheck: " << name << ", threshold " << threshold << ", sparse vs dense, "
+            << o.Repeat << " interleaved rounds\n";
 
   std::vector<double> sparseWall, denseWall, sparseCpu, denseCpu, ratio;
   auto sparse = MakeSparse(o);
+  sparse->SetThreshold(threshold);
   sparse->SetInputData(image);
   vtkNew<vtkImageObscurance> dense;
   dense->SetInputData(image);
@@ -239,7 +246,7 @@ Bench::JsonObject Check(const Options& o, bool& pass)
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   for (vtkIdType v = 0; v < image->GetNumberOfPoints(); ++v)
   {
-    counted += scalars->GetTuple1(v) > o.Threshold ? 1 : 0;
+    counted += scalars->GetTuple1(v) > threshold ? 1 : 0;
   }
   for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
   {
@@ -267,8 +274,11 @@ Bench::JsonObject Check(const Options& o, bool& pass)
             << Bench::Median(denseCpu) << " s\n"
             << "  agreement (<= 1e-6): " << (pass ? "PASS" : "FAIL") << "\n";
 
+  const int* e = image->GetExtent();
   Bench::JsonObject json;
-  json.Number("size", o.CheckSize)
+  json.String("volume", name)
+    .Add("dimensions", Bench::JsonArray({ e[1] - e[0] + 1.0, e[3] - e[2] + 1.0, e[5] - e[4] + 1.0 }))
+    .Number("threshold", threshold)
     .Number("active_voxels", active)
     .Number("active_fraction", active / image->GetNumberOfPoints())
     .Bool("same_active_set", sameSet)
@@ -308,7 +318,41 @@ int main(int argc, char* argv[])
   {
     root.Add("large", Large(o, largePass).Text(2));
   }
-  root.Add("check", Check(o, checkPass).Text(2));
+  {
+    vtkNew<vtkImageVesselTreeSource> source;
+    source->SetSize(o.CheckSize);
+    source->SetSeed(o.Seed);
+    source->Update();
+    const std::string name = "vessel tree " + std::to_string(o.CheckSize) + "^3";
+    root.Add("check", Check(o, source->GetOutput(), name, o.Threshold, checkPass).Text(2));
+  }
+  // Real angiography, when the shared data is there (optional).
+  const std::string path = o.DataDir + "/aneurism.vti";
+  if (vtksys::SystemTools::FileExists(path))
+  {
+    std::string error;
+    Bench::Volume volume = Bench::ReadVolume(path, "aneurism", error);
+    if (volume.Image)
+    {
+      std::vector<std::string> checks;
+      for (double threshold : { 40.0, 120.0 })
+      {
+        bool pass = true;
+        checks.push_back(
+          Check(o, volume.Image, "aneurism (real, 256^3)", threshold, pass).Text(4));
+        checkPass = checkPass && pass;
+      }
+      root.Add("real", "[\n    " + checks[0] + ",\n    " + checks[1] + "\n  ]");
+    }
+    else
+    {
+      std::cout << "\nreal volume skipped: " << error << "\n";
+    }
+  }
+  else
+  {
+    std::cout << "\nreal volume skipped: " << path << " not found (optional)\n";
+  }
   root.Number("load_average_at_end", Bench::LoadAverage());
   if (!o.Json.empty())
   {

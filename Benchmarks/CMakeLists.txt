@@ -44,5 +44,7 @@ target_link_libraries(BenchmarkSparseObscurance PRIVATE
   Obscurance::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem VTK::IOXML
   VTK::vtksys)
+target_compile_definitions(BenchmarkSparseObscurance PRIVATE
+  "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
 set_target_properties(BenchmarkSparseObscurance PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 # --- end BenchmarkSparseObscurance ---

@@ -100,6 +100,36 @@ constexpr bool UsesLookupTable()
   return std::is_integral<T>::value && sizeof(T) <= 2;
 }
 
+/// Intensity activity test, value > threshold: in double for floating-point scalars (NaN
+/// never passes), exactly in the scalar's own type for integers (v > t <=> v > floor(t)).
+template <typename T, bool Integral = std::is_integral<T>::value>
+struct IntensityTest
+{
+  explicit IntensityTest(double threshold)
+    : Threshold(threshold)
+  {
+  }
+  bool operator()(T value) const { return static_cast<double>(value) > this->Threshold; }
+  double Threshold;
+  bool None = false;
+};
+
+template <typename T>
+struct IntensityTest<T, true>
+{
+  explicit IntensityTest(double threshold)
+  {
+    const double f = std::floor(threshold);
+    this->All = f < static_cast<double>(std::numeric_limits<T>::lowest());
+    this->None = !this->All && !(f < static_cast<double>(std::numeric_limits<T>::max()));
+    this->Limit = this->All || this->None ? T() : static_cast<T>(f);
+  }
+  bool operator()(T value) const { return !this->None && (this->All || value > this->Limit); }
+  T Limit;
+  bool All = false;
+  bool None = false;
+};
+
 /**
  * Contributions for one direction pair, tabulated as in vtkImageObscurance: a voxel pair
  * `steps` apart along the major axis differs by floor(steps |slope_c|) or one more on each
@@ -437,7 +467,7 @@ public:
   /// Appends the active voxels of `slab` (within the input's data `extent`).
   template <typename T>
   bool Collect(const T* scalars, int stride, const int extent[6], const int slab[6],
-    double threshold, vtkPiecewiseFunction* opacity, vtkIdType& nanCount)
+    double threshold, vtkPiecewiseFunction* opacity)
   {
     // Opacity of 8/16-bit values through a table; wider types evaluate the function.
     std::vector<float> table;
@@ -469,36 +499,53 @@ public:
       return (x - extent[0]) + (y - extent[2]) * rowStride + (z - extent[4]) * sliceStride;
     };
 
-    // Count per slice, then fill each slice's part: the order is the voxel order.
-    std::vector<vtkIdType> perSlice(static_cast<std::size_t>(slices) + 1, 0);
-    std::atomic<vtkIdType> nans(0);
-    vtkSMPTools::For(0, slices, [&](vtkIdType s0, vtkIdType s1) {
-      vtkIdType localNaN = 0;
-      for (vtkIdType s = s0; s < s1; ++s)
-      {
-        const int z = slab[4] + static_cast<int>(s);
-        vtkIdType count = 0;
-        for (int y = slab[2]; y <= slab[3]; ++y)
+    // Count per row, then fill the rows that have active voxels (few, in a sparse volume),
+    // each at its place: the order is the voxel order.
+    const int width = slab[1] - slab[0] + 1;
+    const int rows = slab[3] - slab[2] + 1;
+    std::vector<std::uint32_t> perRow(static_cast<std::size_t>(slices) * rows, 0);
+    auto countRows = [&](auto isActive) {
+      vtkSMPTools::For(0, slices, [&](vtkIdType s0, vtkIdType s1) {
+        for (vtkIdType s = s0; s < s1; ++s)
         {
-          const T* row = scalars + voxelOf(slab[0], y, z) * stride;
-          for (int x = 0; x <= slab[1] - slab[0]; ++x)
+          for (int y = 0; y < rows; ++y)
           {
-            const T value = row[x * stride];
-            localNaN += IsNaN(value) ? 1 : 0;
-            const double d = opacity ? densityOf(value) : static_cast<double>(value);
-            count += d > threshold ? 1 : 0; // NaN never is
+            const T* row = scalars + voxelOf(slab[0], slab[2] + y, slab[4] + static_cast<int>(s)) * stride;
+            std::uint32_t count = 0;
+            if (stride == 1)
+            {
+              for (int x = 0; x < width; ++x)
+              {
+                count += isActive(row[x]) ? 1 : 0;
+              }
+            }
+            else
+            {
+              for (int x = 0; x < width; ++x)
+              {
+                count += isActive(row[x * stride]) ? 1 : 0;
+              }
+            }
+            perRow[s * rows + y] = count;
           }
         }
-        perSlice[s + 1] = count;
-      }
-      nans += localNaN;
-    });
-    nanCount += nans;
-    for (int s = 0; s < slices; ++s)
+      });
+    };
+    const IntensityTest<T> intensity(threshold);
+    if (opacity)
     {
-      perSlice[s + 1] += perSlice[s];
+      countRows([&](T value) { return densityOf(value) > threshold; });
     }
-    const vtkIdType added = perSlice[slices];
+    else if (!intensity.None)
+    {
+      countRows(intensity);
+    }
+    std::vector<vtkIdType> rowStart(perRow.size() + 1, 0);
+    for (std::size_t r = 0; r < perRow.size(); ++r)
+    {
+      rowStart[r + 1] = rowStart[r] + perRow[r];
+    }
+    const vtkIdType added = rowStart.back();
     if (this->Count + added > static_cast<vtkIdType>(std::numeric_limits<std::uint32_t>::max()))
     {
       return false;
@@ -520,35 +567,36 @@ public:
       for (vtkIdType s = s0; s < s1; ++s)
       {
         const int z = slab[4] + static_cast<int>(s);
-        vtkIdType at = perSlice[s];
-        for (int y = slab[2]; y <= slab[3]; ++y)
+        for (int y = 0; y < rows; ++y)
         {
-          const T* row = scalars + voxelOf(slab[0], y, z) * stride;
-          for (int x = 0; x <= slab[1] - slab[0]; ++x)
+          if (perRow[s * rows + y] == 0)
+          {
+            continue;
+          }
+          vtkIdType at = rowStart[s * rows + y];
+          const T* row = scalars + voxelOf(slab[0], slab[2] + y, z) * stride;
+          for (int x = 0; x < width; ++x)
           {
             const T value = row[x * stride];
             if (opacity)
             {
               const float d = densityOf(value);
-              if (d > threshold)
-              {
-                std::memcpy(density + at * sizeof(float), &d, sizeof(float));
-              }
-              else
+              if (!(d > threshold))
               {
                 continue;
               }
-            }
-            else if (static_cast<double>(value) > threshold)
-            {
-              std::memcpy(density + at * sizeof(T), &value, sizeof(T));
+              std::memcpy(density + at * sizeof(float), &d, sizeof(float));
             }
             else
             {
-              continue;
+              if (!intensity(value))
+              {
+                continue;
+              }
+              std::memcpy(density + at * sizeof(T), &value, sizeof(T));
             }
             index[3 * at] = slab[0] + x;
-            index[3 * at + 1] = y;
+            index[3 * at + 1] = slab[2] + y;
             index[3 * at + 2] = z;
             ++at;
           }
@@ -860,13 +908,11 @@ int vtkSparseImageObscurance::RequestData(
   internals.DensityType = opacity ? VTK_FLOAT : internals.ScalarType;
 
   bool collected = false;
-  vtkIdType nanCount = 0;
   switch (scalars->GetDataType())
   {
     vtkTemplateMacro(collected = internals.Collect(
                        static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)) + this->InputComponent,
-                       scalars->GetNumberOfComponents(), extent, slab, this->Threshold, opacity,
-                       nanCount));
+                       scalars->GetNumberOfComponents(), extent, slab, this->Threshold, opacity));
     default:
       vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString());
       return this->StopStreaming(request, 0);

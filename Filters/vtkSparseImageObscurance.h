@@ -35,8 +35,8 @@
  * Spectral obscurance is not computed by this filter (use vtkImageObscurance).
  *
  * Bad parameters or input (NaN threshold, dmax <= 0, a wrong number of directions, Opacity
- * mode without a function, a missing array or component, non-positive spacing, an axis of
- * more than 65535 voxels) give a vtkErrorMacro message and a failed RequestData.
+ * mode without a function, a missing array or component, non-positive spacing,
+ * more than 2^32 - 1 active voxels) give a vtkErrorMacro message and a failed RequestData.
  *
  * @sa vtkImageObscurance
  */
@@ -75,7 +75,8 @@ public:
   ///@{
   /**
    * Voxels whose density is strictly greater than Threshold are active.  In Intensity mode
-   * the scalar (converted to double) is compared, in Opacity mode its opacity.  Default 0
+   * the scalar is compared (exactly for integers of any width), in Opacity mode its float
+   * opacity.  Default 0
    * (everything but empty space); any value but NaN (-inf makes every voxel active, +inf
    * none).  NaN makes RequestData fail with an error.
    */

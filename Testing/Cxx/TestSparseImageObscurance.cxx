@@ -16,6 +16,8 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSparseImageObscurance.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtksys/SystemTools.hxx"
 
 #include <catch2/catch.hpp>
 
@@ -291,6 +293,20 @@ TEST_CASE("sparse obscurance: extreme thresholds")
       CHECK(sparse->GetOutput()->GetPointData()->GetArray("Obscurance") != nullptr);
     }
   }
+  SECTION("thresholds between and around the integer values select exactly")
+  {
+    for (double threshold : { -0.5, 0.0, 2.999, -1e300 })
+    {
+      Settings s;
+      s.Threshold = threshold;
+      s.MaxDistance = 4.0;
+      auto sparse = CheckAgainstDense(image, s, false);
+      if (threshold < 0)
+      {
+        CHECK(sparse->GetNumberOfActiveVoxels() == image->GetNumberOfPoints());
+      }
+    }
+  }
   SECTION("a single active voxel is unoccluded")
   {
     auto one = MakeImage(extent, VTK_UNSIGNED_CHAR,
@@ -355,6 +371,35 @@ TEST_CASE("sparse obscurance equals dense on a 96^3 vessel phantom, streamed or 
     streamed->SetMaxDistance(32.0);
     streamed->Update();
     CHECK(streamed->GetOutput()->GetNumberOfPoints() == active);
+  }
+}
+
+TEST_CASE("sparse obscurance equals dense on a crop of the real aneurism")
+{
+  const std::string path = std::string(OBSCURANCE_DATA_DIR) + "/aneurism.vti";
+  if (!vtksys::SystemTools::FileExists(path))
+  {
+    WARN("skipped: " << path << " not found (the real volumes are optional)");
+    return;
+  }
+  vtkNew<vtkXMLImageDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* full = reader->GetOutput();
+  // A 64^3 crop around the aneurysm's vessels (uint8 rotational angiography).
+  const int crop[6] = { 96, 159, 96, 159, 96, 159 };
+  vtkDataArray* source = full->GetPointData()->GetScalars();
+  auto image = MakeImage(crop, source->GetDataType(), [&](int x, int y, int z, int) {
+    int ijk[3] = { x, y, z };
+    return source->GetTuple1(full->ComputePointId(ijk));
+  });
+  for (double threshold : { 40.0, 120.0 })
+  {
+    Settings s;
+    s.Threshold = threshold;
+    s.MaxDistance = 32.0;
+    auto sparse = CheckAgainstDense(image, s, false);
+    CHECK(sparse->GetNumberOfActiveVoxels() > 0);
   }
 }
 
