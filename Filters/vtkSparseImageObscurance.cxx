@@ -252,10 +252,11 @@ struct ActiveSet
 };
 
 /**
- * One direction pair.  Active voxels are bucketed by their line's key on the second minor
- * axis (counting sort, a few entries per volume side), each bucket is sorted by (key on
- * the first minor axis, position), which lays out every line's active voxels in line
- * order, and every line is swept with the nearest-occluder stack in both directions.
+ * One direction pair.  Active voxels are bucketed by their line's key (counting sort on
+ * key_b and the high bits of key_a, with about four active voxels or more per bucket),
+ * each bucket is sorted by (key_a, position), which lays out every line's active voxels
+ * in line order, and every line is swept with the nearest-occluder stack in both
+ * directions.
  * Lines with different keys share no voxel, so buckets run in parallel and never write the
  * same accumulator.
  */
@@ -268,62 +269,68 @@ public:
   const ContributionTable* Rho = nullptr;
   int Lo[3] = { 0, 0, 0 }; // lowest global index per axis
   int KeyALo = 0, KeyBLo = 0;
-  vtkIdType KeyBCount = 0;
+  int KeyAShift = 0;       // a bucket spans 2^KeyAShift keys along the first minor axis
+  vtkIdType KeyABlocks = 1; // buckets per key_b
+  vtkIdType BucketCount = 0;
   float Scale = 1.0f; // fixed-point units per unit of deficit
   LineEntry* Entries = nullptr;
-  std::vector<vtkIdType> BucketStart; // KeyBCount + 1
+  std::vector<std::uint32_t> BucketStart; // BucketCount + 1
   vtkSMPThreadLocal<SweepBuffers<D>> Buffers;
 
-  /// Counting sort of the active voxels into key_b buckets.
+  /// Counting sort of the active voxels into buckets of lines.
   void Bucket()
   {
     const vtkObscuranceLineGeometry& line = *this->Line;
     const int m = line.Major, a = line.Minor[0], b = line.Minor[1];
-    std::unique_ptr<std::atomic<vtkIdType>[]> cursor(
-      new std::atomic<vtkIdType>[static_cast<std::size_t>(this->KeyBCount)]);
-    for (vtkIdType k = 0; k < this->KeyBCount; ++k)
+    std::unique_ptr<std::atomic<std::uint32_t>[]> cursor(
+      new std::atomic<std::uint32_t>[static_cast<std::size_t>(this->BucketCount)]);
+    for (vtkIdType k = 0; k < this->BucketCount; ++k)
     {
       cursor[k].store(0, std::memory_order_relaxed);
     }
     const int* index = this->Set->Index;
     const int* offsetB = line.Offset[1].data() - line.Lo;
     const int* offsetA = line.Offset[0].data() - line.Lo;
-    const int keyBLo = this->KeyBLo;
+    const int keyALo = this->KeyALo, keyBLo = this->KeyBLo, shift = this->KeyAShift;
+    const vtkIdType blocks = this->KeyABlocks;
+    auto keyAOf = [&](const int* v) { return v[a] - offsetA[v[m]] - keyALo; };
+    auto bucketOf = [&](const int* v, int keyA) {
+      return static_cast<vtkIdType>(v[b] - offsetB[v[m]] - keyBLo) * blocks + (keyA >> shift);
+    };
     vtkSMPTools::For(0, this->Set->Count, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType i = begin; i < end; ++i)
       {
         const int* v = index + 3 * i;
-        cursor[v[b] - offsetB[v[m]] - keyBLo].fetch_add(1, std::memory_order_relaxed);
+        cursor[bucketOf(v, keyAOf(v))].fetch_add(1, std::memory_order_relaxed);
       }
     });
-    this->BucketStart.assign(static_cast<std::size_t>(this->KeyBCount) + 1, 0);
-    vtkIdType total = 0;
-    for (vtkIdType k = 0; k < this->KeyBCount; ++k)
+    this->BucketStart.assign(static_cast<std::size_t>(this->BucketCount) + 1, 0);
+    std::uint32_t total = 0;
+    for (vtkIdType k = 0; k < this->BucketCount; ++k)
     {
       this->BucketStart[k] = total;
       total += cursor[k].load(std::memory_order_relaxed);
       cursor[k].store(this->BucketStart[k], std::memory_order_relaxed);
     }
-    this->BucketStart[this->KeyBCount] = total;
+    this->BucketStart[this->BucketCount] = total;
     // Entries land in any order within a bucket: the sort below makes it deterministic.
-    const int keyALo = this->KeyALo;
     const int tLo = this->Lo[m];
     LineEntry* entries = this->Entries;
     vtkSMPTools::For(0, this->Set->Count, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType i = begin; i < end; ++i)
       {
         const int* v = index + 3 * i;
-        const int t = v[m];
-        const vtkIdType slot =
-          cursor[v[b] - offsetB[t] - keyBLo].fetch_add(1, std::memory_order_relaxed);
-        const std::uint64_t keyA = static_cast<std::uint32_t>(v[a] - offsetA[t] - keyALo);
-        entries[slot].Key = keyA << 32 | static_cast<std::uint32_t>(t - tLo);
+        const int keyA = keyAOf(v);
+        const std::uint32_t slot =
+          cursor[bucketOf(v, keyA)].fetch_add(1, std::memory_order_relaxed);
+        entries[slot].Key = static_cast<std::uint64_t>(static_cast<std::uint32_t>(keyA)) << 32 |
+          static_cast<std::uint32_t>(v[m] - tLo);
         entries[slot].Id = static_cast<std::uint32_t>(i);
       }
     });
   }
 
-  /// Sorts and sweeps the key_b buckets [begin, end).
+  /// Sorts and sweeps the buckets [begin, end).
   void operator()(vtkIdType begin, vtkIdType end)
   {
     SweepBuffers<D>& buffers = this->Buffers.Local();
@@ -644,20 +651,32 @@ public:
       }
       sweep.KeyALo = whole[2 * a] - line.MaxOffset[0];
       sweep.KeyBLo = whole[2 * b] - line.MaxOffset[1];
-      sweep.KeyBCount =
+      const vtkIdType keyBCount =
         static_cast<vtkIdType>(whole[2 * b + 1] - line.MinOffset[1]) - sweep.KeyBLo + 1;
+      const vtkIdType keyACount =
+        static_cast<vtkIdType>(whole[2 * a + 1] - line.MinOffset[0]) - sweep.KeyALo + 1;
+      // Finer buckets make shorter sorts but scatter the entries over more write streams
+      // (cache misses); about 32 active voxels a bucket balances both.  At least 1024.
+      const vtkIdType bucketLimit = std::max<vtkIdType>(1024, this->Count / 32);
+      while (sweep.KeyAShift < 31 &&
+        keyBCount * (((keyACount - 1) >> sweep.KeyAShift) + 1) > bucketLimit)
+      {
+        ++sweep.KeyAShift;
+      }
+      sweep.KeyABlocks = ((keyACount - 1) >> sweep.KeyAShift) + 1;
+      sweep.BucketCount = keyBCount * sweep.KeyABlocks;
       sweep.Scale = scale;
       sweep.Entries = entries;
       // Per-pair tables: a few entries per volume side.
       const vtkTypeInt64 bytes = static_cast<vtkTypeInt64>(
-        (2 * sweep.KeyBCount + 1) * sizeof(vtkIdType) +
+        (2 * sweep.BucketCount + 1) * sizeof(std::uint32_t) +
         line.Offset[0].size() * 4 * sizeof(int) + (maxSteps + 1) * (2 * sizeof(int) + 4 * sizeof(double)));
       this->Account(bytes - pairBytes);
       pairBytes = bytes;
       if (this->Count > 0)
       {
         sweep.Bucket();
-        vtkSMPTools::For(0, sweep.KeyBCount, sweep);
+        vtkSMPTools::For(0, sweep.BucketCount, sweep);
       }
       filter->UpdateProgress(static_cast<double>(d + 1) / pairs);
       if (filter->GetAbortExecute())

@@ -444,7 +444,7 @@ TEST_CASE("sparse obscurance: storage is proportional to the active voxels")
   // volume side; 64 times more voxels must not show.
   INFO("peak " << peak[0] << " and " << peak[1] << " bytes for " << active[0] << " voxels");
   CHECK(peak[0] >= 28 * active[0]);
-  CHECK(peak[0] <= 40 * active[0] + 8192);
+  CHECK(peak[0] <= 40 * active[0] + 16384);
   CHECK(peak[1] <= peak[0] + 16384);
   CHECK(peak[1] < 96 * 96 * 96); // less than one byte per voxel of the volume
 }
