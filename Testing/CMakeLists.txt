@@ -12,14 +12,20 @@ set(unit_tests
   Cxx/TestImageSaliencyOpacity.cxx
   Cxx/TestTransferFunctionPresets.cxx
   Cxx/TestTransferFunctionReader.cxx
-  Cxx/TestStreaming.cxx)
+  Cxx/TestStreaming.cxx
+  Cxx/TestSparseImageObscurance.cxx)
 if (OBSCURANCE_USE_OPENVDB)
   list(APPEND unit_tests Cxx/TestObscuranceVDBIO.cxx)
+  # Reads vtkSparseImageObscurance's .vdb back with OpenVDB itself.
+  list(APPEND unit_tests Cxx/TestSparseObscuranceVDB.cxx)
 endif ()
 add_executable(ObscuranceUnitTests Cxx/UnitTestMain.cxx ${unit_tests})
 target_link_libraries(ObscuranceUnitTests PRIVATE
   Obscurance::Filters Obscurance::Rendering ObscuranceReference Catch2::Catch2
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOXML)
+if (OBSCURANCE_USE_OPENVDB)
+  target_link_libraries(ObscuranceUnitTests PRIVATE OpenVDB::openvdb)
+endif ()
 target_compile_definitions(ObscuranceUnitTests PRIVATE
   "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
 set_target_properties(ObscuranceUnitTests PROPERTIES CXX_STANDARD 17)
@@ -165,6 +171,14 @@ if (OBSCURANCE_USE_OPENVDB)
     LABELS "python;vdb" TIMEOUT 120
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
 endif ()
+
+# vtkSparseImageObscurance from Python.
+add_test(NAME "python: TestSparseObscurance"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestSparseObscurance.py"
+    --output-dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties("python: TestSparseObscurance" PROPERTIES
+  LABELS python TIMEOUT 120
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
 
 # --- Install ---------------------------------------------------------------------------------
 # Installs the build into a temporary prefix, builds Examples/Consumer against it with
