@@ -27,6 +27,48 @@ if (BUILD_TESTING)
     ENVIRONMENT "${_saliency_pythonpath}" TIMEOUT 120)
 endif ()
 
+# --- Python figure examples (Examples/Python/*.py) -------------------------------------------
+# One script per figure of the paper; Testing/Python/TestFigureExamples.py runs each at a small
+# size and checks what its PNGs show.
+if (BUILD_TESTING)
+  set(_figure_examples
+    plain_vs_obscurance distance_functions fig5_dmax_directions fig1_low_high
+    spectral_obscurance saliency_views)
+  set(_figure_pythonpath "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
+  foreach (_example IN LISTS _figure_examples)
+    add_test(NAME "example: ${_example}.py --help"
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${_example}.py" --help)
+    set_tests_properties("example: ${_example}.py --help" PROPERTIES
+      LABELS python ENVIRONMENT "${_figure_pythonpath}" TIMEOUT 60
+      PASS_REGULAR_EXPRESSION "usage: ${_example}.py")
+    add_test(NAME "example: ${_example}.py"
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Testing/Python/TestFigureExamples.py"
+        --examples "${CMAKE_CURRENT_SOURCE_DIR}/Python"
+        --output "${CMAKE_BINARY_DIR}/Testing/Temporary/figure-examples" ${_example})
+    set_tests_properties("example: ${_example}.py" PROPERTIES
+      LABELS "python;rendering" ENVIRONMENT "${_figure_pythonpath}" TIMEOUT 180)
+  endforeach ()
+  # Bad arguments are refused with a message, before any computation.
+  add_test(NAME "example: plain_vs_obscurance.py bad directions"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/plain_vs_obscurance.py"
+      --directions 13)
+  add_test(NAME "example: fig1_low_high.py bad setting"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/fig1_low_high.py"
+      --settings 0.8:0.2)
+  add_test(NAME "example: distance_functions.py missing input"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/distance_functions.py"
+      --input "${CMAKE_CURRENT_BINARY_DIR}/no-such-volume.vti")
+  set_tests_properties("example: plain_vs_obscurance.py bad directions" PROPERTIES
+    PASS_REGULAR_EXPRESSION "13 is not one of 12, 42, 162, 642, 2562")
+  set_tests_properties("example: fig1_low_high.py bad setting" PROPERTIES
+    PASS_REGULAR_EXPRESSION "need 0 <= LOW <= HIGH <= 1")
+  set_tests_properties("example: distance_functions.py missing input" PROPERTIES
+    PASS_REGULAR_EXPRESSION "no such file")
+  set_tests_properties("example: plain_vs_obscurance.py bad directions"
+    "example: fig1_low_high.py bad setting" "example: distance_functions.py missing input"
+    PROPERTIES LABELS python ENVIRONMENT "${_figure_pythonpath}" TIMEOUT 60)
+endif ()
+
 # --- ObscuranceRenderingExample (Rendering/: vtkObscuranceVolumeShading) --------------------
 # Plain vs obscurance-shaded GPU ray cast of a phantom or a .vti volume, written as PNGs.
 add_executable(ObscuranceRenderingExample Cxx/ObscuranceRenderingExample.cxx)

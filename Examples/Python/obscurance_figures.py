@@ -1,0 +1,296 @@
+"""What the figure examples share: the volume (phantom or .vti), transfer functions, the
+obscurance computation and an offscreen grid of volume renderings written as PNGs.
+
+Not a script: plain_vs_obscurance.py, distance_functions.py, fig5_dmax_directions.py,
+fig1_low_high.py, spectral_obscurance.py and saliency_views.py import it (it sits next to
+them).  Each panel is written as <output>/<name>.png and the whole grid, with captions, as
+<output>/<figure>.png.
+"""
+import argparse
+import os
+
+from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+from vtkmodules.vtkImagingCore import vtkExtractVOI
+from vtkmodules.vtkIOImage import vtkPNGWriter
+from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+from vtkmodules.vtkRenderingCore import (
+    vtkColorTransferFunction,
+    vtkRenderer,
+    vtkRenderWindow,
+    vtkTextActor,
+    vtkVolume,
+    vtkVolumeProperty,
+    vtkWindowToImageFilter,
+)
+from vtkmodules.vtkRenderingVolume import vtkGPUVolumeRayCastMapper
+
+# Register the OpenGL implementations of the render window and the volume mapper, and the
+# FreeType text renderer of the captions.
+import vtkmodules.vtkRenderingFreeType  # noqa: F401
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+
+import vtkobscurance
+
+PHANTOMS = ("cube", "spheres", "vessels")
+RHO_NAMES = ("AllOrNothing", "Linear", "Exponential", "SquareRoot")
+DIRECTION_COUNTS = (12, 42, 162, 642, 2562)
+
+
+def direction_count(text):
+    """argparse type: a number of directions that vtkImageObscurance accepts."""
+    if not text.isdigit() or int(text) not in DIRECTION_COUNTS:
+        raise argparse.ArgumentTypeError("%s is not one of %s" % (
+            text, ", ".join(str(n) for n in DIRECTION_COUNTS)))
+    return int(text)
+
+
+def add_common_arguments(parser, phantom="cube", output="out"):
+    """--input, --phantom, --volume, --size, --output and --directions."""
+    parser.add_argument("--input", metavar="FILE.vti",
+                        help="a volume (point scalars) instead of a phantom, e.g. "
+                             "../shared/data/aneurism.vti")
+    parser.add_argument("--phantom", choices=PHANTOMS, default=phantom,
+                        help="synthetic volume when there is no --input (default %s)" % phantom)
+    parser.add_argument("--volume", type=int, default=96, metavar="N",
+                        help="phantom size: N^3 voxels (default 96)")
+    parser.add_argument("--size", type=int, default=384, metavar="PIXELS",
+                        help="width and height of each panel (default 384)")
+    parser.add_argument("--output", default=output, metavar="DIR",
+                        help="folder for the PNGs (default %s)" % output)
+
+
+def check_common_arguments(parser, args):
+    """Reject what would otherwise fail deep inside VTK."""
+    if args.input and not os.path.isfile(args.input):
+        parser.error("no such file: %s" % args.input)
+    if not 16 <= args.volume <= 1024:
+        parser.error("--volume must be in [16, 1024]")
+    if not 32 <= args.size <= 4096:
+        parser.error("--size must be in [32, 4096]")
+    if not os.environ.get("DISPLAY"):
+        parser.error('no X display: run under xvfb-run -a -s "-screen 0 1280x1024x24"')
+    os.makedirs(args.output, exist_ok=True)
+
+
+def load_volume(args):
+    """(image, preset): the --input volume or the phantom, and the name of its transfer
+    functions (see transfer_functions)."""
+    if args.input:
+        reader = vtkXMLImageDataReader()
+        if not reader.CanReadFile(args.input):
+            raise SystemExit("cannot read %s (a VTK XML image, .vti)" % args.input)
+        reader.SetFileName(args.input)
+        reader.Update()
+        image = reader.GetOutput()
+        scalars = image.GetPointData().GetScalars()
+        if scalars is None and image.GetPointData().GetNumberOfArrays() > 0:
+            image.GetPointData().SetActiveScalars(image.GetPointData().GetArrayName(0))
+            scalars = image.GetPointData().GetScalars()
+        if scalars is None:
+            raise SystemExit("%s has no point scalars" % args.input)
+        # 8-bit scans of ../shared/data are angiographies or small CTs; wider ones CTs.
+        return image, ("angio" if scalars.GetDataTypeSize() == 1 else "ct")
+    source = {"cube": vtkobscurance.vtkImageCubePhantomSource,
+              "spheres": vtkobscurance.vtkImageConcentricSpheresSource,
+              "vessels": vtkobscurance.vtkImageVesselTreeSource}[args.phantom]()
+    source.SetSize(args.volume)
+    source.Update()
+    return source.GetOutput(), {"vessels": "angio"}.get(args.phantom, args.phantom)
+
+
+def transfer_functions(preset, scalar_range, white=False):
+    """(colour, opacity) for a preset: cube (the paper's Fig. 4 walls: left green, right
+    blue, floor white), spheres, angio (bright vessels) or ct (translucent skin, opaque
+    bone, placed relative to the scalar range).  white: every colour white (Fig. 1 c)."""
+    colour = vtkColorTransferFunction()
+    opacity = vtkPiecewiseFunction()
+    lo, hi = scalar_range
+    span = max(hi - lo, 1e-12)
+    if preset == "cube":
+        points = [(0, (0, 0, 0), 0), (0.5, None, 0), (1, (0.1, 0.8, 0.1), 1),
+                  (2, (0.1, 0.2, 0.9), 1), (3, (1, 1, 1), 1)]
+    elif preset == "spheres":
+        points = [(0, None, 0), (32, None, 0), (64, (0.9, 0.7, 0.5), 0.05),
+                  (128, (0.8, 0.3, 0.3), 0.2), (255, (1, 1, 0.9), 1)]
+    elif preset == "angio":
+        points = [(0, (0, 0, 0), 0), (40, None, 0), (60, (0.9, 0.35, 0.25), None),
+                  (100, None, 0.8), (220, (1, 0.9, 0.8), None), (255, None, 1)]
+    elif preset == "ct":
+        points = [(lo, None, 0), (lo + 0.12 * span, (0.9, 0.55, 0.45), 0),
+                  (lo + 0.25 * span, None, 0.12), (lo + 0.26 * span, (0.95, 0.75, 0.6), None),
+                  (lo + 0.29 * span, None, 0.12), (lo + 0.34 * span, (1, 1, 0.92), None),
+                  (lo + 0.36 * span, None, 0.9), (hi, None, 1)]
+    else:
+        raise ValueError("unknown preset %r" % preset)
+    for value, rgb, alpha in points:
+        if rgb is not None:
+            colour.AddRGBPoint(value, *((1, 1, 1) if white and any(rgb) else rgb))
+        if alpha is not None:
+            opacity.AddPoint(value, alpha)
+    return colour, opacity
+
+
+def obscurance(image, directions=42, max_distance=None, rho="SquareRoot", opacity=None,
+               colour=None):
+    """vtkImageObscurance's output.  With an opacity function the density is the opacity
+    (as the paper does for the CT body), else the intensity; with a colour function the
+    output also holds the spectral obscurance.  max_distance None: the filter's automatic
+    dmax (64 times the smallest spacing)."""
+    f = vtkobscurance.vtkImageObscurance()
+    f.SetInputData(image)
+    f.SetNumberOfDirections(directions)
+    if max_distance is not None:
+        f.SetMaxDistance(max_distance)
+    f.SetDistanceFunction(RHO_NAMES.index(rho))
+    if opacity is not None:
+        f.SetDensityModeToOpacity()
+        f.SetOpacityTransferFunction(opacity)
+    if colour is not None:
+        f.SetColorTransferFunction(colour)
+    f.Update()
+    if f.GetOutput().GetPointData().GetArray("Obscurance") is None:
+        raise SystemExit("the obscurance computation failed (see the error above)")
+    return f.GetOutput()
+
+
+class Panel:
+    """One volume rendering of the grid: an image with its transfer functions and,
+    optionally, obscurance shading (vtkObscuranceVolumeShading, with the obscurance_image,
+    mode, low and high given).  shading is then the vtkObscuranceVolumeShading, for any
+    further setting."""
+
+    def __init__(self, name, caption, image, colour, opacity, obscurance_image=None,
+                 mode="modulate", low=0.0, high=1.0, shade=True, nearest=False,
+                 dependent=False):
+        self.name = name
+        self.caption = caption
+        self.mapper = vtkGPUVolumeRayCastMapper()
+        self.mapper.SetInputData(image)
+        # A fixed step: the automatic one changes with the window's frame rate.
+        self.mapper.AutoAdjustSampleDistancesOff()
+        self.mapper.SetSampleDistance(0.5 * min(image.GetSpacing()))
+        prop = vtkVolumeProperty()
+        prop.SetColor(colour)
+        prop.SetScalarOpacity(opacity)
+        if nearest:  # label volumes: no blended colours between labels
+            prop.SetInterpolationTypeToNearest()
+        else:
+            prop.SetInterpolationTypeToLinear()
+        prop.SetShade(shade)
+        if dependent:  # two components: colour from the first, opacity from the second
+            prop.IndependentComponentsOff()
+        self.volume = vtkVolume()
+        self.volume.SetMapper(self.mapper)
+        self.volume.SetProperty(prop)
+        self.shading = None
+        if obscurance_image is not None:
+            self.shading = vtkobscurance.vtkObscuranceVolumeShading()
+            self.shading.SetVolume(self.volume)
+            self.shading.SetObscuranceImage(obscurance_image)
+            self.shading.SetMode({"modulate": 0, "spectral": 1, "obscurance": 2}[mode])
+            self.shading.SetLowHigh(low, high)
+
+
+def place_camera(camera, image, preset):
+    """A view that shows the scene: the cube's open corner, a CT from the front, the
+    phantoms from above and aside."""
+    cx, cy, cz = image.GetCenter()
+    camera.SetFocalPoint(cx, cy, cz)
+    if preset == "cube":
+        camera.SetPosition(cx + 3.0, cy + 2.4, cz + 2.0)
+        camera.SetViewUp(0.0, 0.0, 1.0)
+    elif preset == "ct":
+        camera.SetPosition(cx, cy - 1.0, cz)
+        camera.SetViewUp(0.0, 0.0, -1.0)
+        camera.Azimuth(30.0)
+        camera.Elevation(30.0)
+    else:
+        camera.SetPosition(cx, cy, cz + 1.0)
+        camera.SetViewUp(0.0, 1.0, 0.0)
+        camera.Elevation(-70.0)
+        camera.Azimuth(30.0)
+    camera.OrthogonalizeViewUp()
+
+
+def _write_png(image, voi, path):
+    crop = vtkExtractVOI()
+    crop.SetInputData(image)
+    crop.SetVOI(*voi)
+    writer = vtkPNGWriter()
+    writer.SetInputConnection(crop.GetOutputPort())
+    writer.SetFileName(path)
+    writer.Write()
+    if writer.GetErrorCode():
+        raise SystemExit("could not write %s" % path)
+
+
+def render_grid(panels, columns, size, output, figure, image, preset, cameras=None):
+    """Renders the panels row by row in one offscreen window (all share one camera unless
+    `cameras` gives a function(panel_index, camera) placing each), writes each panel without
+    caption as <output>/<panel.name>.png and the grid with captions as <output>/<figure>.png.
+    Returns the paths, panels first."""
+    rows = (len(panels) + columns - 1) // columns
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetMultiSamples(0)
+    window.SetSize(columns * size, rows * size)
+    shared = None
+    captions = []
+    for i, panel in enumerate(panels):
+        row, col = divmod(i, columns)
+        renderer = vtkRenderer()
+        # Row 0 at the top: VTK's viewport origin is the bottom left.
+        renderer.SetViewport(col / columns, 1 - (row + 1) / rows,
+                             (col + 1) / columns, 1 - row / rows)
+        renderer.SetBackground(0.08, 0.08, 0.1)
+        renderer.AddVolume(panel.volume)
+        if cameras is not None:
+            cameras(i, renderer.GetActiveCamera())
+            renderer.ResetCameraClippingRange()
+        elif shared is None:
+            shared = renderer.GetActiveCamera()
+            place_camera(shared, image, preset)
+            renderer.ResetCamera()
+            shared.Zoom(1.3 if preset == "angio" else 1.1)
+        else:
+            renderer.SetActiveCamera(shared)
+        text = vtkTextActor()
+        text.SetInput(panel.caption)
+        text.GetTextProperty().SetFontSize(max(10, size // 24))
+        text.SetPosition(6, 6)
+        text.VisibilityOff()
+        renderer.AddActor2D(text)
+        captions.append(text)
+        window.AddRenderer(renderer)
+    window.Render()
+    for panel in panels:
+        if panel.shading is not None and not panel.shading.IsActive():
+            raise SystemExit("obscurance shading refused for %s: %s"
+                             % (panel.name, panel.shading.GetRefusalReason()))
+
+    def grab():
+        capture = vtkWindowToImageFilter()
+        capture.SetInput(window)
+        capture.ReadFrontBufferOff()
+        capture.Update()
+        return capture.GetOutput()
+
+    paths = []
+    shot = grab()
+    height = rows * size
+    for i, panel in enumerate(panels):
+        row, col = divmod(i, columns)
+        y0 = height - (row + 1) * size
+        path = os.path.join(output, panel.name + ".png")
+        _write_png(shot, (col * size, (col + 1) * size - 1, y0, y0 + size - 1, 0, 0), path)
+        paths.append(path)
+    for text in captions:
+        text.VisibilityOn()
+    window.Render()
+    path = os.path.join(output, figure + ".png")
+    _write_png(grab(), (0, columns * size - 1, 0, height - 1, 0, 0), path)
+    paths.append(path)
+    for p in paths:
+        print("wrote", p)
+    return paths
