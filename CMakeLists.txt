@@ -39,7 +39,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersCore ImagingCore ImagingGeneral ImagingSources
   IOImage IOXML
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
-  InteractionStyle TestingRendering
+  InteractionStyle InteractionWidgets RenderingFreeType TestingRendering
   Python WrappingPythonCore)
 find_package(glm CONFIG REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

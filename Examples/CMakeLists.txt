@@ -80,3 +80,32 @@ set_target_properties(ObscuranceRenderingExample PROPERTIES CXX_STANDARD 17)
 vtk_module_autoinit(TARGETS ObscuranceRenderingExample
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 # --- end ObscuranceRenderingExample -----------------------------------------------------------
+
+# --- ObscuranceViewer: interactive editing with background recomputation ---------------------
+find_package(Threads REQUIRED)
+add_executable(ObscuranceViewer Cxx/ObscuranceViewer.cxx)
+target_link_libraries(ObscuranceViewer PRIVATE
+  Obscurance::Filters Obscurance::Rendering Threads::Threads
+  VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML
+  VTK::InteractionStyle VTK::InteractionWidgets VTK::RenderingCore VTK::RenderingFreeType
+  VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+# Installed in bin/, next to lib/ (the project's default RPATH is $ORIGIN, for libraries).
+set_target_properties(ObscuranceViewer PROPERTIES CXX_STANDARD 17
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+vtk_module_autoinit(TARGETS ObscuranceViewer
+  MODULES VTK::InteractionStyle VTK::RenderingFreeType VTK::RenderingOpenGL2
+    VTK::RenderingVolumeOpenGL2)
+install(TARGETS ObscuranceViewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+if (BUILD_TESTING)
+  add_test(NAME "example: ObscuranceViewer --help" COMMAND ObscuranceViewer --help)
+  set_tests_properties("example: ObscuranceViewer --help" PROPERTIES
+    TIMEOUT 30 PASS_REGULAR_EXPRESSION "Usage: .*--test")
+  # Scripted interaction under the suite's X display: drags the threshold slider, waits for
+  # the coarse and the refined obscurance, moves low, checks and writes a screenshot.
+  add_test(NAME "example: ObscuranceViewer --test"
+    COMMAND ObscuranceViewer --test --volume 64 --width 320 --timeout 150
+      --screenshot "${CMAKE_BINARY_DIR}/Testing/Temporary/ObscuranceViewer.png")
+  set_tests_properties("example: ObscuranceViewer --test" PROPERTIES
+    LABELS "rendering;interactive" TIMEOUT 180
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;FAILED")
+endif ()

@@ -1,0 +1,1100 @@
+// Interactive obscurance viewer: the paper's interactive editing (Ruiz et al. 2008, section
+// 5.1).  A render window with sliders for low, high and the opacity transfer function's
+// threshold and window, and keys for the shading mode, the rho function, the number of
+// directions, dmax and a help overlay.
+//
+// Low and high are shader uniforms and show on the next frame.  Everything else that
+// changes the obscurance (the opacity function, rho, dmax, the directions) recomputes it in
+// a background thread, so the window never blocks: while a slider moves the obscurance is
+// recomputed with the coarse number of directions (12), and when it stops it is refined
+// with the fine one (162).  A newer request cancels a running computation (AbortExecute),
+// and the main thread swaps each result in from a repeating timer.
+//
+// --test drives the same code without a user: it waits for the first refinement, moves the
+// threshold slider as a user would (start, moves, end events), waits for the coarse and the
+// refined obscurance, moves the low slider, checks what it saw and writes a screenshot.
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkImageConcentricSpheresSource.h"
+#include "vtkImageCubePhantomSource.h"
+#include "vtkImageData.h"
+#include "vtkImageObscurance.h"
+#include "vtkImageVesselTreeSource.h"
+#include "vtkInteractorStyleTrackballCamera.h"
+#include "vtkNew.h"
+#include "vtkObscuranceVolumeShading.h"
+#include "vtkPNGWriter.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkProperty2D.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkSliderRepresentation2D.h"
+#include "vtkSliderWidget.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLImageDataReader.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+const char* const RhoNames[] = { "all-or-nothing", "linear", "exponential", "square root" };
+const char* const ModeNames[] = { "modulate", "spectral", "obscurance only" };
+const int FineChoices[] = { 42, 162, 642 };
+
+struct Options
+{
+  std::string Input;
+  std::string Phantom = "vessels";
+  int Volume = 128;
+  int Width = 800;
+  int Coarse = 12;
+  int Fine = 162;
+  bool Test = false;
+  std::string Screenshot;
+  double Timeout = 300.0;
+};
+
+void Usage(const char* program)
+{
+  std::cout
+    << "Usage: " << program << " [options]\n\n"
+    << "Interactive obscurance-based volume rendering (Ruiz et al. 2008).  Sliders: low, high\n"
+    << "(shader uniforms, immediate), opacity threshold and window (recompute the obscurance:\n"
+    << "coarse while the slider moves, refined when it stops, in a background thread).\n"
+    << "Keys (press h in the window for this list):\n"
+    << "  m  shading mode: modulate, spectral (colour bleeding), obscurance only\n"
+    << "  r  rho function: all-or-nothing, linear, exponential, square root\n"
+    << "  d  refined number of directions: 42, 162, 642\n"
+    << "  + / -  dmax x2 / /2\n"
+    << "  o  obscurance on / off        a  ambient-only on / off\n"
+    << "  h  help overlay               q  quit\n"
+    << "Mouse: rotate (left), pan (middle), zoom (right / wheel).\n\n"
+    << "  --input FILE.vti    a volume (point scalars); default: a phantom\n"
+    << "  --phantom NAME      vessels (default), cube, spheres\n"
+    << "  --volume N          phantom size N^3 (default 128)\n"
+    << "  --width W           window width and height (default 800)\n"
+    << "  --coarse N          directions while editing (default 12)\n"
+    << "  --fine N            directions of the refinement (default 162)\n"
+    << "  --test              scripted interaction: drive the sliders, check, exit (0: passed)\n"
+    << "  --screenshot FILE   with --test: PNG of the final frame\n"
+    << "  --timeout S         with --test: fail after S seconds (default 300)\n"
+    << "  --help              this text\n";
+}
+
+bool IsDirectionCount(int n)
+{
+  return n == 12 || n == 42 || n == 162 || n == 642 || n == 2562;
+}
+
+bool Parse(int argc, char* argv[], Options& o)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    const bool v = i + 1 < argc;
+    if (a == "--help" || a == "-h")
+    {
+      Usage(argv[0]);
+      std::exit(EXIT_SUCCESS);
+    }
+    else if (a == "--input" && v)
+      o.Input = argv[++i];
+    else if (a == "--phantom" && v)
+      o.Phantom = argv[++i];
+    else if (a == "--volume" && v)
+      o.Volume = std::atoi(argv[++i]);
+    else if (a == "--width" && v)
+      o.Width = std::atoi(argv[++i]);
+    else if (a == "--coarse" && v)
+      o.Coarse = std::atoi(argv[++i]);
+    else if (a == "--fine" && v)
+      o.Fine = std::atoi(argv[++i]);
+    else if (a == "--test")
+      o.Test = true;
+    else if (a == "--screenshot" && v)
+      o.Screenshot = argv[++i];
+    else if (a == "--timeout" && v)
+      o.Timeout = std::atof(argv[++i]);
+    else
+    {
+      std::cerr << "Unknown or incomplete option: " << a << "\n";
+      return false;
+    }
+  }
+  if (o.Phantom != "vessels" && o.Phantom != "cube" && o.Phantom != "spheres")
+  {
+    std::cerr << "Unknown phantom: " << o.Phantom << "\n";
+    return false;
+  }
+  if (!IsDirectionCount(o.Coarse) || !IsDirectionCount(o.Fine))
+  {
+    std::cerr << "--coarse and --fine must be 12, 42, 162, 642 or 2562\n";
+    return false;
+  }
+  if (o.Volume < 16 || o.Volume > 1024 || o.Width < 200 || o.Width > 4096 || !(o.Timeout > 0))
+  {
+    std::cerr << "--volume must be in [16, 1024], --width in [200, 4096], --timeout > 0\n";
+    return false;
+  }
+  return true;
+}
+
+/// What the obscurance depends on; the worker gets its own copies of the functions.
+struct Request
+{
+  vtkSmartPointer<vtkPiecewiseFunction> Opacity;
+  vtkSmartPointer<vtkColorTransferFunction> Colour; // null: no spectral obscurance
+  int Rho = vtkImageObscurance::SquareRoot;
+  double MaxDistance = 64.0;
+  std::vector<int> Stages; // direction counts, computed and published in order
+  unsigned long Generation = 0;
+};
+
+struct Result
+{
+  vtkSmartPointer<vtkImageData> Obscurance;
+  int Directions = 0;
+  double Seconds = 0.0;
+  unsigned long Generation = 0;
+};
+
+/**
+ * Computes obscurances in one background thread.  Submit() replaces any pending request and
+ * cancels the running one (its filter is aborted at its next progress event); Take() hands
+ * over the newest finished result, if any.  The worker reads only its own deep copy of the
+ * volume and its own copies of the transfer functions, so the main thread may edit and
+ * render while it runs.
+ */
+class ObscuranceWorker
+{
+public:
+  explicit ObscuranceWorker(vtkImageData* volume)
+  {
+    this->Volume->DeepCopy(volume);
+    this->Thread = std::thread([this] { this->Run(); });
+  }
+
+  ~ObscuranceWorker()
+  {
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      this->Quit = true;
+    }
+    ++this->Latest; // cancels a running computation
+    this->Wake.notify_one();
+    this->Thread.join();
+  }
+
+  /// Queues a request (its functions are copied here); returns its generation.
+  unsigned long Submit(Request request)
+  {
+    auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
+    opacity->DeepCopy(request.Opacity);
+    request.Opacity = opacity;
+    if (request.Colour)
+    {
+      auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
+      colour->DeepCopy(request.Colour);
+      request.Colour = colour;
+    }
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    request.Generation = ++this->Latest;
+    this->Pending = request;
+    this->HasPending = true;
+    this->Wake.notify_one();
+    return request.Generation;
+  }
+
+  /// The results finished since the last call, oldest first.
+  std::vector<Result> Take()
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    std::vector<Result> results;
+    results.swap(this->Finished);
+    return results;
+  }
+
+  /// True while a request is queued or being computed.
+  bool Busy()
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    return this->HasPending || this->Working.load();
+  }
+
+  /// The direction count being computed now, 0 when idle.
+  int CurrentDirections() const { return this->Current.load(); }
+
+private:
+  void Run()
+  {
+    for (;;)
+    {
+      Request request;
+      {
+        std::unique_lock<std::mutex> lock(this->Mutex);
+        this->Wake.wait(lock, [this] { return this->Quit || this->HasPending; });
+        if (this->Quit)
+        {
+          return;
+        }
+        request = this->Pending;
+        this->HasPending = false;
+        this->Working = true;
+      }
+      for (int directions : request.Stages)
+      {
+        if (request.Generation != this->Latest.load())
+        {
+          break; // superseded
+        }
+        Result result;
+        if (this->Compute(request, directions, result))
+        {
+          std::lock_guard<std::mutex> lock(this->Mutex);
+          this->Finished.push_back(result);
+        }
+      }
+      this->Current = 0;
+      this->Working = false;
+    }
+  }
+
+  bool Compute(const Request& request, int directions, Result& result)
+  {
+    this->Current = directions;
+    const auto start = Clock::now();
+    vtkNew<vtkImageObscurance> filter;
+    filter->SetInputData(this->Volume);
+    filter->SetNumberOfDirections(directions);
+    filter->SetMaxDistance(request.MaxDistance);
+    filter->SetDistanceFunction(request.Rho);
+    filter->SetDensityModeToOpacity();
+    filter->SetOpacityTransferFunction(request.Opacity);
+    filter->SetColorTransferFunction(request.Colour);
+    // Progress events come once per direction pair: abort there when superseded.
+    struct Cancel
+    {
+      std::atomic<unsigned long>* Latest;
+      unsigned long Generation;
+    } cancel{ &this->Latest, request.Generation };
+    vtkNew<vtkCallbackCommand> progress;
+    progress->SetClientData(&cancel);
+    progress->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
+      auto* c = static_cast<Cancel*>(data);
+      if (c->Latest->load() != c->Generation)
+      {
+        static_cast<vtkImageObscurance*>(caller)->SetAbortExecute(1);
+      }
+    });
+    filter->AddObserver(vtkCommand::ProgressEvent, progress);
+    filter->Update();
+    vtkImageData* output = filter->GetOutput();
+    if (request.Generation != this->Latest.load() ||
+      !output->GetPointData()->GetArray("Obscurance"))
+    {
+      return false; // cancelled (or failed, with an error already reported)
+    }
+    result.Obscurance = output;
+    result.Directions = directions;
+    result.Generation = request.Generation;
+    result.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return true;
+  }
+
+  vtkNew<vtkImageData> Volume;
+  std::thread Thread;
+  std::mutex Mutex;
+  std::condition_variable Wake;
+  bool Quit = false;
+  Request Pending;
+  bool HasPending = false;
+  std::vector<Result> Finished;
+  std::atomic<unsigned long> Latest{ 0 };
+  std::atomic<bool> Working{ false };
+  std::atomic<int> Current{ 0 };
+};
+
+/// A vtkCommand that calls a function; the function returns true when it consumed the event
+/// (observers of lower priority, such as the interactor style, then do not see it).
+class FunctionCommand : public vtkCommand
+{
+public:
+  static FunctionCommand* New() { return new FunctionCommand; }
+  std::function<bool(vtkObject*, unsigned long)> Function;
+  void Execute(vtkObject* caller, unsigned long event, void*) override
+  {
+    if (this->Function && this->Function(caller, event))
+    {
+      this->AbortFlagOn();
+    }
+  }
+};
+
+/// Transfer-function defaults of a scene.
+struct Scene
+{
+  std::string Preset; // angio, ct, cube, spheres
+  double Range[2] = { 0.0, 255.0 };
+  double Threshold = 40.0;
+  double Window = 60.0;
+  double MaxOpacity = 0.8;
+};
+
+void FillColours(const Scene& scene, vtkColorTransferFunction* colour)
+{
+  colour->RemoveAllPoints();
+  const double lo = scene.Range[0];
+  const double span = scene.Range[1] - scene.Range[0];
+  if (scene.Preset == "cube")
+  {
+    colour->AddRGBPoint(0.0, 0.0, 0.0, 0.0);
+    colour->AddRGBPoint(1.0, 0.1, 0.8, 0.1);
+    colour->AddRGBPoint(2.0, 0.1, 0.2, 0.9);
+    colour->AddRGBPoint(3.0, 1.0, 1.0, 1.0);
+  }
+  else if (scene.Preset == "ct")
+  {
+    colour->AddRGBPoint(lo + 0.12 * span, 0.9, 0.55, 0.45);
+    colour->AddRGBPoint(lo + 0.26 * span, 0.95, 0.75, 0.6);
+    colour->AddRGBPoint(lo + 0.34 * span, 1.0, 1.0, 0.92);
+  }
+  else if (scene.Preset == "spheres")
+  {
+    colour->AddRGBPoint(64.0, 0.9, 0.7, 0.5);
+    colour->AddRGBPoint(128.0, 0.8, 0.3, 0.3);
+    colour->AddRGBPoint(255.0, 1.0, 1.0, 0.9);
+  }
+  else
+  {
+    colour->AddRGBPoint(0.0, 0.0, 0.0, 0.0);
+    colour->AddRGBPoint(60.0, 0.9, 0.35, 0.25);
+    colour->AddRGBPoint(220.0, 1.0, 0.9, 0.8);
+  }
+}
+
+/// Opacity: 0 up to the threshold, a linear ramp over the window, then MaxOpacity.
+void FillOpacity(
+  const Scene& scene, double threshold, double window, vtkPiecewiseFunction* opacity)
+{
+  opacity->RemoveAllPoints();
+  const double top = std::min(threshold + window, scene.Range[1]);
+  opacity->AddPoint(scene.Range[0], 0.0);
+  opacity->AddPoint(threshold, 0.0);
+  opacity->AddPoint(std::max(top, threshold + 1e-6 * (scene.Range[1] - scene.Range[0])),
+    scene.MaxOpacity);
+  opacity->AddPoint(std::max(scene.Range[1], top + 1e-6), scene.MaxOpacity);
+}
+
+double MeanLuminance(vtkImageData* image)
+{
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  const int c = a->GetNumberOfComponents();
+  double sum = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    sum += 0.2126 * a->GetComponent(i, 0) + 0.7152 * a->GetComponent(i, 1 % c) +
+      0.0722 * a->GetComponent(i, 2 % c);
+  }
+  return a->GetNumberOfTuples() ? sum / a->GetNumberOfTuples() : 0.0;
+}
+
+double MeanAbsoluteDifference(vtkImageData* a, vtkImageData* b)
+{
+  vtkDataArray* x = a->GetPointData()->GetScalars();
+  vtkDataArray* y = b->GetPointData()->GetScalars();
+  if (x->GetNumberOfValues() != y->GetNumberOfValues() || x->GetNumberOfValues() == 0)
+  {
+    return -1.0;
+  }
+  double sum = 0.0;
+  for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i)
+  {
+    sum += std::abs(x->GetVariantValue(i).ToDouble() - y->GetVariantValue(i).ToDouble());
+  }
+  return sum / x->GetNumberOfValues();
+}
+
+/// The viewer: scene, widgets, keys, the worker and the optional test script.
+class Viewer
+{
+public:
+  Viewer(const Options& options, vtkImageData* volume, const Scene& scene)
+    : Opt(options)
+    , Sc(scene)
+    , Threshold(scene.Threshold)
+    , Window(scene.Window)
+  {
+    this->Image = volume;
+    const double* spacing = volume->GetSpacing();
+    this->MaxDistance = 64.0 * std::min(spacing[0], std::min(spacing[1], spacing[2]));
+    this->Fine = options.Fine;
+    FillColours(scene, this->Colour);
+    FillOpacity(scene, this->Threshold, this->Window, this->Opacity);
+
+    this->Mapper->SetInputData(volume);
+    if (options.Test)
+    {
+      // Fixed sampling: the automatic one follows the frame rate, and the test compares
+      // images.
+      this->Mapper->AutoAdjustSampleDistancesOff();
+      this->Mapper->SetSampleDistance(0.5 * std::min(spacing[0], std::min(spacing[1], spacing[2])));
+    }
+    this->Property->SetColor(this->Colour);
+    this->Property->SetScalarOpacity(this->Opacity);
+    this->Property->SetInterpolationType(
+      scene.Preset == "cube" ? VTK_NEAREST_INTERPOLATION : VTK_LINEAR_INTERPOLATION);
+    this->Property->ShadeOn();
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Renderer->SetBackground(0.08, 0.08, 0.1);
+    this->RenderWindow->AddRenderer(this->Renderer);
+    this->RenderWindow->SetSize(options.Width, options.Width);
+    this->RenderWindow->SetMultiSamples(0);
+    this->RenderWindow->SetWindowName("Obscurance viewer");
+    this->Interactor->SetRenderWindow(this->RenderWindow);
+    this->Interactor->SetInteractorStyle(this->Style);
+    this->PlaceCamera();
+    this->Shading->SetVolume(this->Volume);
+
+    this->Status->GetTextProperty()->SetFontSize(14);
+    this->Status->SetPosition(10, 10);
+    this->Renderer->AddActor2D(this->Status);
+    this->Help->GetTextProperty()->SetFontSize(14);
+    this->Help->GetTextProperty()->SetVerticalJustificationToTop();
+    this->Help->GetPositionCoordinate()->SetCoordinateSystemToNormalizedDisplay();
+    this->Help->SetPosition(0.02, 0.97);
+    this->Help->SetInput("h  this help\nm  mode\nr  rho function\nd  refined directions\n"
+                         "+/- dmax x2 / 2\no  obscurance on/off\na  ambient only\nq  quit\n"
+                         "sliders: low, high (instant); opacity threshold, window\n"
+                         "(coarse while moving, refined when released)");
+    this->Help->SetVisibility(!options.Test);
+    this->Renderer->AddActor2D(this->Help);
+
+    const double span = scene.Range[1] - scene.Range[0];
+    this->LowSlider = this->MakeSlider("low", 0.0, 1.0, 0.0, 0.55, 0.92);
+    this->HighSlider = this->MakeSlider("high", 0.0, 1.0, 1.0, 0.55, 0.80);
+    this->ThresholdSlider = this->MakeSlider(
+      "opacity threshold", scene.Range[0], scene.Range[1], this->Threshold, 0.55, 0.68);
+    this->WindowSlider =
+      this->MakeSlider("opacity window", 1e-3 * span, span, this->Window, 0.55, 0.56);
+
+    vtkNew<FunctionCommand> key;
+    key->Function = [this](vtkObject*, unsigned long) { return this->OnKey(); };
+    this->Interactor->AddObserver(vtkCommand::CharEvent, key, 1.0);
+    vtkNew<FunctionCommand> timer;
+    timer->Function = [this](vtkObject*, unsigned long) {
+      this->OnTimer();
+      return false;
+    };
+    this->Interactor->AddObserver(vtkCommand::TimerEvent, timer);
+    vtkNew<FunctionCommand> frame;
+    frame->Function = [this](vtkObject*, unsigned long) {
+      ++this->Frames;
+      return false;
+    };
+    this->RenderWindow->AddObserver(vtkCommand::EndEvent, frame);
+
+    this->Worker.reset(new ObscuranceWorker(volume));
+  }
+
+  ~Viewer()
+  {
+    this->Worker.reset(); // joins the thread before the VTK objects go
+  }
+
+  int Run()
+  {
+    this->Interactor->Initialize();
+    this->Recompute({ this->Opt.Coarse, this->Fine });
+    this->UpdateStatus();
+    this->RenderWindow->Render();
+    this->Interactor->CreateRepeatingTimer(30);
+    this->Start = Clock::now();
+    this->Interactor->Start();
+    return this->ExitCode;
+  }
+
+private:
+  vtkSmartPointer<vtkSliderWidget> MakeSlider(
+    const char* title, double min, double max, double value, double x, double y)
+  {
+    vtkNew<vtkSliderRepresentation2D> rep;
+    rep->SetMinimumValue(min);
+    rep->SetMaximumValue(max);
+    rep->SetValue(value);
+    rep->SetTitleText(title);
+    rep->GetPoint1Coordinate()->SetCoordinateSystemToNormalizedDisplay();
+    rep->GetPoint1Coordinate()->SetValue(x, y);
+    rep->GetPoint2Coordinate()->SetCoordinateSystemToNormalizedDisplay();
+    rep->GetPoint2Coordinate()->SetValue(x + 0.4, y);
+    rep->SetSliderLength(0.02);
+    rep->SetSliderWidth(0.03);
+    rep->SetTubeWidth(0.008);
+    rep->SetLabelHeight(0.025);
+    rep->SetTitleHeight(0.025);
+    rep->SetLabelFormat(max - min > 10.0 ? "%.0f" : "%.2f");
+    auto widget = vtkSmartPointer<vtkSliderWidget>::New();
+    widget->SetInteractor(this->Interactor);
+    widget->SetRepresentation(rep);
+    widget->SetAnimationModeToJump();
+    widget->EnabledOn();
+    vtkNew<FunctionCommand> moved;
+    vtkSliderWidget* w = widget;
+    moved->Function = [this, w](vtkObject*, unsigned long event) {
+      this->OnSlider(w, event == vtkCommand::EndInteractionEvent);
+      return false;
+    };
+    widget->AddObserver(vtkCommand::InteractionEvent, moved);
+    widget->AddObserver(vtkCommand::EndInteractionEvent, moved);
+    return widget;
+  }
+
+  static double Value(vtkSliderWidget* w)
+  {
+    return static_cast<vtkSliderRepresentation*>(w->GetRepresentation())->GetValue();
+  }
+
+  static void SetValue(vtkSliderWidget* w, double v)
+  {
+    static_cast<vtkSliderRepresentation*>(w->GetRepresentation())->SetValue(v);
+  }
+
+  void PlaceCamera()
+  {
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    double c[3];
+    this->Image->GetCenter(c);
+    camera->SetFocalPoint(c);
+    if (this->Sc.Preset == "cube")
+    {
+      camera->SetPosition(c[0] + 3.0, c[1] + 2.4, c[2] + 2.0);
+      camera->SetViewUp(0.0, 0.0, 1.0);
+    }
+    else if (this->Sc.Preset == "ct")
+    {
+      camera->SetPosition(c[0], c[1] - 1.0, c[2]);
+      camera->SetViewUp(0.0, 0.0, -1.0);
+      camera->Azimuth(30.0);
+      camera->Elevation(30.0);
+    }
+    else
+    {
+      camera->SetPosition(c[0], c[1], c[2] + 1.0);
+      camera->SetViewUp(0.0, 1.0, 0.0);
+      camera->Elevation(-70.0);
+      camera->Azimuth(30.0);
+    }
+    camera->OrthogonalizeViewUp();
+    this->Renderer->ResetCamera();
+    camera->Zoom(1.2);
+  }
+
+  /// Asks the worker for the obscurance of the current parameters, one stage per count.
+  void Recompute(std::vector<int> stages)
+  {
+    Request r;
+    r.Opacity = this->Opacity;
+    r.Colour = this->Shading->GetMode() == vtkObscuranceVolumeShading::Spectral
+      ? this->Colour.GetPointer()
+      : nullptr;
+    r.Rho = this->Rho;
+    r.MaxDistance = this->MaxDistance;
+    r.Stages = std::move(stages);
+    this->SubmittedStages = r.Stages;
+    this->Submitted = this->Worker->Submit(std::move(r));
+    this->BusyFramesAtSubmit = this->BusyFrames;
+    ++this->Submissions;
+  }
+
+  void OnSlider(vtkSliderWidget* w, bool end)
+  {
+    if (w == this->LowSlider || w == this->HighSlider)
+    {
+      // Uniforms: no recomputation.  The setters clamp low <= high; show what was kept.
+      if (w == this->LowSlider)
+        this->Shading->SetLow(Value(w));
+      else
+        this->Shading->SetHigh(Value(w));
+      SetValue(this->LowSlider, this->Shading->GetLow());
+      SetValue(this->HighSlider, this->Shading->GetHigh());
+    }
+    else
+    {
+      this->Threshold = Value(this->ThresholdSlider);
+      this->Window = Value(this->WindowSlider);
+      FillOpacity(this->Sc, this->Threshold, this->Window, this->Opacity);
+      if (!end)
+      {
+        this->Recompute({ this->Opt.Coarse });
+      }
+      else if (this->Shown.Generation == this->Submitted && this->SubmittedStages.size() == 1)
+      {
+        this->Recompute({ this->Fine }); // the coarse one of this function is on screen
+      }
+      else
+      {
+        this->Recompute({ this->Opt.Coarse, this->Fine });
+      }
+    }
+    this->UpdateStatus();
+    this->RenderWindow->Render();
+  }
+
+  bool OnKey()
+  {
+    const char key = this->Interactor->GetKeyCode();
+    bool recompute = false;
+    switch (key)
+    {
+      case 'h':
+        this->Help->SetVisibility(!this->Help->GetVisibility());
+        break;
+      case 'm':
+        this->Shading->SetMode((this->Shading->GetMode() + 1) % 3);
+        // Spectral needs the colour work, which the other modes skip.
+        recompute = this->Shading->GetMode() == vtkObscuranceVolumeShading::Spectral;
+        break;
+      case 'r':
+        this->Rho = (this->Rho + 1) % 4;
+        recompute = true;
+        break;
+      case 'd':
+      {
+        int i = 0;
+        while (i < 3 && FineChoices[i] != this->Fine)
+          ++i;
+        this->Fine = FineChoices[(i + 1) % 3];
+        recompute = true;
+        break;
+      }
+      case '+':
+      case '=':
+        this->MaxDistance *= 2.0;
+        recompute = true;
+        break;
+      case '-':
+        this->MaxDistance = std::max(this->MaxDistance / 2.0, 1e-3);
+        recompute = true;
+        break;
+      case 'o':
+        this->Shading->SetEnabled(!this->Shading->GetEnabled());
+        break;
+      case 'a':
+        this->Shading->SetAmbientOnly(!this->Shading->GetAmbientOnly());
+        break;
+      default:
+        return false; // the interactor style's keys (q quits)
+    }
+    if (recompute)
+    {
+      this->Recompute({ this->Opt.Coarse, this->Fine });
+    }
+    this->UpdateStatus();
+    this->RenderWindow->Render();
+    return true;
+  }
+
+  void UpdateStatus()
+  {
+    std::ostringstream s;
+    s.precision(3);
+    s << ModeNames[this->Shading->GetMode()] << (this->Shading->GetEnabled() ? "" : " (off)")
+      << (this->Shading->GetAmbientOnly() ? ", ambient only" : "") << ", "
+      << RhoNames[this->Rho] << ", dmax " << this->MaxDistance << ", low "
+      << this->Shading->GetLow() << ", high " << this->Shading->GetHigh() << "\n";
+    if (this->Shown.Directions)
+    {
+      s << "obscurance: " << this->Shown.Directions << " directions (" << this->Shown.Seconds
+        << " s)";
+    }
+    else
+    {
+      s << "obscurance: none yet";
+    }
+    const int computing = this->Worker->CurrentDirections();
+    if (computing)
+    {
+      s << ", computing " << computing << " directions...";
+    }
+    const std::string text = s.str();
+    if (text != this->StatusText)
+    {
+      this->StatusText = text;
+      this->Status->SetInput(text.c_str());
+      this->StatusChanged = true;
+    }
+  }
+
+  void OnTimer()
+  {
+    std::vector<Result> results = this->Worker->Take();
+    // Interactively only the newest result matters; the test looks at each.
+    if (!this->Opt.Test && results.size() > 1)
+    {
+      results.erase(results.begin(), results.end() - 1);
+    }
+    for (const Result& r : results)
+    {
+      this->Shading->SetObscuranceImage(r.Obscurance);
+      this->Shown = r;
+      std::cout << "obscurance: " << r.Directions << " directions in " << r.Seconds << " s\n";
+      this->UpdateStatus();
+      this->RenderWindow->Render();
+      if (this->Opt.Test)
+      {
+        this->TestResult(r);
+      }
+    }
+    this->UpdateStatus();
+    const bool busy = this->Worker->Busy();
+    // The test renders every tick while a job runs, as a user orbiting the volume would:
+    // those frames prove that the computation does not block the window.
+    if (this->Opt.Test && busy)
+    {
+      ++this->BusyFrames;
+    }
+    if (this->StatusChanged || (this->Opt.Test && busy))
+    {
+      this->StatusChanged = false;
+      this->RenderWindow->Render();
+    }
+    if (this->Opt.Test)
+    {
+      this->TestStep(busy);
+    }
+  }
+
+  // --- scripted test --------------------------------------------------------------------
+  /// The volume alone (no text, no sliders), as an RGB image.
+  vtkSmartPointer<vtkImageData> Capture()
+  {
+    std::vector<vtkProp*> overlays = { this->Status, this->Help };
+    for (vtkSliderWidget* w :
+      { this->LowSlider.Get(), this->HighSlider.Get(), this->ThresholdSlider.Get(),
+        this->WindowSlider.Get() })
+    {
+      overlays.push_back(w->GetRepresentation());
+    }
+    std::vector<int> visible;
+    for (vtkProp* p : overlays)
+    {
+      visible.push_back(p->GetVisibility());
+      p->SetVisibility(0);
+    }
+    this->RenderWindow->Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(this->RenderWindow);
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    image->DeepCopy(grab->GetOutput());
+    for (size_t i = 0; i < overlays.size(); ++i)
+    {
+      overlays[i]->SetVisibility(visible[i]);
+    }
+    return image;
+  }
+
+  bool Check(bool condition, const std::string& what)
+  {
+    std::cout << (condition ? "ok: " : "FAILED: ") << what << "\n";
+    this->Failed |= !condition;
+    return condition;
+  }
+
+  void Finish()
+  {
+    if (!this->Opt.Screenshot.empty())
+    {
+      this->RenderWindow->Render();
+      vtkNew<vtkWindowToImageFilter> grab;
+      grab->SetInput(this->RenderWindow);
+      grab->ReadFrontBufferOff();
+      vtkNew<vtkPNGWriter> writer;
+      writer->SetInputConnection(grab->GetOutputPort());
+      writer->SetFileName(this->Opt.Screenshot.c_str());
+      writer->Write();
+      this->Check(writer->GetErrorCode() == 0, "screenshot written to " + this->Opt.Screenshot);
+    }
+    this->ExitCode = this->Failed ? EXIT_FAILURE : EXIT_SUCCESS;
+    std::cout << (this->Failed ? "viewer test FAILED\n" : "viewer test passed\n");
+    this->Interactor->TerminateApp();
+  }
+
+  void TestResult(const Result& r)
+  {
+    // The last coarse obscurance shown before the refinement is that of the final opacity
+    // function: older requests are cancelled, and a single worker publishes in order.
+    if ((this->Step == 1 || this->Step == 3) && r.Directions == this->Opt.Coarse)
+    {
+      this->CoarseImage = this->Capture();
+    }
+    else if (this->Step == 3 && r.Generation == this->DragGeneration &&
+      r.Directions == this->Fine)
+    {
+      this->RefinedImage = this->Capture();
+      this->FramesDuringRefinement = this->BusyFrames - this->BusyFramesAtSubmit;
+      this->Step = 4;
+    }
+  }
+
+  void TestStep(bool busy)
+  {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - this->Start).count();
+    if (elapsed > this->Opt.Timeout)
+    {
+      this->Check(false, "finished within --timeout (stuck at step " +
+          std::to_string(this->Step) + ")");
+      this->Finish();
+      return;
+    }
+    vtkSliderWidget* threshold = this->ThresholdSlider;
+    switch (this->Step)
+    {
+      case 0: // the first refinement
+        if (this->Shown.Directions == this->Fine && !busy)
+        {
+          this->Check(this->Shading->IsActive(), "obscurance shading is active");
+          this->InitialImage = this->Capture();
+          threshold->InvokeEvent(vtkCommand::StartInteractionEvent);
+          this->Step = 1;
+        }
+        break;
+      case 1: // drag the threshold slider over six ticks
+      {
+        const double span = this->Sc.Range[1] - this->Sc.Range[0];
+        SetValue(threshold, Value(threshold) + 0.03 * span);
+        threshold->InvokeEvent(vtkCommand::InteractionEvent);
+        if (++this->DragTicks == 6)
+        {
+          const int before = this->Submissions;
+          threshold->InvokeEvent(vtkCommand::EndInteractionEvent);
+          this->Check(this->Submissions == before + 1, "releasing the slider asks for a job");
+          this->DragGeneration = this->Submitted;
+          this->Step = 3;
+        }
+        break;
+      }
+      case 3: // waiting in TestResult for the coarse and the refined obscurance
+        break;
+      case 4: // low/high: uniforms, no job
+      {
+        const int before = this->Submissions;
+        SetValue(this->LowSlider, 0.7);
+        this->LowSlider->InvokeEvent(vtkCommand::InteractionEvent);
+        this->LowSlider->InvokeEvent(vtkCommand::EndInteractionEvent);
+        this->Check(this->Submissions == before, "moving low starts no computation");
+        this->Check(this->Shading->GetLow() == 0.7, "low is 0.7");
+        vtkSmartPointer<vtkImageData> low = this->Capture();
+
+        const double dragged = MeanAbsoluteDifference(this->InitialImage, this->RefinedImage);
+        const double refined = this->CoarseImage
+          ? MeanAbsoluteDifference(this->CoarseImage, this->RefinedImage)
+          : -1.0;
+        const double lRefined = MeanLuminance(this->RefinedImage);
+        const double lLow = MeanLuminance(low);
+        std::printf("mean |initial - after drag| %.3f, |coarse - refined| %.3f, frames "
+                    "rendered while the drag's jobs ran %d, luminance refined %.2f, low 0.7 "
+                    "%.2f\n",
+          dragged, refined, this->FramesDuringRefinement, lRefined, lLow);
+        this->Check(this->CoarseImage != nullptr, "the coarse obscurance was shown first");
+        this->Check(dragged > 0.05, "the new opacity threshold changed the image");
+        this->Check(refined > 0.01, "the refined obscurance differs from the coarse one");
+        this->Check(this->FramesDuringRefinement >= 2,
+          "the window rendered frames while the obscurance was being computed");
+        std::printf("frames rendered in all: %d\n", this->Frames);
+        this->Check(lLow < lRefined, "raising low darkens the image");
+        this->Finish();
+        this->Step = 5;
+        break;
+      }
+      default:
+        break;
+    }
+  }
+
+  const Options Opt;
+  const Scene Sc;
+  vtkSmartPointer<vtkImageData> Image;
+  double Threshold;
+  double Window;
+  double MaxDistance = 64.0;
+  int Rho = vtkImageObscurance::SquareRoot;
+  int Fine = 162;
+
+  vtkNew<vtkColorTransferFunction> Colour;
+  vtkNew<vtkPiecewiseFunction> Opacity;
+  vtkNew<vtkGPUVolumeRayCastMapper> Mapper;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> RenderWindow;
+  vtkNew<vtkRenderWindowInteractor> Interactor;
+  vtkNew<vtkInteractorStyleTrackballCamera> Style;
+  vtkNew<vtkObscuranceVolumeShading> Shading;
+  vtkNew<vtkTextActor> Status;
+  vtkNew<vtkTextActor> Help;
+  vtkSmartPointer<vtkSliderWidget> LowSlider, HighSlider, ThresholdSlider, WindowSlider;
+  std::unique_ptr<ObscuranceWorker> Worker;
+
+  Result Shown;
+  unsigned long Submitted = 0;
+  std::vector<int> SubmittedStages;
+  int Submissions = 0;
+  int Frames = 0;
+  int BusyFrames = 0;
+  int BusyFramesAtSubmit = 0;
+  std::string StatusText;
+  bool StatusChanged = false;
+  int ExitCode = EXIT_SUCCESS;
+  Clock::time_point Start;
+
+  // Test state.
+  int Step = 0;
+  int DragTicks = 0;
+  unsigned long DragGeneration = 0;
+  int FramesDuringRefinement = 0;
+  bool Failed = false;
+  vtkSmartPointer<vtkImageData> InitialImage, CoarseImage, RefinedImage;
+};
+
+bool LoadVolume(const Options& o, vtkSmartPointer<vtkImageData>& volume, Scene& scene)
+{
+  if (!o.Input.empty())
+  {
+    vtkNew<vtkXMLImageDataReader> reader;
+    if (!reader->CanReadFile(o.Input.c_str()))
+    {
+      std::cerr << "Cannot read " << o.Input << " (a VTK XML image, .vti)\n";
+      return false;
+    }
+    reader->SetFileName(o.Input.c_str());
+    reader->Update();
+    volume = reader->GetOutput();
+    vtkDataArray* scalars = volume->GetPointData()->GetScalars();
+    if (!scalars && volume->GetPointData()->GetNumberOfArrays() > 0)
+    {
+      volume->GetPointData()->SetActiveScalars(volume->GetPointData()->GetArrayName(0));
+      scalars = volume->GetPointData()->GetScalars();
+    }
+    if (!scalars || scalars->GetNumberOfComponents() != 1)
+    {
+      std::cerr << o.Input << " has no one-component point scalars\n";
+      return false;
+    }
+    scene.Preset = scalars->GetDataTypeSize() == 1 ? "angio" : "ct";
+  }
+  else if (o.Phantom == "cube")
+  {
+    vtkNew<vtkImageCubePhantomSource> source;
+    source->SetSize(o.Volume);
+    source->Update();
+    volume = source->GetOutput();
+    scene.Preset = "cube";
+  }
+  else if (o.Phantom == "spheres")
+  {
+    vtkNew<vtkImageConcentricSpheresSource> source;
+    source->SetSize(o.Volume);
+    source->Update();
+    volume = source->GetOutput();
+    scene.Preset = "spheres";
+  }
+  else
+  {
+    vtkNew<vtkImageVesselTreeSource> source;
+    source->SetSize(o.Volume);
+    source->Update();
+    volume = source->GetOutput();
+    scene.Preset = "angio";
+  }
+  volume->GetPointData()->GetScalars()->GetRange(scene.Range);
+  const double lo = scene.Range[0];
+  const double span = scene.Range[1] - scene.Range[0];
+  if (!(span > 0.0))
+  {
+    std::cerr << "The volume is constant: nothing to render\n";
+    return false;
+  }
+  if (scene.Preset == "cube")
+  {
+    scene.Threshold = 0.5;
+    scene.Window = 0.5;
+    scene.MaxOpacity = 1.0;
+  }
+  else if (scene.Preset == "spheres")
+  {
+    scene.Threshold = 32.0;
+    scene.Window = 160.0;
+    scene.MaxOpacity = 0.5;
+  }
+  else if (scene.Preset == "ct")
+  {
+    scene.Threshold = lo + 0.25 * span;
+    scene.Window = 0.1 * span;
+    scene.MaxOpacity = 0.9;
+  }
+  else
+  {
+    scene.Threshold = lo + 40.0 / 255.0 * span;
+    scene.Window = 60.0 / 255.0 * span;
+    scene.MaxOpacity = 0.8;
+  }
+  return true;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Options options;
+  if (!Parse(argc, argv, options))
+  {
+    Usage(argv[0]);
+    return EXIT_FAILURE;
+  }
+  if (!std::getenv("DISPLAY") || !*std::getenv("DISPLAY"))
+  {
+    std::cerr << "No X display: the viewer needs one (for a test without one: xvfb-run -a "
+                 "-s \"-screen 0 1280x1024x24\" "
+              << argv[0] << " --test)\n";
+    return EXIT_FAILURE;
+  }
+  vtkSmartPointer<vtkImageData> volume;
+  Scene scene;
+  if (!LoadVolume(options, volume, scene))
+  {
+    return EXIT_FAILURE;
+  }
+  Viewer viewer(options, volume, scene);
+  return viewer.Run();
+}
