@@ -109,3 +109,29 @@ if (BUILD_TESTING)
     LABELS "rendering;interactive" TIMEOUT 180
     FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;FAILED")
 endif ()
+
+# --- ObscuranceApiTour: the snippets of docs/api-cxx.md, compiled and run --------------------
+add_executable(ObscuranceApiTour Cxx/ObscuranceApiTour.cxx)
+target_link_libraries(ObscuranceApiTour PRIVATE
+  Obscurance::Filters Obscurance::Rendering
+  VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2
+  VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS ObscuranceApiTour
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+if (BUILD_TESTING)
+  add_test(NAME "docs: api-cxx.md snippets run" COMMAND ObscuranceApiTour)
+  add_test(NAME "docs: api-cxx.md shows ObscuranceApiTour.cxx"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Testing/Python/TestDocSnippets.py"
+      --cpp "${CMAKE_SOURCE_DIR}/docs/api-cxx.md"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/ObscuranceApiTour.cxx")
+  add_test(NAME "docs: api-python.md snippets run"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Testing/Python/TestDocSnippets.py"
+      --python "${CMAKE_SOURCE_DIR}/docs/api-python.md")
+  set_tests_properties("docs: api-python.md snippets run" PROPERTIES
+    LABELS "docs;python;rendering" TIMEOUT 120
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
+  set_tests_properties("docs: api-cxx.md snippets run" PROPERTIES
+    LABELS "docs;rendering" TIMEOUT 120 PASS_REGULAR_EXPRESSION "all checks passed")
+  set_tests_properties("docs: api-cxx.md shows ObscuranceApiTour.cxx" PROPERTIES
+    LABELS docs TIMEOUT 30)
+endif ()
