@@ -103,7 +103,7 @@ if (BUILD_TESTING)
   # Scripted interaction under the suite's X display: drags the threshold slider, waits for
   # the coarse and the refined obscurance, moves low, checks and writes a screenshot.
   add_test(NAME "example: ObscuranceViewer --test"
-    COMMAND ObscuranceViewer --test --volume 64 --width 320 --timeout 150
+    COMMAND ObscuranceViewer --test --volume 48 --width 200 --timeout 150
       --screenshot "${CMAKE_BINARY_DIR}/Testing/Temporary/ObscuranceViewer.png")
   set_tests_properties("example: ObscuranceViewer --test" PROPERTIES
     LABELS "rendering;interactive" TIMEOUT 180

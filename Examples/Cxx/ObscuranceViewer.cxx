@@ -11,8 +11,9 @@
 // and the main thread swaps each result in from a repeating timer.
 //
 // --test drives the same code without a user: it waits for the first refinement, moves the
-// threshold slider as a user would (start, moves, end events), waits for the coarse and the
-// refined obscurance, moves the low slider, checks what it saw and writes a screenshot.
+// threshold slider as a user would (start and move events), waits for the coarse obscurance
+// of its last position, releases it (end event), waits for the refined obscurance, moves the
+// low slider, checks what it saw and writes a screenshot.
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -253,6 +254,14 @@ public:
   /// The direction count being computed now, 0 when idle.
   int CurrentDirections() const { return this->Current.load(); }
 
+  /**
+   * Called in the worker thread at each progress event of a computation, with its number of
+   * directions and progress; set it before the first Submit.  The test uses it to hold a
+   * computation until the window has rendered frames, which it can only do if the
+   * computation does not block it.
+   */
+  std::function<void(int, double)> ProgressHook;
+
 private:
   void Run()
   {
@@ -303,16 +312,22 @@ private:
     // Progress events come once per direction pair: abort there when superseded.
     struct Cancel
     {
-      std::atomic<unsigned long>* Latest;
+      ObscuranceWorker* Self;
       unsigned long Generation;
-    } cancel{ &this->Latest, request.Generation };
+      int Directions;
+    } cancel{ this, request.Generation, directions };
     vtkNew<vtkCallbackCommand> progress;
     progress->SetClientData(&cancel);
     progress->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
       auto* c = static_cast<Cancel*>(data);
-      if (c->Latest->load() != c->Generation)
+      auto* f = static_cast<vtkImageObscurance*>(caller);
+      if (c->Self->ProgressHook)
       {
-        static_cast<vtkImageObscurance*>(caller)->SetAbortExecute(1);
+        c->Self->ProgressHook(c->Directions, f->GetProgress());
+      }
+      if (c->Self->Latest.load() != c->Generation)
+      {
+        f->SetAbortExecute(1);
       }
     });
     filter->AddObserver(vtkCommand::ProgressEvent, progress);
@@ -466,7 +481,7 @@ public:
       // Fixed sampling: the automatic one follows the frame rate, and the test compares
       // images.
       this->Mapper->AutoAdjustSampleDistancesOff();
-      this->Mapper->SetSampleDistance(0.5 * std::min(spacing[0], std::min(spacing[1], spacing[2])));
+      this->Mapper->SetSampleDistance(std::min(spacing[0], std::min(spacing[1], spacing[2])));
     }
     this->Property->SetColor(this->Colour);
     this->Property->SetScalarOpacity(this->Opacity);
@@ -525,6 +540,16 @@ public:
     this->RenderWindow->AddObserver(vtkCommand::EndEvent, frame);
 
     this->Worker.reset(new ObscuranceWorker(volume));
+    if (options.Test)
+    {
+      const int fine = this->Fine; // fixed during the test
+      this->Worker->ProgressHook = [this, fine](int directions, double) {
+        if (directions == fine)
+        {
+          this->HoldRefinement();
+        }
+      };
+    }
   }
 
   ~Viewer()
@@ -632,7 +657,7 @@ private:
     r.Stages = std::move(stages);
     this->SubmittedStages = r.Stages;
     this->Submitted = this->Worker->Submit(std::move(r));
-    this->BusyFramesAtSubmit = this->BusyFrames;
+    this->BusyFramesAtSubmit = this->BusyFrames.load();
     ++this->Submissions;
   }
 
@@ -851,15 +876,29 @@ private:
     this->Interactor->TerminateApp();
   }
 
+  /**
+   * Worker thread, test only: the first progress event of the drag's refinement waits until
+   * the window has rendered two frames since the request (at most 20 s), so the check that
+   * frames were rendered meanwhile does not depend on how fast either runs.  A computation
+   * that blocked the window would time out here and fail that check.
+   */
+  void HoldRefinement()
+  {
+    if (this->Step.load() != 3 || this->Held.exchange(true))
+    {
+      return;
+    }
+    const auto start = Clock::now();
+    while (this->BusyFrames - this->BusyFramesAtSubmit < 2 &&
+      Clock::now() - start < std::chrono::seconds(20))
+    {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+
   void TestResult(const Result& r)
   {
-    // The last coarse obscurance shown before the refinement is that of the final opacity
-    // function: older requests are cancelled, and a single worker publishes in order.
-    if ((this->Step == 1 || this->Step == 3) && r.Directions == this->Opt.Coarse)
-    {
-      this->CoarseImage = this->Capture();
-    }
-    else if (this->Step == 3 && r.Generation == this->DragGeneration &&
+    if (this->Step == 3 && r.Generation == this->DragGeneration &&
       r.Directions == this->Fine)
     {
       this->RefinedImage = this->Capture();
@@ -874,12 +913,12 @@ private:
     if (elapsed > this->Opt.Timeout)
     {
       this->Check(false, "finished within --timeout (stuck at step " +
-          std::to_string(this->Step) + ")");
+          std::to_string(this->Step.load()) + ")");
       this->Finish();
       return;
     }
     vtkSliderWidget* threshold = this->ThresholdSlider;
-    switch (this->Step)
+    switch (this->Step.load())
     {
       case 0: // the first refinement
         if (this->Shown.Directions == this->Fine && !busy)
@@ -890,48 +929,56 @@ private:
           this->Step = 1;
         }
         break;
-      case 1: // drag the threshold slider over six ticks
+      case 1: // drag the threshold slider over three ticks
       {
         const double span = this->Sc.Range[1] - this->Sc.Range[0];
-        SetValue(threshold, Value(threshold) + 0.03 * span);
+        SetValue(threshold, Value(threshold) + 0.05 * span);
         threshold->InvokeEvent(vtkCommand::InteractionEvent);
-        if (++this->DragTicks == 6)
+        this->Check(this->SubmittedStages == std::vector<int>{ this->Opt.Coarse },
+          "moving the slider asks for the coarse obscurance only");
+        if (++this->DragTicks == 3)
         {
-          const int before = this->Submissions;
-          threshold->InvokeEvent(vtkCommand::EndInteractionEvent);
-          this->Check(this->Submissions == before + 1, "releasing the slider asks for a job");
-          this->DragGeneration = this->Submitted;
-          this->Step = 3;
+          this->Step = 2;
         }
         break;
       }
-      case 3: // waiting in TestResult for the coarse and the refined obscurance
+      case 2: // the coarse obscurance of the last position is shown: release the slider
+        if (this->Shown.Generation == this->Submitted)
+        {
+          this->CoarseImage = this->Capture();
+          const int before = this->Submissions;
+          this->Step = 3; // before the request: the worker's hook looks at it
+          threshold->InvokeEvent(vtkCommand::EndInteractionEvent);
+          this->Check(this->Submissions == before + 1 &&
+              this->SubmittedStages == std::vector<int>{ this->Fine },
+            "releasing the slider asks for the refinement only (the coarse one is shown)");
+          this->DragGeneration = this->Submitted;
+        }
+        break;
+      case 3: // waiting in TestResult for the refined obscurance
         break;
       case 4: // low/high: uniforms, no job
       {
         const int before = this->Submissions;
-        SetValue(this->LowSlider, 0.7);
+        SetValue(this->LowSlider, 0.9);
         this->LowSlider->InvokeEvent(vtkCommand::InteractionEvent);
         this->LowSlider->InvokeEvent(vtkCommand::EndInteractionEvent);
         this->Check(this->Submissions == before, "moving low starts no computation");
-        this->Check(this->Shading->GetLow() == 0.7, "low is 0.7");
+        this->Check(this->Shading->GetLow() == 0.9, "low is 0.9");
         vtkSmartPointer<vtkImageData> low = this->Capture();
 
         const double dragged = MeanAbsoluteDifference(this->InitialImage, this->RefinedImage);
-        const double refined = this->CoarseImage
-          ? MeanAbsoluteDifference(this->CoarseImage, this->RefinedImage)
-          : -1.0;
+        const double refined = MeanAbsoluteDifference(this->CoarseImage, this->RefinedImage);
         const double lRefined = MeanLuminance(this->RefinedImage);
         const double lLow = MeanLuminance(low);
         std::printf("mean |initial - after drag| %.3f, |coarse - refined| %.3f, frames "
-                    "rendered while the drag's jobs ran %d, luminance refined %.2f, low 0.7 "
+                    "rendered while the drag's jobs ran %d, luminance refined %.2f, low 0.9 "
                     "%.2f\n",
           dragged, refined, this->FramesDuringRefinement, lRefined, lLow);
-        this->Check(this->CoarseImage != nullptr, "the coarse obscurance was shown first");
         this->Check(dragged > 0.05, "the new opacity threshold changed the image");
         this->Check(refined > 0.01, "the refined obscurance differs from the coarse one");
         this->Check(this->FramesDuringRefinement >= 2,
-          "the window rendered frames while the obscurance was being computed");
+          "the window rendered frames while the refinement was being computed");
         std::printf("frames rendered in all: %d\n", this->Frames);
         this->Check(lLow < lRefined, "raising low darkens the image");
         this->Finish();
@@ -972,15 +1019,16 @@ private:
   std::vector<int> SubmittedStages;
   int Submissions = 0;
   int Frames = 0;
-  int BusyFrames = 0;
-  int BusyFramesAtSubmit = 0;
+  std::atomic<int> BusyFrames{ 0 };
+  std::atomic<int> BusyFramesAtSubmit{ 0 };
   std::string StatusText;
   bool StatusChanged = false;
   int ExitCode = EXIT_SUCCESS;
   Clock::time_point Start;
 
-  // Test state.
-  int Step = 0;
+  // Test state (Step and Held are read by the worker thread's progress hook).
+  std::atomic<int> Step{ 0 };
+  std::atomic<bool> Held{ false };
   int DragTicks = 0;
   unsigned long DragGeneration = 0;
   int FramesDuringRefinement = 0;

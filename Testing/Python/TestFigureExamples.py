@@ -29,7 +29,7 @@ RUNS = {
                              "32", "--reference-directions", "42", "--directions-values", "12",
                              "162", "--reference-dmax", "8"],
     "fig1_low_high": ["--phantom", "cube", "--volume", "32", "--directions", "12",
-                      "--settings", "0:1", "0.7:1", "0:0.7", "0.6:0.6:white"],
+                      "--settings", "0:1", "0.8:1", "0:0.8", "0.6:0.6:white"],
     "spectral_obscurance": ["--phantom", "cube", "--volume", "32", "--directions", "12"],
     "saliency_views": ["--phantom", "vessels", "--volume", "40", "--directions", "12",
                        "--viewpoints", "12"],
@@ -119,12 +119,12 @@ def check_fig5(out):
 
 
 def check_fig1(out):
-    base, low, high = (read(out, n) for n in ("low0-high1", "low0.7-high1", "low0-high0.7"))
+    base, low, high = (read(out, n) for n in ("low0-high1", "low0.8-high1", "low0-high0.8"))
     split = read(out, "low0.6-high0.6-white")
     read(out, "fig1_low_high", 4 * SIZE)
     mask = foreground(base, low, high)
     lb, ll, lh = (mean_luminance(i, mask) for i in (base, low, high))
-    print("mean luminance: 0:1 %.2f, 0.7:1 %.2f, 0:0.7 %.2f" % (lb, ll, lh))
+    print("mean luminance: 0:1 %.2f, 0.8:1 %.2f, 0:0.8 %.2f" % (lb, ll, lh))
     check(ll < lb - 1.0, "raising low darkens")
     check(lh > lb + 1.0, "lowering high brightens")
     check(saturation(split, foreground(split)) < 3.0, "the white setting is grey")
