@@ -83,7 +83,7 @@ vtk_module_autoinit(TARGETS ObscuranceRenderingExample
 
 # --- ObscuranceViewer: interactive editing with background recomputation ---------------------
 find_package(Threads REQUIRED)
-add_executable(ObscuranceViewer Cxx/ObscuranceViewer.cxx)
+add_executable(ObscuranceViewer Cxx/ObscuranceViewer.cxx Cxx/ObscuranceWorker.h)
 target_link_libraries(ObscuranceViewer PRIVATE
   Obscurance::Filters Obscurance::Rendering Threads::Threads
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML

@@ -14,7 +14,6 @@
 // threshold slider as a user would (start and move events), waits for the coarse obscurance
 // of its last position, releases it (end event), waits for the refined obscurance, moves the
 // low slider, checks what it saw and writes a screenshot.
-#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
@@ -40,24 +39,22 @@
 #include "vtkSmartPointer.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataReader.h"
 
+#include "ObscuranceWorker.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <functional>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -168,195 +165,6 @@ bool Parse(int argc, char* argv[], Options& o)
   }
   return true;
 }
-
-/// What the obscurance depends on; the worker gets its own copies of the functions.
-struct Request
-{
-  vtkSmartPointer<vtkPiecewiseFunction> Opacity;
-  vtkSmartPointer<vtkColorTransferFunction> Colour; // null: no spectral obscurance
-  int Rho = vtkImageObscurance::SquareRoot;
-  double MaxDistance = 64.0;
-  std::vector<int> Stages; // direction counts, computed and published in order
-  unsigned long Generation = 0;
-};
-
-struct Result
-{
-  vtkSmartPointer<vtkImageData> Obscurance;
-  int Directions = 0;
-  double Seconds = 0.0;
-  unsigned long Generation = 0;
-};
-
-/**
- * Computes obscurances in one background thread.  Submit() replaces any pending request and
- * cancels the running one (its filter is aborted at its next progress event); Take() hands
- * over the newest finished result, if any.  The worker reads only its own deep copy of the
- * volume and its own copies of the transfer functions, so the main thread may edit and
- * render while it runs.
- */
-class ObscuranceWorker
-{
-public:
-  explicit ObscuranceWorker(vtkImageData* volume)
-  {
-    this->Volume->DeepCopy(volume);
-    this->Thread = std::thread([this] { this->Run(); });
-  }
-
-  ~ObscuranceWorker()
-  {
-    {
-      std::lock_guard<std::mutex> lock(this->Mutex);
-      this->Quit = true;
-    }
-    ++this->Latest; // cancels a running computation
-    this->Wake.notify_one();
-    this->Thread.join();
-  }
-
-  /// Queues a request (its functions are copied here); returns its generation.
-  unsigned long Submit(Request request)
-  {
-    auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
-    opacity->DeepCopy(request.Opacity);
-    request.Opacity = opacity;
-    if (request.Colour)
-    {
-      auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
-      colour->DeepCopy(request.Colour);
-      request.Colour = colour;
-    }
-    std::lock_guard<std::mutex> lock(this->Mutex);
-    request.Generation = ++this->Latest;
-    this->Pending = request;
-    this->HasPending = true;
-    this->Wake.notify_one();
-    return request.Generation;
-  }
-
-  /// The results finished since the last call, oldest first.
-  std::vector<Result> Take()
-  {
-    std::lock_guard<std::mutex> lock(this->Mutex);
-    std::vector<Result> results;
-    results.swap(this->Finished);
-    return results;
-  }
-
-  /// True while a request is queued or being computed.
-  bool Busy()
-  {
-    std::lock_guard<std::mutex> lock(this->Mutex);
-    return this->HasPending || this->Working.load();
-  }
-
-  /// The direction count being computed now, 0 when idle.
-  int CurrentDirections() const { return this->Current.load(); }
-
-  /**
-   * Called in the worker thread at each progress event of a computation, with its number of
-   * directions and progress; set it before the first Submit.  The test uses it to hold a
-   * computation until the window has rendered frames, which it can only do if the
-   * computation does not block it.
-   */
-  std::function<void(int, double)> ProgressHook;
-
-private:
-  void Run()
-  {
-    for (;;)
-    {
-      Request request;
-      {
-        std::unique_lock<std::mutex> lock(this->Mutex);
-        this->Wake.wait(lock, [this] { return this->Quit || this->HasPending; });
-        if (this->Quit)
-        {
-          return;
-        }
-        request = this->Pending;
-        this->HasPending = false;
-        this->Working = true;
-      }
-      for (int directions : request.Stages)
-      {
-        if (request.Generation != this->Latest.load())
-        {
-          break; // superseded
-        }
-        Result result;
-        if (this->Compute(request, directions, result))
-        {
-          std::lock_guard<std::mutex> lock(this->Mutex);
-          this->Finished.push_back(result);
-        }
-      }
-      this->Current = 0;
-      this->Working = false;
-    }
-  }
-
-  bool Compute(const Request& request, int directions, Result& result)
-  {
-    this->Current = directions;
-    const auto start = Clock::now();
-    vtkNew<vtkImageObscurance> filter;
-    filter->SetInputData(this->Volume);
-    filter->SetNumberOfDirections(directions);
-    filter->SetMaxDistance(request.MaxDistance);
-    filter->SetDistanceFunction(request.Rho);
-    filter->SetDensityModeToOpacity();
-    filter->SetOpacityTransferFunction(request.Opacity);
-    filter->SetColorTransferFunction(request.Colour);
-    // Progress events come once per direction pair: abort there when superseded.
-    struct Cancel
-    {
-      ObscuranceWorker* Self;
-      unsigned long Generation;
-      int Directions;
-    } cancel{ this, request.Generation, directions };
-    vtkNew<vtkCallbackCommand> progress;
-    progress->SetClientData(&cancel);
-    progress->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
-      auto* c = static_cast<Cancel*>(data);
-      auto* f = static_cast<vtkImageObscurance*>(caller);
-      if (c->Self->ProgressHook)
-      {
-        c->Self->ProgressHook(c->Directions, f->GetProgress());
-      }
-      if (c->Self->Latest.load() != c->Generation)
-      {
-        f->SetAbortExecute(1);
-      }
-    });
-    filter->AddObserver(vtkCommand::ProgressEvent, progress);
-    filter->Update();
-    vtkImageData* output = filter->GetOutput();
-    if (request.Generation != this->Latest.load() ||
-      !output->GetPointData()->GetArray("Obscurance"))
-    {
-      return false; // cancelled (or failed, with an error already reported)
-    }
-    result.Obscurance = output;
-    result.Directions = directions;
-    result.Generation = request.Generation;
-    result.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    return true;
-  }
-
-  vtkNew<vtkImageData> Volume;
-  std::thread Thread;
-  std::mutex Mutex;
-  std::condition_variable Wake;
-  bool Quit = false;
-  Request Pending;
-  bool HasPending = false;
-  std::vector<Result> Finished;
-  std::atomic<unsigned long> Latest{ 0 };
-  std::atomic<bool> Working{ false };
-  std::atomic<int> Current{ 0 };
-};
 
 /// A vtkCommand that calls a function; the function returns true when it consumed the event
 /// (observers of lower priority, such as the interactor style, then do not see it).
@@ -647,7 +455,7 @@ private:
   /// Asks the worker for the obscurance of the current parameters, one stage per count.
   void Recompute(std::vector<int> stages)
   {
-    Request r;
+    ObscuranceRequest r;
     r.Opacity = this->Opacity;
     r.Colour = this->Shading->GetMode() == vtkObscuranceVolumeShading::Spectral
       ? this->Colour.GetPointer()
@@ -782,13 +590,13 @@ private:
 
   void OnTimer()
   {
-    std::vector<Result> results = this->Worker->Take();
+    std::vector<ObscuranceResult> results = this->Worker->Take();
     // Interactively only the newest result matters; the test looks at each.
     if (!this->Opt.Test && results.size() > 1)
     {
       results.erase(results.begin(), results.end() - 1);
     }
-    for (const Result& r : results)
+    for (const ObscuranceResult& r : results)
     {
       this->Shading->SetObscuranceImage(r.Obscurance);
       this->Shown = r;
@@ -896,7 +704,7 @@ private:
     }
   }
 
-  void TestResult(const Result& r)
+  void TestResult(const ObscuranceResult& r)
   {
     if (this->Step == 3 && r.Generation == this->DragGeneration &&
       r.Directions == this->Fine)
@@ -1014,7 +822,7 @@ private:
   vtkSmartPointer<vtkSliderWidget> LowSlider, HighSlider, ThresholdSlider, WindowSlider;
   std::unique_ptr<ObscuranceWorker> Worker;
 
-  Result Shown;
+  ObscuranceResult Shown;
   unsigned long Submitted = 0;
   std::vector<int> SubmittedStages;
   int Submissions = 0;

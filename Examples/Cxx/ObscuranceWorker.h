@@ -1,0 +1,213 @@
+// ObscuranceWorker: computes obscurances in a background thread for ObscuranceViewer.
+#ifndef ObscuranceWorker_h
+#define ObscuranceWorker_h
+
+#include "vtkCallbackCommand.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
+#include "vtkImageData.h"
+#include "vtkImageObscurance.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+/// What the obscurance depends on; the worker gets its own copies of the functions.
+struct ObscuranceRequest
+{
+  vtkSmartPointer<vtkPiecewiseFunction> Opacity;
+  vtkSmartPointer<vtkColorTransferFunction> Colour; // null: no spectral obscurance
+  int Rho = vtkImageObscurance::SquareRoot;
+  double MaxDistance = 64.0;
+  std::vector<int> Stages; // direction counts, computed and published in order
+  unsigned long Generation = 0;
+};
+
+/// A finished obscurance, with the request's generation and the stage's direction count.
+struct ObscuranceResult
+{
+  vtkSmartPointer<vtkImageData> Obscurance;
+  int Directions = 0;
+  double Seconds = 0.0;
+  unsigned long Generation = 0;
+};
+
+/**
+ * Computes obscurances in one background thread.  Submit() replaces any pending request and
+ * cancels the running one (its filter is aborted at its next progress event); Take() hands
+ * over the results finished since its last call.  The worker reads only its own deep copy of the
+ * volume and its own copies of the transfer functions, so the main thread may edit and
+ * render while it runs.
+ */
+class ObscuranceWorker
+{
+public:
+  explicit ObscuranceWorker(vtkImageData* volume)
+  {
+    this->Volume->DeepCopy(volume);
+    this->Thread = std::thread([this] { this->Run(); });
+  }
+
+  ~ObscuranceWorker()
+  {
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      this->Quit = true;
+    }
+    ++this->Latest; // cancels a running computation
+    this->Wake.notify_one();
+    this->Thread.join();
+  }
+
+  /// Queues a request (its functions are copied here); returns its generation.
+  unsigned long Submit(ObscuranceRequest request)
+  {
+    auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
+    opacity->DeepCopy(request.Opacity);
+    request.Opacity = opacity;
+    if (request.Colour)
+    {
+      auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
+      colour->DeepCopy(request.Colour);
+      request.Colour = colour;
+    }
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    request.Generation = ++this->Latest;
+    this->Pending = request;
+    this->HasPending = true;
+    this->Wake.notify_one();
+    return request.Generation;
+  }
+
+  /// The results finished since the last call, oldest first.
+  std::vector<ObscuranceResult> Take()
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    std::vector<ObscuranceResult> results;
+    results.swap(this->Finished);
+    return results;
+  }
+
+  /// True while a request is queued or being computed.
+  bool Busy()
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    return this->HasPending || this->Working.load();
+  }
+
+  /// The direction count being computed now, 0 when idle.
+  int CurrentDirections() const { return this->Current.load(); }
+
+  /**
+   * Called in the worker thread at each progress event of a computation, with its number of
+   * directions and progress; set it before the first Submit.  The test uses it to hold a
+   * computation until the window has rendered frames, which it can only do if the
+   * computation does not block it.
+   */
+  std::function<void(int, double)> ProgressHook;
+
+private:
+  void Run()
+  {
+    for (;;)
+    {
+      ObscuranceRequest request;
+      {
+        std::unique_lock<std::mutex> lock(this->Mutex);
+        this->Wake.wait(lock, [this] { return this->Quit || this->HasPending; });
+        if (this->Quit)
+        {
+          return;
+        }
+        request = this->Pending;
+        this->HasPending = false;
+        this->Working = true;
+      }
+      for (int directions : request.Stages)
+      {
+        if (request.Generation != this->Latest.load())
+        {
+          break; // superseded
+        }
+        ObscuranceResult result;
+        if (this->Compute(request, directions, result))
+        {
+          std::lock_guard<std::mutex> lock(this->Mutex);
+          this->Finished.push_back(result);
+        }
+      }
+      this->Current = 0;
+      this->Working = false;
+    }
+  }
+
+  bool Compute(const ObscuranceRequest& request, int directions, ObscuranceResult& result)
+  {
+    this->Current = directions;
+    const auto start = std::chrono::steady_clock::now();
+    vtkNew<vtkImageObscurance> filter;
+    filter->SetInputData(this->Volume);
+    filter->SetNumberOfDirections(directions);
+    filter->SetMaxDistance(request.MaxDistance);
+    filter->SetDistanceFunction(request.Rho);
+    filter->SetDensityModeToOpacity();
+    filter->SetOpacityTransferFunction(request.Opacity);
+    filter->SetColorTransferFunction(request.Colour);
+    // Progress events come once per direction pair: abort there when superseded.
+    struct Cancel
+    {
+      ObscuranceWorker* Self;
+      unsigned long Generation;
+      int Directions;
+    } cancel{ this, request.Generation, directions };
+    vtkNew<vtkCallbackCommand> progress;
+    progress->SetClientData(&cancel);
+    progress->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
+      auto* c = static_cast<Cancel*>(data);
+      auto* f = static_cast<vtkImageObscurance*>(caller);
+      if (c->Self->ProgressHook)
+      {
+        c->Self->ProgressHook(c->Directions, f->GetProgress());
+      }
+      if (c->Self->Latest.load() != c->Generation)
+      {
+        f->SetAbortExecute(1);
+      }
+    });
+    filter->AddObserver(vtkCommand::ProgressEvent, progress);
+    filter->Update();
+    vtkImageData* output = filter->GetOutput();
+    if (request.Generation != this->Latest.load() ||
+      !output->GetPointData()->GetArray("Obscurance"))
+    {
+      return false; // cancelled (or failed, with an error already reported)
+    }
+    result.Obscurance = output;
+    result.Directions = directions;
+    result.Generation = request.Generation;
+    result.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return true;
+  }
+
+  vtkNew<vtkImageData> Volume;
+  std::thread Thread;
+  std::mutex Mutex;
+  std::condition_variable Wake;
+  bool Quit = false;
+  ObscuranceRequest Pending;
+  bool HasPending = false;
+  std::vector<ObscuranceResult> Finished;
+  std::atomic<unsigned long> Latest{ 0 };
+  std::atomic<bool> Working{ false };
+  std::atomic<int> Current{ 0 };
+};
+
+#endif
