@@ -100,8 +100,13 @@ if (BUILD_TESTING)
   add_test(NAME "example: ObscuranceViewer --help" COMMAND ObscuranceViewer --help)
   set_tests_properties("example: ObscuranceViewer --help" PROPERTIES
     TIMEOUT 30 PASS_REGULAR_EXPRESSION "Usage: .*--test")
+  add_test(NAME "example: ObscuranceViewer bad arguments"
+    COMMAND ObscuranceViewer --coarse 13)
+  set_tests_properties("example: ObscuranceViewer bad arguments" PROPERTIES
+    TIMEOUT 30 PASS_REGULAR_EXPRESSION "--coarse and --fine must be 12, 42, 162, 642 or 2562")
   # Scripted interaction under the suite's X display: drags the threshold slider, waits for
-  # the coarse and the refined obscurance, moves low, checks and writes a screenshot.
+  # the coarse and the refined obscurance, moves low, presses keys, checks and writes a
+  # screenshot.
   add_test(NAME "example: ObscuranceViewer --test"
     COMMAND ObscuranceViewer --test --volume 48 --width 200 --timeout 150
       --screenshot "${CMAKE_BINARY_DIR}/Testing/Temporary/ObscuranceViewer.png")

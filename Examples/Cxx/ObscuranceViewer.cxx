@@ -13,7 +13,8 @@
 // --test drives the same code without a user: it waits for the first refinement, moves the
 // threshold slider as a user would (start and move events), waits for the coarse obscurance
 // of its last position, releases it (end event), waits for the refined obscurance, moves the
-// low slider, checks what it saw and writes a screenshot.
+// low slider, presses r twice (the first request must be cancelled), checks what it saw and
+// writes a screenshot.
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
@@ -355,6 +356,12 @@ public:
         if (directions == fine)
         {
           this->HoldRefinement();
+        }
+        // While the test presses two keys, the first one's job waits for the second one.
+        const auto start = Clock::now();
+        while (this->HoldJobs.load() && Clock::now() - start < std::chrono::seconds(20))
+        {
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
         }
       };
     }
@@ -706,6 +713,7 @@ private:
 
   void TestResult(const ObscuranceResult& r)
   {
+    this->SawCancelled |= this->CancelledGeneration && r.Generation == this->CancelledGeneration;
     if (this->Step == 3 && r.Generation == this->DragGeneration &&
       r.Directions == this->Fine)
     {
@@ -789,10 +797,32 @@ private:
           "the window rendered frames while the refinement was being computed");
         std::printf("frames rendered in all: %d\n", this->Frames);
         this->Check(lLow < lRefined, "raising low darkens the image");
-        this->Finish();
         this->Step = 5;
         break;
       }
+      case 5: // two quick key presses: the first request is cancelled, never shown
+      {
+        const int rho = this->Rho;
+        this->HoldJobs = true; // the first job cannot finish before the second key
+        this->Interactor->SetKeyCode('r');
+        this->Interactor->InvokeEvent(vtkCommand::CharEvent);
+        this->CancelledGeneration = this->Submitted;
+        this->Interactor->SetKeyCode('r');
+        this->Interactor->InvokeEvent(vtkCommand::CharEvent);
+        this->HoldJobs = false;
+        this->Check(this->Rho == (rho + 2) % 4, "the r key changes rho");
+        this->Check(this->Submitted != this->CancelledGeneration, "each key press asks for a job");
+        this->Step = 6;
+        break;
+      }
+      case 6:
+        if (this->Shown.Generation == this->Submitted && this->Shown.Directions == this->Fine)
+        {
+          this->Check(!this->SawCancelled, "a superseded request shows no result");
+          this->Finish();
+          this->Step = 7;
+        }
+        break;
       default:
         break;
     }
@@ -837,9 +867,12 @@ private:
   // Test state (Step and Held are read by the worker thread's progress hook).
   std::atomic<int> Step{ 0 };
   std::atomic<bool> Held{ false };
+  std::atomic<bool> HoldJobs{ false };
   int DragTicks = 0;
   unsigned long DragGeneration = 0;
   int FramesDuringRefinement = 0;
+  unsigned long CancelledGeneration = 0;
+  bool SawCancelled = false;
   bool Failed = false;
   vtkSmartPointer<vtkImageData> InitialImage, CoarseImage, RefinedImage;
 };
