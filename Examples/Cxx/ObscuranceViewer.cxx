@@ -27,6 +27,7 @@
 #include "vtkImageVesselTreeSource.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
+#include "vtkObscuranceTransferFunctionPresets.h"
 #include "vtkObscuranceVolumeShading.h"
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
@@ -73,6 +74,7 @@ struct Options
 {
   std::string Input;
   std::string Phantom = "vessels";
+  std::string Preset; // empty: the phantom's own look, ct-bone for files
   int Volume = 128;
   int Width = 800;
   int Coarse = 12;
@@ -99,6 +101,8 @@ void Usage(const char* program)
     << "Mouse: rotate (left), pan (middle), zoom (right / wheel).\n\n"
     << "  --input FILE.vti    a volume (point scalars); default: a phantom\n"
     << "  --phantom NAME      vessels (default), cube, spheres\n"
+    << "  --preset NAME       colours and initial opacity: ct-bone, ct-soft-tissue,\n"
+    << "                      angiography, mri (default: the phantom's own; ct-bone for files)\n"
     << "  --volume N          phantom size N^3 (default 128)\n"
     << "  --width W           window width and height (default 800)\n"
     << "  --coarse N          directions while editing (default 12)\n"
@@ -129,6 +133,8 @@ bool Parse(int argc, char* argv[], Options& o)
       o.Input = argv[++i];
     else if (a == "--phantom" && v)
       o.Phantom = argv[++i];
+    else if (a == "--preset" && v)
+      o.Preset = argv[++i];
     else if (a == "--volume" && v)
       o.Volume = std::atoi(argv[++i]);
     else if (a == "--width" && v)
@@ -152,6 +158,12 @@ bool Parse(int argc, char* argv[], Options& o)
   if (o.Phantom != "vessels" && o.Phantom != "cube" && o.Phantom != "spheres")
   {
     std::cerr << "Unknown phantom: " << o.Phantom << "\n";
+    return false;
+  }
+  if (!o.Preset.empty() &&
+    vtkObscuranceTransferFunctionPresets::GetPresetFromName(o.Preset.c_str()) < 0)
+  {
+    std::cerr << "Unknown preset: " << o.Preset << "\n";
     return false;
   }
   if (!IsDirectionCount(o.Coarse) || !IsDirectionCount(o.Fine))
@@ -186,30 +198,40 @@ public:
 /// Transfer-function defaults of a scene.
 struct Scene
 {
-  std::string Preset; // angio, ct, cube, spheres
+  std::string Preset; // cube, spheres, vessels (the phantoms' own) or a preset's name
   double Range[2] = { 0.0, 255.0 };
   double Threshold = 40.0;
   double Window = 60.0;
   double MaxOpacity = 0.8;
 };
 
+bool IsPresetName(const std::string& name)
+{
+  return vtkObscuranceTransferFunctionPresets::GetPresetFromName(name.c_str()) >= 0;
+}
+
+/// A preset's functions placed on the scene's range (the presets' Automatic mode).
+bool BuildPreset(const Scene& scene, vtkPiecewiseFunction* opacity, vtkColorTransferFunction* colour)
+{
+  vtkNew<vtkObscuranceTransferFunctionPresets> presets;
+  presets->SetPresetFromName(scene.Preset.c_str());
+  presets->SetScalarRange(scene.Range[0], scene.Range[1]);
+  return presets->Build(opacity, colour);
+}
+
 void FillColours(const Scene& scene, vtkColorTransferFunction* colour)
 {
   colour->RemoveAllPoints();
-  const double lo = scene.Range[0];
-  const double span = scene.Range[1] - scene.Range[0];
-  if (scene.Preset == "cube")
+  if (IsPresetName(scene.Preset))
+  {
+    BuildPreset(scene, nullptr, colour);
+  }
+  else if (scene.Preset == "cube")
   {
     colour->AddRGBPoint(0.0, 0.0, 0.0, 0.0);
     colour->AddRGBPoint(1.0, 0.1, 0.8, 0.1);
     colour->AddRGBPoint(2.0, 0.1, 0.2, 0.9);
     colour->AddRGBPoint(3.0, 1.0, 1.0, 1.0);
-  }
-  else if (scene.Preset == "ct")
-  {
-    colour->AddRGBPoint(lo + 0.12 * span, 0.9, 0.55, 0.45);
-    colour->AddRGBPoint(lo + 0.26 * span, 0.95, 0.75, 0.6);
-    colour->AddRGBPoint(lo + 0.34 * span, 1.0, 1.0, 0.92);
   }
   else if (scene.Preset == "spheres")
   {
@@ -223,6 +245,42 @@ void FillColours(const Scene& scene, vtkColorTransferFunction* colour)
     colour->AddRGBPoint(60.0, 0.9, 0.35, 0.25);
     colour->AddRGBPoint(220.0, 1.0, 0.9, 0.8);
   }
+}
+
+/**
+ * The slider form of a preset's opacity: the threshold is where it starts to rise, the
+ * window how far it takes to reach 90% of its maximum, which becomes MaxOpacity.
+ */
+void RampFromPreset(Scene& scene)
+{
+  vtkNew<vtkPiecewiseFunction> opacity;
+  if (!BuildPreset(scene, opacity, nullptr) || opacity->GetSize() < 2)
+  {
+    return;
+  }
+  double node[4], top = 0.0;
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    opacity->GetNodeValue(i, node);
+    top = std::max(top, node[1]);
+  }
+  double start = scene.Range[0], end = scene.Range[1];
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    opacity->GetNodeValue(i, node);
+    if (node[1] <= 0.0)
+    {
+      start = node[0];
+    }
+    else if (node[1] >= 0.9 * top)
+    {
+      end = node[0];
+      break;
+    }
+  }
+  scene.Threshold = std::max(start, scene.Range[0]);
+  scene.Window = std::max(end - scene.Threshold, 1e-3 * (scene.Range[1] - scene.Range[0]));
+  scene.MaxOpacity = top;
 }
 
 /// Opacity: 0 up to the threshold, a linear ramp over the window, then MaxOpacity.
@@ -440,7 +498,8 @@ private:
       camera->SetPosition(c[0] + 3.0, c[1] + 2.4, c[2] + 2.0);
       camera->SetViewUp(0.0, 0.0, 1.0);
     }
-    else if (this->Sc.Preset == "ct")
+    else if (this->Sc.Preset == "ct-bone" || this->Sc.Preset == "ct-soft-tissue" ||
+      this->Sc.Preset == "mri")
     {
       camera->SetPosition(c[0], c[1] - 1.0, c[2]);
       camera->SetViewUp(0.0, 0.0, -1.0);
@@ -901,7 +960,7 @@ bool LoadVolume(const Options& o, vtkSmartPointer<vtkImageData>& volume, Scene& 
       std::cerr << o.Input << " has no one-component point scalars\n";
       return false;
     }
-    scene.Preset = scalars->GetDataTypeSize() == 1 ? "angio" : "ct";
+    scene.Preset = o.Preset.empty() ? "ct-bone" : o.Preset;
   }
   else if (o.Phantom == "cube")
   {
@@ -909,7 +968,7 @@ bool LoadVolume(const Options& o, vtkSmartPointer<vtkImageData>& volume, Scene& 
     source->SetSize(o.Volume);
     source->Update();
     volume = source->GetOutput();
-    scene.Preset = "cube";
+    scene.Preset = o.Preset.empty() ? "cube" : o.Preset;
   }
   else if (o.Phantom == "spheres")
   {
@@ -917,7 +976,7 @@ bool LoadVolume(const Options& o, vtkSmartPointer<vtkImageData>& volume, Scene& 
     source->SetSize(o.Volume);
     source->Update();
     volume = source->GetOutput();
-    scene.Preset = "spheres";
+    scene.Preset = o.Preset.empty() ? "spheres" : o.Preset;
   }
   else
   {
@@ -925,7 +984,7 @@ bool LoadVolume(const Options& o, vtkSmartPointer<vtkImageData>& volume, Scene& 
     source->SetSize(o.Volume);
     source->Update();
     volume = source->GetOutput();
-    scene.Preset = "angio";
+    scene.Preset = o.Preset.empty() ? "vessels" : o.Preset;
   }
   volume->GetPointData()->GetScalars()->GetRange(scene.Range);
   const double lo = scene.Range[0];
@@ -935,7 +994,11 @@ bool LoadVolume(const Options& o, vtkSmartPointer<vtkImageData>& volume, Scene& 
     std::cerr << "The volume is constant: nothing to render\n";
     return false;
   }
-  if (scene.Preset == "cube")
+  if (IsPresetName(scene.Preset))
+  {
+    RampFromPreset(scene);
+  }
+  else if (scene.Preset == "cube")
   {
     scene.Threshold = 0.5;
     scene.Window = 0.5;
@@ -946,12 +1009,6 @@ bool LoadVolume(const Options& o, vtkSmartPointer<vtkImageData>& volume, Scene& 
     scene.Threshold = 32.0;
     scene.Window = 160.0;
     scene.MaxOpacity = 0.5;
-  }
-  else if (scene.Preset == "ct")
-  {
-    scene.Threshold = lo + 0.25 * span;
-    scene.Window = 0.1 * span;
-    scene.MaxOpacity = 0.9;
   }
   else
   {

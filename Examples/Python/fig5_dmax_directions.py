@@ -14,7 +14,7 @@ Writes <output>/nd<N>-dmax<D>.png for each panel and the row with captions,
 Without a display, run it under Xvfb:
 
     xvfb-run -a -s "-screen 0 1280x1024x24" python3 fig5_dmax_directions.py \\
-        --input ../shared/data/aneurism.vti --output out
+        --input ../shared/data/aneurism.vti --preset angiography --output out
 
 PYTHONPATH must hold the vtkobscurance package (<build>/lib/python3.11/dist-packages).
 """

@@ -45,8 +45,12 @@ def direction_count(text):
     return int(text)
 
 
+PRESETS = vtkobscurance.vtkObscuranceTransferFunctionPresets
+PRESET_NAMES = tuple(PRESETS.GetPresetName(i) for i in range(PRESETS.GetNumberOfPresets()))
+
+
 def add_common_arguments(parser, phantom="cube", output="out"):
-    """--input, --phantom, --volume, --size, --output and --directions."""
+    """--input, --phantom, --volume, --preset, --size and --output."""
     parser.add_argument("--input", metavar="FILE.vti",
                         help="a volume (point scalars) instead of a phantom, e.g. "
                              "../shared/data/aneurism.vti")
@@ -54,6 +58,10 @@ def add_common_arguments(parser, phantom="cube", output="out"):
                         help="synthetic volume when there is no --input (default %s)" % phantom)
     parser.add_argument("--volume", type=int, default=96, metavar="N",
                         help="phantom size: N^3 voxels (default 96)")
+    parser.add_argument("--preset", choices=PRESET_NAMES,
+                        help="transfer functions (vtkObscuranceTransferFunctionPresets; "
+                             "default: the phantom's own, ct-bone for --input; use "
+                             "angiography for the aneurism)")
     parser.add_argument("--size", type=int, default=384, metavar="PIXELS",
                         help="width and height of each panel (default 384)")
     parser.add_argument("--output", default=output, metavar="DIR",
@@ -74,8 +82,9 @@ def check_common_arguments(parser, args):
 
 
 def load_volume(args):
-    """(image, preset): the --input volume or the phantom, and the name of its transfer
-    functions (see transfer_functions)."""
+    """(image, look): the --input volume or the phantom, and the name of its transfer
+    functions: --preset, else the phantom's own look (cube, spheres, vessels), else ct-bone
+    (as the obscurance command-line program does)."""
     if args.input:
         reader = vtkXMLImageDataReader()
         if not reader.CanReadFile(args.input):
@@ -83,51 +92,54 @@ def load_volume(args):
         reader.SetFileName(args.input)
         reader.Update()
         image = reader.GetOutput()
-        scalars = image.GetPointData().GetScalars()
-        if scalars is None and image.GetPointData().GetNumberOfArrays() > 0:
-            image.GetPointData().SetActiveScalars(image.GetPointData().GetArrayName(0))
-            scalars = image.GetPointData().GetScalars()
-        if scalars is None:
+        point_data = image.GetPointData()
+        if point_data.GetScalars() is None and point_data.GetNumberOfArrays() > 0:
+            point_data.SetActiveScalars(point_data.GetArrayName(0))
+        if point_data.GetScalars() is None:
             raise SystemExit("%s has no point scalars" % args.input)
-        # 8-bit scans of ../shared/data are angiographies or small CTs; wider ones CTs.
-        return image, ("angio" if scalars.GetDataTypeSize() == 1 else "ct")
+        return image, args.preset or "ct-bone"
     source = {"cube": vtkobscurance.vtkImageCubePhantomSource,
               "spheres": vtkobscurance.vtkImageConcentricSpheresSource,
               "vessels": vtkobscurance.vtkImageVesselTreeSource}[args.phantom]()
     source.SetSize(args.volume)
     source.Update()
-    return source.GetOutput(), {"vessels": "angio"}.get(args.phantom, args.phantom)
+    return source.GetOutput(), args.preset or args.phantom
 
 
-def transfer_functions(preset, scalar_range, white=False):
-    """(colour, opacity) for a preset: cube (the paper's Fig. 4 walls: left green, right
-    blue, floor white), spheres, angio (bright vessels) or ct (translucent skin, opaque
-    bone, placed relative to the scalar range).  white: every colour white (Fig. 1 c)."""
+def transfer_functions(look, scalar_range, white=False):
+    """(colour, opacity) for a look: a preset of vtkObscuranceTransferFunctionPresets
+    (placed on scalar_range as that class's Automatic mode does), or a phantom's own: cube
+    (the paper's Fig. 4 walls: left green, right blue, floor white), spheres, vessels.
+    white: every colour white (Fig. 1 c)."""
     colour = vtkColorTransferFunction()
     opacity = vtkPiecewiseFunction()
-    lo, hi = scalar_range
-    span = max(hi - lo, 1e-12)
-    if preset == "cube":
-        points = [(0, (0, 0, 0), 0), (0.5, None, 0), (1, (0.1, 0.8, 0.1), 1),
-                  (2, (0.1, 0.2, 0.9), 1), (3, (1, 1, 1), 1)]
-    elif preset == "spheres":
-        points = [(0, None, 0), (32, None, 0), (64, (0.9, 0.7, 0.5), 0.05),
-                  (128, (0.8, 0.3, 0.3), 0.2), (255, (1, 1, 0.9), 1)]
-    elif preset == "angio":
-        points = [(0, (0, 0, 0), 0), (40, None, 0), (60, (0.9, 0.35, 0.25), None),
-                  (100, None, 0.8), (220, (1, 0.9, 0.8), None), (255, None, 1)]
-    elif preset == "ct":
-        points = [(lo, None, 0), (lo + 0.12 * span, (0.9, 0.55, 0.45), 0),
-                  (lo + 0.25 * span, None, 0.12), (lo + 0.26 * span, (0.95, 0.75, 0.6), None),
-                  (lo + 0.29 * span, None, 0.12), (lo + 0.34 * span, (1, 1, 0.92), None),
-                  (lo + 0.36 * span, None, 0.9), (hi, None, 1)]
+    if look in PRESET_NAMES:
+        presets = PRESETS()
+        presets.SetPresetFromName(look)
+        presets.SetScalarRange(*scalar_range)
+        if not presets.Build(opacity, colour):
+            raise SystemExit("cannot place the %s preset on the range %s" % (look, scalar_range))
     else:
-        raise ValueError("unknown preset %r" % preset)
-    for value, rgb, alpha in points:
-        if rgb is not None:
-            colour.AddRGBPoint(value, *((1, 1, 1) if white and any(rgb) else rgb))
-        if alpha is not None:
-            opacity.AddPoint(value, alpha)
+        points = {
+            "cube": [(0, (0, 0, 0), 0), (0.5, None, 0), (1, (0.1, 0.8, 0.1), 1),
+                     (2, (0.1, 0.2, 0.9), 1), (3, (1, 1, 1), 1)],
+            "spheres": [(0, None, 0), (32, None, 0), (64, (0.9, 0.7, 0.5), 0.05),
+                        (128, (0.8, 0.3, 0.3), 0.2), (255, (1, 1, 0.9), 1)],
+            "vessels": [(0, (0, 0, 0), 0), (40, None, 0), (60, (0.9, 0.35, 0.25), None),
+                        (100, None, 0.8), (220, (1, 0.9, 0.8), None), (255, None, 1)],
+        }[look]
+        for value, rgb, alpha in points:
+            if rgb is not None:
+                colour.AddRGBPoint(value, *rgb)
+            if alpha is not None:
+                opacity.AddPoint(value, alpha)
+    if white:
+        for i in range(colour.GetSize()):
+            node = [0.0] * 6
+            colour.GetNodeValue(i, node)
+            if any(node[1:4]):
+                node[1:4] = [1.0, 1.0, 1.0]
+                colour.SetNodeValue(i, node)
     return colour, opacity
 
 
@@ -193,14 +205,14 @@ class Panel:
 
 
 def place_camera(camera, image, preset):
-    """A view that shows the scene: the cube's open corner, a CT from the front, the
-    phantoms from above and aside."""
+    """A view that shows the scene: the cube's open corner, a CT or MRI from the front
+    (head up for the usual axial stacks), the other volumes from above and aside."""
     cx, cy, cz = image.GetCenter()
     camera.SetFocalPoint(cx, cy, cz)
     if preset == "cube":
         camera.SetPosition(cx + 3.0, cy + 2.4, cz + 2.0)
         camera.SetViewUp(0.0, 0.0, 1.0)
-    elif preset == "ct":
+    elif preset in ("ct-bone", "ct-soft-tissue", "mri"):
         camera.SetPosition(cx, cy - 1.0, cz)
         camera.SetViewUp(0.0, 0.0, -1.0)
         camera.Azimuth(30.0)
@@ -252,7 +264,7 @@ def render_grid(panels, columns, size, output, figure, image, preset, cameras=No
             shared = renderer.GetActiveCamera()
             place_camera(shared, image, preset)
             renderer.ResetCamera()
-            shared.Zoom(1.3 if preset == "angio" else 1.1)
+            shared.Zoom(1.3 if preset in ("vessels", "angiography") else 1.1)
         else:
             renderer.SetActiveCamera(shared)
         text = vtkTextActor()
