@@ -211,7 +211,8 @@ bool IsPresetName(const std::string& name)
 }
 
 /// A preset's functions placed on the scene's range (the presets' Automatic mode).
-bool BuildPreset(const Scene& scene, vtkPiecewiseFunction* opacity, vtkColorTransferFunction* colour)
+bool BuildPreset(
+  const Scene& scene, vtkPiecewiseFunction* opacity, vtkColorTransferFunction* colour)
 {
   vtkNew<vtkObscuranceTransferFunctionPresets> presets;
   presets->SetPresetFromName(scene.Preset.c_str());

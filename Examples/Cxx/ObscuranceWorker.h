@@ -193,7 +193,8 @@ private:
     result.Obscurance = output;
     result.Directions = directions;
     result.Generation = request.Generation;
-    result.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto elapsed = std::chrono::steady_clock::now() - start;
+    result.Seconds = std::chrono::duration<double>(elapsed).count();
     return true;
   }
 
