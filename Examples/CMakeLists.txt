@@ -27,6 +27,48 @@ if (BUILD_TESTING)
     ENVIRONMENT "${_saliency_pythonpath}" TIMEOUT 120)
 endif ()
 
+# --- Python figure examples (Examples/Python/*.py) -------------------------------------------
+# One script per figure of the paper; Testing/Python/TestFigureExamples.py runs each at a small
+# size and checks what its PNGs show.
+if (BUILD_TESTING)
+  set(_figure_examples
+    plain_vs_obscurance distance_functions fig5_dmax_directions fig1_low_high
+    spectral_obscurance saliency_views)
+  set(_figure_pythonpath "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
+  foreach (_example IN LISTS _figure_examples)
+    add_test(NAME "example: ${_example}.py --help"
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${_example}.py" --help)
+    set_tests_properties("example: ${_example}.py --help" PROPERTIES
+      LABELS python ENVIRONMENT "${_figure_pythonpath}" TIMEOUT 60
+      PASS_REGULAR_EXPRESSION "usage: ${_example}.py")
+    add_test(NAME "example: ${_example}.py"
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Testing/Python/TestFigureExamples.py"
+        --examples "${CMAKE_CURRENT_SOURCE_DIR}/Python"
+        --output "${CMAKE_BINARY_DIR}/Testing/Temporary/figure-examples" ${_example})
+    set_tests_properties("example: ${_example}.py" PROPERTIES
+      LABELS "python;rendering" ENVIRONMENT "${_figure_pythonpath}" TIMEOUT 180)
+  endforeach ()
+  # Bad arguments are refused with a message, before any computation.
+  add_test(NAME "example: plain_vs_obscurance.py bad directions"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/plain_vs_obscurance.py"
+      --directions 13)
+  add_test(NAME "example: fig1_low_high.py bad setting"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/fig1_low_high.py"
+      --settings 0.8:0.2)
+  add_test(NAME "example: distance_functions.py missing input"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/distance_functions.py"
+      --input "${CMAKE_CURRENT_BINARY_DIR}/no-such-volume.vti")
+  set_tests_properties("example: plain_vs_obscurance.py bad directions" PROPERTIES
+    PASS_REGULAR_EXPRESSION "13 is not one of 12, 42, 162, 642, 2562")
+  set_tests_properties("example: fig1_low_high.py bad setting" PROPERTIES
+    PASS_REGULAR_EXPRESSION "need 0 <= LOW <= HIGH <= 1")
+  set_tests_properties("example: distance_functions.py missing input" PROPERTIES
+    PASS_REGULAR_EXPRESSION "no such file")
+  set_tests_properties("example: plain_vs_obscurance.py bad directions"
+    "example: fig1_low_high.py bad setting" "example: distance_functions.py missing input"
+    PROPERTIES LABELS python ENVIRONMENT "${_figure_pythonpath}" TIMEOUT 60)
+endif ()
+
 # --- ObscuranceRenderingExample (Rendering/: vtkObscuranceVolumeShading) --------------------
 # Plain vs obscurance-shaded GPU ray cast of a phantom or a .vti volume, written as PNGs.
 add_executable(ObscuranceRenderingExample Cxx/ObscuranceRenderingExample.cxx)
@@ -62,3 +104,63 @@ if (OBSCURANCE_BUILD_MPI)
   set_target_properties(ObscuranceMPI PROPERTIES CXX_STANDARD 17)
 endif ()
 # --- end ObscuranceMPI ------------------------------------------------------------------------
+
+# --- ObscuranceViewer: interactive editing with background recomputation ---------------------
+find_package(Threads REQUIRED)
+add_executable(ObscuranceViewer Cxx/ObscuranceViewer.cxx Cxx/ObscuranceWorker.h)
+target_link_libraries(ObscuranceViewer PRIVATE
+  Obscurance::Filters Obscurance::Rendering Threads::Threads
+  VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML
+  VTK::InteractionStyle VTK::InteractionWidgets VTK::RenderingCore VTK::RenderingFreeType
+  VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+# Installed in bin/, next to lib/ (the project's default RPATH is $ORIGIN, for libraries).
+set_target_properties(ObscuranceViewer PROPERTIES CXX_STANDARD 17
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+vtk_module_autoinit(TARGETS ObscuranceViewer
+  MODULES VTK::InteractionStyle VTK::RenderingFreeType VTK::RenderingOpenGL2
+    VTK::RenderingVolumeOpenGL2)
+install(TARGETS ObscuranceViewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+if (BUILD_TESTING)
+  add_test(NAME "example: ObscuranceViewer --help" COMMAND ObscuranceViewer --help)
+  set_tests_properties("example: ObscuranceViewer --help" PROPERTIES
+    TIMEOUT 30 PASS_REGULAR_EXPRESSION "Usage: .*--test")
+  add_test(NAME "example: ObscuranceViewer bad arguments"
+    COMMAND ObscuranceViewer --coarse 13)
+  set_tests_properties("example: ObscuranceViewer bad arguments" PROPERTIES
+    TIMEOUT 30 PASS_REGULAR_EXPRESSION "--coarse and --fine must be 12, 42, 162, 642 or 2562")
+  # Scripted interaction under the suite's X display: drags the threshold slider, waits for
+  # the coarse and the refined obscurance, moves low, presses keys, checks and writes a
+  # screenshot.
+  add_test(NAME "example: ObscuranceViewer --test"
+    COMMAND ObscuranceViewer --test --volume 48 --width 200 --timeout 150
+      --screenshot "${CMAKE_BINARY_DIR}/Testing/Temporary/ObscuranceViewer.png")
+  set_tests_properties("example: ObscuranceViewer --test" PROPERTIES
+    LABELS "rendering;interactive" TIMEOUT 180
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;FAILED")
+endif ()
+
+# --- ObscuranceApiTour: the snippets of docs/api-cxx.md, compiled and run --------------------
+add_executable(ObscuranceApiTour Cxx/ObscuranceApiTour.cxx)
+target_link_libraries(ObscuranceApiTour PRIVATE
+  Obscurance::Filters Obscurance::Rendering
+  VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2
+  VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS ObscuranceApiTour
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+if (BUILD_TESTING)
+  add_test(NAME "docs: api-cxx.md snippets run" COMMAND ObscuranceApiTour)
+  add_test(NAME "docs: api-cxx.md shows ObscuranceApiTour.cxx"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Testing/Python/TestDocSnippets.py"
+      --cpp "${CMAKE_SOURCE_DIR}/docs/api-cxx.md"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/ObscuranceApiTour.cxx")
+  add_test(NAME "docs: api-python.md snippets run"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Testing/Python/TestDocSnippets.py"
+      --python "${CMAKE_SOURCE_DIR}/docs/api-python.md")
+  set_tests_properties("docs: api-python.md snippets run" PROPERTIES
+    LABELS "docs;python;rendering" TIMEOUT 120
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
+  set_tests_properties("docs: api-cxx.md snippets run" PROPERTIES
+    LABELS "docs;rendering" TIMEOUT 120 PASS_REGULAR_EXPRESSION "all checks passed")
+  set_tests_properties("docs: api-cxx.md shows ObscuranceApiTour.cxx" PROPERTIES
+    LABELS docs TIMEOUT 30)
+endif ()

@@ -1,0 +1,1047 @@
+// Interactive obscurance viewer: the paper's interactive editing (Ruiz et al. 2008, section
+// 5.1).  A render window with sliders for low, high and the opacity transfer function's
+// threshold and window, and keys for the shading mode, the rho function, the number of
+// directions, dmax and a help overlay.
+//
+// Low and high are shader uniforms and show on the next frame.  Everything else that
+// changes the obscurance (the opacity function, rho, dmax, the directions) recomputes it in
+// a background thread, so the window never blocks: while a slider moves the obscurance is
+// recomputed with the coarse number of directions (12), and when it stops it is refined
+// with the fine one (162).  A newer request cancels a running computation (AbortExecute),
+// and the main thread swaps each result in from a repeating timer.
+//
+// --test drives the same code without a user: it waits for the first refinement, moves the
+// threshold slider as a user would (start and move events), waits for the coarse obscurance
+// of its last position, releases it (end event), waits for the refined obscurance, moves the
+// low slider, presses r twice (the first request must be cancelled), checks what it saw and
+// writes a screenshot.
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkImageConcentricSpheresSource.h"
+#include "vtkImageCubePhantomSource.h"
+#include "vtkImageData.h"
+#include "vtkImageObscurance.h"
+#include "vtkImageVesselTreeSource.h"
+#include "vtkInteractorStyleTrackballCamera.h"
+#include "vtkNew.h"
+#include "vtkObscuranceTransferFunctionPresets.h"
+#include "vtkObscuranceVolumeShading.h"
+#include "vtkPNGWriter.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkProperty2D.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkSliderRepresentation2D.h"
+#include "vtkSliderWidget.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLImageDataReader.h"
+
+#include "ObscuranceWorker.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+const char* const RhoNames[] = { "all-or-nothing", "linear", "exponential", "square root" };
+const char* const ModeNames[] = { "modulate", "spectral", "obscurance only" };
+const int FineChoices[] = { 42, 162, 642 };
+
+struct Options
+{
+  std::string Input;
+  std::string Phantom = "vessels";
+  std::string Preset; // empty: the phantom's own look, ct-bone for files
+  int Volume = 128;
+  int Width = 800;
+  int Coarse = 12;
+  int Fine = 162;
+  bool Test = false;
+  std::string Screenshot;
+  double Timeout = 300.0;
+};
+
+void Usage(const char* program)
+{
+  std::cout
+    << "Usage: " << program << " [options]\n\n"
+    << "Interactive obscurance-based volume rendering (Ruiz et al. 2008).  Sliders: low, high\n"
+    << "(shader uniforms, immediate), opacity threshold and window (recompute the obscurance:\n"
+    << "coarse while the slider moves, refined when it stops, in a background thread).\n"
+    << "Keys (press h in the window for this list):\n"
+    << "  m  shading mode: modulate, spectral (colour bleeding), obscurance only\n"
+    << "  r  rho function: all-or-nothing, linear, exponential, square root\n"
+    << "  d  refined number of directions: 42, 162, 642\n"
+    << "  + / -  dmax x2 / /2\n"
+    << "  o  obscurance on / off        a  ambient-only on / off\n"
+    << "  h  help overlay               q  quit\n"
+    << "Mouse: rotate (left), pan (middle), zoom (right / wheel).\n\n"
+    << "  --input FILE.vti    a volume (point scalars); default: a phantom\n"
+    << "  --phantom NAME      vessels (default), cube, spheres\n"
+    << "  --preset NAME       colours and initial opacity: ct-bone, ct-soft-tissue,\n"
+    << "                      angiography, mri (default: the phantom's own; ct-bone for files)\n"
+    << "  --volume N          phantom size N^3 (default 128)\n"
+    << "  --width W           window width and height (default 800)\n"
+    << "  --coarse N          directions while editing (default 12)\n"
+    << "  --fine N            directions of the refinement (default 162)\n"
+    << "  --test              scripted interaction: drive the sliders, check, exit (0: passed)\n"
+    << "  --screenshot FILE   with --test: PNG of the final frame\n"
+    << "  --timeout S         with --test: fail after S seconds (default 300)\n"
+    << "  --help              this text\n";
+}
+
+bool IsDirectionCount(int n)
+{
+  return n == 12 || n == 42 || n == 162 || n == 642 || n == 2562;
+}
+
+bool Parse(int argc, char* argv[], Options& o)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    const bool v = i + 1 < argc;
+    if (a == "--help" || a == "-h")
+    {
+      Usage(argv[0]);
+      std::exit(EXIT_SUCCESS);
+    }
+    else if (a == "--input" && v)
+      o.Input = argv[++i];
+    else if (a == "--phantom" && v)
+      o.Phantom = argv[++i];
+    else if (a == "--preset" && v)
+      o.Preset = argv[++i];
+    else if (a == "--volume" && v)
+      o.Volume = std::atoi(argv[++i]);
+    else if (a == "--width" && v)
+      o.Width = std::atoi(argv[++i]);
+    else if (a == "--coarse" && v)
+      o.Coarse = std::atoi(argv[++i]);
+    else if (a == "--fine" && v)
+      o.Fine = std::atoi(argv[++i]);
+    else if (a == "--test")
+      o.Test = true;
+    else if (a == "--screenshot" && v)
+      o.Screenshot = argv[++i];
+    else if (a == "--timeout" && v)
+      o.Timeout = std::atof(argv[++i]);
+    else
+    {
+      std::cerr << "Unknown or incomplete option: " << a << "\n";
+      return false;
+    }
+  }
+  if (o.Phantom != "vessels" && o.Phantom != "cube" && o.Phantom != "spheres")
+  {
+    std::cerr << "Unknown phantom: " << o.Phantom << "\n";
+    return false;
+  }
+  if (!o.Preset.empty() &&
+    vtkObscuranceTransferFunctionPresets::GetPresetFromName(o.Preset.c_str()) < 0)
+  {
+    std::cerr << "Unknown preset: " << o.Preset << "\n";
+    return false;
+  }
+  if (!IsDirectionCount(o.Coarse) || !IsDirectionCount(o.Fine))
+  {
+    std::cerr << "--coarse and --fine must be 12, 42, 162, 642 or 2562\n";
+    return false;
+  }
+  if (o.Volume < 16 || o.Volume > 1024 || o.Width < 200 || o.Width > 4096 || !(o.Timeout > 0))
+  {
+    std::cerr << "--volume must be in [16, 1024], --width in [200, 4096], --timeout > 0\n";
+    return false;
+  }
+  return true;
+}
+
+/// A vtkCommand that calls a function; the function returns true when it consumed the event
+/// (observers of lower priority, such as the interactor style, then do not see it).
+class FunctionCommand : public vtkCommand
+{
+public:
+  static FunctionCommand* New() { return new FunctionCommand; }
+  std::function<bool(vtkObject*, unsigned long)> Function;
+  void Execute(vtkObject* caller, unsigned long event, void*) override
+  {
+    if (this->Function && this->Function(caller, event))
+    {
+      this->AbortFlagOn();
+    }
+  }
+};
+
+/// Transfer-function defaults of a scene.
+struct Scene
+{
+  std::string Preset; // cube, spheres, vessels (the phantoms' own) or a preset's name
+  double Range[2] = { 0.0, 255.0 };
+  double Threshold = 40.0;
+  double Window = 60.0;
+  double MaxOpacity = 0.8;
+};
+
+bool IsPresetName(const std::string& name)
+{
+  return vtkObscuranceTransferFunctionPresets::GetPresetFromName(name.c_str()) >= 0;
+}
+
+/// A preset's functions placed on the scene's range (the presets' Automatic mode).
+bool BuildPreset(
+  const Scene& scene, vtkPiecewiseFunction* opacity, vtkColorTransferFunction* colour)
+{
+  vtkNew<vtkObscuranceTransferFunctionPresets> presets;
+  presets->SetPresetFromName(scene.Preset.c_str());
+  presets->SetScalarRange(scene.Range[0], scene.Range[1]);
+  return presets->Build(opacity, colour);
+}
+
+void FillColours(const Scene& scene, vtkColorTransferFunction* colour)
+{
+  colour->RemoveAllPoints();
+  if (IsPresetName(scene.Preset))
+  {
+    BuildPreset(scene, nullptr, colour);
+  }
+  else if (scene.Preset == "cube")
+  {
+    colour->AddRGBPoint(0.0, 0.0, 0.0, 0.0);
+    colour->AddRGBPoint(1.0, 0.1, 0.8, 0.1);
+    colour->AddRGBPoint(2.0, 0.1, 0.2, 0.9);
+    colour->AddRGBPoint(3.0, 1.0, 1.0, 1.0);
+  }
+  else if (scene.Preset == "spheres")
+  {
+    colour->AddRGBPoint(64.0, 0.9, 0.7, 0.5);
+    colour->AddRGBPoint(128.0, 0.8, 0.3, 0.3);
+    colour->AddRGBPoint(255.0, 1.0, 1.0, 0.9);
+  }
+  else
+  {
+    colour->AddRGBPoint(0.0, 0.0, 0.0, 0.0);
+    colour->AddRGBPoint(60.0, 0.9, 0.35, 0.25);
+    colour->AddRGBPoint(220.0, 1.0, 0.9, 0.8);
+  }
+}
+
+/**
+ * The slider form of a preset's opacity: the threshold is where it starts to rise, the
+ * window how far it takes to reach 90% of its maximum, which becomes MaxOpacity.
+ */
+void RampFromPreset(Scene& scene)
+{
+  vtkNew<vtkPiecewiseFunction> opacity;
+  if (!BuildPreset(scene, opacity, nullptr) || opacity->GetSize() < 2)
+  {
+    return;
+  }
+  double node[4], top = 0.0;
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    opacity->GetNodeValue(i, node);
+    top = std::max(top, node[1]);
+  }
+  double start = scene.Range[0], end = scene.Range[1];
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    opacity->GetNodeValue(i, node);
+    if (node[1] <= 0.0)
+    {
+      start = node[0];
+    }
+    else if (node[1] >= 0.9 * top)
+    {
+      end = node[0];
+      break;
+    }
+  }
+  scene.Threshold = std::max(start, scene.Range[0]);
+  scene.Window = std::max(end - scene.Threshold, 1e-3 * (scene.Range[1] - scene.Range[0]));
+  scene.MaxOpacity = top;
+}
+
+/// Opacity: 0 up to the threshold, a linear ramp over the window, then MaxOpacity.
+void FillOpacity(
+  const Scene& scene, double threshold, double window, vtkPiecewiseFunction* opacity)
+{
+  opacity->RemoveAllPoints();
+  const double top = std::min(threshold + window, scene.Range[1]);
+  opacity->AddPoint(scene.Range[0], 0.0);
+  opacity->AddPoint(threshold, 0.0);
+  opacity->AddPoint(std::max(top, threshold + 1e-6 * (scene.Range[1] - scene.Range[0])),
+    scene.MaxOpacity);
+  opacity->AddPoint(std::max(scene.Range[1], top + 1e-6), scene.MaxOpacity);
+}
+
+double MeanLuminance(vtkImageData* image)
+{
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  const int c = a->GetNumberOfComponents();
+  double sum = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    sum += 0.2126 * a->GetComponent(i, 0) + 0.7152 * a->GetComponent(i, 1 % c) +
+      0.0722 * a->GetComponent(i, 2 % c);
+  }
+  return a->GetNumberOfTuples() ? sum / a->GetNumberOfTuples() : 0.0;
+}
+
+double MeanAbsoluteDifference(vtkImageData* a, vtkImageData* b)
+{
+  vtkDataArray* x = a->GetPointData()->GetScalars();
+  vtkDataArray* y = b->GetPointData()->GetScalars();
+  if (x->GetNumberOfValues() != y->GetNumberOfValues() || x->GetNumberOfValues() == 0)
+  {
+    return -1.0;
+  }
+  double sum = 0.0;
+  for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i)
+  {
+    sum += std::abs(x->GetVariantValue(i).ToDouble() - y->GetVariantValue(i).ToDouble());
+  }
+  return sum / x->GetNumberOfValues();
+}
+
+/// The viewer: scene, widgets, keys, the worker and the optional test script.
+class Viewer
+{
+public:
+  Viewer(const Options& options, vtkImageData* volume, const Scene& scene)
+    : Opt(options)
+    , Sc(scene)
+    , Threshold(scene.Threshold)
+    , Window(scene.Window)
+  {
+    this->Image = volume;
+    const double* spacing = volume->GetSpacing();
+    this->MaxDistance = 64.0 * std::min(spacing[0], std::min(spacing[1], spacing[2]));
+    this->Fine = options.Fine;
+    FillColours(scene, this->Colour);
+    FillOpacity(scene, this->Threshold, this->Window, this->Opacity);
+
+    this->Mapper->SetInputData(volume);
+    if (options.Test)
+    {
+      // Fixed sampling: the automatic one follows the frame rate, and the test compares
+      // images.
+      this->Mapper->AutoAdjustSampleDistancesOff();
+      this->Mapper->SetSampleDistance(std::min(spacing[0], std::min(spacing[1], spacing[2])));
+    }
+    this->Property->SetColor(this->Colour);
+    this->Property->SetScalarOpacity(this->Opacity);
+    this->Property->SetInterpolationType(
+      scene.Preset == "cube" ? VTK_NEAREST_INTERPOLATION : VTK_LINEAR_INTERPOLATION);
+    this->Property->ShadeOn();
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Renderer->SetBackground(0.08, 0.08, 0.1);
+    this->RenderWindow->AddRenderer(this->Renderer);
+    this->RenderWindow->SetSize(options.Width, options.Width);
+    this->RenderWindow->SetMultiSamples(0);
+    this->RenderWindow->SetWindowName("Obscurance viewer");
+    this->Interactor->SetRenderWindow(this->RenderWindow);
+    this->Interactor->SetInteractorStyle(this->Style);
+    this->PlaceCamera();
+    this->Shading->SetVolume(this->Volume);
+
+    this->Status->GetTextProperty()->SetFontSize(14);
+    this->Status->SetPosition(10, 10);
+    this->Renderer->AddActor2D(this->Status);
+    this->Help->GetTextProperty()->SetFontSize(14);
+    this->Help->GetTextProperty()->SetVerticalJustificationToTop();
+    this->Help->GetPositionCoordinate()->SetCoordinateSystemToNormalizedDisplay();
+    this->Help->SetPosition(0.02, 0.97);
+    this->Help->SetInput("h  this help\nm  mode\nr  rho function\nd  refined directions\n"
+                         "+/- dmax x2 / 2\no  obscurance on/off\na  ambient only\nq  quit\n"
+                         "sliders: low, high (instant); opacity threshold, window\n"
+                         "(coarse while moving, refined when released)");
+    this->Help->SetVisibility(!options.Test);
+    this->Renderer->AddActor2D(this->Help);
+
+    const double span = scene.Range[1] - scene.Range[0];
+    this->LowSlider = this->MakeSlider("low", 0.0, 1.0, 0.0, 0.55, 0.92);
+    this->HighSlider = this->MakeSlider("high", 0.0, 1.0, 1.0, 0.55, 0.80);
+    this->ThresholdSlider = this->MakeSlider(
+      "opacity threshold", scene.Range[0], scene.Range[1], this->Threshold, 0.55, 0.68);
+    this->WindowSlider =
+      this->MakeSlider("opacity window", 1e-3 * span, span, this->Window, 0.55, 0.56);
+
+    vtkNew<FunctionCommand> key;
+    key->Function = [this](vtkObject*, unsigned long) { return this->OnKey(); };
+    this->Interactor->AddObserver(vtkCommand::CharEvent, key, 1.0);
+    vtkNew<FunctionCommand> timer;
+    timer->Function = [this](vtkObject*, unsigned long) {
+      this->OnTimer();
+      return false;
+    };
+    this->Interactor->AddObserver(vtkCommand::TimerEvent, timer);
+    vtkNew<FunctionCommand> frame;
+    frame->Function = [this](vtkObject*, unsigned long) {
+      ++this->Frames;
+      return false;
+    };
+    this->RenderWindow->AddObserver(vtkCommand::EndEvent, frame);
+
+    this->Worker.reset(new ObscuranceWorker(volume));
+    if (options.Test)
+    {
+      const int fine = this->Fine; // fixed during the test
+      this->Worker->ProgressHook = [this, fine](int directions, double) {
+        if (directions == fine)
+        {
+          this->HoldRefinement();
+        }
+        // While the test presses two keys, the first one's job waits for the second one.
+        const auto start = Clock::now();
+        while (this->HoldJobs.load() && Clock::now() - start < std::chrono::seconds(20))
+        {
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+      };
+    }
+  }
+
+  ~Viewer()
+  {
+    this->Worker.reset(); // joins the thread before the VTK objects go
+  }
+
+  int Run()
+  {
+    this->Interactor->Initialize();
+    this->Recompute({ this->Opt.Coarse, this->Fine });
+    this->UpdateStatus();
+    this->RenderWindow->Render();
+    this->Interactor->CreateRepeatingTimer(30);
+    this->Start = Clock::now();
+    this->Interactor->Start();
+    return this->ExitCode;
+  }
+
+private:
+  vtkSmartPointer<vtkSliderWidget> MakeSlider(
+    const char* title, double min, double max, double value, double x, double y)
+  {
+    vtkNew<vtkSliderRepresentation2D> rep;
+    rep->SetMinimumValue(min);
+    rep->SetMaximumValue(max);
+    rep->SetValue(value);
+    rep->SetTitleText(title);
+    rep->GetPoint1Coordinate()->SetCoordinateSystemToNormalizedDisplay();
+    rep->GetPoint1Coordinate()->SetValue(x, y);
+    rep->GetPoint2Coordinate()->SetCoordinateSystemToNormalizedDisplay();
+    rep->GetPoint2Coordinate()->SetValue(x + 0.4, y);
+    rep->SetSliderLength(0.02);
+    rep->SetSliderWidth(0.03);
+    rep->SetTubeWidth(0.008);
+    rep->SetLabelHeight(0.025);
+    rep->SetTitleHeight(0.025);
+    rep->SetLabelFormat(max - min > 10.0 ? "%.0f" : "%.2f");
+    auto widget = vtkSmartPointer<vtkSliderWidget>::New();
+    widget->SetInteractor(this->Interactor);
+    widget->SetRepresentation(rep);
+    widget->SetAnimationModeToJump();
+    widget->EnabledOn();
+    vtkNew<FunctionCommand> moved;
+    vtkSliderWidget* w = widget;
+    moved->Function = [this, w](vtkObject*, unsigned long event) {
+      this->OnSlider(w, event == vtkCommand::EndInteractionEvent);
+      return false;
+    };
+    widget->AddObserver(vtkCommand::InteractionEvent, moved);
+    widget->AddObserver(vtkCommand::EndInteractionEvent, moved);
+    return widget;
+  }
+
+  static double Value(vtkSliderWidget* w)
+  {
+    return static_cast<vtkSliderRepresentation*>(w->GetRepresentation())->GetValue();
+  }
+
+  static void SetValue(vtkSliderWidget* w, double v)
+  {
+    static_cast<vtkSliderRepresentation*>(w->GetRepresentation())->SetValue(v);
+  }
+
+  void PlaceCamera()
+  {
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    double c[3];
+    this->Image->GetCenter(c);
+    camera->SetFocalPoint(c);
+    if (this->Sc.Preset == "cube")
+    {
+      camera->SetPosition(c[0] + 3.0, c[1] + 2.4, c[2] + 2.0);
+      camera->SetViewUp(0.0, 0.0, 1.0);
+    }
+    else if (this->Sc.Preset == "ct-bone" || this->Sc.Preset == "ct-soft-tissue" ||
+      this->Sc.Preset == "mri")
+    {
+      camera->SetPosition(c[0], c[1] - 1.0, c[2]);
+      camera->SetViewUp(0.0, 0.0, -1.0);
+      camera->Azimuth(30.0);
+      camera->Elevation(30.0);
+    }
+    else
+    {
+      camera->SetPosition(c[0], c[1], c[2] + 1.0);
+      camera->SetViewUp(0.0, 1.0, 0.0);
+      camera->Elevation(-70.0);
+      camera->Azimuth(30.0);
+    }
+    camera->OrthogonalizeViewUp();
+    this->Renderer->ResetCamera();
+    camera->Zoom(1.2);
+  }
+
+  /// Asks the worker for the obscurance of the current parameters, one stage per count.
+  void Recompute(std::vector<int> stages)
+  {
+    ObscuranceRequest r;
+    r.Opacity = this->Opacity;
+    r.Colour = this->Shading->GetMode() == vtkObscuranceVolumeShading::Spectral
+      ? this->Colour.GetPointer()
+      : nullptr;
+    r.Rho = this->Rho;
+    r.MaxDistance = this->MaxDistance;
+    r.Stages = std::move(stages);
+    this->SubmittedStages = r.Stages;
+    this->Submitted = this->Worker->Submit(std::move(r));
+    this->BusyFramesAtSubmit = this->BusyFrames.load();
+    ++this->Submissions;
+  }
+
+  void OnSlider(vtkSliderWidget* w, bool end)
+  {
+    if (w == this->LowSlider || w == this->HighSlider)
+    {
+      // Uniforms: no recomputation.  The setters clamp low <= high; show what was kept.
+      if (w == this->LowSlider)
+        this->Shading->SetLow(Value(w));
+      else
+        this->Shading->SetHigh(Value(w));
+      SetValue(this->LowSlider, this->Shading->GetLow());
+      SetValue(this->HighSlider, this->Shading->GetHigh());
+    }
+    else
+    {
+      this->Threshold = Value(this->ThresholdSlider);
+      this->Window = Value(this->WindowSlider);
+      FillOpacity(this->Sc, this->Threshold, this->Window, this->Opacity);
+      if (!end)
+      {
+        this->Recompute({ this->Opt.Coarse });
+      }
+      else if (this->Shown.Generation == this->Submitted && this->SubmittedStages.size() == 1)
+      {
+        this->Recompute({ this->Fine }); // the coarse one of this function is on screen
+      }
+      else
+      {
+        this->Recompute({ this->Opt.Coarse, this->Fine });
+      }
+    }
+    this->UpdateStatus();
+    this->RenderWindow->Render();
+  }
+
+  bool OnKey()
+  {
+    const char key = this->Interactor->GetKeyCode();
+    bool recompute = false;
+    switch (key)
+    {
+      case 'h':
+        this->Help->SetVisibility(!this->Help->GetVisibility());
+        break;
+      case 'm':
+        this->Shading->SetMode((this->Shading->GetMode() + 1) % 3);
+        // Spectral needs the colour work, which the other modes skip.
+        recompute = this->Shading->GetMode() == vtkObscuranceVolumeShading::Spectral;
+        break;
+      case 'r':
+        this->Rho = (this->Rho + 1) % 4;
+        recompute = true;
+        break;
+      case 'd':
+      {
+        int i = 0;
+        while (i < 3 && FineChoices[i] != this->Fine)
+          ++i;
+        this->Fine = FineChoices[(i + 1) % 3];
+        recompute = true;
+        break;
+      }
+      case '+':
+      case '=':
+        this->MaxDistance *= 2.0;
+        recompute = true;
+        break;
+      case '-':
+        this->MaxDistance = std::max(this->MaxDistance / 2.0, 1e-3);
+        recompute = true;
+        break;
+      case 'o':
+        this->Shading->SetEnabled(!this->Shading->GetEnabled());
+        break;
+      case 'a':
+        this->Shading->SetAmbientOnly(!this->Shading->GetAmbientOnly());
+        break;
+      default:
+        return false; // the interactor style's keys (q quits)
+    }
+    if (recompute)
+    {
+      this->Recompute({ this->Opt.Coarse, this->Fine });
+    }
+    this->UpdateStatus();
+    this->RenderWindow->Render();
+    return true;
+  }
+
+  void UpdateStatus()
+  {
+    std::ostringstream s;
+    s.precision(3);
+    s << ModeNames[this->Shading->GetMode()] << (this->Shading->GetEnabled() ? "" : " (off)")
+      << (this->Shading->GetAmbientOnly() ? ", ambient only" : "") << ", "
+      << RhoNames[this->Rho] << ", dmax " << this->MaxDistance << ", low "
+      << this->Shading->GetLow() << ", high " << this->Shading->GetHigh() << "\n";
+    if (this->Shown.Directions)
+    {
+      s << "obscurance: " << this->Shown.Directions << " directions (" << this->Shown.Seconds
+        << " s)";
+    }
+    else
+    {
+      s << "obscurance: none yet";
+    }
+    const int computing = this->Worker->CurrentDirections();
+    if (computing)
+    {
+      s << ", computing " << computing << " directions...";
+    }
+    const std::string text = s.str();
+    if (text != this->StatusText)
+    {
+      this->StatusText = text;
+      this->Status->SetInput(text.c_str());
+      this->StatusChanged = true;
+    }
+  }
+
+  void OnTimer()
+  {
+    std::vector<ObscuranceResult> results = this->Worker->Take();
+    // Interactively only the newest result matters; the test looks at each.
+    if (!this->Opt.Test && results.size() > 1)
+    {
+      results.erase(results.begin(), results.end() - 1);
+    }
+    for (const ObscuranceResult& r : results)
+    {
+      this->Shading->SetObscuranceImage(r.Obscurance);
+      this->Shown = r;
+      std::cout << "obscurance: " << r.Directions << " directions in " << r.Seconds << " s\n";
+      this->UpdateStatus();
+      this->RenderWindow->Render();
+      if (this->Opt.Test)
+      {
+        this->TestResult(r);
+      }
+    }
+    this->UpdateStatus();
+    const bool busy = this->Worker->Busy();
+    // The test renders every tick while a job runs, as a user orbiting the volume would:
+    // those frames prove that the computation does not block the window.
+    if (this->Opt.Test && busy)
+    {
+      ++this->BusyFrames;
+    }
+    if (this->StatusChanged || (this->Opt.Test && busy))
+    {
+      this->StatusChanged = false;
+      this->RenderWindow->Render();
+    }
+    if (this->Opt.Test)
+    {
+      this->TestStep(busy);
+    }
+  }
+
+  // --- scripted test --------------------------------------------------------------------
+  /// The volume alone (no text, no sliders), as an RGB image.
+  vtkSmartPointer<vtkImageData> Capture()
+  {
+    std::vector<vtkProp*> overlays = { this->Status, this->Help };
+    for (vtkSliderWidget* w :
+      { this->LowSlider.Get(), this->HighSlider.Get(), this->ThresholdSlider.Get(),
+        this->WindowSlider.Get() })
+    {
+      overlays.push_back(w->GetRepresentation());
+    }
+    std::vector<int> visible;
+    for (vtkProp* p : overlays)
+    {
+      visible.push_back(p->GetVisibility());
+      p->SetVisibility(0);
+    }
+    this->RenderWindow->Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(this->RenderWindow);
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    image->DeepCopy(grab->GetOutput());
+    for (size_t i = 0; i < overlays.size(); ++i)
+    {
+      overlays[i]->SetVisibility(visible[i]);
+    }
+    return image;
+  }
+
+  bool Check(bool condition, const std::string& what)
+  {
+    std::cout << (condition ? "ok: " : "FAILED: ") << what << "\n";
+    this->Failed |= !condition;
+    return condition;
+  }
+
+  void Finish()
+  {
+    if (!this->Opt.Screenshot.empty())
+    {
+      this->RenderWindow->Render();
+      vtkNew<vtkWindowToImageFilter> grab;
+      grab->SetInput(this->RenderWindow);
+      grab->ReadFrontBufferOff();
+      vtkNew<vtkPNGWriter> writer;
+      writer->SetInputConnection(grab->GetOutputPort());
+      writer->SetFileName(this->Opt.Screenshot.c_str());
+      writer->Write();
+      this->Check(writer->GetErrorCode() == 0, "screenshot written to " + this->Opt.Screenshot);
+    }
+    this->ExitCode = this->Failed ? EXIT_FAILURE : EXIT_SUCCESS;
+    std::cout << (this->Failed ? "viewer test FAILED\n" : "viewer test passed\n");
+    this->Interactor->TerminateApp();
+  }
+
+  /**
+   * Worker thread, test only: the first progress event of the drag's refinement waits until
+   * the window has rendered two frames since the request (at most 20 s), so the check that
+   * frames were rendered meanwhile does not depend on how fast either runs.  A computation
+   * that blocked the window would time out here and fail that check.
+   */
+  void HoldRefinement()
+  {
+    if (this->Step.load() != 3 || this->Held.exchange(true))
+    {
+      return;
+    }
+    const auto start = Clock::now();
+    while (this->BusyFrames - this->BusyFramesAtSubmit < 2 &&
+      Clock::now() - start < std::chrono::seconds(20))
+    {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+
+  void TestResult(const ObscuranceResult& r)
+  {
+    this->SawCancelled |= this->CancelledGeneration && r.Generation == this->CancelledGeneration;
+    if (this->Step == 3 && r.Generation == this->DragGeneration &&
+      r.Directions == this->Fine)
+    {
+      this->RefinedImage = this->Capture();
+      this->FramesDuringRefinement = this->BusyFrames - this->BusyFramesAtSubmit;
+      this->Step = 4;
+    }
+  }
+
+  void TestStep(bool busy)
+  {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - this->Start).count();
+    if (elapsed > this->Opt.Timeout)
+    {
+      this->Check(false, "finished within --timeout (stuck at step " +
+          std::to_string(this->Step.load()) + ")");
+      this->Finish();
+      return;
+    }
+    vtkSliderWidget* threshold = this->ThresholdSlider;
+    switch (this->Step.load())
+    {
+      case 0: // the first refinement
+        if (this->Shown.Directions == this->Fine && !busy)
+        {
+          this->Check(this->Shading->IsActive(), "obscurance shading is active");
+          this->InitialImage = this->Capture();
+          threshold->InvokeEvent(vtkCommand::StartInteractionEvent);
+          this->Step = 1;
+        }
+        break;
+      case 1: // drag the threshold slider over three ticks
+      {
+        const double span = this->Sc.Range[1] - this->Sc.Range[0];
+        SetValue(threshold, Value(threshold) + 0.05 * span);
+        threshold->InvokeEvent(vtkCommand::InteractionEvent);
+        this->Check(this->SubmittedStages == std::vector<int>{ this->Opt.Coarse },
+          "moving the slider asks for the coarse obscurance only");
+        if (++this->DragTicks == 3)
+        {
+          this->Step = 2;
+        }
+        break;
+      }
+      case 2: // the coarse obscurance of the last position is shown: release the slider
+        if (this->Shown.Generation == this->Submitted)
+        {
+          this->CoarseImage = this->Capture();
+          const int before = this->Submissions;
+          this->Step = 3; // before the request: the worker's hook looks at it
+          threshold->InvokeEvent(vtkCommand::EndInteractionEvent);
+          this->Check(this->Submissions == before + 1 &&
+              this->SubmittedStages == std::vector<int>{ this->Fine },
+            "releasing the slider asks for the refinement only (the coarse one is shown)");
+          this->DragGeneration = this->Submitted;
+        }
+        break;
+      case 3: // waiting in TestResult for the refined obscurance
+        break;
+      case 4: // low/high: uniforms, no job
+      {
+        const int before = this->Submissions;
+        SetValue(this->LowSlider, 0.9);
+        this->LowSlider->InvokeEvent(vtkCommand::InteractionEvent);
+        this->LowSlider->InvokeEvent(vtkCommand::EndInteractionEvent);
+        this->Check(this->Submissions == before, "moving low starts no computation");
+        this->Check(this->Shading->GetLow() == 0.9, "low is 0.9");
+        vtkSmartPointer<vtkImageData> low = this->Capture();
+
+        const double dragged = MeanAbsoluteDifference(this->InitialImage, this->RefinedImage);
+        const double refined = MeanAbsoluteDifference(this->CoarseImage, this->RefinedImage);
+        const double lRefined = MeanLuminance(this->RefinedImage);
+        const double lLow = MeanLuminance(low);
+        std::printf("mean |initial - after drag| %.3f, |coarse - refined| %.3f, frames "
+                    "rendered while the drag's jobs ran %d, luminance refined %.2f, low 0.9 "
+                    "%.2f\n",
+          dragged, refined, this->FramesDuringRefinement, lRefined, lLow);
+        this->Check(dragged > 0.05, "the new opacity threshold changed the image");
+        this->Check(refined > 0.01, "the refined obscurance differs from the coarse one");
+        this->Check(this->FramesDuringRefinement >= 2,
+          "the window rendered frames while the refinement was being computed");
+        std::printf("frames rendered in all: %d\n", this->Frames);
+        this->Check(lLow < lRefined, "raising low darkens the image");
+        this->Step = 5;
+        break;
+      }
+      case 5: // two quick key presses: the first request is cancelled, never shown
+      {
+        const int rho = this->Rho;
+        this->HoldJobs = true; // the first job cannot finish before the second key
+        this->Interactor->SetKeyCode('r');
+        this->Interactor->InvokeEvent(vtkCommand::CharEvent);
+        this->CancelledGeneration = this->Submitted;
+        this->Interactor->SetKeyCode('r');
+        this->Interactor->InvokeEvent(vtkCommand::CharEvent);
+        this->HoldJobs = false;
+        this->Check(this->Rho == (rho + 2) % 4, "the r key changes rho");
+        this->Check(this->Submitted != this->CancelledGeneration, "each key press asks for a job");
+        this->Step = 6;
+        break;
+      }
+      case 6:
+        if (this->Shown.Generation == this->Submitted && this->Shown.Directions == this->Fine)
+        {
+          this->Check(!this->SawCancelled, "a superseded request shows no result");
+          this->Finish();
+          this->Step = 7;
+        }
+        break;
+      default:
+        break;
+    }
+  }
+
+  const Options Opt;
+  const Scene Sc;
+  vtkSmartPointer<vtkImageData> Image;
+  double Threshold;
+  double Window;
+  double MaxDistance = 64.0;
+  int Rho = vtkImageObscurance::SquareRoot;
+  int Fine = 162;
+
+  vtkNew<vtkColorTransferFunction> Colour;
+  vtkNew<vtkPiecewiseFunction> Opacity;
+  vtkNew<vtkGPUVolumeRayCastMapper> Mapper;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> RenderWindow;
+  vtkNew<vtkRenderWindowInteractor> Interactor;
+  vtkNew<vtkInteractorStyleTrackballCamera> Style;
+  vtkNew<vtkObscuranceVolumeShading> Shading;
+  vtkNew<vtkTextActor> Status;
+  vtkNew<vtkTextActor> Help;
+  vtkSmartPointer<vtkSliderWidget> LowSlider, HighSlider, ThresholdSlider, WindowSlider;
+  std::unique_ptr<ObscuranceWorker> Worker;
+
+  ObscuranceResult Shown;
+  unsigned long Submitted = 0;
+  std::vector<int> SubmittedStages;
+  int Submissions = 0;
+  int Frames = 0;
+  std::atomic<int> BusyFrames{ 0 };
+  std::atomic<int> BusyFramesAtSubmit{ 0 };
+  std::string StatusText;
+  bool StatusChanged = false;
+  int ExitCode = EXIT_SUCCESS;
+  Clock::time_point Start;
+
+  // Test state (Step and Held are read by the worker thread's progress hook).
+  std::atomic<int> Step{ 0 };
+  std::atomic<bool> Held{ false };
+  std::atomic<bool> HoldJobs{ false };
+  int DragTicks = 0;
+  unsigned long DragGeneration = 0;
+  int FramesDuringRefinement = 0;
+  unsigned long CancelledGeneration = 0;
+  bool SawCancelled = false;
+  bool Failed = false;
+  vtkSmartPointer<vtkImageData> InitialImage, CoarseImage, RefinedImage;
+};
+
+bool LoadVolume(const Options& o, vtkSmartPointer<vtkImageData>& volume, Scene& scene)
+{
+  if (!o.Input.empty())
+  {
+    vtkNew<vtkXMLImageDataReader> reader;
+    if (!reader->CanReadFile(o.Input.c_str()))
+    {
+      std::cerr << "Cannot read " << o.Input << " (a VTK XML image, .vti)\n";
+      return false;
+    }
+    reader->SetFileName(o.Input.c_str());
+    reader->Update();
+    volume = reader->GetOutput();
+    vtkDataArray* scalars = volume->GetPointData()->GetScalars();
+    if (!scalars && volume->GetPointData()->GetNumberOfArrays() > 0)
+    {
+      volume->GetPointData()->SetActiveScalars(volume->GetPointData()->GetArrayName(0));
+      scalars = volume->GetPointData()->GetScalars();
+    }
+    if (!scalars || scalars->GetNumberOfComponents() != 1)
+    {
+      std::cerr << o.Input << " has no one-component point scalars\n";
+      return false;
+    }
+    scene.Preset = o.Preset.empty() ? "ct-bone" : o.Preset;
+  }
+  else if (o.Phantom == "cube")
+  {
+    vtkNew<vtkImageCubePhantomSource> source;
+    source->SetSize(o.Volume);
+    source->Update();
+    volume = source->GetOutput();
+    scene.Preset = o.Preset.empty() ? "cube" : o.Preset;
+  }
+  else if (o.Phantom == "spheres")
+  {
+    vtkNew<vtkImageConcentricSpheresSource> source;
+    source->SetSize(o.Volume);
+    source->Update();
+    volume = source->GetOutput();
+    scene.Preset = o.Preset.empty() ? "spheres" : o.Preset;
+  }
+  else
+  {
+    vtkNew<vtkImageVesselTreeSource> source;
+    source->SetSize(o.Volume);
+    source->Update();
+    volume = source->GetOutput();
+    scene.Preset = o.Preset.empty() ? "vessels" : o.Preset;
+  }
+  volume->GetPointData()->GetScalars()->GetRange(scene.Range);
+  const double lo = scene.Range[0];
+  const double span = scene.Range[1] - scene.Range[0];
+  if (!(span > 0.0))
+  {
+    std::cerr << "The volume is constant: nothing to render\n";
+    return false;
+  }
+  if (IsPresetName(scene.Preset))
+  {
+    RampFromPreset(scene);
+  }
+  else if (scene.Preset == "cube")
+  {
+    scene.Threshold = 0.5;
+    scene.Window = 0.5;
+    scene.MaxOpacity = 1.0;
+  }
+  else if (scene.Preset == "spheres")
+  {
+    scene.Threshold = 32.0;
+    scene.Window = 160.0;
+    scene.MaxOpacity = 0.5;
+  }
+  else
+  {
+    scene.Threshold = lo + 40.0 / 255.0 * span;
+    scene.Window = 60.0 / 255.0 * span;
+    scene.MaxOpacity = 0.8;
+  }
+  return true;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Options options;
+  if (!Parse(argc, argv, options))
+  {
+    Usage(argv[0]);
+    return EXIT_FAILURE;
+  }
+  if (!std::getenv("DISPLAY") || !*std::getenv("DISPLAY"))
+  {
+    std::cerr << "No X display: the viewer needs one (for a test without one: xvfb-run -a "
+                 "-s \"-screen 0 1280x1024x24\" "
+              << argv[0] << " --test)\n";
+    return EXIT_FAILURE;
+  }
+  vtkSmartPointer<vtkImageData> volume;
+  Scene scene;
+  if (!LoadVolume(options, volume, scene))
+  {
+    return EXIT_FAILURE;
+  }
+  Viewer viewer(options, volume, scene);
+  return viewer.Run();
+}
