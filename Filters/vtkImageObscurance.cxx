@@ -26,6 +26,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <new>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -234,6 +235,10 @@ constexpr int BundleSize = 32;
 
 /// Rows to prefetch ahead in a bundle's gather and scatter (rows are up to a slice apart).
 constexpr int PrefetchDistance = 8;
+
+/// Largest |index| of an input extent: keys, windows and bundle ends (sums of up to three
+/// indices) then stay within int.
+constexpr int MaxIndex = 1 << 29;
 
 /**
  * Bricks of 8^3 voxels that hold a single density.  A bundle whose rows cross only such
@@ -1050,11 +1055,14 @@ int vtkImageObscurance::RequestUpdateExtent(
   const double dmax = this->ResolveMaxDistance(spacing);
   for (int j = 0; j < 3; ++j)
   {
+    // In 64 bits: a halo as long as an axis of 2^31 voxels must not overflow an int.
     const double size = static_cast<double>(whole[2 * j + 1]) - whole[2 * j];
     double halo = (spacing[j] > 0 && dmax > 0) ? std::ceil(dmax / spacing[j]) : size;
-    halo = std::isfinite(halo) ? std::min(halo, size) : size;
-    extent[2 * j] = std::max(whole[2 * j], extent[2 * j] - static_cast<int>(halo));
-    extent[2 * j + 1] = std::min(whole[2 * j + 1], extent[2 * j + 1] + static_cast<int>(halo));
+    halo = std::isfinite(halo) ? std::max(0.0, std::min(halo, size)) : std::max(0.0, size);
+    const long long h = static_cast<long long>(halo);
+    extent[2 * j] = static_cast<int>(std::max<long long>(whole[2 * j], extent[2 * j] - h));
+    extent[2 * j + 1] =
+      static_cast<int>(std::min<long long>(whole[2 * j + 1], extent[2 * j + 1] + h));
   }
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
   return 1;
@@ -1088,6 +1096,14 @@ int vtkImageObscurance::RequestData(
     if (outExtent[2 * j] < inExtent[2 * j] || outExtent[2 * j + 1] > inExtent[2 * j + 1])
     {
       vtkErrorMacro("Input extent does not cover the requested output extent");
+      return 0;
+    }
+    // Line keys and windows are sums of up to three indices in int: keep them in range.
+    if (inExtent[2 * j] < -MaxIndex || inExtent[2 * j + 1] > MaxIndex)
+    {
+      vtkErrorMacro("Input extent [" << inExtent[2 * j] << ", " << inExtent[2 * j + 1]
+                                     << "] on axis " << j << " exceeds the supported indices +-"
+                                     << MaxIndex);
       return 0;
     }
   }
@@ -1171,14 +1187,25 @@ int vtkImageObscurance::RequestData(
   dispatcher.Stride = scalars->GetNumberOfComponents();
 
   bool completed = false;
-  switch (scalars->GetDataType())
+  try
   {
-    vtkTemplateMacro(completed = dispatcher.Run(
-                       static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)) + this->InputComponent,
-                       inVoxels));
-    default:
-      vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString());
-      return 0;
+    switch (scalars->GetDataType())
+    {
+      vtkTemplateMacro(completed = dispatcher.Run(
+                         static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)) +
+                           this->InputComponent,
+                         inVoxels));
+      default:
+        vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString());
+        return 0;
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    // Per-voxel opacities or colours of a wide-type input (see the class's memory warning).
+    vtkErrorMacro("Cannot allocate the working memory for " << inVoxels << " input voxels");
+    output->Initialize();
+    return 0;
   }
   this->NumberOfNaNVoxels = dispatcher.NaNCount;
   if (!completed)
