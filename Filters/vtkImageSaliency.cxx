@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <vector>
 
 vtkStandardNewMacro(vtkImageSaliency);
@@ -238,7 +239,10 @@ SALIENCY_CLONES std::uint32_t CombineRow(const float* const* rx, const float* co
     a *= sx;
     b *= sy;
     c *= sz;
-    saliency[i] = 2.0f * std::sqrt(a * a + b * b + c * c);
+    // Squared in double: float squares underflow below 1e-19 (a field varying by 1e-30 would
+    // get saliency 0) and overflow above 1e19.
+    const double da = a, db = b, dc = c;
+    saliency[i] = static_cast<float>(2.0 * std::sqrt(da * da + db * db + dc * dc));
   }
   // Non-negative floats order like their bit patterns as unsigned integers, and infinity
   // and NaN (of either sign) lie above every finite one: an integer maximum (which
@@ -280,6 +284,9 @@ struct SliceLoader
   int InExtent[6];
   float* Buffer; // (Y1 - Y0 + 1) rows of Width
   bool Luminance;
+  // Subtracted from every value (in double, before the conversion to float): the gradient
+  // does not change, and a nearly constant field keeps its small variations in float.
+  double Offset = 0.0;
 
   template <typename ArrayT>
   void operator()(ArrayT* array) const
@@ -304,14 +311,14 @@ struct SliceLoader
             const vtkIdType id = 3 * (base + first + i);
             out[i] = static_cast<float>(0.2126 * static_cast<double>(values[id]) +
               0.7152 * static_cast<double>(values[id + 1]) +
-              0.0722 * static_cast<double>(values[id + 2]));
+              0.0722 * static_cast<double>(values[id + 2]) - this->Offset);
           }
         }
         else
         {
           for (int i = lo; i <= hi; ++i)
           {
-            out[i] = static_cast<float>(values[base + first + i]);
+            out[i] = static_cast<float>(static_cast<double>(values[base + first + i]) - this->Offset);
           }
         }
         std::fill(out, out + lo, out[lo]);
@@ -373,6 +380,18 @@ struct GradientJob
     std::copy(this->InExtent, this->InExtent + 6, loader.InExtent);
     loader.Buffer = slice.data();
     loader.Luminance = this->Luminance;
+    // The first finite value: any value of the field does (the kernel's weights sum to 0).
+    for (vtkIdType t = 0; t < this->Input->GetNumberOfTuples(); ++t)
+    {
+      const double v = this->Luminance ? 0.2126 * this->Input->GetComponent(t, 0) +
+          0.7152 * this->Input->GetComponent(t, 1) + 0.0722 * this->Input->GetComponent(t, 2)
+                                       : this->Input->GetComponent(t, 0);
+      if (std::isfinite(v))
+      {
+        loader.Offset = v;
+        break;
+      }
+    }
 
     vtkSMPThreadLocal<float> maximum(0.0f);
     vtkSMPThreadLocal<vtkIdType> nonFinite(0);
@@ -703,22 +722,37 @@ int vtkImageSaliency::RequestData(
 
   vtkNew<vtkFloatArray> saliency;
   saliency->SetName("Saliency");
-  saliency->SetNumberOfTuples(outVoxels);
   vtkNew<vtkFloatArray> gradient;
-  if (this->OutputGradient)
-  {
-    gradient->SetName("ObscuranceGradient");
-    gradient->SetNumberOfComponents(3);
-    gradient->SetNumberOfTuples(outVoxels);
-  }
-
+  gradient->SetName("ObscuranceGradient");
+  gradient->SetNumberOfComponents(3);
   // The whole volume is computed when only a piece is output (ScaleToUnitRange).
   const bool direct = SameExtent(target, outExtent);
   std::vector<float> wholeSaliency;
-  if (!direct)
+  bool allocated = false;
+  try // VTK's arrays report a failed allocation, or throw std::bad_alloc
   {
-    wholeSaliency.resize(static_cast<std::size_t>(target[1] - target[0] + 1) *
-      (target[3] - target[2] + 1) * (target[5] - target[4] + 1));
+    allocated = saliency->Allocate(outVoxels) &&
+      (!this->OutputGradient || gradient->Allocate(3 * outVoxels));
+    if (allocated && !direct)
+    {
+      wholeSaliency.resize(static_cast<std::size_t>(target[1] - target[0] + 1) *
+        (target[3] - target[2] + 1) * (target[5] - target[4] + 1));
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    allocated = false;
+  }
+  if (!allocated)
+  {
+    vtkErrorMacro("Cannot allocate the saliency of " << outVoxels << " voxels");
+    output->Initialize();
+    return 0;
+  }
+  saliency->SetNumberOfTuples(outVoxels);
+  if (this->OutputGradient)
+  {
+    gradient->SetNumberOfTuples(outVoxels);
   }
 
   GradientJob job;
