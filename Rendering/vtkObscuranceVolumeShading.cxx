@@ -322,6 +322,11 @@ void vtkObscuranceVolumeShading::SetSaliencyImage(vtkImageData* image)
 //------------------------------------------------------------------------------
 void vtkObscuranceVolumeShading::SetLow(double low)
 {
+  if (std::isnan(low))
+  {
+    vtkWarningMacro("Low is NaN: ignored");
+    return; // a NaN would pass the clamps and reach the shader
+  }
   low = std::min(std::max(low, 0.0), this->High);
   if (low != this->Low)
   {
@@ -333,6 +338,11 @@ void vtkObscuranceVolumeShading::SetLow(double low)
 //------------------------------------------------------------------------------
 void vtkObscuranceVolumeShading::SetHigh(double high)
 {
+  if (std::isnan(high))
+  {
+    vtkWarningMacro("High is NaN: ignored");
+    return; // a NaN would pass the clamps and reach the shader
+  }
   high = std::max(std::min(high, 1.0), this->Low);
   if (high != this->High)
   {
@@ -344,6 +354,11 @@ void vtkObscuranceVolumeShading::SetHigh(double high)
 //------------------------------------------------------------------------------
 void vtkObscuranceVolumeShading::SetLowHigh(double low, double high)
 {
+  if (std::isnan(low) || std::isnan(high))
+  {
+    vtkWarningMacro("Low or High is NaN: ignored");
+    return;
+  }
   high = std::min(std::max(high, 0.0), 1.0);
   low = std::min(std::max(low, 0.0), high);
   if (low != this->Low || high != this->High)

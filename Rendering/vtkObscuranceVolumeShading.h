@@ -217,7 +217,8 @@ public:
    * Low and High thresholds of section 5.1, in [0, 1] with Low <= High.  Defaults 0 and 1
    * (obscurance unchanged).  Each setter clamps its value to [0, 1] and to the other
    * threshold (SetLow never moves High, SetHigh never moves Low); SetLowHigh sets both
-   * (High clamped to [0, 1] first, then Low to [0, High]).  Uniforms: no shader rebuild.
+   * (High clamped to [0, 1] first, then Low to [0, High]).  A NaN is ignored (with a
+   * warning).  Uniforms: no shader rebuild.
    */
   virtual void SetLow(double low);
   vtkGetMacro(Low, double);

@@ -17,7 +17,8 @@ set(obscurance_shading_numeric_tests
   TestObscuranceShadingFrames
   TestObscuranceShadingIdentity
   TestObscuranceShadingCorner
-  TestObscuranceShadingRefusal)
+  TestObscuranceShadingRefusal
+  TestObscuranceShadingLowEqualsHigh)
 set(obscurance_shading_tests
   ${obscurance_shading_image_tests} ${obscurance_shading_numeric_tests})
 
