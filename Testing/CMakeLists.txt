@@ -19,6 +19,19 @@ target_compile_definitions(ObscuranceUnitTests PRIVATE
 set_target_properties(ObscuranceUnitTests PROPERTIES CXX_STANDARD 17)
 catch_discover_tests(ObscuranceUnitTests TEST_PREFIX "unit: ")
 
+# Numerical stability on extreme cases and the index/allocation limits (docs/robustness.md).
+add_executable(ObscuranceStabilityTests Cxx/UnitTestMain.cxx
+  Cxx/TestStabilityObscurance.cxx Cxx/TestStabilitySaliency.cxx Cxx/TestStabilityLimits.cxx)
+target_link_libraries(ObscuranceStabilityTests PRIVATE
+  Obscurance::Filters ObscuranceReference Catch2::Catch2
+  VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore)
+set_target_properties(ObscuranceStabilityTests PROPERTIES CXX_STANDARD 17)
+catch_discover_tests(ObscuranceStabilityTests TEST_PREFIX "stability: "
+  PROPERTIES LABELS stability)
+
+# Fuzz targets: regression inputs through a plain driver, short libFuzzer runs with clang.
+add_subdirectory(Fuzz)
+
 # --- VTK regression-image tests -------------------------------------------------------------
 # `int Test<Name>(int argc, char* argv[])` functions in one driver executable, as in VTK: the
 # test renders, then vtkRegressionTestImage compares the window with the baseline given by -V

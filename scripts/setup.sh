@@ -19,6 +19,11 @@ packages=(
   xvfb xauth libgl1-mesa-dri
   python3-numpy python3-matplotlib
 )
+# Only for the modes that need them: scripts/fuzz.sh (libFuzzer) and scripts/test.sh --valgrind.
+case "${OBSCURANCE_SETUP_EXTRA:-}" in
+  fuzz) packages+=(clang-14 libclang-rt-14-dev) ;;
+  valgrind) packages+=(valgrind) ;;
+esac
 
 missing=()
 for package in "${packages[@]}"; do
@@ -39,6 +44,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   "${sudo[@]}" apt-get update -qq
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
     "${missing[@]}" >/dev/null
+fi
+
+# scripts/test.sh --sanitize configures its own build folder.
+if [ "${OBSCURANCE_SETUP_PACKAGES_ONLY:-0}" = 1 ]; then
+  exit 0
 fi
 
 # Pinned: another python3 earlier on PATH (a venv, a conda) cannot import Debian's vtkmodules.

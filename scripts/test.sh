@@ -4,11 +4,55 @@
 #
 #   scripts/test.sh                 # all tests
 #   scripts/test.sh -R render       # extra arguments go to ctest
+#   scripts/test.sh --sanitize      # AddressSanitizer + UndefinedBehaviorSanitizer build
+#                                   # (build-asan/, or OBSCURANCE_ASAN_BUILD_DIR) running the
+#                                   # unit, stability and fuzz-regression tests
+#   scripts/test.sh --valgrind      # valgrind memcheck on a small run of the unit tests
+#
+# The sanitizer build leaves out what cannot run instrumented: the Python tests (an
+# uninstrumented python3 would need libasan preloaded, and then reports CPython's own
+# allocations) and the rendering tests (Mesa llvmpipe is not instrumented, and its JIT and
+# leak reports drown ours).
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+
+mode=normal
+case "${1:-}" in
+  --sanitize) mode=sanitize; shift ;;
+  --valgrind) mode=valgrind; shift ;;
+esac
+
+if [ "$mode" = sanitize ]; then
+  build=${OBSCURANCE_ASAN_BUILD_DIR:-$root/build-asan}
+  OBSCURANCE_SETUP_PACKAGES_ONLY=1 "$root/scripts/setup.sh"
+  flags="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer"
+  if [ ! -f "$build/build.ninja" ]; then
+    cmake -S "$root" -B "$build" -G Ninja -DPython3_EXECUTABLE=/usr/bin/python3 \
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_C_FLAGS=$flags" "-DCMAKE_CXX_FLAGS=$flags" \
+      "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
+      "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"
+  fi
+  # Only what runs instrumented (the Python modules and the renderers are not built).
+  cmake --build "$build" -j2 --target ObscuranceUnitTests ObscuranceStabilityTests \
+    ObscuranceFuzzRegressions
+  # Allocation failures are tested: a failed malloc must return null, not abort.
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-allocator_may_return_null=1:detect_leaks=1}
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+  exec ctest --test-dir "$build" -j2 --output-on-failure -R '^(unit: |stability: |fuzz: regressions)' "$@"
+fi
+
 build=${OBSCURANCE_BUILD_DIR:-$root/build}
 "$root/scripts/setup.sh"
+
+if [ "$mode" = valgrind ]; then
+  OBSCURANCE_SETUP_EXTRA=valgrind OBSCURANCE_SETUP_PACKAGES_ONLY=1 "$root/scripts/setup.sh"
+  # A small run: the fast unit tests of every filter under memcheck (errors and definite
+  # leaks fail); TBB's worker threads keep their stacks until exit, hence "possible" leaks
+  # are not counted (see docs/robustness.md).
+  exec valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite \
+    --show-leak-kinds=definite "$build/bin/ObscuranceStabilityTests" "${@:-[valgrind]}"
+fi
 
 ctest=(ctest --test-dir "$build" -j2 --output-on-failure "$@")
 if [ -z "${DISPLAY:-}" ]; then

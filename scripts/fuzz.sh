@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# Fuzzes one parser with libFuzzer (clang, AddressSanitizer, UndefinedBehaviorSanitizer).
+#
+#   scripts/fuzz.sh TARGET SECONDS [libFuzzer options...]   # e.g. scripts/fuzz.sh TransferFunction 600
+#   scripts/fuzz.sh --list                                  # the targets
+#
+# Builds the targets of Testing/Fuzz into $OBSCURANCE_FUZZ_BUILD_DIR (default build-fuzz/)
+# the first time, then runs Fuzz<TARGET> under `nice` on a working corpus (build-fuzz/
+# corpus/TARGET, grown from Testing/Fuzz/seeds/TARGET) for SECONDS seconds.  An input that
+# crashes is written to build-fuzz/artifacts/TARGET/; keep it as a regression in
+# Testing/Fuzz/regressions/TARGET/ once fixed.  The last line printed is a summary (target,
+# seconds, executions, corpus size, result).  Exit status: libFuzzer's (0 when nothing was
+# found), 125 when clang or libFuzzer is missing (install clang-14 and libclang-rt-14-dev).
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${OBSCURANCE_FUZZ_BUILD_DIR:-$root/build-fuzz}
+fuzz=$root/Testing/Fuzz
+
+if [ "${1:-}" = --list ]; then
+  sed -n 's/^obscurance_fuzz_target(\([A-Za-z0-9]*\).*/\1/p' "$fuzz/FuzzTargets.cmake"
+  exit 0
+fi
+if [ $# -lt 2 ]; then
+  sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'
+  exit 2
+fi
+target=$1
+seconds=$2
+shift 2
+
+# Installs clang when run by hand; in the test suite a missing clang is a skip.
+if [ -z "${OBSCURANCE_FUZZ_NO_INSTALL:-}" ]; then
+  OBSCURANCE_SETUP_EXTRA=fuzz OBSCURANCE_SETUP_PACKAGES_ONLY=1 "$root/scripts/setup.sh"
+fi
+clang=""
+for candidate in clang++ clang++-16 clang++-15 clang++-14; do
+  if command -v "$candidate" >/dev/null; then
+    clang=$candidate
+    break
+  fi
+done
+if [ -z "$clang" ] || ! echo 'extern "C" int LLVMFuzzerTestOneInput(const char*, long) { return 0; }' |
+  "$clang" -x c++ -fsanitize=fuzzer - -o /dev/null 2>/dev/null; then
+  echo "fuzz: skipped, no clang with libFuzzer (apt-get install clang-14 libclang-rt-14-dev)"
+  exit 125
+fi
+
+if [ ! -f "$build/build.ninja" ]; then
+  cmake -S "$fuzz" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    "-DCMAKE_CXX_COMPILER=$clang" "-DCMAKE_C_COMPILER=${clang/clang++/clang}" >/dev/null
+fi
+nice cmake --build "$build" --target "Fuzz$target" >/dev/null
+
+corpus=$build/corpus/$target
+artifacts=$build/artifacts/$target
+mkdir -p "$corpus" "$artifacts"
+options=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1
+  -artifact_prefix="$artifacts/")
+[ -f "$fuzz/seeds/$target.dict" ] && options+=(-dict="$fuzz/seeds/$target.dict")
+log=$build/fuzz-$target.log
+status=0
+# The seeds and the regressions join the working corpus; new inputs go to the corpus only.
+ASAN_OPTIONS=${ASAN_OPTIONS:-allocator_may_return_null=1:detect_leaks=1} \
+  nice "$build/Fuzz$target" "${options[@]}" "$@" "$corpus" "$fuzz/seeds/$target" \
+  $( [ -d "$fuzz/regressions/$target" ] && echo "$fuzz/regressions/$target" ) >"$log" 2>&1 ||
+  status=$?
+grep -E "^(==|SUMMARY|#[0-9]+ +DONE|stat::)|ERROR" "$log" | tail -n 20 || true
+execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
+echo "fuzz summary: target $target, $seconds s, ${execs:-?} executions, corpus" \
+  "$(find "$corpus" -type f | wc -l) files, exit $status (log $log)"
+exit $status
