@@ -82,7 +82,7 @@ void RequestedInput(vtkImageObscurance* filter, const int piece[6], int requeste
 }
 }
 
-TEST_CASE("limits: a piece of a 2^36-voxel volume at global indices near 4095", "[limits]")
+TEST_CASE("limits: a piece of a 2^36-voxel volume at global indices near 4095", "[limits][valgrind]")
 {
   // The whole extent has 2^36 voxels (its count overflows 32 bits); only the piece and its
   // dmax halo are generated.  The piece equals the definition on the generated input.
@@ -177,7 +177,7 @@ TEST_CASE("limits: halos of 2^31-voxel axes, indices near INT_MAX and at +-2^29"
     1e-5);
 }
 
-TEST_CASE("limits: an output of 2^40 voxels that cannot be allocated gives an error", "[limits]")
+TEST_CASE("limits: an output of 2^40 voxels that cannot be allocated gives an error", "[limits][valgrind]")
 {
   // A 2^40-voxel (1 TiB) 8-bit input mapped without memory; the 4 TiB output cannot be
   // allocated: the filter must say so (with the 64-bit voxel count), not crash.

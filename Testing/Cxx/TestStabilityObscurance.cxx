@@ -276,7 +276,7 @@ TEST_CASE("stability: float and double limits, denormals", "[stability]")
   CheckTypeLimits<double>();
 }
 
-TEST_CASE("stability: NaN and +-Inf voxels", "[stability]")
+TEST_CASE("stability: NaN and +-Inf voxels", "[stability][valgrind]")
 {
   // NaN never occludes and gets O = 1; +-Inf are ordinary, ordered values (+Inf occludes
   // every finite voxel, -Inf is occluded by every other value, equal infinities do not
@@ -315,7 +315,7 @@ TEST_CASE("stability: NaN and +-Inf voxels", "[stability]")
     }
 }
 
-TEST_CASE("stability: constant volumes give exactly 1", "[stability]")
+TEST_CASE("stability: constant volumes give exactly 1", "[stability][valgrind]")
 {
   const int extent[6] = { -3, 9, 2, 12, 0, 10 };
   const double inf = std::numeric_limits<double>::infinity();
@@ -349,7 +349,7 @@ TEST_CASE("stability: constant volumes give exactly 1", "[stability]")
   }
 }
 
-TEST_CASE("stability: strictly decreasing runs along lines (the stack's worst case)", "[stability]")
+TEST_CASE("stability: strictly decreasing runs along lines (the stack's worst case)", "[stability][valgrind]")
 {
   // Along the line, every voxel waits for an occluder that comes only at the end: the stack
   // holds the whole line in one sweep direction and empties in one step.
