@@ -14,6 +14,7 @@
 #include "vtkObject.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkSMPTools.h"
 
 #include <cmath>
 #include <cstdio>
@@ -86,7 +87,10 @@ double Spacing(std::uint8_t code)
 
 OBSCURANCE_FUZZ_TARGET(ObscuranceFilter)(const std::uint8_t* data, std::size_t size)
 {
-  vtkObject::GlobalWarningDisplayOff();
+  // One thread: the volumes are tiny, and a thread pool per run only adds noise to the
+  // fuzzer's measurements on a shared machine.
+  static const bool once = (vtkSMPTools::Initialize(1), vtkObject::GlobalWarningDisplayOff(), true);
+  (void)once;
   Bytes in(data, size);
   const int nx = 1 + in.Byte() % 7, ny = 1 + in.Byte() % 6, nz = 1 + in.Byte() % 5;
   const int x0 = static_cast<std::int8_t>(in.Byte()), y0 = static_cast<std::int8_t>(in.Byte());

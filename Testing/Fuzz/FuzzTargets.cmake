@@ -5,3 +5,20 @@ obscurance_fuzz_target(ObscuranceFilter
     Testing/Reference/ObscuranceReference.cxx
   EXPORT_HEADERS vtkObscuranceFiltersModule
   VTK CommonCore CommonDataModel CommonExecutionModel RenderingCore)
+obscurance_fuzz_target(CommandLine
+  MODULE ObscuranceCommandLineOptions
+  SOURCES Applications/CommandLine/ObscuranceCommandLineOptions.cxx)
+obscurance_fuzz_target(TransferFunction
+  MODULE Obscurance::Rendering
+  SOURCES Rendering/vtkObscuranceTransferFunctionReader.cxx
+    Rendering/vtkObscuranceTransferFunctionPresets.cxx
+  EXPORT_HEADERS vtkObscuranceRenderingModule
+  VTK CommonCore CommonDataModel RenderingCore)
+if (TARGET Obscurance::IO OR obscurance_fuzz_standalone)
+  obscurance_fuzz_target(VDBReader
+    MODULE Obscurance::IO
+    SOURCES IO/vtkObscuranceVDBReader.cxx IO/vtkObscuranceVDBFileChecksum.cxx
+    EXPORT_HEADERS vtkObscuranceIOModule
+    VTK CommonCore CommonDataModel CommonExecutionModel CommonMath IOCore vtksys
+    LIBRARIES OpenVDB::openvdb)
+endif ()
