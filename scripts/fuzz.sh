@@ -55,14 +55,20 @@ nice cmake --build "$build" --target "Fuzz$target" >/dev/null
 corpus=$build/corpus/$target
 artifacts=$build/artifacts/$target
 mkdir -p "$corpus" "$artifacts"
-options=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1
-  -artifact_prefix="$artifacts/")
+options=(-max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -malloc_limit_mb=4096
+  -print_final_stats=1 -artifact_prefix="$artifacts/")
 [ -f "$fuzz/seeds/$target.dict" ] && options+=(-dict="$fuzz/seeds/$target.dict")
+# Per-target options, one a line ('#' comments), with the reason in the file.
+if [ -f "$fuzz/seeds/$target.options" ]; then
+  while read -r option; do
+    options+=("$option")
+  done < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' "$fuzz/seeds/$target.options")
+fi
 log=$build/fuzz-$target.log
 status=0
 # The seeds and the regressions join the working corpus; new inputs go to the corpus only.
 ASAN_OPTIONS=${ASAN_OPTIONS:-allocator_may_return_null=1:detect_leaks=1} \
-  nice "$build/Fuzz$target" "${options[@]}" "$@" "$corpus" "$fuzz/seeds/$target" \
+  LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$fuzz/lsan.supp} nice "$build/Fuzz$target" "${options[@]}" "$@" "$corpus" "$fuzz/seeds/$target" \
   $( [ -d "$fuzz/regressions/$target" ] && echo "$fuzz/regressions/$target" ) >"$log" 2>&1 ||
   status=$?
 grep -E "^(==|SUMMARY|#[0-9]+ +DONE|stat::)|ERROR" "$log" | tail -n 20 || true

@@ -39,6 +39,8 @@ if [ "$mode" = sanitize ]; then
   # Allocation failures are tested: a failed malloc must return null, not abort.
   export ASAN_OPTIONS=${ASAN_OPTIONS:-allocator_may_return_null=1:detect_leaks=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+  # OpenVDB's own leaks on corrupt files (see the file).
+  export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/Testing/Fuzz/lsan.supp}
   exec ctest --test-dir "$build" -j2 --output-on-failure -R '^(unit: |stability: |fuzz: regressions)' "$@"
 fi
 

@@ -4,6 +4,7 @@
 #include "ObscuranceTestUtilities.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkDoubleArray.h"
 #include "vtkImageCubePhantomSource.h"
 #include "vtkImageObscurance.h"
 #include "vtkImageVesselTreeSource.h"
