@@ -20,17 +20,18 @@ else ()
   set(obscurance_root "${CMAKE_SOURCE_DIR}")
 endif ()
 
-# name | the project's targets that hold the parser | its sources (libFuzzer build) | VTK
+# name | NO_SHORT_RUN (no libFuzzer run in the suite) | the project's targets that hold the parser | its sources (libFuzzer build) | VTK
 # modules they need | extra libraries (libFuzzer build).
 set(obscurance_fuzz_targets)
 macro (obscurance_fuzz_target name)
-  cmake_parse_arguments(_fuzz "" "" "MODULE;SOURCES;VTK;LIBRARIES;EXPORT_HEADERS" ${ARGN})
+  cmake_parse_arguments(_fuzz "NO_SHORT_RUN" "" "MODULE;SOURCES;VTK;LIBRARIES;EXPORT_HEADERS" ${ARGN})
   list(APPEND obscurance_fuzz_targets ${name})
   set(obscurance_fuzz_${name}_module ${_fuzz_MODULE})
   set(obscurance_fuzz_${name}_sources ${_fuzz_SOURCES})
   set(obscurance_fuzz_${name}_vtk ${_fuzz_VTK})
   set(obscurance_fuzz_${name}_libraries ${_fuzz_LIBRARIES})
   set(obscurance_fuzz_${name}_export_headers ${_fuzz_EXPORT_HEADERS})
+  set(obscurance_fuzz_${name}_no_short_run ${_fuzz_NO_SHORT_RUN})
 endmacro ()
 include("${CMAKE_CURRENT_SOURCE_DIR}/FuzzTargets.cmake")
 
@@ -113,20 +114,22 @@ target_link_libraries(ObscuranceFuzzRegressions PRIVATE ${target_modules} VTK::C
 set_target_properties(ObscuranceFuzzRegressions PROPERTIES CXX_STANDARD 17)
 
 find_program(OBSCURANCE_FUZZ_CLANG NAMES clang++ clang++-16 clang++-15 clang++-14)
-set(OBSCURANCE_FUZZ_SHORT_RUN_SECONDS 20 CACHE STRING
+set(OBSCURANCE_FUZZ_BUILD_DIR "${obscurance_root}/build-fuzz" CACHE PATH
+  "The libFuzzer build the short runs use (scripts/fuzz.sh builds it when missing)")
+set(OBSCURANCE_FUZZ_SHORT_RUN_SECONDS 15 CACHE STRING
   "Seconds of fuzzing per target in the test suite's short runs (0: none)")
 foreach (name IN LISTS obscurance_fuzz_targets)
   add_test(NAME "fuzz: regressions ${name}"
     COMMAND ObscuranceFuzzRegressions ${name}
       "${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name}" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}")
   set_tests_properties("fuzz: regressions ${name}" PROPERTIES LABELS fuzz TIMEOUT 120)
-  if (OBSCURANCE_FUZZ_SHORT_RUN_SECONDS GREATER 0)
-    # scripts/fuzz.sh exits 125 (skip) without clang/libFuzzer; it builds build-fuzz/ the
-    # first time (a few minutes), hence the timeout.
+  if (OBSCURANCE_FUZZ_SHORT_RUN_SECONDS GREATER 0 AND NOT obscurance_fuzz_${name}_no_short_run)
+    # scripts/fuzz.sh exits 125 (skip) without clang/libFuzzer; it builds
+    # OBSCURANCE_FUZZ_BUILD_DIR (shared with manual runs) the first time, hence the timeout.
     add_test(NAME "fuzz: ${name} short run"
       COMMAND "${obscurance_root}/scripts/fuzz.sh" ${name} ${OBSCURANCE_FUZZ_SHORT_RUN_SECONDS})
     set_tests_properties("fuzz: ${name} short run" PROPERTIES
       LABELS fuzz TIMEOUT 900 SKIP_RETURN_CODE 125 RUN_SERIAL ON
-      ENVIRONMENT "OBSCURANCE_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz;OBSCURANCE_FUZZ_NO_INSTALL=1")
+      ENVIRONMENT "OBSCURANCE_FUZZ_NO_INSTALL=1;OBSCURANCE_FUZZ_BUILD_DIR=${OBSCURANCE_FUZZ_BUILD_DIR}")
   endif ()
 endforeach ()

@@ -1,5 +1,8 @@
 # The fuzz targets (see CMakeLists.txt here): Fuzz<Name>.cxx, seeds/<Name>/, regressions/<Name>/.
-obscurance_fuzz_target(ObscuranceFilter
+# The filter itself, differentially against the definition.  Its seeds run in every build;
+# no libFuzzer run in the suite: clang takes long to instrument the filter's template
+# instantiations (use scripts/fuzz.sh ObscuranceFilter SECONDS).
+obscurance_fuzz_target(ObscuranceFilter NO_SHORT_RUN
   MODULE Obscurance::Filters ObscuranceReference
   SOURCES Filters/vtkImageObscurance.cxx Filters/vtkObscuranceDirections.cxx
     Testing/Reference/ObscuranceReference.cxx
