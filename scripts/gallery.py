@@ -134,8 +134,10 @@ def main():
     real_run = g.run
 
     def logged(name, arguments):
+        # Paths relative to the repository; WORK is the run's temporary folder.
         commands.append(" ".join(["obscurance"] + [
-            os.path.relpath(a, ROOT) if os.path.isabs(a) else a for a in arguments]))
+            "WORK/" + os.path.relpath(a, g.work) if a.startswith(g.work)
+            else os.path.relpath(a, ROOT) if os.path.isabs(a) else a for a in arguments]))
         return real_run(name, arguments)
     g.run = logged
 
