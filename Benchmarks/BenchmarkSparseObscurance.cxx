@@ -277,7 +277,8 @@ Bench::JsonObject Check(
   const int* e = image->GetExtent();
   Bench::JsonObject json;
   json.String("volume", name)
-    .Add("dimensions", Bench::JsonArray({ e[1] - e[0] + 1.0, e[3] - e[2] + 1.0, e[5] - e[4] + 1.0 }))
+    .Add("dimensions",
+      Bench::JsonArray({ e[1] - e[0] + 1.0, e[3] - e[2] + 1.0, e[5] - e[4] + 1.0 }))
     .Number("threshold", threshold)
     .Number("active_voxels", active)
     .Number("active_fraction", active / image->GetNumberOfPoints())

@@ -22,7 +22,6 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -277,17 +276,15 @@ public:
   std::vector<std::uint32_t> BucketStart; // BucketCount + 1
   vtkSMPThreadLocal<SweepBuffers<D>> Buffers;
 
-  /// Counting sort of the active voxels into buckets of lines.
+  /**
+   * Counting sort of the active voxels into buckets of lines.  Serial on purpose: both
+   * threads would update the same bucket cursors (neighbouring voxels lie on neighbouring
+   * lines), and the cache-line traffic of atomic cursors cost more than the loop itself.
+   */
   void Bucket()
   {
     const vtkObscuranceLineGeometry& line = *this->Line;
     const int m = line.Major, a = line.Minor[0], b = line.Minor[1];
-    std::unique_ptr<std::atomic<std::uint32_t>[]> cursor(
-      new std::atomic<std::uint32_t>[static_cast<std::size_t>(this->BucketCount)]);
-    for (vtkIdType k = 0; k < this->BucketCount; ++k)
-    {
-      cursor[k].store(0, std::memory_order_relaxed);
-    }
     const int* index = this->Set->Index;
     const int* offsetB = line.Offset[1].data() - line.Lo;
     const int* offsetA = line.Offset[0].data() - line.Lo;
@@ -297,37 +294,30 @@ public:
     auto bucketOf = [&](const int* v, int keyA) {
       return static_cast<vtkIdType>(v[b] - offsetB[v[m]] - keyBLo) * blocks + (keyA >> shift);
     };
-    vtkSMPTools::For(0, this->Set->Count, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        const int* v = index + 3 * i;
-        cursor[bucketOf(v, keyAOf(v))].fetch_add(1, std::memory_order_relaxed);
-      }
-    });
-    this->BucketStart.assign(static_cast<std::size_t>(this->BucketCount) + 1, 0);
-    std::uint32_t total = 0;
+    std::vector<std::uint32_t>& start = this->BucketStart;
+    start.assign(static_cast<std::size_t>(this->BucketCount) + 1, 0);
+    const vtkIdType count = this->Set->Count;
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      const int* v = index + 3 * i;
+      ++start[bucketOf(v, keyAOf(v)) + 1];
+    }
     for (vtkIdType k = 0; k < this->BucketCount; ++k)
     {
-      this->BucketStart[k] = total;
-      total += cursor[k].load(std::memory_order_relaxed);
-      cursor[k].store(this->BucketStart[k], std::memory_order_relaxed);
+      start[k + 1] += start[k];
     }
-    this->BucketStart[this->BucketCount] = total;
-    // Entries land in any order within a bucket: the sort below makes it deterministic.
+    std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
     const int tLo = this->Lo[m];
     LineEntry* entries = this->Entries;
-    vtkSMPTools::For(0, this->Set->Count, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        const int* v = index + 3 * i;
-        const int keyA = keyAOf(v);
-        const std::uint32_t slot =
-          cursor[bucketOf(v, keyA)].fetch_add(1, std::memory_order_relaxed);
-        entries[slot].Key = static_cast<std::uint64_t>(static_cast<std::uint32_t>(keyA)) << 32 |
-          static_cast<std::uint32_t>(v[m] - tLo);
-        entries[slot].Id = static_cast<std::uint32_t>(i);
-      }
-    });
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      const int* v = index + 3 * i;
+      const int keyA = keyAOf(v);
+      LineEntry& entry = entries[cursor[bucketOf(v, keyA)]++];
+      entry.Key = static_cast<std::uint64_t>(static_cast<std::uint32_t>(keyA)) << 32 |
+        static_cast<std::uint32_t>(v[m] - tLo);
+      entry.Id = static_cast<std::uint32_t>(i);
+    }
   }
 
   /// Sorts and sweeps the buckets [begin, end).
@@ -485,7 +475,8 @@ public:
       const long count = static_cast<long>(std::numeric_limits<T>::max()) - tableLowest + 1;
       for (long v = 0; opacity && v < count; ++v)
       {
-        table.push_back(static_cast<float>(opacity->GetValue(static_cast<double>(v + tableLowest))));
+        const double value = static_cast<double>(v + tableLowest);
+        table.push_back(static_cast<float>(opacity->GetValue(value)));
       }
     }
     const float* opacities = table.data();
@@ -517,7 +508,8 @@ public:
         {
           for (int y = 0; y < rows; ++y)
           {
-            const T* row = scalars + voxelOf(slab[0], slab[2] + y, slab[4] + static_cast<int>(s)) * stride;
+            const int z = slab[4] + static_cast<int>(s);
+            const T* row = scalars + voxelOf(slab[0], slab[2] + y, z) * stride;
             std::uint32_t count = 0;
             if (stride == 1)
             {
@@ -559,7 +551,8 @@ public:
     }
     const std::size_t densitySize = opacity ? sizeof(float) : sizeof(T);
     const vtkIdType total = this->Count + added;
-    const vtkTypeInt64 before = static_cast<vtkTypeInt64>(this->Index.Size() + this->Density.Size());
+    const vtkTypeInt64 before =
+      static_cast<vtkTypeInt64>(this->Index.Size() + this->Density.Size());
     if (added > 0 &&
       (!this->Index.Resize(static_cast<std::size_t>(total) * 3 * sizeof(int)) ||
         !this->Density.Resize(static_cast<std::size_t>(total) * densitySize)))
@@ -670,7 +663,8 @@ public:
       // Per-pair tables: a few entries per volume side.
       const vtkTypeInt64 bytes = static_cast<vtkTypeInt64>(
         (2 * sweep.BucketCount + 1) * sizeof(std::uint32_t) +
-        line.Offset[0].size() * 4 * sizeof(int) + (maxSteps + 1) * (2 * sizeof(int) + 4 * sizeof(double)));
+        line.Offset[0].size() * 4 * sizeof(int) +
+        (maxSteps + 1) * (2 * sizeof(int) + 4 * sizeof(double)));
       this->Account(bytes - pairBytes);
       pairBytes = bytes;
       if (this->Count > 0)
@@ -809,7 +803,8 @@ int vtkSparseImageObscurance::RequestUpdateExtent(
   // Every voxel of the whole extent matters (lines cross it all); slabs split it along z.
   if (this->SlabThickness > 0 && whole[4] <= whole[5])
   {
-    const long z0 = whole[4] + static_cast<long>(this->Internals->CurrentSlab) * this->SlabThickness;
+    const long z0 =
+      whole[4] + static_cast<long>(this->Internals->CurrentSlab) * this->SlabThickness;
     extent[4] = static_cast<int>(std::min<long>(z0, whole[5]));
     extent[5] = static_cast<int>(std::min<long>(z0 + this->SlabThickness - 1, whole[5]));
   }

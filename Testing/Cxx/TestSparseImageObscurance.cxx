@@ -150,7 +150,8 @@ vtkSmartPointer<vtkSparseImageObscurance> CheckAgainstDense(
     const double* p = out->GetPoint(i);
     for (int c = 0; c < 3; ++c)
     {
-      worstPosition = std::max(worstPosition, std::abs(p[c] - world[c]) / (1.0 + std::abs(world[c])));
+      const double relative = std::abs(p[c] - world[c]) / (1.0 + std::abs(world[c]));
+      worstPosition = std::max(worstPosition, relative);
     }
   }
   CHECK(ordered);
@@ -544,7 +545,8 @@ TEST_CASE("sparse obscurance: bad parameters and input give an error, not a cras
       "NumberOfDirections", image);
   expectError([](vtkSparseImageObscurance* f) { f->SetDensityModeToOpacity(); },
     "OpacityTransferFunction", image);
-  expectError([](vtkSparseImageObscurance* f) { f->SetInputComponent(3); }, "InputComponent", image);
+  expectError(
+    [](vtkSparseImageObscurance* f) { f->SetInputComponent(3); }, "InputComponent", image);
   // A streamed run that fails leaves the filter ready for the next one.
   expectError([=](vtkSparseImageObscurance* f) {
     f->SetSlabThickness(2);
