@@ -252,7 +252,7 @@ struct ActiveSet
 
 /**
  * One direction pair.  Active voxels are bucketed by their line's key (counting sort on
- * key_b and the high bits of key_a, with about four active voxels or more per bucket),
+ * key_b and the high bits of key_a, about 32 active voxels per bucket),
  * each bucket is sorted by (key_a, position), which lays out every line's active voxels
  * in line order, and every line is swept with the nearest-occluder stack in both
  * directions.
