@@ -72,7 +72,8 @@ add_test(NAME "example: ObscuranceDemo"
   COMMAND ObscuranceDemo --size 128 --volume 32 --directions 12
     --output "${CMAKE_BINARY_DIR}/Testing/Temporary/ObscuranceDemo")
 set_tests_properties("example: ObscuranceDemo" PROPERTIES
-  LABELS rendering TIMEOUT 120 FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ")
+  # 300 s: about 100 s on a 2-core machine shared with other builds.
+  LABELS rendering TIMEOUT 300 FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ")
 
 # --- MPI (Examples/Cxx/ObscuranceMPI.cxx, built when MPI and VTK::ParallelMPI are found) -------
 # Two ranks, a piece each, gathered on rank 0 and compared with a serial run; the written
