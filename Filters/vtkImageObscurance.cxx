@@ -107,63 +107,67 @@ struct ColourIndex<T, false>
 };
 
 /**
- * Tabulated contributions for one direction pair.  A voxel pair `steps` apart along the
- * major axis differs by floor(steps |slope_c|) or one more on each minor axis, so four
+ * Tabulated contributions for one direction pair.  Two voxels of a line `steps` apart along
+ * the major axis differ by floor(steps |slope_c|) or one more on each minor axis, so four
  * entries per step cover every distance; rounding corner cases fall back to direct
- * evaluation.  Rho < 0 marks "farther than dmax": the direction counts as unoccluded.
+ * evaluation.  An entry holds the fixed-point deficit 1 - rho (exact integer sums, no
+ * float-to-integer conversion per voxel) and, for colour bleeding, rho and whether the
+ * occluder counts at all: beyond dmax the direction is open and contributes nothing.
  */
 class RhoTable
 {
 public:
+  struct Entry
+  {
+    std::uint32_t Deficit; // round((1 - rho) * scale), 0 beyond dmax
+    float Rho;             // 0 beyond dmax
+    float Occluded;        // 1 within dmax, 0 beyond
+  };
+
   void Build(const vtkObscuranceLineGeometry& line, const double spacing[3], double dmax,
-    int function, int maxSteps)
+    int function, int maxSteps, double scale)
   {
     this->Line = &line;
     this->DMax = dmax;
     this->Function = function;
+    this->Scale = scale;
     for (int c = 0; c < 3; ++c)
     {
       this->Spacing[c] = spacing[c];
     }
     this->MaxSteps = maxSteps;
-    this->Base[0].resize(maxSteps + 1);
-    this->Base[1].resize(maxSteps + 1);
-    this->Rho.resize(4 * (static_cast<std::size_t>(maxSteps) + 1));
-    for (int steps = 0; steps <= maxSteps; ++steps)
+    // One extra step, all open, for every distance beyond maxSteps.
+    const std::size_t steps = static_cast<std::size_t>(maxSteps) + 2;
+    this->Base[0].resize(steps);
+    this->Base[1].resize(steps);
+    this->Entries.resize(4 * steps);
+    for (int s = 0; s <= maxSteps + 1; ++s)
     {
       for (int c = 0; c < 2; ++c)
       {
-        this->Base[c][steps] = static_cast<int>(std::floor(steps * std::abs(line.Slope[c])));
+        this->Base[c][s] = static_cast<int>(std::floor(s * std::abs(line.Slope[c])));
       }
       for (int e = 0; e < 4; ++e)
       {
-        this->Rho[4 * steps + e] = this->Evaluate(steps, this->Base[0][steps] + (e >> 1),
-          this->Base[1][steps] + (e & 1));
+        this->Entries[4 * s + e] = s > maxSteps
+          ? Entry{ 0, 0.0f, 0.0f }
+          : this->Evaluate(s, this->Base[0][s] + (e >> 1), this->Base[1][s] + (e & 1));
       }
     }
   }
 
   int GetMaxSteps() const { return this->MaxSteps; }
 
-  /// Rho for an occluder `steps` away along the major axis and (da, db) on the minor axes,
-  /// or -1 beyond dmax.
-  double LookupOffsets(int steps, int da, int db) const
-  {
-    if (steps > this->MaxSteps)
-    {
-      return -1.0;
-    }
-    const int ea = da - this->Base[0][steps];
-    const int eb = db - this->Base[1][steps];
-    if (((ea | eb) & ~1) == 0)
-    {
-      return this->Rho[4 * steps + 2 * ea + eb];
-    }
-    return this->Evaluate(steps, da, db);
-  }
+  /**
+   * The tables, for the innermost loop: with s = min(steps, maxSteps + 1), ea = da -
+   * Base(0)[s] and eb = db - Base(1)[s], the entry is Entries()[4 s + 2 ea + eb] when ea and
+   * eb are 0 or 1 or s > maxSteps (then ea = eb = 0 is used); otherwise call Evaluate.
+   */
+  const int* GetBase(int c) const { return this->Base[c].data(); }
+  const Entry* GetEntries() const { return this->Entries.data(); }
 
-private:
-  double Evaluate(int steps, int da, int db) const
+  /// Direct evaluation, for table building and the rare rounding corner cases.
+  __attribute__((noinline)) Entry Evaluate(int steps, int da, int db) const
   {
     const double dm = steps * this->Spacing[this->Line->Major];
     const double d1 = da * this->Spacing[this->Line->Minor[0]];
@@ -171,29 +175,37 @@ private:
     const double d = std::sqrt(dm * dm + d1 * d1 + d2 * d2);
     if (!(d <= this->DMax))
     {
-      return -1.0;
+      return Entry{ 0, 0.0f, 0.0f };
     }
     const double x = d / this->DMax;
+    double rho;
     switch (this->Function)
     {
       case vtkImageObscurance::AllOrNothing:
-        return 0.0;
+        rho = 0.0;
+        break;
       case vtkImageObscurance::Linear:
-        return x;
+        rho = x;
+        break;
       case vtkImageObscurance::Exponential:
-        return 1.0 - std::exp(-x);
+        rho = 1.0 - std::exp(-x);
+        break;
       default:
-        return std::sqrt(x);
+        rho = std::sqrt(x);
     }
+    return Entry{ static_cast<std::uint32_t>((1.0 - rho) * this->Scale + 0.5),
+      static_cast<float>(rho), 1.0f };
   }
 
+private:
   const vtkObscuranceLineGeometry* Line = nullptr;
   double Spacing[3] = { 1, 1, 1 };
   double DMax = 1;
+  double Scale = 1;
   int Function = vtkImageObscurance::SquareRoot;
   int MaxSteps = 0;
   std::vector<int> Base[2];
-  std::vector<double> Rho;
+  std::vector<Entry> Entries;
 };
 
 /// Extents and strides shared by every line of a direction.
@@ -234,6 +246,14 @@ constexpr int BundleSize = 32;
 
 /// Rows to prefetch ahead in a bundle's gather and scatter (rows are up to a slice apart).
 constexpr int PrefetchDistance = 8;
+
+/// Along x (rows one voxel apart), a cache line holds this many rows of a line: prefetch
+/// that far ahead.
+template <typename D>
+constexpr int XPrefetchRowsFor()
+{
+  return sizeof(D) >= 64 ? 1 : static_cast<int>(64 / sizeof(D));
+}
 
 /**
  * Bricks of 8^3 voxels that hold a single density.  A bundle whose rows cross only such
@@ -344,11 +364,12 @@ struct BundleBuffers
 {
   std::size_t Rows = 0;
   std::vector<D> Density;           // [row][line]
-  std::vector<float> Deficit;       // [row][line]: sum over both directions of (1 - rho)
+  std::vector<std::uint32_t> Deficit; // [row][line]: fixed-point sum of (1 - rho), both ways
   std::vector<float> ColourDeficit; // [row][line][rgb]: sum of (ambient - rho C)
   std::vector<vtkIdType> Colour;    // [row][line]: where the voxel's colour is
   std::vector<D> StackValue;        // the stack: densities and positions
   std::vector<int> StackPosition;
+  std::vector<int> StackBehind;
   /// `colour`: spectral output; `colourIndices`: colours looked up by voxel, not by density.
   void Reserve(std::size_t rows, bool colour, bool colourIndices)
   {
@@ -360,8 +381,9 @@ struct BundleBuffers
       this->Deficit.resize(n);
       this->Colour.resize(colourIndices ? n : 0);
       this->ColourDeficit.resize(colour ? 3 * n : 0);
-      this->StackValue.resize(rows);
-      this->StackPosition.resize(rows);
+      this->StackValue.resize(rows + 2); // and two sentinels
+      this->StackPosition.resize(rows + 2);
+      this->StackBehind.resize(rows + 2);
     }
   }
 };
@@ -388,7 +410,7 @@ public:
   Density GetDensity;
   Colours GetColour;
   const float* ColourTable; // RGB per colour index
-  const double* Ambient;
+  float AmbientF[3];
   std::uint32_t* Obscurance; // fixed-point deficit sums, output extent
   std::int32_t* Spectral;    // fixed-point colour deficit sums, 3 per voxel
   double ObscuranceScale;    // fixed-point units per unit of deficit
@@ -416,6 +438,7 @@ public:
 private:
   void SweepBundle(BundleBuffers<D>& buf, int keyA0, int keyB, int count)
   {
+    constexpr int XPrefetchRows = XPrefetchRowsFor<D>();
     const DirectionPair& p = *this->Pair;
     const vtkObscuranceLineGeometry& line = p.Line;
     const int m = line.Major;
@@ -467,7 +490,19 @@ private:
     for (int t = lo; t <= hi; ++t)
     {
       const vtkIdType row = inBase + p.InDelta[t - p.In.Lo(m)];
-      if (t + PrefetchDistance <= hi)
+      if (m == 0)
+      {
+        // Along x the next rows share the lines' cache lines: fetch one line's next cache
+        // line per row, in turn, which covers the bundle before it is needed.
+        const int ahead = t + XPrefetchRows;
+        if (ahead <= hi)
+        {
+          const int j = (t - lo) % count;
+          __builtin_prefetch(this->GetDensity.Address(
+            inBase + p.InDelta[ahead - p.In.Lo(m)] + j * inStep));
+        }
+      }
+      else if (t + PrefetchDistance <= hi)
       {
         const vtkIdType ahead = inBase + p.InDelta[t + PrefetchDistance - p.In.Lo(m)];
         __builtin_prefetch(this->GetDensity.Address(ahead));
@@ -493,6 +528,7 @@ private:
     // Sweep the lines.  Most lines of a sparse volume are constant: nothing occludes there.
     int touchedLo = std::numeric_limits<int>::max();
     int touchedHi = std::numeric_limits<int>::min();
+    bool swept[BundleSize] = {}; // lines with an occlusion: the others add nothing
     for (int j = 0; j < count; ++j)
     {
       const LineSpan& span = spans[j];
@@ -516,6 +552,7 @@ private:
         }
         touchedLo = std::min(touchedLo, span.O0);
         touchedHi = std::max(touchedHi, span.O1);
+        swept[j] = true;
         this->SweepLine(buf, j, span, lo);
       }
     }
@@ -529,12 +566,23 @@ private:
     const vtkIdType outBase = static_cast<vtkIdType>(keyA0 - p.Out.Lo(a)) * p.Out.Stride[a] +
       static_cast<vtkIdType>(keyB - p.Out.Lo(b)) * p.Out.Stride[b];
     const vtkIdType outStep = p.Out.Stride[a];
-    const float scale = static_cast<float>(this->ObscuranceScale);
     const float colourScale = static_cast<float>(this->SpectralScale);
     for (int t = touchedLo; t <= touchedHi; ++t)
     {
       const vtkIdType row = outBase + p.OutDelta[t - p.Out.Lo(m)];
-      if (t + PrefetchDistance <= touchedHi)
+      if (m == 0)
+      {
+        // Two lines per row in turn: 16 accumulators share a cache line.
+        const int ahead = t + 16;
+        if (ahead <= touchedHi)
+        {
+          const vtkIdType at = outBase + p.OutDelta[ahead - p.Out.Lo(m)];
+          const int j = (2 * (t - touchedLo)) % count;
+          __builtin_prefetch(this->Obscurance + at + j * outStep, 1);
+          __builtin_prefetch(this->Obscurance + at + std::min(j + 1, count - 1) * outStep, 1);
+        }
+      }
+      else if (t + PrefetchDistance <= touchedHi)
       {
         const vtkIdType ahead = outBase + p.OutDelta[t + PrefetchDistance - p.Out.Lo(m)];
         for (int j = 0; j < count; j += 16)
@@ -544,14 +592,23 @@ private:
         __builtin_prefetch(this->Obscurance + ahead + (count - 1) * outStep, 1);
       }
       const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
-      const float* deficit = buf.Deficit.data() + slot;
+      const std::uint32_t* deficit = buf.Deficit.data() + slot;
       const bool full = t >= fullOutLo && t <= fullOutHi;
+      if (full && outStep == 1 && !WithColour)
+      {
+        std::uint32_t* out = this->Obscurance + row;
+        for (int j = 0; j < count; ++j) // contiguous: vectorised
+        {
+          out[j] += deficit[j];
+        }
+        continue;
+      }
       for (int j = 0; j < count; ++j)
       {
-        if (full || (t >= spans[j].O0 && t <= spans[j].O1))
+        if (swept[j] && (full || (t >= spans[j].O0 && t <= spans[j].O1)))
         {
           const vtkIdType voxel = row + j * outStep;
-          this->Obscurance[voxel] += static_cast<std::uint32_t>(deficit[j] * scale + 0.5f);
+          this->Obscurance[voxel] += deficit[j];
           if (WithColour)
           {
             const float* colourDeficit = buf.ColourDeficit.data() + 3 * (slot + j);
@@ -571,81 +628,109 @@ private:
   {
     const std::size_t first = static_cast<std::size_t>(from - lo) * BundleSize;
     const std::size_t last = static_cast<std::size_t>(to - lo + 1) * BundleSize;
-    std::fill(buf.Deficit.begin() + first, buf.Deficit.begin() + last, 0.0f);
+    std::fill(buf.Deficit.begin() + first, buf.Deficit.begin() + last, 0u);
     if (WithColour)
     {
       std::fill(buf.ColourDeficit.begin() + 3 * first, buf.ColourDeficit.begin() + 3 * last, 0.0f);
     }
   }
 
-  /// Forward and backward stack sweeps of line j of the bundle.
+  /**
+   * One stack sweep of line j of the bundle serves both directions.  The stack holds the
+   * voxels still waiting for an occluder ahead, densities non-increasing from bottom to
+   * top: a denser voxel is the nearest occluder ahead of every voxel it pops, and once they
+   * are popped, the entry below is the nearest occluder behind it (an equal entry passes on
+   * its own).  One pass instead of two halves the unpredictable pop branches, which are
+   * most of the cost on noisy volumes.
+   */
   void SweepLine(BundleBuffers<D>& buf, int j, const LineSpan& span, int lo)
   {
     const std::size_t base = static_cast<std::size_t>(span.W0 - lo) * BundleSize + j;
     const D* density = buf.Density.data() + base;
-    float* deficit = buf.Deficit.data() + base;
-    float* colourDeficit = WithColour ? buf.ColourDeficit.data() + 3 * base : nullptr;
+    std::uint32_t* __restrict deficit = buf.Deficit.data() + base;
+    float* __restrict colourDeficit = WithColour ? buf.ColourDeficit.data() + 3 * base : nullptr;
     const vtkIdType* colour = WithColour && !ColourByDensity ? buf.Colour.data() + base : nullptr;
     const int n = span.W1 - span.W0 + 1;
-    const int first = span.O0 - span.W0; // output positions within the window
-    const int last = span.O1 - span.W0;
     const RhoTable& rho = this->Pair->Rho;
     const vtkObscuranceLineGeometry& line = this->Pair->Line;
     const int* offsetA = line.Offset[0].data() + (span.W0 - line.Lo); // by window position
     const int* offsetB = line.Offset[1].data() + (span.W0 - line.Lo);
     D* stackValue = buf.StackValue.data();
     int* stackPosition = buf.StackPosition.data();
+    int* stackBehind = buf.StackBehind.data(); // nearest occluder behind, -1 for none
 
-    // The stack holds the voxels still waiting for an occluder, densities non-increasing
-    // from bottom to top; a denser voxel is the nearest occluder of all it pops.
-    for (int direction = 0; direction < 2; ++direction)
-    {
-      const int step = direction == 0 ? 1 : -1;
-      int k = direction == 0 ? 0 : n - 1;
-      int top = 0;
-      for (int i = 0; i < n; ++i, k += step)
+    // The table's pointers in locals: the deficit stores could alias the int tables.
+    const int maxSteps = rho.GetMaxSteps();
+    const int* baseA = rho.GetBase(0);
+    const int* baseB = rho.GetBase(1);
+    const RhoTable::Entry* entries = rho.GetEntries();
+
+    // Voxel `at` occluded by voxel `by` (either side).
+    auto occlude = [&](int at, int by) {
+      const int steps = std::abs(by - at);
+      const int da = std::abs(offsetA[by] - offsetA[at]);
+      const int db = std::abs(offsetB[by] - offsetB[at]);
+      const int s = std::min(steps, maxSteps + 1);
+      const int ea = da - baseA[s];
+      const int eb = db - baseB[s];
+      const RhoTable::Entry* e;
+      RhoTable::Entry corner;
+      if (__builtin_expect(((ea | eb) & ~1) == 0 || s > maxSteps, 1))
       {
-        const D value = density[static_cast<std::size_t>(k) * BundleSize];
-        while (top > 0 && stackValue[top - 1] < value)
+        e = entries + 4 * s + (s > maxSteps ? 0 : 2 * ea + eb);
+      }
+      else
+      {
+        corner = rho.Evaluate(steps, da, db);
+        e = &corner;
+      }
+      const std::size_t slot = static_cast<std::size_t>(at) * BundleSize;
+      deficit[slot] += e->Deficit;
+      if (WithColour)
+      {
+        const std::size_t from = static_cast<std::size_t>(by) * BundleSize;
+        vtkIdType index;
+        if constexpr (ColourByDensity)
         {
-          const int s = stackPosition[--top];
-          if (s < first || s > last)
-          {
-            continue;
-          }
-          const double r = rho.LookupOffsets(
-            std::abs(k - s), std::abs(offsetA[k] - offsetA[s]), std::abs(offsetB[k] - offsetB[s]));
-          if (r < 0.0)
-          {
-            continue; // beyond dmax: the direction counts as open
-          }
-          const std::size_t at = static_cast<std::size_t>(s) * BundleSize;
-          deficit[at] += static_cast<float>(1.0 - r);
-          if (WithColour)
-          {
-            vtkIdType index;
-            if constexpr (ColourByDensity)
-            {
-              index = static_cast<vtkIdType>(value) -
-                static_cast<vtkIdType>(std::numeric_limits<D>::lowest());
-            }
-            else
-            {
-              index = colour[static_cast<std::size_t>(k) * BundleSize];
-            }
-            const float* rgb = this->ColourTable + 3 * index;
-            for (int c = 0; c < 3; ++c)
-            {
-              colourDeficit[3 * at + c] += static_cast<float>(this->Ambient[c] - r * rgb[c]);
-            }
-          }
+          index = static_cast<vtkIdType>(density[from]) -
+            static_cast<vtkIdType>(std::numeric_limits<D>::lowest());
         }
-        if (!IsNaN(value)) // NaN never occludes and is never occluded
+        else
         {
-          stackValue[top] = value;
-          stackPosition[top++] = k;
+          index = colour[from];
+        }
+        const float* rgb = this->ColourTable + 3 * index;
+        for (int c = 0; c < 3; ++c)
+        {
+          colourDeficit[3 * slot + c] += this->AmbientF[c] * e->Occluded - e->Rho * rgb[c];
         }
       }
+    };
+
+    int top = 0;
+    for (int k = 0; k < n; ++k)
+    {
+      const D value = density[static_cast<std::size_t>(k) * BundleSize];
+      if (IsNaN(value)) // NaN never occludes and is never occluded
+      {
+        continue;
+      }
+      while (top > 0 && stackValue[top - 1] < value)
+      {
+        occlude(stackPosition[--top], k);
+      }
+      int behind = -1;
+      if (top > 0)
+      {
+        behind = stackValue[top - 1] > value ? stackPosition[top - 1] : stackBehind[top - 1];
+      }
+      if (behind >= 0)
+      {
+        occlude(k, behind);
+      }
+      stackValue[top] = value;
+      stackPosition[top] = k;
+      stackBehind[top++] = behind;
     }
   }
 };
@@ -691,7 +776,7 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
     const double stepsLimit = std::floor(s.MaxDistance / s.Spacing[m]);
     const int maxSteps = static_cast<int>(
       std::min<double>(stepsLimit, pair.In.Hi(m) - pair.In.Lo(m)));
-    pair.Rho.Build(line, s.Spacing, s.MaxDistance, s.Function, maxSteps);
+    pair.Rho.Build(line, s.Spacing, s.MaxDistance, s.Function, maxSteps, s.ObscuranceScale);
 
     pair.InDelta.resize(pair.In.Hi(m) - pair.In.Lo(m) + 1);
     for (int t = pair.In.Lo(m); t <= pair.In.Hi(m); ++t)
@@ -718,7 +803,10 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
     sweep.GetDensity = density;
     sweep.GetColour = colours;
     sweep.ColourTable = s.ColourTable;
-    sweep.Ambient = s.Ambient;
+    for (int c = 0; c < 3; ++c)
+    {
+      sweep.AmbientF[c] = static_cast<float>(s.Ambient[c]);
+    }
     sweep.Obscurance = s.Obscurance;
     sweep.Spectral = s.Spectral;
     sweep.ObscuranceScale = s.ObscuranceScale;
@@ -745,8 +833,8 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
 double ObscuranceScaleFor(std::size_t directions)
 {
   const double n = static_cast<double>(directions);
-  // Each direction adds at most 1; the margin covers the rounding of single-precision
-  // products and conversions.
+  // Each direction adds at most round(scale) (the tabulated 1 - rho is at most 1); the
+  // margin covers that rounding for any number of directions.
   return 4294967295.0 * (1.0 - 1e-5) / n;
 }
 
