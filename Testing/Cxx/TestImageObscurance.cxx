@@ -658,3 +658,61 @@ TEST_CASE("obscurance equals the definition on piecewise-constant blocks (empty-
     CheckAgainstReference(image, c);
   }
 }
+
+TEST_CASE("obscurance equals the definition at the type limits and with infinities")
+{
+  // The stack sweep keeps sentinels of the type's largest value (infinity for floating
+  // point) below its entries: voxels of exactly that value must neither pop them nor be
+  // taken as occluded by them.
+  const int extent[6] = { 0, 8, 0, 7, 0, 6 };
+  for (int type : { VTK_UNSIGNED_CHAR, VTK_SIGNED_CHAR, VTK_UNSIGNED_SHORT, VTK_SHORT, VTK_INT,
+         VTK_UNSIGNED_INT, VTK_FLOAT, VTK_DOUBLE })
+  {
+    auto probe = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(type));
+    const double lowest = probe->GetDataTypeMin();
+    const double largest = probe->GetDataTypeMax();
+    const bool floating = type == VTK_FLOAT || type == VTK_DOUBLE;
+    std::vector<double> levels = { lowest, lowest + 1, 0, largest - 1, largest };
+    if (floating)
+    {
+      levels = { -std::numeric_limits<double>::infinity(), -1e30, 0, 1e30,
+        std::numeric_limits<double>::infinity() };
+    }
+    auto pick = ObscuranceTest::RandomLevels(static_cast<unsigned>(type) + 11, 5);
+    auto image = MakeImage(extent, type,
+      [&](int x, int y, int z, int c) { return levels[static_cast<int>(pick(x, y, z, c))]; });
+    INFO("type " << type);
+    Case c;
+    c.Directions = 12;
+    c.MaxDistance = 4.5;
+    auto colour = Rainbow(lowest, largest);
+    if (type == VTK_UNSIGNED_CHAR || type == VTK_UNSIGNED_SHORT)
+    {
+      c.Colour = colour; // the colour table indexed by the value itself
+    }
+    CheckAgainstReference(image, c);
+  }
+}
+
+TEST_CASE("obscurance equals the definition on sawtooth lines (long runs of pops)")
+{
+  // Falling ramps ended by a jump: each jump is the nearest occluder of a whole ramp, in one
+  // direction, across periods shorter and longer than dmax, on anisotropic spacing.
+  const int extent[6] = { -3, 30, 0, 9, 1, 8 };
+  const double spacing[3] = { 0.7, 1.0, 1.3 };
+  for (int period : { 3, 7, 19 })
+  {
+    auto image = MakeImage(extent, VTK_UNSIGNED_SHORT,
+      [period](int x, int y, int z, int) {
+        return static_cast<double>(1000 - 10 * (((x + 40) + 2 * y + z) % period) + (y % 3));
+      },
+      1, spacing);
+    INFO("period " << period);
+    Case c;
+    c.Directions = 42;
+    c.MaxDistance = 9.0;
+    auto colour = Rainbow(800, 1010);
+    c.Colour = colour;
+    CheckAgainstReference(image, c);
+  }
+}
