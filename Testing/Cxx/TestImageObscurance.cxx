@@ -661,9 +661,9 @@ TEST_CASE("obscurance equals the definition on piecewise-constant blocks (empty-
 
 TEST_CASE("obscurance equals the definition at the type limits and with infinities")
 {
-  // The stack sweep keeps sentinels of the type's largest value (infinity for floating
-  // point) below its entries: voxels of exactly that value must neither pop them nor be
-  // taken as occluded by them.
+  // Densities at the ends of each type's range (and infinities): the fixed-point tables, the
+  // equal-density hand-over of the single stack pass and the colour table's first and last
+  // entries must treat them like any other value.
   const int extent[6] = { 0, 8, 0, 7, 0, 6 };
   for (int type : { VTK_UNSIGNED_CHAR, VTK_SIGNED_CHAR, VTK_UNSIGNED_SHORT, VTK_SHORT, VTK_INT,
          VTK_UNSIGNED_INT, VTK_FLOAT, VTK_DOUBLE })
