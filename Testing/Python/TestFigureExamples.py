@@ -31,8 +31,10 @@ RUNS = {
     "fig1_low_high": ["--phantom", "cube", "--volume", "32", "--directions", "12",
                       "--settings", "0:1", "0.8:1", "0:0.8", "0.6:0.6:white"],
     "spectral_obscurance": ["--phantom", "cube", "--volume", "32", "--directions", "12"],
+    # Threshold 0.5, not the paper's 0.2: on this small phantom nearly every visible voxel
+    # is above 0.2, and the check needs voxels to remove.
     "saliency_views": ["--phantom", "vessels", "--volume", "40", "--directions", "12",
-                       "--viewpoints", "12"],
+                       "--viewpoints", "12", "--threshold", "0.5"],
 }
 
 failures = []
@@ -161,7 +163,7 @@ def check_saliency_views(out):
     read(out, "fig7", 3 * SIZE)
     covered = [foreground(i).sum() for i in (original, gain1, gain2)]
     print("covered pixels: original %d, threshold gain 1 %d, gain 2 %d" % tuple(covered))
-    check(covered[1] < covered[0], "the threshold makes low-saliency voxels transparent")
+    check(covered[1] < 0.9 * covered[0], "the threshold makes low-saliency voxels transparent")
     m = foreground(gain1, gain2)
     check(mean_luminance(gain2, m) > mean_luminance(gain1, m) + 0.5,
           "gain 2 makes the salient voxels more opaque")
