@@ -71,6 +71,12 @@ ASAN_OPTIONS=${ASAN_OPTIONS:-allocator_may_return_null=1:detect_leaks=1} \
   LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$fuzz/lsan.supp} nice "$build/Fuzz$target" "${options[@]}" "$@" "$corpus" "$fuzz/seeds/$target" \
   $( [ -d "$fuzz/regressions/$target" ] && echo "$fuzz/regressions/$target" ) >"$log" 2>&1 ||
   status=$?
+# Targets run with -ignore_crashes (seeds/TARGET.options) still fail on a real report: any
+# sanitizer error other than an absurd allocation request.
+if grep -E "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:|deadly signal" "$log" |
+  grep -vqE "out of memory|out-of-memory|allocation-size-too-big|requested allocation size"; then
+  [ "$status" -ne 0 ] || status=1
+fi
 grep -E "^(==|SUMMARY|#[0-9]+ +DONE|stat::)|ERROR" "$log" | tail -n 20 || true
 execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
 echo "fuzz summary: target $target, $seconds s, ${execs:-?} executions, corpus" \

@@ -15,8 +15,31 @@
 #include <string>
 #include <vector>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define OBSCURANCE_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define OBSCURANCE_ASAN 1
+#endif
+#endif
+
 namespace
 {
+/**
+ * Inputs named oom-* make a library (OpenVDB) ask operator new for an absurd size: a normal
+ * build gets std::bad_alloc, which the parser reports as an error (what the test checks), but
+ * AddressSanitizer aborts instead of throwing, so its build skips them.
+ */
+bool Skipped(const std::filesystem::path& file)
+{
+#ifdef OBSCURANCE_ASAN
+  return file.filename().string().rfind("oom-", 0) == 0;
+#else
+  (void)file;
+  return false;
+#endif
+}
+
 std::vector<std::uint8_t> ReadAll(const std::filesystem::path& path)
 {
   std::ifstream in(path, std::ios::binary);
@@ -63,6 +86,11 @@ int main(int argc, char* argv[])
   std::sort(files.begin(), files.end());
   for (const auto& file : files)
   {
+    if (Skipped(file))
+    {
+      std::printf("%s: %s skipped under AddressSanitizer\n", target->Name, file.string().c_str());
+      continue;
+    }
     const std::vector<std::uint8_t> data = ReadAll(file);
     std::printf("%s: %s (%zu bytes)\n", target->Name, file.string().c_str(), data.size());
     std::fflush(stdout);
