@@ -197,7 +197,7 @@ void CheckTypeLimits()
 }
 }
 
-TEST_CASE("stability: MaxDistance from 1e-6 x spacing to 1e6 x the diagonal", "[stability]")
+TEST_CASE("MaxDistance from 1e-6 x spacing to 1e6 x the diagonal", "[stability]")
 {
   const int extent[6] = { 0, 7, 0, 6, 0, 5 };
   const double spacing[3] = { 0.5, 1.0, 2.0 };
@@ -221,7 +221,7 @@ TEST_CASE("stability: MaxDistance from 1e-6 x spacing to 1e6 x the diagonal", "[
     }
 }
 
-TEST_CASE("stability: spacing ratios up to 1000:1, tiny and huge spacings", "[stability]")
+TEST_CASE("spacing ratios up to 1000:1, tiny and huge spacings", "[stability]")
 {
   const int extent[6] = { 0, 6, 0, 5, 0, 4 };
   struct Spacing
@@ -258,7 +258,7 @@ TEST_CASE("stability: spacing ratios up to 1000:1, tiny and huge spacings", "[st
   }
 }
 
-TEST_CASE("stability: 8 to 64-bit integer limits, intensity, opacity and colour", "[stability]")
+TEST_CASE("8 to 64-bit integer limits, intensity, opacity and colour", "[stability]")
 {
   CheckTypeLimits<signed char>();
   CheckTypeLimits<unsigned char>();
@@ -270,13 +270,13 @@ TEST_CASE("stability: 8 to 64-bit integer limits, intensity, opacity and colour"
   CheckTypeLimits<unsigned long long>();
 }
 
-TEST_CASE("stability: float and double limits, denormals", "[stability]")
+TEST_CASE("float and double limits, denormals", "[stability]")
 {
   CheckTypeLimits<float>();
   CheckTypeLimits<double>();
 }
 
-TEST_CASE("stability: NaN and +-Inf voxels", "[stability][valgrind]")
+TEST_CASE("NaN and +-Inf voxels", "[stability][valgrind]")
 {
   // NaN never occludes and gets O = 1; +-Inf are ordinary, ordered values (+Inf occludes
   // every finite voxel, -Inf is occluded by every other value, equal infinities do not
@@ -315,7 +315,7 @@ TEST_CASE("stability: NaN and +-Inf voxels", "[stability][valgrind]")
     }
 }
 
-TEST_CASE("stability: constant volumes give exactly 1", "[stability][valgrind]")
+TEST_CASE("constant volumes give exactly 1", "[stability][valgrind]")
 {
   const int extent[6] = { -3, 9, 2, 12, 0, 10 };
   const double inf = std::numeric_limits<double>::infinity();
@@ -349,7 +349,7 @@ TEST_CASE("stability: constant volumes give exactly 1", "[stability][valgrind]")
   }
 }
 
-TEST_CASE("stability: strictly decreasing runs along lines (the stack's worst case)", "[stability][valgrind]")
+TEST_CASE("strictly decreasing runs along lines (the stack's worst case)", "[stability][valgrind]")
 {
   // Along the line, every voxel waits for an occluder that comes only at the end: the stack
   // holds the whole line in one sweep direction and empties in one step.
@@ -375,7 +375,7 @@ TEST_CASE("stability: strictly decreasing runs along lines (the stack's worst ca
   Check(image, c);
 }
 
-TEST_CASE("stability: 1x1xN, Nx1x1, 1xNx1 and 1x1x1 volumes", "[stability]")
+TEST_CASE("1x1xN, Nx1x1, 1xNx1 and 1x1x1 volumes", "[stability]")
 {
   for (auto extent : { std::array<int, 6>{ 0, 0, 0, 0, 0, 63 }, std::array<int, 6>{ 0, 63, 0, 0, 0, 0 },
          std::array<int, 6>{ 5, 5, -40, 23, 7, 7 }, std::array<int, 6>{ 0, 0, 0, 0, 0, 0 },
@@ -394,7 +394,7 @@ TEST_CASE("stability: 1x1xN, Nx1x1, 1xNx1 and 1x1x1 volumes", "[stability]")
   }
 }
 
-TEST_CASE("stability: exponential rho at d much smaller and much larger than dmax", "[stability]")
+TEST_CASE("exponential rho at d much smaller and much larger than dmax", "[stability]")
 {
   const int extent[6] = { 0, 7, 0, 7, 0, 7 };
   auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(12, 3));
@@ -426,7 +426,7 @@ TEST_CASE("stability: exponential rho at d much smaller and much larger than dma
   }
 }
 
-TEST_CASE("stability: accumulation error with 2562 directions against double precision",
+TEST_CASE("accumulation error with 2562 directions against double precision",
   "[stability][precision]")
 {
   // The fixed-point accumulators (32-bit, exact and order independent) against the

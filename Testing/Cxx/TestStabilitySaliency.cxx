@@ -94,7 +94,7 @@ double Check(vtkImageData* image, bool scale, int weight = vtkImageSaliency::Dis
 }
 }
 
-TEST_CASE("stability: saliency of constant fields is exactly 0", "[stability][saliency][valgrind]")
+TEST_CASE("saliency of constant fields is exactly 0", "[stability][saliency][valgrind]")
 {
   // The double-precision reference is not exactly 0 here (rounding, ~1e-16 of the value):
   // the filter is, because its value offset makes the loaded field exactly 0.
@@ -127,7 +127,7 @@ TEST_CASE("stability: saliency of constant fields is exactly 0", "[stability][sa
     }
 }
 
-TEST_CASE("stability: saliency of nearly constant fields", "[stability][saliency]")
+TEST_CASE("saliency of nearly constant fields", "[stability][saliency]")
 {
   const int extent[6] = { 0, 9, 0, 8, 0, 7 };
   // Variations of 1e-30 (and down to the float denormals' neighbourhood) around 0: the
@@ -153,7 +153,7 @@ TEST_CASE("stability: saliency of nearly constant fields", "[stability][saliency
   CHECK(Check(big, true) > 0.0);
 }
 
-TEST_CASE("stability: saliency with tiny, huge and 1000:1 spacings", "[stability][saliency]")
+TEST_CASE("saliency with tiny, huge and 1000:1 spacings", "[stability][saliency]")
 {
   const int extent[6] = { 0, 9, 0, 8, 0, 7 };
   struct Spacing

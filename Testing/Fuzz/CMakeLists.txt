@@ -10,8 +10,8 @@
 #
 # A target is Fuzz<Name>.cxx here, seeds/<Name>/ its seed corpus (and seeds/<Name>.dict an
 # optional libFuzzer dictionary), regressions/<Name>/ the inputs that once failed.
-cmake_minimum_required(VERSION 3.16)
 if (CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  cmake_minimum_required(VERSION 3.16)
   project(ObscuranceFuzz LANGUAGES C CXX)
   set(obscurance_fuzz_standalone ON)
   get_filename_component(obscurance_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
