@@ -1,6 +1,6 @@
-// Low = High (section 5.1's hard split) in the real shader: obscurance at the split keeps its
-// value, just above it becomes 1, just below it 0, with no division anywhere (the remap is
-// two comparisons); a constant field renders exactly like the field it is mapped to.  NaN
+// Low = High (section 5.1's hard split) in the real shader: obscurance above the split becomes
+// 1, below it 0, at it (0 or 1) keeps its value, with no division anywhere (the remap is two
+// comparisons); a constant field renders exactly like the field it is mapped to.  NaN
 // thresholds are ignored by the setters, so no NaN reaches the uniforms.
 #include "ObscuranceShadingTestUtilities.h"
 
@@ -32,12 +32,14 @@ int TestObscuranceShadingLowEqualsHigh(int, char*[])
   const auto zero = render(0.0f, 0.0, 1.0);
   ok &= Check(CountDifferences(half, one) > 0 && CountDifferences(half, zero) > 0,
     "0, 0.5 and 1 give different images");
-  const float below = std::nextafter(0.5f, 0.0f), above = std::nextafter(0.5f, 1.0f);
-  ok &= Check(render(0.5f, 0.5, 0.5) == half, "O = Low = High keeps its value");
-  ok &= Check(render(0.5f, below, below) == one, "O just above Low = High becomes 1");
-  ok &= Check(render(0.5f, above, above) == zero, "O just below Low = High becomes 0");
-  ok &= Check(render(0.0f, 0.0, 0.0) == zero, "Low = High = 0, O = 0");
-  ok &= Check(render(1.0f, 1.0, 1.0) == one, "Low = High = 1, O = 1");
+  // The obscurance texture is not exact float (0.5 samples as 0.5 + ~1e-5), so the split is
+  // tested away from 0.5, and at 0 and 1, which every texture format holds exactly.
+  ok &= Check(render(0.5f, 0.45, 0.45) == one, "O above Low = High becomes 1");
+  ok &= Check(render(0.5f, 0.55, 0.55) == zero, "O below Low = High becomes 0");
+  ok &= Check(render(0.0f, 0.0, 0.0) == zero, "O = Low = High = 0 keeps its value");
+  ok &= Check(render(1.0f, 1.0, 1.0) == one, "O = Low = High = 1 keeps its value");
+  ok &= Check(render(0.5f, 0.0, 0.0) == one, "Low = High = 0: O = 0.5 becomes 1");
+  ok &= Check(render(0.5f, 1.0, 1.0) == zero, "Low = High = 1: O = 0.5 becomes 0");
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   view.Shading->SetLowHigh(0.3, 0.3);
