@@ -71,8 +71,12 @@ ASAN_OPTIONS=${ASAN_OPTIONS:-allocator_may_return_null=1:detect_leaks=1} \
   LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$fuzz/lsan.supp} nice "$build/Fuzz$target" "${options[@]}" "$@" "$corpus" "$fuzz/seeds/$target" \
   $( [ -d "$fuzz/regressions/$target" ] && echo "$fuzz/regressions/$target" ) >"$log" 2>&1 ||
   status=$?
-# Targets run with -ignore_crashes (seeds/TARGET.options) still fail on a real report: any
-# sanitizer error other than an absurd allocation request.
+# Targets run with -ignore_crashes (seeds/TARGET.options) are judged by their reports:
+# libFuzzer's status then counts the ignored ones; any sanitizer error other than an absurd
+# allocation request fails the run.
+if printf '%s\n' "${options[@]}" | grep -qx -- "-ignore_crashes=1"; then
+  status=0
+fi
 if grep -E "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:|deadly signal" "$log" |
   grep -vqE "out of memory|out-of-memory|allocation-size-too-big|requested allocation size"; then
   [ "$status" -ne 0 ] || status=1
