@@ -5,7 +5,8 @@ set(classes
   vtkObscuranceVDBWriter)
 
 set(private_classes
-  vtkObscuranceVDBFileChecksum)
+  vtkObscuranceVDBFileChecksum
+  vtkObscuranceVDBFileLayout)
 
 vtk_module_add_module(Obscurance::IO
   CLASSES ${classes}

@@ -1,6 +1,7 @@
 #include "vtkObscuranceVDBReader.h"
 
 #include "vtkObscuranceVDBFileChecksum.h"
+#include "vtkObscuranceVDBFileLayout.h"
 
 #include "vtkDataObject.h"
 #include "vtkFloatArray.h"
@@ -23,6 +24,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -36,6 +38,7 @@ struct FileGrid
   std::string Type;
   int Components = 0; // 0: a type this reader does not read
   bool ActiveScalars = false;
+  int Order = std::numeric_limits<int>::max(); // vtk_grid_index: the write order
   bool HasExtent = false; // from vtk_extent_min/max
   openvdb::CoordBBox Extent;
   openvdb::math::Transform::ConstPtr Transform;
@@ -247,6 +250,15 @@ int vtkObscuranceVDBReader::RequestInformation(
     }
   }
 
+  {
+    std::string error;
+    if (!vtkObscuranceVDBFileLayout::Check(fileName, error))
+    {
+      vtkErrorMacro("Cannot read " << fileName << ": " << error);
+      return 0;
+    }
+  }
+
   double spacing[3], origin[3];
   vtkNew<vtkMatrix3x3> direction;
   try
@@ -267,6 +279,10 @@ int vtkObscuranceVDBReader::RequestInformation(
       {
         info.ActiveScalars = scalars->value();
       }
+      if (auto order = grid->getMetadata<openvdb::Int32Metadata>("vtk_grid_index"))
+      {
+        info.Order = order->value();
+      }
       auto lo = grid->getMetadata<openvdb::Vec3IMetadata>("vtk_extent_min");
       auto hi = grid->getMetadata<openvdb::Vec3IMetadata>("vtk_extent_max");
       if (lo && hi)
@@ -282,6 +298,11 @@ int vtkObscuranceVDBReader::RequestInformation(
       }
       internal.Grids.push_back(info);
     }
+
+    // OpenVDB lists grids by name: back to the order they were written in (foreign grids,
+    // with no recorded order, after those of our writer, by name).
+    std::stable_sort(internal.Grids.begin(), internal.Grids.end(),
+      [](const FileGrid& a, const FileGrid& b) { return a.Order < b.Order; });
 
     // The grids to read.
     auto find = [&](const std::string& name) {

@@ -34,7 +34,9 @@
  * that is verified first (VerifyChecksum), which catches every truncation and flipped bit.
  *
  * Query API: after UpdateInformation(), GetNumberOfFileGrids() and GetFileGridName(i) /
- * GetFileGridType(i) / GetFileGridNumberOfComponents(i) describe every grid of the file.
+ * GetFileGridType(i) / GetFileGridNumberOfComponents(i) describe every grid of the file,
+ * in the order vtkObscuranceVDBWriter wrote them (grids of other writers follow, by name).
+ * The output's arrays come in that order too (AddGridName order does not matter).
  *
  * @sa vtkObscuranceVDBWriter
  */

@@ -385,6 +385,8 @@ void vtkObscuranceVDBWriter::WriteData()
       grid->insertMeta(
         "vtk_extent_max", openvdb::Vec3IMetadata(openvdb::Vec3i(extent[1], extent[3], extent[5])));
       grid->insertMeta("vtk_active_scalars", openvdb::BoolMetadata(array == activeScalars));
+      // OpenVDB lists a file's grids by name; this keeps the order they were written in.
+      grid->insertMeta("vtk_grid_index", openvdb::Int32Metadata(static_cast<int>(a)));
       grids.push_back(grid);
       this->UpdateProgress(static_cast<double>(a + 1) / (arrays.size() + 1));
       if (this->GetAbortExecute())

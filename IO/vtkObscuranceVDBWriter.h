@@ -24,7 +24,8 @@
  * - Grid metadata: `vtk_array_name` (the array name), `vtk_source_type` (the VTK type
  *   name of the array before conversion), `vtk_extent_min` / `vtk_extent_max` (the
  *   image's extent, so that the reader restores it even where the border is inactive),
- *   `vtk_active_scalars` (true on the grid of the active scalars).
+ *   `vtk_active_scalars` (true on the grid of the active scalars), `vtk_grid_index` (the
+ *   write order, which OpenVDB, listing grids by name, does not keep).
  * - The file carries a checksum (file metadata `vtk_file_checksum`) that the reader
  *   verifies, so that a truncated or bit-flipped file is refused instead of read.
  *

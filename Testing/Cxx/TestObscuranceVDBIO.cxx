@@ -4,6 +4,7 @@
 #include "ObscuranceTestUtilities.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkDoubleArray.h"
 #include "vtkImageCubePhantomSource.h"
 #include "vtkImageObscurance.h"
 #include "vtkImageVesselTreeSource.h"
@@ -27,6 +28,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <random>
 
 using ObscuranceTest::EventCounter;
@@ -60,6 +62,7 @@ WriteResult Write(vtkDataObject* data, const std::string& file,
 {
   vtkNew<vtkObscuranceVDBWriter> writer;
   EventCounter events(writer);
+  EventCounter executiveEvents(writer->GetExecutive()); // e.g. "a vtkImageData is required"
   writer->SetInputData(data);
   writer->SetFileName(file.c_str());
   if (configure)
@@ -325,18 +328,22 @@ TEST_CASE("VDB round trip of obscurance and spectral obscurance", "[vdbio]")
       CheckRoundTrip(
         o->GetPointData()->GetArray(name), r.Image->GetPointData()->GetArray(name), background);
     }
-    auto grids = ReadWithOpenVDB(file);
-    REQUIRE(grids->size() == 2);
-    CHECK((*grids)[0]->isType<openvdb::FloatGrid>());
-    CHECK((*grids)[1]->isType<openvdb::Vec3SGrid>());
+    std::map<std::string, openvdb::GridBase::Ptr> grids;
+    const auto all = ReadWithOpenVDB(file); // alive through the loop
+    for (auto& g : *all)
+      grids[g->getName()] = g;
+    REQUIRE(grids.size() == 2);
+    CHECK(grids["Obscurance"]->isType<openvdb::FloatGrid>());
+    CHECK(grids["SpectralObscurance"]->isType<openvdb::Vec3SGrid>());
     if (background == 1.0)
     {
-      CHECK((*grids)[0]->activeVoxelCount() < static_cast<openvdb::Index64>(o->GetNumberOfPoints()));
+      CHECK(grids["Obscurance"]->activeVoxelCount() <
+        static_cast<openvdb::Index64>(o->GetNumberOfPoints()));
     }
   }
 }
 
-TEST_CASE("VDB file with several grids: selection, query API, active scalars", "[vdbio]")
+TEST_CASE("VDB several grids in one file with selection and the query API", "[vdbio]")
 {
   const int extent[6] = { 2, 15, 0, 11, -4, 6 };
   auto image = SparseRandom(11, extent, 1);
@@ -403,10 +410,12 @@ TEST_CASE("VDB file with several grids: selection, query API, active scalars", "
     w->AddArrayName("saliency");
     w->AddArrayName("colour");
   }).Status == 1);
-  auto grids = ReadWithOpenVDB(file);
-  REQUIRE(grids->size() == 2);
-  CHECK((*grids)[0]->getName() == "saliency");
-  CHECK((*grids)[1]->getName() == "colour");
+  vtkNew<vtkObscuranceVDBReader> order;
+  order->SetFileName(file.c_str());
+  order->UpdateInformation();
+  REQUIRE(order->GetNumberOfFileGrids() == 2);
+  CHECK(std::string(order->GetFileGridName(0)) == "saliency");
+  CHECK(std::string(order->GetFileGridName(1)) == "colour");
   // Not the active scalars of the input: the reader takes the first float grid.
   const auto s = Read(file);
   REQUIRE(s.Image);
@@ -464,7 +473,7 @@ TEST_CASE("VDB grids of different extents read into their union", "[vdbio]")
   CHECK(bad == 0);
 }
 
-TEST_CASE("VDB background tolerance: within tolerance inactive, others exact", "[vdbio]")
+TEST_CASE("VDB background tolerance: voxels within it inactive and the others exact", "[vdbio]")
 {
   const int extent[6] = { 0, 11, 0, 9, 0, 7 };
   auto engine = std::make_shared<std::mt19937>(31);
@@ -502,7 +511,8 @@ TEST_CASE("VDB background tolerance: within tolerance inactive, others exact", "
     // A huge tolerance leaves nothing active, and the extent is still the image's.
     if (tolerance == 1e30)
     {
-      for (auto& g : *ReadWithOpenVDB(file))
+      const auto grids = ReadWithOpenVDB(file);
+      for (auto& g : *grids)
         CHECK(g->activeVoxelCount() == 0);
       int e[6];
       r.Image->GetExtent(e);
@@ -698,7 +708,7 @@ TEST_CASE("VDB reader on foreign OpenVDB files", "[vdbio]")
   CHECK(none.LastError.find("no float or vec3s grid") != std::string::npos);
 }
 
-TEST_CASE("VDB bad input: clear errors, no crash", "[vdbio]")
+TEST_CASE("VDB bad input gives clear errors and no crash", "[vdbio]")
 {
   const int extent[6] = { 0, 4, 0, 4, 0, 4 };
   auto image = SparseRandom(61, extent, 1);
@@ -790,23 +800,23 @@ TEST_CASE("VDB truncated and bit-flipped files are refused", "[vdbio][corrupt]")
     }
     INFO("verify checksum " << verify);
     CHECK(crashes == 0);
-    if (verify)
-    {
-      CHECK(refused == static_cast<int>(cuts.size())); // every truncation is caught
-    }
+    // Every truncation is caught: by the checksum, or by the header walk without it.
+    CHECK(refused == static_cast<int>(cuts.size()));
   }
 
   // Flipped bits: with the checksum every flip is refused or (a flip in the checksum's
-  // own record name, which makes the file look foreign) reads the original data; without
-  // it OpenVDB reads many of them as other data, but must not crash.
+  // own record name, which makes the file look foreign) reads the original data.  Without
+  // it (OpenVDB alone) flips are not tested here: OpenVDB reads many as other data and
+  // spends tens of seconds on some (huge allocations from flipped counts); see
+  // docs/openvdb.md.
   std::mt19937 engine(2008);
   std::vector<std::pair<std::size_t, int>> flips;
   for (std::size_t i = 0; i < std::min<std::size_t>(bytes.size(), 300); ++i)
     flips.emplace_back(i, static_cast<int>(engine() % 8));
   for (int n = 0; n < 300; ++n)
     flips.emplace_back(engine() % bytes.size(), static_cast<int>(engine() % 8));
-  for (bool verify : { true, false })
   {
+    const bool verify = true;
     int refused = 0, silent = 0, unexplained = 0;
     for (const auto& flip : flips)
     {
@@ -827,16 +837,8 @@ TEST_CASE("VDB truncated and bit-flipped files are refused", "[vdbio][corrupt]")
     INFO("verify checksum " << verify << ": " << refused << " refused, " << silent
                             << " read as other data, of " << flips.size());
     CHECK(unexplained == 0);
-    if (verify)
-    {
-      CHECK(silent == 0);
-      CHECK(refused >= static_cast<int>(flips.size()) - 20);
-    }
-    else
-    {
-      WARN("without the checksum: " << refused << " refused, " << silent
-                                    << " read as other data, of " << flips.size() << " flips");
-    }
+    CHECK(silent == 0);
+    CHECK(refused >= static_cast<int>(flips.size()) - 20);
   }
 }
 
