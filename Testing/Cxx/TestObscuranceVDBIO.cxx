@@ -24,6 +24,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -817,7 +818,13 @@ TEST_CASE("VDB truncated and bit-flipped files are refused", "[vdbio][corrupt]")
     flips.emplace_back(engine() % bytes.size(), static_cast<int>(engine() % 8));
   {
     const bool verify = true;
-    int refused = 0, silent = 0, unexplained = 0;
+    // Flips in the checksum record itself (before its end) may make the file look foreign.
+    const std::string name = "vtk_file_checksum";
+    const auto at = std::search(bytes.begin(), bytes.end(), name.begin(), name.end());
+    REQUIRE(at != bytes.end());
+    const std::size_t recordEnd = static_cast<std::size_t>(at - bytes.begin()) + name.size() +
+      4 + 6 + 4 + 16; // type name length, "string", value size, 16 digits
+    int refused = 0, silent = 0, unexplained = 0, lateAccepted = 0;
     for (const auto& flip : flips)
     {
       std::vector<char> copy = bytes;
@@ -829,16 +836,17 @@ TEST_CASE("VDB truncated and bit-flipped files are refused", "[vdbio][corrupt]")
         ++refused;
         unexplained += r.Errors == 0;
       }
-      else if (!SameArrays(r.Image, original.Image))
+      else
       {
-        ++silent;
+        silent += !SameArrays(r.Image, original.Image);
+        lateAccepted += flip.first >= recordEnd;
       }
     }
     INFO("verify checksum " << verify << ": " << refused << " refused, " << silent
                             << " read as other data, of " << flips.size());
     CHECK(unexplained == 0);
     CHECK(silent == 0);
-    CHECK(refused >= static_cast<int>(flips.size()) - 20);
+    CHECK(lateAccepted == 0); // every flip past the checksum record is refused
   }
 }
 
