@@ -90,6 +90,45 @@ std::vector<openvdb::Coord> FindNaNs(const float* data, const int extent[6], int
   return all;
 }
 
+// An integer scalar array straight into a FloatGrid: OpenVDB's leaf conversion casts each
+// voxel to float (the same static_cast as ConvertWorker), which saves the float copy, four
+// times the size of a uint8 volume.  Integers have no NaN.
+template <typename T>
+openvdb::FloatGrid::Ptr MakeGridFromIntegers(const T* data, const int extent[6], float background)
+{
+  const openvdb::CoordBBox bbox(openvdb::Coord(extent[0], extent[2], extent[4]),
+    openvdb::Coord(extent[1], extent[3], extent[5]));
+  openvdb::tools::Dense<T, openvdb::tools::LayoutXYZ> dense(bbox, const_cast<T*>(data));
+  auto grid = openvdb::FloatGrid::create(background);
+  openvdb::tools::copyFromDense(dense, *grid, 0.0f);
+  return grid;
+}
+
+// The integer types written without a float copy (with Tolerance 0), else nullptr.
+openvdb::GridBase::Ptr MakeGridWithoutCopy(vtkDataArray* array, const int extent[6], float bg)
+{
+  if (array->GetNumberOfComponents() != 1 || !array->HasStandardMemoryLayout())
+  {
+    return nullptr;
+  }
+  void* p = array->GetVoidPointer(0); // no copy: the layout is the standard one
+  switch (array->GetDataType())
+  {
+    case VTK_UNSIGNED_CHAR:
+      return MakeGridFromIntegers(static_cast<const unsigned char*>(p), extent, bg);
+    case VTK_SIGNED_CHAR:
+      return MakeGridFromIntegers(static_cast<const signed char*>(p), extent, bg);
+    case VTK_CHAR:
+      return MakeGridFromIntegers(static_cast<const char*>(p), extent, bg);
+    case VTK_UNSIGNED_SHORT:
+      return MakeGridFromIntegers(static_cast<const unsigned short*>(p), extent, bg);
+    case VTK_SHORT:
+      return MakeGridFromIntegers(static_cast<const short*>(p), extent, bg);
+    default:
+      return nullptr;
+  }
+}
+
 template <typename GridT>
 typename GridT::Ptr MakeGrid(const float* data, const int extent[6], float background)
 {
@@ -351,12 +390,17 @@ void vtkObscuranceVDBWriter::WriteData()
       vtkDataArray* array = arrays[a].second;
       const int components = array->GetNumberOfComponents();
       const float* data = nullptr;
+      openvdb::GridBase::Ptr grid;
       auto* floats = vtkArrayDownCast<vtkFloatArray>(array);
       if (floats && this->Tolerance == 0.0)
       {
         data = floats->GetPointer(0); // written without a copy
       }
-      else
+      else if (this->Tolerance == 0.0)
+      {
+        grid = MakeGridWithoutCopy(array, extent, background); // 8- and 16-bit integers
+      }
+      if (!data && !grid)
       {
         converted.resize(static_cast<std::size_t>(array->GetNumberOfValues()));
         ConvertWorker worker;
@@ -367,14 +411,11 @@ void vtkObscuranceVDBWriter::WriteData()
         }
         data = converted.data();
       }
-      openvdb::GridBase::Ptr grid;
-      if (components == 1)
+      if (!grid)
       {
-        grid = MakeGrid<openvdb::FloatGrid>(data, extent, background);
-      }
-      else
-      {
-        grid = MakeGrid<openvdb::Vec3SGrid>(data, extent, background);
+        grid = components == 1
+          ? openvdb::GridBase::Ptr(MakeGrid<openvdb::FloatGrid>(data, extent, background))
+          : openvdb::GridBase::Ptr(MakeGrid<openvdb::Vec3SGrid>(data, extent, background));
       }
       grid->setName(arrays[a].first);
       grid->setTransform(transform->copy());
