@@ -15,6 +15,11 @@ target_link_libraries(obscurance PRIVATE
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 target_compile_definitions(obscurance PRIVATE "OBSCURANCE_VERSION=\"${PROJECT_VERSION}\"")
 set_target_properties(obscurance PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+if (TARGET Obscurance::IO)
+  # .vdb input and output through vtkObscuranceVDBReader / vtkObscuranceVDBWriter.
+  target_link_libraries(obscurance PRIVATE Obscurance::IO)
+  target_compile_definitions(obscurance PRIVATE OBSCURANCE_CLI_HAS_VDB)
+endif ()
 # Without this the OpenGL overrides (vtkGPUVolumeRayCastMapper's included) are not registered.
 vtk_module_autoinit(TARGETS obscurance
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

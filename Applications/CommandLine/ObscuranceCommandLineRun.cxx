@@ -24,6 +24,10 @@
 #include "vtkObscuranceTransferFunctionPresets.h"
 #include "vtkObscuranceTransferFunctionReader.h"
 #include "vtkObscuranceVolumeShading.h"
+#ifdef OBSCURANCE_CLI_HAS_VDB
+#include "vtkObscuranceVDBReader.h"
+#include "vtkObscuranceVDBWriter.h"
+#endif
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -346,6 +350,7 @@ private:
 void Command::Check()
 {
   const auto& o = this->Options;
+#ifndef OBSCURANCE_CLI_HAS_VDB
   const bool vdbIn = !o.Input.empty() && HasExtension(o.Input, ".vdb");
   const bool vdbOut = !o.Output.empty() && HasExtension(o.Output, ".vdb");
   if (vdbIn || vdbOut)
@@ -355,6 +360,7 @@ void Command::Check()
         ": .vdb files need OpenVDB support, and this build of obscurance has none (the "
         "Obscurance::IO module); use .vti" };
   }
+#endif
   if (!o.Png.empty())
   {
     const char* display = std::getenv("DISPLAY");
@@ -503,6 +509,19 @@ void Command::Read()
     reader = xml;
     kind = "VTK XML image";
   }
+#ifdef OBSCURANCE_CLI_HAS_VDB
+  else if (HasExtension(path, ".vdb"))
+  {
+    if (!vtkObscuranceVDBReader::CanReadFile(path.c_str()))
+    {
+      throw Failure{ ObscuranceExitBadInput, path + ": not an OpenVDB (.vdb) file" };
+    }
+    auto vdb = vtkSmartPointer<vtkObscuranceVDBReader>::New();
+    vdb->SetFileName(path.c_str());
+    reader = vdb;
+    kind = "OpenVDB";
+  }
+#endif
   else if (HasExtension(path, ".mha") || HasExtension(path, ".mhd"))
   {
     auto meta = vtkSmartPointer<vtkMetaImageReader>::New();
@@ -837,6 +856,25 @@ void Command::WriteOutput()
   {
     points->AddArray(this->Saliency->GetPointData()->GetScalars());
   }
+#ifdef OBSCURANCE_CLI_HAS_VDB
+  if (HasExtension(o.Output, ".vdb"))
+  {
+    // Every point array becomes a grid (1 component: FloatGrid, 3: Vec3SGrid).
+    vtkNew<vtkObscuranceVDBWriter> vdb;
+    this->Messages.Watch(vdb);
+    vdb->SetInputData(output);
+    vdb->SetFileName(o.Output.c_str());
+    int vdbWritten = 0;
+    Timed(this->Steps, "write " + vtksys::SystemTools::GetFilenameName(o.Output),
+      [&] { vdbWritten = vdb->Write(); });
+    const std::string vdbError = this->Messages.Take();
+    if (!vdbWritten || !vdbError.empty())
+    {
+      throw Failure{ ObscuranceExitFailure, o.Output + ": cannot write it: " + vdbError };
+    }
+    return;
+  }
+#endif
   vtkNew<vtkXMLImageDataWriter> writer;
   this->Messages.Watch(writer);
   this->Progress.Watch(writer, "write");

@@ -27,7 +27,11 @@ set_tests_properties("cli: generate test volumes" PROPERTIES
   LABELS cli FIXTURES_SETUP cli_volumes ENVIRONMENT "${_cli_env}" TIMEOUT 60)
 
 # Each input format, raw data, spectral obscurance and saliency: outputs against the library.
-foreach (case IN ITEMS vti mha mhd nrrd raw raw-big-endian dicom spectral-saliency render)
+set(_cli_cases vti mha mhd nrrd raw raw-big-endian dicom spectral-saliency render)
+if (TARGET Obscurance::IO)
+  list(APPEND _cli_cases vdb)
+endif ()
+foreach (case IN LISTS _cli_cases)
   add_test(NAME "cli: ${case}"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_cli.py"
       --exe "$<TARGET_FILE:obscurance>" --data "${_cli_data}" --work "${_cli_work}" ${case})
@@ -64,8 +68,13 @@ obscurance_expect_failure("bad transfer-function file" "bad\\.tf:3:13: expected 
   "${_cli_data}/vol.vti" --tf "${_cli_data}/bad.tf" --output "${_out}")
 obscurance_expect_failure("missing transfer-function file" "--tf .*nothing\\.tf: cannot open"
   "${_cli_data}/vol.vti" --tf "${_cli_data}/nothing.tf" --output "${_out}")
-obscurance_expect_failure(".vdb without OpenVDB support" "vol\\.vdb: \\.vdb files need OpenVDB support"
-  "${_cli_data}/vol.vti" --output "${_cli_work}/vol.vdb")
+if (TARGET Obscurance::IO)
+  obscurance_expect_failure("not a .vdb" "garbage\\.vdb: not an OpenVDB"
+    "${_cli_data}/garbage.vdb" --output "${_out}")
+else ()
+  obscurance_expect_failure(".vdb without OpenVDB support" "vol\\.vdb: \\.vdb files need OpenVDB support"
+    "${_cli_data}/vol.vti" --output "${_cli_work}/vol.vdb")
+endif ()
 obscurance_expect_failure("missing array" "no point array 'nope' \\(it has: density\\)"
   "${_cli_data}/vol.vti" --array nope --output "${_out}")
 obscurance_expect_failure("missing component" "--component 2: the array 'density' has 1 component"

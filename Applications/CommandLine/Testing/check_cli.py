@@ -146,6 +146,29 @@ def main():
              "--raw-spacing", "1,1.25,0.8", "--output", out, "--directions", "12"], exe)
         reference = read(vtkXMLImageDataReader, os.path.join(data, "vol.vti"))
         compare_output(out, reference, v.astype(np.int16) - 100, directions=12)
+    elif case == "vdb":
+        # .vdb output (every array a grid) read back with the library's reader, then the
+        # .vdb as the input of a second run.
+        path = os.path.join(data, "vol.vti")
+        vdb = os.path.join(work, "vdb-out.vdb")
+        run([path, "--output", vdb, "--directions", "12", "--rho", "linear", "--dmax", "6"], exe)
+        reference = read(vtkXMLImageDataReader, path)
+        reader = vtkobscurance.vtkObscuranceVDBReader()
+        reader.SetFileName(vdb)
+        reader.Update()
+        stored = reader.GetOutput()
+        check(stored.GetDimensions() == reference.GetDimensions(), "the .vdb's dimensions %s"
+              % (stored.GetDimensions(),))
+        grid = stored.GetPointData().GetArray("Obscurance")
+        check(grid is not None, "the .vdb holds an Obscurance grid")
+        if grid is not None:
+            expected = library(v, reference, directions=12, rho=1, dmax=6.0)["Obscurance"]
+            difference = np.abs(vtk_to_numpy(grid).astype(np.float64) - expected).max()
+            check(difference == 0.0, "the .vdb's Obscurance equals the library's (max "
+                  "difference %g)" % difference)
+        run([vdb, "--array", "density", "--output", out, "--directions", "12", "--rho",
+             "linear", "--dmax", "6"], exe)
+        compare_output(out, reference, v, directions=12, rho=1, dmax=6.0)
     elif case == "dicom":
         path = os.path.join(data, "dicom")
         run([path, "--output", out, "--directions", "12"], exe)

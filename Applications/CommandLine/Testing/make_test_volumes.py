@@ -7,7 +7,7 @@ The same 20x18x16 volume (three overlapping blobs over a ramp, spacing 1, 1.25, 
 into vol.vti, vol.mha, vol.mhd (+ vol.raw), vol.nrrd (written by hand: VTK has no NRRD
 writer), vol-le16.raw (uint16, 16-byte header), vol-be16.raw (int16, big endian) and dicom/
 (one uint16 DICOM file per slice, written by hand: VTK 9.1 has no DICOM writer).  Bad files:
-truncated.vti, garbage.vti, vol.xyz, empty-dicom/; transfer-function files good.tf, bad.tf;
+truncated.vti, garbage.vti, garbage.vdb, vol.xyz, empty-dicom/; transfer-function files good.tf, bad.tf;
 an empty work/ folder for the tests' outputs.
 """
 import os
@@ -108,6 +108,8 @@ def main():
         f.write(whole[: len(whole) * 2 // 3])
     with open(os.path.join(out, "garbage.vti"), "w") as f:
         f.write("this is not a VTK file\n")
+    with open(os.path.join(out, "garbage.vdb"), "w") as f:
+        f.write("this is not an OpenVDB file\n")
     with open(os.path.join(out, "vol.xyz"), "w") as f:
         f.write("0 0 0\n")
 
