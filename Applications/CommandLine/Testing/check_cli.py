@@ -162,7 +162,8 @@ def main():
         grid = stored.GetPointData().GetArray("Obscurance")
         check(grid is not None, "the .vdb holds an Obscurance grid")
         if grid is not None:
-            expected = library(v, reference, directions=12, rho=1, dmax=6.0)["Obscurance"]
+            expected = library(scalars(reference), reference, directions=12, rho=1,
+                               dmax=6.0)["Obscurance"]
             difference = np.abs(vtk_to_numpy(grid).astype(np.float64) - expected).max()
             check(difference == 0.0, "the .vdb's Obscurance equals the library's (max "
                   "difference %g)" % difference)
