@@ -14,6 +14,7 @@ set(private_classes
   vtkSparseObscuranceVDB)
 
 set(private_headers
+  vtkObscuranceDistanceFunction.h
   vtkObscuranceLineGeometry.h
   vtkObscurancePieceRequest.h
   vtkPhantomSourceHelpers.h)

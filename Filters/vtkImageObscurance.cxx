@@ -1,6 +1,7 @@
 #include "vtkImageObscurance.h"
 
 #include "vtkObscuranceDirections.h"
+#include "vtkObscuranceDistanceFunction.h"
 #include "vtkObscuranceLineGeometry.h"
 #include "vtkObscurancePieceRequest.h"
 
@@ -171,30 +172,13 @@ public:
   /// Direct evaluation, for table building and the rare rounding corner cases.
   __attribute__((noinline)) Entry Evaluate(int steps, int da, int db) const
   {
-    const double dm = steps * this->Spacing[this->Line->Major];
-    const double d1 = da * this->Spacing[this->Line->Minor[0]];
-    const double d2 = db * this->Spacing[this->Line->Minor[1]];
-    const double d = std::sqrt(dm * dm + d1 * d1 + d2 * d2);
+    const double d = vtkObscuranceOccluderDistance(this->Spacing[this->Line->Major],
+      this->Spacing[this->Line->Minor[0]], this->Spacing[this->Line->Minor[1]], steps, da, db);
     if (!(d <= this->DMax))
     {
       return Entry{ 0, 0.0f, 0.0f };
     }
-    const double x = d / this->DMax;
-    double rho;
-    switch (this->Function)
-    {
-      case vtkImageObscurance::AllOrNothing:
-        rho = 0.0;
-        break;
-      case vtkImageObscurance::Linear:
-        rho = x;
-        break;
-      case vtkImageObscurance::Exponential:
-        rho = 1.0 - std::exp(-x);
-        break;
-      default:
-        rho = std::sqrt(x);
-    }
+    const double rho = vtkObscuranceRho(this->Function, d, this->DMax);
     return Entry{ static_cast<std::uint32_t>((1.0 - rho) * this->Scale + 0.5),
       static_cast<float>(rho), 1.0f };
   }

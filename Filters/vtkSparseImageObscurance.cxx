@@ -1,6 +1,7 @@
 #include "vtkSparseImageObscurance.h"
 
 #include "vtkObscuranceDirections.h"
+#include "vtkObscuranceDistanceFunction.h"
 #include "vtkObscuranceLineGeometry.h"
 #include "vtkSparseObscuranceVDB.h"
 
@@ -183,26 +184,9 @@ public:
 private:
   double Evaluate(int steps, int da, int db) const
   {
-    const double dm = steps * this->SpacingM;
-    const double d1 = da * this->SpacingA;
-    const double d2 = db * this->SpacingB;
-    const double d = std::sqrt(dm * dm + d1 * d1 + d2 * d2);
-    if (!(d <= this->DMax))
-    {
-      return -1.0;
-    }
-    const double x = d / this->DMax;
-    switch (this->Function)
-    {
-      case vtkSparseImageObscurance::AllOrNothing:
-        return 0.0;
-      case vtkSparseImageObscurance::Linear:
-        return x;
-      case vtkSparseImageObscurance::Exponential:
-        return 1.0 - std::exp(-x);
-      default:
-        return std::sqrt(x);
-    }
+    const double d = vtkObscuranceOccluderDistance(
+      this->SpacingM, this->SpacingA, this->SpacingB, steps, da, db);
+    return d <= this->DMax ? vtkObscuranceRho(this->Function, d, this->DMax) : -1.0;
   }
 
   double SpacingM = 1, SpacingA = 1, SpacingB = 1;
