@@ -372,6 +372,28 @@ inline std::string JsonArray(const std::vector<double>& values)
   return text + "]";
 }
 
+/// A JSON array of strings, on one line.
+inline std::string JsonStringArray(const std::vector<std::string>& texts)
+{
+  std::string text = "[";
+  for (std::size_t i = 0; i < texts.size(); ++i)
+  {
+    text += (i ? ", " : "") + JsonString(texts[i]);
+  }
+  return text + "]";
+}
+
+/// A JSON array of values that are already JSON text (objects), one per line.
+inline std::string JsonLines(const std::vector<std::string>& values)
+{
+  std::string text = "[\n";
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    text += "    " + values[i] + (i + 1 < values.size() ? ",\n" : "\n");
+  }
+  return text + "  ]";
+}
+
 /// A JSON object built member by member (values are already JSON text).
 class JsonObject
 {

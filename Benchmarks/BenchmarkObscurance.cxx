@@ -842,18 +842,6 @@ int main(int argc, char* argv[])
 
   if (!o.Json.empty())
   {
-    std::string list = "[\n";
-    for (std::size_t i = 0; i < volumesJson.size(); ++i)
-    {
-      list += "    " + volumesJson[i] + (i + 1 < volumesJson.size() ? ",\n" : "\n");
-    }
-    list += "  ]";
-    std::string skippedList = "[";
-    for (std::size_t i = 0; i < skipped.size(); ++i)
-    {
-      skippedList += (i ? ", " : "") + Bench::JsonString(skipped[i]);
-    }
-    skippedList += "]";
     Bench::JsonObject root;
     root.String("benchmark", "BenchmarkObscurance")
       .Add("machine", machine.Text(2))
@@ -867,8 +855,8 @@ int main(int argc, char* argv[])
           .Number("reference_block", o.Block)
           .String("data_dir", o.DataDir)
           .Text(2))
-      .Add("volumes", list)
-      .Add("skipped", skippedList);
+      .Add("volumes", Bench::JsonLines(volumesJson))
+      .Add("skipped", Bench::JsonStringArray(skipped));
     std::ofstream out(o.Json);
     out << root.Text() << "\n";
     if (!out)

@@ -355,18 +355,6 @@ int main(int argc, char* argv[])
   }
   if (!o.Json.empty())
   {
-    std::string list = "[\n";
-    for (std::size_t i = 0; i < volumesJson.size(); ++i)
-    {
-      list += "    " + volumesJson[i] + (i + 1 < volumesJson.size() ? ",\n" : "\n");
-    }
-    list += "  ]";
-    std::string noteList = "[";
-    for (std::size_t i = 0; i < notes.size(); ++i)
-    {
-      noteList += (i ? ", " : "") + Bench::JsonString(notes[i]);
-    }
-    noteList += "]";
     Bench::JsonObject root;
     root.String("benchmark", "ErrorVsRuntime")
       .Add("machine", machine.Text(2))
@@ -379,8 +367,8 @@ int main(int argc, char* argv[])
           .Number("reference_directions", o.Reference)
           .String("data_dir", o.DataDir)
           .Text(2))
-      .Add("volumes", list)
-      .Add("notes", noteList);
+      .Add("volumes", Bench::JsonLines(volumesJson))
+      .Add("notes", Bench::JsonStringArray(notes));
     std::ofstream out(o.Json);
     out << root.Text() << "\n";
     if (!out)
