@@ -570,6 +570,13 @@ private:
           const int j = (2 * (t - touchedLo)) % count;
           __builtin_prefetch(this->Obscurance + at + j * outStep, 1);
           __builtin_prefetch(this->Obscurance + at + std::min(j + 1, count - 1) * outStep, 1);
+          if (WithColour) // 5 voxels per cache line: every line's, every 5 rows
+          {
+            for (int i = (t - touchedLo) % 5; i < count; i += 5)
+            {
+              __builtin_prefetch(this->Spectral + 3 * (at + i * outStep), 1);
+            }
+          }
         }
       }
       else if (t + PrefetchDistance <= touchedHi)
@@ -580,6 +587,14 @@ private:
           __builtin_prefetch(this->Obscurance + ahead + j * outStep, 1);
         }
         __builtin_prefetch(this->Obscurance + ahead + (count - 1) * outStep, 1);
+        if (WithColour)
+        {
+          for (int j = 0; j < count; j += 5)
+          {
+            __builtin_prefetch(this->Spectral + 3 * (ahead + j * outStep), 1);
+          }
+          __builtin_prefetch(this->Spectral + 3 * (ahead + (count - 1) * outStep) + 2, 1);
+        }
       }
       const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
       const std::uint32_t* deficit = buf.Deficit.data() + slot;
@@ -590,6 +605,23 @@ private:
         for (int j = 0; j < count; ++j) // contiguous: vectorised
         {
           out[j] += deficit[j];
+        }
+        continue;
+      }
+      if (full && outStep == 1)
+      {
+        std::uint32_t* out = this->Obscurance + row;
+        for (int j = 0; j < count; ++j)
+        {
+          out[j] += deficit[j];
+        }
+        // Lines never occluded hold zero deficits: the whole row is one contiguous run.
+        const float* colourDeficit = buf.ColourDeficit.data() + 3 * slot;
+        std::int32_t* spectral = this->Spectral + 3 * row;
+        for (int i = 0; i < 3 * count; ++i)
+        {
+          const float q = colourDeficit[i] * colourScale;
+          spectral[i] += static_cast<std::int32_t>(q + (q < 0 ? -0.5f : 0.5f));
         }
         continue;
       }
@@ -707,14 +739,25 @@ private:
       }
       while (top > 0 && stackValue[top - 1] < value)
       {
-        occlude(stackPosition[--top], k);
+        const int at = stackPosition[top - 1];
+        if (k - at > maxSteps)
+        {
+          // Too far for k to count, and so is every entry below (further still): pop all
+          // those k occludes at once.  The densities rise towards the bottom.
+          top = static_cast<int>(std::partition_point(stackValue, stackValue + top,
+                                   [value](D entry) { return !(entry < value); }) -
+            stackValue);
+          break;
+        }
+        occlude(at, k);
+        --top;
       }
       int behind = -1;
       if (top > 0)
       {
         behind = stackValue[top - 1] > value ? stackPosition[top - 1] : stackBehind[top - 1];
       }
-      if (behind >= 0)
+      if (behind >= 0 && k - behind <= maxSteps)
       {
         occlude(k, behind);
       }

@@ -716,3 +716,31 @@ TEST_CASE("obscurance equals the definition on sawtooth lines (long runs of pops
     CheckAgainstReference(image, c);
   }
 }
+
+TEST_CASE("obscurance equals the definition on plateaus broken by spikes, dmax short")
+{
+  // Long runs of equal densities wait on the stack for the next spike; the spike pops the
+  // entries further than dmax all at once (they get nothing from it), the others one by one.
+  const int extent[6] = { 0, 47, -2, 7, 0, 5 };
+  const double spacing[3] = { 1.0, 0.8, 1.7 };
+  for (int period : { 5, 23, 41 })
+  {
+    auto image = MakeImage(extent, VTK_SHORT,
+      [period](int x, int y, int z, int) {
+        const int phase = (x + 3 * y + 5 * z + 100) % period;
+        return phase == 0 ? 700.0 : (phase == period / 2 ? 300.0 : -20.0);
+      },
+      1, spacing);
+    INFO("period " << period);
+    for (double dmax : { 2.5, 11.0 })
+    {
+      INFO("dmax " << dmax);
+      Case c;
+      c.Directions = 42;
+      c.MaxDistance = dmax;
+      auto colour = Rainbow(-20, 700);
+      c.Colour = colour;
+      CheckAgainstReference(image, c);
+    }
+  }
+}
