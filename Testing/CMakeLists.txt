@@ -19,9 +19,11 @@ if (OBSCURANCE_USE_OPENVDB)
   # Reads vtkSparseImageObscurance's .vdb back with OpenVDB itself.
   list(APPEND unit_tests Cxx/TestSparseObscuranceVDB.cxx)
 endif ()
-add_executable(ObscuranceUnitTests Cxx/UnitTestMain.cxx ${unit_tests})
+# Catch2's main comes prebuilt with Debian's catch2 (libCatch2WithMain.a): compiling it
+# took minutes per executable on the 2-core machine.
+add_executable(ObscuranceUnitTests ${unit_tests})
 target_link_libraries(ObscuranceUnitTests PRIVATE
-  Obscurance::Filters Obscurance::Rendering ObscuranceReference Catch2::Catch2
+  Obscurance::Filters Obscurance::Rendering ObscuranceReference Catch2::Catch2WithMain
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOXML)
 if (OBSCURANCE_USE_OPENVDB)
   target_link_libraries(ObscuranceUnitTests PRIVATE OpenVDB::openvdb)
@@ -36,10 +38,10 @@ endif ()
 catch_discover_tests(ObscuranceUnitTests TEST_PREFIX "unit: ")
 
 # Numerical stability on extreme cases and the index/allocation limits (docs/robustness.md).
-add_executable(ObscuranceStabilityTests Cxx/UnitTestMain.cxx
+add_executable(ObscuranceStabilityTests
   Cxx/TestStabilityObscurance.cxx Cxx/TestStabilitySaliency.cxx Cxx/TestStabilityLimits.cxx)
 target_link_libraries(ObscuranceStabilityTests PRIVATE
-  Obscurance::Filters ObscuranceReference Catch2::Catch2
+  Obscurance::Filters ObscuranceReference Catch2::Catch2WithMain
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore)
 set_target_properties(ObscuranceStabilityTests PROPERTIES CXX_STANDARD 17)
 catch_discover_tests(ObscuranceStabilityTests TEST_PREFIX "stability: "

@@ -50,7 +50,7 @@ if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$fuzz" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     "-DCMAKE_CXX_COMPILER=$clang" "-DCMAKE_C_COMPILER=${clang/clang++/clang}" >/dev/null
 fi
-cmake --build "$build" --target "Fuzz$target" >/dev/null
+cmake --build "$build" -j2 --target "Fuzz$target" >/dev/null
 
 corpus=$build/corpus/$target
 artifacts=$build/artifacts/$target

@@ -27,13 +27,18 @@ if [ "$mode" = sanitize ]; then
   build=${OBSCURANCE_ASAN_BUILD_DIR:-$root/build-asan}
   OBSCURANCE_SETUP_PACKAGES_ONLY=1 "$root/scripts/setup.sh"
   flags="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer"
-  if [ ! -f "$build/build.ninja" ]; then
-    cmake -S "$root" -B "$build" -G Ninja -DPython3_EXECUTABLE=/usr/bin/python3 \
-      -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_C_FLAGS=$flags" "-DCMAKE_CXX_FLAGS=$flags" \
-      "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
-      "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"
-  fi
-  # Only what runs instrumented (the Python modules and the renderers are not built).
+  # -O1 -g1 rather than RelWithDebInfo's -O2 -g: the instrumented filters' template
+  # instantiations dominate the build, and -O1 with line tables only (enough for the
+  # sanitizers' stack traces) compiles them much faster (docs/robustness.md, section 3).
+  # Configured every time (a second when nothing changed) so that a changed flag applies.
+  cmake -S "$root" -B "$build" -G Ninja -DPython3_EXECUTABLE=/usr/bin/python3 \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
+    "-DCMAKE_C_FLAGS=$flags" "-DCMAKE_CXX_FLAGS=$flags" \
+    "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
+    "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined" >/dev/null
+  # Only what runs instrumented (the Python modules, the renderers' tests, the examples,
+  # the benchmarks and the command-line program are not built).
   cmake --build "$build" -j2 --target ObscuranceUnitTests ObscuranceStabilityTests \
     ObscuranceFuzzRegressions
   # Allocation failures are tested: a failed malloc must return null, not abort.

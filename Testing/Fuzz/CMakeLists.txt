@@ -67,7 +67,9 @@ if (obscurance_fuzz_standalone)
       OUTPUT_VARIABLE sources)
     add_executable(Fuzz${name} Fuzz${name}.cxx ${sources})
     target_compile_definitions(Fuzz${name} PRIVATE OBSCURANCE_LIBFUZZER)
-    target_compile_options(Fuzz${name} PRIVATE -g -O1 ${sanitizers})
+    # -O1 with line tables only (enough for symbolised reports): the filter's template
+    # instantiations took clang over 30 minutes to instrument at -O2 -g.
+    target_compile_options(Fuzz${name} PRIVATE -O1 -gline-tables-only ${sanitizers})
     target_link_options(Fuzz${name} PRIVATE ${sanitizers})
     target_include_directories(Fuzz${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${export_dir}")
     foreach (source IN LISTS sources)
