@@ -50,6 +50,15 @@ catch_discover_tests(ObscuranceStabilityTests TEST_PREFIX "stability: "
 # Fuzz targets: regression inputs through a plain driver, short libFuzzer runs with clang.
 add_subdirectory(Fuzz)
 
+# scripts/test.sh --sanitize passes -O0: the drivers only call the instrumented libraries
+# (kept at -O1), and their template-heavy sources (Catch2; OpenVDB in the VDB tests)
+# compile in half the time (docs/robustness.md, section 3).
+set(OBSCURANCE_TEST_COMPILE_OPTIONS "" CACHE STRING
+  "Extra compile options of the C++ test drivers (unit, stability, fuzz regressions)")
+foreach (_driver IN ITEMS ObscuranceUnitTests ObscuranceStabilityTests ObscuranceFuzzRegressions)
+  target_compile_options(${_driver} PRIVATE ${OBSCURANCE_TEST_COMPILE_OPTIONS})
+endforeach ()
+
 # --- VTK regression-image tests -------------------------------------------------------------
 # `int Test<Name>(int argc, char* argv[])` functions in one driver executable, as in VTK: the
 # test renders, then vtkRegressionTestImage compares the window with the baseline given by -V
