@@ -51,7 +51,7 @@ if [ "$mode" = sanitize ]; then
   # 10's io::bloscFromStream reads a byte count it never initialised (valgrind: "depends on
   # uninitialised value", a stack variable of bloscFromStream) and news that many bytes; the
   # size is random, so AddressSanitizer, whose operator new aborts instead of throwing
-  # bad_alloc, fails that test about one run in three.  Not our code: docs/robustness.md.
+  # bad_alloc, fails that test at random.  Not our code: docs/robustness.md, section 3.
   exec ctest --test-dir "$build" -j2 --output-on-failure -R '^(unit:|stability:|fuzz: regressions)' \
     -E '^fuzz: regressions VDBReader$' "$@"
 fi
