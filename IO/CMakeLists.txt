@@ -6,11 +6,21 @@ set(classes
 
 set(private_classes
   vtkObscuranceVDBFileChecksum
-  vtkObscuranceVDBFileLayout)
+  vtkObscuranceVDBFileLayout
+  vtkObscuranceVDBTreeLayout)
 
 vtk_module_add_module(Obscurance::IO
   CLASSES ${classes}
-  PRIVATE_CLASSES ${private_classes})
+  PRIVATE_CLASSES ${private_classes}
+  PRIVATE_HEADERS vtkObscuranceVDBByteCursor.h)
 
 vtk_module_set_properties(Obscurance::IO CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 vtk_module_link(Obscurance::IO PRIVATE OpenVDB::openvdb)
+# The tree walk inflates zip chunks and validates blosc chunks before OpenVDB reads them
+# (vtkObscuranceVDBTreeLayout); OpenVDB's own config finds both when it uses them.
+find_package(ZLIB REQUIRED)
+vtk_module_link(Obscurance::IO PRIVATE ZLIB::ZLIB)
+if (TARGET Blosc::blosc)
+  vtk_module_link(Obscurance::IO PRIVATE Blosc::blosc)
+  vtk_module_definitions(Obscurance::IO PRIVATE OBSCURANCE_HAS_BLOSC)
+endif ()

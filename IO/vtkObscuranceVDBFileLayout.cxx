@@ -1,74 +1,16 @@
 #include "vtkObscuranceVDBFileLayout.h"
 
+#include "vtkObscuranceVDBByteCursor.h"
+
 #include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <vector>
 
-namespace
+bool vtkObscuranceVDBFileLayout::Check(
+  const std::string& fileName, std::string& error, Layout* layout)
 {
-// Reads little-endian values from a file, never past its end.
-class Cursor
-{
-public:
-  Cursor(std::ifstream& in, std::uint64_t size)
-    : In(in)
-    , Size(size)
-  {
-  }
-  bool Seek(std::uint64_t at)
-  {
-    if (at > this->Size)
-      return false;
-    this->At = at;
-    this->In.clear();
-    this->In.seekg(static_cast<std::streamoff>(at));
-    return static_cast<bool>(this->In);
-  }
-  bool Bytes(void* out, std::uint64_t n)
-  {
-    if (n > this->Size - this->At)
-      return false;
-    this->In.read(static_cast<char*>(out), static_cast<std::streamsize>(n));
-    this->At += n;
-    return static_cast<bool>(this->In);
-  }
-  bool Skip(std::uint64_t n) { return n <= this->Size - this->At && this->Seek(this->At + n); }
-  template <typename T>
-  bool Value(T& value)
-  {
-    unsigned char b[sizeof(T)];
-    if (!this->Bytes(b, sizeof(T)))
-      return false;
-    std::uint64_t v = 0;
-    for (int i = static_cast<int>(sizeof(T)) - 1; i >= 0; --i)
-      v = (v << 8) | b[i];
-    std::memcpy(&value, &v, sizeof(T)); // little-endian hosts only, as OpenVDB's files
-    return true;
-  }
-  // A string: uint32 length, then the characters (kept when `out` is given).
-  bool String(std::string* out = nullptr)
-  {
-    std::uint32_t n = 0;
-    if (!this->Value(n) || n > this->Size - this->At)
-      return false;
-    if (!out)
-      return this->Skip(n);
-    out->resize(n);
-    return n == 0 || this->Bytes(&(*out)[0], n);
-  }
-  std::uint64_t Position() const { return this->At; }
-  std::uint64_t FileSize() const { return this->Size; }
-
-private:
-  std::ifstream& In;
-  std::uint64_t Size;
-  std::uint64_t At = 0;
-};
-}
-
-bool vtkObscuranceVDBFileLayout::Check(const std::string& fileName, std::string& error)
-{
+  Layout found;
   std::ifstream in(fileName, std::ios::binary | std::ios::ate);
   if (!in)
   {
@@ -76,7 +18,7 @@ bool vtkObscuranceVDBFileLayout::Check(const std::string& fileName, std::string&
     return false;
   }
   const std::uint64_t size = static_cast<std::uint64_t>(in.tellg());
-  Cursor c(in, size);
+  vtkObscuranceVDBByteCursor c(in, size);
   c.Seek(0);
   const std::string truncated = "the file is truncated or corrupt: ";
   std::int64_t magic = 0;
@@ -86,6 +28,11 @@ bool vtkObscuranceVDBFileLayout::Check(const std::string& fileName, std::string&
   {
     error = truncated + "its header is incomplete";
     return false;
+  }
+  found.FormatVersion = version;
+  if (layout)
+  {
+    *layout = found;
   }
   if (version < 222)
   {
@@ -126,9 +73,9 @@ bool vtkObscuranceVDBFileLayout::Check(const std::string& fileName, std::string&
   }
   for (std::int32_t i = 0; i < grids; ++i)
   {
-    std::string name;
+    std::string name, type, parent;
     std::int64_t gridPos = 0, blockPos = 0, endPos = 0;
-    if (!c.String(&name) || !c.String() || !c.String() || !c.Value(gridPos) ||
+    if (!c.String(&name) || !c.String(&type) || !c.String(&parent) || !c.Value(gridPos) ||
       !c.Value(blockPos) || !c.Value(endPos))
     {
       error = truncated + "grid descriptor " + std::to_string(i) + " runs past the end";
@@ -142,7 +89,20 @@ bool vtkObscuranceVDBFileLayout::Check(const std::string& fileName, std::string&
         " of a file of " + std::to_string(size) + " bytes";
       return false;
     }
+    Grid grid;
+    grid.Name = name;
+    grid.Type = type;
+    grid.InstanceParent = parent;
+    grid.GridPos = static_cast<std::uint64_t>(gridPos);
+    grid.BlockPos = static_cast<std::uint64_t>(blockPos);
+    grid.EndPos = static_cast<std::uint64_t>(endPos);
+    found.Grids.push_back(grid);
     c.Seek(static_cast<std::uint64_t>(endPos));
+  }
+  found.Walked = true;
+  if (layout)
+  {
+    *layout = found;
   }
   return true;
 }

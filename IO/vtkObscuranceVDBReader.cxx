@@ -2,6 +2,7 @@
 
 #include "vtkObscuranceVDBFileChecksum.h"
 #include "vtkObscuranceVDBFileLayout.h"
+#include "vtkObscuranceVDBTreeLayout.h"
 
 #include "vtkDataObject.h"
 #include "vtkFloatArray.h"
@@ -23,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -43,6 +45,15 @@ struct FileGrid
   openvdb::CoordBBox Extent;
   openvdb::math::Transform::ConstPtr Transform;
 };
+
+// Size and modification time (in the file system's resolution) of a file.
+std::pair<std::uintmax_t, std::filesystem::file_time_type> FileStamp(const std::string& fileName)
+{
+  std::error_code error;
+  const auto size = std::filesystem::file_size(fileName, error);
+  const auto time = std::filesystem::last_write_time(fileName, error);
+  return { size, time };
+}
 
 int ComponentsOf(const openvdb::GridBase& grid)
 {
@@ -100,6 +111,8 @@ struct vtkObscuranceVDBReader::Internals
   openvdb::CoordBBox WholeExtent;
   // Grids already read whole by RequestInformation (those with no recorded extent).
   std::map<std::string, openvdb::GridBase::Ptr> Loaded;
+  // The file as RequestInformation walked it: RequestData reads only that file.
+  std::pair<std::uintmax_t, std::filesystem::file_time_type> Checked;
 
   void Clear()
   {
@@ -251,12 +264,18 @@ int vtkObscuranceVDBReader::RequestInformation(
   }
 
   {
+    // The header, then every grid's metadata, transform and tree, walked with bounds
+    // checks before OpenVDB reads any of it: OpenVDB 10 writes past its buffers or
+    // allocates without bound on some damaged files (docs/openvdb.md).
     std::string error;
-    if (!vtkObscuranceVDBFileLayout::Check(fileName, error))
+    vtkObscuranceVDBFileLayout::Layout layout;
+    if (!vtkObscuranceVDBFileLayout::Check(fileName, error, &layout) ||
+      !vtkObscuranceVDBTreeLayout::Check(fileName, layout, error))
     {
       vtkErrorMacro("Cannot read " << fileName << ": " << error);
       return 0;
     }
+    internal.Checked = FileStamp(fileName);
   }
 
   double spacing[3], origin[3];
@@ -537,6 +556,13 @@ int vtkObscuranceVDBReader::RequestData(
     }
   }
 
+  if (FileStamp(this->FileName) != internal.Checked)
+  {
+    vtkErrorMacro("Cannot read " << this->FileName
+                                 << ": the file changed after it was checked (UpdateInformation); "
+                                    "update the reader again");
+    return 0;
+  }
   try
   {
     openvdb::io::File file(this->FileName);
