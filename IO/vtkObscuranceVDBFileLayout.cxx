@@ -82,8 +82,10 @@ bool vtkObscuranceVDBFileLayout::Check(
       return false;
     }
     const std::int64_t here = static_cast<std::int64_t>(c.Position());
-    if (!(gridPos >= here && gridPos <= blockPos && blockPos <= endPos &&
-          static_cast<std::uint64_t>(endPos) <= size))
+    // An instance (a grid sharing its parent's tree) has no blocks: its block offset is 0.
+    const bool instance = !parent.empty();
+    if (!(gridPos >= here && endPos >= gridPos && static_cast<std::uint64_t>(endPos) <= size &&
+          (instance ? blockPos == 0 : (gridPos <= blockPos && blockPos <= endPos))))
     {
       error = truncated + "grid '" + name + "' would end at byte " + std::to_string(endPos) +
         " of a file of " + std::to_string(size) + " bytes";

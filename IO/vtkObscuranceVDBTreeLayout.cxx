@@ -200,6 +200,11 @@ bool GridWalk::Walk(std::string& error)
     if (!g.InstanceParent.empty())
     {
       // An instance shares its parent's tree, which is walked as the parent's.
+      if (this->C.Position() != g.EndPos)
+      {
+        return this->Fail("the instance's transform ends at byte " +
+          std::to_string(this->C.Position()) + ", its descriptor says " + std::to_string(g.EndPos));
+      }
       for (const auto& other : this->Layout.Grids)
         if (other.Name == g.InstanceParent && other.InstanceParent.empty() &&
           BaseType(other.Type) == type)

@@ -8,6 +8,7 @@
 #include "vtkImageCubePhantomSource.h"
 #include "vtkImageObscurance.h"
 #include "vtkImageVesselTreeSource.h"
+#include "vtkInformation.h"
 #include "vtkMatrix3x3.h"
 #include "vtkObscuranceVDBReader.h"
 #include "vtkObscuranceVDBWriter.h"
@@ -26,6 +27,8 @@
 #include <cmath>
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -873,5 +876,384 @@ TEST_CASE("VDB round trip of the real volumes", "[vdbio][data]")
     CheckRoundTrip(image->GetPointData()->GetScalars(), r.Image->GetPointData()->GetScalars(), 0.0);
     for (int k = 0; k < 3; ++k)
       CHECK(r.Image->GetSpacing()[k] == Approx(image->GetSpacing()[k]).epsilon(1e-12));
+  }
+}
+
+namespace
+{
+// Foreign files for the tree walk (vtkObscuranceVDBTreeLayout): grids written by OpenVDB
+// itself, no checksum.  Leaves of every mask-compression case of io::writeCompressedValues
+// (inactive values: all background, all -background, one other value, a mix of +/-
+// background, background and one other, two others, more than two), dense leaves, and
+// tiles at every level (an inactive root tile, active tiles of the two internal levels).
+template <typename GridT>
+typename GridT::Ptr ForeignGrid(const std::string& name, unsigned seed, bool dense, bool bigTile)
+{
+  using ValueT = typename GridT::ValueType;
+  std::mt19937 engine(seed);
+  std::uniform_real_distribution<float> u(-50.0f, 50.0f);
+  const ValueT bg = ValueT(0.5f);
+  auto grid = GridT::create(bg);
+  grid->setName(name);
+  grid->setTransform(openvdb::math::Transform::createLinearTransform(0.5));
+  auto acc = grid->getAccessor();
+  // One leaf per inactive-value pattern, 8 voxels apart along x.
+  for (int pattern = 0; pattern < 7; ++pattern)
+  {
+    const openvdb::Coord origin(8 * pattern, 0, 0);
+    const ValueT other1 = ValueT(float(3 + pattern)), other2 = ValueT(float(-7 - pattern));
+    for (int i = 0; i < 512; ++i)
+    {
+      const openvdb::Coord ijk = origin + openvdb::Coord(i >> 6, (i >> 3) & 7, i & 7);
+      ValueT inactive = bg;
+      switch (pattern)
+      {
+        case 1: inactive = -bg; break;
+        case 2: inactive = other1; break;
+        case 3: inactive = (i & 1) ? bg : -bg; break;
+        case 4: inactive = (i & 1) ? bg : other1; break;
+        case 5: inactive = (i & 1) ? other2 : other1; break;
+        case 6: inactive = ValueT(float(i % 5)); break;
+        default: break;
+      }
+      if (i % 9 == 0)
+        acc.setValueOn(ijk, ValueT(u(engine)));
+      else
+        acc.setValueOff(ijk, inactive);
+    }
+  }
+  // Scattered voxels, negative coordinates too (other internal nodes).
+  for (int n = 0; n < 40; ++n)
+  {
+    const openvdb::Coord ijk(
+      int(engine() % 72) - 8, int(engine() % 72) - 8, int(engine() % 72) - 8);
+    acc.setValueOn(ijk, ValueT(u(engine)));
+  }
+  if (dense)
+    for (int z = 0; z < 20; ++z)
+      for (int y = 0; y < 20; ++y)
+        for (int x = 0; x < 20; ++x)
+          acc.setValueOn(openvdb::Coord(40 + x, 30 + y, 30 + z), ValueT(u(engine)));
+  // Tiles at every level: an inactive root tile (4096^3), a 128^3 tile of the top internal
+  // level (active only in bigTile files, which are read in part), an active 8^3 tile.
+  grid->tree().addTile(3, openvdb::Coord(4096, 0, 0), ValueT(2.0f), false);
+  grid->tree().addTile(2, openvdb::Coord(-128, -128, -128), ValueT(4.0f), bigTile);
+  grid->tree().addTile(1, openvdb::Coord(16, 16, 16), ValueT(-6.0f), true);
+  return grid;
+}
+
+// What vtkObscuranceVDBReader must give for a grid: active values, background elsewhere.
+template <typename GridT>
+vtkIdType CountMismatches(const GridT& grid, vtkDataArray* array, const int extent[6])
+{
+  auto acc = grid.getConstAccessor();
+  const int nc = array->GetNumberOfComponents();
+  const auto* values = vtkArrayDownCast<vtkFloatArray>(array)->GetPointer(0);
+  vtkIdType mismatches = 0, t = 0;
+  for (int z = extent[4]; z <= extent[5]; ++z)
+    for (int y = extent[2]; y <= extent[3]; ++y)
+      for (int x = extent[0]; x <= extent[1]; ++x, ++t)
+      {
+        const openvdb::Coord ijk(x, y, z);
+        const auto v = acc.isValueOn(ijk) ? acc.getValue(ijk) : grid.background();
+        const float* p = reinterpret_cast<const float*>(&v);
+        for (int c = 0; c < nc; ++c)
+          mismatches += values[nc * t + c] != p[c];
+      }
+  return mismatches;
+}
+
+struct ForeignCase
+{
+  const char* Name;
+  std::uint32_t Compression;
+  bool Half;
+};
+
+const ForeignCase ForeignCases[] = { { "none", openvdb::io::COMPRESS_NONE, false },
+  { "zip", openvdb::io::COMPRESS_ZIP, false },
+  { "active mask", openvdb::io::COMPRESS_ACTIVE_MASK, false },
+  { "zip + active mask", openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK, false },
+  { "blosc", openvdb::io::COMPRESS_BLOSC, false },
+  { "blosc + active mask", openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK,
+    false },
+  { "half", openvdb::io::COMPRESS_NONE, true },
+  { "half + zip + active mask",
+    openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK, true },
+  { "half + blosc + active mask",
+    openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK, true } };
+
+void WriteForeign(const std::string& file, const openvdb::GridPtrVec& grids, std::uint32_t compression)
+{
+  openvdb::io::File out(file);
+  out.setCompression(compression);
+  out.write(grids);
+  out.close();
+}
+}
+
+TEST_CASE("VDB tree walk accepts foreign files of every compression", "[vdbio][foreign]")
+{
+  openvdb::initialize();
+  for (const ForeignCase& fc : ForeignCases)
+  {
+    for (bool dense : { false, true })
+    {
+      for (bool bigTile : { false, true })
+      {
+        INFO("compression " << fc.Name << (dense ? ", dense" : ", sparse")
+                            << (bigTile ? ", active 128^3 tile, read in part" : ""));
+        auto density = ForeignGrid<openvdb::FloatGrid>("density", 11, dense, bigTile);
+        auto velocity = ForeignGrid<openvdb::Vec3SGrid>("velocity", 12, dense, bigTile);
+        auto sparse = ForeignGrid<openvdb::FloatGrid>("sparse", 13, false, bigTile);
+        for (auto* g : { static_cast<openvdb::GridBase*>(density.get()),
+               static_cast<openvdb::GridBase*>(velocity.get()),
+               static_cast<openvdb::GridBase*>(sparse.get()) })
+          g->setSaveFloatAsHalf(fc.Half);
+        // An instance: a second grid sharing density's tree.
+        auto instance = density->copyGrid();
+        instance->setName("instance");
+        const std::string file = Scratch("foreign-walk.vdb");
+        WriteForeign(file, { density, velocity, sparse, instance }, fc.Compression);
+
+        // The whole grids, or (with the big tile) a box around everything but most of the
+        // tile: OpenVDB then seeks over the leaves outside it, with the delayed-load
+        // metadata the walk checked.
+        vtkNew<vtkObscuranceVDBReader> reader;
+        EventCounter events(reader);
+        reader->SetFileName(file.c_str());
+        reader->UpdateInformation();
+        int extent[6] = { -8, 63, -8, 63, -8, 63 }, whole[6];
+        reader->GetOutputInformation(0)->Get(
+          vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+        for (int k = 0; k < 6; k += 2)
+        {
+          extent[k] = std::max(extent[k], whole[k]);
+          extent[k + 1] = std::min(extent[k + 1], whole[k + 1]);
+        }
+        if (bigTile)
+          reader->UpdateExtent(extent);
+        else
+          reader->Update();
+        INFO(events.LastError);
+        REQUIRE(events.Errors == 0);
+        vtkImageData* image = reader->GetOutput();
+        image->GetExtent(extent);
+        REQUIRE(image->GetNumberOfPoints() > 0);
+        // The values OpenVDB itself reads (half floats are rounded when written), and for
+        // full floats the values written.
+        const auto reference = ReadWithOpenVDB(file);
+        std::map<std::string, openvdb::GridBase::Ptr> byName;
+        for (const auto& g : *reference)
+          byName[g->getName()] = g;
+        REQUIRE(byName.size() == 4);
+        vtkPointData* pd = image->GetPointData();
+        CHECK(CountMismatches(*openvdb::gridPtrCast<openvdb::FloatGrid>(byName["density"]),
+                pd->GetArray("density"), extent) == 0);
+        CHECK(CountMismatches(*openvdb::gridPtrCast<openvdb::FloatGrid>(byName["instance"]),
+                pd->GetArray("instance"), extent) == 0);
+        CHECK(CountMismatches(*openvdb::gridPtrCast<openvdb::Vec3SGrid>(byName["velocity"]),
+                pd->GetArray("velocity"), extent) == 0);
+        CHECK(CountMismatches(*openvdb::gridPtrCast<openvdb::FloatGrid>(byName["sparse"]),
+                pd->GetArray("sparse"), extent) == 0);
+        if (!fc.Half)
+        {
+          CHECK(CountMismatches(*density, pd->GetArray("density"), extent) == 0);
+          CHECK(CountMismatches(*velocity, pd->GetArray("velocity"), extent) == 0);
+          CHECK(CountMismatches(*sparse, pd->GetArray("sparse"), extent) == 0);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("VDB tree walk refuses a chunk larger than its node", "[vdbio][corrupt]")
+{
+  // The OpenVDB 10 heap overflow (Testing/Fuzz/regressions/VDBReader/
+  // openvdb-heap-overflow-bloscFromStream): an uncompressed chunk, stored with a negative
+  // size, that claims more bytes than its node holds.  Random values do not zip smaller,
+  // so every leaf of a dense grid is such a chunk, of -2048 bytes.
+  openvdb::initialize();
+  auto grid = openvdb::FloatGrid::create(0.0f);
+  grid->setName("density");
+  std::mt19937 engine(5);
+  for (int z = 0; z < 8; ++z)
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 8; ++x)
+      {
+        // Random sign, exponent and mantissa: incompressible finite floats.
+        const std::uint32_t bits = (engine() & 0x807fffffu) | ((1 + engine() % 254) << 23);
+        float value;
+        std::memcpy(&value, &bits, 4);
+        grid->tree().setValueOn(openvdb::Coord(x, y, z), value);
+      }
+  for (std::uint32_t compression : { openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK,
+         openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK })
+  {
+    INFO("compression " << compression);
+    const std::string file = Scratch("overflow.vdb");
+    WriteForeign(file, { grid }, compression);
+    std::vector<char> bytes = Bytes(file);
+    // The leaf's chunk: its size field, -2048 (zip, uncompressed) or the size of the blosc
+    // buffer that follows.
+    std::int64_t stored = 0;
+    std::size_t at = 0;
+    for (std::size_t i = 0; i + 8 <= bytes.size(); ++i)
+    {
+      std::int64_t v;
+      std::memcpy(&v, &bytes[i], 8);
+      std::uint32_t nbytes = 0, cbytes = 0; // a blosc header's sizes
+      if (v > 16 && i + 8 + 16 <= bytes.size())
+      {
+        std::memcpy(&nbytes, &bytes[i + 8 + 4], 4);
+        std::memcpy(&cbytes, &bytes[i + 8 + 12], 4);
+      }
+      if (v == -2048 || (nbytes == 2048 && std::int64_t(cbytes) == v))
+      {
+        stored = v;
+        at = i;
+      }
+    }
+    REQUIRE(stored != 0);
+    const std::int64_t claimed = -(2048 + 5373);
+    std::memcpy(&bytes[at], &claimed, 8);
+    const std::string bad = Scratch("overflow-bad.vdb");
+    Save(bad, bytes, bytes.size());
+    const auto r = Read(bad);
+    CHECK_FALSE(r.Image);
+    CHECK(r.LastError.find("refusing grid 'density': chunk at byte " + std::to_string(at) +
+            " claims 7421 bytes, the node holds 2048") != std::string::npos);
+    // A compressed size larger than the node can need is refused before any allocation.
+    const std::int64_t huge = std::int64_t(1) << 40;
+    std::memcpy(&bytes[at], &huge, 8);
+    Save(bad, bytes, bytes.size());
+    const auto h = Read(bad);
+    CHECK_FALSE(h.Image);
+    CHECK(h.LastError.find("claims 1099511627776 compressed bytes") != std::string::npos);
+  }
+}
+
+TEST_CASE("VDB damaged foreign files are refused or read as OpenVDB reads them",
+  "[vdbio][corrupt]")
+{
+  // Small foreign files of each kind, truncated at every length, and with single bit flips
+  // and byte overwrites all over.  Without a checksum a damaged voxel value cannot be told
+  // from a good one, so an accepted file must read exactly as OpenVDB itself reads it (the
+  // walk guarantees that OpenVDB can), and damage in the file-level metadata must not
+  // change anything.  Never a crash; each read bounded (ctest TIMEOUT of the unit tests).
+  openvdb::initialize();
+  // Active-mask compression keeps them small (a few kB: uncompressed internal nodes alone
+  // take 128 kB for floats); the other settings are read whole by the test above.
+  const ForeignCase kinds[] = { ForeignCases[2], ForeignCases[3], ForeignCases[5],
+    ForeignCases[8] };
+  for (const ForeignCase& fc : kinds)
+  {
+    INFO("compression " << fc.Name);
+    auto grid = openvdb::FloatGrid::create(0.5f);
+    grid->setName("density");
+    auto velocity = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
+    velocity->setName("velocity");
+    std::mt19937 engine(17);
+    std::uniform_real_distribution<float> u(-5.0f, 5.0f);
+    for (int n = 0; n < 6; ++n)
+    {
+      const openvdb::Coord ijk(int(engine() % 20), int(engine() % 20), int(engine() % 20));
+      grid->tree().setValueOn(ijk, u(engine));
+      grid->tree().setValueOff(ijk.offsetBy(1, 0, 0), u(engine));
+      velocity->tree().setValueOn(ijk, openvdb::Vec3s(u(engine), u(engine), u(engine)));
+    }
+    grid->tree().addTile(1, openvdb::Coord(24, 0, 0), 3.0f, true);
+    grid->setSaveFloatAsHalf(fc.Half);
+    velocity->setSaveFloatAsHalf(fc.Half);
+    const std::string good = Scratch("damage-good.vdb"), bad = Scratch("damage-bad.vdb");
+    WriteForeign(good, { grid, velocity }, fc.Compression);
+    const auto original = Read(good);
+    REQUIRE(original.Image);
+    const std::vector<char> bytes = Bytes(good);
+    INFO("file size " << bytes.size());
+
+    // Every truncation is refused, with a reason.
+    int truncatedRead = 0, unexplained = 0;
+    for (std::size_t cut = 0; cut < bytes.size(); ++cut)
+    {
+      Save(bad, bytes, cut);
+      const auto r = Read(bad);
+      truncatedRead += r.Image != nullptr;
+      unexplained += !r.Image && r.Errors == 0;
+    }
+    CHECK(truncatedRead == 0);
+    CHECK(unexplained == 0);
+
+    // The file's UUID (36 characters after magic, format and library versions and the
+    // grid-offsets flag): no reader uses it, so damage there must change nothing.
+    const std::size_t uuidBegin = 8 + 4 + 4 + 4 + 1, uuidEnd = uuidBegin + 36;
+    std::vector<std::pair<std::size_t, std::function<char(char)>>> damage;
+    for (std::size_t i = 0; i < bytes.size(); ++i)
+    {
+      const int bit = static_cast<int>(engine() % 8);
+      damage.emplace_back(i, [bit](char c) { return static_cast<char>(c ^ (1 << bit)); });
+      if (i % 3 == 0)
+      {
+        const char value = static_cast<char>(engine() % 256);
+        damage.emplace_back(i, [value](char) { return value; });
+      }
+      if (i % 7 == 0)
+        damage.emplace_back(i, [](char c) { return static_cast<char>(c ^ 0x80); });
+    }
+    int refused = 0, accepted = 0, differs = 0, openvdbDisagrees = 0, uuidChanged = 0;
+    unexplained = 0;
+    for (const auto& d : damage)
+    {
+      std::vector<char> copy = bytes;
+      copy[d.first] = d.second(copy[d.first]);
+      if (copy[d.first] == bytes[d.first])
+        continue;
+      Save(bad, copy, copy.size());
+      const auto r = Read(bad);
+      const bool inUuid = d.first >= uuidBegin && d.first < uuidEnd;
+      if (!r.Image)
+      {
+        ++refused;
+        unexplained += r.Errors == 0;
+        uuidChanged += inUuid;
+        continue;
+      }
+      ++accepted;
+      const bool same = SameArrays(r.Image, original.Image);
+      differs += !same;
+      uuidChanged += inUuid && !same;
+      // Compare with OpenVDB's own reading of the damaged file.
+      openvdb::GridPtrVecPtr grids;
+      try
+      {
+        grids = ReadWithOpenVDB(bad);
+      }
+      catch (const std::exception&)
+      {
+        ++openvdbDisagrees; // the walk accepted what OpenVDB refuses
+        continue;
+      }
+      int e[6];
+      r.Image->GetExtent(e);
+      for (const auto& g : *grids)
+      {
+        vtkDataArray* a = r.Image->GetPointData()->GetArray(g->getName().c_str());
+        if (!a)
+        {
+          ++openvdbDisagrees;
+          continue;
+        }
+        const vtkIdType bad1 = g->isType<openvdb::FloatGrid>()
+          ? CountMismatches(*openvdb::gridPtrCast<openvdb::FloatGrid>(g), a, e)
+          : CountMismatches(*openvdb::gridPtrCast<openvdb::Vec3SGrid>(g), a, e);
+        openvdbDisagrees += bad1 != 0;
+      }
+    }
+    INFO(refused << " refused, " << accepted << " accepted (" << differs
+                 << " with other values), of " << damage.size());
+    CHECK(unexplained == 0);
+    CHECK(openvdbDisagrees == 0);
+    CHECK(uuidChanged == 0);
+    CHECK(refused > 0);
   }
 }

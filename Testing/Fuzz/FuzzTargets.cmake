@@ -18,12 +18,18 @@ obscurance_fuzz_target(TransferFunction
   EXPORT_HEADERS vtkObscuranceRenderingModule
   VTK CommonCore CommonDataModel RenderingCore)
 if (TARGET Obscurance::IO OR obscurance_fuzz_standalone)
-  # No short run in the suite: libFuzzer reaches a heap overflow inside OpenVDB 10 within
-  # seconds (known-openvdb/README.md), which would fail the suite at random.
-  obscurance_fuzz_target(VDBReader NO_SHORT_RUN
+  # The reader, its checksum and the layout walks that refuse damaged files before OpenVDB
+  # reads them; the tree walk inflates zip chunks and validates blosc ones.
+  if (obscurance_fuzz_standalone)
+    add_library(obscurance_fuzz_vdb_codecs INTERFACE)
+    target_link_libraries(obscurance_fuzz_vdb_codecs INTERFACE Blosc::blosc ZLIB::ZLIB)
+    target_compile_definitions(obscurance_fuzz_vdb_codecs INTERFACE OBSCURANCE_HAS_BLOSC)
+  endif ()
+  obscurance_fuzz_target(VDBReader
     MODULE Obscurance::IO
     SOURCES IO/vtkObscuranceVDBReader.cxx IO/vtkObscuranceVDBFileChecksum.cxx
+      IO/vtkObscuranceVDBFileLayout.cxx IO/vtkObscuranceVDBTreeLayout.cxx
     EXPORT_HEADERS vtkObscuranceIOModule
     VTK CommonCore CommonDataModel CommonExecutionModel CommonMath IOCore vtksys
-    LIBRARIES OpenVDB::openvdb)
+    LIBRARIES OpenVDB::openvdb obscurance_fuzz_vdb_codecs)
 endif ()
