@@ -8,7 +8,8 @@
 // --directions directions, dmax 32) written with background 0 (every voxel active) and
 // with background 1 (unoccluded voxels inactive), and the density of an N^3
 // vtkImageVesselTreeSource (default 512, mostly empty) with background 0.  Each write and
-// read runs --repeat times (default 3); the table gives medians.  Every read is checked
+// read runs --repeat times (default 3), and the read once more without the reader's layout walk
+// (VerifyLayout off); the table gives medians.  Every read is checked
 // against the written image (active voxels exact, the others the background).  Not a
 // test: the numbers depend on the machine and its load (printed with them).
 #include "BenchmarkCommon.h"
@@ -63,7 +64,7 @@ struct Result
   std::string Name;
   double Voxels = 0, ActiveFraction = 0;
   double VdbBytes = 0, VtiBytes = 0, RawBytes = 0;
-  double VdbWrite = 0, VdbRead = 0, VtiWrite = 0, VtiRead = 0;
+  double VdbWrite = 0, VdbRead = 0, VdbReadNoWalk = 0, VtiWrite = 0, VtiRead = 0;
   bool Exact = false;
 };
 
@@ -106,7 +107,7 @@ Result Run(const Case& c, const Options& options)
   image->CopyStructure(c.Image);
   image->GetPointData()->SetScalars(array);
 
-  std::vector<double> vdbWrite, vdbRead, vtiWrite, vtiRead;
+  std::vector<double> vdbWrite, vdbRead, vdbReadNoWalk, vtiWrite, vtiRead;
   vtkSmartPointer<vtkImageData> back;
   for (int r = 0; r < options.Repeat; ++r)
   {
@@ -122,6 +123,11 @@ Result Run(const Case& c, const Options& options)
     reader->SetFileName(vdb.c_str());
     vdbRead.push_back(Bench::Time([&] { reader->Update(); }));
     back = reader->GetOutput();
+    // The same read without the layout walk of the grids: what the walk costs.
+    vtkNew<vtkObscuranceVDBReader> unwalked;
+    unwalked->SetFileName(vdb.c_str());
+    unwalked->VerifyLayoutOff();
+    vdbReadNoWalk.push_back(Bench::Time([&] { unwalked->Update(); }));
 
     vtkNew<vtkXMLImageDataWriter> xmlWriter;
     xmlWriter->SetInputData(image);
@@ -136,6 +142,7 @@ Result Run(const Case& c, const Options& options)
   }
   result.VdbWrite = Bench::Median(vdbWrite);
   result.VdbRead = Bench::Median(vdbRead);
+  result.VdbReadNoWalk = Bench::Median(vdbReadNoWalk);
   result.VtiWrite = Bench::Median(vtiWrite);
   result.VtiRead = Bench::Median(vtiRead);
   result.VdbBytes = FileBytes(vdb);
@@ -243,7 +250,8 @@ int main(int argc, char* argv[])
   std::cout << std::left << std::setw(26) << "case" << std::right << std::setw(9) << "active"
             << std::setw(11) << "raw MB" << std::setw(10) << "vdb MB" << std::setw(10)
             << "vti MB" << std::setw(11) << "vdb wr s" << std::setw(11) << "vdb rd s"
-            << std::setw(11) << "vti wr s" << std::setw(11) << "vti rd s" << std::setw(7)
+            << std::setw(13) << "rd no walk s" << std::setw(11) << "vti wr s" << std::setw(11)
+            << "vti rd s" << std::setw(7)
             << "exact"
             << "\n";
   Bench::JsonObject json;
@@ -256,7 +264,8 @@ int main(int argc, char* argv[])
               << std::setprecision(3) << std::setw(9) << r.ActiveFraction << std::setprecision(1)
               << std::setw(11) << r.RawBytes / 1e6 << std::setw(10) << r.VdbBytes / 1e6
               << std::setw(10) << r.VtiBytes / 1e6 << std::setprecision(3) << std::setw(11)
-              << r.VdbWrite << std::setw(11) << r.VdbRead << std::setw(11) << r.VtiWrite
+              << r.VdbWrite << std::setw(11) << r.VdbRead << std::setw(13) << r.VdbReadNoWalk
+              << std::setw(11) << r.VtiWrite
               << std::setw(11) << r.VtiRead << std::setw(7) << (r.Exact ? "yes" : "NO") << "\n";
     allExact = allExact && r.Exact;
     Bench::JsonObject row;
@@ -268,6 +277,7 @@ int main(int argc, char* argv[])
       .Number("vti_bytes", r.VtiBytes)
       .Number("vdb_write_s", r.VdbWrite)
       .Number("vdb_read_s", r.VdbRead)
+      .Number("vdb_read_no_layout_walk_s", r.VdbReadNoWalk)
       .Number("vti_write_s", r.VtiWrite)
       .Number("vti_read_s", r.VtiRead)
       .Bool("exact", r.Exact);

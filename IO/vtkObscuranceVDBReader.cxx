@@ -270,7 +270,7 @@ int vtkObscuranceVDBReader::RequestInformation(
     std::string error;
     vtkObscuranceVDBFileLayout::Layout layout;
     if (!vtkObscuranceVDBFileLayout::Check(fileName, error, &layout) ||
-      !vtkObscuranceVDBTreeLayout::Check(fileName, layout, error))
+      (this->VerifyLayout && !vtkObscuranceVDBTreeLayout::Check(fileName, layout, error)))
     {
       vtkErrorMacro("Cannot read " << fileName << ": " << error);
       return 0;
@@ -499,6 +499,20 @@ int vtkObscuranceVDBReader::RequestInformation(
   {
     for (int k = 0; k < 3; ++k)
     {
+      // OpenVDB's parallel dense copy halves boxes with (min + max) >> 1 in 32 bits, which
+      // overflows (and writes out of bounds) beyond +-2^30 (a damaged node origin, say).
+      const int limit = 1 << 30;
+      if (internal.WholeExtent.min()[k] < -limit || internal.WholeExtent.max()[k] > limit - 1)
+      {
+        vtkErrorMacro("Cannot read " << fileName << ": the grids reach index "
+                                     << (internal.WholeExtent.min()[k] < -limit
+                                            ? internal.WholeExtent.min()[k]
+                                            : internal.WholeExtent.max()[k])
+                                     << " on axis " << k
+                                     << ", beyond the +-2^30 that OpenVDB's dense copy supports");
+        internal.Clear();
+        return 0;
+      }
       wholeExtent[2 * k] = internal.WholeExtent.min()[k];
       wholeExtent[2 * k + 1] = internal.WholeExtent.max()[k];
     }
@@ -641,6 +655,7 @@ void vtkObscuranceVDBReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ScalarsGridName: " << (this->ScalarsGridName ? this->ScalarsGridName : "(none)")
      << "\n";
   os << indent << "VerifyChecksum: " << (this->VerifyChecksum ? "On" : "Off") << "\n";
+  os << indent << "VerifyLayout: " << (this->VerifyLayout ? "On" : "Off") << "\n";
   os << indent << "File grids: " << this->Internal->Grids.size() << "\n";
   for (const auto& grid : this->Internal->Grids)
   {

@@ -32,6 +32,8 @@
  * grids cannot be represented, fails RequestInformation / RequestData with an error
  * message; nothing is output.  Files written by vtkObscuranceVDBWriter carry a checksum
  * that is verified first (VerifyChecksum), which catches every truncation and flipped bit.
+ * Every file, checksummed or not, is then walked before OpenVDB reads it (VerifyLayout):
+ * a damaged foreign file is refused, or read exactly as OpenVDB reads it.
  *
  * Query API: after UpdateInformation(), GetNumberOfFileGrids() and GetFileGridName(i) /
  * GetFileGridType(i) / GetFileGridNumberOfComponents(i) describe every grid of the file,
@@ -98,6 +100,22 @@ public:
 
   ///@{
   /**
+   * Walk every grid of the file (metadata, transform, tree topology and every compressed
+   * chunk of node values) with bounds checks before OpenVDB reads it, refusing with an error
+   * anything OpenVDB 10 would read past its buffers or allocate without bound for (see
+   * docs/openvdb.md).  It costs about one more read of the file.  Turn it off only for files
+   * from a trusted source: the checksum of vtkObscuranceVDBWriter catches accidental damage
+   * but is not cryptographic (a hostile file can carry a valid one), and without the walk
+   * OpenVDB reads the grids unchecked.  The header walk (counts and offsets of the grid
+   * descriptors) always runs.  Default: on.
+   */
+  vtkSetMacro(VerifyLayout, bool);
+  vtkGetMacro(VerifyLayout, bool);
+  vtkBooleanMacro(VerifyLayout, bool);
+  ///@}
+
+  ///@{
+  /**
    * The grids of the file, known after UpdateInformation() (or Update()): their number,
    * names, OpenVDB value type names ("float", "vec3s", "int32", ...) and the number of
    * components they read as (1, 3, or 0 for a type this reader does not read).
@@ -127,6 +145,7 @@ protected:
   char* FileName = nullptr;
   char* ScalarsGridName = nullptr;
   bool VerifyChecksum = true;
+  bool VerifyLayout = true;
   std::vector<std::string> GridNames;
 
 private:

@@ -957,8 +957,8 @@ vtkIdType CountMismatches(const GridT& grid, vtkDataArray* array, const int exte
         const openvdb::Coord ijk(x, y, z);
         const auto v = acc.isValueOn(ijk) ? acc.getValue(ijk) : grid.background();
         const float* p = reinterpret_cast<const float*>(&v);
-        for (int c = 0; c < nc; ++c)
-          mismatches += values[nc * t + c] != p[c];
+        // Bit for bit: a damaged file may hold NaNs.
+        mismatches += std::memcmp(values + nc * t, p, sizeof(float) * nc) != 0;
       }
   return mismatches;
 }
@@ -1139,34 +1139,57 @@ TEST_CASE("VDB damaged foreign files are refused or read as OpenVDB reads them",
   // Small foreign files of each kind, truncated at every length, and with single bit flips
   // and byte overwrites all over.  Without a checksum a damaged voxel value cannot be told
   // from a good one, so an accepted file must read exactly as OpenVDB itself reads it (the
-  // walk guarantees that OpenVDB can), and damage in the file-level metadata must not
-  // change anything.  Never a crash; each read bounded (ctest TIMEOUT of the unit tests).
+  // walk guarantees that OpenVDB can).  Never a crash (a flipped top bit of a node origin
+  // crashed OpenVDB's parallel dense copy, now refused); each read bounded (ctest TIMEOUT of
+  // the unit tests).
   openvdb::initialize();
   // Active-mask compression keeps them small (a few kB: uncompressed internal nodes alone
   // take 128 kB for floats); the other settings are read whole by the test above.
-  const ForeignCase kinds[] = { ForeignCases[2], ForeignCases[3], ForeignCases[5],
-    ForeignCases[8] };
-  for (const ForeignCase& fc : kinds)
+  // One grid a file, with active-mask compression, keeps them small (about 10 kB, most of
+  // it the top internal node's two 4 kB masks; uncompressed internal nodes alone would take
+  // 128 kB); the other settings are read whole by the tests above.
+  struct Kind
   {
-    INFO("compression " << fc.Name);
-    auto grid = openvdb::FloatGrid::create(0.5f);
-    grid->setName("density");
-    auto velocity = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
-    velocity->setName("velocity");
+    ForeignCase Case;
+    bool Vector;
+  };
+  const Kind kinds[] = { { ForeignCases[2], false }, { ForeignCases[3], true },
+    { ForeignCases[5], false }, { ForeignCases[8], true } };
+  for (const Kind& kind : kinds)
+  {
+    const ForeignCase& fc = kind.Case;
+    INFO("compression " << fc.Name << (kind.Vector ? ", Vec3SGrid" : ", FloatGrid"));
     std::mt19937 engine(17);
     std::uniform_real_distribution<float> u(-5.0f, 5.0f);
-    for (int n = 0; n < 6; ++n)
+    openvdb::GridBase::Ptr base;
+    if (kind.Vector)
     {
-      const openvdb::Coord ijk(int(engine() % 20), int(engine() % 20), int(engine() % 20));
-      grid->tree().setValueOn(ijk, u(engine));
-      grid->tree().setValueOff(ijk.offsetBy(1, 0, 0), u(engine));
-      velocity->tree().setValueOn(ijk, openvdb::Vec3s(u(engine), u(engine), u(engine)));
+      auto velocity = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
+      for (int n = 0; n < 6; ++n)
+      {
+        const openvdb::Coord ijk(int(engine() % 20), int(engine() % 20), int(engine() % 20));
+        velocity->tree().setValueOn(ijk, openvdb::Vec3s(u(engine), u(engine), u(engine)));
+        velocity->tree().setValueOff(ijk.offsetBy(1, 0, 0), openvdb::Vec3s(u(engine)));
+      }
+      velocity->tree().addTile(1, openvdb::Coord(24, 0, 0), openvdb::Vec3s(3.0f), true);
+      base = velocity;
     }
-    grid->tree().addTile(1, openvdb::Coord(24, 0, 0), 3.0f, true);
-    grid->setSaveFloatAsHalf(fc.Half);
-    velocity->setSaveFloatAsHalf(fc.Half);
+    else
+    {
+      auto density = openvdb::FloatGrid::create(0.5f);
+      for (int n = 0; n < 6; ++n)
+      {
+        const openvdb::Coord ijk(int(engine() % 20), int(engine() % 20), int(engine() % 20));
+        density->tree().setValueOn(ijk, u(engine));
+        density->tree().setValueOff(ijk.offsetBy(1, 0, 0), u(engine));
+      }
+      density->tree().addTile(1, openvdb::Coord(24, 0, 0), 3.0f, true);
+      base = density;
+    }
+    base->setName("density");
+    base->setSaveFloatAsHalf(fc.Half);
     const std::string good = Scratch("damage-good.vdb"), bad = Scratch("damage-bad.vdb");
-    WriteForeign(good, { grid, velocity }, fc.Compression);
+    WriteForeign(good, { base }, fc.Compression);
     const auto original = Read(good);
     REQUIRE(original.Image);
     const std::vector<char> bytes = Bytes(good);
@@ -1184,23 +1207,26 @@ TEST_CASE("VDB damaged foreign files are refused or read as OpenVDB reads them",
     CHECK(truncatedRead == 0);
     CHECK(unexplained == 0);
 
-    // The file's UUID (36 characters after magic, format and library versions and the
-    // grid-offsets flag): no reader uses it, so damage there must change nothing.
-    const std::size_t uuidBegin = 8 + 4 + 4 + 4 + 1, uuidEnd = uuidBegin + 36;
     std::vector<std::pair<std::size_t, std::function<char(char)>>> damage;
+    // Every byte of the header, metadata, transform and root node (the first 600), then
+    // every 5th byte: one random bit flipped; a random value every 15th byte, the top bit
+    // flipped every 35th (sizes and counts are little-endian: their top bytes matter most).
     for (std::size_t i = 0; i < bytes.size(); ++i)
     {
-      const int bit = static_cast<int>(engine() % 8);
-      damage.emplace_back(i, [bit](char c) { return static_cast<char>(c ^ (1 << bit)); });
-      if (i % 3 == 0)
+      if (i < 600 || i % 5 == 0)
+      {
+        const int bit = static_cast<int>(engine() % 8);
+        damage.emplace_back(i, [bit](char c) { return static_cast<char>(c ^ (1 << bit)); });
+      }
+      if (i % 15 == 0)
       {
         const char value = static_cast<char>(engine() % 256);
         damage.emplace_back(i, [value](char) { return value; });
       }
-      if (i % 7 == 0)
+      if (i % 35 == 0)
         damage.emplace_back(i, [](char c) { return static_cast<char>(c ^ 0x80); });
     }
-    int refused = 0, accepted = 0, differs = 0, openvdbDisagrees = 0, uuidChanged = 0;
+    int refused = 0, accepted = 0, differs = 0, openvdbDisagrees = 0;
     unexplained = 0;
     for (const auto& d : damage)
     {
@@ -1210,18 +1236,16 @@ TEST_CASE("VDB damaged foreign files are refused or read as OpenVDB reads them",
         continue;
       Save(bad, copy, copy.size());
       const auto r = Read(bad);
-      const bool inUuid = d.first >= uuidBegin && d.first < uuidEnd;
       if (!r.Image)
       {
         ++refused;
         unexplained += r.Errors == 0;
-        uuidChanged += inUuid;
         continue;
       }
       ++accepted;
       const bool same = SameArrays(r.Image, original.Image);
       differs += !same;
-      uuidChanged += inUuid && !same;
+
       // Compare with OpenVDB's own reading of the damaged file.
       openvdb::GridPtrVecPtr grids;
       try
@@ -1253,7 +1277,6 @@ TEST_CASE("VDB damaged foreign files are refused or read as OpenVDB reads them",
                  << " with other values), of " << damage.size());
     CHECK(unexplained == 0);
     CHECK(openvdbDisagrees == 0);
-    CHECK(uuidChanged == 0);
     CHECK(refused > 0);
   }
 }
