@@ -378,6 +378,18 @@ void vtkObscuranceVDBWriter::WriteData()
 
   int extent[6];
   image->GetExtent(extent);
+  // OpenVDB's parallel dense copy halves boxes with (min + max) >> 1 in 32 bits, which
+  // overflows (and writes out of bounds) beyond +-2^30.
+  for (int e : extent)
+  {
+    if (e < -(1 << 30) || e > (1 << 30) - 1)
+    {
+      fail(vtkErrorCode::UnknownError,
+        "The image extent reaches index " + std::to_string(e) +
+          ", beyond the +-2^30 that OpenVDB's dense copy supports");
+      return;
+    }
+  }
   const float background = static_cast<float>(this->BackgroundValue);
   vtkDataArray* activeScalars = pd->GetScalars();
   try

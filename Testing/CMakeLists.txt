@@ -33,7 +33,8 @@ if (OBSCURANCE_USE_OPENVDB)
   # The VDB tests also write foreign files and inspect files with OpenVDB itself.
   target_link_libraries(ObscuranceUnitTests PRIVATE Obscurance::IO OpenVDB::openvdb)
 endif ()
-catch_discover_tests(ObscuranceUnitTests TEST_PREFIX "unit: ")
+# TIMEOUT: the damaged-file tests (TestObscuranceVDBIO) must end, whatever a file claims.
+catch_discover_tests(ObscuranceUnitTests TEST_PREFIX "unit: " PROPERTIES TIMEOUT 900)
 
 # Numerical stability on extreme cases and the index/allocation limits (docs/robustness.md).
 add_executable(ObscuranceStabilityTests Cxx/UnitTestMain.cxx

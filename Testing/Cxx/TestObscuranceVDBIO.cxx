@@ -1280,3 +1280,43 @@ TEST_CASE("VDB damaged foreign files are refused or read as OpenVDB reads them",
     CHECK(refused > 0);
   }
 }
+
+TEST_CASE("VDB index extents up to +-2^30", "[vdbio][limits]")
+{
+  // OpenVDB's parallel dense copy overflows beyond +-2^30 (docs/robustness.md): the last
+  // voxels inside read and write; one voxel further is refused by the reader and the writer.
+  openvdb::initialize();
+  const int limit = 1 << 30;
+  const std::string file = Scratch("far.vdb");
+  for (int x : { limit - 2, -limit })
+  {
+    INFO("voxel at x = " << x);
+    auto grid = openvdb::FloatGrid::create(0.0f);
+    grid->setName("density");
+    grid->tree().setValueOn(openvdb::Coord(x, 0, 0), 1.0f);
+    grid->tree().setValueOn(openvdb::Coord(x + 1, 3, 2), 2.0f);
+    WriteForeign(file, { grid }, openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK);
+    const auto r = Read(file);
+    REQUIRE(r.Image);
+    CHECK(r.Image->GetScalarComponentAsDouble(x, 0, 0, 0) == 1.0);
+    CHECK(r.Image->GetScalarComponentAsDouble(x + 1, 3, 2, 0) == 2.0);
+    CHECK(Write(r.Image, Scratch("far-back.vdb")).Status == 1);
+  }
+  for (int x : { limit - 1, -limit - 2 })
+  {
+    INFO("voxel at x = " << x);
+    auto grid = openvdb::FloatGrid::create(0.0f);
+    grid->setName("density");
+    grid->tree().setValueOn(openvdb::Coord(x, 0, 0), 1.0f);
+    grid->tree().setValueOn(openvdb::Coord(x + 1, 0, 0), 1.0f);
+    WriteForeign(file, { grid }, openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK);
+    const auto r = Read(file);
+    CHECK_FALSE(r.Image);
+    CHECK(r.LastError.find("beyond the +-2^30") != std::string::npos);
+  }
+  const int extent[6] = { limit - 2, limit, 0, 1, 0, 1 };
+  auto image = SparseRandom(3, extent, 1);
+  const auto w = Write(image, Scratch("far-image.vdb"));
+  CHECK(w.Status == 0);
+  CHECK(w.LastError.find("beyond the +-2^30") != std::string::npos);
+}
