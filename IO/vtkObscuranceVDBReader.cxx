@@ -251,10 +251,12 @@ int vtkObscuranceVDBReader::RequestInformation(
     vtkErrorMacro("Cannot read " << fileName << ": not an OpenVDB file (no VDB magic number)");
     return 0;
   }
+  bool verified = false; // the checksum matched
   if (this->VerifyChecksum)
   {
     std::string error;
     const auto result = vtkObscuranceVDBFileChecksum::Verify(fileName, error);
+    verified = result == vtkObscuranceVDBFileChecksum::Result::Valid;
     if (result == vtkObscuranceVDBFileChecksum::Result::Mismatch ||
       result == vtkObscuranceVDBFileChecksum::Result::Unreadable)
     {
@@ -266,11 +268,13 @@ int vtkObscuranceVDBReader::RequestInformation(
   {
     // The header, then every grid's metadata, transform and tree, walked with bounds
     // checks before OpenVDB reads any of it: OpenVDB 10 writes past its buffers or
-    // allocates without bound on some damaged files (docs/openvdb.md).
+    // allocates without bound on some damaged files (docs/openvdb.md).  Chunks are also
+    // decompressed, unless the checksum already vouches for the bytes.
     std::string error;
     vtkObscuranceVDBFileLayout::Layout layout;
     if (!vtkObscuranceVDBFileLayout::Check(fileName, error, &layout) ||
-      (this->VerifyLayout && !vtkObscuranceVDBTreeLayout::Check(fileName, layout, error)))
+      (this->VerifyLayout &&
+        !vtkObscuranceVDBTreeLayout::Check(fileName, layout, !verified, error)))
     {
       vtkErrorMacro("Cannot read " << fileName << ": " << error);
       return 0;

@@ -10,6 +10,7 @@
 #include <blosc.h>
 #endif
 
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <limits>
@@ -121,10 +122,11 @@ class GridWalk
 {
 public:
   GridWalk(vtkObscuranceVDBByteCursor& cursor, const vtkObscuranceVDBFileLayout::Grid& grid,
-    const vtkObscuranceVDBFileLayout::Layout& layout)
+    const vtkObscuranceVDBFileLayout::Layout& layout, bool decompress)
     : C(cursor)
     , Grid(grid)
     , Layout(layout)
+    , Decompress(decompress)
   {
   }
 
@@ -160,6 +162,7 @@ private:
   vtkObscuranceVDBByteCursor& C;
   const vtkObscuranceVDBFileLayout::Grid& Grid;
   const vtkObscuranceVDBFileLayout::Layout& Layout;
+  const bool Decompress;
   std::string Error;
   std::uint32_t Compression = 0;
   bool Half = false;
@@ -667,11 +670,16 @@ bool GridWalk::Chunk(std::uint64_t expected, std::int64_t& chunkBytes)
     return claims("compressed bytes", size);
   if (size > this->C.Left())
     return this->Truncated(at, "a compressed chunk");
-  std::vector<unsigned char> compressed(size);
-  std::vector<unsigned char> values(expected > 0 ? expected : 1);
-  if (!this->C.Bytes(compressed.data(), size))
-    return this->Truncated(at, "a compressed chunk");
   chunkBytes = 8 + stored;
+  if (!this->Decompress && !blosc)
+    return this->C.Skip(size) || this->Truncated(at, "a compressed chunk");
+  // Only the header of a blosc chunk is read when it is not decompressed.
+  std::vector<unsigned char> compressed(
+    this->Decompress ? size : std::min<std::uint64_t>(size, BloscHeaderBytes));
+  if (!this->C.Bytes(compressed.data(), compressed.size()) ||
+    !this->C.Skip(size - compressed.size()))
+    return this->Truncated(at, "a compressed chunk");
+  std::vector<unsigned char> values(this->Decompress && expected > 0 ? expected : 1);
   if (!blosc)
   {
     z_stream z{};
@@ -696,6 +704,7 @@ bool GridWalk::Chunk(std::uint64_t expected, std::int64_t& chunkBytes)
   std::size_t nbytes = 0, cbytes = 0, blocksize = 0;
   if (size < BloscHeaderBytes || blosc_cbuffer_validate(compressed.data(), size, &nbytes) != 0)
   {
+    // (blosc_cbuffer_validate reads the 16-byte header only.)
     return this->Fail("blosc chunk at byte " + std::to_string(at) + " of " +
       std::to_string(size) + " bytes has no valid blosc header");
   }
@@ -707,8 +716,9 @@ bool GridWalk::Chunk(std::uint64_t expected, std::int64_t& chunkBytes)
     return this->Fail("blosc chunk at byte " + std::to_string(at) + " is stored in " +
       std::to_string(size) + " bytes, its header says " + std::to_string(cbytes));
   }
-  if (blosc_decompress_ctx(compressed.data(), values.data(), expected, 1) !=
-    static_cast<int>(expected))
+  if (this->Decompress &&
+    blosc_decompress_ctx(compressed.data(), values.data(), expected, 1) !=
+      static_cast<int>(expected))
   {
     return this->Fail("blosc chunk at byte " + std::to_string(at) + " does not decompress to " +
       std::to_string(expected) + " bytes");
@@ -759,7 +769,7 @@ bool GridWalk::CheckDelayedLoad()
 }
 
 bool vtkObscuranceVDBTreeLayout::Check(const std::string& fileName,
-  const vtkObscuranceVDBFileLayout::Layout& layout, std::string& error)
+  const vtkObscuranceVDBFileLayout::Layout& layout, bool decompress, std::string& error)
 {
   if (!layout.Walked || layout.FormatVersion < FirstWalkedVersion ||
     layout.FormatVersion > LastWalkedVersion)
@@ -785,7 +795,7 @@ bool vtkObscuranceVDBTreeLayout::Check(const std::string& fileName,
       error = "refusing grid '" + DisplayName(grid.Name) + "': it ends past the file";
       return false;
     }
-    GridWalk walk(cursor, grid, layout);
+    GridWalk walk(cursor, grid, layout, decompress);
     if (!walk.Walk(error))
       return false;
   }

@@ -22,7 +22,8 @@
  *   offset.
  * Each chunk must hold exactly the node's bytes: an uncompressed chunk that size, a zip
  * chunk one that inflates to exactly that size, a blosc chunk a valid blosc buffer of the
- * stored size that decompresses to exactly that size.  Node origins must be aligned and
+ * stored size that decompresses to exactly that size (the inflating and decompressing can
+ * be left out for files of known integrity).  Node origins must be aligned and
  * unique, child masks must not overlap value masks, booleans must be 0 or 1.
  *
  * Anything else (older format versions, files without grid offsets, unregistered
@@ -41,8 +42,12 @@ class vtkObscuranceVDBTreeLayout
 public:
   /// False, with the reason in `error`, unless every grid of `layout` (what
   /// vtkObscuranceVDBFileLayout found in the file) reads as OpenVDB 10 would read it.
+  /// With `decompress` off, zip and blosc chunks are checked by their sizes and blosc
+  /// headers only, not inflated or decompressed (which costs about as much as OpenVDB's
+  /// own decompression): enough for memory safety, since OpenVDB decompresses into
+  /// buffers of the node's size, for files whose integrity is known otherwise.
   static bool Check(const std::string& fileName, const vtkObscuranceVDBFileLayout::Layout& layout,
-    std::string& error);
+    bool decompress, std::string& error);
 };
 
 #endif
