@@ -809,10 +809,9 @@ TEST_CASE("VDB truncated and bit-flipped files are refused", "[vdbio][corrupt]")
   }
 
   // Flipped bits: with the checksum every flip is refused or (a flip in the checksum's
-  // own record name, which makes the file look foreign) reads the original data.  Without
-  // it (OpenVDB alone) flips are not tested here: OpenVDB reads many as other data and
-  // spends tens of seconds on some (huge allocations from flipped counts); see
-  // docs/openvdb.md.
+  // own record name, which makes the file look foreign) reads the original data.  Flips in
+  // files without a checksum: "VDB damaged foreign files are refused or read as OpenVDB
+  // reads them" below.
   std::mt19937 engine(2008);
   std::vector<std::pair<std::size_t, int>> flips;
   for (std::size_t i = 0; i < std::min<std::size_t>(bytes.size(), 300); ++i)
