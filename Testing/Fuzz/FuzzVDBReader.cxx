@@ -6,10 +6,12 @@
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
 #include "vtkObscuranceVDBReader.h"
 #include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <sys/mman.h>
 #include <unistd.h>
@@ -34,6 +36,17 @@ void Read(const std::string& path, bool verify)
   vtkNew<vtkObscuranceVDBReader> reader;
   reader->SetFileName(path.c_str());
   reader->SetVerifyChecksum(verify);
+  // A valid file may describe any extent, and the output is dense: a few active voxels far
+  // apart ask for gigabytes, legitimately (regressions/VDBReader/large-extent-output).  The
+  // layout walks and the grid metadata are still read; the dense copy only for sane sizes.
+  reader->UpdateInformation();
+  int extent[6];
+  reader->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  double voxels = 1.0;
+  for (int k = 0; k < 3; ++k)
+    voxels *= extent[2 * k + 1] >= extent[2 * k] ? extent[2 * k + 1] - extent[2 * k] + 1.0 : 0.0;
+  if (voxels > 16.0 * 1024 * 1024)
+    return;
   reader->Update();
   vtkImageData* image = reader->GetOutput();
   const vtkIdType points = image->GetNumberOfPoints();
