@@ -2,6 +2,7 @@
 
 #include "vtkObscuranceVDBFileChecksum.h"
 #include "vtkObscuranceVDBFileLayout.h"
+#include "vtkObscuranceVDBTreeLayout.h"
 
 #include "vtkDataObject.h"
 #include "vtkFloatArray.h"
@@ -23,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -43,6 +45,15 @@ struct FileGrid
   openvdb::CoordBBox Extent;
   openvdb::math::Transform::ConstPtr Transform;
 };
+
+// Size and modification time (in the file system's resolution) of a file.
+std::pair<std::uintmax_t, std::filesystem::file_time_type> FileStamp(const std::string& fileName)
+{
+  std::error_code error;
+  const auto size = std::filesystem::file_size(fileName, error);
+  const auto time = std::filesystem::last_write_time(fileName, error);
+  return { size, time };
+}
 
 int ComponentsOf(const openvdb::GridBase& grid)
 {
@@ -100,6 +111,8 @@ struct vtkObscuranceVDBReader::Internals
   openvdb::CoordBBox WholeExtent;
   // Grids already read whole by RequestInformation (those with no recorded extent).
   std::map<std::string, openvdb::GridBase::Ptr> Loaded;
+  // The file as RequestInformation walked it: RequestData reads only that file.
+  std::pair<std::uintmax_t, std::filesystem::file_time_type> Checked;
 
   void Clear()
   {
@@ -238,10 +251,12 @@ int vtkObscuranceVDBReader::RequestInformation(
     vtkErrorMacro("Cannot read " << fileName << ": not an OpenVDB file (no VDB magic number)");
     return 0;
   }
+  bool verified = false; // the checksum matched
   if (this->VerifyChecksum)
   {
     std::string error;
     const auto result = vtkObscuranceVDBFileChecksum::Verify(fileName, error);
+    verified = result == vtkObscuranceVDBFileChecksum::Result::Valid;
     if (result == vtkObscuranceVDBFileChecksum::Result::Mismatch ||
       result == vtkObscuranceVDBFileChecksum::Result::Unreadable)
     {
@@ -251,12 +266,20 @@ int vtkObscuranceVDBReader::RequestInformation(
   }
 
   {
+    // The header, then every grid's metadata, transform and tree, walked with bounds
+    // checks before OpenVDB reads any of it: OpenVDB 10 writes past its buffers or
+    // allocates without bound on some damaged files (docs/openvdb.md).  Chunks are also
+    // decompressed, unless the checksum already vouches for the bytes.
     std::string error;
-    if (!vtkObscuranceVDBFileLayout::Check(fileName, error))
+    vtkObscuranceVDBFileLayout::Layout layout;
+    if (!vtkObscuranceVDBFileLayout::Check(fileName, error, &layout) ||
+      (this->VerifyLayout &&
+        !vtkObscuranceVDBTreeLayout::Check(fileName, layout, !verified, error)))
     {
       vtkErrorMacro("Cannot read " << fileName << ": " << error);
       return 0;
     }
+    internal.Checked = FileStamp(fileName);
   }
 
   double spacing[3], origin[3];
@@ -480,6 +503,20 @@ int vtkObscuranceVDBReader::RequestInformation(
   {
     for (int k = 0; k < 3; ++k)
     {
+      // OpenVDB's parallel dense copy halves boxes with (min + max) >> 1 in 32 bits, which
+      // overflows (and writes out of bounds) beyond +-2^30 (a damaged node origin, say).
+      const int limit = 1 << 30;
+      if (internal.WholeExtent.min()[k] < -limit || internal.WholeExtent.max()[k] > limit - 1)
+      {
+        vtkErrorMacro("Cannot read " << fileName << ": the grids reach index "
+                                     << (internal.WholeExtent.min()[k] < -limit
+                                            ? internal.WholeExtent.min()[k]
+                                            : internal.WholeExtent.max()[k])
+                                     << " on axis " << k
+                                     << ", beyond the +-2^30 that OpenVDB's dense copy supports");
+        internal.Clear();
+        return 0;
+      }
       wholeExtent[2 * k] = internal.WholeExtent.min()[k];
       wholeExtent[2 * k + 1] = internal.WholeExtent.max()[k];
     }
@@ -537,6 +574,13 @@ int vtkObscuranceVDBReader::RequestData(
     }
   }
 
+  if (FileStamp(this->FileName) != internal.Checked)
+  {
+    vtkErrorMacro("Cannot read " << this->FileName
+                                 << ": the file changed after it was checked (UpdateInformation); "
+                                    "update the reader again");
+    return 0;
+  }
   try
   {
     openvdb::io::File file(this->FileName);
@@ -615,6 +659,7 @@ void vtkObscuranceVDBReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ScalarsGridName: " << (this->ScalarsGridName ? this->ScalarsGridName : "(none)")
      << "\n";
   os << indent << "VerifyChecksum: " << (this->VerifyChecksum ? "On" : "Off") << "\n";
+  os << indent << "VerifyLayout: " << (this->VerifyLayout ? "On" : "Off") << "\n";
   os << indent << "File grids: " << this->Internal->Grids.size() << "\n";
   for (const auto& grid : this->Internal->Grids)
   {
