@@ -47,13 +47,7 @@ if [ "$mode" = sanitize ]; then
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
   # OpenVDB's own leaks on corrupt files (see the file).
   export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/Testing/Fuzz/lsan.supp}
-  # Left out: the VDB reader's regression inputs.  On openvdb-leak-corrupt-topology, OpenVDB
-  # 10's io::bloscFromStream reads a byte count it never initialised (valgrind: "depends on
-  # uninitialised value", a stack variable of bloscFromStream) and news that many bytes; the
-  # size is random, so AddressSanitizer, whose operator new aborts instead of throwing
-  # bad_alloc, fails that test at random.  Not our code: docs/robustness.md, section 3.
-  exec ctest --test-dir "$build" -j2 --output-on-failure -R '^(unit:|stability:|fuzz: regressions)' \
-    -E '^fuzz: regressions VDBReader$' "$@"
+  exec ctest --test-dir "$build" -j2 --output-on-failure -R '^(unit:|stability:|fuzz: regressions)' "$@"
 fi
 
 build=${OBSCURANCE_BUILD_DIR:-$root/build}
