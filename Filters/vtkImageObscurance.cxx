@@ -739,25 +739,14 @@ private:
       }
       while (top > 0 && stackValue[top - 1] < value)
       {
-        const int at = stackPosition[top - 1];
-        if (k - at > maxSteps)
-        {
-          // Too far for k to count, and so is every entry below (further still): pop all
-          // those k occludes at once.  The densities rise towards the bottom.
-          top = static_cast<int>(std::partition_point(stackValue, stackValue + top,
-                                   [value](D entry) { return !(entry < value); }) -
-            stackValue);
-          break;
-        }
-        occlude(at, k);
-        --top;
+        occlude(stackPosition[--top], k);
       }
       int behind = -1;
       if (top > 0)
       {
         behind = stackValue[top - 1] > value ? stackPosition[top - 1] : stackBehind[top - 1];
       }
-      if (behind >= 0 && k - behind <= maxSteps)
+      if (behind >= 0)
       {
         occlude(k, behind);
       }

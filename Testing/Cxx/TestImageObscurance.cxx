@@ -719,8 +719,9 @@ TEST_CASE("obscurance equals the definition on sawtooth lines (long runs of pops
 
 TEST_CASE("obscurance equals the definition on plateaus broken by spikes, dmax short")
 {
-  // Long runs of equal densities wait on the stack for the next spike; the spike pops the
-  // entries further than dmax all at once (they get nothing from it), the others one by one.
+  // Long runs of equal densities wait on the stack for the next spike, which pops them all:
+  // those further than dmax must get nothing from it (the rho table's open entry), the
+  // others their distance's rho.
   const int extent[6] = { 0, 47, -2, 7, 0, 5 };
   const double spacing[3] = { 1.0, 0.8, 1.7 };
   for (int period : { 5, 23, 41 })
