@@ -28,13 +28,7 @@
 #include <iostream>
 #include <string>
 
-#if defined(__SANITIZE_ADDRESS__)
-#define OBSCURANCE_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define OBSCURANCE_ASAN 1
-#endif
-#endif
+#include "ObscuranceAddressSanitizer.h"
 
 namespace
 {

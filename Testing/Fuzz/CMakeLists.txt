@@ -111,7 +111,8 @@ static const ObscuranceFuzzTargetEntry ObscuranceFuzzTargets[] = {
 list(REMOVE_DUPLICATES target_modules)
 add_executable(ObscuranceFuzzRegressions FuzzRegressionMain.cxx ${target_sources})
 target_include_directories(ObscuranceFuzzRegressions PRIVATE
-  "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
+  "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/../Cxx") # ObscuranceAddressSanitizer.h
 target_link_libraries(ObscuranceFuzzRegressions PRIVATE ${target_modules} VTK::CommonCore)
 set_target_properties(ObscuranceFuzzRegressions PROPERTIES CXX_STANDARD 17)
 
