@@ -169,6 +169,19 @@ public:
   const int* GetBase(int c) const { return this->Base[c].data(); }
   const Entry* GetEntries() const { return this->Entries.data(); }
 
+  /// The entry of an occluder `steps` positions away and (da, db) off the line's axis.
+  Entry Lookup(int steps, int da, int db) const
+  {
+    const int s = std::min(steps, this->MaxSteps + 1);
+    const int ea = da - this->Base[0][s];
+    const int eb = db - this->Base[1][s];
+    if (((ea | eb) & ~1) == 0 || s > this->MaxSteps)
+    {
+      return this->Entries[4 * s + (s > this->MaxSteps ? 0 : 2 * ea + eb)];
+    }
+    return this->Evaluate(steps, da, db);
+  }
+
   /// Direct evaluation, for table building and the rare rounding corner cases.
   __attribute__((noinline)) Entry Evaluate(int steps, int da, int db) const
   {
@@ -194,6 +207,66 @@ private:
   std::vector<Entry> Entries;
 };
 
+/**
+ * The contribution between every two positions P and Q of a direction pair's lines, by
+ * major-axis index.  The offsets of a line, and so the occluder distance, depend on P and Q
+ * only, not on the line: one table serves all lines.  A sweep then finds an occlusion with
+ * one load, and a run of equal voxels occluded by one voxel reads a contiguous row.
+ */
+class OcclusionMatrix
+{
+public:
+  /// Largest table: beyond it (lines of over about 2000 voxels) sweeps use the RhoTable.
+  static constexpr std::size_t MaxBytes = std::size_t(16) << 20;
+
+  /// Tabulates positions [line.Lo, line.Lo + n); leaves the table empty when too large.
+  void Build(const RhoTable& rho, const vtkObscuranceLineGeometry& line, int n, bool colour)
+  {
+    const std::size_t cells = static_cast<std::size_t>(n) * static_cast<std::size_t>(n);
+    const std::size_t bytes = cells * (sizeof(std::uint32_t) + (colour ? 2 * sizeof(float) : 0));
+    if (bytes > MaxBytes)
+    {
+      this->Size = 0;
+      return;
+    }
+    this->Size = n;
+    this->Deficit.resize(cells);
+    this->Rho.resize(colour ? cells : 0);
+    this->Occluded.resize(colour ? cells : 0);
+    const int* offsetA = line.Offset[0].data();
+    const int* offsetB = line.Offset[1].data();
+    vtkSMPTools::For(0, n, [&](vtkIdType p0, vtkIdType p1) {
+      for (vtkIdType p = p0; p < p1; ++p)
+      {
+        const std::size_t row = static_cast<std::size_t>(p) * n;
+        for (int q = 0; q < n; ++q)
+        {
+          const int steps = std::abs(q - static_cast<int>(p));
+          const RhoTable::Entry e = steps == 0 ? RhoTable::Entry{ 0, 0.0f, 0.0f }
+                                               : rho.Lookup(steps, std::abs(offsetA[q] - offsetA[p]),
+                                                   std::abs(offsetB[q] - offsetB[p]));
+          this->Deficit[row + q] = e.Deficit;
+          if (colour)
+          {
+            this->Rho[row + q] = e.Rho;
+            this->Occluded[row + q] = e.Occluded;
+          }
+        }
+      }
+    });
+  }
+
+  int GetSize() const { return this->Size; }
+  const std::uint32_t* GetDeficit() const { return this->Deficit.data(); }
+  const float* GetRho() const { return this->Rho.data(); }
+  const float* GetOccluded() const { return this->Occluded.data(); }
+
+private:
+  int Size = 0;
+  std::vector<std::uint32_t> Deficit; // [P][Q]: fixed-point 1 - rho, 0 beyond dmax
+  std::vector<float> Rho, Occluded;   // [P][Q], for colour bleeding only
+};
+
 /// Extents and strides shared by every line of a direction.
 struct SweepBox
 {
@@ -216,6 +289,7 @@ struct DirectionPair
 {
   vtkObscuranceLineGeometry Line;
   RhoTable Rho;
+  OcclusionMatrix Matrix;
   SweepBox In, Out;
   std::vector<vtkIdType> InDelta, OutDelta; // per major-axis position (from In.Lo(m))
 };
@@ -229,6 +303,9 @@ struct DirectionPair
  * is one branch-free copy.
  */
 constexpr int BundleSize = 32;
+
+/// Lines with fewer than one run of equal voxels per this many voxels are swept by runs.
+constexpr int RunsFactor = 4;
 
 /// Rows to prefetch ahead in a bundle's gather and scatter (rows are up to a slice apart).
 constexpr int PrefetchDistance = 8;
@@ -358,7 +435,8 @@ struct BundleBuffers
   std::vector<float> ColourDeficit; // [row][line][rgb]: sum of (ambient - rho C)
   std::vector<vtkIdType> Colour;    // [row][line]: where the voxel's colour is
   std::vector<D> StackValue;        // the stack: densities and positions
-  std::vector<int> StackPosition;
+  std::vector<int> StackPosition; // the voxel; for a run, its last voxel
+  std::vector<int> StackStart;    // a run's first voxel
   std::vector<int> StackBehind;
   /// `colour`: spectral output; `colourIndices`: colours looked up by voxel, not by density.
   void Reserve(std::size_t rows, bool colour, bool colourIndices)
@@ -373,6 +451,7 @@ struct BundleBuffers
       this->ColourDeficit.resize(colour ? 3 * n : 0);
       this->StackValue.resize(rows + 2); // and two sentinels
       this->StackPosition.resize(rows + 2);
+      this->StackStart.resize(rows + 2);
       this->StackBehind.resize(rows + 2);
     }
   }
@@ -528,13 +607,12 @@ private:
       }
       const D* density = buf.Density.data() + static_cast<std::size_t>(span.W0 - lo) * BundleSize + j;
       const int n = span.W1 - span.W0 + 1;
-      const D value = density[0];
-      int k = 1;
-      while (k < n && density[k * BundleSize] == value)
+      int changes = 0; // between neighbours: the line has changes + 1 runs of equal voxels
+      for (int k = 1; k < n; ++k)
       {
-        ++k;
+        changes += !(density[k * BundleSize] == density[(k - 1) * BundleSize]);
       }
-      if (k < n)
+      if (changes > 0)
       {
         if (touchedLo > touchedHi)
         {
@@ -543,7 +621,18 @@ private:
         touchedLo = std::min(touchedLo, span.O0);
         touchedHi = std::max(touchedHi, span.O1);
         swept[j] = true;
-        this->SweepLine(buf, j, span, lo);
+        if (p.Matrix.GetSize() == 0)
+        {
+          this->SweepVoxels(buf, j, span, lo, TabledOcclusion(this, buf, span, lo, j));
+        }
+        else if (changes * RunsFactor < n)
+        {
+          this->SweepRuns(buf, j, span, lo);
+        }
+        else
+        {
+          this->SweepVoxels(buf, j, span, lo, MatrixOcclusion(this, buf, span, lo, j));
+        }
       }
     }
     if (touchedLo > touchedHi)
@@ -657,6 +746,179 @@ private:
     }
   }
 
+  /// Where line j's voxel at window position k is, in the bundle buffers.
+  static std::size_t Slot(const LineSpan& span, int lo, int j, int k)
+  {
+    return static_cast<std::size_t>(span.W0 - lo + k) * BundleSize + j;
+  }
+
+  /// Index of the colour of the voxel at `slot` in the colour table.
+  vtkIdType ColourAt(const BundleBuffers<D>& buf, std::size_t slot) const
+  {
+    if constexpr (ColourByDensity)
+    {
+      return static_cast<vtkIdType>(buf.Density[slot]) -
+        static_cast<vtkIdType>(std::numeric_limits<D>::lowest());
+    }
+    else
+    {
+      return buf.Colour[slot];
+    }
+  }
+
+  /// What the occlusion functors share: line j's buffers, from its first window position.
+  struct LineBuffers
+  {
+    const PairSweep* Sweep;
+    const BundleBuffers<D>* Buffers;
+    std::size_t Base;       // slot of window position 0
+    std::uint32_t* Deficit; // at Base, stride BundleSize
+    float* ColourDeficit;   // at 3 Base, stride 3 BundleSize; null without colour
+
+    LineBuffers(const PairSweep* sweep, BundleBuffers<D>& buf, const LineSpan& span, int lo, int j)
+      : Sweep(sweep)
+      , Buffers(&buf)
+      , Base(Slot(span, lo, j, 0))
+      , Deficit(buf.Deficit.data() + Base)
+      , ColourDeficit(WithColour ? buf.ColourDeficit.data() + 3 * Base : nullptr)
+    {
+    }
+
+    /// Colour table entry of the voxel at window position k.
+    const float* ColourOf(int k) const
+    {
+      return this->Sweep->ColourTable +
+        3 * this->Sweep->ColourAt(*this->Buffers, this->Base + static_cast<std::size_t>(k) * BundleSize);
+    }
+
+    void Colour(int at, int by, float rho, float occluded) const
+    {
+      const float* rgb = this->ColourOf(by);
+      float* colourDeficit = this->ColourDeficit + 3 * static_cast<std::size_t>(at) * BundleSize;
+      for (int c = 0; c < 3; ++c)
+      {
+        colourDeficit[c] += this->Sweep->AmbientF[c] * occluded - rho * rgb[c];
+      }
+    }
+  };
+
+  /// Voxel `at` occluded by voxel `by` (window positions, either side), by the RhoTable:
+  /// for lines too long for an OcclusionMatrix.
+  struct TabledOcclusion : LineBuffers
+  {
+    const int* OffsetA; // by window position
+    const int* OffsetB;
+
+    TabledOcclusion(const PairSweep* sweep, BundleBuffers<D>& buf, const LineSpan& span, int lo, int j)
+      : LineBuffers(sweep, buf, span, lo, j)
+      , OffsetA(sweep->Pair->Line.Offset[0].data() + (span.W0 - sweep->Pair->Line.Lo))
+      , OffsetB(sweep->Pair->Line.Offset[1].data() + (span.W0 - sweep->Pair->Line.Lo))
+    {
+    }
+
+    void operator()(int at, int by) const
+    {
+      const RhoTable::Entry e = this->Sweep->Pair->Rho.Lookup(std::abs(by - at),
+        std::abs(this->OffsetA[by] - this->OffsetA[at]),
+        std::abs(this->OffsetB[by] - this->OffsetB[at]));
+      this->Deficit[static_cast<std::size_t>(at) * BundleSize] += e.Deficit;
+      if (WithColour)
+      {
+        this->Colour(at, by, e.Rho, e.Occluded);
+      }
+    }
+  };
+
+  /// The same by the OcclusionMatrix, and runs of voxels occluded by the same voxels.
+  struct MatrixOcclusion : LineBuffers
+  {
+    std::size_t Size;   // of the matrix
+    std::size_t Origin; // cell of window positions (0, 0)
+
+    MatrixOcclusion(const PairSweep* sweep, BundleBuffers<D>& buf, const LineSpan& span, int lo, int j)
+      : LineBuffers(sweep, buf, span, lo, j)
+      , Size(static_cast<std::size_t>(sweep->Pair->Matrix.GetSize()))
+    {
+      const std::size_t w =
+        static_cast<std::size_t>(span.W0 - sweep->Pair->In.Lo(sweep->Pair->Line.Major));
+      this->Origin = w * this->Size + w;
+    }
+
+    /// Cell of the occlusion of `at` by `by`: row `by`, so that a run occluded by one voxel
+    /// reads a contiguous row.
+    std::size_t Cell(int at, int by) const
+    {
+      return this->Origin + static_cast<std::size_t>(by) * this->Size + static_cast<std::size_t>(at);
+    }
+
+    void operator()(int at, int by) const
+    {
+      const OcclusionMatrix& matrix = this->Sweep->Pair->Matrix;
+      const std::size_t cell = this->Cell(at, by);
+      this->Deficit[static_cast<std::size_t>(at) * BundleSize] += matrix.GetDeficit()[cell];
+      if (WithColour)
+      {
+        this->Colour(at, by, matrix.GetRho()[cell], matrix.GetOccluded()[cell]);
+      }
+    }
+
+    /// Voxels [first, last] occluded by `behind` and `ahead` (-1: none), in the order of
+    /// the voxel sweep (behind first), so that float sums round the same way.
+    void Run(int first, int last, int behind, int ahead) const
+    {
+      const std::uint32_t* table = this->Sweep->Pair->Matrix.GetDeficit();
+      std::uint32_t* __restrict deficit = this->Deficit;
+      if (behind >= 0 && ahead >= 0)
+      {
+        const std::uint32_t* __restrict fromBehind = table + this->Cell(0, behind);
+        const std::uint32_t* __restrict fromAhead = table + this->Cell(0, ahead);
+        for (int i = first; i <= last; ++i)
+        {
+          deficit[static_cast<std::size_t>(i) * BundleSize] += fromBehind[i] + fromAhead[i];
+        }
+      }
+      else if (behind >= 0 || ahead >= 0)
+      {
+        const std::uint32_t* __restrict from = table + this->Cell(0, behind >= 0 ? behind : ahead);
+        for (int i = first; i <= last; ++i)
+        {
+          deficit[static_cast<std::size_t>(i) * BundleSize] += from[i];
+        }
+      }
+      if (WithColour)
+      {
+        if (behind >= 0)
+        {
+          this->ColourRun(first, last, behind);
+        }
+        if (ahead >= 0)
+        {
+          this->ColourRun(first, last, ahead);
+        }
+      }
+    }
+
+    void ColourRun(int first, int last, int by) const
+    {
+      const OcclusionMatrix& matrix = this->Sweep->Pair->Matrix;
+      const float* __restrict rho = matrix.GetRho() + this->Cell(0, by);
+      const float* __restrict occluded = matrix.GetOccluded() + this->Cell(0, by);
+      const float* rgb = this->ColourOf(by);
+      const float ambient[3] = { this->Sweep->AmbientF[0], this->Sweep->AmbientF[1],
+        this->Sweep->AmbientF[2] };
+      const float colour[3] = { rgb[0], rgb[1], rgb[2] };
+      float* __restrict colourDeficit = this->ColourDeficit;
+      for (int i = first; i <= last; ++i)
+      {
+        float* cd = colourDeficit + 3 * static_cast<std::size_t>(i) * BundleSize;
+        for (int c = 0; c < 3; ++c)
+        {
+          cd[c] += ambient[c] * occluded[i] - rho[i] * colour[c];
+        }
+      }
+    }
+  };
+
   /**
    * One stack sweep of line j of the bundle serves both directions.  The stack holds the
    * voxels still waiting for an occluder ahead, densities non-increasing from bottom to
@@ -665,70 +927,14 @@ private:
    * its own).  One pass instead of two halves the unpredictable pop branches, which are
    * most of the cost on noisy volumes.
    */
-  void SweepLine(BundleBuffers<D>& buf, int j, const LineSpan& span, int lo)
+  template <typename Occlude>
+  void SweepVoxels(BundleBuffers<D>& buf, int j, const LineSpan& span, int lo, const Occlude& occlude)
   {
-    const std::size_t base = static_cast<std::size_t>(span.W0 - lo) * BundleSize + j;
-    const D* density = buf.Density.data() + base;
-    std::uint32_t* __restrict deficit = buf.Deficit.data() + base;
-    float* __restrict colourDeficit = WithColour ? buf.ColourDeficit.data() + 3 * base : nullptr;
-    const vtkIdType* colour = WithColour && !ColourByDensity ? buf.Colour.data() + base : nullptr;
+    const D* density = buf.Density.data() + Slot(span, lo, j, 0);
     const int n = span.W1 - span.W0 + 1;
-    const RhoTable& rho = this->Pair->Rho;
-    const vtkObscuranceLineGeometry& line = this->Pair->Line;
-    const int* offsetA = line.Offset[0].data() + (span.W0 - line.Lo); // by window position
-    const int* offsetB = line.Offset[1].data() + (span.W0 - line.Lo);
     D* stackValue = buf.StackValue.data();
     int* stackPosition = buf.StackPosition.data();
     int* stackBehind = buf.StackBehind.data(); // nearest occluder behind, -1 for none
-
-    // The table's pointers in locals: the deficit stores could alias the int tables.
-    const int maxSteps = rho.GetMaxSteps();
-    const int* baseA = rho.GetBase(0);
-    const int* baseB = rho.GetBase(1);
-    const RhoTable::Entry* entries = rho.GetEntries();
-
-    // Voxel `at` occluded by voxel `by` (either side).
-    auto occlude = [&](int at, int by) {
-      const int steps = std::abs(by - at);
-      const int da = std::abs(offsetA[by] - offsetA[at]);
-      const int db = std::abs(offsetB[by] - offsetB[at]);
-      const int s = std::min(steps, maxSteps + 1);
-      const int ea = da - baseA[s];
-      const int eb = db - baseB[s];
-      const RhoTable::Entry* e;
-      RhoTable::Entry corner;
-      if (__builtin_expect(((ea | eb) & ~1) == 0 || s > maxSteps, 1))
-      {
-        e = entries + 4 * s + (s > maxSteps ? 0 : 2 * ea + eb);
-      }
-      else
-      {
-        corner = rho.Evaluate(steps, da, db);
-        e = &corner;
-      }
-      const std::size_t slot = static_cast<std::size_t>(at) * BundleSize;
-      deficit[slot] += e->Deficit;
-      if (WithColour)
-      {
-        const std::size_t from = static_cast<std::size_t>(by) * BundleSize;
-        vtkIdType index;
-        if constexpr (ColourByDensity)
-        {
-          index = static_cast<vtkIdType>(density[from]) -
-            static_cast<vtkIdType>(std::numeric_limits<D>::lowest());
-        }
-        else
-        {
-          index = colour[from];
-        }
-        const float* rgb = this->ColourTable + 3 * index;
-        for (int c = 0; c < 3; ++c)
-        {
-          colourDeficit[3 * slot + c] += this->AmbientF[c] * e->Occluded - e->Rho * rgb[c];
-        }
-      }
-    };
-
     int top = 0;
     for (int k = 0; k < n; ++k)
     {
@@ -753,6 +959,58 @@ private:
       stackValue[top] = value;
       stackPosition[top] = k;
       stackBehind[top++] = behind;
+    }
+  }
+
+  /**
+   * The same sweep with runs of equal voxels as stack entries, for lines with few runs
+   * (sparse volumes: long runs of empty voxels).  Every voxel of a run has the same nearest
+   * occluders on both sides, so each run is pushed and popped once, and its voxels read
+   * their contributions from two rows of the OcclusionMatrix in one branch-free loop.
+   */
+  void SweepRuns(BundleBuffers<D>& buf, int j, const LineSpan& span, int lo)
+  {
+    const MatrixOcclusion occlude(this, buf, span, lo, j);
+    const D* density = buf.Density.data() + occlude.Base;
+    const int n = span.W1 - span.W0 + 1;
+    D* stackValue = buf.StackValue.data();
+    int* stackStart = buf.StackStart.data();
+    int* stackEnd = buf.StackPosition.data();
+    int* stackBehind = buf.StackBehind.data();
+    int top = 0;
+    int k = 0;
+    while (k < n)
+    {
+      const D value = density[static_cast<std::size_t>(k) * BundleSize];
+      if (IsNaN(value)) // NaN never occludes and is never occluded (and ends runs)
+      {
+        ++k;
+        continue;
+      }
+      const int start = k++;
+      while (k < n && density[static_cast<std::size_t>(k) * BundleSize] == value)
+      {
+        ++k;
+      }
+      while (top > 0 && stackValue[top - 1] < value)
+      {
+        --top;
+        occlude.Run(stackStart[top], stackEnd[top], stackBehind[top], start);
+      }
+      int behind = -1;
+      if (top > 0)
+      {
+        behind = stackValue[top - 1] > value ? stackEnd[top - 1] : stackBehind[top - 1];
+      }
+      stackValue[top] = value;
+      stackStart[top] = start;
+      stackEnd[top] = k - 1;
+      stackBehind[top++] = behind;
+    }
+    while (top > 0)
+    {
+      --top;
+      occlude.Run(stackStart[top], stackEnd[top], stackBehind[top], -1);
     }
   }
 };
@@ -799,6 +1057,7 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
     const int maxSteps = static_cast<int>(
       std::min<double>(stepsLimit, pair.In.Hi(m) - pair.In.Lo(m)));
     pair.Rho.Build(line, s.Spacing, s.MaxDistance, s.Function, maxSteps, s.ObscuranceScale);
+    pair.Matrix.Build(pair.Rho, line, pair.In.Hi(m) - pair.In.Lo(m) + 1, SpectralOn);
 
     pair.InDelta.resize(pair.In.Hi(m) - pair.In.Lo(m) + 1);
     for (int t = pair.In.Lo(m); t <= pair.In.Hi(m); ++t)
