@@ -745,3 +745,33 @@ TEST_CASE("obscurance equals the definition on plateaus broken by spikes, dmax s
     }
   }
 }
+
+TEST_CASE("obscurance equals the definition on long sparse lines, with NaN inside runs")
+{
+  // Long runs of empty voxels are swept as runs, noisy stretches voxel by voxel; a NaN ends
+  // a run.  Lines of 1300 voxels still get a table of every pair of positions without
+  // colour (not with it), lines of 2100 voxels never: both ways must equal the definition.
+  for (int length : { 1300, 2100 })
+  {
+    const int extent[6] = { 0, length - 1, -1, 0, 0, 2 };
+    auto image = MakeImage(extent, VTK_FLOAT, [](int x, int y, int z, int) {
+      const int phase = (x + 5 * y + 11 * z) % 211;
+      if (phase == 17)
+        return std::numeric_limits<double>::quiet_NaN();
+      if (phase < 9)
+        return static_cast<double>((phase * 7 + x) % 4); // a noisy stretch
+      return phase % 53 == 0 ? 3.5 : 0.0;                 // spikes in empty space
+    });
+    INFO("length " << length);
+    auto colour = Rainbow(0, 4);
+    for (vtkColorTransferFunction* withColour : { static_cast<vtkColorTransferFunction*>(nullptr),
+           colour.GetPointer() })
+    {
+      Case c;
+      c.Directions = 12;
+      c.MaxDistance = 40;
+      c.Colour = withColour;
+      CheckAgainstReference(image, c);
+    }
+  }
+}
