@@ -22,6 +22,8 @@
 
 #include <glm/geometric.hpp>
 
+#include <sys/mman.h> // madvise (where available)
+
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
@@ -304,23 +306,12 @@ struct DirectionPair
  */
 constexpr int BundleSize = 32;
 
-/// Lines with fewer than one run of equal voxels per this many voxels are swept by runs.
-constexpr int RunsFactor = 4;
-
 /// Rows to prefetch ahead in a bundle's gather and scatter (rows are up to a slice apart).
 constexpr int PrefetchDistance = 8;
 
 /// Largest |index| of an input extent: keys, windows and bundle ends (sums of up to three
 /// indices) then stay within int.
 constexpr int MaxIndex = 1 << 29;
-
-/// Along x (rows one voxel apart), a cache line holds this many rows of a line: prefetch
-/// that far ahead.
-template <typename D>
-constexpr int XPrefetchRowsFor()
-{
-  return sizeof(D) >= 64 ? 1 : static_cast<int>(64 / sizeof(D));
-}
 
 /**
  * Bricks of 8^3 voxels that hold a single density.  A bundle whose rows cross only such
@@ -346,8 +337,10 @@ public:
     this->Uniform.assign(count, 1);
     this->Value.assign(count, D());
     std::vector<char> seen(count, 0);
+    std::atomic<long long> equal(0);
     // One z-brick layer per task: bricks of different layers are disjoint.
     vtkSMPTools::For(0, this->Dims[2], [&](vtkIdType k0, vtkIdType k1) {
+      long long localEqual = 0;
       for (int z = static_cast<int>(k0) << Shift; z < (static_cast<int>(k1) << Shift) &&
            z <= box.Hi(2) - box.Lo(2);
            ++z)
@@ -367,10 +360,18 @@ public:
             {
               this->Uniform[brick] = 0;
             }
+            localEqual += x > 0 && value == density(row + x - 1);
           }
         }
+      equal += localEqual;
     });
+    const double voxels = static_cast<double>(box.Stride[2]) * (box.Hi(2) - box.Lo(2) + 1);
+    this->EqualNeighbours = static_cast<double>(equal.load()) / voxels;
   }
+
+  /// Fraction of voxels equal to their neighbour along x: long runs of equal voxels where
+  /// it is large.
+  double GetEqualNeighbours() const { return this->EqualNeighbours; }
 
   /// True when every voxel of the bundle's rows [t0, t1] lies in uniform bricks of one value.
   bool BundleIsConstant(const vtkObscuranceLineGeometry& line, int keyA0, int count, int keyB,
@@ -423,6 +424,7 @@ private:
   int Dims[3] = { 1, 1, 1 };
   std::vector<char> Uniform;
   std::vector<D> Value;
+  double EqualNeighbours = 0;
 };
 
 /// Per-thread buffers for one bundle.
@@ -435,8 +437,8 @@ struct BundleBuffers
   std::vector<float> ColourDeficit; // [row][line][rgb]: sum of (ambient - rho C)
   std::vector<vtkIdType> Colour;    // [row][line]: where the voxel's colour is
   std::vector<D> StackValue;        // the stack: densities and positions
-  std::vector<int> StackPosition; // the voxel; for a run, its last voxel
-  std::vector<int> StackStart;    // a run's first voxel
+  std::vector<int> StackStart;      // first and last voxel of a run
+  std::vector<int> StackEnd;
   std::vector<int> StackBehind;
   /// `colour`: spectral output; `colourIndices`: colours looked up by voxel, not by density.
   void Reserve(std::size_t rows, bool colour, bool colourIndices)
@@ -450,8 +452,8 @@ struct BundleBuffers
       this->Colour.resize(colourIndices ? n : 0);
       this->ColourDeficit.resize(colour ? 3 * n : 0);
       this->StackValue.resize(rows + 2); // and two sentinels
-      this->StackPosition.resize(rows + 2);
       this->StackStart.resize(rows + 2);
+      this->StackEnd.resize(rows + 2);
       this->StackBehind.resize(rows + 2);
     }
   }
@@ -486,6 +488,7 @@ public:
   double SpectralScale;
   int KeyRange[2]; // first minor axis keys
   const UniformBricks<D>* Bricks;
+  bool ByRuns; // sweep run by run (most neighbours equal), else voxel by voxel
   vtkSMPThreadLocal<BundleBuffers<D>> Buffers;
 
   void operator()(vtkIdType keyB0, vtkIdType keyB1)
@@ -507,7 +510,6 @@ public:
 private:
   void SweepBundle(BundleBuffers<D>& buf, int keyA0, int keyB, int count)
   {
-    constexpr int XPrefetchRows = XPrefetchRowsFor<D>();
     const DirectionPair& p = *this->Pair;
     const vtkObscuranceLineGeometry& line = p.Line;
     const int m = line.Major;
@@ -552,87 +554,110 @@ private:
       return;
     }
 
-    // Gather, one row at a time.
+    // Gather.
     const vtkIdType inBase = static_cast<vtkIdType>(keyA0 - p.In.Lo(a)) * p.In.Stride[a] +
       static_cast<vtkIdType>(keyB - p.In.Lo(b)) * p.In.Stride[b];
     const vtkIdType inStep = p.In.Stride[a];
-    for (int t = lo; t <= hi; ++t)
+    if (m == 0)
     {
-      const vtkIdType row = inBase + p.InDelta[t - p.In.Lo(m)];
-      if (m == 0)
-      {
-        // Along x the next rows share the lines' cache lines: fetch one line's next cache
-        // line per row, in turn, which covers the bundle before it is needed.
-        const int ahead = t + XPrefetchRows;
-        if (ahead <= hi)
-        {
-          const int j = (t - lo) % count;
-          __builtin_prefetch(this->GetDensity.Address(
-            inBase + p.InDelta[ahead - p.In.Lo(m)] + j * inStep));
-        }
-      }
-      else if (t + PrefetchDistance <= hi)
-      {
-        const vtkIdType ahead = inBase + p.InDelta[t + PrefetchDistance - p.In.Lo(m)];
-        __builtin_prefetch(this->GetDensity.Address(ahead));
-        __builtin_prefetch(this->GetDensity.Address(ahead + (count - 1) * inStep));
-      }
-      const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
-      D* density = buf.Density.data() + slot;
-      vtkIdType* colour = WithColour && !ColourByDensity ? buf.Colour.data() + slot : nullptr;
-      const bool full = t >= fullLo && t <= fullHi;
+      // Along x a line is nearly contiguous in memory: copy line by line, a stream the
+      // hardware prefetchers follow (row by row, the bundle's lines are 32 streams a row
+      // apart, which they do not).
+      const vtkIdType* delta = p.InDelta.data() - p.In.Lo(m);
       for (int j = 0; j < count; ++j)
       {
-        if (full || (t >= spans[j].W0 && t <= spans[j].W1))
+        const vtkIdType first = inBase + j * inStep;
+        D* density = buf.Density.data() + j - static_cast<std::size_t>(lo) * BundleSize;
+        vtkIdType* colour = WithColour && !ColourByDensity
+          ? buf.Colour.data() + j - static_cast<std::size_t>(lo) * BundleSize
+          : nullptr;
+        for (int t = spans[j].W0; t <= spans[j].W1; ++t)
         {
-          density[j] = this->GetDensity(row + j * inStep);
+          density[static_cast<std::size_t>(t) * BundleSize] = this->GetDensity(first + delta[t]);
           if (WithColour && !ColourByDensity)
           {
-            colour[j] = this->GetColour(row + j * inStep);
+            colour[static_cast<std::size_t>(t) * BundleSize] = this->GetColour(first + delta[t]);
+          }
+        }
+      }
+    }
+    else
+    {
+      // Across x the lines of a row are adjacent voxels: copy row by row.
+      for (int t = lo; t <= hi; ++t)
+      {
+        const vtkIdType row = inBase + p.InDelta[t - p.In.Lo(m)];
+        if (t + PrefetchDistance <= hi)
+        {
+          const vtkIdType ahead = inBase + p.InDelta[t + PrefetchDistance - p.In.Lo(m)];
+          __builtin_prefetch(this->GetDensity.Address(ahead));
+          __builtin_prefetch(this->GetDensity.Address(ahead + (count - 1) * inStep));
+        }
+        const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
+        D* density = buf.Density.data() + slot;
+        vtkIdType* colour = WithColour && !ColourByDensity ? buf.Colour.data() + slot : nullptr;
+        const bool full = t >= fullLo && t <= fullHi;
+        for (int j = 0; j < count; ++j)
+        {
+          if (full || (t >= spans[j].W0 && t <= spans[j].W1))
+          {
+            density[j] = this->GetDensity(row + j * inStep);
+            if (WithColour && !ColourByDensity)
+            {
+              colour[j] = this->GetColour(row + j * inStep);
+            }
           }
         }
       }
     }
 
-    // Sweep the lines.  Most lines of a sparse volume are constant: nothing occludes there.
+    // Sweep the lines.
     int touchedLo = std::numeric_limits<int>::max();
     int touchedHi = std::numeric_limits<int>::min();
     bool swept[BundleSize] = {}; // lines with an occlusion: the others add nothing
+    auto clear = [&] {
+      if (touchedLo > touchedHi)
+      {
+        this->ClearDeficits(buf, lo, lo, hi);
+      }
+    };
     for (int j = 0; j < count; ++j)
     {
       const LineSpan& span = spans[j];
-      if (span.W0 > span.W1)
+      const int n = span.W1 - span.W0 + 1;
+      if (n <= 0)
       {
         continue;
       }
-      const D* density = buf.Density.data() + static_cast<std::size_t>(span.W0 - lo) * BundleSize + j;
-      const int n = span.W1 - span.W0 + 1;
-      int changes = 0; // between neighbours: the line has changes + 1 runs of equal voxels
-      for (int k = 1; k < n; ++k)
+      bool occluded;
+      if (p.Matrix.GetSize() == 0)
       {
-        changes += !(density[k * BundleSize] == density[(k - 1) * BundleSize]);
+        occluded = this->SweepRuns(buf, TabledOcclusion(this, buf, span, lo, j), n, clear);
       }
-      if (changes > 0)
+      else if (this->ByRuns)
       {
-        if (touchedLo > touchedHi)
+        occluded = this->SweepRuns(buf, MatrixOcclusion(this, buf, span, lo, j), n, clear);
+      }
+      else
+      {
+        const D* density = buf.Density.data() + Slot(span, lo, j, 0);
+        int k = 1;
+        while (k < n && density[static_cast<std::size_t>(k) * BundleSize] == density[0])
         {
-          this->ClearDeficits(buf, lo, lo, hi);
+          ++k;
         }
+        occluded = k < n;
+        if (occluded)
+        {
+          clear();
+          this->SweepVoxels(buf, MatrixOcclusion(this, buf, span, lo, j), n);
+        }
+      }
+      if (occluded)
+      {
         touchedLo = std::min(touchedLo, span.O0);
         touchedHi = std::max(touchedHi, span.O1);
         swept[j] = true;
-        if (p.Matrix.GetSize() == 0)
-        {
-          this->SweepVoxels(buf, j, span, lo, TabledOcclusion(this, buf, span, lo, j));
-        }
-        else if (changes * RunsFactor < n)
-        {
-          this->SweepRuns(buf, j, span, lo);
-        }
-        else
-        {
-          this->SweepVoxels(buf, j, span, lo, MatrixOcclusion(this, buf, span, lo, j));
-        }
       }
     }
     if (touchedLo > touchedHi)
@@ -640,35 +665,35 @@ private:
       return;
     }
 
-    // Scatter the deficits into the accumulators, again row by row (lines never occluded
-    // add zeros).
+    // Scatter the deficits into the accumulators.
     const vtkIdType outBase = static_cast<vtkIdType>(keyA0 - p.Out.Lo(a)) * p.Out.Stride[a] +
       static_cast<vtkIdType>(keyB - p.Out.Lo(b)) * p.Out.Stride[b];
     const vtkIdType outStep = p.Out.Stride[a];
+    if (m == 0)
+    {
+      // Line by line, as gathered; lines never occluded add nothing.
+      const vtkIdType* delta = p.OutDelta.data() - p.Out.Lo(m);
+      for (int j = 0; j < count; ++j)
+      {
+        if (!swept[j])
+        {
+          continue;
+        }
+        const vtkIdType first = outBase + j * outStep;
+        const std::size_t slot = j - static_cast<std::size_t>(lo) * BundleSize;
+        for (int t = spans[j].O0; t <= spans[j].O1; ++t)
+        {
+          this->Scatter(buf, slot + static_cast<std::size_t>(t) * BundleSize, first + delta[t]);
+        }
+      }
+      return;
+    }
+    // Row by row: the lines of a row are adjacent voxels (lines never occluded add zeros).
     const float colourScale = static_cast<float>(this->SpectralScale);
     for (int t = touchedLo; t <= touchedHi; ++t)
     {
       const vtkIdType row = outBase + p.OutDelta[t - p.Out.Lo(m)];
-      if (m == 0)
-      {
-        // Two lines per row in turn: 16 accumulators share a cache line.
-        const int ahead = t + 16;
-        if (ahead <= touchedHi)
-        {
-          const vtkIdType at = outBase + p.OutDelta[ahead - p.Out.Lo(m)];
-          const int j = (2 * (t - touchedLo)) % count;
-          __builtin_prefetch(this->Obscurance + at + j * outStep, 1);
-          __builtin_prefetch(this->Obscurance + at + std::min(j + 1, count - 1) * outStep, 1);
-          if (WithColour) // 5 voxels per cache line: every line's, every 5 rows
-          {
-            for (int i = (t - touchedLo) % 5; i < count; i += 5)
-            {
-              __builtin_prefetch(this->Spectral + 3 * (at + i * outStep), 1);
-            }
-          }
-        }
-      }
-      else if (t + PrefetchDistance <= touchedHi)
+      if (t + PrefetchDistance <= touchedHi)
       {
         const vtkIdType ahead = outBase + p.OutDelta[t + PrefetchDistance - p.Out.Lo(m)];
         for (int j = 0; j < count; j += 16)
@@ -688,29 +713,22 @@ private:
       const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
       const std::uint32_t* deficit = buf.Deficit.data() + slot;
       const bool full = t >= fullOutLo && t <= fullOutHi;
-      if (full && outStep == 1 && !WithColour)
+      if (full && outStep == 1)
       {
         std::uint32_t* out = this->Obscurance + row;
         for (int j = 0; j < count; ++j) // contiguous: vectorised
         {
           out[j] += deficit[j];
         }
-        continue;
-      }
-      if (full && outStep == 1)
-      {
-        std::uint32_t* out = this->Obscurance + row;
-        for (int j = 0; j < count; ++j)
+        if (WithColour)
         {
-          out[j] += deficit[j];
-        }
-        // Lines never occluded hold zero deficits: the whole row is one contiguous run.
-        const float* colourDeficit = buf.ColourDeficit.data() + 3 * slot;
-        std::int32_t* spectral = this->Spectral + 3 * row;
-        for (int i = 0; i < 3 * count; ++i)
-        {
-          const float q = colourDeficit[i] * colourScale;
-          spectral[i] += static_cast<std::int32_t>(q + (q < 0 ? -0.5f : 0.5f));
+          // Lines never occluded hold zero deficits: the whole row is one contiguous run.
+          const float* colourDeficit = buf.ColourDeficit.data() + 3 * slot;
+          std::int32_t* spectral = this->Spectral + 3 * row;
+          for (int i = 0; i < 3 * count; ++i)
+          {
+            spectral[i] += Round(colourDeficit[i] * colourScale);
+          }
         }
         continue;
       }
@@ -718,18 +736,26 @@ private:
       {
         if (swept[j] && (full || (t >= spans[j].O0 && t <= spans[j].O1)))
         {
-          const vtkIdType voxel = row + j * outStep;
-          this->Obscurance[voxel] += deficit[j];
-          if (WithColour)
-          {
-            const float* colourDeficit = buf.ColourDeficit.data() + 3 * (slot + j);
-            for (int c = 0; c < 3; ++c)
-            {
-              const float q = colourDeficit[c] * colourScale;
-              this->Spectral[3 * voxel + c] += static_cast<std::int32_t>(q + (q < 0 ? -0.5f : 0.5f));
-            }
-          }
+          this->Scatter(buf, slot + j, row + j * outStep);
         }
+      }
+    }
+  }
+
+  /// Fixed-point value of a colour deficit (rounded half away from zero).
+  static std::int32_t Round(float q) { return static_cast<std::int32_t>(q + (q < 0 ? -0.5f : 0.5f)); }
+
+  /// Adds the deficits of bundle slot `slot` to the accumulators of output voxel `voxel`.
+  void Scatter(const BundleBuffers<D>& buf, std::size_t slot, vtkIdType voxel)
+  {
+    this->Obscurance[voxel] += buf.Deficit[slot];
+    if (WithColour)
+    {
+      const float colourScale = static_cast<float>(this->SpectralScale);
+      const float* colourDeficit = buf.ColourDeficit.data() + 3 * slot;
+      for (int c = 0; c < 3; ++c)
+      {
+        this->Spectral[3 * voxel + c] += Round(colourDeficit[c] * colourScale);
       }
     }
   }
@@ -802,8 +828,7 @@ private:
     }
   };
 
-  /// Voxel `at` occluded by voxel `by` (window positions, either side), by the RhoTable:
-  /// for lines too long for an OcclusionMatrix.
+  /// Occlusions by the RhoTable, for lines too long for an OcclusionMatrix.
   struct TabledOcclusion : LineBuffers
   {
     const int* OffsetA; // by window position
@@ -816,20 +841,31 @@ private:
     {
     }
 
-    void operator()(int at, int by) const
+    /// Voxels [first, last] (window positions) occluded by `behind` and `ahead` (-1: none).
+    void Run(int first, int last, int behind, int ahead) const
     {
-      const RhoTable::Entry e = this->Sweep->Pair->Rho.Lookup(std::abs(by - at),
-        std::abs(this->OffsetA[by] - this->OffsetA[at]),
-        std::abs(this->OffsetB[by] - this->OffsetB[at]));
-      this->Deficit[static_cast<std::size_t>(at) * BundleSize] += e.Deficit;
-      if (WithColour)
+      for (const int by : { behind, ahead }) // behind first, as MatrixOcclusion
       {
-        this->Colour(at, by, e.Rho, e.Occluded);
+        if (by < 0)
+        {
+          continue;
+        }
+        for (int i = first; i <= last; ++i)
+        {
+          const RhoTable::Entry e = this->Sweep->Pair->Rho.Lookup(std::abs(by - i),
+            std::abs(this->OffsetA[by] - this->OffsetA[i]),
+            std::abs(this->OffsetB[by] - this->OffsetB[i]));
+          this->Deficit[static_cast<std::size_t>(i) * BundleSize] += e.Deficit;
+          if (WithColour)
+          {
+            this->Colour(i, by, e.Rho, e.Occluded);
+          }
+        }
       }
     }
   };
 
-  /// The same by the OcclusionMatrix, and runs of voxels occluded by the same voxels.
+  /// Occlusions by the OcclusionMatrix: a run occluded by one voxel reads a contiguous row.
   struct MatrixOcclusion : LineBuffers
   {
     std::size_t Size;   // of the matrix
@@ -844,17 +880,17 @@ private:
       this->Origin = w * this->Size + w;
     }
 
-    /// Cell of the occlusion of `at` by `by`: row `by`, so that a run occluded by one voxel
-    /// reads a contiguous row.
-    std::size_t Cell(int at, int by) const
+    /// Row of occluder `by` (a window position), indexed by window position.
+    std::size_t Row(int by) const
     {
-      return this->Origin + static_cast<std::size_t>(by) * this->Size + static_cast<std::size_t>(at);
+      return this->Origin + static_cast<std::size_t>(by) * this->Size;
     }
 
-    void operator()(int at, int by) const
+    /// Voxel `at` occluded by voxel `by`.
+    void Voxel(int at, int by) const
     {
       const OcclusionMatrix& matrix = this->Sweep->Pair->Matrix;
-      const std::size_t cell = this->Cell(at, by);
+      const std::size_t cell = this->Row(by) + static_cast<std::size_t>(at);
       this->Deficit[static_cast<std::size_t>(at) * BundleSize] += matrix.GetDeficit()[cell];
       if (WithColour)
       {
@@ -862,24 +898,24 @@ private:
       }
     }
 
-    /// Voxels [first, last] occluded by `behind` and `ahead` (-1: none), in the order of
-    /// the voxel sweep (behind first), so that float sums round the same way.
+    /// Voxels [first, last] occluded by `behind` and `ahead` (-1: none).  The colour sums
+    /// add behind first, then ahead, like the TabledOcclusion, so that floats round alike.
     void Run(int first, int last, int behind, int ahead) const
     {
       const std::uint32_t* table = this->Sweep->Pair->Matrix.GetDeficit();
       std::uint32_t* __restrict deficit = this->Deficit;
       if (behind >= 0 && ahead >= 0)
       {
-        const std::uint32_t* __restrict fromBehind = table + this->Cell(0, behind);
-        const std::uint32_t* __restrict fromAhead = table + this->Cell(0, ahead);
+        const std::uint32_t* __restrict fromBehind = table + this->Row(behind);
+        const std::uint32_t* __restrict fromAhead = table + this->Row(ahead);
         for (int i = first; i <= last; ++i)
         {
           deficit[static_cast<std::size_t>(i) * BundleSize] += fromBehind[i] + fromAhead[i];
         }
       }
-      else if (behind >= 0 || ahead >= 0)
+      else
       {
-        const std::uint32_t* __restrict from = table + this->Cell(0, behind >= 0 ? behind : ahead);
+        const std::uint32_t* __restrict from = table + this->Row(behind >= 0 ? behind : ahead);
         for (int i = first; i <= last; ++i)
         {
           deficit[static_cast<std::size_t>(i) * BundleSize] += from[i];
@@ -887,13 +923,12 @@ private:
       }
       if (WithColour)
       {
-        if (behind >= 0)
+        for (const int by : { behind, ahead })
         {
-          this->ColourRun(first, last, behind);
-        }
-        if (ahead >= 0)
-        {
-          this->ColourRun(first, last, ahead);
+          if (by >= 0)
+          {
+            this->ColourRun(first, last, by);
+          }
         }
       }
     }
@@ -901,8 +936,8 @@ private:
     void ColourRun(int first, int last, int by) const
     {
       const OcclusionMatrix& matrix = this->Sweep->Pair->Matrix;
-      const float* __restrict rho = matrix.GetRho() + this->Cell(0, by);
-      const float* __restrict occluded = matrix.GetOccluded() + this->Cell(0, by);
+      const float* __restrict rho = matrix.GetRho() + this->Row(by);
+      const float* __restrict occluded = matrix.GetOccluded() + this->Row(by);
       const float* rgb = this->ColourOf(by);
       const float ambient[3] = { this->Sweep->AmbientF[0], this->Sweep->AmbientF[1],
         this->Sweep->AmbientF[2] };
@@ -920,32 +955,26 @@ private:
   };
 
   /**
-   * One stack sweep of line j of the bundle serves both directions.  The stack holds the
-   * voxels still waiting for an occluder ahead, densities non-increasing from bottom to
-   * top: a denser voxel is the nearest occluder ahead of every voxel it pops, and once they
-   * are popped, the entry below is the nearest occluder behind it (an equal entry passes on
-   * its own).  One pass instead of two halves the unpredictable pop branches, which are
-   * most of the cost on noisy volumes.
+   * The sweep of SweepRuns with every voxel its own stack entry: faster where runs are
+   * short (noisy volumes).
    */
-  template <typename Occlude>
-  void SweepVoxels(BundleBuffers<D>& buf, int j, const LineSpan& span, int lo, const Occlude& occlude)
+  void SweepVoxels(BundleBuffers<D>& buf, const MatrixOcclusion& occlusion, int n)
   {
-    const D* density = buf.Density.data() + Slot(span, lo, j, 0);
-    const int n = span.W1 - span.W0 + 1;
+    const D* density = buf.Density.data() + occlusion.Base;
     D* stackValue = buf.StackValue.data();
-    int* stackPosition = buf.StackPosition.data();
-    int* stackBehind = buf.StackBehind.data(); // nearest occluder behind, -1 for none
+    int* stackPosition = buf.StackEnd.data();
+    int* stackBehind = buf.StackBehind.data();
     int top = 0;
     for (int k = 0; k < n; ++k)
     {
       const D value = density[static_cast<std::size_t>(k) * BundleSize];
-      if (IsNaN(value)) // NaN never occludes and is never occluded
+      if (IsNaN(value))
       {
         continue;
       }
       while (top > 0 && stackValue[top - 1] < value)
       {
-        occlude(stackPosition[--top], k);
+        occlusion.Voxel(stackPosition[--top], k);
       }
       int behind = -1;
       if (top > 0)
@@ -954,7 +983,7 @@ private:
       }
       if (behind >= 0)
       {
-        occlude(k, behind);
+        occlusion.Voxel(k, behind);
       }
       stackValue[top] = value;
       stackPosition[top] = k;
@@ -963,20 +992,27 @@ private:
   }
 
   /**
-   * The same sweep with runs of equal voxels as stack entries, for lines with few runs
-   * (sparse volumes: long runs of empty voxels).  Every voxel of a run has the same nearest
-   * occluders on both sides, so each run is pushed and popped once, and its voxels read
-   * their contributions from two rows of the OcclusionMatrix in one branch-free loop.
+   * One stack sweep of a line serves both directions.  The stack holds runs of equal voxels
+   * still waiting for an occluder ahead, densities non-increasing from bottom to top: a
+   * denser voxel is the nearest occluder ahead of every voxel of the runs it pops, and once
+   * they are popped, the entry below is the nearest occluder behind it (an equal entry
+   * passes on its own).  Every voxel of a run has the same nearest occluders, so a run is
+   * pushed and popped once and its voxels get their contributions in one branch-free loop
+   * (most of a sparse volume is long runs of empty voxels).  One pass instead of two halves
+   * the unpredictable pop branches, which are most of the cost on noisy volumes.
+   *
+   * `prepare` is called once before the line's first contribution; returns whether there
+   * was one (constant lines, most lines of a sparse volume, have none).
    */
-  void SweepRuns(BundleBuffers<D>& buf, int j, const LineSpan& span, int lo)
+  template <typename Occlusion, typename Prepare>
+  bool SweepRuns(BundleBuffers<D>& buf, const Occlusion& occlusion, int n, Prepare&& prepare)
   {
-    const MatrixOcclusion occlude(this, buf, span, lo, j);
-    const D* density = buf.Density.data() + occlude.Base;
-    const int n = span.W1 - span.W0 + 1;
+    const D* density = buf.Density.data() + occlusion.Base;
     D* stackValue = buf.StackValue.data();
     int* stackStart = buf.StackStart.data();
-    int* stackEnd = buf.StackPosition.data();
-    int* stackBehind = buf.StackBehind.data();
+    int* stackEnd = buf.StackEnd.data();
+    int* stackBehind = buf.StackBehind.data(); // nearest occluder behind, -1 for none
+    bool occluded = false;
     int top = 0;
     int k = 0;
     while (k < n)
@@ -992,10 +1028,18 @@ private:
       {
         ++k;
       }
-      while (top > 0 && stackValue[top - 1] < value)
+      if (top > 0 && stackValue[top - 1] < value)
       {
-        --top;
-        occlude.Run(stackStart[top], stackEnd[top], stackBehind[top], start);
+        if (!occluded)
+        {
+          prepare();
+          occluded = true;
+        }
+        do
+        {
+          --top;
+          occlusion.Run(stackStart[top], stackEnd[top], stackBehind[top], start);
+        } while (top > 0 && stackValue[top - 1] < value);
       }
       int behind = -1;
       if (top > 0)
@@ -1007,11 +1051,21 @@ private:
       stackEnd[top] = k - 1;
       stackBehind[top++] = behind;
     }
+    // What is left is open ahead.
     while (top > 0)
     {
       --top;
-      occlude.Run(stackStart[top], stackEnd[top], stackBehind[top], -1);
+      if (stackBehind[top] >= 0)
+      {
+        if (!occluded)
+        {
+          prepare();
+          occluded = true;
+        }
+        occlusion.Run(stackStart[top], stackEnd[top], stackBehind[top], -1);
+      }
     }
+    return occluded;
   }
 };
 
@@ -1095,6 +1149,8 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
     sweep.KeyRange[0] = pair.Out.Lo(a) - maxA;
     sweep.KeyRange[1] = pair.Out.Hi(a) - minA;
     sweep.Bricks = &bricks;
+    // Runs of equal voxels as stack entries pay where they are long: 4 voxels on average.
+    sweep.ByRuns = bricks.GetEqualNeighbours() >= 0.75;
     vtkSMPTools::For(pair.Out.Lo(b) - maxB, pair.Out.Hi(b) - minB + 1, sweep);
 
     s.Filter->UpdateProgress(static_cast<double>(d + 1) / pairs);
@@ -1137,9 +1193,25 @@ double SpectralScaleFor(
 }
 
 /// A zero-filled buffer that becomes a vtkFloatArray's storage once the sums are converted.
+/// Large buffers are aligned to and advised for 2 MiB pages: sweeps along z touch a new 4 KiB
+/// page every voxel, which overflows the TLB.
 void* AllocateAccumulators(vtkIdType values)
 {
-  return std::calloc(static_cast<std::size_t>(values), sizeof(float));
+  const std::size_t bytes = static_cast<std::size_t>(values) * sizeof(float);
+#ifdef MADV_HUGEPAGE
+  constexpr std::size_t HugePage = std::size_t(2) << 20;
+  if (bytes >= HugePage)
+  {
+    const std::size_t rounded = (bytes + HugePage - 1) / HugePage * HugePage;
+    if (void* buffer = std::aligned_alloc(HugePage, rounded))
+    {
+      madvise(buffer, rounded, MADV_HUGEPAGE); // only advice: failure leaves small pages
+      std::memset(buffer, 0, bytes);
+      return buffer;
+    }
+  }
+#endif
+  return std::calloc(bytes / sizeof(float), sizeof(float));
 }
 
 /// Picks density and colour sources for the scalar type and mode, then sweeps.
