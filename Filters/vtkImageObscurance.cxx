@@ -300,9 +300,10 @@ struct DirectionPair
  * Lines are processed in bundles of adjacent keys along the first minor axis.  At each
  * major-axis position (a row) the voxels of a bundle are adjacent when that axis is x, so
  * the gather and the scatter move whole cache lines per row, instead of one voxel per line
- * at the stride of a slice, which aliases in the caches (power-of-two strides).  The bundle
- * buffers are row-major (position, then line): a row where every line is inside the volume
- * is one branch-free copy.
+ * at the stride of a slice, which aliases in the caches (power-of-two strides).  Lines
+ * along x are themselves nearly contiguous and are copied line by line.  The bundle
+ * buffers are row-major (position, then line): a row where every line is inside the
+ * volume is one branch-free copy.
  */
 constexpr int BundleSize = 32;
 
@@ -567,16 +568,13 @@ private:
       for (int j = 0; j < count; ++j)
       {
         const vtkIdType first = inBase + j * inStep;
-        D* density = buf.Density.data() + j - static_cast<std::size_t>(lo) * BundleSize;
-        vtkIdType* colour = WithColour && !ColourByDensity
-          ? buf.Colour.data() + j - static_cast<std::size_t>(lo) * BundleSize
-          : nullptr;
         for (int t = spans[j].W0; t <= spans[j].W1; ++t)
         {
-          density[static_cast<std::size_t>(t) * BundleSize] = this->GetDensity(first + delta[t]);
+          const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize + j;
+          buf.Density[slot] = this->GetDensity(first + delta[t]);
           if (WithColour && !ColourByDensity)
           {
-            colour[static_cast<std::size_t>(t) * BundleSize] = this->GetColour(first + delta[t]);
+            buf.Colour[slot] = this->GetColour(first + delta[t]);
           }
         }
       }
@@ -680,10 +678,9 @@ private:
           continue;
         }
         const vtkIdType first = outBase + j * outStep;
-        const std::size_t slot = j - static_cast<std::size_t>(lo) * BundleSize;
         for (int t = spans[j].O0; t <= spans[j].O1; ++t)
         {
-          this->Scatter(buf, slot + static_cast<std::size_t>(t) * BundleSize, first + delta[t]);
+          this->Scatter(buf, static_cast<std::size_t>(t - lo) * BundleSize + j, first + delta[t]);
         }
       }
       return;
