@@ -341,27 +341,50 @@ public:
     std::atomic<long long> equal(0);
     // One z-brick layer per task: bricks of different layers are disjoint.
     vtkSMPTools::For(0, this->Dims[2], [&](vtkIdType k0, vtkIdType k1) {
+      // Locals: the char stores below could otherwise alias every captured value.
+      const Density at = density;
+      const int lastX = box.Hi(0) - box.Lo(0), lastY = box.Hi(1) - box.Lo(1);
+      const int lastZ = box.Hi(2) - box.Lo(2);
+      const vtkIdType strideY = box.Stride[1], strideZ = box.Stride[2];
+      const std::size_t dimX = static_cast<std::size_t>(this->Dims[0]);
+      const std::size_t dimXY = dimX * static_cast<std::size_t>(this->Dims[1]);
+      char* uniformOf = this->Uniform.data();
+      D* valueOf = this->Value.data();
+      char* seenOf = seen.data();
       long long localEqual = 0;
-      for (int z = static_cast<int>(k0) << Shift; z < (static_cast<int>(k1) << Shift) &&
-           z <= box.Hi(2) - box.Lo(2);
+      for (int z = static_cast<int>(k0) << Shift; z < (static_cast<int>(k1) << Shift) && z <= lastZ;
            ++z)
-        for (int y = 0; y <= box.Hi(1) - box.Lo(1); ++y)
+        for (int y = 0; y <= lastY; ++y)
         {
-          const vtkIdType row = z * box.Stride[2] + y * box.Stride[1];
-          for (int x = 0; x <= box.Hi(0) - box.Lo(0); ++x)
+          const vtkIdType row = z * strideZ + y * strideY;
+          const int last = lastX;
+          // Each brick's piece of the row: uniform when its voxels equal its first one.
+          for (int x0 = 0; x0 <= last; x0 += 1 << Shift)
           {
-            const std::size_t brick = this->Index(x >> Shift, y >> Shift, z >> Shift);
-            const D value = density(row + x);
-            if (!seen[brick])
+            const D first = at(row + x0);
+            bool uniform = first == first; // NaN is never uniform
+            const int x1 = std::min(last, x0 + (1 << Shift) - 1);
+            for (int x = x0 + 1; x <= x1; ++x)
             {
-              seen[brick] = 1;
-              this->Value[brick] = value;
+              const bool equal = at(row + x) == at(row + x - 1);
+              localEqual += equal;
+              uniform &= equal;
             }
-            if (!(value == this->Value[brick])) // NaN is never uniform
+            if (x0 > 0)
             {
-              this->Uniform[brick] = 0;
+              localEqual += at(row + x0) == at(row + x0 - 1);
             }
-            localEqual += x > 0 && value == density(row + x - 1);
+            const std::size_t brick = static_cast<std::size_t>(x0 >> Shift) +
+              dimX * static_cast<std::size_t>(y >> Shift) + dimXY * static_cast<std::size_t>(z >> Shift);
+            if (!seenOf[brick])
+            {
+              seenOf[brick] = 1;
+              valueOf[brick] = first;
+            }
+            if (!uniform || !(first == valueOf[brick]))
+            {
+              uniformOf[brick] = 0;
+            }
           }
         }
       equal += localEqual;
@@ -1669,7 +1692,10 @@ int vtkImageObscurance::RequestData(
       std::memcpy(&sum, o + 4 * i, 4);
       const float value = static_cast<float>(std::max(0.0, 1.0 - sum * obscuranceUnit));
       std::memcpy(o + 4 * i, &value, 4);
-      for (int c = 0; w && c < 3; ++c)
+    }
+    for (vtkIdType i = begin; w && i < end; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
       {
         std::int32_t colourSum;
         std::memcpy(&colourSum, w + 4 * (3 * i + c), 4);

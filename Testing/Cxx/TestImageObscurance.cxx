@@ -748,9 +748,9 @@ TEST_CASE("obscurance equals the definition on plateaus broken by spikes, dmax s
 
 TEST_CASE("obscurance equals the definition on long sparse lines, with NaN inside runs")
 {
-  // Long runs of empty voxels are swept as runs, noisy stretches voxel by voxel; a NaN ends
-  // a run.  Lines of 1300 voxels still get a table of every pair of positions without
-  // colour (not with it), lines of 2100 voxels never: both ways must equal the definition.
+  // Mostly empty lines (swept run by run, a NaN ending a run) with short noisy stretches.
+  // Lines of 1300 voxels still get a table of every pair of positions without colour (not
+  // with it), lines of 2100 voxels never: both ways must equal the definition.
   for (int length : { 1300, 2100 })
   {
     const int extent[6] = { 0, length - 1, -1, 0, 0, 2 };
