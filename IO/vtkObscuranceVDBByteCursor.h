@@ -17,6 +17,18 @@
 class vtkObscuranceVDBByteCursor
 {
 public:
+  /// Opens `fileName` at its end, for its size: false when it cannot be opened.
+  static bool Open(const std::string& fileName, std::ifstream& in, std::uint64_t& size)
+  {
+    in.open(fileName, std::ios::binary | std::ios::ate);
+    if (!in)
+    {
+      return false;
+    }
+    size = static_cast<std::uint64_t>(in.tellg());
+    return true;
+  }
+
   vtkObscuranceVDBByteCursor(std::ifstream& in, std::uint64_t size)
     : In(in)
     , Size(size)

@@ -11,13 +11,13 @@ bool vtkObscuranceVDBFileLayout::Check(
   const std::string& fileName, std::string& error, Layout* layout)
 {
   Layout found;
-  std::ifstream in(fileName, std::ios::binary | std::ios::ate);
-  if (!in)
+  std::ifstream in;
+  std::uint64_t size = 0;
+  if (!vtkObscuranceVDBByteCursor::Open(fileName, in, size))
   {
     error = "cannot open the file";
     return false;
   }
-  const std::uint64_t size = static_cast<std::uint64_t>(in.tellg());
   vtkObscuranceVDBByteCursor c(in, size);
   c.Seek(0);
   const std::string truncated = "the file is truncated or corrupt: ";

@@ -780,13 +780,13 @@ bool vtkObscuranceVDBTreeLayout::Check(const std::string& fileName,
       " written by io::File can be verified";
     return false;
   }
-  std::ifstream in(fileName, std::ios::binary | std::ios::ate);
-  if (!in)
+  std::ifstream in;
+  std::uint64_t size = 0;
+  if (!vtkObscuranceVDBByteCursor::Open(fileName, in, size))
   {
     error = "cannot open the file";
     return false;
   }
-  const std::uint64_t size = static_cast<std::uint64_t>(in.tellg());
   vtkObscuranceVDBByteCursor cursor(in, size);
   for (const auto& grid : layout.Grids)
   {

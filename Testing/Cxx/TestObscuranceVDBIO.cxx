@@ -1287,14 +1287,18 @@ TEST_CASE("VDB index extents up to +-2^30", "[vdbio][limits]")
   openvdb::initialize();
   const int limit = 1 << 30;
   const std::string file = Scratch("far.vdb");
-  for (int x : { limit - 2, -limit })
-  {
-    INFO("voxel at x = " << x);
+  // A foreign file with voxels at (x, 0, 0) and `second`.
+  auto writeVoxels = [&](int x, const openvdb::Coord& second, float secondValue) {
     auto grid = openvdb::FloatGrid::create(0.0f);
     grid->setName("density");
     grid->tree().setValueOn(openvdb::Coord(x, 0, 0), 1.0f);
-    grid->tree().setValueOn(openvdb::Coord(x + 1, 3, 2), 2.0f);
+    grid->tree().setValueOn(second, secondValue);
     WriteForeign(file, { grid }, openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK);
+  };
+  for (int x : { limit - 2, -limit })
+  {
+    INFO("voxel at x = " << x);
+    writeVoxels(x, openvdb::Coord(x + 1, 3, 2), 2.0f);
     const auto r = Read(file);
     REQUIRE(r.Image);
     CHECK(r.Image->GetScalarComponentAsDouble(x, 0, 0, 0) == 1.0);
@@ -1304,11 +1308,7 @@ TEST_CASE("VDB index extents up to +-2^30", "[vdbio][limits]")
   for (int x : { limit - 1, -limit - 2 })
   {
     INFO("voxel at x = " << x);
-    auto grid = openvdb::FloatGrid::create(0.0f);
-    grid->setName("density");
-    grid->tree().setValueOn(openvdb::Coord(x, 0, 0), 1.0f);
-    grid->tree().setValueOn(openvdb::Coord(x + 1, 0, 0), 1.0f);
-    WriteForeign(file, { grid }, openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK);
+    writeVoxels(x, openvdb::Coord(x + 1, 0, 0), 1.0f);
     const auto r = Read(file);
     CHECK_FALSE(r.Image);
     CHECK(r.LastError.find("beyond the +-2^30") != std::string::npos);
