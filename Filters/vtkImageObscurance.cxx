@@ -315,139 +315,199 @@ constexpr int PrefetchDistance = 8;
 constexpr int MaxIndex = 1 << 29;
 
 /**
- * Bricks of 8^3 voxels that hold a single density.  A bundle whose rows cross only such
- * bricks, all of one density, is constant: nothing occludes anything there, and it is
- * skipped without reading its voxels (most of a sparse volume).
+ * Which lines of a bundle can be skipped: a bit per voxel, set where the voxel differs from
+ * the volume's most common value, packed along the first minor axis.  At each major-axis
+ * position the 32 lines of a bundle are 32 adjacent voxels along that axis, so one 32-bit
+ * extract per position tells which lines touch a differing voxel; the others hold a single
+ * value, where nothing occludes anything, and are neither gathered nor swept (most lines of
+ * a sparse volume).  Two layouts: bits along x (major axis y or z) and along y (x).
  */
 template <typename D>
-class UniformBricks
+class ConstantLines
 {
 public:
-  static constexpr int Shift = 3;
-
   template <typename Density>
   void Build(const SweepBox& box, const Density& density)
   {
     for (int j = 0; j < 3; ++j)
     {
       this->Lo[j] = box.Lo(j);
-      this->Dims[j] = ((box.Hi(j) - box.Lo(j)) >> Shift) + 1;
+      this->Size[j] = box.Hi(j) - box.Lo(j) + 1;
     }
-    const std::size_t count =
-      static_cast<std::size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
-    this->Uniform.assign(count, 1);
-    this->Value.assign(count, D());
-    std::vector<char> seen(count, 0);
+    const vtkIdType voxels = box.Stride[2] * this->Size[2];
+    const D common = this->FindCommonValue(density, voxels);
+    const int nz = this->Size[2];
+    Layout& alongX = this->Layouts[0];
+    Layout& alongY = this->Layouts[1];
+    alongX.Allocate(this->Size[0], static_cast<std::size_t>(this->Size[1]) * nz);
+    alongY.Allocate(this->Size[1], static_cast<std::size_t>(this->Size[0]) * nz);
     std::atomic<long long> equal(0);
-    // One z-brick layer per task: bricks of different layers are disjoint.
-    vtkSMPTools::For(0, this->Dims[2], [&](vtkIdType k0, vtkIdType k1) {
-      // Locals: the char stores below could otherwise alias every captured value.
+    vtkSMPTools::For(0, nz, [&](vtkIdType z0, vtkIdType z1) {
+      // Row by row: the voxels, whether each differs (one byte each, vectorised), packed
+      // into the x bits of the row, and into 64 rows' worth of y bits per x.
+      // Locals: the byte stores below could otherwise alias every captured value.
       const Density at = density;
-      const int lastX = box.Hi(0) - box.Lo(0), lastY = box.Hi(1) - box.Lo(1);
-      const int lastZ = box.Hi(2) - box.Lo(2);
+      const D value = common;
+      const int nx = this->Size[0], ny = this->Size[1];
       const vtkIdType strideY = box.Stride[1], strideZ = box.Stride[2];
-      const std::size_t dimX = static_cast<std::size_t>(this->Dims[0]);
-      const std::size_t dimXY = dimX * static_cast<std::size_t>(this->Dims[1]);
-      char* uniformOf = this->Uniform.data();
-      D* valueOf = this->Value.data();
-      char* seenOf = seen.data();
+      const std::size_t perRowX = alongX.PerRow, perRowY = alongY.PerRow;
+      std::uint64_t* const allX = alongX.Words.data();
+      std::uint64_t* const allY = alongY.Words.data();
+      std::vector<D> voxelsOfRow(static_cast<std::size_t>(nx));
+      std::vector<std::uint8_t> differs(static_cast<std::size_t>(nx + 63) / 64 * 64, 0);
+      std::vector<std::uint64_t> bitsY(static_cast<std::size_t>(nx));
       long long localEqual = 0;
-      for (int z = static_cast<int>(k0) << Shift; z < (static_cast<int>(k1) << Shift) && z <= lastZ;
-           ++z)
-        for (int y = 0; y <= lastY; ++y)
+      for (int z = static_cast<int>(z0); z < z1; ++z)
+      {
+        std::uint64_t* wordsY = allY + static_cast<std::size_t>(nx) * z * perRowY;
+        std::fill(bitsY.begin(), bitsY.end(), 0);
+        for (int y = 0; y < ny; ++y)
         {
           const vtkIdType row = z * strideZ + y * strideY;
-          const int last = lastX;
-          // Each brick's piece of the row: uniform when its voxels equal its first one.
-          for (int x0 = 0; x0 <= last; x0 += 1 << Shift)
+          D* v = voxelsOfRow.data();
+          std::uint8_t* d = differs.data();
+          for (int x = 0; x < nx; ++x)
           {
-            const D first = at(row + x0);
-            bool uniform = first == first; // NaN is never uniform
-            const int x1 = std::min(last, x0 + (1 << Shift) - 1);
-            for (int x = x0 + 1; x <= x1; ++x)
+            v[x] = at(row + x);
+          }
+          int rowEqual = 0;
+          for (int x = 1; x < nx; ++x)
+          {
+            rowEqual += v[x] == v[x - 1];
+          }
+          localEqual += rowEqual;
+          for (int x = 0; x < nx; ++x)
+          {
+            d[x] = !(v[x] == value); // NaN differs
+          }
+          std::uint64_t* wordsX =
+            allX + (y + static_cast<std::size_t>(ny) * z) * perRowX + 1;
+          for (int x0 = 0; x0 < nx; x0 += 64)
+          {
+            std::uint64_t word = 0;
+            for (int k = 0; k < 8; ++k)
             {
-              const bool equal = at(row + x) == at(row + x - 1);
-              localEqual += equal;
-              uniform &= equal;
+              std::uint64_t bytes; // eight 0/1 bytes -> eight bits
+              std::memcpy(&bytes, d + x0 + 8 * k, 8);
+              word |= ((bytes * 0x0102040810204080ull) >> 56) << (8 * k);
             }
-            if (x0 > 0)
+            if (nx - x0 < 64)
             {
-              localEqual += at(row + x0) == at(row + x0 - 1);
+              word &= (std::uint64_t(1) << (nx - x0)) - 1;
             }
-            const std::size_t brick = static_cast<std::size_t>(x0 >> Shift) +
-              dimX * static_cast<std::size_t>(y >> Shift) + dimXY * static_cast<std::size_t>(z >> Shift);
-            if (!seenOf[brick])
+            wordsX[x0 >> 6] = word;
+          }
+          const int bit = y & 63;
+          std::uint64_t* by = bitsY.data();
+          for (int x = 0; x < nx; ++x)
+          {
+            by[x] |= static_cast<std::uint64_t>(d[x]) << bit;
+          }
+          if (bit == 63 || y == ny - 1)
+          {
+            for (int x = 0; x < nx; ++x)
             {
-              seenOf[brick] = 1;
-              valueOf[brick] = first;
-            }
-            if (!uniform || !(first == valueOf[brick]))
-            {
-              uniformOf[brick] = 0;
+              wordsY[x * perRowY + 1 + (y >> 6)] = by[x];
+              by[x] = 0;
             }
           }
         }
+      }
       equal += localEqual;
     });
-    const double voxels = static_cast<double>(box.Stride[2]) * (box.Hi(2) - box.Lo(2) + 1);
-    this->EqualNeighbours = static_cast<double>(equal.load()) / voxels;
+    this->EqualNeighbours = static_cast<double>(equal.load()) / static_cast<double>(voxels);
   }
 
   /// Fraction of voxels equal to their neighbour along x: long runs of equal voxels where
   /// it is large.
   double GetEqualNeighbours() const { return this->EqualNeighbours; }
 
-  /// True when every voxel of the bundle's rows [t0, t1] lies in uniform bricks of one value.
-  bool BundleIsConstant(const vtkObscuranceLineGeometry& line, int keyA0, int count, int keyB,
-    int t0, int t1, const SweepBox& box) const
+  /// Lines of the bundle of keys keyA0 + j (bit j), keyB, that hold a voxel of another value
+  /// than the most common one in positions [t0, t1]: the only ones that can be occluded.
+  std::uint32_t CandidateLines(
+    const vtkObscuranceLineGeometry& line, int keyA0, int keyB, int t0, int t1) const
   {
     const int m = line.Major, a = line.Minor[0], b = line.Minor[1];
-    int previous[3] = { -1, -1, -1 };
-    bool first = true;
-    D value = D();
+    const Layout& layout = this->Layouts[m == 0 ? 1 : 0];
+    // Row of (t, vb) in the layout: x + nx z along y; y + ny z along x.
+    const std::size_t strideT = m == 2 ? static_cast<std::size_t>(this->Size[1]) : 1;
+    const std::size_t strideB = m == 2 ? 1 : static_cast<std::size_t>(this->Size[m]);
+    const int lastA = this->Size[a] - 1, lastB = this->Size[b] - 1;
+    std::uint32_t lines = 0;
     for (int t = t0; t <= t1; ++t)
     {
-      const int bm = (t - this->Lo[m]) >> Shift;
-      const int aLo = std::max(box.Lo(a), keyA0 + line.OffsetAt(0, t));
-      const int aHi = std::min(box.Hi(a), keyA0 + count - 1 + line.OffsetAt(0, t));
-      const int bb = (keyB + line.OffsetAt(1, t) - this->Lo[b]) >> Shift;
-      if (aLo > aHi || (bm == previous[0] && bb == previous[1] &&
-                         ((aLo - this->Lo[a]) >> Shift) == previous[2]))
+      const int vb = keyB + line.OffsetAt(1, t) - this->Lo[b];
+      const int va = keyA0 + line.OffsetAt(0, t) - this->Lo[a]; // voxel of line 0
+      if (vb < 0 || vb > lastB || va <= -32 || va > lastA)
       {
         continue;
       }
-      previous[0] = bm;
-      previous[1] = bb;
-      previous[2] = (aLo - this->Lo[a]) >> Shift;
-      for (int ba = (aLo - this->Lo[a]) >> Shift; ba <= (aHi - this->Lo[a]) >> Shift; ++ba)
+      const std::uint64_t* words = layout.Words.data() +
+        (static_cast<std::size_t>(t - this->Lo[m]) * strideT + static_cast<std::size_t>(vb) * strideB) *
+          layout.PerRow;
+      const int q = va + 64;
+      const int w = q >> 6, s = q & 63;
+      std::uint64_t bits = words[w] >> s;
+      if (s != 0)
       {
-        int brick[3];
-        brick[m] = bm;
-        brick[a] = ba;
-        brick[b] = bb;
-        const std::size_t index = this->Index(brick[0], brick[1], brick[2]);
-        if (!this->Uniform[index] || (!first && !(this->Value[index] == value)))
-        {
-          return false;
-        }
-        value = this->Value[index];
-        first = false;
+        bits |= words[w + 1] << (64 - s);
       }
+      lines |= static_cast<std::uint32_t>(bits);
     }
-    return true;
+    return lines;
   }
 
 private:
-  std::size_t Index(int x, int y, int z) const
+  /// Bits of voxels along one axis, row by row, with a zero word before and after each row.
+  struct Layout
   {
-    return static_cast<std::size_t>(x) +
-      static_cast<std::size_t>(this->Dims[0]) * (y + static_cast<std::size_t>(this->Dims[1]) * z);
+    std::vector<std::uint64_t> Words;
+    std::size_t PerRow = 0;
+    void Allocate(int voxels, std::size_t rows)
+    {
+      this->PerRow = static_cast<std::size_t>(voxels + 63) / 64 + 2;
+      this->Words.assign(this->PerRow * rows, 0);
+    }
+  };
+
+  /// The most frequent value of a sample of voxels.
+  template <typename Density>
+  static D FindCommonValue(const Density& density, vtkIdType voxels)
+  {
+    const vtkIdType samples = std::min<vtkIdType>(voxels, 1 << 16);
+    std::vector<D> values;
+    values.reserve(static_cast<std::size_t>(samples));
+    for (vtkIdType i = 0; i < samples; ++i)
+    {
+      const D v = density(i * (voxels / samples));
+      if (!IsNaN(v))
+      {
+        values.push_back(v);
+      }
+    }
+    std::sort(values.begin(), values.end());
+    D common = D();
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < values.size();)
+    {
+      std::size_t j = i + 1;
+      while (j < values.size() && values[j] == values[i])
+      {
+        ++j;
+      }
+      if (j - i > best)
+      {
+        best = j - i;
+        common = values[i];
+      }
+      i = j;
+    }
+    return common;
   }
 
   int Lo[3] = { 0, 0, 0 };
-  int Dims[3] = { 1, 1, 1 };
-  std::vector<char> Uniform;
-  std::vector<D> Value;
+  int Size[3] = { 1, 1, 1 };
+  Layout Layouts[2];
   double EqualNeighbours = 0;
 };
 
@@ -511,7 +571,7 @@ public:
   double ObscuranceScale;    // fixed-point units per unit of deficit
   double SpectralScale;
   int KeyRange[2]; // first minor axis keys
-  const UniformBricks<D>* Bricks;
+  const ConstantLines<D>* Constant;
   bool ByRuns; // sweep run by run (most neighbours equal), else voxel by voxel
   vtkSMPThreadLocal<BundleBuffers<D>> Buffers;
 
@@ -573,10 +633,20 @@ private:
       fullOutLo = std::max(fullOutLo, span.O0);
       fullOutHi = std::min(fullOutHi, span.O1);
     }
-    if (lo > hi || this->Bricks->BundleIsConstant(line, keyA0, count, keyB, lo, hi, p.In))
+    if (lo > hi)
     {
       return;
     }
+    std::uint32_t candidates = this->Constant->CandidateLines(line, keyA0, keyB, lo, hi);
+    if (count < BundleSize)
+    {
+      candidates &= (std::uint32_t(1) << count) - 1;
+    }
+    if (candidates == 0)
+    {
+      return;
+    }
+    const int candidateLo = __builtin_ctz(candidates), candidateHi = 31 - __builtin_clz(candidates);
 
     // Gather.
     const vtkIdType inBase = static_cast<vtkIdType>(keyA0 - p.In.Lo(a)) * p.In.Stride[a] +
@@ -588,8 +658,9 @@ private:
       // hardware prefetchers follow (row by row, the bundle's lines are 32 streams a row
       // apart, which they do not).
       const vtkIdType* delta = p.InDelta.data() - p.In.Lo(m);
-      for (int j = 0; j < count; ++j)
+      for (std::uint32_t lines = candidates; lines != 0; lines &= lines - 1)
       {
+        const int j = __builtin_ctz(lines);
         const vtkIdType first = inBase + j * inStep;
         for (int t = spans[j].W0; t <= spans[j].W1; ++t)
         {
@@ -611,14 +682,14 @@ private:
         if (t + PrefetchDistance <= hi)
         {
           const vtkIdType ahead = inBase + p.InDelta[t + PrefetchDistance - p.In.Lo(m)];
-          __builtin_prefetch(this->GetDensity.Address(ahead));
-          __builtin_prefetch(this->GetDensity.Address(ahead + (count - 1) * inStep));
+          __builtin_prefetch(this->GetDensity.Address(ahead + candidateLo * inStep));
+          __builtin_prefetch(this->GetDensity.Address(ahead + candidateHi * inStep));
         }
         const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
         D* density = buf.Density.data() + slot;
         vtkIdType* colour = WithColour && !ColourByDensity ? buf.Colour.data() + slot : nullptr;
         const bool full = t >= fullLo && t <= fullHi;
-        for (int j = 0; j < count; ++j)
+        for (int j = candidateLo; j <= candidateHi; ++j)
         {
           if (full || (t >= spans[j].W0 && t <= spans[j].W1))
           {
@@ -646,7 +717,7 @@ private:
     {
       const LineSpan& span = spans[j];
       const int n = span.W1 - span.W0 + 1;
-      if (n <= 0)
+      if (n <= 0 || !((candidates >> j) & 1))
       {
         continue;
       }
@@ -1116,8 +1187,8 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
   DirectionPair pair;
   pair.In.Set(s.InExtent);
   pair.Out.Set(s.OutExtent);
-  UniformBricks<typename Density::Type> bricks;
-  bricks.Build(pair.In, density);
+  ConstantLines<typename Density::Type> constant;
+  constant.Build(pair.In, density);
   for (std::size_t d = 0; d < pairs; ++d)
   {
     const glm::dvec3 u = directions[2 * d];
@@ -1168,9 +1239,9 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
     sweep.SpectralScale = s.SpectralScale;
     sweep.KeyRange[0] = pair.Out.Lo(a) - maxA;
     sweep.KeyRange[1] = pair.Out.Hi(a) - minA;
-    sweep.Bricks = &bricks;
+    sweep.Constant = &constant;
     // Runs of equal voxels as stack entries pay where they are long: 4 voxels on average.
-    sweep.ByRuns = bricks.GetEqualNeighbours() >= 0.75;
+    sweep.ByRuns = constant.GetEqualNeighbours() >= 0.75;
     vtkSMPTools::For(pair.Out.Lo(b) - maxB, pair.Out.Hi(b) - minB + 1, sweep);
 
     s.Filter->UpdateProgress(static_cast<double>(d + 1) / pairs);
@@ -1686,21 +1757,40 @@ int vtkImageObscurance::RequestData(
   char* w = static_cast<char*>(colourSums.get());
   const double* ambient = this->AmbientColor;
   vtkSMPTools::For(0, outVoxels, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+    // Locals: the byte stores below could otherwise alias every captured value.
+    char* const out = o + 4 * begin;
+    char* const colourOut = w ? w + 12 * begin : nullptr;
+    const double unit = obscuranceUnit, cUnit = colourUnit;
+    const double base[3] = { ambient[0], ambient[1], ambient[2] };
+    const vtkIdType n = end - begin;
+    // Vectorised: in chunks through local arrays, the sums converted in two signed halves,
+    // and negative results (rounding) cleared by their sign bit, without a branch.
+    constexpr vtkIdType Chunk = 256;
+    std::uint32_t sums[Chunk];
+    std::int32_t values[Chunk];
+    for (vtkIdType i0 = 0; i0 < n; i0 += Chunk)
     {
-      std::uint32_t sum;
-      std::memcpy(&sum, o + 4 * i, 4);
-      const float value = static_cast<float>(std::max(0.0, 1.0 - sum * obscuranceUnit));
-      std::memcpy(o + 4 * i, &value, 4);
+      const int count = static_cast<int>(std::min(Chunk, n - i0));
+      std::memcpy(sums, out + 4 * i0, 4 * count);
+      for (int i = 0; i < count; ++i)
+      {
+        const double mean = static_cast<std::int32_t>(sums[i] >> 1) * (2 * unit) +
+          static_cast<std::int32_t>(sums[i] & 1) * unit;
+        const float open = static_cast<float>(1.0 - mean);
+        std::int32_t bits;
+        std::memcpy(&bits, &open, 4);
+        values[i] = bits & ~(bits >> 31);
+      }
+      std::memcpy(out + 4 * i0, values, 4 * count);
     }
-    for (vtkIdType i = begin; w && i < end; ++i)
+    for (vtkIdType i = 0; colourOut && i < n; ++i)
     {
       for (int c = 0; c < 3; ++c)
       {
         std::int32_t colourSum;
-        std::memcpy(&colourSum, w + 4 * (3 * i + c), 4);
-        const float colour = static_cast<float>(ambient[c] - colourSum * colourUnit);
-        std::memcpy(w + 4 * (3 * i + c), &colour, 4);
+        std::memcpy(&colourSum, colourOut + 4 * (3 * i + c), 4);
+        const float colour = static_cast<float>(base[c] - colourSum * cUnit);
+        std::memcpy(colourOut + 4 * (3 * i + c), &colour, 4);
       }
     }
   });

@@ -659,6 +659,39 @@ TEST_CASE("obscurance equals the definition on piecewise-constant blocks (empty-
   }
 }
 
+TEST_CASE("obscurance equals the definition on sparse volumes (lines skipped as constant)")
+{
+  // Lines made only of the most common value are skipped without being read; the voxel bits
+  // that find them are packed 64 to a word along x and y.  Sides of 70 and 75 voxels put
+  // bundles across word ends and past the rows' ends, the extents start below and above 0,
+  // the background is not 0, and the rare voxels are denser, lighter and NaN.
+  const int extent[6] = { -5, 69, 3, 72, -2, 9 };
+  const double spacing[3] = { 1.0, 1.3, 0.9 };
+  for (double background : { 3.0, 0.0 })
+  {
+    auto image = MakeImage(extent, VTK_FLOAT,
+      [background](int x, int y, int z, int) {
+        const int phase = (x * 7 + y * 13 + z * 29 + 1000) % 173;
+        if (phase == 0)
+          return 9.0;
+        if (phase == 1)
+          return background - 2.0;
+        if (phase == 2 && background > 0)
+          return std::numeric_limits<double>::quiet_NaN();
+        return x == 60 && y < 20 ? 5.0 : background; // and one short wall
+      },
+      1, spacing);
+    INFO("background " << background);
+    Case c;
+    c.MaxDistance = 7.0;
+    CheckAgainstReference(image, c);
+    auto colour = Rainbow(0, 9);
+    c.Colour = colour;
+    c.Directions = 12;
+    CheckAgainstReference(image, c);
+  }
+}
+
 TEST_CASE("obscurance equals the definition at the type limits and with infinities")
 {
   // Densities at the ends of each type's range (and infinities): the fixed-point tables, the
