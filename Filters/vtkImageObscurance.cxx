@@ -336,6 +336,7 @@ public:
     }
     const vtkIdType voxels = box.Stride[2] * this->Size[2];
     const D common = this->FindCommonValue(density, voxels);
+    this->Common = common;
     const int nz = this->Size[2];
     Layout& alongX = this->Layouts[0];
     Layout& alongY = this->Layouts[1];
@@ -422,10 +423,13 @@ public:
   /// it is large.
   double GetEqualNeighbours() const { return this->EqualNeighbours; }
 
+  /// The value whose voxels have no bit.
+  D GetCommonValue() const { return this->Common; }
+
   /// Lines of the bundle of keys keyA0 + j (bit j), keyB, that hold a voxel of another value
   /// than the most common one in positions [t0, t1]: the only ones that can be occluded.
-  std::uint32_t CandidateLines(
-    const vtkObscuranceLineGeometry& line, int keyA0, int keyB, int t0, int t1) const
+  std::uint32_t CandidateLines(const vtkObscuranceLineGeometry& line, int keyA0, int keyB,
+    int t0, int t1, std::uint32_t* rowLines) const
   {
     const int m = line.Major, a = line.Minor[0], b = line.Minor[1];
     const Layout& layout = this->Layouts[m == 0 ? 1 : 0];
@@ -440,6 +444,7 @@ public:
       const int va = keyA0 + line.OffsetAt(0, t) - this->Lo[a]; // voxel of line 0
       if (vb < 0 || vb > lastB || va <= -32 || va > lastA)
       {
+        rowLines[t - t0] = 0;
         continue;
       }
       const std::uint64_t* words = layout.Words.data() +
@@ -452,6 +457,7 @@ public:
       {
         bits |= words[w + 1] << (64 - s);
       }
+      rowLines[t - t0] = static_cast<std::uint32_t>(bits);
       lines |= static_cast<std::uint32_t>(bits);
     }
     return lines;
@@ -508,6 +514,7 @@ private:
   int Lo[3] = { 0, 0, 0 };
   int Size[3] = { 1, 1, 1 };
   Layout Layouts[2];
+  D Common = D();
   double EqualNeighbours = 0;
 };
 
@@ -524,6 +531,7 @@ struct BundleBuffers
   std::vector<int> StackStart;      // first and last voxel of a run
   std::vector<int> StackEnd;
   std::vector<int> StackBehind;
+  std::vector<std::uint32_t> RowLines; // [row]: lines with a voxel of another value there
   /// `colour`: spectral output; `colourIndices`: colours looked up by voxel, not by density.
   void Reserve(std::size_t rows, bool colour, bool colourIndices)
   {
@@ -539,6 +547,7 @@ struct BundleBuffers
       this->StackStart.resize(rows + 2);
       this->StackEnd.resize(rows + 2);
       this->StackBehind.resize(rows + 2);
+      this->RowLines.resize(rows);
     }
   }
 };
@@ -548,6 +557,8 @@ struct LineSpan
 {
   int W0, W1; // swept window (global major-axis indices); empty when W0 > W1
   int O0, O1; // output positions within the window
+  int R0, R1; // from the first to the last voxel of another value than the common one
+  int G0, G1; // gathered positions: those and their two neighbours (occluders' colours)
 };
 
 /**
@@ -572,6 +583,7 @@ public:
   double SpectralScale;
   int KeyRange[2]; // first minor axis keys
   const ConstantLines<D>* Constant;
+  D Common; // the most common value
   bool ByRuns; // sweep run by run (most neighbours equal), else voxel by voxel
   vtkSMPThreadLocal<BundleBuffers<D>> Buffers;
 
@@ -582,6 +594,19 @@ public:
     BundleBuffers<D>& buf = this->Buffers.Local();
     buf.Reserve(static_cast<std::size_t>(p.In.Hi(m) - p.In.Lo(m) + 1), WithColour,
       WithColour && !ColourByDensity);
+    if (m == 0)
+    {
+      // Lines along x with neighbouring keys along z share the cache lines of their voxels
+      // (a line changes slice every few voxels): sweep those one after the other.
+      for (int keyA = this->KeyRange[0]; keyA <= this->KeyRange[1]; keyA += BundleSize)
+      {
+        for (int keyB = static_cast<int>(keyB0); keyB < keyB1; ++keyB)
+        {
+          this->SweepBundle(buf, keyA, keyB, std::min(BundleSize, this->KeyRange[1] - keyA + 1));
+        }
+      }
+      return;
+    }
     for (int keyB = static_cast<int>(keyB0); keyB < keyB1; ++keyB)
     {
       for (int keyA = this->KeyRange[0]; keyA <= this->KeyRange[1]; keyA += BundleSize)
@@ -637,10 +662,60 @@ private:
     {
       return;
     }
-    std::uint32_t candidates = this->Constant->CandidateLines(line, keyA0, keyB, lo, hi);
+    const std::uint32_t* rowLines = buf.RowLines.data() - lo;
+    std::uint32_t candidates =
+      this->Constant->CandidateLines(line, keyA0, keyB, lo, hi, buf.RowLines.data());
     if (count < BundleSize)
     {
       candidates &= (std::uint32_t(1) << count) - 1;
+    }
+    if (candidates == 0)
+    {
+      return;
+    }
+    // Where run by run, only the voxels from each line's first to its last of another
+    // value are read: the ends are runs of the common value, known without reading them.
+    int gatherLo = std::numeric_limits<int>::max(), gatherHi = std::numeric_limits<int>::min();
+    int fullGatherLo = std::numeric_limits<int>::min();
+    int fullGatherHi = std::numeric_limits<int>::max();
+    {
+      int first[BundleSize], last[BundleSize];
+      std::uint32_t pending = candidates;
+      for (int t = lo; pending != 0; ++t)
+      {
+        for (std::uint32_t now = rowLines[t] & pending; now != 0; now &= now - 1)
+        {
+          first[__builtin_ctz(now)] = t;
+        }
+        pending &= ~rowLines[t];
+      }
+      pending = candidates;
+      for (int t = hi; pending != 0; --t)
+      {
+        for (std::uint32_t now = rowLines[t] & pending; now != 0; now &= now - 1)
+        {
+          last[__builtin_ctz(now)] = t;
+        }
+        pending &= ~rowLines[t];
+      }
+      for (std::uint32_t lines = candidates; lines != 0; lines &= lines - 1)
+      {
+        const int j = __builtin_ctz(lines);
+        LineSpan& span = spans[j];
+        span.R0 = this->ByRuns ? std::max(span.W0, first[j]) : span.W0;
+        span.R1 = this->ByRuns ? std::min(span.W1, last[j]) : span.W1;
+        if (span.R0 > span.R1)
+        {
+          candidates &= ~(std::uint32_t(1) << j); // only the common value in its window
+          continue;
+        }
+        span.G0 = std::max(span.W0, span.R0 - 1);
+        span.G1 = std::min(span.W1, span.R1 + 1);
+        gatherLo = std::min(gatherLo, span.G0);
+        gatherHi = std::max(gatherHi, span.G1);
+        fullGatherLo = std::max(fullGatherLo, span.G0);
+        fullGatherHi = std::min(fullGatherHi, span.G1);
+      }
     }
     if (candidates == 0)
     {
@@ -662,7 +737,7 @@ private:
       {
         const int j = __builtin_ctz(lines);
         const vtkIdType first = inBase + j * inStep;
-        for (int t = spans[j].W0; t <= spans[j].W1; ++t)
+        for (int t = spans[j].G0; t <= spans[j].G1; ++t)
         {
           const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize + j;
           buf.Density[slot] = this->GetDensity(first + delta[t]);
@@ -676,10 +751,10 @@ private:
     else
     {
       // Across x the lines of a row are adjacent voxels: copy row by row.
-      for (int t = lo; t <= hi; ++t)
+      for (int t = gatherLo; t <= gatherHi; ++t)
       {
         const vtkIdType row = inBase + p.InDelta[t - p.In.Lo(m)];
-        if (t + PrefetchDistance <= hi)
+        if (t + PrefetchDistance <= gatherHi)
         {
           const vtkIdType ahead = inBase + p.InDelta[t + PrefetchDistance - p.In.Lo(m)];
           __builtin_prefetch(this->GetDensity.Address(ahead + candidateLo * inStep));
@@ -688,10 +763,10 @@ private:
         const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
         D* density = buf.Density.data() + slot;
         vtkIdType* colour = WithColour && !ColourByDensity ? buf.Colour.data() + slot : nullptr;
-        const bool full = t >= fullLo && t <= fullHi;
+        const bool full = t >= fullLo && t <= fullHi && t >= fullGatherLo && t <= fullGatherHi;
         for (int j = candidateLo; j <= candidateHi; ++j)
         {
-          if (full || (t >= spans[j].W0 && t <= spans[j].W1))
+          if (full || (t >= spans[j].G0 && t <= spans[j].G1))
           {
             density[j] = this->GetDensity(row + j * inStep);
             if (WithColour && !ColourByDensity)
@@ -724,11 +799,13 @@ private:
       bool occluded;
       if (p.Matrix.GetSize() == 0)
       {
-        occluded = this->SweepRuns(buf, TabledOcclusion(this, buf, span, lo, j), n, clear);
+        occluded = this->SweepRuns(buf, TabledOcclusion(this, buf, span, lo, j), n,
+          span.R0 - span.W0, span.R1 - span.W0, clear);
       }
       else if (this->ByRuns)
       {
-        occluded = this->SweepRuns(buf, MatrixOcclusion(this, buf, span, lo, j), n, clear);
+        occluded = this->SweepRuns(buf, MatrixOcclusion(this, buf, span, lo, j), n,
+          span.R0 - span.W0, span.R1 - span.W0, clear);
       }
       else
       {
@@ -772,8 +849,13 @@ private:
           continue;
         }
         const vtkIdType first = outBase + j * outStep;
-        for (int t = spans[j].O0; t <= spans[j].O1; ++t)
+        const int o1 = spans[j].O1;
+        for (int t = spans[j].O0; t <= o1; ++t)
         {
+          if (t + 16 <= o1) // the line changes slice every few voxels: ask early
+          {
+            __builtin_prefetch(this->Obscurance + first + delta[t + 16], 1);
+          }
           this->Scatter(buf, static_cast<std::size_t>(t - lo) * BundleSize + j, first + delta[t]);
         }
       }
@@ -1092,11 +1174,14 @@ private:
    * (most of a sparse volume is long runs of empty voxels).  One pass instead of two halves
    * the unpredictable pop branches, which are most of the cost on noisy volumes.
    *
-   * `prepare` is called once before the line's first contribution; returns whether there
-   * was one (constant lines, most lines of a sparse volume, have none).
+   * Window positions before `gathered0` and after `gathered1` hold the common value: two
+   * runs, pushed without reading them (only their ends, which can be the occluders of
+   * the voxels within, were gathered, for their colour).  `prepare` is called
+   * once before the line's first contribution; returns whether there was one.
    */
   template <typename Occlusion, typename Prepare>
-  bool SweepRuns(BundleBuffers<D>& buf, const Occlusion& occlusion, int n, Prepare&& prepare)
+  bool SweepRuns(BundleBuffers<D>& buf, const Occlusion& occlusion, int n, int gathered0,
+    int gathered1, Prepare&& prepare)
   {
     const D* density = buf.Density.data() + occlusion.Base;
     D* stackValue = buf.StackValue.data();
@@ -1105,20 +1190,9 @@ private:
     int* stackBehind = buf.StackBehind.data(); // nearest occluder behind, -1 for none
     bool occluded = false;
     int top = 0;
-    int k = 0;
-    while (k < n)
-    {
-      const D value = density[static_cast<std::size_t>(k) * BundleSize];
-      if (IsNaN(value)) // NaN never occludes and is never occluded (and ends runs)
-      {
-        ++k;
-        continue;
-      }
-      const int start = k++;
-      while (k < n && density[static_cast<std::size_t>(k) * BundleSize] == value)
-      {
-        ++k;
-      }
+    // Run [start, end] of `value`: pops the lighter entries (it occludes them ahead), then
+    // waits on the stack.
+    auto push = [&](D value, int start, int end) {
       if (top > 0 && stackValue[top - 1] < value)
       {
         if (!occluded)
@@ -1139,8 +1213,33 @@ private:
       }
       stackValue[top] = value;
       stackStart[top] = start;
-      stackEnd[top] = k - 1;
+      stackEnd[top] = end;
       stackBehind[top++] = behind;
+    };
+    if (gathered0 > 0)
+    {
+      push(this->Common, 0, gathered0 - 1); // not gathered: the common value
+    }
+    int k = gathered0;
+    const int end = gathered1 + 1;
+    while (k < end)
+    {
+      const D value = density[static_cast<std::size_t>(k) * BundleSize];
+      if (IsNaN(value)) // NaN never occludes and is never occluded (and ends runs)
+      {
+        ++k;
+        continue;
+      }
+      const int start = k++;
+      while (k < end && density[static_cast<std::size_t>(k) * BundleSize] == value)
+      {
+        ++k;
+      }
+      push(value, start, k - 1);
+    }
+    if (end < n)
+    {
+      push(this->Common, end, n - 1);
     }
     // What is left is open ahead.
     while (top > 0)
@@ -1240,6 +1339,7 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
     sweep.KeyRange[0] = pair.Out.Lo(a) - maxA;
     sweep.KeyRange[1] = pair.Out.Hi(a) - minA;
     sweep.Constant = &constant;
+    sweep.Common = constant.GetCommonValue();
     // Runs of equal voxels as stack entries pay where they are long: 4 voxels on average.
     sweep.ByRuns = constant.GetEqualNeighbours() >= 0.75;
     vtkSMPTools::For(pair.Out.Lo(b) - maxB, pair.Out.Hi(b) - minB + 1, sweep);

@@ -684,11 +684,28 @@ TEST_CASE("obscurance equals the definition on sparse volumes (lines skipped as 
     INFO("background " << background);
     Case c;
     c.MaxDistance = 7.0;
-    CheckAgainstReference(image, c);
+    auto whole = CheckAgainstReference(image, c);
     auto colour = Rainbow(0, 9);
     c.Colour = colour;
     c.Directions = 12;
     CheckAgainstReference(image, c);
+
+    // In pieces, windows end inside the volume, often between a line's rare voxels.
+    vtkNew<vtkImageObscurance> piecewise;
+    piecewise->SetInputData(image);
+    piecewise->SetMaxDistance(7.0);
+    vtkNew<vtkImageDataStreamer> streamer;
+    streamer->SetInputConnection(piecewise->GetOutputPort());
+    streamer->SetNumberOfStreamDivisions(8);
+    streamer->Update();
+    vtkDataArray* pieces = streamer->GetOutput()->GetPointData()->GetScalars();
+    vtkDataArray* reference = whole->GetPointData()->GetArray("Obscurance");
+    REQUIRE(pieces);
+    REQUIRE(pieces->GetNumberOfTuples() == reference->GetNumberOfTuples());
+    double worst = 0;
+    for (vtkIdType i = 0; i < reference->GetNumberOfTuples(); ++i)
+      worst = std::max(worst, std::abs(reference->GetTuple1(i) - pieces->GetTuple1(i)));
+    CHECK(worst <= 1e-6);
   }
 }
 
