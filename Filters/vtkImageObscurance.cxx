@@ -525,7 +525,7 @@ struct BundleBuffers
   std::size_t Rows = 0;
   std::vector<D> Density;           // [row][line]
   std::vector<std::uint32_t> Deficit; // [row][line]: fixed-point sum of (1 - rho), both ways
-  std::vector<float> ColourDeficit; // [row][line][rgb]: sum of (ambient - rho C)
+  std::vector<float> ColourDeficit; // [row][line][rgb], or [line][row][rgb] along x: sum of (ambient - rho C)
   std::vector<vtkIdType> Colour;    // [row][line]: where the voxel's colour is
   std::vector<D> StackValue;        // the stack: densities and positions
   std::vector<int> StackStart;      // first and last voxel of a run
@@ -585,6 +585,9 @@ public:
   const ConstantLines<D>* Constant;
   D Common; // the most common value
   bool ByRuns; // sweep run by run (most neighbours equal), else voxel by voxel
+  // Colour deficits of line j at bundle row r: ColourDeficit[j * LineStride + r * RowStride].
+  // Row-major like the others, except along x where lines are scattered line by line.
+  std::size_t ColourLineStride = 3, ColourRowStride = 3 * BundleSize;
   vtkSMPThreadLocal<BundleBuffers<D>> Buffers;
 
   void operator()(vtkIdType keyB0, vtkIdType keyB1)
@@ -594,6 +597,7 @@ public:
     BundleBuffers<D>& buf = this->Buffers.Local();
     buf.Reserve(static_cast<std::size_t>(p.In.Hi(m) - p.In.Lo(m) + 1), WithColour,
       WithColour && !ColourByDensity);
+
     if (m == 0)
     {
       // Lines along x with neighbouring keys along z share the cache lines of their voxels
@@ -782,12 +786,6 @@ private:
     int touchedLo = std::numeric_limits<int>::max();
     int touchedHi = std::numeric_limits<int>::min();
     bool swept[BundleSize] = {}; // lines with an occlusion: the others add nothing
-    auto clear = [&] {
-      if (touchedLo > touchedHi)
-      {
-        this->ClearDeficits(buf, lo, lo, hi);
-      }
-    };
     for (int j = 0; j < count; ++j)
     {
       const LineSpan& span = spans[j];
@@ -796,6 +794,19 @@ private:
       {
         continue;
       }
+      // Before the line's first contribution: the bundle's deficit rows (a row is scattered
+      // whole where it is contiguous), and along x the line's colour deficits.
+      auto clear = [&] {
+        if (touchedLo > touchedHi)
+        {
+          this->ClearDeficits(buf, lo, lo, hi, m != 0);
+        }
+        if (WithColour && m == 0)
+        {
+          float* colour = buf.ColourDeficit.data() + this->ColourSlot(j, span.W0 - lo);
+          std::fill(colour, colour + 3 * static_cast<std::size_t>(n), 0.0f);
+        }
+      };
       bool occluded;
       if (p.Matrix.GetSize() == 0)
       {
@@ -855,8 +866,13 @@ private:
           if (t + 16 <= o1) // the line changes slice every few voxels: ask early
           {
             __builtin_prefetch(this->Obscurance + first + delta[t + 16], 1);
+            if (WithColour)
+            {
+              __builtin_prefetch(this->Spectral + 3 * (first + delta[t + 16]), 1);
+            }
           }
-          this->Scatter(buf, static_cast<std::size_t>(t - lo) * BundleSize + j, first + delta[t]);
+          this->Scatter(buf, static_cast<std::size_t>(t - lo) * BundleSize + j,
+            this->ColourSlot(j, t - lo), first + delta[t]);
         }
       }
       return;
@@ -909,7 +925,7 @@ private:
       {
         if (swept[j] && (full || (t >= spans[j].O0 && t <= spans[j].O1)))
         {
-          this->Scatter(buf, slot + j, row + j * outStep);
+          this->Scatter(buf, slot + j, 3 * (slot + j), row + j * outStep);
         }
       }
     }
@@ -918,14 +934,15 @@ private:
   /// Fixed-point value of a colour deficit (rounded half away from zero).
   static std::int32_t Round(float q) { return static_cast<std::int32_t>(q + (q < 0 ? -0.5f : 0.5f)); }
 
-  /// Adds the deficits of bundle slot `slot` to the accumulators of output voxel `voxel`.
-  void Scatter(const BundleBuffers<D>& buf, std::size_t slot, vtkIdType voxel)
+  /// Adds the deficits of bundle slot `slot` (colour at `colourSlot`) to the accumulators
+  /// of output voxel `voxel`.
+  void Scatter(const BundleBuffers<D>& buf, std::size_t slot, std::size_t colourSlot, vtkIdType voxel)
   {
     this->Obscurance[voxel] += buf.Deficit[slot];
     if (WithColour)
     {
       const float colourScale = static_cast<float>(this->SpectralScale);
-      const float* colourDeficit = buf.ColourDeficit.data() + 3 * slot;
+      const float* colourDeficit = buf.ColourDeficit.data() + colourSlot;
       for (int c = 0; c < 3; ++c)
       {
         this->Spectral[3 * voxel + c] += Round(colourDeficit[c] * colourScale);
@@ -933,16 +950,23 @@ private:
     }
   }
 
-  /// Zeroes the deficit rows [from, to] of the bundle.
-  void ClearDeficits(BundleBuffers<D>& buf, int lo, int from, int to)
+  /// Zeroes the deficit rows [from, to] of the bundle (and the colour rows: `colour`).
+  void ClearDeficits(BundleBuffers<D>& buf, int lo, int from, int to, bool colour)
   {
     const std::size_t first = static_cast<std::size_t>(from - lo) * BundleSize;
     const std::size_t last = static_cast<std::size_t>(to - lo + 1) * BundleSize;
     std::fill(buf.Deficit.begin() + first, buf.Deficit.begin() + last, 0u);
-    if (WithColour)
+    if (WithColour && colour)
     {
       std::fill(buf.ColourDeficit.begin() + 3 * first, buf.ColourDeficit.begin() + 3 * last, 0.0f);
     }
+  }
+
+  /// Where the colour deficits of line j at bundle row `row` are.
+  std::size_t ColourSlot(int j, int row) const
+  {
+    return static_cast<std::size_t>(j) * this->ColourLineStride +
+      static_cast<std::size_t>(row) * this->ColourRowStride;
   }
 
   /// Where line j's voxel at window position k is, in the bundle buffers.
@@ -972,14 +996,17 @@ private:
     const BundleBuffers<D>* Buffers;
     std::size_t Base;       // slot of window position 0
     std::uint32_t* Deficit; // at Base, stride BundleSize
-    float* ColourDeficit;   // at 3 Base, stride 3 BundleSize; null without colour
+    float* ColourDeficit;   // of window position 0, stride ColourStride; null without colour
+    std::size_t ColourStride;
 
     LineBuffers(const PairSweep* sweep, BundleBuffers<D>& buf, const LineSpan& span, int lo, int j)
       : Sweep(sweep)
       , Buffers(&buf)
       , Base(Slot(span, lo, j, 0))
       , Deficit(buf.Deficit.data() + Base)
-      , ColourDeficit(WithColour ? buf.ColourDeficit.data() + 3 * Base : nullptr)
+      , ColourDeficit(
+          WithColour ? buf.ColourDeficit.data() + sweep->ColourSlot(j, span.W0 - lo) : nullptr)
+      , ColourStride(sweep->ColourRowStride)
     {
     }
 
@@ -993,7 +1020,7 @@ private:
     void Colour(int at, int by, float rho, float occluded) const
     {
       const float* rgb = this->ColourOf(by);
-      float* colourDeficit = this->ColourDeficit + 3 * static_cast<std::size_t>(at) * BundleSize;
+      float* colourDeficit = this->ColourDeficit + static_cast<std::size_t>(at) * this->ColourStride;
       for (int c = 0; c < 3; ++c)
       {
         colourDeficit[c] += this->Sweep->AmbientF[c] * occluded - rho * rgb[c];
@@ -1116,9 +1143,10 @@ private:
         this->Sweep->AmbientF[2] };
       const float colour[3] = { rgb[0], rgb[1], rgb[2] };
       float* __restrict colourDeficit = this->ColourDeficit;
+      const std::size_t stride = this->ColourStride;
       for (int i = first; i <= last; ++i)
       {
-        float* cd = colourDeficit + 3 * static_cast<std::size_t>(i) * BundleSize;
+        float* cd = colourDeficit + static_cast<std::size_t>(i) * stride;
         for (int c = 0; c < 3; ++c)
         {
           cd[c] += ambient[c] * occluded[i] - rho[i] * colour[c];
@@ -1339,6 +1367,11 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
     sweep.KeyRange[0] = pair.Out.Lo(a) - maxA;
     sweep.KeyRange[1] = pair.Out.Hi(a) - minA;
     sweep.Constant = &constant;
+    if (m == 0)
+    {
+      sweep.ColourLineStride = 3 * static_cast<std::size_t>(pair.In.Hi(m) - pair.In.Lo(m) + 1);
+      sweep.ColourRowStride = 3;
+    }
     sweep.Common = constant.GetCommonValue();
     // Runs of equal voxels as stack entries pay where they are long: 4 voxels on average.
     sweep.ByRuns = constant.GetEqualNeighbours() >= 0.75;
