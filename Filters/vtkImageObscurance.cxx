@@ -683,24 +683,27 @@ private:
     int fullGatherLo = std::numeric_limits<int>::min();
     int fullGatherHi = std::numeric_limits<int>::max();
     {
-      int first[BundleSize], last[BundleSize];
-      std::uint32_t pending = candidates;
-      for (int t = lo; pending != 0; ++t)
+      int first[BundleSize], last[BundleSize]; // of another value, where run by run
+      if (this->ByRuns)
       {
-        for (std::uint32_t now = rowLines[t] & pending; now != 0; now &= now - 1)
+        std::uint32_t pending = candidates;
+        for (int t = lo; pending != 0; ++t)
         {
-          first[__builtin_ctz(now)] = t;
+          for (std::uint32_t now = rowLines[t] & pending; now != 0; now &= now - 1)
+          {
+            first[__builtin_ctz(now)] = t;
+          }
+          pending &= ~rowLines[t];
         }
-        pending &= ~rowLines[t];
-      }
-      pending = candidates;
-      for (int t = hi; pending != 0; --t)
-      {
-        for (std::uint32_t now = rowLines[t] & pending; now != 0; now &= now - 1)
+        pending = candidates;
+        for (int t = hi; pending != 0; --t)
         {
-          last[__builtin_ctz(now)] = t;
+          for (std::uint32_t now = rowLines[t] & pending; now != 0; now &= now - 1)
+          {
+            last[__builtin_ctz(now)] = t;
+          }
+          pending &= ~rowLines[t];
         }
-        pending &= ~rowLines[t];
       }
       for (std::uint32_t lines = candidates; lines != 0; lines &= lines - 1)
       {
