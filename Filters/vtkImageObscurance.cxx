@@ -386,12 +386,19 @@ public:
           for (int x0 = 0; x0 < nx; x0 += 64)
           {
             std::uint64_t word = 0;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
             for (int k = 0; k < 8; ++k)
             {
-              std::uint64_t bytes; // eight 0/1 bytes -> eight bits
+              std::uint64_t bytes; // eight 0/1 bytes -> eight bits, the first one lowest
               std::memcpy(&bytes, d + x0 + 8 * k, 8);
               word |= ((bytes * 0x0102040810204080ull) >> 56) << (8 * k);
             }
+#else
+            for (int k = 0; k < 64; ++k)
+            {
+              word |= static_cast<std::uint64_t>(d[x0 + k]) << k;
+            }
+#endif
             if (nx - x0 < 64)
             {
               word &= (std::uint64_t(1) << (nx - x0)) - 1;
@@ -447,9 +454,9 @@ public:
         rowLines[t - t0] = 0;
         continue;
       }
-      const std::uint64_t* words = layout.Words.data() +
-        (static_cast<std::size_t>(t - this->Lo[m]) * strideT + static_cast<std::size_t>(vb) * strideB) *
-          layout.PerRow;
+      const std::size_t row =
+        static_cast<std::size_t>(t - this->Lo[m]) * strideT + static_cast<std::size_t>(vb) * strideB;
+      const std::uint64_t* words = layout.Words.data() + row * layout.PerRow;
       const int q = va + 64;
       const int w = q >> 6, s = q & 63;
       std::uint64_t bits = words[w] >> s;
@@ -525,7 +532,8 @@ struct BundleBuffers
   std::size_t Rows = 0;
   std::vector<D> Density;           // [row][line]
   std::vector<std::uint32_t> Deficit; // [row][line]: fixed-point sum of (1 - rho), both ways
-  std::vector<float> ColourDeficit; // [row][line][rgb], or [line][row][rgb] along x: sum of (ambient - rho C)
+  std::vector<float> ColourDeficit; // [row][line][rgb] ([line][row][rgb] along x): sum of
+                                    // (ambient - rho C)
   std::vector<vtkIdType> Colour;    // [row][line]: where the voxel's colour is
   std::vector<D> StackValue;        // the stack: densities and positions
   std::vector<int> StackStart;      // first and last voxel of a run
@@ -939,7 +947,8 @@ private:
 
   /// Adds the deficits of bundle slot `slot` (colour at `colourSlot`) to the accumulators
   /// of output voxel `voxel`.
-  void Scatter(const BundleBuffers<D>& buf, std::size_t slot, std::size_t colourSlot, vtkIdType voxel)
+  void Scatter(
+    const BundleBuffers<D>& buf, std::size_t slot, std::size_t colourSlot, vtkIdType voxel)
   {
     this->Obscurance[voxel] += buf.Deficit[slot];
     if (WithColour)
@@ -1023,7 +1032,8 @@ private:
     void Colour(int at, int by, float rho, float occluded) const
     {
       const float* rgb = this->ColourOf(by);
-      float* colourDeficit = this->ColourDeficit + static_cast<std::size_t>(at) * this->ColourStride;
+      float* colourDeficit =
+        this->ColourDeficit + static_cast<std::size_t>(at) * this->ColourStride;
       for (int c = 0; c < 3; ++c)
       {
         colourDeficit[c] += this->Sweep->AmbientF[c] * occluded - rho * rgb[c];

@@ -525,6 +525,17 @@ TEST_CASE("obscurance equals the definition on the phantoms")
       CheckAgainstReference(cube->GetOutput(), c);
     }
   }
+  SECTION("cube phantom of 40^3: bundles of lines that leave the volume through its side")
+  {
+    // Bundles of lines that enter the volume through its sides, many of them constant up to
+    // the walls: the skipping of constant lines must still see every wall voxel.
+    vtkNew<vtkImageCubePhantomSource> cube;
+    cube->SetSize(40);
+    cube->Update();
+    Case c;
+    c.MaxDistance = 40;
+    CheckAgainstReference(cube->GetOutput(), c);
+  }
   SECTION("concentric spheres")
   {
     vtkNew<vtkImageConcentricSpheresSource> spheres;
