@@ -652,7 +652,7 @@ TEST_CASE("obscurance: 2562 directions stay within 1e-6 of the double-precision 
 
 TEST_CASE("obscurance equals the definition on piecewise-constant blocks (empty-space skipping)")
 {
-  // Constant 8^3 blocks (the filter skips uniform bricks): aligned with the extent's start
+  // Constant 8^3 blocks (lines of one value are skipped): aligned with the extent's start
   // and shifted against it, with sparse single-voxel spikes.
   for (int shift : { 0, 3 })
   {
