@@ -647,6 +647,8 @@ private:
     for (int j = 0; j < count; ++j)
     {
       LineSpan& span = spans[j];
+      span.R0 = span.G0 = 1; // nothing gathered until it is a candidate line
+      span.R1 = span.G1 = 0;
       span.O0 = p.Out.Lo(m);
       span.O1 = p.Out.Hi(m);
       line.Clip(0, keyA0 + j, p.Out.Lo(a), p.Out.Hi(a), span.O0, span.O1);
@@ -674,7 +676,7 @@ private:
     {
       return;
     }
-    const std::uint32_t* rowLines = buf.RowLines.data() - lo;
+    const std::uint32_t* rowLines = buf.RowLines.data(); // from row lo
     std::uint32_t candidates =
       this->Constant->CandidateLines(line, keyA0, keyB, lo, hi, buf.RowLines.data());
     if (count < BundleSize)
@@ -691,34 +693,39 @@ private:
     int fullGatherLo = std::numeric_limits<int>::min();
     int fullGatherHi = std::numeric_limits<int>::max();
     {
-      int first[BundleSize], last[BundleSize]; // of another value, where run by run
+      int first[BundleSize] = {}, last[BundleSize] = {}; // of another value, where run by run
       if (this->ByRuns)
       {
         std::uint32_t pending = candidates;
         for (int t = lo; pending != 0; ++t)
         {
-          for (std::uint32_t now = rowLines[t] & pending; now != 0; now &= now - 1)
+          for (std::uint32_t now = rowLines[t - lo] & pending; now != 0; now &= now - 1)
           {
             first[__builtin_ctz(now)] = t;
           }
-          pending &= ~rowLines[t];
+          pending &= ~rowLines[t - lo];
         }
         pending = candidates;
         for (int t = hi; pending != 0; --t)
         {
-          for (std::uint32_t now = rowLines[t] & pending; now != 0; now &= now - 1)
+          for (std::uint32_t now = rowLines[t - lo] & pending; now != 0; now &= now - 1)
           {
             last[__builtin_ctz(now)] = t;
           }
-          pending &= ~rowLines[t];
+          pending &= ~rowLines[t - lo];
         }
       }
       for (std::uint32_t lines = candidates; lines != 0; lines &= lines - 1)
       {
         const int j = __builtin_ctz(lines);
         LineSpan& span = spans[j];
-        span.R0 = this->ByRuns ? std::max(span.W0, first[j]) : span.W0;
-        span.R1 = this->ByRuns ? std::min(span.W1, last[j]) : span.W1;
+        span.R0 = span.W0;
+        span.R1 = span.W1;
+        if (this->ByRuns)
+        {
+          span.R0 = std::max(span.R0, first[j]);
+          span.R1 = std::min(span.R1, last[j]);
+        }
         if (span.R0 > span.R1)
         {
           candidates &= ~(std::uint32_t(1) << j); // only the common value in its window
