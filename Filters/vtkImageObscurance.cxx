@@ -567,6 +567,30 @@ struct LineSpan
   int O0, O1; // output positions within the window
   int R0, R1; // from the first to the last voxel of another value than the common one
   int G0, G1; // gathered positions: those and their two neighbours (occluders' colours)
+  int S0, S1; // scattered output positions: those that can have an occluder within reach
+};
+
+/// Window positions that can have a deficit: voxels with an occluder within `Reach` steps.
+struct OccludedRange
+{
+  int Reach;
+  int Lo = std::numeric_limits<int>::max();
+  int Hi = std::numeric_limits<int>::min();
+
+  /// Voxels [first, last] occluded by `behind` and `ahead` (-1: none).
+  void Add(int first, int last, int behind, int ahead)
+  {
+    if (behind >= 0 && behind + this->Reach >= first)
+    {
+      this->Lo = std::min(this->Lo, first);
+      this->Hi = std::max(this->Hi, std::min(last, behind + this->Reach));
+    }
+    if (ahead >= 0 && ahead - this->Reach <= last)
+    {
+      this->Lo = std::min(this->Lo, std::max(first, ahead - this->Reach));
+      this->Hi = std::max(this->Hi, last);
+    }
+  }
 };
 
 /**
@@ -649,6 +673,8 @@ private:
       LineSpan& span = spans[j];
       span.R0 = span.G0 = 1; // nothing gathered until it is a candidate line
       span.R1 = span.G1 = 0;
+      span.S0 = 1; // nothing scattered until swept
+      span.S1 = 0;
       span.O0 = p.Out.Lo(m);
       span.O1 = p.Out.Hi(m);
       line.Clip(0, keyA0 + j, p.Out.Lo(a), p.Out.Hi(a), span.O0, span.O1);
@@ -803,10 +829,9 @@ private:
     // Sweep the lines.
     int touchedLo = std::numeric_limits<int>::max();
     int touchedHi = std::numeric_limits<int>::min();
-    bool swept[BundleSize] = {}; // lines with an occlusion: the others add nothing
     for (int j = 0; j < count; ++j)
     {
-      const LineSpan& span = spans[j];
+      LineSpan& span = spans[j];
       const int n = span.W1 - span.W0 + 1;
       if (n <= 0 || !((candidates >> j) & 1))
       {
@@ -826,15 +851,16 @@ private:
         }
       };
       bool occluded;
+      OccludedRange range{ maxSteps };
       if (p.Matrix.GetSize() == 0)
       {
         occluded = this->SweepRuns(buf, TabledOcclusion(this, buf, span, lo, j), n,
-          span.R0 - span.W0, span.R1 - span.W0, clear);
+          span.R0 - span.W0, span.R1 - span.W0, clear, range);
       }
       else if (this->ByRuns)
       {
         occluded = this->SweepRuns(buf, MatrixOcclusion(this, buf, span, lo, j), n,
-          span.R0 - span.W0, span.R1 - span.W0, clear);
+          span.R0 - span.W0, span.R1 - span.W0, clear, range);
       }
       else
       {
@@ -848,14 +874,16 @@ private:
         if (occluded)
         {
           clear();
-          this->SweepVoxels(buf, MatrixOcclusion(this, buf, span, lo, j), n);
+          this->SweepVoxels(buf, MatrixOcclusion(this, buf, span, lo, j), n, range);
         }
       }
       if (occluded)
       {
-        touchedLo = std::min(touchedLo, span.O0);
-        touchedHi = std::max(touchedHi, span.O1);
-        swept[j] = true;
+        // Only voxels with an occluder within reach can have a deficit.
+        span.S0 = std::max(span.O0, span.W0 + range.Lo);
+        span.S1 = std::min(span.O1, span.W0 + range.Hi);
+        touchedLo = std::min(touchedLo, span.S0);
+        touchedHi = std::max(touchedHi, span.S1);
       }
     }
     if (touchedLo > touchedHi)
@@ -873,13 +901,9 @@ private:
       const vtkIdType* delta = p.OutDelta.data() - p.Out.Lo(m);
       for (int j = 0; j < count; ++j)
       {
-        if (!swept[j])
-        {
-          continue;
-        }
         const vtkIdType first = outBase + j * outStep;
-        const int o1 = spans[j].O1;
-        for (int t = spans[j].O0; t <= o1; ++t)
+        const int o1 = spans[j].S1;
+        for (int t = spans[j].S0; t <= o1; ++t)
         {
           if (t + 16 <= o1) // the line changes slice every few voxels: ask early
           {
@@ -941,7 +965,7 @@ private:
       }
       for (int j = 0; j < count; ++j)
       {
-        if (swept[j] && (full || (t >= spans[j].O0 && t <= spans[j].O1)))
+        if (t >= spans[j].S0 && t <= spans[j].S1)
         {
           this->Scatter(buf, slot + j, 3 * (slot + j), row + j * outStep);
         }
@@ -1179,7 +1203,8 @@ private:
    * The sweep of SweepRuns with every voxel its own stack entry: faster where runs are
    * short (noisy volumes).
    */
-  void SweepVoxels(BundleBuffers<D>& buf, const MatrixOcclusion& occlusion, int n)
+  void SweepVoxels(
+    BundleBuffers<D>& buf, const MatrixOcclusion& occlusion, int n, OccludedRange& range)
   {
     const D* density = buf.Density.data() + occlusion.Base;
     D* stackValue = buf.StackValue.data();
@@ -1195,7 +1220,9 @@ private:
       }
       while (top > 0 && stackValue[top - 1] < value)
       {
-        occlusion.Voxel(stackPosition[--top], k);
+        --top;
+        occlusion.Voxel(stackPosition[top], k);
+        range.Add(stackPosition[top], stackPosition[top], -1, k);
       }
       int behind = -1;
       if (top > 0)
@@ -1205,6 +1232,7 @@ private:
       if (behind >= 0)
       {
         occlusion.Voxel(k, behind);
+        range.Add(k, k, behind, -1);
       }
       stackValue[top] = value;
       stackPosition[top] = k;
@@ -1225,11 +1253,12 @@ private:
    * Window positions before `gathered0` and after `gathered1` hold the common value: two
    * runs, pushed without reading them (only their ends, which can be the occluders of
    * the voxels within, were gathered, for their colour).  `prepare` is called
-   * once before the line's first contribution; returns whether there was one.
+   * once before the line's first contribution; returns whether there was one.  `range`
+   * gathers the voxels that can have a deficit, the only ones scattered.
    */
   template <typename Occlusion, typename Prepare>
   bool SweepRuns(BundleBuffers<D>& buf, const Occlusion& occlusion, int n, int gathered0,
-    int gathered1, Prepare&& prepare)
+    int gathered1, Prepare&& prepare, OccludedRange& range)
   {
     const D* density = buf.Density.data() + occlusion.Base;
     D* stackValue = buf.StackValue.data();
@@ -1252,6 +1281,7 @@ private:
         {
           --top;
           occlusion.Run(stackStart[top], stackEnd[top], stackBehind[top], start);
+          range.Add(stackStart[top], stackEnd[top], stackBehind[top], start);
         } while (top > 0 && stackValue[top - 1] < value);
       }
       int behind = -1;
@@ -1301,6 +1331,7 @@ private:
           occluded = true;
         }
         occlusion.Run(stackStart[top], stackEnd[top], stackBehind[top], -1);
+        range.Add(stackStart[top], stackEnd[top], stackBehind[top], -1);
       }
     }
     return occluded;
