@@ -568,6 +568,7 @@ struct LineSpan
   int R0, R1; // from the first to the last voxel of another value than the common one
   int G0, G1; // gathered positions: those and their two neighbours (occluders' colours)
   int S0, S1; // scattered output positions: those that can have an occluder within reach
+  int D0, D1; // positions whose deficits the sweep wrote (zeroed after the scatter)
 };
 
 /// Window positions that can have a deficit: voxels with an occluder within `Reach` steps.
@@ -673,8 +674,8 @@ private:
       LineSpan& span = spans[j];
       span.R0 = span.G0 = 1; // nothing gathered until it is a candidate line
       span.R1 = span.G1 = 0;
-      span.S0 = 1; // nothing scattered until swept
-      span.S1 = 0;
+      span.S0 = span.D0 = 1; // nothing written or scattered until swept
+      span.S1 = span.D1 = 0;
       span.O0 = p.Out.Lo(m);
       span.O1 = p.Out.Hi(m);
       line.Clip(0, keyA0 + j, p.Out.Lo(a), p.Out.Hi(a), span.O0, span.O1);
@@ -837,30 +838,16 @@ private:
       {
         continue;
       }
-      // Before the line's first contribution: the bundle's deficit rows (a row is scattered
-      // whole where it is contiguous), and along x the line's colour deficits.
-      auto clear = [&] {
-        if (touchedLo > touchedHi)
-        {
-          this->ClearDeficits(buf, lo, lo, hi, m != 0);
-        }
-        if (WithColour && m == 0)
-        {
-          float* colour = buf.ColourDeficit.data() + this->ColourSlot(j, span.W0 - lo);
-          std::fill(colour, colour + 3 * static_cast<std::size_t>(n), 0.0f);
-        }
-      };
-      bool occluded;
       OccludedRange range{ maxSteps };
       if (p.Matrix.GetSize() == 0)
       {
-        occluded = this->SweepRuns(buf, TabledOcclusion(this, buf, span, lo, j), n,
-          span.R0 - span.W0, span.R1 - span.W0, clear, range);
+        this->SweepRuns(buf, TabledOcclusion(this, buf, span, lo, j), n, span.R0 - span.W0,
+          span.R1 - span.W0, range);
       }
       else if (this->ByRuns)
       {
-        occluded = this->SweepRuns(buf, MatrixOcclusion(this, buf, span, lo, j), n,
-          span.R0 - span.W0, span.R1 - span.W0, clear, range);
+        this->SweepRuns(buf, MatrixOcclusion(this, buf, span, lo, j), n, span.R0 - span.W0,
+          span.R1 - span.W0, range);
       }
       else
       {
@@ -870,28 +857,41 @@ private:
         {
           ++k;
         }
-        occluded = k < n;
-        if (occluded)
+        if (k < n)
         {
-          clear();
           this->SweepVoxels(buf, MatrixOcclusion(this, buf, span, lo, j), n, range);
         }
       }
-      if (occluded)
+      if (range.Lo <= range.Hi)
       {
         // Only voxels with an occluder within reach can have a deficit.
-        span.S0 = std::max(span.O0, span.W0 + range.Lo);
-        span.S1 = std::min(span.O1, span.W0 + range.Hi);
+        span.D0 = span.W0 + range.Lo;
+        span.D1 = span.W0 + range.Hi;
+        span.S0 = std::max(span.O0, span.D0);
+        span.S1 = std::min(span.O1, span.D1);
         touchedLo = std::min(touchedLo, span.S0);
         touchedHi = std::max(touchedHi, span.S1);
       }
     }
-    if (touchedLo > touchedHi)
+    if (touchedLo <= touchedHi)
     {
-      return;
+      this->ScatterBundle(buf, spans, count, lo, keyA0, keyB, touchedLo, touchedHi, fullOutLo,
+        fullOutHi);
     }
+    this->ResetDeficits(buf, spans, count, lo);
+  }
 
-    // Scatter the deficits into the accumulators.
+  /**
+   * Adds the deficits of the bundle's lines at output positions [touchedLo, touchedHi] to
+   * the accumulators; every line holds all its output positions in [fullOutLo, fullOutHi].
+   */
+  void ScatterBundle(const BundleBuffers<D>& buf, const LineSpan* spans, int count, int lo,
+    int keyA0, int keyB, int touchedLo, int touchedHi, int fullOutLo, int fullOutHi)
+  {
+    const DirectionPair& p = *this->Pair;
+    const int m = p.Line.Major;
+    const int a = p.Line.Minor[0];
+    const int b = p.Line.Minor[1];
     const vtkIdType outBase = static_cast<vtkIdType>(keyA0 - p.Out.Lo(a)) * p.Out.Stride[a] +
       static_cast<vtkIdType>(keyB - p.Out.Lo(b)) * p.Out.Stride[b];
     const vtkIdType outStep = p.Out.Stride[a];
@@ -993,13 +993,37 @@ private:
     }
   }
 
-  /// Zeroes the deficit rows [from, to] of the bundle (and the colour rows: `colour`).
-  void ClearDeficits(BundleBuffers<D>& buf, int lo, int from, int to, bool colour)
+  /**
+   * Zeroes what the sweeps of a bundle wrote, so that every bundle starts from zero
+   * deficits (and a row scattered whole adds zeros for the lines not swept).
+   */
+  void ResetDeficits(BundleBuffers<D>& buf, const LineSpan* spans, int count, int lo)
   {
+    const bool alongX = this->Pair->Line.Major == 0;
+    int from = std::numeric_limits<int>::max(), to = std::numeric_limits<int>::min();
+    for (int j = 0; j < count; ++j)
+    {
+      const LineSpan& span = spans[j];
+      if (span.D0 > span.D1)
+      {
+        continue;
+      }
+      from = std::min(from, span.D0);
+      to = std::max(to, span.D1);
+      if (WithColour && alongX) // line by line
+      {
+        float* colour = buf.ColourDeficit.data() + this->ColourSlot(j, span.D0 - lo);
+        std::fill(colour, colour + 3 * static_cast<std::size_t>(span.D1 - span.D0 + 1), 0.0f);
+      }
+    }
+    if (from > to)
+    {
+      return;
+    }
     const std::size_t first = static_cast<std::size_t>(from - lo) * BundleSize;
     const std::size_t last = static_cast<std::size_t>(to - lo + 1) * BundleSize;
     std::fill(buf.Deficit.begin() + first, buf.Deficit.begin() + last, 0u);
-    if (WithColour && colour)
+    if (WithColour && !alongX)
     {
       std::fill(buf.ColourDeficit.begin() + 3 * first, buf.ColourDeficit.begin() + 3 * last, 0.0f);
     }
@@ -1252,37 +1276,27 @@ private:
    *
    * Window positions before `gathered0` and after `gathered1` hold the common value: two
    * runs, pushed without reading them (only their ends, which can be the occluders of
-   * the voxels within, were gathered, for their colour).  `prepare` is called
-   * once before the line's first contribution; returns whether there was one.  `range`
-   * gathers the voxels that can have a deficit, the only ones scattered.
+   * the voxels within, were gathered, for their colour).  `range` gathers the voxels that
+   * can have a deficit, the only ones scattered.
    */
-  template <typename Occlusion, typename Prepare>
-  bool SweepRuns(BundleBuffers<D>& buf, const Occlusion& occlusion, int n, int gathered0,
-    int gathered1, Prepare&& prepare, OccludedRange& range)
+  template <typename Occlusion>
+  void SweepRuns(BundleBuffers<D>& buf, const Occlusion& occlusion, int n, int gathered0,
+    int gathered1, OccludedRange& range)
   {
     const D* density = buf.Density.data() + occlusion.Base;
     D* stackValue = buf.StackValue.data();
     int* stackStart = buf.StackStart.data();
     int* stackEnd = buf.StackEnd.data();
     int* stackBehind = buf.StackBehind.data(); // nearest occluder behind, -1 for none
-    bool occluded = false;
     int top = 0;
     // Run [start, end] of `value`: pops the lighter entries (it occludes them ahead), then
     // waits on the stack.
     auto push = [&](D value, int start, int end) {
-      if (top > 0 && stackValue[top - 1] < value)
+      while (top > 0 && stackValue[top - 1] < value)
       {
-        if (!occluded)
-        {
-          prepare();
-          occluded = true;
-        }
-        do
-        {
-          --top;
-          occlusion.Run(stackStart[top], stackEnd[top], stackBehind[top], start);
-          range.Add(stackStart[top], stackEnd[top], stackBehind[top], start);
-        } while (top > 0 && stackValue[top - 1] < value);
+        --top;
+        occlusion.Run(stackStart[top], stackEnd[top], stackBehind[top], start);
+        range.Add(stackStart[top], stackEnd[top], stackBehind[top], start);
       }
       int behind = -1;
       if (top > 0)
@@ -1325,16 +1339,10 @@ private:
       --top;
       if (stackBehind[top] >= 0)
       {
-        if (!occluded)
-        {
-          prepare();
-          occluded = true;
-        }
         occlusion.Run(stackStart[top], stackEnd[top], stackBehind[top], -1);
         range.Add(stackStart[top], stackEnd[top], stackBehind[top], -1);
       }
     }
-    return occluded;
   }
 };
 
