@@ -1118,7 +1118,9 @@ private:
         {
           continue;
         }
-        for (int i = first; i <= last; ++i)
+        const int reach = this->Sweep->Pair->Rho.GetMaxSteps(); // beyond it, no deficit
+        const int to = std::min(last, by + reach);
+        for (int i = std::max(first, by - reach); i <= to; ++i)
         {
           const RhoTable::Entry e = this->Sweep->Pair->Rho.Lookup(std::abs(by - i),
             std::abs(this->OffsetA[by] - this->OffsetA[i]),
@@ -1170,34 +1172,51 @@ private:
     /// add behind first, then ahead, like the TabledOcclusion, so that floats round alike.
     void Run(int first, int last, int behind, int ahead) const
     {
-      const std::uint32_t* table = this->Sweep->Pair->Matrix.GetDeficit();
-      std::uint32_t* __restrict deficit = this->Deficit;
-      if (behind >= 0 && ahead >= 0)
+      // Only voxels within reach of an occluder get a deficit (the table is zero beyond):
+      // behind occludes [first, behindTo], ahead [aheadFrom, last].
+      const int reach = this->Sweep->Pair->Rho.GetMaxSteps();
+      const int behindTo = behind >= 0 ? std::min(last, behind + reach) : first - 1;
+      const int aheadFrom = ahead >= 0 ? std::max(first, ahead - reach) : last + 1;
+      if (behind >= 0)
       {
+        this->AddRow(first, std::min(behindTo, aheadFrom - 1), behind);
+      }
+      if (behind >= 0 && ahead >= 0 && aheadFrom <= behindTo)
+      {
+        const std::uint32_t* table = this->Sweep->Pair->Matrix.GetDeficit();
         const std::uint32_t* __restrict fromBehind = table + this->Row(behind);
         const std::uint32_t* __restrict fromAhead = table + this->Row(ahead);
-        for (int i = first; i <= last; ++i)
+        std::uint32_t* __restrict deficit = this->Deficit;
+        for (int i = aheadFrom; i <= behindTo; ++i)
         {
           deficit[static_cast<std::size_t>(i) * BundleSize] += fromBehind[i] + fromAhead[i];
         }
       }
-      else
+      if (ahead >= 0)
       {
-        const std::uint32_t* __restrict from = table + this->Row(behind >= 0 ? behind : ahead);
-        for (int i = first; i <= last; ++i)
-        {
-          deficit[static_cast<std::size_t>(i) * BundleSize] += from[i];
-        }
+        this->AddRow(std::max(aheadFrom, behindTo + 1), last, ahead);
       }
       if (WithColour)
       {
-        for (const int by : { behind, ahead })
+        if (behind >= 0)
         {
-          if (by >= 0)
-          {
-            this->ColourRun(first, last, by);
-          }
+          this->ColourRun(first, behindTo, behind);
         }
+        if (ahead >= 0)
+        {
+          this->ColourRun(aheadFrom, last, ahead);
+        }
+      }
+    }
+
+    /// Deficits of voxels [first, last] occluded by `by` alone.
+    void AddRow(int first, int last, int by) const
+    {
+      const std::uint32_t* __restrict from = this->Sweep->Pair->Matrix.GetDeficit() + this->Row(by);
+      std::uint32_t* __restrict deficit = this->Deficit;
+      for (int i = first; i <= last; ++i)
+      {
+        deficit[static_cast<std::size_t>(i) * BundleSize] += from[i];
       }
     }
 

@@ -828,11 +828,16 @@ TEST_CASE("obscurance equals the definition on long sparse lines, with NaN insid
     for (vtkColorTransferFunction* withColour : { static_cast<vtkColorTransferFunction*>(nullptr),
            colour.GetPointer() })
     {
-      Case c;
-      c.Directions = 12;
-      c.MaxDistance = 40;
-      c.Colour = withColour;
-      CheckAgainstReference(image, c);
+      // 642 directions: some are close enough to an axis that an occluder dmax / spacing
+      // steps away is still within dmax (the last step the sweep must reach).
+      for (int directions : { 12, 642 })
+      {
+        Case c;
+        c.Directions = directions;
+        c.MaxDistance = 40;
+        c.Colour = withColour;
+        CheckAgainstReference(image, c);
+      }
     }
   }
 }
