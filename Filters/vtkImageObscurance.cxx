@@ -36,6 +36,14 @@
 #include <type_traits>
 #include <vector>
 
+// The sweep's run handler is called from three places; out of line it costs about 10% on
+// CT volumes (many short runs), and GCC's inliner gives it up once the handler grows.
+#if defined(__GNUC__)
+#define OBSCURANCE_INLINE_LAMBDA __attribute__((always_inline))
+#else
+#define OBSCURANCE_INLINE_LAMBDA
+#endif
+
 vtkStandardNewMacro(vtkImageObscurance);
 vtkCxxSetObjectMacro(vtkImageObscurance, OpacityTransferFunction, vtkPiecewiseFunction);
 vtkCxxSetObjectMacro(vtkImageObscurance, ColorTransferFunction, vtkColorTransferFunction);
@@ -1177,24 +1185,27 @@ private:
       const int reach = this->Sweep->Pair->Rho.GetMaxSteps();
       const int behindTo = behind >= 0 ? std::min(last, behind + reach) : first - 1;
       const int aheadFrom = ahead >= 0 ? std::max(first, ahead - reach) : last + 1;
-      if (behind >= 0)
-      {
-        this->AddRow(first, std::min(behindTo, aheadFrom - 1), behind);
-      }
-      if (behind >= 0 && ahead >= 0 && aheadFrom <= behindTo)
+      if (behind >= 0 && ahead >= 0 && aheadFrom <= behindTo + 1) // together, all of the run
       {
         const std::uint32_t* table = this->Sweep->Pair->Matrix.GetDeficit();
         const std::uint32_t* __restrict fromBehind = table + this->Row(behind);
         const std::uint32_t* __restrict fromAhead = table + this->Row(ahead);
         std::uint32_t* __restrict deficit = this->Deficit;
-        for (int i = aheadFrom; i <= behindTo; ++i)
+        for (int i = first; i <= last; ++i)
         {
           deficit[static_cast<std::size_t>(i) * BundleSize] += fromBehind[i] + fromAhead[i];
         }
       }
-      if (ahead >= 0)
+      else
       {
-        this->AddRow(std::max(aheadFrom, behindTo + 1), last, ahead);
+        if (behind >= 0)
+        {
+          this->AddRow(first, behindTo, behind);
+        }
+        if (ahead >= 0)
+        {
+          this->AddRow(aheadFrom, last, ahead);
+        }
       }
       if (WithColour)
       {
@@ -1310,7 +1321,7 @@ private:
     int top = 0;
     // Run [start, end] of `value`: pops the lighter entries (it occludes them ahead), then
     // waits on the stack.
-    auto push = [&](D value, int start, int end) {
+    auto push = [&](D value, int start, int end) OBSCURANCE_INLINE_LAMBDA {
       while (top > 0 && stackValue[top - 1] < value)
       {
         --top;
