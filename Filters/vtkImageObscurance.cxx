@@ -579,6 +579,22 @@ struct LineSpan
   int D0, D1; // positions whose deficits the sweep wrote (zeroed after the scatter)
 };
 
+/**
+ * The parts of a run [first, last] within `reach` steps of its occluders `behind` and `ahead`
+ * (-1: none): behind occludes [first, BehindTo], ahead [AheadFrom, last], each empty when its
+ * occluder is missing or too far.  Beyond the reach no voxel gets a deficit.
+ */
+struct ReachedParts
+{
+  int BehindTo, AheadFrom;
+
+  ReachedParts(int first, int last, int behind, int ahead, int reach)
+    : BehindTo(behind >= 0 ? std::min(last, behind + reach) : first - 1)
+    , AheadFrom(ahead >= 0 ? std::max(first, ahead - reach) : last + 1)
+  {
+  }
+};
+
 /// Window positions that can have a deficit: voxels with an occluder within `Reach` steps.
 struct OccludedRange
 {
@@ -589,14 +605,15 @@ struct OccludedRange
   /// Voxels [first, last] occluded by `behind` and `ahead` (-1: none).
   void Add(int first, int last, int behind, int ahead)
   {
-    if (behind >= 0 && behind + this->Reach >= first)
+    const ReachedParts parts(first, last, behind, ahead, this->Reach);
+    if (parts.BehindTo >= first)
     {
       this->Lo = std::min(this->Lo, first);
-      this->Hi = std::max(this->Hi, std::min(last, behind + this->Reach));
+      this->Hi = std::max(this->Hi, parts.BehindTo);
     }
-    if (ahead >= 0 && ahead - this->Reach <= last)
+    if (parts.AheadFrom <= last)
     {
-      this->Lo = std::min(this->Lo, std::max(first, ahead - this->Reach));
+      this->Lo = std::min(this->Lo, parts.AheadFrom);
       this->Hi = std::max(this->Hi, last);
     }
   }
@@ -975,7 +992,7 @@ private:
       {
         if (t >= spans[j].S0 && t <= spans[j].S1)
         {
-          this->Scatter(buf, slot + j, 3 * (slot + j), row + j * outStep);
+          this->Scatter(buf, slot + j, this->ColourSlot(j, t - lo), row + j * outStep);
         }
       }
     }
@@ -1120,15 +1137,16 @@ private:
     /// Voxels [first, last] (window positions) occluded by `behind` and `ahead` (-1: none).
     void Run(int first, int last, int behind, int ahead) const
     {
+      const ReachedParts parts(first, last, behind, ahead, this->Sweep->Pair->Rho.GetMaxSteps());
       for (const int by : { behind, ahead }) // behind first, as MatrixOcclusion
       {
         if (by < 0)
         {
           continue;
         }
-        const int reach = this->Sweep->Pair->Rho.GetMaxSteps(); // beyond it, no deficit
-        const int to = std::min(last, by + reach);
-        for (int i = std::max(first, by - reach); i <= to; ++i)
+        const int from = by == behind ? first : parts.AheadFrom;
+        const int to = by == behind ? parts.BehindTo : last;
+        for (int i = from; i <= to; ++i)
         {
           const RhoTable::Entry e = this->Sweep->Pair->Rho.Lookup(std::abs(by - i),
             std::abs(this->OffsetA[by] - this->OffsetA[i]),
@@ -1180,11 +1198,9 @@ private:
     /// add behind first, then ahead, like the TabledOcclusion, so that floats round alike.
     void Run(int first, int last, int behind, int ahead) const
     {
-      // Only voxels within reach of an occluder get a deficit (the table is zero beyond):
-      // behind occludes [first, behindTo], ahead [aheadFrom, last].
-      const int reach = this->Sweep->Pair->Rho.GetMaxSteps();
-      const int behindTo = behind >= 0 ? std::min(last, behind + reach) : first - 1;
-      const int aheadFrom = ahead >= 0 ? std::max(first, ahead - reach) : last + 1;
+      // Only voxels within reach of an occluder get a deficit (the table is zero beyond).
+      const ReachedParts parts(first, last, behind, ahead, this->Sweep->Pair->Rho.GetMaxSteps());
+      const int behindTo = parts.BehindTo, aheadFrom = parts.AheadFrom;
       if (behind >= 0 && ahead >= 0 && aheadFrom <= behindTo + 1) // together, all of the run
       {
         const std::uint32_t* table = this->Sweep->Pair->Matrix.GetDeficit();
