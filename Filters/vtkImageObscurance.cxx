@@ -602,18 +602,20 @@ struct OccludedRange
   int Lo = std::numeric_limits<int>::max();
   int Hi = std::numeric_limits<int>::min();
 
-  /// Voxels [first, last] occluded by `behind` and `ahead` (-1: none).
+  /// Voxels [first, last] occluded by `behind` and `ahead` (-1: none): the ReachedParts,
+  /// spelled out with the missing occluder tested first.  Voxel-by-voxel sweeps call this
+  /// twice a voxel, with one occluder missing, and through ReachedParts the CT head took
+  /// 9% longer.
   void Add(int first, int last, int behind, int ahead)
   {
-    const ReachedParts parts(first, last, behind, ahead, this->Reach);
-    if (parts.BehindTo >= first)
+    if (behind >= 0 && behind + this->Reach >= first)
     {
       this->Lo = std::min(this->Lo, first);
-      this->Hi = std::max(this->Hi, parts.BehindTo);
+      this->Hi = std::max(this->Hi, std::min(last, behind + this->Reach));
     }
-    if (parts.AheadFrom <= last)
+    if (ahead >= 0 && ahead - this->Reach <= last)
     {
-      this->Lo = std::min(this->Lo, parts.AheadFrom);
+      this->Lo = std::min(this->Lo, std::max(first, ahead - this->Reach));
       this->Hi = std::max(this->Hi, last);
     }
   }
