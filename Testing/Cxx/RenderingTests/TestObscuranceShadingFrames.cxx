@@ -32,8 +32,10 @@ int TestObscuranceShadingFrames(int, char*[])
   view.Property->SetInterpolationTypeToNearest();
   view.Setup(cube, window, 0.0, 1.0, 0.5);
   view.CubeCamera();
+  // Square root, not AllOrNothing: with rho = 0 the spectral obscurance is the ambient colour
+  // times O, and Spectral frames would equal Modulate frames.
   auto obscurance =
-    ComputeObscurance(cube, vtkImageObscurance::AllOrNothing, view.Opacity, view.Colour, 12);
+    ComputeObscurance(cube, vtkImageObscurance::SquareRoot, view.Opacity, view.Colour, 12);
   ShaderEventCounter events(view.Mapper);
   bool ok = true;
 
@@ -42,6 +44,7 @@ int TestObscuranceShadingFrames(int, char*[])
 
   view.Shading->SetVolume(view.Volume);
   view.Shading->SetObscuranceImage(obscurance);
+  view.Shading->SetModeToSpectral(); // the first settings (the default mode is Modulate)
   int count = events.Count;
   window->Render(); // installs: the shader is rebuilt, no UpdateShaderEvent
   const auto first = Capture(window);
@@ -85,6 +88,7 @@ int TestObscuranceShadingFrames(int, char*[])
     ok &= Check(CountDifferences(image, previous) > 0, std::string(step.What) + ": shows");
     previous = image;
   }
+  ok &= Check(CountDifferences(previous, first) > 0, "Modulate differs from Spectral");
   view.Shading->SetModeToSpectral();
   count = events.Count;
   window->Render();
