@@ -1136,28 +1136,27 @@ private:
     {
     }
 
-    /// Voxels [first, last] (window positions) occluded by `behind` and `ahead` (-1: none).
+    /// Voxels [first, last] (window positions) occluded by `behind` and `ahead` (-1: none);
+    /// behind first, as MatrixOcclusion, so that the colour sums round alike.
     void Run(int first, int last, int behind, int ahead) const
     {
       const ReachedParts parts(first, last, behind, ahead, this->Sweep->Pair->Rho.GetMaxSteps());
-      for (const int by : { behind, ahead }) // behind first, as MatrixOcclusion
+      this->AddPart(first, parts.BehindTo, behind); // each part empty without its occluder
+      this->AddPart(parts.AheadFrom, last, ahead);
+    }
+
+    /// Voxels [first, last] occluded by `by`.
+    void AddPart(int first, int last, int by) const
+    {
+      for (int i = first; i <= last; ++i)
       {
-        if (by < 0)
+        const RhoTable::Entry e = this->Sweep->Pair->Rho.Lookup(std::abs(by - i),
+          std::abs(this->OffsetA[by] - this->OffsetA[i]),
+          std::abs(this->OffsetB[by] - this->OffsetB[i]));
+        this->Deficit[static_cast<std::size_t>(i) * BundleSize] += e.Deficit;
+        if (WithColour)
         {
-          continue;
-        }
-        const int from = by == behind ? first : parts.AheadFrom;
-        const int to = by == behind ? parts.BehindTo : last;
-        for (int i = from; i <= to; ++i)
-        {
-          const RhoTable::Entry e = this->Sweep->Pair->Rho.Lookup(std::abs(by - i),
-            std::abs(this->OffsetA[by] - this->OffsetA[i]),
-            std::abs(this->OffsetB[by] - this->OffsetB[i]));
-          this->Deficit[static_cast<std::size_t>(i) * BundleSize] += e.Deficit;
-          if (WithColour)
-          {
-            this->Colour(i, by, e.Rho, e.Occluded);
-          }
+          this->Colour(i, by, e.Rho, e.Occluded);
         }
       }
     }
