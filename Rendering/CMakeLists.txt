@@ -5,6 +5,14 @@ set(classes
   vtkObscuranceTransferFunctionReader
   vtkObscuranceVolumeShading)
 
+# The steps of a shaded frame, driven by vtkObscuranceVolumeShading (and through it by
+# ParaView's obscurance representation): check the inputs, upload the textures, install the
+# replacements.
+set(private_classes
+  vtkObscuranceShaderReplacements
+  vtkObscuranceShadingInputs
+  vtkObscuranceShadingTextures)
+
 # The GLSL lives in .glsl files and is embedded at build time as C strings: shader code is
 # never written inside C++ string literals and never appears in a public header.
 set(shader_files
@@ -23,6 +31,7 @@ endforeach ()
 
 vtk_module_add_module(Obscurance::Rendering
   CLASSES ${classes}
+  PRIVATE_CLASSES ${private_classes}
   SOURCES ${shader_sources}
   PRIVATE_HEADERS ${shader_headers})
 

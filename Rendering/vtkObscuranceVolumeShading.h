@@ -95,7 +95,9 @@
 
 #include <string> // for std::string members
 
+class vtkAlgorithmOutput;
 class vtkImageData;
+class vtkRenderer;
 class vtkVolume;
 class vtkWindow;
 
@@ -150,12 +152,41 @@ public:
 
   ///@{
   /**
+   * The obscurance image as a pipeline connection, e.g.
+   * `shading->SetObscuranceConnection(obscurance->GetOutputPort())`: the producer is updated
+   * at the start of every frame, so the shading follows an upstream change without a manual
+   * Update().  When set, it is used instead of ObscuranceImage; its output must be a
+   * vtkImageData (a failed update, or another type, is refused).  Default none.
+   */
+  virtual void SetObscuranceConnection(vtkAlgorithmOutput* output);
+  vtkAlgorithmOutput* GetObscuranceConnection();
+  ///@}
+
+  ///@{
+  /**
    * An image holding the saliency (point array SaliencyArrayName, one component in [0, 1],
    * the volume's dimensions), e.g. the saliency filter's output.  When not set, the
    * SaliencyArrayName array of ObscuranceImage is used if it has one.  Default none.
    */
   virtual void SetSaliencyImage(vtkImageData* image);
   vtkGetObjectMacro(SaliencyImage, vtkImageData);
+  ///@}
+
+  ///@{
+  /// The saliency image as a pipeline connection, updated before each frame (see
+  /// SetObscuranceConnection).  When set, it is used instead of SaliencyImage.  Default none.
+  virtual void SetSaliencyConnection(vtkAlgorithmOutput* output);
+  vtkAlgorithmOutput* GetSaliencyConnection();
+  ///@}
+
+  ///@{
+  /**
+   * The renderer that draws Volume.  Needed only when the volume is drawn inside another
+   * prop (a vtkLODProp3D, ParaView's vtkPVLODVolume) rather than added to a renderer itself;
+   * by default (none) the renderer among the volume's consumers whose window is current.
+   */
+  virtual void SetRenderer(vtkRenderer* renderer);
+  vtkRenderer* GetRenderer();
   ///@}
 
   ///@{
@@ -294,6 +325,10 @@ private:
   void OnVolumeModified(vtkObject*, unsigned long, void*);
   void OnRenderStart(vtkObject*, unsigned long, void*);
   void OnRenderEnd(vtkObject*, unsigned long, void*);
+  /// The images of this frame: from the connections when set (updated), else as given.
+  bool UpdateImages(vtkImageData*& obscurance, vtkImageData*& saliency);
+  /// The mode and thresholds, and the texture units, as custom uniforms of this frame.
+  void SetFrameUniforms(bool spectral, bool saliency);
   void UpdateObservers();
   /// Removes every replacement and uniform this object added.
   void Uninstall();

@@ -1,0 +1,68 @@
+/**
+ * @file   vtkObscuranceShadingInputs.h
+ * @brief  Private: the checks obscurance shading makes before a frame, and what they find.
+ *
+ * CheckShadingInputs looks at the GPU mapper that is about to render, its loaded volume
+ * texture and the obscurance arrays, and returns either everything the frame needs (the
+ * renderer, the arrays, their dimensions) or why the volume must render without
+ * obscurance.  It changes nothing but the mapper's loaded texture (PreLoadData).
+ */
+#ifndef vtkObscuranceShadingInputs_h
+#define vtkObscuranceShadingInputs_h
+
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkGPUVolumeRayCastMapper;
+class vtkImageData;
+class vtkObject;
+class vtkOpenGLRenderWindow;
+class vtkRenderer;
+class vtkSmartVolumeMapper;
+class vtkVolume;
+
+namespace vtkObscuranceShading
+{
+/// What the user asked for (the shading's settings that decide which arrays are read).
+struct ShadingRequest
+{
+  vtkVolume* Volume = nullptr;
+  vtkRenderer* Renderer = nullptr; // null: the volume's renderer whose window is current
+  vtkImageData* ObscuranceImage = nullptr;
+  vtkImageData* SaliencyImage = nullptr; // null: ObscuranceImage
+  std::string ObscuranceArrayName;
+  std::string SpectralObscuranceArrayName;
+  std::string SaliencyArrayName;
+  bool WantSaliency = false;
+};
+
+/// The outcome of the checks.
+struct ShadingInputs
+{
+  enum Verdict
+  {
+    Ready,  ///< every requirement holds
+    Skip,   ///< render without obscurance this frame, silently (the mapper reports its own)
+    Refuse  ///< render without obscurance, and report Reason
+  };
+  Verdict Status = Skip;
+  std::string Reason;
+  vtkRenderer* Renderer = nullptr;
+  vtkOpenGLRenderWindow* Window = nullptr;
+  vtkDataArray* Obscurance = nullptr;
+  vtkDataArray* Spectral = nullptr; // null: no spectral array
+  vtkDataArray* Saliency = nullptr; // null: saliency not wanted, or no saliency array
+  bool SaliencyMissing = false;     // wanted but the array is absent (a warning, not a refusal)
+  int Dims[3] = { 0, 0, 0 };
+};
+
+/// Checks `request` against the GPU mapper `caller` that is about to render.
+ShadingInputs CheckShadingInputs(vtkObject* caller, const ShadingRequest& request);
+
+/// The GPU mappers that render for `smart` (full and low resolution).
+std::vector<vtkGPUVolumeRayCastMapper*> GetGPUMappers(vtkSmartVolumeMapper* smart);
+} // namespace vtkObscuranceShading
+
+#endif
+// VTK-HeaderTest-Exclude: vtkObscuranceShadingInputs.h
