@@ -16,6 +16,7 @@ set(private_classes
 set(private_headers
   vtkObscuranceDistanceFunction.h
   vtkObscuranceLineGeometry.h
+  vtkObscurancePassPointData.h
   vtkObscurancePieceRequest.h
   vtkPhantomSourceHelpers.h)
 

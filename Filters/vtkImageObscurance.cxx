@@ -1,5 +1,7 @@
 #include "vtkImageObscurance.h"
 
+#include "vtkObscurancePassPointData.h"
+
 #include "vtkObscuranceDirections.h"
 #include "vtkObscuranceDistanceFunction.h"
 #include "vtkObscuranceLineGeometry.h"
@@ -2037,7 +2039,13 @@ int vtkImageObscurance::RequestData(
   obscurance->SetName("Obscurance");
   obscurance->SetArray(static_cast<float*>(sums.release()), outVoxels, 0,
     vtkAbstractArray::VTK_DATA_ARRAY_FREE);
-  output->GetPointData()->SetScalars(obscurance);
+  if (this->PassInputArrays)
+  {
+    vtkObscurancePassPointData(input, outExtent, output);
+  }
+  // Added, then made active: SetScalars() would replace a passed array that is active.
+  output->GetPointData()->AddArray(obscurance);
+  output->GetPointData()->SetActiveScalars("Obscurance");
   if (colourOn)
   {
     vtkNew<vtkFloatArray> spectral;
@@ -2065,5 +2073,6 @@ void vtkImageObscurance::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AmbientColor: (" << this->AmbientColor[0] << ", " << this->AmbientColor[1]
      << ", " << this->AmbientColor[2] << ")\n";
   os << indent << "InputComponent: " << this->InputComponent << "\n";
+  os << indent << "PassInputArrays: " << (this->PassInputArrays ? "On" : "Off") << "\n";
   os << indent << "NumberOfNaNVoxels: " << this->NumberOfNaNVoxels << "\n";
 }

@@ -160,6 +160,17 @@ public:
    */
   static bool GetDirections(int count, vtkDoubleArray* directions);
 
+  ///@{
+  /**
+   * On: the output also carries the input's point arrays (for the output extent), so that
+   * one image holds the scalars to render and their obscurance (ParaView's Obscurance filter
+   * turns it on).  "Obscurance" stays the active scalars.  Default off.
+   */
+  vtkSetMacro(PassInputArrays, bool);
+  vtkGetMacro(PassInputArrays, bool);
+  vtkBooleanMacro(PassInputArrays, bool);
+  ///@}
+
   /// Number of NaN voxels seen by the last execution (they never occlude, O = 1).
   vtkGetMacro(NumberOfNaNVoxels, vtkIdType);
 
@@ -185,6 +196,7 @@ protected:
   vtkColorTransferFunction* ColorTransferFunction = nullptr;
   double AmbientColor[3] = { 1.0, 1.0, 1.0 };
   int InputComponent = 0;
+  bool PassInputArrays = false;
   vtkIdType NumberOfNaNVoxels = 0;
 
 private:

@@ -1,5 +1,7 @@
 #include "vtkImageSaliency.h"
 
+#include "vtkObscurancePassPointData.h"
+
 #include "vtkObscurancePieceRequest.h"
 
 #include "vtkArrayDispatch.h"
@@ -832,7 +834,13 @@ int vtkImageSaliency::RequestData(
     output->GetFieldData()->AddArray(scale);
   }
 
-  output->GetPointData()->SetScalars(saliency);
+  if (this->PassInputArrays)
+  {
+    vtkObscurancePassPointData(input, outExtent, output);
+  }
+  // Added, then made active: SetScalars() would replace a passed array that is active.
+  output->GetPointData()->AddArray(saliency);
+  output->GetPointData()->SetActiveScalars("Saliency");
   if (this->OutputGradient)
   {
     output->GetPointData()->AddArray(gradient);
@@ -850,6 +858,7 @@ void vtkImageSaliency::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ScaleToUnitRange: " << (this->ScaleToUnitRange ? "On" : "Off") << "\n";
   os << indent << "ScaleMaximum: " << this->ScaleMaximum << "\n";
   os << indent << "OutputGradient: " << (this->OutputGradient ? "On" : "Off") << "\n";
+  os << indent << "PassInputArrays: " << (this->PassInputArrays ? "On" : "Off") << "\n";
   os << indent << "SaliencyMaximum: " << this->SaliencyMaximum << "\n";
   os << indent << "NumberOfNonFiniteVoxels: " << this->NumberOfNonFiniteVoxels << "\n";
 }

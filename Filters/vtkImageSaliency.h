@@ -163,6 +163,17 @@ public:
   vtkBooleanMacro(OutputGradient, bool);
   ///@}
 
+  ///@{
+  /**
+   * On: the output also carries the input's point arrays (for the output extent), e.g. the
+   * scalars and the obscurance, so that the obscurance representation finds its saliency
+   * beside them.  "Saliency" stays the active scalars.  Default off.
+   */
+  vtkSetMacro(PassInputArrays, bool);
+  vtkGetMacro(PassInputArrays, bool);
+  vtkBooleanMacro(PassInputArrays, bool);
+  ///@}
+
   /**
    * The largest unscaled saliency seen by the last execution: over the whole volume when
    * ScaleToUnitRange is on and ScaleMaximum is 0, over the output extent otherwise.  0 before
@@ -195,6 +206,7 @@ protected:
   bool ScaleToUnitRange = true;
   double ScaleMaximum = 0.0;
   bool OutputGradient = false;
+  bool PassInputArrays = false;
   double SaliencyMaximum = 0.0;
   vtkIdType NumberOfNonFiniteVoxels = 0;
 

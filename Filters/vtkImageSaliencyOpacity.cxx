@@ -1,5 +1,7 @@
 #include "vtkImageSaliencyOpacity.h"
 
+#include "vtkObscurancePassPointData.h"
+
 #include "vtkAlgorithmOutput.h"
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
@@ -324,16 +326,7 @@ int vtkImageSaliencyOpacity::RequestData(
   }
 
   // The volume's arrays come along (the scalars stay available by name).
-  if (std::equal(outExtent, outExtent + 6, volume->GetExtent()))
-  {
-    output->GetPointData()->PassData(volume->GetPointData());
-  }
-  else
-  {
-    output->GetPointData()->CopyAllocate(volume->GetPointData(), outVoxels);
-    output->GetPointData()->CopyStructuredData(
-      volume->GetPointData(), volume->GetExtent(), outExtent);
-  }
+  vtkObscurancePassPointData(volume, outExtent, output);
   // Added, then made active: SetScalars() would replace (drop) the volume's scalars.
   output->GetPointData()->AddArray(modulated);
   output->GetPointData()->SetActiveScalars("ModulatedOpacity");

@@ -10,9 +10,12 @@
 #include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
+#include "vtkIntArray.h"
 #include "vtkInformationVector.h"
 #include "vtkMatrix3x3.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -671,8 +674,52 @@ int vtkViewpointSaliency::RequestData(
     std::max(0.5 * std::sqrt(diagonal), 0.5 * std::min({ spacing[0], spacing[1], spacing[2] }));
   std::copy(volume->GetDirectionMatrix()->GetData(), volume->GetDirectionMatrix()->GetData() + 9,
     this->DirectionMatrix);
+  this->AddCameraColumns(output);
   this->UpdateProgress(1.0);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkViewpointSaliency::AddCameraColumns(vtkTable* output) const
+{
+  // PlaceCamera's result for each view, so that a client that holds only the table (a
+  // ParaView client, a script reading a file) can put its camera on any view.
+  const vtkIdType views = this->GetNumberOfViews();
+  vtkNew<vtkDoubleArray> position, focalPoint, viewUp, parallelScale;
+  position->SetName("CameraPosition");
+  focalPoint->SetName("CameraFocalPoint");
+  viewUp->SetName("CameraViewUp");
+  parallelScale->SetName("CameraParallelScale");
+  for (vtkDoubleArray* column : { position.Get(), focalPoint.Get(), viewUp.Get() })
+  {
+    column->SetNumberOfComponents(3);
+    column->SetNumberOfTuples(views);
+  }
+  parallelScale->SetNumberOfTuples(views);
+  vtkNew<vtkCamera> camera;
+  for (vtkIdType v = 0; v < views; ++v)
+  {
+    this->PlaceCamera(camera, static_cast<int>(v));
+    position->SetTuple(v, camera->GetPosition());
+    focalPoint->SetTuple(v, camera->GetFocalPoint());
+    viewUp->SetTuple(v, camera->GetViewUp());
+    parallelScale->SetValue(v, camera->GetParallelScale());
+  }
+  for (vtkDoubleArray* column :
+    { position.Get(), focalPoint.Get(), viewUp.Get(), parallelScale.Get() })
+  {
+    output->AddColumn(column);
+  }
+  // The best views' rows, as field data of the table.
+  for (const auto& named : { std::make_pair("MostSalientView", this->MostSalientView),
+         std::make_pair("LeastSalientView", this->LeastSalientView),
+         std::make_pair("MostSalientPerUnitAreaView", this->MostSalientPerUnitAreaView) })
+  {
+    vtkNew<vtkIntArray> index;
+    index->SetName(named.first);
+    index->InsertNextValue(named.second);
+    output->GetFieldData()->AddArray(index);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -52,7 +52,10 @@
  *
  * Output: a vtkTable with one row per viewpoint and the columns "ViewpointDirection" (3
  * components: u), "Saliency", "VoxelSaliency", "ProjectedArea" and "SaliencyPerUnitArea"
- * (all double).  Errors (no opacity function, missing or multi-component saliency array,
+ * (all double), then PlaceCamera's camera for the view: "CameraPosition", "CameraFocalPoint",
+ * "CameraViewUp" (3 components) and "CameraParallelScale".  The table's field data holds
+ * the rows of the best views: "MostSalientView", "LeastSalientView" and
+ * "MostSalientPerUnitAreaView" (one int each).  Errors (no opacity function, missing or multi-component saliency array,
  * mismatched extents, K not an icosphere count) make RequestData fail with a message and
  * leave the table empty.
  *
@@ -84,6 +87,7 @@
 
 class vtkAlgorithmOutput;
 class vtkCamera;
+class vtkTable;
 class vtkPiecewiseFunction;
 
 class VTKOBSCURANCEFILTERS_EXPORT vtkViewpointSaliency : public vtkTableAlgorithm
@@ -185,6 +189,9 @@ protected:
 private:
   vtkViewpointSaliency(const vtkViewpointSaliency&) = delete;
   void operator=(const vtkViewpointSaliency&) = delete;
+
+  /// The camera columns and the best views' field data (see the class description).
+  void AddCameraColumns(vtkTable* output) const;
 };
 
 #endif

@@ -13,7 +13,9 @@ set(unit_tests
   Cxx/TestTransferFunctionPresets.cxx
   Cxx/TestTransferFunctionReader.cxx
   Cxx/TestStreaming.cxx
-  Cxx/TestSparseImageObscurance.cxx)
+  Cxx/TestSparseImageObscurance.cxx
+  Cxx/TestPassInputArrays.cxx
+  Cxx/TestViewpointCameras.cxx)
 if (OBSCURANCE_USE_OPENVDB)
   list(APPEND unit_tests Cxx/TestObscuranceVDBIO.cxx)
   # Reads vtkSparseImageObscurance's .vdb back with OpenVDB itself.

@@ -1,0 +1,4 @@
+vtk_module_add_module(Obscurance::ParaViewRepresentation
+  CLASSES vtkObscuranceVolumeRepresentation)
+vtk_module_set_properties(Obscurance::ParaViewRepresentation
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
