@@ -109,8 +109,15 @@ TEST_CASE("Obscurance passes its input's arrays only when asked", "[unit][pass]"
 
   SECTION("a streamed piece carries its own points' values")
   {
-    passing->UpdateExtent(std::array<int, 6>{ 3, 9, 2, 7, 1, 8 }.data());
-    vtkImageData* piece = passing->GetOutput();
+    // A filter of its own: the whole output already covers the piece, so the first one
+    // would not execute again.
+    vtkNew<vtkImageObscurance> streamed;
+    streamed->SetInputData(volume);
+    streamed->SetNumberOfDirections(12);
+    streamed->SetMaxDistance(4.0);
+    streamed->PassInputArraysOn();
+    streamed->UpdateExtent(std::array<int, 6>{ 3, 9, 2, 7, 1, 8 }.data());
+    vtkImageData* piece = streamed->GetOutput();
     REQUIRE(piece->GetExtent()[0] == 3);
     CheckPassed(volume, piece);
     vtkNew<vtkExtractVOI> crop;
@@ -126,11 +133,13 @@ TEST_CASE("Saliency passes its input's arrays only when asked", "[unit][pass]")
   auto volume = RandomVolume();
   vtkNew<vtkImageSaliency> plain;
   plain->SetInputData(volume);
+  plain->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Density");
   plain->Update();
   CHECK(plain->GetOutput()->GetPointData()->GetArray("Label") == nullptr);
 
   vtkNew<vtkImageSaliency> passing;
   passing->SetInputData(volume);
+  passing->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Density");
   passing->PassInputArraysOn();
   passing->Update();
   CheckPassed(volume, passing->GetOutput());
