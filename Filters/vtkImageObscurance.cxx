@@ -1691,6 +1691,21 @@ vtkImageObscurance::~vtkImageObscurance()
 }
 
 //------------------------------------------------------------------------------
+vtkMTimeType vtkImageObscurance::GetMTime()
+{
+  vtkMTimeType time = this->Superclass::GetMTime();
+  if (this->OpacityTransferFunction)
+  {
+    time = std::max(time, this->OpacityTransferFunction->GetMTime());
+  }
+  if (this->ColorTransferFunction)
+  {
+    time = std::max(time, this->ColorTransferFunction->GetMTime());
+  }
+  return time;
+}
+
+//------------------------------------------------------------------------------
 void vtkImageObscurance::SetMaxDistance(double dmax)
 {
   if (this->MaxDistance != dmax || this->AutomaticMaxDistance)

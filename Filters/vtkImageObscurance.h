@@ -163,6 +163,12 @@ public:
   /// Number of NaN voxels seen by the last execution (they never occlude, O = 1).
   vtkGetMacro(NumberOfNaNVoxels, vtkIdType);
 
+  /**
+   * Includes the transfer functions' modification times: a function edited in place
+   * (AddPoint on the function set here) makes the next Update() recompute.
+   */
+  vtkMTimeType GetMTime() override;
+
 protected:
   vtkImageObscurance();
   ~vtkImageObscurance() override;

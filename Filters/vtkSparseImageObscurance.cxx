@@ -691,6 +691,17 @@ int vtkSparseImageObscurance::FillInputPortInformation(int, vtkInformation* info
 }
 
 //------------------------------------------------------------------------------
+vtkMTimeType vtkSparseImageObscurance::GetMTime()
+{
+  vtkMTimeType time = this->Superclass::GetMTime();
+  if (this->OpacityTransferFunction)
+  {
+    time = std::max(time, this->OpacityTransferFunction->GetMTime());
+  }
+  return time;
+}
+
+//------------------------------------------------------------------------------
 void vtkSparseImageObscurance::SetMaxDistance(double dmax)
 {
   if (this->MaxDistance != dmax || this->AutomaticMaxDistance)

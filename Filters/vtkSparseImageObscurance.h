@@ -202,6 +202,12 @@ public:
   /// True when WriteVDB() is available (the project was built with OpenVDB).
   static bool HasVDBSupport();
 
+  /**
+   * Includes the opacity function's modification time: a function edited in place
+   * (AddPoint on the function set here) makes the next Update() recompute.
+   */
+  vtkMTimeType GetMTime() override;
+
 protected:
   vtkSparseImageObscurance();
   ~vtkSparseImageObscurance() override;

@@ -13,7 +13,8 @@ set(unit_tests
   Cxx/TestTransferFunctionPresets.cxx
   Cxx/TestTransferFunctionReader.cxx
   Cxx/TestStreaming.cxx
-  Cxx/TestSparseImageObscurance.cxx)
+  Cxx/TestSparseImageObscurance.cxx
+  Cxx/TestTransferFunctionEdits.cxx)
 if (OBSCURANCE_USE_OPENVDB)
   list(APPEND unit_tests Cxx/TestObscuranceVDBIO.cxx)
   # Reads vtkSparseImageObscurance's .vdb back with OpenVDB itself.
