@@ -15,7 +15,8 @@ set(unit_tests
   Cxx/TestStreaming.cxx
   Cxx/TestSparseImageObscurance.cxx
   Cxx/TestPassInputArrays.cxx
-  Cxx/TestViewpointCameras.cxx)
+  Cxx/TestViewpointCameras.cxx
+  Cxx/TestTransferFunctionEdits.cxx)
 if (OBSCURANCE_USE_OPENVDB)
   list(APPEND unit_tests Cxx/TestObscuranceVDBIO.cxx)
   # Reads vtkSparseImageObscurance's .vdb back with OpenVDB itself.
