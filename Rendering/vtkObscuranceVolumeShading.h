@@ -12,19 +12,20 @@
  * @code
  * vtkNew<vtkImageObscurance> obscurance;      // from Obscurance::Filters
  * obscurance->SetInputConnection(reader->GetOutputPort());
- * obscurance->Update();
  * vtkNew<vtkObscuranceVolumeShading> shading;
  * shading->SetVolume(volume);                  // mapper: vtkGPUVolumeRayCastMapper
- * shading->SetObscuranceImage(obscurance->GetOutput());
+ * shading->SetObscuranceConnection(obscurance->GetOutputPort()); // updated every frame
  * renderWindow->Render();                      // installs itself on the first frame
  * shading->SetLowHigh(0.4, 0.6);               // next frame, no shader rebuild
  * renderWindow->Render();
  * @endcode
  *
- * Installation is automatic: once Volume and ObscuranceImage are set (and Enabled is on),
- * the object observes the GPU mapper and, at the start of each of its renders, checks the
- * set-up, uploads what changed, installs or updates the shader replacements and binds its
- * textures.  Turning Enabled off, or clearing Volume or ObscuranceImage, removes every
+ * Installation is automatic: once Volume and ObscuranceImage (or ObscuranceConnection)
+ * are set (and Enabled is on), the object observes the GPU mapper and, at the start of each
+ * of its renders, checks the set-up, uploads what changed, installs or updates the shader
+ * replacements and binds its textures (three private pieces, vtkObscuranceShadingInputs,
+ * vtkObscuranceShadingTextures and vtkObscuranceShaderReplacements, which ParaView's
+ * Obscurance Volume representation drives through this class).  Turning Enabled off, or clearing Volume or ObscuranceImage, removes every
  * replacement and uniform it added: the volume renders exactly as before.
  *
  * Shading, for a sample x with VTK's Blinn-Phong colour C(x) (ambient + kd N.L +

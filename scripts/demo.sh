@@ -17,6 +17,6 @@ export OBSCURANCE_BUILD_DIR=${OBSCURANCE_BUILD_DIR:-$root/build}
 
 gallery=(/usr/bin/python3 "$root/scripts/gallery.py" --build "$OBSCURANCE_BUILD_DIR" "$@")
 if [ -z "${DISPLAY:-}" ]; then
-  exec xvfb-run -a -s "-screen 0 1280x1024x24" "${gallery[@]}"
+  exec xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "${gallery[@]}"
 fi
 exec "${gallery[@]}"

@@ -52,8 +52,31 @@ if [ "${OBSCURANCE_SETUP_PACKAGES_ONLY:-0}" = 1 ]; then
   exit 0
 fi
 
+# The ParaView plugin: Debian's ParaView 5.11 beside VTK 9.1, through a private prefix for the
+# part that conflicts with it (scripts/paraview-prefix.sh).  Where that cannot be had, the
+# plugin is not built and its tests report themselves skipped, with the reason.
+paraview_packages=(paraview paraview-dev)
+paraview_missing=()
+for package in "${paraview_packages[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$package" 2>/dev/null || true)
+  [ "$status" = installed ] || paraview_missing+=("$package")
+done
+if [ ${#paraview_missing[@]} -gt 0 ] && [ "${OBSCURANCE_PARAVIEW_PLUGIN:-ON}" != OFF ]; then
+  echo "setup: installing ${paraview_missing[*]} (for the ParaView plugin)"
+  sudo=()
+  [ "$(id -u)" -ne 0 ] && sudo=(sudo)
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+    --no-install-recommends "${paraview_missing[@]}" >/dev/null ||
+    echo "setup: could not install ${paraview_missing[*]}: the ParaView plugin is skipped" >&2
+fi
+if [ "${OBSCURANCE_PARAVIEW_PLUGIN:-ON}" != OFF ] && [ ! -f "$build/paraview-prefix/.complete" ]; then
+  "$root/scripts/paraview-prefix.sh" "$build/paraview-prefix" >/dev/null ||
+    echo "setup: no ParaView prefix: the ParaView plugin is skipped" >&2
+fi
+
 # Pinned: another python3 earlier on PATH (a venv, a conda) cannot import Debian's vtkmodules.
 if [ ! -f "$build/build.ninja" ]; then
-  cmake -S "$root" -B "$build" -G Ninja -DPython3_EXECUTABLE=/usr/bin/python3
+  cmake -S "$root" -B "$build" -G Ninja -DPython3_EXECUTABLE=/usr/bin/python3 \
+    "-DOBSCURANCE_PARAVIEW_PLUGIN=${OBSCURANCE_PARAVIEW_PLUGIN:-ON}"
 fi
 cmake --build "$build" -j2

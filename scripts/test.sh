@@ -64,6 +64,7 @@ fi
 
 ctest=(ctest --test-dir "$build" -j2 --output-on-failure "$@")
 if [ -z "${DISPLAY:-}" ]; then
-  exec xvfb-run -a -s "-screen 0 1280x1024x24" "${ctest[@]}"
+  # -noreset: Xvfb resets when its last client leaves, and a client connecting then aborts.
+  exec xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "${ctest[@]}"
 fi
 exec "${ctest[@]}"

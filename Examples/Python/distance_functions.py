@@ -12,7 +12,7 @@ obscurance); --mode modulate gives the third row (obscurance-based Blinn-Phong) 
 Writes <output>/<rho>.png for AllOrNothing, Linear, Exponential and SquareRoot, and the row
 with captions, <output>/distance_functions.png.  Without a display, run it under Xvfb:
 
-    xvfb-run -a -s "-screen 0 1280x1024x24" python3 distance_functions.py --output out
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" python3 distance_functions.py --output out
 
 PYTHONPATH must hold the vtkobscurance package (<build>/lib/python3.11/dist-packages).
 """

@@ -12,7 +12,7 @@ is what makes them interactive (see ObscuranceViewer).
 Each setting is LOW:HIGH or LOW:HIGH:white.  Writes <output>/low<L>-high<H>.png per panel
 and the row with captions, <output>/fig1_low_high.png.  Without a display, run it under Xvfb:
 
-    xvfb-run -a -s "-screen 0 1280x1024x24" python3 fig1_low_high.py --output out \\
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" python3 fig1_low_high.py --output out \\
         --settings 0:1 0.5:1 0:0.5 0.5:0.5
 
 PYTHONPATH must hold the vtkobscurance package (<build>/lib/python3.11/dist-packages).

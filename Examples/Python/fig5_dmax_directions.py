@@ -13,7 +13,7 @@ Writes <output>/nd<N>-dmax<D>.png for each panel and the row with captions,
 <output>/fig5_dmax_directions.png.  dmax values are in voxels (times the smallest spacing).
 Without a display, run it under Xvfb:
 
-    xvfb-run -a -s "-screen 0 1280x1024x24" python3 fig5_dmax_directions.py \\
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" python3 fig5_dmax_directions.py \\
         --input ../shared/data/aneurism.vti --preset angiography --output out
 
 PYTHONPATH must hold the vtkobscurance package (<build>/lib/python3.11/dist-packages).

@@ -77,7 +77,7 @@ def check_common_arguments(parser, args):
     if not 32 <= args.size <= 4096:
         parser.error("--size must be in [32, 4096]")
     if not os.environ.get("DISPLAY"):
-        parser.error('no X display: run under xvfb-run -a -s "-screen 0 1280x1024x24"')
+        parser.error('no X display: run under xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"')
     os.makedirs(args.output, exist_ok=True)
 
 

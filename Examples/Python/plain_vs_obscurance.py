@@ -9,7 +9,7 @@ corner shows the contact shadow that obscurance adds.
 
 Without a display, run it under Xvfb:
 
-    xvfb-run -a -s "-screen 0 1280x1024x24" python3 plain_vs_obscurance.py --output out
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" python3 plain_vs_obscurance.py --output out
 
 PYTHONPATH must hold the vtkobscurance package (<build>/lib/python3.11/dist-packages).
 """

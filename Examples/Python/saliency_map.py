@@ -10,7 +10,7 @@ Fig. 7, through vtkImageSaliencyOpacity).
 
 Without a display, run it under Xvfb:
 
-    xvfb-run -a -s "-screen 0 1280x1024x24" python3 saliency_map.py -o saliency.png
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" python3 saliency_map.py -o saliency.png
 
 PYTHONPATH must hold the vtkobscurance package (<build>/lib/python3.11/dist-packages).
 """

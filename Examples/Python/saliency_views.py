@@ -18,7 +18,7 @@ filter vtkImageSaliencyOpacity computes the same values.
 
 Without a display, run it under Xvfb:
 
-    xvfb-run -a -s "-screen 0 1280x1024x24" python3 saliency_views.py --output out
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" python3 saliency_views.py --output out
 
 PYTHONPATH must hold the vtkobscurance package (<build>/lib/python3.11/dist-packages).
 """

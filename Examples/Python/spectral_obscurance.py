@@ -11,7 +11,7 @@ and the three with captions, spectral_obscurance.png.
 
 Without a display, run it under Xvfb:
 
-    xvfb-run -a -s "-screen 0 1280x1024x24" python3 spectral_obscurance.py --output out
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" python3 spectral_obscurance.py --output out
 
 PYTHONPATH must hold the vtkobscurance package (<build>/lib/python3.11/dist-packages).
 """

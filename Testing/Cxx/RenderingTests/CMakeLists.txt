@@ -3,7 +3,7 @@
 # compare the window with Testing/Data/Baseline/<Name>.png (-V) through
 # vtkRegressionTestImage and write the image and a difference image into the -T folder;
 # the others check pixel buffers numerically.  They need an X display: run ctest under
-# xvfb-run -a -s "-screen 0 1280x1024x24".  Small volumes (<= 96^3) and windows.
+# xvfb-run -a -s "-screen 0 1280x1024x24 -noreset".  Small volumes (<= 96^3) and windows.
 if (POLICY CMP0110)
   cmake_policy(SET CMP0110 NEW) # test names like "render: TestX"
 endif ()
@@ -18,7 +18,8 @@ set(obscurance_shading_numeric_tests
   TestObscuranceShadingIdentity
   TestObscuranceShadingCorner
   TestObscuranceShadingRefusal
-  TestObscuranceShadingLowEqualsHigh)
+  TestObscuranceShadingLowEqualsHigh
+  TestObscuranceShadingConnection)
 set(obscurance_shading_tests
   ${obscurance_shading_image_tests} ${obscurance_shading_numeric_tests})
 
