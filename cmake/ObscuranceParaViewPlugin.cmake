@@ -78,6 +78,7 @@ endforeach ()
 add_test(NAME "paraview: example obscurance_volume.py"
   COMMAND "${OBSCURANCE_PVBATCH}" --force-offscreen-rendering
     "${CMAKE_SOURCE_DIR}/Examples/ParaView/obscurance_volume.py"
-    --plugin "${_plugin}" --size 48 --directions 12 --output "${_screenshots}/example.png")
+    --plugin "${_plugin}" --size 48 --directions 12 --spectral --best-view
+    --output "${_screenshots}/example.png")
 set_tests_properties("paraview: example obscurance_volume.py" PROPERTIES
   LABELS "paraview;rendering" TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${_paraview_python}")

@@ -77,8 +77,12 @@ def main():
         print("most salient view: row %d" % row)
     simple.SaveScreenshot(arguments.output, view, ImageResolution=arguments.resolution)
     display.UpdatePropertyInformation()
-    if not display.SMProxy.GetProperty("ShadingActive").GetElement(0):
-        reason = display.SMProxy.GetProperty("ShadingRefusalReason").GetElement(0)
+    active = display.SMProxy.GetProperty("ShadingActive").GetElement(0)
+    reason = display.SMProxy.GetProperty("ShadingRefusalReason").GetElement(0)
+    # The view goes before the interpreter does: Debian's ParaView otherwise reports a GLX
+    # error (GLXBadContext) while exiting, and the exit status is 1.
+    simple.Delete(view)
+    if not active:
         print("error: obscurance shading refused: %s" % reason, file=sys.stderr)
         return 3
     print("wrote", arguments.output)

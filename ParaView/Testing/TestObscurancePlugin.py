@@ -271,6 +271,20 @@ class Rendering(unittest.TestCase):
         pixels = vtk_to_numpy(image.GetPointData().GetScalars()).astype(np.float64)
         return pixels[:, :3]
 
+    def picture_obscurance(self, spectral=False):
+        """The obscurance the pictures show: the rendering's own opacity as the density."""
+        obscurance = simple.Obscurance(Input=self.source, NumberOfDirections=42,
+                                       AutomaticMaxDistance=0, MaxDistance=14.0)
+        obscurance.DensityArray = ["POINTS", "scalars"]
+        obscurance.DensityMode = "Opacity"
+        obscurance.OpacityFunction = self.opacity
+        if spectral:
+            colours = simple.CreateLookupTable(ColorSpace="RGB", Discretize=0,
+                RGBPoints=[0, 0.1, 0.3, 1.0, 140, 1.0, 0.2, 0.1, 255, 1.0, 0.9, 0.2])
+            obscurance.ColorFunction = colours
+        obscurance.UpdatePipeline()
+        return obscurance
+
     def constant_obscurance(self, value):
         calculator = simple.Calculator(Input=self.source, ResultArrayName="Obscurance",
                                        Function="%r" % value)
@@ -345,23 +359,28 @@ class Rendering(unittest.TestCase):
         self.assertEqual(shaded[covered].max(), 0.0)
 
     def test_real_obscurance_darkens_and_never_brightens(self):
-        obscurance = obscurance_of(self.source, "intensity")
+        obscurance = self.picture_obscurance()
         plain, shaded, covered = self.render_pair(obscurance, "obscurance-volume")
         self.assertLessEqual((shaded - plain).max(), 1.0, "a pixel got brighter")
         self.assertLess(shaded[covered].mean(), plain[covered].mean() - 5.0)
 
     def test_spectral_differs_from_modulate(self):
-        obscurance = obscurance_of(self.source, "spectral")
+        obscurance = self.picture_obscurance(spectral=True)
         display = self.show(obscurance, "Obscurance Volume")
         modulate = self.capture("modulate")
         display.ShadingMode = "Spectral"
         spectral = self.capture("spectral")
         self.assertShadingActive(display)
+        # Colour bleeding: the occluders' colours (red to yellow, little blue) tint what they
+        # occlude, so blue loses against red where Modulate keeps the grey obscurance.
         covered = modulate.max(axis=1) > 8
-        self.assertGreater(np.abs(spectral - modulate)[covered].mean(), 2.0)
+        red, blue = 0, 2
+        ratio = lambda image: image[covered, blue].mean() / image[covered, red].mean()
+        self.assertLess(ratio(spectral), 0.97 * ratio(modulate),
+                        "blue/red %.3f (spectral) vs %.3f" % (ratio(spectral), ratio(modulate)))
 
     def test_low_high_and_obscurance_only(self):
-        obscurance = obscurance_of(self.source, "intensity")
+        obscurance = self.picture_obscurance()
         display = self.show(obscurance, "Obscurance Volume")
         full = self.capture("lowhigh-0-1")
         display.Low = 0.4
@@ -375,7 +394,7 @@ class Rendering(unittest.TestCase):
         self.assertLess(np.abs(channels[:, 0] - channels[:, 2]).max(), 2.0, "not grey")
 
     def test_saliency_map_and_best_view(self):
-        obscurance = obscurance_of(self.source, "intensity")
+        obscurance = self.picture_obscurance()
         saliency = simple.Saliency(Input=obscurance)
         saliency.ObscuranceArray = ["POINTS", "Obscurance"]
         saliency.UpdatePipeline()
@@ -389,6 +408,10 @@ class Rendering(unittest.TestCase):
         # The saliency map itself, and the most salient view of it.
         display.SaliencyOpacityMode = "Off"
         simple.ColorBy(display, ("POINTS", "Saliency"))
+        saliency_opacity = simple.GetOpacityTransferFunction("Saliency")
+        set_points(saliency_opacity, [(0.0, 0.0), (0.15, 0.0), (1.0, 0.8)])
+        display.ScalarOpacityFunction = saliency_opacity
+        simple.GetColorTransferFunction("Saliency").ApplyPreset("Inferno (matplotlib)", True)
         self.capture("saliency-map")
         views = simple.ViewpointSaliency(Input=saliency, OpacityFunction=self.opacity,
                                          NumberOfViewpoints=42)
