@@ -50,7 +50,8 @@ def show_obscurance_volume(source, view=None, array=None, **properties):
     """Show `source` (an image with its scalars and an Obscurance array, e.g. the Obscurance
     filter's output) as an Obscurance Volume coloured by `array`; extra keyword arguments
     set representation properties (ObscuranceMode='Spectral', ObscuranceLow=0.3, ...)."""
-    view = view or simple.GetActiveViewOrCreate("RenderView")
+    if view is None:
+        view = simple.GetActiveViewOrCreate("RenderView")
     display = simple.Show(source, view)
     display.SetRepresentationType("Obscurance Volume")
     if array is None:
@@ -88,8 +89,11 @@ def place_camera(viewpoints, which="most", view=None):
     """Put `view`'s camera (default: the active view) on the most, least or most-per-area
     salient view of `viewpoints`, exactly as vtkViewpointSaliency::PlaceCamera would.
     Returns the row of the chosen view."""
-    view = view or simple.GetActiveViewOrCreate("RenderView")
+    if view is None:
+        view = simple.GetActiveViewOrCreate("RenderView")
     row, position, focal, up, scale = best_view(viewpoints, which)
+    # paraview.simple resets a view's camera on its first render: have it happen first.
+    simple.Render(view)
     view.CameraPosition = list(position)
     view.CameraFocalPoint = list(focal)
     view.CameraViewUp = list(up)

@@ -175,6 +175,27 @@ class Filters(unittest.TestCase):
             np.testing.assert_allclose(view.CameraViewUp, camera["view_up"], atol=1e-12)
             self.assertAlmostEqual(view.CameraParallelScale, camera["parallel_scale"], 12)
 
+    def test_gui_macros(self):
+        macros = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Macros")
+        obscurance = simple.Obscurance(Input=self.source)
+        simple.SetActiveSource(obscurance)
+        exec(open(os.path.join(macros, "Obscurance - Use Color Map.py")).read(), {})
+        self.assertEqual(obscurance.OpacityFunction.GetXMLName(), "PiecewiseFunction")
+        self.assertEqual(obscurance.DensityMode, "Opacity")
+        opacity = simple.CreatePiecewiseFunction()
+        set_points(opacity, ref.OPACITY_POINTS)
+        saliency = simple.Saliency(Input=obscurance_of(self.source, "intensity"))
+        saliency.ObscuranceArray = ["POINTS", "Obscurance"]
+        views = simple.ViewpointSaliency(Input=saliency, OpacityFunction=opacity,
+                                         NumberOfViewpoints=12)
+        views.Scalars = ["POINTS", "scalars"]
+        view = simple.CreateRenderView()
+        simple.SetActiveView(view)
+        simple.SetActiveSource(views)
+        exec(open(os.path.join(macros, "Obscurance - Best View.py")).read(), {})
+        row, position, _, _, _ = self.op.best_view(views, "most")
+        np.testing.assert_allclose(view.CameraPosition, position, rtol=1e-12)
+
     def test_sources_and_sparse_filter_run(self):
         for source in (simple.CubePhantom(Size=16), simple.ConcentricSpheresPhantom(Size=16),
                        simple.VesselTreePhantom(Size=24)):
