@@ -37,16 +37,12 @@ rm -rf "$prefix/deb"
 mkdir -p "$prefix/lib/$arch/cmake" "$prefix/lib/$arch/vtk/hierarchy" "$prefix/lib/python3" \
   "$prefix/bin"
 ln -s /usr/include "$prefix/include"
-for entry in /usr/lib/"$arch"/*; do
-  case $(basename "$entry") in
-    cmake|vtk) ;;
-    *) ln -s "$entry" "$prefix/lib/$arch/" ;;
-  esac
-done
+# One ln for the few thousand entries; cmake/ and vtk/ are made of their own below.
+find /usr/lib/"$arch" -mindepth 1 -maxdepth 1 ! -name cmake ! -name vtk \
+  -exec ln -s -t "$prefix/lib/$arch/" {} +
 cp -r "$config" "$prefix/lib/$arch/cmake/"
-for entry in /usr/lib/"$arch"/vtk/hierarchy/*; do
-  ln -s "$entry" "$prefix/lib/$arch/vtk/hierarchy/"
-done
+find /usr/lib/"$arch"/vtk/hierarchy -mindepth 1 -maxdepth 1 \
+  -exec ln -s -t "$prefix/lib/$arch/vtk/hierarchy/" {} +
 ln -s "$unpacked/usr/lib/$arch/vtk/hierarchy/ParaView" "$prefix/lib/$arch/vtk/hierarchy/ParaView"
 ln -s "$unpacked/usr/lib/python3/dist-packages" "$prefix/lib/python3/dist-packages"
 for tool in /usr/bin/*pv5.11 /usr/bin/pv* /usr/bin/paraview* "$unpacked"/usr/bin/*; do
