@@ -41,6 +41,17 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   InteractionStyle InteractionWidgets RenderingFreeType TestingRendering
   Python WrappingPythonCore)
+# vtk-dicom (Debian libvtk-dicom-dev): DICOM series, sorted and placed in patient coordinates.
+find_package(DICOM 0.8 REQUIRED)
+# Debian's package names a wrapping hierarchy file that it does not ship. No public header of
+# ours uses a vtk-dicom type (it is a private dependency), so an empty hierarchy is enough
+# for wrapping Obscurance::IOVolume.
+get_property(_obscurance_dicom_hierarchy TARGET VTK::DICOM PROPERTY INTERFACE_vtk_module_hierarchy)
+if (_obscurance_dicom_hierarchy AND NOT EXISTS "${_obscurance_dicom_hierarchy}")
+  file(WRITE "${CMAKE_BINARY_DIR}/vtkDICOM-hierarchy-empty.txt" "")
+  set_property(TARGET VTK::DICOM
+    PROPERTY INTERFACE_vtk_module_hierarchy "${CMAKE_BINARY_DIR}/vtkDICOM-hierarchy-empty.txt")
+endif ()
 find_package(glm CONFIG REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
@@ -64,7 +75,8 @@ endif ()
 set(obscurance_module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters/obscurance-filters.module"
   "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module")
-set(obscurance_requested_modules Obscurance::Filters Obscurance::Rendering)
+list(APPEND obscurance_module_files "${CMAKE_CURRENT_SOURCE_DIR}/IO/Volume/vtk.module")
+set(obscurance_requested_modules Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume)
 if (OBSCURANCE_USE_OPENVDB)
   list(APPEND obscurance_module_files "${CMAKE_CURRENT_SOURCE_DIR}/IO/vtk.module")
   list(APPEND obscurance_requested_modules Obscurance::IO)

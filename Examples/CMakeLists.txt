@@ -109,8 +109,8 @@ endif ()
 find_package(Threads REQUIRED)
 add_executable(ObscuranceViewer Cxx/ObscuranceViewer.cxx Cxx/ObscuranceWorker.h)
 target_link_libraries(ObscuranceViewer PRIVATE
-  Obscurance::Filters Obscurance::Rendering Threads::Threads
-  VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML
+  Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume Threads::Threads
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage
   VTK::InteractionStyle VTK::InteractionWidgets VTK::RenderingCore VTK::RenderingFreeType
   VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 # Installed in bin/, next to lib/ (the project's default RPATH is $ORIGIN, for libraries).

@@ -9,14 +9,14 @@ set_target_properties(ObscuranceCommandLineOptions PROPERTIES
 add_executable(obscurance main.cxx ObscuranceCommandLineRun.cxx)
 target_link_libraries(obscurance PRIVATE
   ObscuranceCommandLineOptions
-  Obscurance::Filters Obscurance::Rendering
+  Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::ImagingCore
   VTK::IOImage VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 target_compile_definitions(obscurance PRIVATE "OBSCURANCE_VERSION=\"${PROJECT_VERSION}\"")
 set_target_properties(obscurance PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 if (TARGET Obscurance::IO)
-  # .vdb input and output through vtkObscuranceVDBReader / vtkObscuranceVDBWriter.
+  # .vdb output through vtkObscuranceVDBWriter (input: vtkObscuranceVolumeReader).
   target_link_libraries(obscurance PRIVATE Obscurance::IO)
   target_compile_definitions(obscurance PRIVATE OBSCURANCE_CLI_HAS_VDB)
 endif ()

@@ -254,6 +254,14 @@ ParseOutcome ParseObscuranceCommandLine(const std::vector<std::string>& argument
        o.ArrayName = v;
        return true;
      } },
+    { "--dicom-series", [&](const std::string& f, const std::string& v) {
+       if (v.empty())
+       {
+         return parse.Fail(f + ": empty series (give its number or its SeriesInstanceUID)");
+       }
+       o.DICOMSeries = v;
+       return true;
+     } },
     { "--component",
       [&](const std::string& f, const std::string& v) {
         return parse.Int(f, v, 0, 255, o.Component);
@@ -577,6 +585,11 @@ ParseOutcome ParseObscuranceCommandLine(const std::vector<std::string>& argument
     error = "--raw-dims: needs an input file";
     return ParseOutcome::Error;
   }
+  if (!o.DICOMSeries.empty() && (o.Input.empty() || o.Raw))
+  {
+    error = "--dicom-series: needs a DICOM folder as the input";
+    return ParseOutcome::Error;
+  }
   if (o.UseInputObscurance && o.Input.empty())
   {
     error = "--use-input-obscurance: needs an input file (a .vti written with --output)";
@@ -634,6 +647,8 @@ obscurance and saliency; writes them (.vti, .vdb) and renders the volume offscre
 Input (one of):
   INPUT, --input FILE       .vti, .mha/.mhd, .nrrd/.nhdr, .vdb, a DICOM folder, or raw data
                             with --raw-dims
+  --dicom-series S          which series of a DICOM folder: its number in the list that a
+                            folder of several series prints, or its SeriesInstanceUID
   --phantom NAME            a built-in phantom: cube, vessels, spheres
   --phantom-size N          phantom voxels per axis, 8..1024 (default 96)
   --array NAME              point array to use (default: the active scalars)

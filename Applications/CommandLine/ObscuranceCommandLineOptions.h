@@ -36,6 +36,7 @@ struct ObscuranceCommandLineOptions
   std::string ArrayName; ///< point array to use; empty: the active scalars
   int Component = 0;
   bool UseInputObscurance = false; ///< take Obscurance/Saliency arrays from the input
+  std::string DICOMSeries; ///< a DICOM folder's series: its number or UID; empty: the only one
 
   // Raw input (given by --raw-dims).
   bool Raw = false;

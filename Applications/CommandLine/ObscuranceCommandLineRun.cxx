@@ -3,7 +3,6 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
-#include "vtkDICOMImageReader.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
@@ -15,17 +14,14 @@
 #include "vtkImageCubePhantomSource.h"
 #include "vtkImageData.h"
 #include "vtkImageObscurance.h"
-#include "vtkImageReader2.h"
 #include "vtkImageSaliency.h"
 #include "vtkImageVesselTreeSource.h"
-#include "vtkMetaImageReader.h"
 #include "vtkNew.h"
-#include "vtkNrrdReader.h"
 #include "vtkObscuranceTransferFunctionPresets.h"
 #include "vtkObscuranceTransferFunctionReader.h"
+#include "vtkObscuranceVolumeReader.h"
 #include "vtkObscuranceVolumeShading.h"
 #ifdef OBSCURANCE_CLI_HAS_VDB
-#include "vtkObscuranceVDBReader.h"
 #include "vtkObscuranceVDBWriter.h"
 #endif
 #include "vtkPNGWriter.h"
@@ -40,9 +36,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkXMLImageDataReader.h"
 #include "vtkXMLImageDataWriter.h"
-#include "vtksys/Directory.hxx"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
@@ -240,26 +234,6 @@ std::string JsonString(const std::string& text)
   return out.str();
 }
 
-int RawScalarType(const std::string& name, int& size)
-{
-  const std::vector<std::pair<std::string, std::pair<int, int>>> types = {
-    { "uint8", { VTK_UNSIGNED_CHAR, 1 } }, { "int8", { VTK_SIGNED_CHAR, 1 } },
-    { "uint16", { VTK_UNSIGNED_SHORT, 2 } }, { "int16", { VTK_SHORT, 2 } },
-    { "uint32", { VTK_UNSIGNED_INT, 4 } }, { "int32", { VTK_INT, 4 } },
-    { "float32", { VTK_FLOAT, 4 } }, { "float64", { VTK_DOUBLE, 8 } }
-  };
-  for (const auto& type : types)
-  {
-    if (type.first == name)
-    {
-      size = type.second.second;
-      return type.second.first;
-    }
-  }
-  size = 0;
-  return VTK_VOID;
-}
-
 /// The look of a phantom, used when no preset or file is given.
 void PhantomLook(const std::string& phantom, vtkPiecewiseFunction* opacity,
   vtkColorTransferFunction* color, vtkVolumeProperty* property)
@@ -351,12 +325,11 @@ void Command::Check()
 {
   const auto& o = this->Options;
 #ifndef OBSCURANCE_CLI_HAS_VDB
-  const bool vdbIn = !o.Input.empty() && HasExtension(o.Input, ".vdb");
-  const bool vdbOut = !o.Output.empty() && HasExtension(o.Output, ".vdb");
-  if (vdbIn || vdbOut)
+  // (A .vdb input is refused by the reader, with the same words.)
+  if (!o.Output.empty() && HasExtension(o.Output, ".vdb"))
   {
     throw Failure{ ObscuranceExitBadInput,
-      (vdbIn ? o.Input : o.Output) +
+      o.Output +
         ": .vdb files need OpenVDB support, and this build of obscurance has none (the "
         "Obscurance::IO module); use .vti" };
   }
@@ -429,141 +402,39 @@ void Command::Read()
 
   const std::string& path = o.Input;
   this->InputName = vtksys::SystemTools::GetFilenameName(path);
-  if (!vtksys::SystemTools::FileExists(path))
-  {
-    throw Failure{ ObscuranceExitBadInput, path + ": no such file or folder" };
-  }
-  vtkSmartPointer<vtkAlgorithm> reader;
-  std::string kind;
+  // Every format, raw data and DICOM: the same reader as the viewer and the examples.
+  vtkNew<vtkObscuranceVolumeReader> reader;
+  reader->SetFileName(path.c_str());
   if (o.Raw)
   {
-    int size = 0;
-    const int type = RawScalarType(o.RawType, size);
-    const unsigned long long expected =
-      static_cast<unsigned long long>(o.RawHeaderBytes) +
-      static_cast<unsigned long long>(o.RawDimensions[0]) * o.RawDimensions[1] *
-        o.RawDimensions[2] * size;
-    const unsigned long long actual = vtksys::SystemTools::FileLength(path);
-    if (vtksys::SystemTools::FileIsDirectory(path) || actual != expected)
-    {
-      std::ostringstream message;
-      message << path << ": the raw file holds " << actual << " bytes, but --raw-dims "
-              << o.RawDimensions[0] << "," << o.RawDimensions[1] << "," << o.RawDimensions[2]
-              << " of " << o.RawType << " with a " << o.RawHeaderBytes << "-byte header need "
-              << expected;
-      throw Failure{ ObscuranceExitBadInput, message.str() };
-    }
-    auto raw = vtkSmartPointer<vtkImageReader2>::New();
-    raw->SetFileName(path.c_str());
-    raw->SetFileDimensionality(3);
-    raw->SetDataScalarType(type);
-    raw->SetNumberOfScalarComponents(1);
-    raw->SetDataExtent(0, o.RawDimensions[0] - 1, 0, o.RawDimensions[1] - 1, 0,
-      o.RawDimensions[2] - 1);
-    raw->SetDataSpacing(o.RawSpacing[0], o.RawSpacing[1], o.RawSpacing[2]);
-    raw->SetDataOrigin(o.RawOrigin[0], o.RawOrigin[1], o.RawOrigin[2]);
-    raw->SetHeaderSize(static_cast<unsigned long>(o.RawHeaderBytes));
-    raw->FileLowerLeftOn(); // the file's first row is y = 0, as in VTK's own images
-    if (o.RawBigEndian)
-    {
-      raw->SetDataByteOrderToBigEndian();
-    }
-    else
-    {
-      raw->SetDataByteOrderToLittleEndian();
-    }
-    reader = raw;
-    kind = "raw";
+    reader->SetRawDimensions(o.RawDimensions[0], o.RawDimensions[1], o.RawDimensions[2]);
+    reader->SetRawScalarTypeFromName(o.RawType.c_str()); // the parser checked the name
+    reader->SetRawSpacing(o.RawSpacing[0], o.RawSpacing[1], o.RawSpacing[2]);
+    reader->SetRawOrigin(o.RawOrigin[0], o.RawOrigin[1], o.RawOrigin[2]);
+    reader->SetRawBigEndian(o.RawBigEndian);
+    reader->SetRawHeaderBytes(o.RawHeaderBytes);
   }
-  else if (vtksys::SystemTools::FileIsDirectory(path))
+  if (!o.DICOMSeries.empty())
   {
-    vtksys::Directory folder;
-    unsigned long files = 0;
-    if (folder.Load(path))
-    {
-      for (unsigned long i = 0; i < folder.GetNumberOfFiles(); ++i)
-      {
-        files += !vtksys::SystemTools::FileIsDirectory(path + "/" + folder.GetFile(i));
-      }
-    }
-    if (files == 0)
-    {
-      throw Failure{ ObscuranceExitBadInput,
-        path + ": cannot read it as DICOM: the folder holds no files" };
-    }
-    auto dicom = vtkSmartPointer<vtkDICOMImageReader>::New();
-    dicom->SetDirectoryName(path.c_str());
-    reader = dicom;
-    kind = "DICOM";
-  }
-  else if (HasExtension(path, ".vti"))
-  {
-    auto xml = vtkSmartPointer<vtkXMLImageDataReader>::New();
-    this->Messages.Watch(xml);
-    if (!xml->CanReadFile(path.c_str()))
-    {
-      this->Messages.Take();
-      throw Failure{ ObscuranceExitBadInput, path + ": not a VTK XML image (.vti) file" };
-    }
-    xml->SetFileName(path.c_str());
-    reader = xml;
-    kind = "VTK XML image";
-  }
-#ifdef OBSCURANCE_CLI_HAS_VDB
-  else if (HasExtension(path, ".vdb"))
-  {
-    if (!vtkObscuranceVDBReader::CanReadFile(path.c_str()))
-    {
-      throw Failure{ ObscuranceExitBadInput, path + ": not an OpenVDB (.vdb) file" };
-    }
-    auto vdb = vtkSmartPointer<vtkObscuranceVDBReader>::New();
-    vdb->SetFileName(path.c_str());
-    reader = vdb;
-    kind = "OpenVDB";
-  }
-#endif
-  else if (HasExtension(path, ".mha") || HasExtension(path, ".mhd"))
-  {
-    auto meta = vtkSmartPointer<vtkMetaImageReader>::New();
-    if (!meta->CanReadFile(path.c_str()))
-    {
-      throw Failure{ ObscuranceExitBadInput, path + ": not a MetaImage (.mha/.mhd) file" };
-    }
-    meta->SetFileName(path.c_str());
-    reader = meta;
-    kind = "MetaImage";
-  }
-  else if (HasExtension(path, ".nrrd") || HasExtension(path, ".nhdr"))
-  {
-    auto nrrd = vtkSmartPointer<vtkNrrdReader>::New();
-    if (!nrrd->CanReadFile(path.c_str()))
-    {
-      throw Failure{ ObscuranceExitBadInput, path + ": not a NRRD (.nrrd/.nhdr) file" };
-    }
-    nrrd->SetFileName(path.c_str());
-    reader = nrrd;
-    kind = "NRRD";
-  }
-  else
-  {
-    throw Failure{ ObscuranceExitBadInput,
-      path + ": unknown file type '" + vtksys::SystemTools::GetFilenameLastExtension(path) +
-        "' (expected .vti, .mha, .mhd, .nrrd, .nhdr or .vdb, a DICOM folder, or raw data with "
-        "--raw-dims)" };
+    reader->SetDICOMSeries(o.DICOMSeries.c_str());
   }
   this->Messages.Watch(reader);
   this->Messages.Watch(reader->GetExecutive());
   this->Progress.Watch(reader, "read");
-  Timed(this->Steps, "read " + this->InputName + " (" + kind + ")", [&] { reader->Update(); });
-  const std::string error = this->Messages.Take();
-  vtkImageData* image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (!error.empty() || !image || image->GetNumberOfPoints() == 0 ||
-    image->GetPointData()->GetNumberOfArrays() == 0)
+  std::string step = "read " + this->InputName;
+  Timed(this->Steps, step, [&] { reader->Update(); });
+  this->Messages.Take();
+  const std::string error = reader->GetErrorMessage();
+  if (!error.empty())
   {
-    throw Failure{ ObscuranceExitBadInput,
-      path + ": cannot read it as " + kind + (error.empty() ? ": no voxels" : ": " + error) };
+    throw Failure{ ObscuranceExitBadInput, error };
   }
-  this->Input = image;
+  this->Steps.back().first += std::string(" (") + reader->GetFormatName() + ")";
+  this->Input = reader->GetOutput();
+  if (*reader->GetDICOMSeriesDescription())
+  {
+    this->InputName += std::string(" (DICOM series ") + reader->GetDICOMSeriesDescription() + ")";
+  }
 }
 
 void Command::SelectArray()

@@ -19,6 +19,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkImageConcentricSpheresSource.h"
 #include "vtkImageCubePhantomSource.h"
@@ -29,6 +30,7 @@
 #include "vtkNew.h"
 #include "vtkObscuranceTransferFunctionPresets.h"
 #include "vtkObscuranceVolumeShading.h"
+#include "vtkMatrix3x3.h"
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -44,7 +46,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkXMLImageDataReader.h"
+#include "vtkObscuranceVolumeReader.h"
 
 #include "ObscuranceWorker.h"
 
@@ -73,6 +75,15 @@ const int FineChoices[] = { 42, 162, 642 };
 struct Options
 {
   std::string Input;
+  // The input flags of the obscurance program, read by the same vtkObscuranceVolumeReader.
+  std::string DICOMSeries;
+  int RawDimensions[3] = { 0, 0, 0 };
+  std::string RawType = "uint8";
+  double RawSpacing[3] = { 1.0, 1.0, 1.0 };
+  double RawOrigin[3] = { 0.0, 0.0, 0.0 };
+  bool RawBigEndian = false;
+  long long RawHeaderBytes = 0;
+  bool PrintGeometry = false;
   std::string Phantom = "vessels";
   std::string Preset; // empty: the phantom's own look, ct-bone for files
   int Volume = 128;
@@ -99,7 +110,15 @@ void Usage(const char* program)
     << "  o  obscurance on / off        a  ambient-only on / off\n"
     << "  h  help overlay               q  quit\n"
     << "Mouse: rotate (left), pan (middle), zoom (right / wheel).\n\n"
-    << "  --input FILE.vti    a volume (point scalars); default: a phantom\n"
+    << "  --input FILE        a volume: .vti, .mha/.mhd, .nrrd/.nhdr, .vdb, a DICOM folder\n"
+    << "                      or raw data with --raw-dims (also as the only plain argument);\n"
+    << "                      default: a phantom\n"
+    << "  --dicom-series S    a DICOM folder's series: its number or SeriesInstanceUID\n"
+    << "  --raw-dims X,Y,Z, --raw-type T, --raw-spacing X,Y,Z, --raw-origin X,Y,Z,\n"
+    << "  --raw-endian E, --raw-header-bytes N\n"
+    << "                      raw input, as in the obscurance program\n"
+    << "  --print-geometry    print the volume's dimensions, origin, spacing, direction\n"
+    << "                      and range as JSON and exit (no window)\n"
     << "  --phantom NAME      vessels (default), cube, spheres\n"
     << "  --preset NAME       colours and initial opacity: ct-bone, ct-soft-tissue,\n"
     << "                      angiography, mri (default: the phantom's own; ct-bone for files)\n"
@@ -118,6 +137,16 @@ bool IsDirectionCount(int n)
   return n == 12 || n == 42 || n == 162 || n == 642 || n == 2562;
 }
 
+/// X,Y,Z as three numbers (integers when `integers`).
+template <typename T>
+bool ParseTriple(const std::string& text, T value[3])
+{
+  std::istringstream in(text);
+  char comma1 = 0, comma2 = 0;
+  in >> value[0] >> comma1 >> value[1] >> comma2 >> value[2];
+  return in && comma1 == ',' && comma2 == ',' && in.peek() == EOF;
+}
+
 bool Parse(int argc, char* argv[], Options& o)
 {
   for (int i = 1; i < argc; ++i)
@@ -131,6 +160,50 @@ bool Parse(int argc, char* argv[], Options& o)
     }
     else if (a == "--input" && v)
       o.Input = argv[++i];
+    else if (!a.empty() && a[0] != '-' && o.Input.empty())
+      o.Input = a;
+    else if (a == "--dicom-series" && v)
+      o.DICOMSeries = argv[++i];
+    else if (a == "--raw-dims" && v)
+    {
+      if (!ParseTriple(argv[++i], o.RawDimensions))
+      {
+        std::cerr << "--raw-dims: expected X,Y,Z, got '" << argv[i] << "'\n";
+        return false;
+      }
+    }
+    else if (a == "--raw-type" && v)
+      o.RawType = argv[++i];
+    else if (a == "--raw-spacing" && v)
+    {
+      if (!ParseTriple(argv[++i], o.RawSpacing))
+      {
+        std::cerr << "--raw-spacing: expected X,Y,Z, got '" << argv[i] << "'\n";
+        return false;
+      }
+    }
+    else if (a == "--raw-origin" && v)
+    {
+      if (!ParseTriple(argv[++i], o.RawOrigin))
+      {
+        std::cerr << "--raw-origin: expected X,Y,Z, got '" << argv[i] << "'\n";
+        return false;
+      }
+    }
+    else if (a == "--raw-endian" && v)
+    {
+      const std::string e = argv[++i];
+      if (e != "little" && e != "big")
+      {
+        std::cerr << "--raw-endian: little or big, got '" << e << "'\n";
+        return false;
+      }
+      o.RawBigEndian = e == "big";
+    }
+    else if (a == "--raw-header-bytes" && v)
+      o.RawHeaderBytes = std::atoll(argv[++i]);
+    else if (a == "--print-geometry")
+      o.PrintGeometry = true;
     else if (a == "--phantom" && v)
       o.Phantom = argv[++i];
     else if (a == "--preset" && v)
@@ -154,6 +227,12 @@ bool Parse(int argc, char* argv[], Options& o)
       std::cerr << "Unknown or incomplete option: " << a << "\n";
       return false;
     }
+  }
+  int rawSize = 0;
+  if (vtkObscuranceVolumeReader::RawScalarTypeFromName(o.RawType.c_str(), rawSize) == VTK_VOID)
+  {
+    std::cerr << "--raw-type: unknown type '" << o.RawType << "'\n";
+    return false;
   }
   if (o.Phantom != "vessels" && o.Phantom != "cube" && o.Phantom != "spheres")
   {
@@ -941,14 +1020,33 @@ bool LoadVolume(const Options& o, vtkSmartPointer<vtkImageData>& volume, Scene& 
 {
   if (!o.Input.empty())
   {
-    vtkNew<vtkXMLImageDataReader> reader;
-    if (!reader->CanReadFile(o.Input.c_str()))
+    // The obscurance program's reader: every format, raw data and DICOM series, with the
+    // patient geometry kept as the image's origin and direction (docs/dicom.md).
+    vtkNew<vtkObscuranceVolumeReader> reader;
+    vtkNew<FunctionCommand> quiet; // the error message below says it once
+    quiet->Function = [](vtkObject*, unsigned long) { return true; };
+    reader->AddObserver(vtkCommand::ErrorEvent, quiet);
+    reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+    reader->SetFileName(o.Input.c_str());
+    if (o.RawDimensions[0] || o.RawDimensions[1] || o.RawDimensions[2])
     {
-      std::cerr << "Cannot read " << o.Input << " (a VTK XML image, .vti)\n";
+      reader->SetRawDimensions(o.RawDimensions);
+      reader->SetRawScalarTypeFromName(o.RawType.c_str());
+      reader->SetRawSpacing(o.RawSpacing);
+      reader->SetRawOrigin(o.RawOrigin);
+      reader->SetRawBigEndian(o.RawBigEndian);
+      reader->SetRawHeaderBytes(o.RawHeaderBytes);
+    }
+    if (!o.DICOMSeries.empty())
+    {
+      reader->SetDICOMSeries(o.DICOMSeries.c_str());
+    }
+    reader->Update();
+    if (*reader->GetErrorMessage())
+    {
+      std::cerr << "error: " << reader->GetErrorMessage() << "\n";
       return false;
     }
-    reader->SetFileName(o.Input.c_str());
-    reader->Update();
     volume = reader->GetOutput();
     vtkDataArray* scalars = volume->GetPointData()->GetScalars();
     if (!scalars && volume->GetPointData()->GetNumberOfArrays() > 0)
@@ -1019,6 +1117,30 @@ bool LoadVolume(const Options& o, vtkSmartPointer<vtkImageData>& volume, Scene& 
   }
   return true;
 }
+/// --print-geometry: what the viewer renders, in numbers, without a window.
+int PrintGeometry(const Options& o)
+{
+  vtkSmartPointer<vtkImageData> volume;
+  Scene scene;
+  if (!LoadVolume(o, volume, scene))
+  {
+    return 2;
+  }
+  const int* d = volume->GetDimensions();
+  const double* origin = volume->GetOrigin();
+  const double* spacing = volume->GetSpacing();
+  const double* m = volume->GetDirectionMatrix()->GetData();
+  std::cout.precision(10);
+  std::cout << "{\"dimensions\": [" << d[0] << ", " << d[1] << ", " << d[2] << "], \"origin\": ["
+            << origin[0] << ", " << origin[1] << ", " << origin[2] << "], \"spacing\": ["
+            << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << "], \"direction\": [";
+  for (int i = 0; i < 9; ++i)
+  {
+    std::cout << (i ? ", " : "") << m[i];
+  }
+  std::cout << "], \"range\": [" << scene.Range[0] << ", " << scene.Range[1] << "]}\n";
+  return EXIT_SUCCESS;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -1028,6 +1150,10 @@ int main(int argc, char* argv[])
   {
     Usage(argv[0]);
     return EXIT_FAILURE;
+  }
+  if (options.PrintGeometry)
+  {
+    return PrintGeometry(options);
   }
   if (!std::getenv("DISPLAY") || !*std::getenv("DISPLAY"))
   {
@@ -1040,7 +1166,7 @@ int main(int argc, char* argv[])
   Scene scene;
   if (!LoadVolume(options, volume, scene))
   {
-    return EXIT_FAILURE;
+    return 2; // bad input, as the obscurance program
   }
   Viewer viewer(options, volume, scene);
   return viewer.Run();

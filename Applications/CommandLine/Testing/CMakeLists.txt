@@ -103,3 +103,24 @@ add_test(NAME "cli: extreme parameters, large dmax"
     --output "${_cli_work}/extreme-large.vti")
 set_tests_properties("cli: extreme parameters" "cli: extreme parameters, large dmax" PROPERTIES
   LABELS cli FIXTURES_REQUIRED cli_volumes TIMEOUT 60 PASS_REGULAR_EXPRESSION "wrote .*extreme")
+
+# DICOM: series of known geometry written with pydicom (independently of VTK and vtk-dicom,
+# pydicom in its own virtual environment), read by the program and by the Python package;
+# damaged and multi-series folders refused with status 2 and the slice or the series named.
+# Without the package registry the series cannot be written: the tests skip, saying why.
+set(_dicom_series "${CMAKE_BINARY_DIR}/Testing/Temporary/pydicom-series")
+add_test(NAME "dicom: write pydicom series"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/pydicom_series.py"
+    "${CMAKE_BINARY_DIR}/Testing/pydicom-venv" "${_dicom_series}")
+set_tests_properties("dicom: write pydicom series" PROPERTIES
+  LABELS "cli;dicom" FIXTURES_SETUP dicom_series TIMEOUT 300 SKIP_RETURN_CODE 77)
+foreach (case IN ITEMS
+    axial coronal oblique shuffled python viewer truncated garbage gap two-series)
+  add_test(NAME "dicom: ${case}"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_dicom.py"
+      --exe "$<TARGET_FILE:obscurance>" --viewer "$<TARGET_FILE:ObscuranceViewer>"
+      --series "${_dicom_series}" ${case})
+  set_tests_properties("dicom: ${case}" PROPERTIES
+    LABELS "cli;dicom" FIXTURES_REQUIRED dicom_series ENVIRONMENT "${_cli_env}" TIMEOUT 120
+    SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "FAIL: ")
+endforeach ()

@@ -18,8 +18,7 @@ import sys
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkIOImage import (vtkDICOMImageReader, vtkMetaImageReader, vtkNrrdReader,
-                                   vtkPNGReader)
+from vtkmodules.vtkIOImage import vtkMetaImageReader, vtkNrrdReader, vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader
 from vtkmodules.vtkRenderingCore import vtkColorTransferFunction  # noqa: F401
 
@@ -171,13 +170,20 @@ def main():
              "linear", "--dmax", "6"], exe)
         compare_output(out, reference, v, directions=12, rho=1, dmax=6.0)
     elif case == "dicom":
+        # The hand-written series of make_test_volumes.py: slice z at ImagePositionPatient
+        # (0, 0, z * 0.8), axial, PixelSpacing 1.25 (rows) \\ 1 (columns), stored v * 4. Its
+        # known geometry, not another DICOM reader, is the reference: index (i, j, k) is
+        # column i, row j of slice k, at origin 0 with the volume's own spacing.
         path = os.path.join(data, "dicom")
         run([path, "--output", out, "--directions", "12"], exe)
-        reference = read(vtkDICOMImageReader, path, directory=True)
-        values = scalars(reference)
-        check(sorted(values.ravel().tolist()) == sorted((v.astype(np.uint16) * 4).ravel().tolist()),
-              "the DICOM folder holds the volume's voxels")
-        compare_output(out, reference, values, directions=12)
+        reference = vtkImageData()
+        reference.SetDimensions(v.shape[2], v.shape[1], v.shape[0])
+        reference.SetSpacing(1.0, 1.25, 0.8)
+        got = read(vtkXMLImageDataReader, out)
+        check(np.allclose(got.GetOrigin(), (0.0, 0.0, 0.0)), "origin %s" % (got.GetOrigin(),))
+        direction = [got.GetDirectionMatrix().GetElement(i, j) for i in range(3) for j in range(3)]
+        check(np.allclose(direction, np.eye(3).ravel()), "direction %s" % direction)
+        compare_output(out, reference, v.astype(np.uint16) * 4, directions=12)
     elif case == "spectral-saliency":
         # Spectral obscurance with a transfer-function file, opacity density, saliency.
         path = os.path.join(data, "vol.vti")
