@@ -4,7 +4,7 @@
 # The demo that scripts/demo.sh runs.
 add_executable(ObscuranceDemo Cxx/ObscuranceDemo.cxx)
 target_link_libraries(ObscuranceDemo PRIVATE
-  Obscurance::Filters Obscurance::Rendering
+  Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 target_link_libraries(ObscuranceDemo PRIVATE VTK::IOXML VTK::ImagingCore)
@@ -71,9 +71,10 @@ endif ()
 
 # --- ObscuranceRenderingExample (Rendering/: vtkObscuranceVolumeShading) --------------------
 # Plain vs obscurance-shaded GPU ray cast of a phantom or a .vti volume, written as PNGs.
-add_executable(ObscuranceRenderingExample Cxx/ObscuranceRenderingExample.cxx)
+add_executable(ObscuranceRenderingExample Cxx/ObscuranceRenderingExample.cxx
+  Cxx/ObscuranceInputOptions.h)
 target_link_libraries(ObscuranceRenderingExample PRIVATE
-  Obscurance::Filters Obscurance::Rendering
+  Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume VTK::CommonExecutionModel
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 set_target_properties(ObscuranceRenderingExample PROPERTIES CXX_STANDARD 17)
@@ -107,7 +108,8 @@ endif ()
 
 # --- ObscuranceViewer: interactive editing with background recomputation ---------------------
 find_package(Threads REQUIRED)
-add_executable(ObscuranceViewer Cxx/ObscuranceViewer.cxx Cxx/ObscuranceWorker.h)
+add_executable(ObscuranceViewer Cxx/ObscuranceViewer.cxx Cxx/ObscuranceWorker.h
+  Cxx/ObscuranceInputOptions.h)
 target_link_libraries(ObscuranceViewer PRIVATE
   Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume Threads::Threads
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage

@@ -26,7 +26,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkXMLImageDataReader.h"
+#include "vtkObscuranceVolumeReader.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <chrono>
@@ -183,11 +183,11 @@ bool DataScene(const std::string& folder, const std::string& file, const std::st
   {
     return false;
   }
-  vtkNew<vtkXMLImageDataReader> reader;
+  vtkNew<vtkObscuranceVolumeReader> reader; // the reader of every program
   reader->SetFileName(path.c_str());
   reader->Update();
   vtkImageData* image = reader->GetOutput();
-  if (!image->GetPointData()->GetScalars())
+  if (*reader->GetErrorMessage() || !image->GetPointData()->GetScalars())
   {
     return false;
   }

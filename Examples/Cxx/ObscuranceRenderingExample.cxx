@@ -24,7 +24,8 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkXMLImageDataReader.h"
+
+#include "ObscuranceInputOptions.h"
 
 #include <cstdlib>
 #include <cstring>
@@ -35,7 +36,7 @@ namespace
 {
 struct Options
 {
-  std::string Input;               // a .vti file; empty: a phantom
+  ObscuranceInputOptions Source;   // the obscurance program's input flags; no input: a phantom
   std::string Phantom = "vessels"; // vessels, cube, spheres
   int Size = 128;
   std::string Preset;            // angio, ct, cube, spheres; default from the input
@@ -55,8 +56,8 @@ void Usage(const char* program)
     << "Renders a volume with VTK's shading (left) and with obscurance shading (right) and\n"
     << "writes PREFIX-plain.png, PREFIX-obscurance.png and PREFIX-side-by-side.png.\n"
     << "Needs an X display (none: xvfb-run -a -s \"-screen 0 1280x1024x24\" " << program << ").\n\n"
-    << "  --input FILE.vti     a volume (point scalars), e.g. ../shared/data/aneurism.vti or\n"
-    << "                       headsq_quarter_ct.vti; default: a phantom\n"
+    << ObscuranceInputOptions::Help()
+    << "                       (e.g. ../shared/data/aneurism.vti; default: a phantom)\n"
     << "  --phantom NAME       vessels (aneurism-like, default), cube (Fig. 4), spheres\n"
     << "  --size N             phantom size N^3 (default 128)\n"
     << "  --preset NAME        transfer functions: angio, ct, cube, spheres (default: from the\n"
@@ -77,14 +78,20 @@ bool Parse(int argc, char* argv[], Options& o)
   {
     const std::string a = argv[i];
     const bool v = i + 1 < argc;
+    const auto input = o.Source.Parse(argc, argv, i);
+    if (input == ObscuranceInputOptions::Result::Bad)
+    {
+      std::cerr << o.Source.Error << "\n";
+      return false;
+    }
+    if (input == ObscuranceInputOptions::Result::Taken)
+    {
+      continue;
+    }
     if (a == "--help" || a == "-h")
     {
       Usage(argv[0]);
       std::exit(EXIT_SUCCESS);
-    }
-    else if (a == "--input" && v)
-    {
-      o.Input = argv[++i];
     }
     else if (a == "--phantom" && v)
     {
@@ -246,21 +253,19 @@ int main(int argc, char* argv[])
   // The volume.
   vtkSmartPointer<vtkImageData> volume;
   std::string preset = options.Preset;
-  if (!options.Input.empty())
+  if (!options.Source.Input.empty())
   {
-    vtkNew<vtkXMLImageDataReader> reader;
-    if (!reader->CanReadFile(options.Input.c_str()))
+    std::string error;
+    volume = options.Source.Read(error);
+    if (!volume)
     {
-      std::cerr << "Cannot read " << options.Input << "\n";
-      return EXIT_FAILURE;
+      std::cerr << "error: " << error << "\n";
+      return 2; // bad input, as the obscurance program
     }
-    reader->SetFileName(options.Input.c_str());
-    reader->Update();
-    volume = reader->GetOutput();
     if (!volume->GetPointData()->GetScalars())
     {
-      std::cerr << options.Input << " has no point scalars\n";
-      return EXIT_FAILURE;
+      std::cerr << options.Source.Input << " has no point scalars\n";
+      return 2;
     }
     if (preset.empty())
     {

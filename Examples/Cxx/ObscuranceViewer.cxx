@@ -46,8 +46,8 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkObscuranceVolumeReader.h"
 
+#include "ObscuranceInputOptions.h"
 #include "ObscuranceWorker.h"
 
 #include <algorithm>
@@ -74,15 +74,9 @@ const int FineChoices[] = { 42, 162, 642 };
 
 struct Options
 {
-  std::string Input;
-  // The input flags of the obscurance program, read by the same vtkObscuranceVolumeReader.
-  std::string DICOMSeries;
-  int RawDimensions[3] = { 0, 0, 0 };
-  std::string RawType = "uint8";
-  double RawSpacing[3] = { 1.0, 1.0, 1.0 };
-  double RawOrigin[3] = { 0.0, 0.0, 0.0 };
-  bool RawBigEndian = false;
-  long long RawHeaderBytes = 0;
+  // The input flags of the obscurance program, read by the same vtkObscuranceVolumeReader
+  // (Source.Input is the file or folder; empty: a phantom).
+  ObscuranceInputOptions Source;
   bool PrintGeometry = false;
   std::string Phantom = "vessels";
   std::string Preset; // empty: the phantom's own look, ct-bone for files
@@ -110,13 +104,8 @@ void Usage(const char* program)
     << "  o  obscurance on / off        a  ambient-only on / off\n"
     << "  h  help overlay               q  quit\n"
     << "Mouse: rotate (left), pan (middle), zoom (right / wheel).\n\n"
-    << "  --input FILE        a volume: .vti, .mha/.mhd, .nrrd/.nhdr, .vdb, a DICOM folder\n"
-    << "                      or raw data with --raw-dims (also as the only plain argument);\n"
-    << "                      default: a phantom\n"
-    << "  --dicom-series S    a DICOM folder's series: its number or SeriesInstanceUID\n"
-    << "  --raw-dims X,Y,Z, --raw-type T, --raw-spacing X,Y,Z, --raw-origin X,Y,Z,\n"
-    << "  --raw-endian E, --raw-header-bytes N\n"
-    << "                      raw input, as in the obscurance program\n"
+    << "  INPUT (or --input)  a volume instead of a phantom; the input flags:\n"
+    << ObscuranceInputOptions::Help()
     << "  --print-geometry    print the volume's dimensions, origin, spacing, direction\n"
     << "                      and range as JSON and exit (no window)\n"
     << "  --phantom NAME      vessels (default), cube, spheres\n"
@@ -137,71 +126,29 @@ bool IsDirectionCount(int n)
   return n == 12 || n == 42 || n == 162 || n == 642 || n == 2562;
 }
 
-/// X,Y,Z as three numbers (integers when `integers`).
-template <typename T>
-bool ParseTriple(const std::string& text, T value[3])
-{
-  std::istringstream in(text);
-  char comma1 = 0, comma2 = 0;
-  in >> value[0] >> comma1 >> value[1] >> comma2 >> value[2];
-  return in && comma1 == ',' && comma2 == ',' && in.peek() == EOF;
-}
-
 bool Parse(int argc, char* argv[], Options& o)
 {
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
     const bool v = i + 1 < argc;
+    const auto input = o.Source.Parse(argc, argv, i);
+    if (input == ObscuranceInputOptions::Result::Bad)
+    {
+      std::cerr << o.Source.Error << "\n";
+      return false;
+    }
+    if (input == ObscuranceInputOptions::Result::Taken)
+    {
+      continue;
+    }
     if (a == "--help" || a == "-h")
     {
       Usage(argv[0]);
       std::exit(EXIT_SUCCESS);
     }
-    else if (a == "--input" && v)
-      o.Input = argv[++i];
-    else if (!a.empty() && a[0] != '-' && o.Input.empty())
-      o.Input = a;
-    else if (a == "--dicom-series" && v)
-      o.DICOMSeries = argv[++i];
-    else if (a == "--raw-dims" && v)
-    {
-      if (!ParseTriple(argv[++i], o.RawDimensions))
-      {
-        std::cerr << "--raw-dims: expected X,Y,Z, got '" << argv[i] << "'\n";
-        return false;
-      }
-    }
-    else if (a == "--raw-type" && v)
-      o.RawType = argv[++i];
-    else if (a == "--raw-spacing" && v)
-    {
-      if (!ParseTriple(argv[++i], o.RawSpacing))
-      {
-        std::cerr << "--raw-spacing: expected X,Y,Z, got '" << argv[i] << "'\n";
-        return false;
-      }
-    }
-    else if (a == "--raw-origin" && v)
-    {
-      if (!ParseTriple(argv[++i], o.RawOrigin))
-      {
-        std::cerr << "--raw-origin: expected X,Y,Z, got '" << argv[i] << "'\n";
-        return false;
-      }
-    }
-    else if (a == "--raw-endian" && v)
-    {
-      const std::string e = argv[++i];
-      if (e != "little" && e != "big")
-      {
-        std::cerr << "--raw-endian: little or big, got '" << e << "'\n";
-        return false;
-      }
-      o.RawBigEndian = e == "big";
-    }
-    else if (a == "--raw-header-bytes" && v)
-      o.RawHeaderBytes = std::atoll(argv[++i]);
+    else if (!a.empty() && a[0] != '-' && o.Source.Input.empty())
+      o.Source.Input = a;
     else if (a == "--print-geometry")
       o.PrintGeometry = true;
     else if (a == "--phantom" && v)
@@ -227,12 +174,6 @@ bool Parse(int argc, char* argv[], Options& o)
       std::cerr << "Unknown or incomplete option: " << a << "\n";
       return false;
     }
-  }
-  int rawSize = 0;
-  if (vtkObscuranceVolumeReader::RawScalarTypeFromName(o.RawType.c_str(), rawSize) == VTK_VOID)
-  {
-    std::cerr << "--raw-type: unknown type '" << o.RawType << "'\n";
-    return false;
   }
   if (o.Phantom != "vessels" && o.Phantom != "cube" && o.Phantom != "spheres")
   {
@@ -1018,36 +959,17 @@ private:
 
 bool LoadVolume(const Options& o, vtkSmartPointer<vtkImageData>& volume, Scene& scene)
 {
-  if (!o.Input.empty())
+  if (!o.Source.Input.empty())
   {
-    // The obscurance program's reader: every format, raw data and DICOM series, with the
-    // patient geometry kept as the image's origin and direction (docs/dicom.md).
-    vtkNew<vtkObscuranceVolumeReader> reader;
-    vtkNew<FunctionCommand> quiet; // the error message below says it once
-    quiet->Function = [](vtkObject*, unsigned long) { return true; };
-    reader->AddObserver(vtkCommand::ErrorEvent, quiet);
-    reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
-    reader->SetFileName(o.Input.c_str());
-    if (o.RawDimensions[0] || o.RawDimensions[1] || o.RawDimensions[2])
+    // The obscurance program's reader and flags: every format, raw data and DICOM series,
+    // with the patient geometry kept as the image's origin and direction (docs/dicom.md).
+    std::string error;
+    volume = o.Source.Read(error);
+    if (!volume)
     {
-      reader->SetRawDimensions(o.RawDimensions);
-      reader->SetRawScalarTypeFromName(o.RawType.c_str());
-      reader->SetRawSpacing(o.RawSpacing);
-      reader->SetRawOrigin(o.RawOrigin);
-      reader->SetRawBigEndian(o.RawBigEndian);
-      reader->SetRawHeaderBytes(o.RawHeaderBytes);
-    }
-    if (!o.DICOMSeries.empty())
-    {
-      reader->SetDICOMSeries(o.DICOMSeries.c_str());
-    }
-    reader->Update();
-    if (*reader->GetErrorMessage())
-    {
-      std::cerr << "error: " << reader->GetErrorMessage() << "\n";
+      std::cerr << "error: " << error << "\n";
       return false;
     }
-    volume = reader->GetOutput();
     vtkDataArray* scalars = volume->GetPointData()->GetScalars();
     if (!scalars && volume->GetPointData()->GetNumberOfArrays() > 0)
     {
@@ -1056,7 +978,7 @@ bool LoadVolume(const Options& o, vtkSmartPointer<vtkImageData>& volume, Scene& 
     }
     if (!scalars || scalars->GetNumberOfComponents() != 1)
     {
-      std::cerr << o.Input << " has no one-component point scalars\n";
+      std::cerr << o.Source.Input << " has no one-component point scalars\n";
       return false;
     }
     scene.Preset = o.Preset.empty() ? "ct-bone" : o.Preset;

@@ -1,4 +1,5 @@
-"""What the figure examples share: the volume (phantom or .vti), transfer functions, the
+"""What the figure examples share: the volume (a phantom, or any input the obscurance program
+reads, through the same vtkObscuranceVolumeReader and the same flags), transfer functions, the
 obscurance computation and an offscreen grid of volume renderings written as PNGs.
 
 Not a script: plain_vs_obscurance.py, distance_functions.py, fig5_dmax_directions.py,
@@ -8,11 +9,11 @@ them).  Each panel is written as <output>/<name>.png and the whole grid, with ca
 """
 import argparse
 import os
+import sys
 
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 from vtkmodules.vtkImagingCore import vtkExtractVOI
 from vtkmodules.vtkIOImage import vtkPNGWriter
-from vtkmodules.vtkIOXML import vtkXMLImageDataReader
 from vtkmodules.vtkRenderingCore import (
     vtkColorTransferFunction,
     vtkRenderer,
@@ -49,11 +50,80 @@ PRESETS = vtkobscurance.vtkObscuranceTransferFunctionPresets
 PRESET_NAMES = tuple(PRESETS.GetPresetName(i) for i in range(PRESETS.GetNumberOfPresets()))
 
 
+def triple(kind):
+    """argparse type: X,Y,Z of `kind` (int or float)."""
+    def parse(text):
+        parts = text.split(",")
+        try:
+            values = [kind(p) for p in parts]
+        except ValueError:
+            values = []
+        if len(values) != 3:
+            raise argparse.ArgumentTypeError("expected X,Y,Z, got '%s'" % text)
+        return values
+    return parse
+
+
+def add_input_arguments(parser):
+    """The input flags of the obscurance program: --input and the DICOM and raw options."""
+    parser.add_argument("--input", metavar="FILE",
+                        help="a volume instead of a phantom: .vti, .mha/.mhd, .nrrd/.nhdr, "
+                             ".vdb, a DICOM folder, or raw data with --raw-dims (e.g. "
+                             "../shared/data/aneurism.vti)")
+    parser.add_argument("--dicom-series", metavar="N|UID",
+                        help="which series of a DICOM folder: its number or SeriesInstanceUID")
+    parser.add_argument("--raw-dims", type=triple(int), metavar="X,Y,Z",
+                        help="voxels per axis (makes --input a raw file)")
+    parser.add_argument("--raw-type", default="uint8",
+                        choices=("uint8", "int8", "uint16", "int16", "uint32", "int32",
+                                 "float32", "float64"), help="raw voxel type (default uint8)")
+    parser.add_argument("--raw-spacing", type=triple(float), metavar="X,Y,Z",
+                        help="raw voxel size (default 1,1,1)")
+    parser.add_argument("--raw-origin", type=triple(float), metavar="X,Y,Z",
+                        help="raw origin (default 0,0,0)")
+    parser.add_argument("--raw-endian", choices=("little", "big"), default="little",
+                        help="raw byte order (default little)")
+    parser.add_argument("--raw-header-bytes", type=int, default=0, metavar="N",
+                        help="bytes to skip at the start of a raw file (default 0)")
+
+
+def read_input(args):
+    """The --input volume, read by vtkObscuranceVolumeReader; exits with its message (and
+    status 2, as the obscurance program) when it cannot be read."""
+    reader = vtkobscurance.vtkObscuranceVolumeReader()
+    reader.SetFileName(args.input)
+    if args.raw_dims:
+        reader.SetRawDimensions(*args.raw_dims)
+        reader.SetRawScalarTypeFromName(args.raw_type)
+        if args.raw_spacing:
+            reader.SetRawSpacing(*args.raw_spacing)
+        if args.raw_origin:
+            reader.SetRawOrigin(*args.raw_origin)
+        reader.SetRawBigEndian(args.raw_endian == "big")
+        reader.SetRawHeaderBytes(args.raw_header_bytes)
+    if args.dicom_series:
+        reader.SetDICOMSeries(args.dicom_series)
+    # The reader's message says it all; VTK's own report of the same error is not needed.
+    reader.AddObserver("ErrorEvent", lambda *unused: None)
+    reader.GetExecutive().AddObserver("ErrorEvent", lambda *unused: None)
+    reader.Update()
+    if reader.GetErrorMessage():
+        sys.stderr.write("error: %s\n" % reader.GetErrorMessage())
+        raise SystemExit(2)
+    image = reader.GetOutput()
+    point_data = image.GetPointData()
+    if point_data.GetScalars() is None and point_data.GetNumberOfArrays() > 0:
+        point_data.SetActiveScalars(point_data.GetArrayName(0))
+    if point_data.GetScalars() is None:
+        sys.stderr.write("error: %s has no point scalars\n" % args.input)
+        raise SystemExit(2)
+    return image
+
+
 def add_common_arguments(parser, phantom="cube", output="out"):
-    """--input, --phantom, --volume, --preset, --size and --output."""
-    parser.add_argument("--input", metavar="FILE.vti",
-                        help="a volume (point scalars) instead of a phantom, e.g. "
-                             "../shared/data/aneurism.vti")
+    """The input flags (add_input_arguments), --phantom, --volume, --preset, --size and
+    --output."""
+    add_input_arguments(parser)
     parser.add_argument("--phantom", choices=PHANTOMS, default=phantom,
                         help="synthetic volume when there is no --input (default %s)" % phantom)
     parser.add_argument("--volume", type=int, default=96, metavar="N",
@@ -70,8 +140,10 @@ def add_common_arguments(parser, phantom="cube", output="out"):
 
 def check_common_arguments(parser, args):
     """Reject what would otherwise fail deep inside VTK."""
-    if args.input and not os.path.isfile(args.input):
-        parser.error("no such file: %s" % args.input)
+    if args.input and not os.path.exists(args.input):
+        parser.error("no such file or folder: %s" % args.input)
+    if args.raw_dims and not args.input:
+        parser.error("--raw-dims needs --input")
     if not 16 <= args.volume <= 1024:
         parser.error("--volume must be in [16, 1024]")
     if not 32 <= args.size <= 4096:
@@ -86,18 +158,7 @@ def load_volume(args):
     functions: --preset, else the phantom's own look (cube, spheres, vessels), else ct-bone
     (as the obscurance command-line program does)."""
     if args.input:
-        reader = vtkXMLImageDataReader()
-        if not reader.CanReadFile(args.input):
-            raise SystemExit("cannot read %s (a VTK XML image, .vti)" % args.input)
-        reader.SetFileName(args.input)
-        reader.Update()
-        image = reader.GetOutput()
-        point_data = image.GetPointData()
-        if point_data.GetScalars() is None and point_data.GetNumberOfArrays() > 0:
-            point_data.SetActiveScalars(point_data.GetArrayName(0))
-        if point_data.GetScalars() is None:
-            raise SystemExit("%s has no point scalars" % args.input)
-        return image, args.preset or "ct-bone"
+        return read_input(args), args.preset or "ct-bone"
     source = {"cube": vtkobscurance.vtkImageCubePhantomSource,
               "spheres": vtkobscurance.vtkImageConcentricSpheresSource,
               "vessels": vtkobscurance.vtkImageVesselTreeSource}[args.phantom]()

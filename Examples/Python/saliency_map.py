@@ -15,12 +15,12 @@ Without a display, run it under Xvfb:
 PYTHONPATH must hold the vtkobscurance package (<build>/lib/python3.11/dist-packages).
 """
 import argparse
+import os
 import sys
 
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 from vtkmodules.vtkImagingCore import vtkImageAppendComponents, vtkImageCast
 from vtkmodules.vtkIOImage import vtkPNGWriter
-from vtkmodules.vtkIOXML import vtkXMLImageDataReader
 from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor
 from vtkmodules.vtkRenderingCore import (
     vtkColorTransferFunction,
@@ -37,16 +37,16 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 
 import vtkobscurance
+# The input flags and reader that every example shares (obscurance_figures.py, next to this).
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from obscurance_figures import add_input_arguments, read_input  # noqa: E402
 
 
 def make_volume(args):
     """The volume and an opacity transfer function suited to it."""
     opacity = vtkPiecewiseFunction()
     if args.input:
-        reader = vtkXMLImageDataReader()
-        reader.SetFileName(args.input)
-        reader.Update()
-        image = reader.GetOutput()
+        image = read_input(args)
         if image.GetPointData().GetArray("scalars"):
             image.GetPointData().SetActiveScalars("scalars")
         lo, hi = image.GetPointData().GetScalars().GetRange()
@@ -118,7 +118,7 @@ def main(argv=None):
     parser.add_argument("-o", "--output", default="saliency_map.png", help="PNG to write")
     parser.add_argument("--phantom", choices=("cube", "spheres", "vessels"), default="vessels",
                         help="synthetic volume (default: vessels)")
-    parser.add_argument("--input", help="a .vti volume instead of a phantom")
+    add_input_arguments(parser)  # --input FILE and the obscurance program's input flags
     parser.add_argument("--size", type=int, default=96, help="phantom size N (N^3 voxels)")
     parser.add_argument("--directions", type=int, default=42,
                         help="obscurance directions: 12, 42, 162, 642 (default 42)")
