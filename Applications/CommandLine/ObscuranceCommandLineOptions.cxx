@@ -451,6 +451,20 @@ ParseOutcome ParseObscuranceCommandLine(const std::vector<std::string>& argument
       [&](const std::string& f, const std::string& v) {
         return parse.Number(f, v, -360.0, 360.0, o.Roll);
       } },
+    { "--view-up", [&](const std::string& f, const std::string& v) {
+       if (!parse.Triple(f, v, -1e30, 1e30, o.ViewUp))
+       {
+         return false;
+       }
+       const double length = std::sqrt(o.ViewUp[0] * o.ViewUp[0] +
+         o.ViewUp[1] * o.ViewUp[1] + o.ViewUp[2] * o.ViewUp[2]);
+       if (!(length > 1e-12) || !std::isfinite(length))
+       {
+         return parse.Fail(f + ": the up vector must not be zero, got '" + v + "'");
+       }
+       o.ViewUpGiven = true;
+       return true;
+     } },
     { "--zoom",
       [&](const std::string& f, const std::string& v) {
         return parse.Number(f, v, 0.01, 100.0, o.Zoom);
@@ -697,7 +711,11 @@ Outputs:
   --elevation E             degrees, -90..90 (default 20)
   --roll R                  degrees about the view direction, -360..360 (default 0; 180
                             turns a volume whose z axis points down upright)
-  --best-view, --worst-view the most or least salient of --viewpoints viewpoints
+  --view-up X,Y,Z           the world direction shown upwards (default 0,0,1: z up; a DICOM
+                            series is in patient axes, head up); the view starts from -y, or
+                            from +z when the up vector is along y
+  --best-view, --worst-view the most or least salient of --viewpoints viewpoints (the
+                            chosen viewpoint and its direction are printed)
   --zoom Z                  camera zoom, 0.01..100 (default 1)
   --background R,G,B        in [0, 1] (default 0.1,0.1,0.12)
   --low L, --high H         obscurance below L becomes 0, above H 1 (default 0 and 1;

@@ -76,6 +76,8 @@ struct ObscuranceCommandLineOptions
   double Azimuth = 30.0;
   double Elevation = 20.0;
   double Roll = 0.0; ///< degrees about the view direction (180: upside down)
+  double ViewUp[3] = { 0.0, 0.0, 1.0 }; ///< the world axis shown upwards (not normalised)
+  bool ViewUpGiven = false; ///< --view-up given: it also orients the --best/--worst-view camera
   double Zoom = 1.0;
   double Background[3] = { 0.1, 0.1, 0.12 };
   double Low = 0.0;

@@ -14,6 +14,7 @@
 #include "vtkImageCubePhantomSource.h"
 #include "vtkImageData.h"
 #include "vtkImageObscurance.h"
+#include "vtkMatrix3x3.h"
 #include "vtkImageSaliency.h"
 #include "vtkImageVesselTreeSource.h"
 #include "vtkNew.h"
@@ -150,6 +151,24 @@ public:
     algorithm->AddObserver(vtkCommand::EndEvent, this->Callback);
   }
 
+  /// Steps that are not VTK algorithms (the renders): the bar at `fraction` under `label`.
+  void Report(const std::string& label, double fraction)
+  {
+    if (this->Enabled)
+    {
+      this->Current = label;
+      this->Draw(fraction);
+    }
+  }
+  void Finish()
+  {
+    if (this->Shown >= 0)
+    {
+      this->Shown = -1;
+      std::cerr << "\r" << std::string(64, ' ') << "\r" << std::flush;
+    }
+  }
+
 private:
   void Show(vtkObject* caller, double fraction)
   {
@@ -160,6 +179,10 @@ private:
         this->Current = entry.second;
       }
     }
+    this->Draw(fraction);
+  }
+  void Draw(double fraction)
+  {
     const int percent = std::max(0, std::min(100, static_cast<int>(fraction * 100.0)));
     if (percent == this->Shown)
     {
@@ -171,14 +194,6 @@ private:
     std::cerr << "\r" << std::left << std::setw(24) << this->Current.substr(0, 24) << " ["
               << std::string(filled, '#') << std::string(width - filled, '.') << "] "
               << std::right << std::setw(3) << percent << "%" << std::flush;
-  }
-  void Finish()
-  {
-    if (this->Shown >= 0)
-    {
-      this->Shown = -1;
-      std::cerr << "\r" << std::string(64, ' ') << "\r" << std::flush;
-    }
   }
 
   bool Enabled;
@@ -318,6 +333,7 @@ private:
   double MaxDistance = 0.0;
   vtkNew<vtkViewpointSaliency> Views;
   int ChosenView = -1;
+  double ChosenDirection[3] = { 0.0, 0.0, 0.0 }; // world axes, from the centre to the camera
   std::vector<std::string> Images;
 };
 
@@ -699,6 +715,31 @@ void Command::ComputeViews()
   }
   this->ChosenView = o.View == ViewChoice::Best ? this->Views->GetMostSalientView()
                                                 : this->Views->GetLeastSalientView();
+  // The viewpoint in world axes (the filter's are the image's; the camera goes through the
+  // direction matrix), for the printout and the report.
+  double u[3];
+  this->Views->GetViewpointDirection(this->ChosenView, u);
+  const double* d = this->Volume->GetDirectionMatrix()->GetData();
+  double norm = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    this->ChosenDirection[i] = d[3 * i] * u[0] + d[3 * i + 1] * u[1] + d[3 * i + 2] * u[2];
+    norm += this->ChosenDirection[i] * this->ChosenDirection[i];
+  }
+  for (double& c : this->ChosenDirection)
+  {
+    c /= std::sqrt(norm);
+  }
+  if (!o.Quiet)
+  {
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(3)
+         << (o.View == ViewChoice::Best ? "best view: " : "worst view: ") << "viewpoint "
+         << this->ChosenView << " of " << o.Viewpoints << ", camera from the centre along ("
+         << this->ChosenDirection[0] << ", " << this->ChosenDirection[1] << ", "
+         << this->ChosenDirection[2] << ")\n";
+    std::cout << line.str();
+  }
 }
 
 void Command::WriteOutput()
@@ -793,14 +834,50 @@ void Command::Render()
   if (this->ChosenView >= 0)
   {
     this->Views->PlaceCamera(camera, this->ChosenView);
+    if (o.ViewUpGiven)
+    {
+      // The user's up, made perpendicular to the view (kept unless nearly along it).
+      double up[3] = { o.ViewUp[0], o.ViewUp[1], o.ViewUp[2] };
+      const double* w = this->ChosenDirection;
+      const double along = up[0] * w[0] + up[1] * w[1] + up[2] * w[2];
+      double norm = 0.0;
+      for (int i = 0; i < 3; ++i)
+      {
+        up[i] -= along * w[i];
+        norm += up[i] * up[i];
+      }
+      if (norm > 1e-6 * (o.ViewUp[0] * o.ViewUp[0] + o.ViewUp[1] * o.ViewUp[1] +
+                          o.ViewUp[2] * o.ViewUp[2]))
+      {
+        camera->SetViewUp(up);
+      }
+    }
   }
   else
   {
+    // The front: -y made perpendicular to the up vector (from +z when up is along y).
+    double up[3] = { o.ViewUp[0], o.ViewUp[1], o.ViewUp[2] };
+    const double length = std::sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]);
+    for (double& c : up)
+    {
+      c /= length;
+    }
+    double front[3] = { 0.0, -1.0, 0.0 };
+    if (std::abs(up[1]) > 0.999)
+    {
+      front[1] = 0.0;
+      front[2] = 1.0;
+    }
+    const double along = front[0] * up[0] + front[1] * up[1] + front[2] * up[2];
+    for (int i = 0; i < 3; ++i)
+    {
+      front[i] -= along * up[i];
+    }
     double centre[3];
     this->Volume->GetCenter(centre);
     camera->SetFocalPoint(centre);
-    camera->SetPosition(centre[0], centre[1] - 1.0, centre[2]);
-    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->SetPosition(centre[0] + front[0], centre[1] + front[1], centre[2] + front[2]);
+    camera->SetViewUp(up);
     renderer->ResetCamera();
     camera->Azimuth(o.Azimuth);
     camera->Elevation(o.Elevation);
@@ -862,8 +939,13 @@ void Command::Render()
 
   const std::string stem = o.Png.substr(0, o.Png.size() - 4);
   bool checked = false;
+  // The renders raise no progress of their own (1.5 to 3 s each on llvmpipe): the bar
+  // advances by image, half of each at the render, the rest when its PNG is written.
+  const double images = static_cast<double>(o.Modes.size());
+  double done = 0.0;
   for (RenderMode mode : o.Modes)
   {
+    this->Progress.Report(std::string("render ") + RenderModeName(mode), done / images);
     const std::string file =
       o.Modes.size() == 1 ? o.Png : stem + "-" + RenderModeName(mode) + ".png";
     renderer->RemoveAllViewProps();
@@ -887,6 +969,7 @@ void Command::Render()
     shading->SetSaliencyGain(o.SaliencyGain);
 
     Timed(this->Steps, std::string("render ") + RenderModeName(mode), [&] { window->Render(); });
+    this->Progress.Report(std::string("render ") + RenderModeName(mode), (done + 0.5) / images);
     if (!checked)
     {
       checked = true;
@@ -920,7 +1003,10 @@ void Command::Render()
       throw Failure{ ObscuranceExitFailure, file + ": cannot write the image: " + error };
     }
     this->Images.push_back(file);
+    done += 1.0;
+    this->Progress.Report(std::string("render ") + RenderModeName(mode), done / images);
   }
+  this->Progress.Finish();
 }
 
 void Command::Report()
@@ -973,7 +1059,9 @@ void Command::Report()
        << ",\n  \"density\": " << JsonString(o.DensityMode ? "opacity" : "intensity")
        << ",\n  \"spectral\": " << (this->NeedSpectral ? "true" : "false")
        << ",\n  \"saliency\": " << (this->Saliency ? "true" : "false")
-       << ",\n  \"view\": " << this->ChosenView << ",\n  \"images\": [";
+       << ",\n  \"view\": " << this->ChosenView << ",\n  \"view_direction\": ["
+       << this->ChosenDirection[0] << ", " << this->ChosenDirection[1] << ", "
+       << this->ChosenDirection[2] << "],\n  \"images\": [";
   for (std::size_t i = 0; i < this->Images.size(); ++i)
   {
     json << (i ? ", " : "") << JsonString(this->Images[i]);
@@ -1023,6 +1111,7 @@ int Command::Run()
   }
   catch (const Failure& failure)
   {
+    this->Progress.Finish(); // the error starts a line of its own
     std::cerr << "obscurance: error: " << failure.Message << "\n";
     return failure.Status;
   }

@@ -215,6 +215,31 @@ TEST_CASE("Options: bad flags and values name what is wrong", "[cli]")
     "--use-input-obscurance: needs an input file");
   ExpectError({ "--phantom", "cube", "--raw-dims", "2,2,2", "--png", "a.png" },
     "--raw-dims: needs an input file");
+  ExpectError(with({ "--view-up", "0,0,0" }), "--view-up: the up vector must not be zero");
+  ExpectError(with({ "--view-up", "0,1" }), "--view-up: expected three comma-separated numbers");
+  ExpectError(with({ "--view-up", "0,nan,1" }), "--view-up: expected a finite number");
+  ExpectError(with({ "--dicom-series", "" }), "--dicom-series: empty series");
+  ExpectError({ "--phantom", "cube", "--dicom-series", "2", "--png", "a.png" },
+    "--dicom-series: needs a DICOM folder");
+  ExpectError(with({ "--raw-dims", "2,2,2", "--dicom-series", "2" }),
+    "--dicom-series: needs a DICOM folder");
+}
+
+TEST_CASE("Options: the view-up vector and the DICOM series", "[cli]")
+{
+  ObscuranceCommandLineOptions o;
+  std::string error;
+  REQUIRE(Parse({ "ct", "--png", "a.png" }, o, error) == ParseOutcome::Run);
+  CHECK_FALSE(o.ViewUpGiven);
+  CHECK(o.ViewUp[2] == 1.0);
+  CHECK(o.DICOMSeries.empty());
+  REQUIRE(Parse({ "ct", "--png", "a.png", "--view-up=0,-2,0.5", "--dicom-series", "1.2.3" }, o,
+            error) == ParseOutcome::Run);
+  CHECK(o.ViewUpGiven);
+  CHECK(o.ViewUp[0] == 0.0);
+  CHECK(o.ViewUp[1] == -2.0);
+  CHECK(o.ViewUp[2] == 0.5);
+  CHECK(o.DICOMSeries == "1.2.3");
 }
 
 TEST_CASE("Options: extreme but valid values", "[cli]")

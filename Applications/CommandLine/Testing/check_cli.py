@@ -203,9 +203,10 @@ def main():
         report = os.path.join(work, "render.json")
         modes = ["plain", "obscurance", "obscurance-only", "low-high", "spectral", "saliency",
                  "saliency-map"]
-        run(["--phantom", "vessels", "--phantom-size", "32", "--directions", "12",
-             "--viewpoints", "12", "--best-view", "--png", png, "--mode", ",".join(modes),
-             "--size", "96x80", "--output", out, "--spectral", "--report-json", report], exe)
+        result = run(["--phantom", "vessels", "--phantom-size", "32", "--directions", "12",
+                      "--viewpoints", "12", "--best-view", "--png", png, "--mode",
+                      ",".join(modes), "--size", "96x80", "--output", out, "--spectral",
+                      "--report-json", report], exe)
         means = {}
         for mode in modes:
             path = os.path.join(work, "render-%s.png" % mode)
@@ -228,6 +229,27 @@ def main():
         check(r["directions"] == 12 and r["view"] >= 0 and len(r["images"]) == len(modes),
               "the JSON report")
         check(any(t["step"].startswith("obscurance") for t in r["timings"]), "timed obscurance")
+        # --best-view prints the viewpoint it chose, the same as the report's.
+        direction = np.array(r["view_direction"])
+        printed = "best view: viewpoint %d of 12, camera from the centre along (%s)" % (
+            r["view"], ", ".join("%.3f" % c for c in direction))
+        check(printed in result.stdout, "--best-view printed '%s'" % printed)
+        check(abs(np.linalg.norm(direction) - 1.0) < 1e-6, "the view direction is a unit vector")
+        # --view-up 0,0,-1 seen from the front is the default view turned upside down: the
+        # same camera as --roll 180, hence the same pixels.
+        images = {}
+        for name, extra in (("up-down", ["--view-up", "0,0,-1"]), ("roll", ["--roll", "180"]),
+                            ("default", [])):
+            path = os.path.join(work, "view-%s.png" % name)
+            run(["--phantom", "cube", "--phantom-size", "24", "--directions", "12", "--png",
+                 path, "--mode", "plain", "--size", "64", "--azimuth", "0", "--elevation", "0"]
+                + extra, exe)
+            images[name] = scalars(read(vtkPNGReader, path)).astype(np.float64)
+        check(np.abs(images["up-down"] - images["roll"]).max() <= 2,
+              "--view-up 0,0,-1 renders as --roll 180 (largest difference %g)" %
+              np.abs(images["up-down"] - images["roll"]).max())
+        check(np.abs(images["up-down"] - images["default"]).max() > 50,
+              "and differs from the default view")
         # Re-render from the written volume: same pixels as the first run.
         png2 = os.path.join(work, "reuse.png")
         run([out, "--use-input-obscurance", "--png", png2, "--mode", "obscurance",
