@@ -210,6 +210,7 @@ ParseOutcome ParseObscuranceCommandLine(const std::vector<std::string>& argument
     { "--best-view", [&] { o.View = ViewChoice::Best; } },
     { "--worst-view", [&] { o.View = ViewChoice::Worst; } },
     { "--ambient-only", [&] { o.AmbientOnly = true; } },
+    { "--no-jittering", [&] { o.Jittering = false; } },
     { "--use-input-obscurance", [&] { o.UseInputObscurance = true; } },
     { "--quiet", [&] { o.Quiet = true; } },
     { "-q", [&] { o.Quiet = true; } },
@@ -725,6 +726,9 @@ Outputs:
   --saliency-threshold T    threshold-gain: saliency below T is transparent (default 0.2)
   --saliency-gain G         threshold-gain: opacity factor of the rest, 0..1000 (default 1)
   --sample-distance D       ray step in world units (default half the smallest spacing)
+  --no-jittering            start every ray exactly on the volume's surface (VTK's
+                            default): wood-grain bands on flat surfaces instead of the fine
+                            noise of the default, jittered ray starts (docs/banding.md)
   --report-json FILE        the parameters and the seconds of each step, as JSON
 Other:
   --quiet, -q               no progress bar and no timing summary

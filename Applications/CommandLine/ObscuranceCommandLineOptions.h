@@ -88,6 +88,7 @@ struct ObscuranceCommandLineOptions
   double SaliencyThreshold = 0.2;
   double SaliencyGain = 1.0;
   double SampleDistance = 0.0; ///< world units; 0: half the smallest spacing
+  bool Jittering = true;       ///< random ray starts: fine noise instead of wood-grain bands
   std::string ReportJson;      ///< parameters and timings as JSON
 
   bool Quiet = false;

@@ -813,9 +813,11 @@ void Command::Render()
   mapper->SetInputData(this->Volume);
   const double* spacing = this->Volume->GetSpacing();
   const double smallest = std::min(spacing[0], std::min(spacing[1], spacing[2]));
-  // Half-voxel steps: longer ones give wood-grain bands on flat walls.
+  // Half-voxel steps and jittered ray starts: longer steps, or every ray starting on the
+  // same sampling grid, give wood-grain bands on flat walls (docs/banding.md measures them).
   mapper->AutoAdjustSampleDistancesOff();
   mapper->SetSampleDistance(o.SampleDistance > 0.0 ? o.SampleDistance : 0.5 * smallest);
+  mapper->SetUseJittering(o.Jittering);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(this->Property);
@@ -921,6 +923,7 @@ void Command::Render()
     mapMapper->SetInputData(image);
     mapMapper->AutoAdjustSampleDistancesOff();
     mapMapper->SetSampleDistance(mapper->GetSampleDistance());
+    mapMapper->SetUseJittering(o.Jittering);
     this->Messages.Watch(mapMapper);
     vtkNew<vtkColorTransferFunction> blueToRed;
     blueToRed->SetColorSpaceToHSV();

@@ -324,6 +324,7 @@ bool RunScene(Scene& scene, const Options& options, const std::string& out, Timi
   // vessels.
   mapper->AutoAdjustSampleDistancesOff();
   mapper->SetSampleDistance(0.5);
+  mapper->SetUseJittering(1); // fine noise instead of wood-grain bands (docs/banding.md)
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(scene.Property);

@@ -27,6 +27,7 @@
 
 #include "ObscuranceInputOptions.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -329,8 +330,11 @@ int main(int argc, char* argv[])
   {
     Half& h = halves[i];
     h.Mapper->SetInputData(volume);
+    // Half the smallest spacing and jittered rays: no wood-grain bands (docs/banding.md).
     h.Mapper->AutoAdjustSampleDistancesOff();
-    h.Mapper->SetSampleDistance(0.5 * volume->GetSpacing()[0]);
+    const double* spacing = volume->GetSpacing();
+    h.Mapper->SetSampleDistance(0.5 * std::min(spacing[0], std::min(spacing[1], spacing[2])));
+    h.Mapper->SetUseJittering(1);
     h.Property->SetColor(colour);
     h.Property->SetScalarOpacity(opacity);
     h.Property->SetInterpolationType(

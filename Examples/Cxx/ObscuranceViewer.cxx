@@ -364,13 +364,12 @@ public:
     FillOpacity(scene, this->Threshold, this->Window, this->Opacity);
 
     this->Mapper->SetInputData(volume);
-    if (options.Test)
-    {
-      // Fixed sampling: the automatic one follows the frame rate, and the test compares
-      // images.
-      this->Mapper->AutoAdjustSampleDistancesOff();
-      this->Mapper->SetSampleDistance(std::min(spacing[0], std::min(spacing[1], spacing[2])));
-    }
+    // Fixed half-voxel sampling with jittered ray starts, also while a slider moves: the
+    // automatic sample distance follows the frame rate and broke the volume into stripes
+    // while dragging, and an unjittered ray grid draws wood-grain bands (docs/banding.md).
+    this->Mapper->AutoAdjustSampleDistancesOff();
+    this->Mapper->SetSampleDistance(0.5 * std::min(spacing[0], std::min(spacing[1], spacing[2])));
+    this->Mapper->SetUseJittering(1);
     this->Property->SetColor(this->Colour);
     this->Property->SetScalarOpacity(this->Opacity);
     this->Property->SetInterpolationType(

@@ -241,8 +241,10 @@ class Panel:
         self.mapper = vtkGPUVolumeRayCastMapper()
         self.mapper.SetInputData(image)
         # A fixed step: the automatic one changes with the window's frame rate.
+        # Half-voxel steps and jittered ray starts: no wood-grain bands (docs/banding.md).
         self.mapper.AutoAdjustSampleDistancesOff()
         self.mapper.SetSampleDistance(0.5 * min(image.GetSpacing()))
+        self.mapper.SetUseJittering(1)
         prop = vtkVolumeProperty()
         prop.SetColor(colour)
         prop.SetScalarOpacity(opacity)

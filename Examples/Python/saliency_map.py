@@ -101,6 +101,10 @@ def panel(colour_image, opacity_image, opacity, colours):
     mapper = vtkGPUVolumeRayCastMapper()
     mapper.SetInputConnection(append.GetOutputPort())
     mapper.SetBlendModeToComposite()
+    # Half-voxel steps and jittered ray starts: no wood-grain bands (docs/banding.md).
+    mapper.AutoAdjustSampleDistancesOff()
+    mapper.SetSampleDistance(0.5 * min(colour_image.GetSpacing()))
+    mapper.SetUseJittering(1)
     prop = vtkVolumeProperty()
     prop.IndependentComponentsOff()
     prop.SetColor(colours)

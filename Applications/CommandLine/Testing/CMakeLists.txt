@@ -124,3 +124,14 @@ foreach (case IN ITEMS
     LABELS "cli;dicom" FIXTURES_REQUIRED dicom_series ENVIRONMENT "${_cli_env}" TIMEOUT 120
     SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "FAIL: ")
 endforeach ()
+
+# Wood-grain banding on a flat face, measured on the program's PNGs: above the threshold with
+# --no-jittering (the measure sees the bands), below it with the default jittered rays
+# (check_banding.py says why half a grey level; docs/banding.md has a run's numbers).
+add_test(NAME "cli: banding with and without jittering"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_banding.py"
+    --exe "$<TARGET_FILE:obscurance>" --work "${_cli_work}/banding"
+    --json "${_cli_work}/banding/banding.json")
+set_tests_properties("cli: banding with and without jittering" PROPERTIES
+  LABELS "cli;rendering" FIXTURES_REQUIRED cli_volumes ENVIRONMENT "${_cli_env}" TIMEOUT 180
+  FAIL_REGULAR_EXPRESSION "FAIL: ")
