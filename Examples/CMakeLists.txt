@@ -138,7 +138,7 @@ if (BUILD_TESTING)
       --screenshot "${CMAKE_BINARY_DIR}/Testing/Temporary/ObscuranceViewer.png")
   set_tests_properties("example: ObscuranceViewer --test" PROPERTIES
     LABELS "rendering;interactive" TIMEOUT 180
-    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;FAILED")
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;FAILED;texels")
 endif ()
 
 # --- ObscuranceApiTour: the snippets of docs/api-cxx.md, compiled and run --------------------

@@ -116,7 +116,8 @@ struct ObscuranceInputOptions
   }
 
   /// Reads Input; null with `error` set (one line naming the file) when it cannot.
-  vtkSmartPointer<vtkImageData> Read(std::string& error) const
+  /// `format`, when given, gets the reader's format name ("DICOM", "VTK XML image", ...).
+  vtkSmartPointer<vtkImageData> Read(std::string& error, std::string* format = nullptr) const
   {
     vtkNew<vtkObscuranceVolumeReader> reader;
     // The reader's message says it all; VTK's own printout of the same error is not needed.
@@ -140,6 +141,10 @@ struct ObscuranceInputOptions
     }
     reader->Update();
     error = reader->GetErrorMessage();
+    if (format)
+    {
+      *format = reader->GetFormatName();
+    }
     if (!error.empty())
     {
       return nullptr;

@@ -71,6 +71,10 @@ using Clock = std::chrono::steady_clock;
 const char* const RhoNames[] = { "all-or-nothing", "linear", "exponential", "square root" };
 const char* const ModeNames[] = { "modulate", "spectral", "obscurance only" };
 const int FineChoices[] = { 42, 162, 642 };
+// The window: the square picture (--width pixels) at the top left, the control panel to its
+// right, the status line in a bar along the bottom; none of them covers another.
+const int PanelPixels = 260;
+const int StatusPixels = 44; // two rows of 14-point text
 
 struct Options
 {
@@ -78,6 +82,7 @@ struct Options
   // (Source.Input is the file or folder; empty: a phantom).
   ObscuranceInputOptions Source;
   bool PrintGeometry = false;
+  double ViewUp[3] = { 0.0, 0.0, 0.0 }; // --view-up; zero: the scene's default
   std::string Phantom = "vessels";
   std::string Preset; // empty: the phantom's own look, ct-bone for files
   int Volume = 128;
@@ -106,6 +111,8 @@ void Usage(const char* program)
     << "Mouse: rotate (left), pan (middle), zoom (right / wheel).\n\n"
     << "  INPUT (or --input)  a volume instead of a phantom; the input flags:\n"
     << ObscuranceInputOptions::Help()
+    << "  --view-up X,Y,Z     the world direction shown upwards, seen from -y (default: z\n"
+    << "                      for DICOM series and phantoms, -z for other CT and MRI files)\n"
     << "  --print-geometry    print the volume's dimensions, origin, spacing, direction\n"
     << "                      and range as JSON and exit (no window)\n"
     << "  --phantom NAME      vessels (default), cube, spheres\n"
@@ -149,6 +156,19 @@ bool Parse(int argc, char* argv[], Options& o)
     }
     else if (!a.empty() && a[0] != '-' && o.Source.Input.empty())
       o.Source.Input = a;
+    else if (a == "--view-up" && v)
+    {
+      std::istringstream in(argv[++i]);
+      char c1 = 0, c2 = 0;
+      double* u = o.ViewUp;
+      in >> u[0] >> c1 >> u[1] >> c2 >> u[2];
+      if (!in || c1 != ',' || c2 != ',' || in.peek() != EOF ||
+        !(u[0] * u[0] + u[1] * u[1] + u[2] * u[2] > 0.0))
+      {
+        std::cerr << "--view-up: expected a non-zero X,Y,Z, got '" << argv[i] << "'\n";
+        return false;
+      }
+    }
     else if (a == "--print-geometry")
       o.PrintGeometry = true;
     else if (a == "--phantom" && v)
@@ -223,6 +243,7 @@ struct Scene
   double Threshold = 40.0;
   double Window = 60.0;
   double MaxOpacity = 0.8;
+  bool PatientAxes = false; // a DICOM series: z is the patient's head, -y the front
 };
 
 bool IsPresetName(const std::string& name)
@@ -304,17 +325,48 @@ void RampFromPreset(Scene& scene)
   scene.MaxOpacity = top;
 }
 
-/// Opacity: 0 up to the threshold, a linear ramp over the window, then MaxOpacity.
+/**
+ * Opacity: 0 up to the threshold, a linear ramp over the window, then MaxOpacity.  Every
+ * node lies within the scalar range and no two are closer than 1e-3 of it: VTK sizes the
+ * opacity lookup texture by the smallest node spacing, and a node at Range[1] + 1e-6 (a
+ * threshold plus window beyond the data's maximum) asked for 268,435,456 texels.
+ */
 void FillOpacity(
   const Scene& scene, double threshold, double window, vtkPiecewiseFunction* opacity)
 {
   opacity->RemoveAllPoints();
-  const double top = std::min(threshold + window, scene.Range[1]);
-  opacity->AddPoint(scene.Range[0], 0.0);
-  opacity->AddPoint(threshold, 0.0);
-  opacity->AddPoint(std::max(top, threshold + 1e-6 * (scene.Range[1] - scene.Range[0])),
-    scene.MaxOpacity);
-  opacity->AddPoint(std::max(scene.Range[1], top + 1e-6), scene.MaxOpacity);
+  const double low = scene.Range[0], high = scene.Range[1];
+  const double step = 1e-3 * (high - low);
+  const double top = std::min(std::max(threshold, low) + std::max(window, step), high);
+  const double start = std::max(low, std::min(threshold, top - step));
+  opacity->AddPoint(low, 0.0);
+  if (start - low >= step)
+  {
+    opacity->AddPoint(start, 0.0);
+  }
+  opacity->AddPoint(top, scene.MaxOpacity);
+  if (high - top >= step)
+  {
+    opacity->AddPoint(high, scene.MaxOpacity);
+  }
+}
+
+/// The check of FillOpacity's promise (--test): nodes inside the range, 1e-3 of it apart.
+bool OpacityNodesSpaced(const Scene& scene, vtkPiecewiseFunction* opacity)
+{
+  const double step = 1e-3 * (scene.Range[1] - scene.Range[0]);
+  double node[4], previous = 0.0;
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    opacity->GetNodeValue(i, node);
+    if (node[0] < scene.Range[0] || node[0] > scene.Range[1] ||
+      (i > 0 && node[0] - previous < 0.999 * step))
+    {
+      return false;
+    }
+    previous = node[0];
+  }
+  return opacity->GetSize() >= 2;
 }
 
 double MeanLuminance(vtkImageData* image)
@@ -377,10 +429,32 @@ public:
     this->Property->ShadeOn();
     this->Volume->SetMapper(this->Mapper);
     this->Volume->SetProperty(this->Property);
+    // The picture on the left, square; the controls in a panel of their own on the right,
+    // so that no slider or text covers the volume.
     this->Renderer->AddVolume(this->Volume);
     this->Renderer->SetBackground(0.08, 0.08, 0.1);
+    const int width = options.Width + PanelPixels, height = options.Width + StatusPixels;
+    this->PictureShare = static_cast<double>(options.Width) / width;
+    this->StatusShare = static_cast<double>(StatusPixels) / height;
+    this->Renderer->SetViewport(0.0, this->StatusShare, this->PictureShare, 1.0);
+    this->Panel->SetBackground(0.16, 0.16, 0.19);
+    this->Panel->SetViewport(this->PictureShare, this->StatusShare, 1.0, 1.0);
+    this->Panel->InteractiveOff(); // the camera interactor stays on the picture
+    this->StatusBar->SetBackground(0.12, 0.12, 0.14);
+    this->StatusBar->SetViewport(0.0, 0.0, 1.0, this->StatusShare);
+    this->StatusBar->InteractiveOff();
+    // The controls and texts are drawn by a transparent layer over the whole window (a
+    // slider in a renderer whose viewport does not start at the window's corner is drawn
+    // shifted by that corner in VTK 9.1), placed over the panel and the status bar; it takes
+    // no camera interaction, so the mouse still turns the picture.
+    this->Overlay->SetLayer(1);
+    this->Overlay->InteractiveOff();
+    this->RenderWindow->SetNumberOfLayers(2);
     this->RenderWindow->AddRenderer(this->Renderer);
-    this->RenderWindow->SetSize(options.Width, options.Width);
+    this->RenderWindow->AddRenderer(this->Panel);
+    this->RenderWindow->AddRenderer(this->StatusBar);
+    this->RenderWindow->AddRenderer(this->Overlay);
+    this->RenderWindow->SetSize(width, height);
     this->RenderWindow->SetMultiSamples(0);
     this->RenderWindow->SetWindowName("Obscurance viewer");
     this->Interactor->SetRenderWindow(this->RenderWindow);
@@ -389,26 +463,30 @@ public:
     this->Shading->SetVolume(this->Volume);
 
     this->Status->GetTextProperty()->SetFontSize(14);
-    this->Status->SetPosition(10, 10);
-    this->Renderer->AddActor2D(this->Status);
+    this->Status->SetPosition(8, 6);
+    this->Overlay->AddActor2D(this->Status);
     this->Help->GetTextProperty()->SetFontSize(14);
     this->Help->GetTextProperty()->SetVerticalJustificationToTop();
+    // In the panel, below the sliders.
     this->Help->GetPositionCoordinate()->SetCoordinateSystemToNormalizedDisplay();
-    this->Help->SetPosition(0.02, 0.97);
+    this->Help->SetPosition(
+      this->PictureShare + 0.05 * (1.0 - this->PictureShare), this->PanelY(0.36));
     this->Help->SetInput("h  this help\nm  mode\nr  rho function\nd  refined directions\n"
                          "+/- dmax x2 / 2\no  obscurance on/off\na  ambient only\nq  quit\n"
-                         "sliders: low, high (instant); opacity threshold, window\n"
-                         "(coarse while moving, refined when released)");
-    this->Help->SetVisibility(!options.Test);
-    this->Renderer->AddActor2D(this->Help);
+                         "low, high: instant\nthreshold, window: coarse\nwhile moving, refined\n"
+                         "when released");
+    this->Help->SetVisibility(0); // h shows it
+    this->Overlay->AddActor2D(this->Help);
 
     const double span = scene.Range[1] - scene.Range[0];
-    this->LowSlider = this->MakeSlider("low", 0.0, 1.0, 0.0, 0.55, 0.92);
-    this->HighSlider = this->MakeSlider("high", 0.0, 1.0, 1.0, 0.55, 0.80);
+    // Four sliders in the panel's upper part, 15% of its height apart.
+    auto row = [this](int k) { return this->PanelY(0.90 - 0.15 * k); };
+    this->LowSlider = this->MakeSlider("low", 0.0, 1.0, 0.0, row(0));
+    this->HighSlider = this->MakeSlider("high", 0.0, 1.0, 1.0, row(1));
     this->ThresholdSlider = this->MakeSlider(
-      "opacity threshold", scene.Range[0], scene.Range[1], this->Threshold, 0.55, 0.68);
+      "opacity threshold", scene.Range[0], scene.Range[1], this->Threshold, row(2));
     this->WindowSlider =
-      this->MakeSlider("opacity window", 1e-3 * span, span, this->Window, 0.55, 0.56);
+      this->MakeSlider("opacity window", 1e-3 * span, span, this->Window, row(3));
 
     vtkNew<FunctionCommand> key;
     key->Function = [this](vtkObject*, unsigned long) { return this->OnKey(); };
@@ -464,17 +542,18 @@ public:
 
 private:
   vtkSmartPointer<vtkSliderWidget> MakeSlider(
-    const char* title, double min, double max, double value, double x, double y)
+    const char* title, double min, double max, double value, double y)
   {
+    const double margin = 0.1 * (1.0 - this->PictureShare); // a tenth of the panel's width
     vtkNew<vtkSliderRepresentation2D> rep;
     rep->SetMinimumValue(min);
     rep->SetMaximumValue(max);
     rep->SetValue(value);
     rep->SetTitleText(title);
     rep->GetPoint1Coordinate()->SetCoordinateSystemToNormalizedDisplay();
-    rep->GetPoint1Coordinate()->SetValue(x, y);
+    rep->GetPoint1Coordinate()->SetValue(this->PictureShare + margin, y);
     rep->GetPoint2Coordinate()->SetCoordinateSystemToNormalizedDisplay();
-    rep->GetPoint2Coordinate()->SetValue(x + 0.4, y);
+    rep->GetPoint2Coordinate()->SetValue(1.0 - margin, y);
     rep->SetSliderLength(0.02);
     rep->SetSliderWidth(0.03);
     rep->SetTubeWidth(0.008);
@@ -484,6 +563,8 @@ private:
     auto widget = vtkSmartPointer<vtkSliderWidget>::New();
     widget->SetInteractor(this->Interactor);
     widget->SetRepresentation(rep);
+    widget->SetCurrentRenderer(this->Overlay); // over the panel, not over the picture
+    widget->SetDefaultRenderer(this->Overlay);
     widget->SetAnimationModeToJump();
     widget->EnabledOn();
     vtkNew<FunctionCommand> moved;
@@ -507,16 +588,43 @@ private:
     static_cast<vtkSliderRepresentation*>(w->GetRepresentation())->SetValue(v);
   }
 
+  /// A height in the panel (0 its bottom, 1 its top) in normalised window coordinates.
+  double PanelY(double y) const { return this->StatusShare + y * (1.0 - this->StatusShare); }
+
   void PlaceCamera()
   {
     vtkCamera* camera = this->Renderer->GetActiveCamera();
     double c[3];
     this->Image->GetCenter(c);
     camera->SetFocalPoint(c);
-    if (this->Sc.Preset == "cube")
+    const double* up = this->Opt.ViewUp;
+    if (up[0] != 0.0 || up[1] != 0.0 || up[2] != 0.0)
+    {
+      // --view-up: from -y (from +z when up is along y), as the obscurance program.
+      const double n = std::sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]);
+      double front[3] = { 0.0, -1.0, 0.0 };
+      if (std::abs(up[1]) > 0.999 * n)
+      {
+        front[1] = 0.0;
+        front[2] = 1.0;
+      }
+      camera->SetPosition(c[0] + front[0], c[1] + front[1], c[2] + front[2]);
+      camera->SetViewUp(up[0] / n, up[1] / n, up[2] / n);
+      camera->Azimuth(30.0);
+      camera->Elevation(20.0);
+    }
+    else if (this->Sc.Preset == "cube")
     {
       camera->SetPosition(c[0] + 3.0, c[1] + 2.4, c[2] + 2.0);
       camera->SetViewUp(0.0, 0.0, 1.0);
+    }
+    else if (this->Sc.PatientAxes)
+    {
+      // A DICOM series is in patient axes: from the front (-y), head (+z) up.
+      camera->SetPosition(c[0], c[1] - 1.0, c[2]);
+      camera->SetViewUp(0.0, 0.0, 1.0);
+      camera->Azimuth(30.0);
+      camera->Elevation(20.0);
     }
     else if (this->Sc.Preset == "ct-bone" || this->Sc.Preset == "ct-soft-tissue" ||
       this->Sc.Preset == "mri")
@@ -714,8 +822,8 @@ private:
   }
 
   // --- scripted test --------------------------------------------------------------------
-  /// The volume alone (no text, no sliders), as an RGB image.
-  vtkSmartPointer<vtkImageData> Capture()
+  /// The picture alone (its viewport, no text, no sliders), as an RGB image.
+  vtkSmartPointer<vtkImageData> Capture(bool overlaysToo = false)
   {
     std::vector<vtkProp*> overlays = { this->Status, this->Help };
     for (vtkSliderWidget* w :
@@ -728,11 +836,12 @@ private:
     for (vtkProp* p : overlays)
     {
       visible.push_back(p->GetVisibility());
-      p->SetVisibility(0);
+      p->SetVisibility(overlaysToo ? visible.back() : 0);
     }
     this->RenderWindow->Render();
     vtkNew<vtkWindowToImageFilter> grab;
     grab->SetInput(this->RenderWindow);
+    grab->SetViewport(0.0, this->StatusShare, this->PictureShare, 1.0);
     grab->ReadFrontBufferOff();
     grab->Update();
     auto image = vtkSmartPointer<vtkImageData>::New();
@@ -751,8 +860,79 @@ private:
     return condition;
   }
 
+  /**
+   * The layout and the opacity edge case, on the final frame: the sliders and the help lie
+   * in the panel; the picture with its overlays shown equals the picture without them, but
+   * for the status line at its bottom (so nothing covers the volume); the panel shows the
+   * sliders; a threshold and a window beyond the data's maximum give an opacity function
+   * whose nodes lie within the range, 1e-3 of it apart.
+   */
+  void CheckLayout()
+  {
+    bool inPanel = this->Help->GetPositionCoordinate()->GetValue()[0] >= this->PictureShare;
+    for (vtkSliderWidget* w : { this->LowSlider.Get(), this->HighSlider.Get(),
+           this->ThresholdSlider.Get(), this->WindowSlider.Get() })
+    {
+      auto rep = static_cast<vtkSliderRepresentation2D*>(w->GetRepresentation());
+      const double* p1 = rep->GetPoint1Coordinate()->GetValue();
+      const double* p2 = rep->GetPoint2Coordinate()->GetValue();
+      inPanel &= p1[0] >= this->PictureShare && p2[0] <= 1.0 && p1[1] > this->StatusShare &&
+        p1[1] < 1.0;
+    }
+    this->Check(inPanel, "the sliders and the help lie in the control panel");
+
+    this->Help->SetVisibility(1); // the help shown too: it must stay off the picture
+    vtkSmartPointer<vtkImageData> bare = this->Capture();
+    vtkSmartPointer<vtkImageData> dressed = this->Capture(true);
+    const int* d = bare->GetDimensions();
+    vtkDataArray* a = bare->GetPointData()->GetScalars();
+    vtkDataArray* b = dressed->GetPointData()->GetScalars();
+    vtkIdType covered = 0, drawn = 0;
+    for (int y = 0; y < d[1]; ++y)
+    {
+      for (int x = 0; x < d[0]; ++x)
+      {
+        const vtkIdType i = static_cast<vtkIdType>(y) * d[0] + x;
+        double difference = 0.0, light = 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          difference = std::max(difference, std::abs(a->GetComponent(i, c) - b->GetComponent(i, c)));
+          light = std::max(light, a->GetComponent(i, c));
+        }
+        covered += difference > 2.0;
+        drawn += light > 40.0;
+      }
+    }
+    std::printf("picture %dx%d: %lld pixels of the volume, %lld covered by controls\n", d[0],
+      d[1], static_cast<long long>(drawn), static_cast<long long>(covered));
+    this->Check(drawn > d[0] * d[1] / 400, "the picture shows the volume");
+    this->Check(covered == 0, "no control covers the picture");
+
+    this->RenderWindow->Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(this->RenderWindow);
+    grab->SetViewport(this->PictureShare, this->StatusShare, 1.0, 1.0);
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    vtkDataArray* panel = grab->GetOutput()->GetPointData()->GetScalars();
+    vtkIdType marks = 0;
+    for (vtkIdType i = 0; i < panel->GetNumberOfTuples(); ++i)
+    {
+      marks += std::abs(panel->GetComponent(i, 0) - 0.16 * 255) > 20.0;
+    }
+    this->Check(marks > panel->GetNumberOfTuples() / 100, "the panel shows the controls");
+    this->Help->SetVisibility(0);
+
+    FillOpacity(this->Sc, this->Sc.Range[1], this->Sc.Range[1] - this->Sc.Range[0], this->Opacity);
+    this->RenderWindow->Render();
+    this->Check(OpacityNodesSpaced(this->Sc, this->Opacity),
+      "threshold + window beyond the maximum: opacity nodes within the range, spaced");
+    FillOpacity(this->Sc, this->Threshold, this->Window, this->Opacity);
+  }
+
   void Finish()
   {
+    this->CheckLayout();
     if (!this->Opt.Screenshot.empty())
     {
       this->RenderWindow->Render();
@@ -921,7 +1101,12 @@ private:
   vtkNew<vtkGPUVolumeRayCastMapper> Mapper;
   vtkNew<vtkVolumeProperty> Property;
   vtkNew<vtkVolume> Volume;
-  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderer> Renderer; // the picture
+  vtkNew<vtkRenderer> Panel;    // the sliders and the help
+  vtkNew<vtkRenderer> StatusBar; // the status line's background
+  vtkNew<vtkRenderer> Overlay;   // the sliders and texts, over the panel and the bar
+  double PictureShare = 1.0;     // of the window's width: the picture's
+  double StatusShare = 0.0;      // of its height: the status bar's
   vtkNew<vtkRenderWindow> RenderWindow;
   vtkNew<vtkRenderWindowInteractor> Interactor;
   vtkNew<vtkInteractorStyleTrackballCamera> Style;
@@ -962,8 +1147,9 @@ bool LoadVolume(const Options& o, vtkSmartPointer<vtkImageData>& volume, Scene& 
   {
     // The obscurance program's reader and flags: every format, raw data and DICOM series,
     // with the patient geometry kept as the image's origin and direction (docs/dicom.md).
-    std::string error;
-    volume = o.Source.Read(error);
+    std::string error, format;
+    volume = o.Source.Read(error, &format);
+    scene.PatientAxes = format == "DICOM";
     if (!volume)
     {
       std::cerr << "error: " << error << "\n";
