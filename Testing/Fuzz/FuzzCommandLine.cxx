@@ -64,6 +64,12 @@ OBSCURANCE_FUZZ_TARGET(CommandLine)(const std::uint8_t* data, std::size_t size)
     }
     Require(options.RawHeaderBytes >= 0, "raw header bytes");
   }
+  const double* up = options.ViewUp;
+  Require(std::isfinite(up[0]) && std::isfinite(up[1]) && std::isfinite(up[2]) &&
+      up[0] * up[0] + up[1] * up[1] + up[2] * up[2] > 0.0,
+    "view up");
+  Require(options.DICOMSeries.empty() || (!options.Input.empty() && !options.Raw),
+    "DICOM series without a DICOM folder");
   for (RenderMode mode : options.Modes)
   {
     Require(RenderModeName(mode) != nullptr, "mode name");
