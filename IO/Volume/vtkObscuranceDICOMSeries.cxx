@@ -170,7 +170,11 @@ vtkSmartPointer<vtkImageReader2> vtkObscuranceDICOMSeries::Open(const std::strin
   const std::vector<std::string> files = FolderFiles(folder);
   if (files.empty())
   {
-    error = folder + ": cannot read it as DICOM: the folder holds no files";
+    // Only the folder's own files are read: a parent of series folders is not searched.
+    vtksys::Directory listing;
+    const bool subfolders = listing.Load(folder) && listing.GetNumberOfFiles() > 2;
+    error = folder + ": cannot read it as DICOM: the folder holds no files" +
+      (subfolders ? " (only folders: give the folder of one series)" : "");
     return nullptr;
   }
 
