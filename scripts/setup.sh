@@ -19,7 +19,7 @@ packages=(
   openmpi-bin libopenmpi-dev python3-mpi4py
   xvfb xauth libgl1-mesa-dri
   python3-numpy python3-matplotlib
-  libvtk-dicom-dev python3-vtk-dicom python3-venv
+  libvtk-dicom-dev python3-vtk-dicom python3-venv libcli11-dev
 )
 # Only for the modes that need them: scripts/fuzz.sh (libFuzzer) and scripts/test.sh --valgrind.
 case "${OBSCURANCE_SETUP_EXTRA:-}" in

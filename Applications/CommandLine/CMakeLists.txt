@@ -1,7 +1,12 @@
 # obscurance: the command-line renderer (read a volume, compute obscurance, spectral
 # obscurance and saliency, write .vti, render PNGs).  The option parser is a library of its
 # own so that the unit tests (and fuzzers) can call it without the program.
-add_library(ObscuranceCommandLineOptions STATIC ObscuranceCommandLineOptions.cxx)
+# ObscuranceArgumentParser: the project's one argument parser (CLI11, Debian libcli11-dev,
+# header-only, kept out of the public header), also used by the examples and benchmarks.
+find_package(CLI11 CONFIG REQUIRED)
+add_library(ObscuranceCommandLineOptions STATIC
+  ObscuranceCommandLineOptions.cxx ObscuranceArgumentParser.cxx)
+target_link_libraries(ObscuranceCommandLineOptions PRIVATE CLI11::CLI11)
 target_include_directories(ObscuranceCommandLineOptions PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 set_target_properties(ObscuranceCommandLineOptions PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)

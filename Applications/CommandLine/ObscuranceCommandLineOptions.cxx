@@ -1,5 +1,7 @@
 #include "ObscuranceCommandLineOptions.h"
 
+#include "ObscuranceArgumentParser.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -24,34 +26,9 @@ bool ToInteger(const std::string& text, long long low, long long high, long long
   return errno == 0 && end == text.c_str() + text.size() && value >= low && value <= high;
 }
 
-/// A strict finite decimal number (no nan, inf or hex).
-bool ToNumber(const std::string& text, double& value)
-{
-  if (text.empty() || text.size() > 64 ||
-    text.find_first_not_of("+-0123456789.eE") != std::string::npos ||
-    text.find_first_of("0123456789") == std::string::npos)
-  {
-    return false;
-  }
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(value);
-}
-
 std::vector<std::string> Split(const std::string& text, char separator)
 {
-  std::vector<std::string> parts;
-  std::string::size_type start = 0;
-  for (;;)
-  {
-    const auto at = text.find(separator, start);
-    parts.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
-    if (at == std::string::npos)
-    {
-      return parts;
-    }
-    start = at + 1;
-  }
+  return ObscuranceArgumentParser::Split(text, separator);
 }
 
 bool EndsWith(const std::string& text, const std::string& tail)
@@ -77,96 +54,6 @@ const std::vector<std::pair<RenderMode, const char*>> ModeNames = {
   { RenderMode::SaliencyMap, "saliency-map" }
 };
 
-/// Parser state: the flag being read and the first error.
-class Parser
-{
-public:
-  Parser(ObscuranceCommandLineOptions& options, std::string& error)
-    : Options(options)
-    , Error(error)
-  {
-  }
-
-  bool Fail(const std::string& message)
-  {
-    this->Error = message;
-    return false;
-  }
-
-  bool Integer(const std::string& flag, const std::string& text, long long low, long long high,
-    long long& value)
-  {
-    if (!ToInteger(text, low, high, value))
-    {
-      return this->Fail(flag + ": expected an integer in " + std::to_string(low) + ".." +
-        std::to_string(high) + ", got '" + text + "'");
-    }
-    return true;
-  }
-
-  bool Int(const std::string& flag, const std::string& text, int low, int high, int& value)
-  {
-    long long v = 0;
-    if (!this->Integer(flag, text, low, high, v))
-    {
-      return false;
-    }
-    value = static_cast<int>(v);
-    return true;
-  }
-
-  bool Number(const std::string& flag, const std::string& text, double low, double high,
-    double& value, bool openLow = false)
-  {
-    if (!ToNumber(text, value) || value < low || value > high || (openLow && value == low))
-    {
-      std::ostringstream message;
-      message << flag << ": expected a finite number in " << (openLow ? "(" : "[") << low
-              << ", " << high << "], got '" << text << "'";
-      return this->Fail(message.str());
-    }
-    return true;
-  }
-
-  bool Triple(const std::string& flag, const std::string& text, double low, double high,
-    double value[3], bool openLow = false)
-  {
-    const auto parts = Split(text, ',');
-    if (parts.size() != 3)
-    {
-      return this->Fail(flag + ": expected three comma-separated numbers X,Y,Z, got '" + text +
-        "'");
-    }
-    for (int i = 0; i < 3; ++i)
-    {
-      if (!this->Number(flag, parts[i], low, high, value[i], openLow))
-      {
-        return false;
-      }
-    }
-    return true;
-  }
-
-  bool Choice(const std::string& flag, const std::string& text,
-    const std::vector<std::string>& names, int& index)
-  {
-    const auto it = std::find(names.begin(), names.end(), text);
-    if (it == names.end())
-    {
-      std::string list;
-      for (const auto& name : names)
-      {
-        list += (list.empty() ? "" : ", ") + name;
-      }
-      return this->Fail(flag + ": unknown value '" + text + "' (expected one of " + list + ")");
-    }
-    index = static_cast<int>(it - names.begin());
-    return true;
-  }
-
-  ObscuranceCommandLineOptions& Options;
-  std::string& Error;
-};
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -198,26 +85,25 @@ ParseOutcome ParseObscuranceCommandLine(const std::vector<std::string>& argument
 {
   options = ObscuranceCommandLineOptions();
   error.clear();
-  Parser parse(options, error);
+  ObscuranceArgumentParser parse;
   ObscuranceCommandLineOptions& o = options;
   bool anglesGiven = false, rawDetailGiven = false;
   std::string rawDetailFlag;
 
+  int viewFlags = 0;
   // Flags without a value.
   std::map<std::string, std::function<void()>> switches = {
     { "--spectral", [&] { o.SpectralObscurance = true; } },
     { "--saliency", [&] { o.ComputeSaliency = true; } },
-    { "--best-view", [&] { o.View = ViewChoice::Best; } },
-    { "--worst-view", [&] { o.View = ViewChoice::Worst; } },
+    { "--best-view", [&] { o.View = ViewChoice::Best; ++viewFlags; } },
+    { "--worst-view", [&] { o.View = ViewChoice::Worst; ++viewFlags; } },
     { "--ambient-only", [&] { o.AmbientOnly = true; } },
     { "--no-jittering", [&] { o.Jittering = false; } },
     { "--use-input-obscurance", [&] { o.UseInputObscurance = true; } },
-    { "--quiet", [&] { o.Quiet = true; } },
-    { "-q", [&] { o.Quiet = true; } },
+    { "-q,--quiet", [&] { o.Quiet = true; } },
     { "--progress", [&] { o.Progress = 1; } },
     { "--no-progress", [&] { o.Progress = 0; } },
   };
-  int viewFlags = 0;
 
   // Flags with a value: each returns false after setting the error.
   using Handler = std::function<bool(const std::string& flag, const std::string& value)>;
@@ -513,74 +399,30 @@ ParseOutcome ParseObscuranceCommandLine(const std::vector<std::string>& argument
      } },
   };
 
-  std::vector<std::string> seen;
-  for (std::size_t i = 0; i < arguments.size(); ++i)
+  // One parser for every program (ObscuranceArgumentParser, CLI11 underneath): arguments in
+  // order, the first problem reported; --input and --mode may repeat (--input then says
+  // "only one input"), every other option only once.
+  for (const auto& entry : switches)
   {
-    std::string flag = arguments[i];
-    if (flag == "--help" || flag == "-h")
-    {
+    parse.AddSwitch(entry.first, entry.second);
+  }
+  for (const auto& entry : valued)
+  {
+    parse.AddOption(entry.first, entry.second, entry.first == "--input" || entry.first == "--mode");
+  }
+  parse.SetPositional("input", valued["--input"]);
+  parse.AddHelp("-h,--help");
+  parse.AddVersion("--version");
+  switch (parse.Parse(arguments, error))
+  {
+    case ObscuranceArgumentParser::Result::Help:
       return ParseOutcome::Help;
-    }
-    if (flag == "--version")
-    {
+    case ObscuranceArgumentParser::Result::Version:
       return ParseOutcome::Version;
-    }
-    if (flag.size() < 2 || flag[0] != '-' || flag == "-")
-    {
-      // A positional argument is the input.
-      if (!valued["--input"]("input", flag))
-      {
-        return ParseOutcome::Error;
-      }
-      continue;
-    }
-    std::string value;
-    bool inlineValue = false;
-    const auto equals = flag.find('=');
-    if (flag.compare(0, 2, "--") == 0 && equals != std::string::npos)
-    {
-      value = flag.substr(equals + 1);
-      flag = flag.substr(0, equals);
-      inlineValue = true;
-    }
-    const auto sw = switches.find(flag);
-    if (sw != switches.end())
-    {
-      if (inlineValue)
-      {
-        error = flag + ": takes no value";
-        return ParseOutcome::Error;
-      }
-      sw->second();
-      viewFlags += flag == "--best-view" || flag == "--worst-view";
-      continue;
-    }
-    const auto handler = valued.find(flag);
-    if (handler == valued.end())
-    {
-      error = "unknown option '" + flag + "' (see --help)";
+    case ObscuranceArgumentParser::Result::Error:
       return ParseOutcome::Error;
-    }
-    if (flag != "--input" && flag != "--mode" &&
-      std::find(seen.begin(), seen.end(), flag) != seen.end())
-    {
-      error = flag + ": given twice";
-      return ParseOutcome::Error;
-    }
-    seen.push_back(flag);
-    if (!inlineValue)
-    {
-      if (i + 1 >= arguments.size())
-      {
-        error = flag + ": missing value";
-        return ParseOutcome::Error;
-      }
-      value = arguments[++i];
-    }
-    if (!handler->second(flag, value))
-    {
-      return ParseOutcome::Error;
-    }
+    case ObscuranceArgumentParser::Result::Run:
+      break;
   }
 
   // Combinations.

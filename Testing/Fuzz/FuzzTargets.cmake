@@ -10,7 +10,8 @@ obscurance_fuzz_target(ObscuranceFilter NO_SHORT_RUN
   VTK CommonCore CommonDataModel CommonExecutionModel RenderingCore)
 obscurance_fuzz_target(CommandLine
   MODULE ObscuranceCommandLineOptions
-  SOURCES Applications/CommandLine/ObscuranceCommandLineOptions.cxx)
+  SOURCES Applications/CommandLine/ObscuranceCommandLineOptions.cxx
+    Applications/CommandLine/ObscuranceArgumentParser.cxx) # CLI11: header-only, /usr/include
 obscurance_fuzz_target(TransferFunction
   MODULE Obscurance::Rendering
   SOURCES Rendering/vtkObscuranceTransferFunctionReader.cxx

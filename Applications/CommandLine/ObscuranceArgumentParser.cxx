@@ -1,0 +1,408 @@
+#include "ObscuranceArgumentParser.h"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+namespace
+{
+/// Thrown by the callbacks to end the parse at the first problem (or at a help flag): CLI11
+/// lets exceptions of other types than its own through.
+struct Stop
+{
+};
+
+bool ToInteger(const std::string& text, long long low, long long high, long long& value)
+{
+  if (text.empty() || text.size() > 20 ||
+    text.find_first_not_of("+-0123456789") != std::string::npos)
+  {
+    return false;
+  }
+  errno = 0;
+  char* end = nullptr;
+  value = std::strtoll(text.c_str(), &end, 10);
+  return errno == 0 && end == text.c_str() + text.size() && value >= low && value <= high;
+}
+
+/// A strict finite decimal number (no nan, inf or hex).
+bool ToNumber(const std::string& text, double& value)
+{
+  if (text.empty() || text.size() > 64 ||
+    text.find_first_not_of("+-0123456789.eE") != std::string::npos ||
+    text.find_first_of("0123456789") == std::string::npos)
+  {
+    return false;
+  }
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size() && std::isfinite(value);
+}
+
+/// What CLI11 leaves over that is meant as an option: "-x", "--x", "--x=1" (not "-").
+bool LooksLikeOption(const std::string& text)
+{
+  return text.size() >= 2 && text[0] == '-';
+}
+
+// Arguments that CLI11 reads differently from the project's rules are marked before it sees
+// them: "-qh" (CLI11: -q and -h; here an unknown option) and "--switch=..." (CLI11 accepts
+// "--switch="; here it takes no value).  A marked argument is a plain one to CLI11: taken as
+// an option's value it is unmarked again, left over it gives the project's message.
+const char UnknownMark = '\x01';
+const char SwitchValueMark = '\x02';
+
+std::string Unmark(const std::string& text)
+{
+  return !text.empty() && (text[0] == UnknownMark || text[0] == SwitchValueMark) ? text.substr(1)
+                                                                                 : text;
+}
+
+/// "--bogus=3" is reported as '--bogus'.
+std::string OptionName(const std::string& text)
+{
+  const auto equals = text.find('=');
+  return text.compare(0, 2, "--") == 0 && equals != std::string::npos ? text.substr(0, equals)
+                                                                       : text;
+}
+} // namespace
+
+struct ObscuranceArgumentParser::Internals
+{
+  struct Entry
+  {
+    std::string Names;
+    Switch Action;
+    Handler Handle;
+    bool Repeatable = false;
+  };
+  std::vector<Entry> Switches, Options;
+  std::string HelpNames, VersionNames, PositionalName;
+  Handler Positional;
+  std::string Error;
+};
+
+ObscuranceArgumentParser::ObscuranceArgumentParser()
+  : In(new Internals)
+{
+}
+
+ObscuranceArgumentParser::~ObscuranceArgumentParser() = default;
+
+void ObscuranceArgumentParser::AddSwitch(const std::string& names, Switch action)
+{
+  this->In->Switches.push_back({ names, std::move(action), nullptr, true });
+}
+
+void ObscuranceArgumentParser::AddOption(
+  const std::string& names, Handler handler, bool repeatable)
+{
+  this->In->Options.push_back({ names, nullptr, std::move(handler), repeatable });
+}
+
+void ObscuranceArgumentParser::SetPositional(const std::string& name, Handler handler)
+{
+  this->In->PositionalName = name;
+  this->In->Positional = std::move(handler);
+}
+
+void ObscuranceArgumentParser::AddHelp(const std::string& names)
+{
+  this->In->HelpNames = names;
+}
+
+void ObscuranceArgumentParser::AddVersion(const std::string& names)
+{
+  this->In->VersionNames = names;
+}
+
+bool ObscuranceArgumentParser::Fail(const std::string& message)
+{
+  this->In->Error = message;
+  return false;
+}
+
+//------------------------------------------------------------------------------
+ObscuranceArgumentParser::Result ObscuranceArgumentParser::Parse(
+  const std::vector<std::string>& arguments, std::string& error)
+{
+  Internals& in = *this->In;
+  in.Error.clear();
+  error.clear();
+  Result result = Result::Run;
+
+  CLI::App app;
+  app.set_help_flag(); // ours, below: CLI11's own would print and be read out of order
+  app.allow_extras();  // unknown options and plain arguments are left over, in order
+
+  // CLI11 calls an option's callback when it reads the option, but leaves what it does not
+  // know for the end: each callback first takes over what was left before it, so that the
+  // first problem on the command line is the one reported.
+  std::size_t drained = 0;
+  auto drain = [&]() {
+    const std::vector<std::string> left = app.remaining();
+    for (; drained < left.size(); ++drained)
+    {
+      const std::string& argument = left[drained];
+      if (!argument.empty() && argument[0] == SwitchValueMark)
+      {
+        in.Error = OptionName(argument.substr(1)) + ": takes no value";
+        throw Stop{};
+      }
+      if (!argument.empty() && argument[0] == UnknownMark)
+      {
+        in.Error = "unknown option '" + OptionName(argument.substr(1)) + "' (see --help)";
+        throw Stop{};
+      }
+      if (LooksLikeOption(argument))
+      {
+        in.Error = "unknown option '" + OptionName(argument) + "' (see --help)";
+        throw Stop{};
+      }
+      if (!in.Positional)
+      {
+        in.Error = "unexpected argument '" + argument + "' (see --help)";
+        throw Stop{};
+      }
+      if (!in.Positional(in.PositionalName, argument))
+      {
+        throw Stop{};
+      }
+    }
+  };
+
+  if (!in.HelpNames.empty())
+  {
+    app.add_flag_callback(in.HelpNames, [&] {
+         drain();
+         result = Result::Help;
+         throw Stop{};
+       })
+      ->trigger_on_parse();
+  }
+  if (!in.VersionNames.empty())
+  {
+    app.add_flag_callback(in.VersionNames, [&] {
+         drain();
+         result = Result::Version;
+         throw Stop{};
+       })
+      ->trigger_on_parse();
+  }
+  std::vector<std::string> switchNames;
+  for (const auto& entry : in.Switches)
+  {
+    const Switch action = entry.Action;
+    CLI::Option* option = app.add_flag_callback(entry.Names, [&, action] {
+      drain();
+      action();
+    });
+    option->trigger_on_parse()->disable_flag_override();
+    switchNames.push_back(option->get_name(false, true));
+  }
+  std::set<std::string> seen;
+  for (const auto& entry : in.Options)
+  {
+    const Handler handle = entry.Handle;
+    const bool repeatable = entry.Repeatable;
+    // The name a message gives: the long one.
+    const std::string flag = entry.Names.substr(entry.Names.rfind(',') + 1);
+    app
+      .add_option_function<std::string>(entry.Names,
+        [&, handle, repeatable, flag](const std::string& marked) {
+          drain();
+          const std::string value = Unmark(marked);
+          if (!repeatable && !seen.insert(flag).second)
+          {
+            in.Error = flag + ": given twice";
+            throw Stop{};
+          }
+          if (!handle(flag, value))
+          {
+            if (in.Error.empty())
+            {
+              in.Error = flag + ": bad value '" + value + "'";
+            }
+            throw Stop{};
+          }
+        })
+      ->expected(1)
+      ->trigger_on_parse()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  }
+
+  // The marks (above); CLI11 reads its arguments last to first from a vector.
+  std::vector<std::string> reversed;
+  for (auto it = arguments.rbegin(); it != arguments.rend(); ++it)
+  {
+    const std::string& a = *it;
+    const bool singleDashWord = a.size() > 2 && a[0] == '-' && a[1] != '-' &&
+      a.find_first_not_of("+-0123456789.eE,") != std::string::npos;
+    bool switchValue = false;
+    const auto equals = a.find('=');
+    if (a.compare(0, 2, "--") == 0 && equals != std::string::npos)
+    {
+      const std::string name = a.substr(0, equals);
+      for (const auto& entry : in.Switches)
+      {
+        for (const auto& n : Split(entry.Names, ','))
+        {
+          switchValue |= n == name;
+        }
+      }
+    }
+    reversed.push_back(singleDashWord ? UnknownMark + a : switchValue ? SwitchValueMark + a : a);
+  }
+  try
+  {
+    try
+    {
+      app.parse(reversed);
+      drain();
+    }
+    catch (const CLI::ArgumentMismatch& mismatch)
+    {
+      drain(); // an unknown option or a bad plain argument before it comes first
+      const std::string text = mismatch.what();
+      const auto colon = text.find(':');
+      const auto over = text.find(" was given a disallowed flag override");
+      if (over != std::string::npos)
+      {
+        // "quiet was given ...": the switch's long name.
+        std::string name = text.substr(0, over);
+        for (const auto& names : switchNames)
+        {
+          if (names.find("--" + name) != std::string::npos)
+          {
+            name = "--" + name;
+          }
+        }
+        in.Error = name + ": takes no value";
+      }
+      else if (colon != std::string::npos && text.find("required", colon) != std::string::npos)
+      {
+        // A second one without its value is given twice before it misses its value.
+        const std::string flag = text.substr(0, colon);
+        const bool twice = seen.count(flag) != 0;
+        in.Error = flag + (twice ? ": given twice" : ": missing value");
+      }
+      else
+      {
+        in.Error = text;
+      }
+      result = Result::Error;
+    }
+    catch (const CLI::ParseError& other)
+    {
+      drain();
+      in.Error = other.what();
+      result = Result::Error;
+    }
+  }
+  catch (const Stop&)
+  {
+    if (result == Result::Run)
+    {
+      result = Result::Error;
+    }
+  }
+  if (result == Result::Error)
+  {
+    error = in.Error.empty() ? std::string("bad arguments (see --help)") : in.Error;
+  }
+  return result;
+}
+
+//------------------------------------------------------------------------------
+bool ObscuranceArgumentParser::Integer(const std::string& flag, const std::string& text,
+  long long low, long long high, long long& value)
+{
+  if (!ToInteger(text, low, high, value))
+  {
+    return this->Fail(flag + ": expected an integer in " + std::to_string(low) + ".." +
+      std::to_string(high) + ", got '" + text + "'");
+  }
+  return true;
+}
+
+bool ObscuranceArgumentParser::Int(
+  const std::string& flag, const std::string& text, int low, int high, int& value)
+{
+  long long v = 0;
+  if (!this->Integer(flag, text, low, high, v))
+  {
+    return false;
+  }
+  value = static_cast<int>(v);
+  return true;
+}
+
+bool ObscuranceArgumentParser::Number(const std::string& flag, const std::string& text,
+  double low, double high, double& value, bool openLow)
+{
+  if (!ToNumber(text, value) || value < low || value > high || (openLow && value == low))
+  {
+    std::ostringstream message;
+    message << flag << ": expected a finite number in " << (openLow ? "(" : "[") << low << ", "
+            << high << "], got '" << text << "'";
+    return this->Fail(message.str());
+  }
+  return true;
+}
+
+bool ObscuranceArgumentParser::Triple(const std::string& flag, const std::string& text,
+  double low, double high, double value[3], bool openLow)
+{
+  const auto parts = Split(text, ',');
+  if (parts.size() != 3)
+  {
+    return this->Fail(
+      flag + ": expected three comma-separated numbers X,Y,Z, got '" + text + "'");
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!this->Number(flag, parts[i], low, high, value[i], openLow))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool ObscuranceArgumentParser::Choice(const std::string& flag, const std::string& text,
+  const std::vector<std::string>& names, int& index)
+{
+  const auto it = std::find(names.begin(), names.end(), text);
+  if (it == names.end())
+  {
+    std::string list;
+    for (const auto& name : names)
+    {
+      list += (list.empty() ? "" : ", ") + name;
+    }
+    return this->Fail(flag + ": unknown value '" + text + "' (expected one of " + list + ")");
+  }
+  index = static_cast<int>(it - names.begin());
+  return true;
+}
+
+std::vector<std::string> ObscuranceArgumentParser::Split(const std::string& text, char separator)
+{
+  std::vector<std::string> parts;
+  std::string::size_type start = 0;
+  for (;;)
+  {
+    const auto at = text.find(separator, start);
+    parts.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
+    if (at == std::string::npos)
+    {
+      return parts;
+    }
+    start = at + 1;
+  }
+}

@@ -1,0 +1,74 @@
+// The project's one argument parser, for the `obscurance` program and the example and
+// benchmark programs: CLI11 (Debian libcli11-dev) underneath, with the project's rules and
+// messages on top.  Like ParseObscuranceCommandLine(), it never exits, prints or throws.
+//
+// Rules: arguments are read in order and the first problem is the one reported; "--flag
+// value" and "--flag=value"; a value may start with '-' when it is a number ("--azimuth
+// -45"); an option given twice is an error unless it is repeatable; plain arguments go to
+// the positional handler, in order.  Messages: "unknown option '--x' (see --help)",
+// "--flag: missing value", "--flag: given twice", "--switch: takes no value", and whatever
+// a handler reports.
+#ifndef ObscuranceArgumentParser_h
+#define ObscuranceArgumentParser_h
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+class ObscuranceArgumentParser
+{
+public:
+  enum class Result
+  {
+    Run,     ///< every argument read
+    Help,    ///< a help flag came before any problem
+    Version, ///< a version flag came before any problem
+    Error    ///< the first problem, in the error text
+  };
+
+  /// A switch's action (a flag without a value).
+  using Switch = std::function<void()>;
+  /// An option's handler: false after Fail() (or after setting the message itself).
+  using Handler = std::function<bool(const std::string& flag, const std::string& value)>;
+
+  ObscuranceArgumentParser();
+  ~ObscuranceArgumentParser();
+
+  /// Names: "--name" or "-n,--name".
+  void AddSwitch(const std::string& names, Switch action);
+  void AddOption(const std::string& names, Handler handler, bool repeatable = false);
+  /// Plain arguments; `name` is the flag name the handler gets ("input").  Without one,
+  /// a plain argument is an error ("unexpected argument 'x'").
+  void SetPositional(const std::string& name, Handler handler);
+  void AddHelp(const std::string& names = "-h,--help");
+  void AddVersion(const std::string& names = "--version");
+
+  /// For handlers: records the message and returns false.
+  bool Fail(const std::string& message);
+
+  /// Parses the arguments (without the program name).
+  Result Parse(const std::vector<std::string>& arguments, std::string& error);
+
+  ///@{
+  /// Strict values for handlers (Fail() with "FLAG: expected ..., got 'TEXT'" otherwise).
+  bool Integer(const std::string& flag, const std::string& text, long long low, long long high,
+    long long& value);
+  bool Int(const std::string& flag, const std::string& text, int low, int high, int& value);
+  bool Number(const std::string& flag, const std::string& text, double low, double high,
+    double& value, bool openLow = false);
+  bool Triple(const std::string& flag, const std::string& text, double low, double high,
+    double value[3], bool openLow = false);
+  bool Choice(const std::string& flag, const std::string& text,
+    const std::vector<std::string>& names, int& index);
+  ///@}
+
+  /// The pieces of a separated list ("a,b,c").
+  static std::vector<std::string> Split(const std::string& text, char separator);
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> In;
+};
+
+#endif
