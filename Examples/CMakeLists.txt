@@ -75,6 +75,7 @@ add_executable(ObscuranceRenderingExample Cxx/ObscuranceRenderingExample.cxx
   Cxx/ObscuranceInputOptions.h)
 target_link_libraries(ObscuranceRenderingExample PRIVATE
   Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume VTK::CommonExecutionModel
+  ObscuranceCommandLineOptions # ObscuranceArgumentParser, the project's one parser
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 set_target_properties(ObscuranceRenderingExample PROPERTIES CXX_STANDARD 17)
@@ -112,6 +113,7 @@ add_executable(ObscuranceViewer Cxx/ObscuranceViewer.cxx Cxx/ObscuranceWorker.h
   Cxx/ObscuranceInputOptions.h)
 target_link_libraries(ObscuranceViewer PRIVATE
   Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume Threads::Threads
+  ObscuranceCommandLineOptions # ObscuranceArgumentParser, the project's one parser
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage
   VTK::InteractionStyle VTK::InteractionWidgets VTK::RenderingCore VTK::RenderingFreeType
   VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)

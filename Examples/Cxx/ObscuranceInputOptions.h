@@ -3,11 +3,13 @@
 // what the program reads, with the same flags and the same messages.
 //
 //   ObscuranceInputOptions input;
-//   for (...) { switch (input.Parse(argc, argv, i)) { ... } }   // per argument
+//   ObscuranceArgumentParser parser;  // the project's one parser
+//   input.AddTo(parser);               // its flags, next to the program's own
 //   vtkSmartPointer<vtkImageData> volume = input.Read(error);  // null: error says why
 #ifndef ObscuranceInputOptions_h
 #define ObscuranceInputOptions_h
 
+#include "ObscuranceArgumentParser.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
@@ -15,8 +17,6 @@
 #include "vtkObscuranceVolumeReader.h"
 #include "vtkSmartPointer.h"
 
-#include <cstdio>
-#include <sstream>
 #include <string>
 
 struct ObscuranceInputOptions
@@ -30,78 +30,80 @@ struct ObscuranceInputOptions
   bool RawBigEndian = false;
   long long RawHeaderBytes = 0;
 
-  enum class Result
+  /**
+   * Registers the input flags on the project's parser: --input FILE, --dicom-series S and
+   * --raw-dims/-type/-spacing/-origin/-endian/-header-bytes, checked as the obscurance
+   * program checks them.  A plain argument is the input too (once).
+   */
+  void AddTo(ObscuranceArgumentParser& parser)
   {
-    NotMine, ///< not an input flag: the caller handles argv[i]
-    Taken,   ///< consumed (i was advanced past its value)
-    Bad      ///< an input flag with a bad or missing value; Error says why
-  };
-  std::string Error;
-
-  /// Reads argv[i] (and its value) when it is an input flag.
-  Result Parse(int argc, char* argv[], int& i)
-  {
-    const std::string flag = argv[i];
-    const bool hasValue = i + 1 < argc;
-    if (flag != "--input" && flag != "--dicom-series" && flag.compare(0, 6, "--raw-") != 0)
-    {
-      return Result::NotMine;
-    }
-    if (!hasValue)
-    {
-      this->Error = flag + ": missing value";
-      return Result::Bad;
-    }
-    const std::string value = argv[++i];
-    bool ok = true;
-    if (flag == "--input")
-    {
+    auto input = [this, &parser](const std::string& flag, const std::string& value) {
+      if (!this->Input.empty())
+      {
+        return parser.Fail(flag + ": only one input (already '" + this->Input + "')");
+      }
+      if (value.empty())
+      {
+        return parser.Fail(flag + ": empty file name");
+      }
       this->Input = value;
-    }
-    else if (flag == "--dicom-series")
-    {
-      this->DICOMSeries = value;
-    }
-    else if (flag == "--raw-dims")
-    {
-      ok = Triple(value, this->RawDimensions) && this->RawDimensions[0] > 0 &&
-        this->RawDimensions[1] > 0 && this->RawDimensions[2] > 0;
-    }
-    else if (flag == "--raw-type")
-    {
-      int size = 0;
-      this->RawType = value;
-      ok = vtkObscuranceVolumeReader::RawScalarTypeFromName(value.c_str(), size) != VTK_VOID;
-    }
-    else if (flag == "--raw-spacing")
-    {
-      ok = Triple(value, this->RawSpacing);
-    }
-    else if (flag == "--raw-origin")
-    {
-      ok = Triple(value, this->RawOrigin);
-    }
-    else if (flag == "--raw-endian")
-    {
-      ok = value == "little" || value == "big";
-      this->RawBigEndian = value == "big";
-    }
-    else if (flag == "--raw-header-bytes")
-    {
-      std::istringstream in(value);
-      ok = (in >> this->RawHeaderBytes) && in.peek() == EOF && this->RawHeaderBytes >= 0;
-    }
-    else
-    {
-      this->Error = "unknown option '" + flag + "'";
-      return Result::Bad;
-    }
-    if (!ok)
-    {
-      this->Error = flag + ": bad value '" + value + "'";
-      return Result::Bad;
-    }
-    return Result::Taken;
+      return true;
+    };
+    parser.AddOption("--input", input, true);
+    parser.SetPositional("input", input);
+    parser.AddOption("--dicom-series", [this, &parser](const std::string& f, const std::string& v) {
+      if (v.empty())
+      {
+        return parser.Fail(f + ": empty series (give its number or its SeriesInstanceUID)");
+      }
+      this->DICOMSeries = v;
+      return true;
+    });
+    parser.AddOption("--raw-dims", [this, &parser](const std::string& f, const std::string& v) {
+      const auto parts = ObscuranceArgumentParser::Split(v, ',');
+      if (parts.size() != 3)
+      {
+        return parser.Fail(f + ": expected X,Y,Z (three positive integers), got '" + v + "'");
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        if (!parser.Int(f, parts[i], 1, 1 << 20, this->RawDimensions[i]))
+        {
+          return false;
+        }
+      }
+      return true;
+    });
+    parser.AddOption("--raw-type", [this, &parser](const std::string& f, const std::string& v) {
+      int index = 0;
+      if (!parser.Choice(f, v,
+            { "uint8", "int8", "uint16", "int16", "uint32", "int32", "float32", "float64" },
+            index))
+      {
+        return false;
+      }
+      this->RawType = v;
+      return true;
+    });
+    parser.AddOption("--raw-spacing", [this, &parser](const std::string& f, const std::string& v) {
+      return parser.Triple(f, v, 0.0, 1e30, this->RawSpacing, true);
+    });
+    parser.AddOption("--raw-origin", [this, &parser](const std::string& f, const std::string& v) {
+      return parser.Triple(f, v, -1e30, 1e30, this->RawOrigin);
+    });
+    parser.AddOption("--raw-endian", [this, &parser](const std::string& f, const std::string& v) {
+      int index = 0;
+      if (!parser.Choice(f, v, { "little", "big" }, index))
+      {
+        return false;
+      }
+      this->RawBigEndian = index == 1;
+      return true;
+    });
+    parser.AddOption(
+      "--raw-header-bytes", [this, &parser](const std::string& f, const std::string& v) {
+        return parser.Integer(f, v, 0, 1LL << 40, this->RawHeaderBytes);
+      });
   }
 
   /// The usage lines of these flags.
@@ -161,14 +163,6 @@ private:
     void Execute(vtkObject*, unsigned long, void*) override {}
   };
 
-  template <typename T>
-  static bool Triple(const std::string& text, T value[3])
-  {
-    std::istringstream in(text);
-    char comma1 = 0, comma2 = 0;
-    in >> value[0] >> comma1 >> value[1] >> comma2 >> value[2];
-    return in && comma1 == ',' && comma2 == ',' && in.peek() == EOF;
-  }
 };
 
 #endif

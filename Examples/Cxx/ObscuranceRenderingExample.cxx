@@ -75,70 +75,43 @@ void Usage(const char* program)
 
 bool Parse(int argc, char* argv[], Options& o)
 {
-  for (int i = 1; i < argc; ++i)
+  // The project's one parser (and the obscurance program's input flags).
+  ObscuranceArgumentParser p;
+  o.Source.AddTo(p);
+  auto text = [](std::string& target) {
+    return [&target](const std::string&, const std::string& value) {
+      target = value;
+      return true;
+    };
+  };
+  p.AddOption("--phantom", text(o.Phantom));
+  p.AddOption("--preset", text(o.Preset));
+  p.AddOption("--mode", text(o.Mode));
+  p.AddOption("--output", text(o.Output));
+  p.AddOption("--size",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 16, 512, o.Size); });
+  p.AddOption("--width",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 64, 8192, o.Width); });
+  p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
+    return p.Int(f, v, 1, 1 << 20, o.Directions);
+  });
+  p.AddOption("--low",
+    [&](const std::string& f, const std::string& v) { return p.Number(f, v, 0.0, 1.0, o.Low); });
+  p.AddOption("--high",
+    [&](const std::string& f, const std::string& v) { return p.Number(f, v, 0.0, 1.0, o.High); });
+  p.AddSwitch("--ambient-only", [&] { o.AmbientOnly = true; });
+  p.AddHelp("-h,--help");
+  std::string error;
+  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
   {
-    const std::string a = argv[i];
-    const bool v = i + 1 < argc;
-    const auto input = o.Source.Parse(argc, argv, i);
-    if (input == ObscuranceInputOptions::Result::Bad)
-    {
-      std::cerr << o.Source.Error << "\n";
-      return false;
-    }
-    if (input == ObscuranceInputOptions::Result::Taken)
-    {
-      continue;
-    }
-    if (a == "--help" || a == "-h")
-    {
+    case ObscuranceArgumentParser::Result::Help:
       Usage(argv[0]);
       std::exit(EXIT_SUCCESS);
-    }
-    else if (a == "--phantom" && v)
-    {
-      o.Phantom = argv[++i];
-    }
-    else if (a == "--size" && v)
-    {
-      o.Size = std::atoi(argv[++i]);
-    }
-    else if (a == "--preset" && v)
-    {
-      o.Preset = argv[++i];
-    }
-    else if (a == "--mode" && v)
-    {
-      o.Mode = argv[++i];
-    }
-    else if (a == "--ambient-only")
-    {
-      o.AmbientOnly = true;
-    }
-    else if (a == "--low" && v)
-    {
-      o.Low = std::atof(argv[++i]);
-    }
-    else if (a == "--high" && v)
-    {
-      o.High = std::atof(argv[++i]);
-    }
-    else if (a == "--directions" && v)
-    {
-      o.Directions = std::atoi(argv[++i]);
-    }
-    else if (a == "--width" && v)
-    {
-      o.Width = std::atoi(argv[++i]);
-    }
-    else if (a == "--output" && v)
-    {
-      o.Output = argv[++i];
-    }
-    else
-    {
-      std::cerr << "Unknown or incomplete option: " << a << "\n";
+    case ObscuranceArgumentParser::Result::Error:
+      std::cerr << error << "\n";
       return false;
-    }
+    default:
+      break;
   }
   if (o.Phantom != "vessels" && o.Phantom != "cube" && o.Phantom != "spheres")
   {

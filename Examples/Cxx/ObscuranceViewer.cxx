@@ -119,7 +119,8 @@ void Usage(const char* program)
     << "  --preset NAME       colours and initial opacity: ct-bone, ct-soft-tissue,\n"
     << "                      angiography, mri (default: the phantom's own; ct-bone for files)\n"
     << "  --volume N          phantom size N^3 (default 128)\n"
-    << "  --width W           window width and height (default 800)\n"
+    << "  --width W           the picture's width and height (default 800; the control\n"
+    << "                      panel and the status bar come beside and below it)\n"
     << "  --coarse N          directions while editing (default 12)\n"
     << "  --fine N            directions of the refinement (default 162)\n"
     << "  --test              scripted interaction: drive the sliders, check, exit (0: passed)\n"
@@ -135,65 +136,53 @@ bool IsDirectionCount(int n)
 
 bool Parse(int argc, char* argv[], Options& o)
 {
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    const bool v = i + 1 < argc;
-    const auto input = o.Source.Parse(argc, argv, i);
-    if (input == ObscuranceInputOptions::Result::Bad)
+  // The project's one parser (and the obscurance program's input flags): --flag value or
+  // --flag=value, strict numbers, the first problem reported.
+  ObscuranceArgumentParser p;
+  o.Source.AddTo(p);
+  auto text = [](std::string& target) {
+    return [&target](const std::string&, const std::string& value) {
+      target = value;
+      return true;
+    };
+  };
+  p.AddOption("--phantom", text(o.Phantom));
+  p.AddOption("--preset", text(o.Preset));
+  p.AddOption("--screenshot", text(o.Screenshot));
+  p.AddOption("--volume",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 16, 1024, o.Volume); });
+  p.AddOption("--width",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 200, 4096, o.Width); });
+  p.AddOption("--coarse",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 1, 1 << 20, o.Coarse); });
+  p.AddOption("--fine",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 1, 1 << 20, o.Fine); });
+  p.AddOption("--timeout", [&](const std::string& f, const std::string& v) {
+    return p.Number(f, v, 0.0, 1e9, o.Timeout, true);
+  });
+  p.AddOption("--view-up", [&](const std::string& f, const std::string& v) {
+    const double* u = o.ViewUp;
+    if (!p.Triple(f, v, -1e30, 1e30, o.ViewUp))
     {
-      std::cerr << o.Source.Error << "\n";
       return false;
     }
-    if (input == ObscuranceInputOptions::Result::Taken)
-    {
-      continue;
-    }
-    if (a == "--help" || a == "-h")
-    {
+    return u[0] * u[0] + u[1] * u[1] + u[2] * u[2] > 0.0 ||
+      p.Fail(f + ": the up vector must not be zero, got '" + v + "'");
+  });
+  p.AddSwitch("--test", [&] { o.Test = true; });
+  p.AddSwitch("--print-geometry", [&] { o.PrintGeometry = true; });
+  p.AddHelp("-h,--help");
+  std::string error;
+  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
+  {
+    case ObscuranceArgumentParser::Result::Help:
       Usage(argv[0]);
       std::exit(EXIT_SUCCESS);
-    }
-    else if (!a.empty() && a[0] != '-' && o.Source.Input.empty())
-      o.Source.Input = a;
-    else if (a == "--view-up" && v)
-    {
-      std::istringstream in(argv[++i]);
-      char c1 = 0, c2 = 0;
-      double* u = o.ViewUp;
-      in >> u[0] >> c1 >> u[1] >> c2 >> u[2];
-      if (!in || c1 != ',' || c2 != ',' || in.peek() != EOF ||
-        !(u[0] * u[0] + u[1] * u[1] + u[2] * u[2] > 0.0))
-      {
-        std::cerr << "--view-up: expected a non-zero X,Y,Z, got '" << argv[i] << "'\n";
-        return false;
-      }
-    }
-    else if (a == "--print-geometry")
-      o.PrintGeometry = true;
-    else if (a == "--phantom" && v)
-      o.Phantom = argv[++i];
-    else if (a == "--preset" && v)
-      o.Preset = argv[++i];
-    else if (a == "--volume" && v)
-      o.Volume = std::atoi(argv[++i]);
-    else if (a == "--width" && v)
-      o.Width = std::atoi(argv[++i]);
-    else if (a == "--coarse" && v)
-      o.Coarse = std::atoi(argv[++i]);
-    else if (a == "--fine" && v)
-      o.Fine = std::atoi(argv[++i]);
-    else if (a == "--test")
-      o.Test = true;
-    else if (a == "--screenshot" && v)
-      o.Screenshot = argv[++i];
-    else if (a == "--timeout" && v)
-      o.Timeout = std::atof(argv[++i]);
-    else
-    {
-      std::cerr << "Unknown or incomplete option: " << a << "\n";
+    case ObscuranceArgumentParser::Result::Error:
+      std::cerr << error << "\n";
       return false;
-    }
+    default:
+      break;
   }
   if (o.Phantom != "vessels" && o.Phantom != "cube" && o.Phantom != "spheres")
   {
