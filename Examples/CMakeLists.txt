@@ -7,7 +7,8 @@ target_link_libraries(ObscuranceDemo PRIVATE
   Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
-target_link_libraries(ObscuranceDemo PRIVATE VTK::IOXML VTK::ImagingCore)
+target_link_libraries(ObscuranceDemo PRIVATE VTK::IOXML VTK::ImagingCore
+  ObscuranceCommandLineOptions) # ObscuranceArgumentParser, the project's one parser
 target_compile_definitions(ObscuranceDemo PRIVATE "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
 # Without this the OpenGL overrides (vtkGPUVolumeRayCastMapper's included) are not registered.
 vtk_module_autoinit(TARGETS ObscuranceDemo

@@ -17,6 +17,7 @@
 #include "vtkImageVesselTreeSource.h"
 #include "vtkNew.h"
 #include "vtkObscuranceVolumeShading.h"
+#include "vtkObscuranceVolumeReader.h"
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -26,8 +27,9 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkObscuranceVolumeReader.h"
 #include "vtksys/SystemTools.hxx"
+
+#include "ObscuranceArgumentParser.h"
 
 #include <chrono>
 #include <cstdlib>
@@ -78,60 +80,40 @@ void PrintHelp(const char* program)
 /// Parses the command line; returns false (after a message) when the program should stop.
 bool ParseOptions(int argc, char* argv[], Options& options, int& status)
 {
-  status = EXIT_SUCCESS;
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string arg = argv[i];
-    auto integer = [&](int low, int high, int& value) {
-      char* end = nullptr;
-      const long parsed = i + 1 < argc ? std::strtol(argv[i + 1], &end, 10) : 0;
-      if (i + 1 >= argc || *end != '\0' || parsed < low || parsed > high)
-      {
-        std::cerr << arg << " needs an integer in " << low << ".." << high << "\n";
-        return false;
-      }
-      value = static_cast<int>(parsed);
-      ++i;
+  // The project's one parser: --flag value or --flag=value, strict numbers.
+  ObscuranceArgumentParser p;
+  auto text = [](std::string& target) {
+    return [&target](const std::string&, const std::string& value) {
+      target = value;
       return true;
     };
-    bool ok = true;
-    if (arg == "--help" || arg == "-h")
-    {
+  };
+  p.AddOption("--output", text(options.Output));
+  p.AddOption("--data", text(options.Data));
+  p.AddOption("--size", [&](const std::string& f, const std::string& v) {
+    return p.Int(f, v, 16, 4096, options.Size);
+  });
+  p.AddOption("--volume", [&](const std::string& f, const std::string& v) {
+    return p.Int(f, v, 16, 512, options.Volume);
+  });
+  p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
+    return p.Int(f, v, 12, 2562, options.Directions);
+  });
+  p.AddHelp("-h,--help");
+  std::string error;
+  status = EXIT_SUCCESS;
+  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
+  {
+    case ObscuranceArgumentParser::Result::Help:
       PrintHelp(argv[0]);
       return false;
-    }
-    else if (arg == "--output" && i + 1 < argc)
-    {
-      options.Output = argv[++i];
-    }
-    else if (arg == "--data" && i + 1 < argc)
-    {
-      options.Data = argv[++i];
-    }
-    else if (arg == "--size")
-    {
-      ok = integer(16, 4096, options.Size);
-    }
-    else if (arg == "--volume")
-    {
-      ok = integer(16, 512, options.Volume);
-    }
-    else if (arg == "--directions")
-    {
-      ok = integer(12, 2562, options.Directions);
-    }
-    else
-    {
-      std::cerr << "Unknown or incomplete option " << arg << " (see --help)\n";
-      ok = false;
-    }
-    if (!ok)
-    {
+    case ObscuranceArgumentParser::Result::Error:
+      std::cerr << error << "\n";
       status = EXIT_FAILURE;
       return false;
-    }
+    default:
+      return true;
   }
-  return true;
 }
 
 /// One phantom with its look: what main() renders and computes.
