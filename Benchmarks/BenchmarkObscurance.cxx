@@ -13,6 +13,8 @@
 // loaded.
 #include "BenchmarkCommon.h"
 
+#include "ObscuranceArgumentParser.h"
+
 #include "ObscuranceReference.h"
 #include "vtkImageObscurance.h"
 
@@ -91,49 +93,50 @@ std::vector<std::string> Split(const std::string& text)
 
 bool ParseOptions(int argc, char* argv[], Options& o)
 {
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc)
-      {
-        throw std::invalid_argument(a + " needs a value");
-      }
-      return argv[++i];
+  // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
+  // strict numbers; a problem is thrown (main prints it with the usage).
+  ObscuranceArgumentParser p;
+  auto text = [](std::string& target) {
+    return [&target](const std::string&, const std::string& value) {
+      target = value;
+      return true;
     };
-    if (a == "--help" || a == "-h")
-    {
+  };
+  auto list = [](std::vector<std::string>& target) {
+    return [&target](const std::string&, const std::string& value) {
+      target = Split(value);
+      return true;
+    };
+  };
+  p.AddOption("--data", text(o.DataDir));
+  p.AddOption("--volumes", list(o.Volumes));
+  p.AddOption("--tests", list(o.Tests));
+  p.AddOption("--json", text(o.Json));
+  p.AddOption("--volume", text(o.SingleVolume));
+  p.AddOption("--repeat",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 1, 1000000, o.Repeat); });
+  p.AddOption("--block",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 2, 4096, o.Block); });
+  p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
+    return p.Int(f, v, 1, 1 << 20, o.Directions);
+  });
+  p.AddOption("--dmax", [&](const std::string& f, const std::string& v) {
+    return p.Number(f, v, 0.0, 1e30, o.MaxDistance, true);
+  });
+  p.AddSwitch("--quick", [&] { o.Quick = true; });
+  p.AddSwitch("--single", [&] { o.Single = true; });
+  p.AddSwitch("--spectral", [&] { o.Spectral = true; });
+  p.AddHelp("-h,--help");
+  std::string error;
+  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
+  {
+    case ObscuranceArgumentParser::Result::Help:
       Usage(std::cout);
       std::exit(0);
-    }
-    else if (a == "--data")
-      o.DataDir = value();
-    else if (a == "--volumes")
-      o.Volumes = Split(value());
-    else if (a == "--repeat")
-      o.Repeat = std::max(1, std::stoi(value()));
-    else if (a == "--quick")
-      o.Quick = true;
-    else if (a == "--block")
-      o.Block = std::max(2, std::stoi(value()));
-    else if (a == "--json")
-      o.Json = value();
-    else if (a == "--tests")
-      o.Tests = Split(value());
-    else if (a == "--single")
-      o.Single = true;
-    else if (a == "--volume")
-      o.SingleVolume = value();
-    else if (a == "--directions")
-      o.Directions = std::stoi(value());
-    else if (a == "--dmax")
-      o.MaxDistance = std::stod(value());
-    else if (a == "--spectral")
-      o.Spectral = true;
-    else
-    {
-      throw std::invalid_argument("unknown option " + a + " (see --help)");
-    }
+    case ObscuranceArgumentParser::Result::Error:
+      throw std::invalid_argument(error);
+    default:
+      break;
   }
   const std::vector<std::string> known = Options().Tests;
   for (const std::string& test : o.Tests)

@@ -2,6 +2,8 @@
 // cast without it, measured in the same run: two windows with identical scenes, rendered in
 // turn (so that load on the machine hits both alike), the camera turning between frames.
 // Prints a table and optionally writes JSON.  Not a test: see --help.
+#include "ObscuranceArgumentParser.h"
+
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkGPUVolumeRayCastMapper.h"
@@ -78,51 +80,54 @@ std::vector<std::string> Split(const std::string& text)
 
 bool Parse(int argc, char* argv[], Options& options)
 {
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string arg = argv[i];
-    const bool hasValue = i + 1 < argc;
-    if (arg == "--help" || arg == "-h")
+  // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
+  // strict numbers.
+  ObscuranceArgumentParser p;
+  p.AddOption("--sizes", [&](const std::string& f, const std::string& v) {
+    options.Sizes.clear();
+    for (const auto& size : Split(v))
     {
-      Usage(argv[0]);
-      std::exit(EXIT_SUCCESS);
-    }
-    else if (arg == "--sizes" && hasValue)
-    {
-      options.Sizes.clear();
-      for (const auto& s : Split(argv[++i]))
-      {
-        options.Sizes.push_back(std::atoi(s.c_str()));
-      }
-    }
-    else if (arg == "--phantoms" && hasValue)
-    {
-      options.Phantoms = Split(argv[++i]);
-    }
-    else if (arg == "--window" && hasValue)
-    {
-      if (std::sscanf(argv[++i], "%dx%d", &options.Width, &options.Height) != 2)
+      int n = 0;
+      if (!p.Int(f, size, 1, 1 << 20, n))
       {
         return false;
       }
+      options.Sizes.push_back(n);
     }
-    else if (arg == "--frames" && hasValue)
-    {
-      options.Frames = std::atoi(argv[++i]);
-    }
-    else if (arg == "--directions" && hasValue)
-    {
-      options.Directions = std::atoi(argv[++i]);
-    }
-    else if (arg == "--json" && hasValue)
-    {
-      options.Json = argv[++i];
-    }
-    else
-    {
-      std::cerr << "Unknown or incomplete option: " << arg << "\n";
+    return true;
+  });
+  p.AddOption("--phantoms", [&](const std::string&, const std::string& v) {
+    options.Phantoms = Split(v);
+    return true;
+  });
+  p.AddOption("--window", [&](const std::string& f, const std::string& v) {
+    const auto parts = ObscuranceArgumentParser::Split(v, 'x');
+    return (parts.size() == 2 && p.Int(f, parts[0], 16, 8192, options.Width) &&
+             p.Int(f, parts[1], 16, 8192, options.Height)) ||
+      p.Fail(f + ": expected WxH with sizes in 16..8192, got '" + v + "'");
+  });
+  p.AddOption("--frames", [&](const std::string& f, const std::string& v) {
+    return p.Int(f, v, 1, 1000000, options.Frames);
+  });
+  p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
+    return p.Int(f, v, 1, 1 << 20, options.Directions);
+  });
+  p.AddOption("--json", [&](const std::string&, const std::string& v) {
+    options.Json = v;
+    return true;
+  });
+  p.AddHelp("-h,--help");
+  std::string error;
+  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
+  {
+    case ObscuranceArgumentParser::Result::Help:
+      Usage(argv[0]);
+      std::exit(EXIT_SUCCESS);
+    case ObscuranceArgumentParser::Result::Error:
+      std::cerr << error << "\n";
       return false;
-    }
+    default:
+      break;
   }
   for (int size : options.Sizes)
   {

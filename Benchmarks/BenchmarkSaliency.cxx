@@ -11,6 +11,8 @@
 // median and the minimum wall time and the median process CPU time (all threads).  The
 // machine's load average is printed with the results: on a shared machine the wall times
 // grow with it while the CPU times do not.
+#include "ObscuranceArgumentParser.h"
+
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkImageObscurance.h"
@@ -72,39 +74,38 @@ void Usage(std::ostream& os)
 
 bool Parse(int argc, char* argv[], Options& options)
 {
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc)
-      {
-        throw std::runtime_error(arg + " needs a value");
-      }
-      return argv[++i];
+  // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
+  // strict numbers.
+  ObscuranceArgumentParser p;
+  auto text = [](std::string& target) {
+    return [&target](const std::string&, const std::string& value) {
+      target = value;
+      return true;
     };
-    if (arg == "--help" || arg == "-h")
-    {
+  };
+  p.AddOption("--data", text(options.DataDir));
+  p.AddOption("--volume", text(options.Volume));
+  p.AddOption("--json", text(options.Json));
+  p.AddOption("--repeat", [&](const std::string& f, const std::string& v) {
+    return p.Int(f, v, 1, 1000000, options.Repeat);
+  });
+  p.AddOption("--threads", [&](const std::string& f, const std::string& v) {
+    return p.Int(f, v, 0, 4096, options.Threads);
+  });
+  p.AddHelp("-h,--help");
+  std::string error;
+  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
+  {
+    case ObscuranceArgumentParser::Result::Help:
       Usage(std::cout);
       std::exit(0);
-    }
-    else if (arg == "--data")
-      options.DataDir = value();
-    else if (arg == "--volume")
-      options.Volume = value();
-    else if (arg == "--repeat")
-      options.Repeat = std::max(1, std::atoi(value().c_str()));
-    else if (arg == "--threads")
-      options.Threads = std::max(0, std::atoi(value().c_str()));
-    else if (arg == "--json")
-      options.Json = value();
-    else
-    {
-      std::cerr << "Unknown option " << arg << "\n";
+    case ObscuranceArgumentParser::Result::Error:
+      std::cerr << error << "\n";
       Usage(std::cerr);
       return false;
-    }
+    default:
+      return true;
   }
-  return true;
 }
 
 struct Result

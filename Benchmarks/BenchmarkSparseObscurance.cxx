@@ -15,6 +15,8 @@
 // was done when the wall time says more about the neighbours.
 #include "BenchmarkCommon.h"
 
+#include "ObscuranceArgumentParser.h"
+
 #include "vtkImageObscurance.h"
 #include "vtkIntArray.h"
 #include "vtkPolyData.h"
@@ -71,49 +73,47 @@ void Usage(std::ostream& os)
 
 bool ParseOptions(int argc, char* argv[], Options& o)
 {
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc)
-      {
-        throw std::invalid_argument(a + " needs a value");
-      }
-      return argv[++i];
+  // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
+  // strict numbers; a problem is thrown (main prints it).
+  ObscuranceArgumentParser p;
+  auto text = [](std::string& target) {
+    return [&target](const std::string&, const std::string& value) {
+      target = value;
+      return true;
     };
-    if (a == "--help" || a == "-h")
-    {
+  };
+  auto integer = [&](int low, int high, int& target) {
+    return [&p, low, high, &target](const std::string& f, const std::string& v) {
+      return p.Int(f, v, low, high, target);
+    };
+  };
+  p.AddOption("--size", integer(2, 1 << 14, o.Size));
+  p.AddOption("--check-size", integer(2, 1 << 14, o.CheckSize));
+  p.AddOption("--directions", integer(1, 1 << 20, o.Directions));
+  p.AddOption("--slab", integer(0, 1 << 20, o.Slab));
+  p.AddOption("--repeat", integer(1, 1000000, o.Repeat));
+  p.AddOption("--seed", integer(-(1 << 30), 1 << 30, o.Seed));
+  p.AddOption("--threshold", [&](const std::string& f, const std::string& v) {
+    return p.Number(f, v, -1e30, 1e30, o.Threshold);
+  });
+  p.AddOption("--dmax", [&](const std::string& f, const std::string& v) {
+    return p.Number(f, v, 0.0, 1e30, o.MaxDistance, true);
+  });
+  p.AddOption("--data", text(o.DataDir));
+  p.AddOption("--json", text(o.Json));
+  p.AddSwitch("--skip-large", [&] { o.SkipLarge = true; });
+  p.AddHelp("-h,--help");
+  std::string error;
+  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
+  {
+    case ObscuranceArgumentParser::Result::Help:
       Usage(std::cout);
       std::exit(0);
-    }
-    else if (a == "--size")
-      o.Size = std::stoi(value());
-    else if (a == "--check-size")
-      o.CheckSize = std::stoi(value());
-    else if (a == "--threshold")
-      o.Threshold = std::stod(value());
-    else if (a == "--directions")
-      o.Directions = std::stoi(value());
-    else if (a == "--dmax")
-      o.MaxDistance = std::stod(value());
-    else if (a == "--slab")
-      o.Slab = std::max(0, std::stoi(value()));
-    else if (a == "--repeat")
-      o.Repeat = std::max(1, std::stoi(value()));
-    else if (a == "--seed")
-      o.Seed = std::stoi(value());
-    else if (a == "--data")
-      o.DataDir = value();
-    else if (a == "--skip-large")
-      o.SkipLarge = true;
-    else if (a == "--json")
-      o.Json = value();
-    else
-    {
-      throw std::invalid_argument("unknown option " + a + " (see --help)");
-    }
+    case ObscuranceArgumentParser::Result::Error:
+      throw std::invalid_argument(error);
+    default:
+      return true;
   }
-  return true;
 }
 
 vtkSmartPointer<vtkSparseImageObscurance> MakeSparse(const Options& o)

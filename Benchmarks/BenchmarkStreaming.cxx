@@ -10,6 +10,8 @@
 //   BenchmarkStreaming --size 1024 --pieces 8,64 --filters obscurance
 #include "BenchmarkCommon.h"
 
+#include "ObscuranceArgumentParser.h"
+
 #include "vtkImageObscurance.h"
 #include "vtkImageSaliency.h"
 #include "vtkImageVesselTreeSource.h"
@@ -77,52 +79,61 @@ std::vector<std::string> Split(const std::string& text)
 
 bool Parse(int argc, char* argv[], Options& o)
 {
-  for (int i = 1; i < argc; ++i)
+  // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
+  // strict numbers (main handles --help before).
+  ObscuranceArgumentParser parser;
+  auto text = [](std::string& target) {
+    return [&target](const std::string&, const std::string& value) {
+      target = value;
+      return true;
+    };
+  };
+  auto integers = [&](std::vector<int>& target) {
+    return [&parser, &target](const std::string& f, const std::string& v) {
+      target.clear();
+      for (const std::string& item : Split(v))
+      {
+        int n = 0;
+        if (!parser.Int(f, item, -(1 << 30), 1 << 30, n))
+        {
+          return false;
+        }
+        target.push_back(n);
+      }
+      return true;
+    };
+  };
+  parser.AddOption("--size", [&](const std::string& f, const std::string& v) {
+    return parser.Int(f, v, 1, 1 << 20, o.Size);
+  });
+  parser.AddOption("--pieces", integers(o.Pieces));
+  parser.AddOption("--filters", [&](const std::string&, const std::string& v) {
+    o.Filters = Split(v);
+    return true;
+  });
+  parser.AddOption("--directions", [&](const std::string& f, const std::string& v) {
+    return parser.Int(f, v, 1, 1 << 20, o.Directions);
+  });
+  parser.AddOption("--max-distance", [&](const std::string& f, const std::string& v) {
+    return parser.Number(f, v, 0.0, 1e30, o.MaxDistance, true);
+  });
+  parser.AddOption("--noise", [&](const std::string& f, const std::string& v) {
+    return parser.Int(f, v, 0, 255, o.Noise);
+  });
+  parser.AddOption("--write", text(o.WriteDir));
+  parser.AddOption("--json", text(o.Json));
+  parser.AddOption("--markdown", text(o.Markdown));
+  parser.AddOption("--child-pieces", [&](const std::string& f, const std::string& v) {
+    o.Child = true;
+    return parser.Int(f, v, 1, 1 << 20, o.ChildPieces);
+  });
+  parser.AddOption("--child-filter", text(o.ChildFilter));
+  std::string error;
+  if (parser.Parse(std::vector<std::string>(argv + 1, argv + argc), error) !=
+    ObscuranceArgumentParser::Result::Run)
   {
-    const std::string a = argv[i];
-    const bool v = i + 1 < argc;
-    try
-    {
-      if (a == "--size" && v)
-        o.Size = std::stoi(argv[++i]);
-      else if (a == "--pieces" && v)
-      {
-        o.Pieces.clear();
-        for (const std::string& p : Split(argv[++i]))
-          o.Pieces.push_back(std::stoi(p));
-      }
-      else if (a == "--filters" && v)
-        o.Filters = Split(argv[++i]);
-      else if (a == "--directions" && v)
-        o.Directions = std::stoi(argv[++i]);
-      else if (a == "--max-distance" && v)
-        o.MaxDistance = std::stod(argv[++i]);
-      else if (a == "--noise" && v)
-        o.Noise = std::stoi(argv[++i]);
-      else if (a == "--write" && v)
-        o.WriteDir = argv[++i];
-      else if (a == "--json" && v)
-        o.Json = argv[++i];
-      else if (a == "--markdown" && v)
-        o.Markdown = argv[++i];
-      else if (a == "--child-pieces" && v)
-      {
-        o.Child = true;
-        o.ChildPieces = std::stoi(argv[++i]);
-      }
-      else if (a == "--child-filter" && v)
-        o.ChildFilter = argv[++i];
-      else
-      {
-        std::cerr << "ERROR: unknown or incomplete option " << a << " (see --help)\n";
-        return false;
-      }
-    }
-    catch (const std::exception&)
-    {
-      std::cerr << "ERROR: bad value for " << a << "\n";
-      return false;
-    }
+    std::cerr << "ERROR: " << error << "\n";
+    return false;
   }
   for (int p : o.Pieces)
   {

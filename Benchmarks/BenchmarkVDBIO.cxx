@@ -14,6 +14,8 @@
 // test: the numbers depend on the machine and its load (printed with them).
 #include "BenchmarkCommon.h"
 
+#include "ObscuranceArgumentParser.h"
+
 #include "vtkFloatArray.h"
 #include "vtkImageObscurance.h"
 #include "vtkObscuranceVDBReader.h"
@@ -158,39 +160,41 @@ Result Run(const Case& c, const Options& options)
 int main(int argc, char* argv[])
 {
   Options options;
-  for (int i = 1; i < argc; ++i)
   {
-    const std::string arg = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc)
-      {
-        std::cerr << arg << " needs a value\n";
-        std::exit(EXIT_FAILURE);
-      }
-      return argv[++i];
+    // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
+    // strict numbers.
+    ObscuranceArgumentParser p;
+    auto text = [](std::string& target) {
+      return [&target](const std::string&, const std::string& value) {
+        target = value;
+        return true;
+      };
     };
-    if (arg == "--help" || arg == "-h")
+    p.AddOption("--data", text(options.DataDir));
+    p.AddOption("--dir", text(options.Dir));
+    p.AddOption("--json", text(options.Json));
+    p.AddOption("--size", [&](const std::string& f, const std::string& v) {
+      return p.Int(f, v, 1, 1 << 14, options.Size);
+    });
+    p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
+      return p.Int(f, v, 1, 1 << 20, options.Directions);
+    });
+    p.AddOption("--repeat", [&](const std::string& f, const std::string& v) {
+      return p.Int(f, v, 1, 1000000, options.Repeat);
+    });
+    p.AddHelp("-h,--help");
+    std::string error;
+    switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
     {
-      Usage(std::cout);
-      return EXIT_SUCCESS;
-    }
-    else if (arg == "--data")
-      options.DataDir = next();
-    else if (arg == "--size")
-      options.Size = std::atoi(next().c_str());
-    else if (arg == "--directions")
-      options.Directions = std::atoi(next().c_str());
-    else if (arg == "--repeat")
-      options.Repeat = std::max(1, std::atoi(next().c_str()));
-    else if (arg == "--dir")
-      options.Dir = next();
-    else if (arg == "--json")
-      options.Json = next();
-    else
-    {
-      std::cerr << "unknown argument " << arg << "\n";
-      Usage(std::cerr);
-      return EXIT_FAILURE;
+      case ObscuranceArgumentParser::Result::Help:
+        Usage(std::cout);
+        return EXIT_SUCCESS;
+      case ObscuranceArgumentParser::Result::Error:
+        std::cerr << error << "\n";
+        Usage(std::cerr);
+        return EXIT_FAILURE;
+      default:
+        break;
     }
   }
   if (options.Size < 2)

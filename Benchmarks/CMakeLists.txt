@@ -5,6 +5,7 @@ foreach (program IN ITEMS BenchmarkObscurance ErrorVsRuntime)
   add_executable(${program} ${program}.cxx BenchmarkCommon.h)
   target_link_libraries(${program} PRIVATE
     Obscurance::Filters ObscuranceReference
+    ObscuranceCommandLineOptions # ObscuranceArgumentParser, the project's one parser
     VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::IOXML VTK::RenderingCore
     VTK::vtksys)
   target_compile_definitions(${program} PRIVATE
@@ -16,7 +17,7 @@ endforeach ()
 # A program, not a test: its numbers depend on the machine.  Run it by hand.
 add_executable(BenchmarkSaliency BenchmarkSaliency.cxx)
 target_link_libraries(BenchmarkSaliency PRIVATE
-  Obscurance::Filters
+  Obscurance::Filters ObscuranceCommandLineOptions
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::vtksys)
 target_compile_definitions(BenchmarkSaliency PRIVATE
   "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
@@ -28,7 +29,7 @@ set_target_properties(BenchmarkSaliency PROPERTIES CXX_STANDARD 17 CXX_STANDARD_
 # Needs an X display (xvfb-run).  Not a test.
 add_executable(BenchmarkObscuranceRendering BenchmarkObscuranceRendering.cxx)
 target_link_libraries(BenchmarkObscuranceRendering PRIVATE
-  Obscurance::Filters Obscurance::Rendering
+  Obscurance::Filters Obscurance::Rendering ObscuranceCommandLineOptions
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 set_target_properties(BenchmarkObscuranceRendering PROPERTIES CXX_STANDARD 17)
@@ -39,7 +40,7 @@ vtk_module_autoinit(TARGETS BenchmarkObscuranceRendering
 # --- BenchmarkVDBIO (IO/: vtkObscuranceVDBWriter/Reader vs .vti) -----------------------------
 if (OBSCURANCE_USE_OPENVDB)
   add_executable(BenchmarkVDBIO BenchmarkVDBIO.cxx BenchmarkCommon.h)
-  target_link_libraries(BenchmarkVDBIO PRIVATE
+  target_link_libraries(BenchmarkVDBIO PRIVATE ObscuranceCommandLineOptions
     Obscurance::Filters Obscurance::IO
     VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::vtksys)
   target_compile_definitions(BenchmarkVDBIO PRIVATE
@@ -51,7 +52,7 @@ endif ()
 # --- BenchmarkStreaming: memory and time against the number of pieces -----------------------
 # A program, not a test: minutes at 512^3 and more.  See docs/benchmarks/streaming.md.
 add_executable(BenchmarkStreaming BenchmarkStreaming.cxx BenchmarkCommon.h)
-target_link_libraries(BenchmarkStreaming PRIVATE
+target_link_libraries(BenchmarkStreaming PRIVATE ObscuranceCommandLineOptions
   Obscurance::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem
   VTK::IOXML VTK::vtksys)
@@ -62,7 +63,7 @@ set_target_properties(BenchmarkStreaming PROPERTIES CXX_STANDARD 17 CXX_STANDARD
 # A program, not a test: its numbers depend on the machine.  Run it by hand; see
 # docs/benchmarks/sparse-obscurance.md.
 add_executable(BenchmarkSparseObscurance BenchmarkSparseObscurance.cxx BenchmarkCommon.h)
-target_link_libraries(BenchmarkSparseObscurance PRIVATE
+target_link_libraries(BenchmarkSparseObscurance PRIVATE ObscuranceCommandLineOptions
   Obscurance::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem VTK::IOXML
   VTK::vtksys)

@@ -10,6 +10,8 @@
 // Settings: Intensity density, SquareRoot rho, dmax 64 (world units), all threads.
 #include "BenchmarkCommon.h"
 
+#include "ObscuranceArgumentParser.h"
+
 #include "vtkImageObscurance.h"
 
 #include "vtkCallbackCommand.h"
@@ -74,46 +76,53 @@ std::vector<std::string> Split(const std::string& text)
 
 void ParseOptions(int argc, char* argv[], Options& o)
 {
+  // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
+  // strict numbers; a problem is thrown (main prints it).
   bool quick = false;
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc)
-      {
-        throw std::invalid_argument(a + " needs a value");
-      }
-      return argv[++i];
+  ObscuranceArgumentParser p;
+  auto text = [](std::string& target) {
+    return [&target](const std::string&, const std::string& value) {
+      target = value;
+      return true;
     };
-    if (a == "--help" || a == "-h")
+  };
+  p.AddOption("--data", text(o.DataDir));
+  p.AddOption("--csv", text(o.Csv));
+  p.AddOption("--json", text(o.Json));
+  p.AddOption("--volumes", [&](const std::string&, const std::string& v) {
+    o.Volumes = Split(v);
+    return true;
+  });
+  p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
+    o.Directions.clear();
+    for (const std::string& d : Split(v))
     {
+      int count = 0;
+      if (!p.Int(f, d, 1, 1 << 20, count))
+      {
+        return false;
+      }
+      o.Directions.push_back(count);
+    }
+    return true;
+  });
+  p.AddOption("--reference", [&](const std::string& f, const std::string& v) {
+    return p.Int(f, v, 1, 1 << 20, o.Reference);
+  });
+  p.AddOption("--repeat",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 1, 1000000, o.Repeat); });
+  p.AddSwitch("--quick", [&] { quick = true; });
+  p.AddHelp("-h,--help");
+  std::string error;
+  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
+  {
+    case ObscuranceArgumentParser::Result::Help:
       Usage(std::cout);
       std::exit(0);
-    }
-    else if (a == "--data")
-      o.DataDir = value();
-    else if (a == "--volumes")
-      o.Volumes = Split(value());
-    else if (a == "--directions")
-    {
-      o.Directions.clear();
-      for (const std::string& d : Split(value()))
-      {
-        o.Directions.push_back(std::stoi(d));
-      }
-    }
-    else if (a == "--reference")
-      o.Reference = std::stoi(value());
-    else if (a == "--repeat")
-      o.Repeat = std::max(1, std::stoi(value()));
-    else if (a == "--quick")
-      quick = true;
-    else if (a == "--csv")
-      o.Csv = value();
-    else if (a == "--json")
-      o.Json = value();
-    else
-      throw std::invalid_argument("unknown option " + a + " (see --help)");
+    case ObscuranceArgumentParser::Result::Error:
+      throw std::invalid_argument(error);
+    default:
+      break;
   }
   if (quick)
   {
