@@ -101,7 +101,7 @@ if (OBSCURANCE_BUILD_MPI)
   endif ()
   add_executable(ObscuranceMPI Cxx/ObscuranceMPI.cxx)
   target_link_libraries(ObscuranceMPI PRIVATE
-    Obscurance::Filters
+    Obscurance::Filters ObscuranceCommandLineOptions
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML
     VTK::IOParallelXML VTK::ParallelCore VTK::ParallelMPI)
   set_target_properties(ObscuranceMPI PROPERTIES CXX_STANDARD 17)

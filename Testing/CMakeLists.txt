@@ -167,7 +167,7 @@ if (TARGET ObscuranceMPI)
     FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ")
   # Bad input: a non-zero exit status and the message, on every rank, within the timeout.
   foreach (_case IN ITEMS
-      "bad arguments|--directions|unknown or incomplete option"
+      "bad arguments|--directions|--directions: missing value"
       "a missing input|--input,${_mpi_output}/missing.vti|the pipeline failed")
     string(REPLACE "|" ";" _case "${_case}")
     list(GET _case 0 _what)

@@ -11,6 +11,8 @@
 // it as ScaleMaximum (the obscurance piece is not recomputed).  --check gathers the pieces on
 // rank 0 and compares them (and the written .pvti) with a serial run.  See --help and
 // docs/large-volumes.md.
+#include "ObscuranceArgumentParser.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkCommunicator.h"
@@ -85,43 +87,38 @@ void Usage(const char* program)
 
 bool Parse(int argc, char* argv[], Options& o, std::string& error)
 {
-  for (int i = 1; i < argc; ++i)
+  // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
+  // strict numbers (main handles --help before, on every rank).
+  ObscuranceArgumentParser p;
+  auto text = [](std::string& target) {
+    return [&target](const std::string&, const std::string& value) {
+      target = value;
+      return true;
+    };
+  };
+  p.AddOption("--input", text(o.Input));
+  p.AddOption("--output", text(o.Output));
+  p.AddOption("--size",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 2, 1 << 14, o.Size); });
+  p.AddOption("--noise",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 0, 255, o.Noise); });
+  p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
+    return p.Int(f, v, 1, 1 << 20, o.Directions);
+  });
+  p.AddOption("--max-distance", [&](const std::string& f, const std::string& v) {
+    return p.Number(f, v, 0.0, 1e30, o.MaxDistance);
+  });
+  p.AddOption("--tolerance", [&](const std::string& f, const std::string& v) {
+    return p.Number(f, v, 0.0, 1e30, o.Tolerance);
+  });
+  p.AddOption("--threads",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 0, 4096, o.Threads); });
+  p.AddSwitch("--saliency", [&] { o.Saliency = true; });
+  p.AddSwitch("--check", [&] { o.Check = true; });
+  if (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error) !=
+    ObscuranceArgumentParser::Result::Run)
   {
-    const std::string a = argv[i];
-    const bool hasValue = i + 1 < argc;
-    try
-    {
-      if (a == "--input" && hasValue)
-        o.Input = argv[++i];
-      else if (a == "--size" && hasValue)
-        o.Size = std::stoi(argv[++i]);
-      else if (a == "--noise" && hasValue)
-        o.Noise = std::stoi(argv[++i]);
-      else if (a == "--directions" && hasValue)
-        o.Directions = std::stoi(argv[++i]);
-      else if (a == "--max-distance" && hasValue)
-        o.MaxDistance = std::stod(argv[++i]);
-      else if (a == "--saliency")
-        o.Saliency = true;
-      else if (a == "--output" && hasValue)
-        o.Output = argv[++i];
-      else if (a == "--check")
-        o.Check = true;
-      else if (a == "--tolerance" && hasValue)
-        o.Tolerance = std::stod(argv[++i]);
-      else if (a == "--threads" && hasValue)
-        o.Threads = std::stoi(argv[++i]);
-      else
-      {
-        error = "unknown or incomplete option: " + a;
-        return false;
-      }
-    }
-    catch (const std::exception&)
-    {
-      error = "bad value for " + a + ": " + argv[i];
-      return false;
-    }
+    return false;
   }
   if (o.Size < 2)
   {
