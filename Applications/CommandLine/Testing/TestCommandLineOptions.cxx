@@ -2,6 +2,7 @@
 // of bad input (named flag, value, range, combination), and random argument lists (never a
 // crash; every error names something).
 #define CATCH_CONFIG_MAIN
+#include "ObscuranceArgumentParser.h"
 #include "ObscuranceCommandLineOptions.h"
 
 #include <catch2/catch.hpp>
@@ -288,4 +289,47 @@ TEST_CASE("Options: random argument lists never crash and errors name something"
     }
   }
   CHECK(runs > 0);
+}
+
+TEST_CASE("ObscuranceArgumentParser: the rules every program shares", "[cli]")
+{
+  // A small program's parser: one switch, one option, one repeatable option, no positional.
+  int count = 0;
+  std::vector<std::string> names;
+  bool flag = false;
+  ObscuranceArgumentParser p;
+  p.AddSwitch("-f,--flag", [&] { flag = true; });
+  p.AddOption("--count", [&](const std::string& f, const std::string& v) {
+    return p.Int(f, v, -5, 5, count);
+  });
+  p.AddOption(
+    "--name", [&](const std::string&, const std::string& v) {
+      names.push_back(v);
+      return true;
+    },
+    true);
+  p.AddHelp();
+  std::string error;
+  using R = ObscuranceArgumentParser::Result;
+  CHECK(p.Parse({ "--count", "-3", "--name=a", "--name", "b", "-f" }, error) == R::Run);
+  CHECK(error.empty());
+  CHECK(count == -3);
+  CHECK(flag);
+  CHECK(names == std::vector<std::string>{ "a", "b" });
+  CHECK(p.Parse({ "--count=2", "--count", "1" }, error) == R::Error);
+  CHECK(error == "--count: given twice");
+  CHECK(p.Parse({ "--count", "9" }, error) == R::Error);
+  CHECK(error == "--count: expected an integer in -5..5, got '9'");
+  CHECK(p.Parse({ "--count" }, error) == R::Error);
+  CHECK(error == "--count: missing value");
+  CHECK(p.Parse({ "--flag=1" }, error) == R::Error);
+  CHECK(error == "--flag: takes no value");
+  CHECK(p.Parse({ "plain" }, error) == R::Error);
+  CHECK(error == "unexpected argument 'plain' (see --help)");
+  // In order: a problem before the help flag is reported, the help flag before a problem wins.
+  CHECK(p.Parse({ "--bogus=1", "--help" }, error) == R::Error);
+  CHECK(error == "unknown option '--bogus' (see --help)");
+  CHECK(p.Parse({ "-h", "--bogus" }, error) == R::Help);
+  CHECK(p.Parse({ "-fx" }, error) == R::Error); // no bundled short flags
+  CHECK(error == "unknown option '-fx' (see --help)");
 }
