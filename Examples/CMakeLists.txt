@@ -4,10 +4,11 @@
 # The demo that scripts/demo.sh runs.
 add_executable(ObscuranceDemo Cxx/ObscuranceDemo.cxx)
 target_link_libraries(ObscuranceDemo PRIVATE
-  Obscurance::Filters Obscurance::Rendering
+  Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
-target_link_libraries(ObscuranceDemo PRIVATE VTK::IOXML VTK::ImagingCore)
+target_link_libraries(ObscuranceDemo PRIVATE VTK::IOXML VTK::ImagingCore
+  ObscuranceCommandLineOptions) # ObscuranceArgumentParser, the project's one parser
 target_compile_definitions(ObscuranceDemo PRIVATE "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
 # Without this the OpenGL overrides (vtkGPUVolumeRayCastMapper's included) are not registered.
 vtk_module_autoinit(TARGETS ObscuranceDemo
@@ -71,9 +72,11 @@ endif ()
 
 # --- ObscuranceRenderingExample (Rendering/: vtkObscuranceVolumeShading) --------------------
 # Plain vs obscurance-shaded GPU ray cast of a phantom or a .vti volume, written as PNGs.
-add_executable(ObscuranceRenderingExample Cxx/ObscuranceRenderingExample.cxx)
+add_executable(ObscuranceRenderingExample Cxx/ObscuranceRenderingExample.cxx
+  Cxx/ObscuranceInputOptions.h)
 target_link_libraries(ObscuranceRenderingExample PRIVATE
-  Obscurance::Filters Obscurance::Rendering
+  Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume VTK::CommonExecutionModel
+  ObscuranceCommandLineOptions # ObscuranceArgumentParser, the project's one parser
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 set_target_properties(ObscuranceRenderingExample PROPERTIES CXX_STANDARD 17)
@@ -98,7 +101,7 @@ if (OBSCURANCE_BUILD_MPI)
   endif ()
   add_executable(ObscuranceMPI Cxx/ObscuranceMPI.cxx)
   target_link_libraries(ObscuranceMPI PRIVATE
-    Obscurance::Filters
+    Obscurance::Filters ObscuranceCommandLineOptions
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML
     VTK::IOParallelXML VTK::ParallelCore VTK::ParallelMPI)
   set_target_properties(ObscuranceMPI PROPERTIES CXX_STANDARD 17)
@@ -107,10 +110,12 @@ endif ()
 
 # --- ObscuranceViewer: interactive editing with background recomputation ---------------------
 find_package(Threads REQUIRED)
-add_executable(ObscuranceViewer Cxx/ObscuranceViewer.cxx Cxx/ObscuranceWorker.h)
+add_executable(ObscuranceViewer Cxx/ObscuranceViewer.cxx Cxx/ObscuranceWorker.h
+  Cxx/ObscuranceInputOptions.h)
 target_link_libraries(ObscuranceViewer PRIVATE
-  Obscurance::Filters Obscurance::Rendering Threads::Threads
-  VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML
+  Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume Threads::Threads
+  ObscuranceCommandLineOptions # ObscuranceArgumentParser, the project's one parser
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage
   VTK::InteractionStyle VTK::InteractionWidgets VTK::RenderingCore VTK::RenderingFreeType
   VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 # Installed in bin/, next to lib/ (the project's default RPATH is $ORIGIN, for libraries).
@@ -136,7 +141,7 @@ if (BUILD_TESTING)
       --screenshot "${CMAKE_BINARY_DIR}/Testing/Temporary/ObscuranceViewer.png")
   set_tests_properties("example: ObscuranceViewer --test" PROPERTIES
     LABELS "rendering;interactive" TIMEOUT 180
-    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;FAILED")
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;FAILED;texels")
 endif ()
 
 # --- ObscuranceApiTour: the snippets of docs/api-cxx.md, compiled and run --------------------

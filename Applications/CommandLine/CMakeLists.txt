@@ -1,7 +1,12 @@
 # obscurance: the command-line renderer (read a volume, compute obscurance, spectral
 # obscurance and saliency, write .vti, render PNGs).  The option parser is a library of its
 # own so that the unit tests (and fuzzers) can call it without the program.
-add_library(ObscuranceCommandLineOptions STATIC ObscuranceCommandLineOptions.cxx)
+# ObscuranceArgumentParser: the project's one argument parser (CLI11, Debian libcli11-dev,
+# header-only, kept out of the public header), also used by the examples and benchmarks.
+find_package(CLI11 CONFIG REQUIRED)
+add_library(ObscuranceCommandLineOptions STATIC
+  ObscuranceCommandLineOptions.cxx ObscuranceArgumentParser.cxx)
+target_link_libraries(ObscuranceCommandLineOptions PRIVATE CLI11::CLI11)
 target_include_directories(ObscuranceCommandLineOptions PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 set_target_properties(ObscuranceCommandLineOptions PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
@@ -9,14 +14,14 @@ set_target_properties(ObscuranceCommandLineOptions PROPERTIES
 add_executable(obscurance main.cxx ObscuranceCommandLineRun.cxx)
 target_link_libraries(obscurance PRIVATE
   ObscuranceCommandLineOptions
-  Obscurance::Filters Obscurance::Rendering
+  Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::ImagingCore
   VTK::IOImage VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 target_compile_definitions(obscurance PRIVATE "OBSCURANCE_VERSION=\"${PROJECT_VERSION}\"")
 set_target_properties(obscurance PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 if (TARGET Obscurance::IO)
-  # .vdb input and output through vtkObscuranceVDBReader / vtkObscuranceVDBWriter.
+  # .vdb output through vtkObscuranceVDBWriter (input: vtkObscuranceVolumeReader).
   target_link_libraries(obscurance PRIVATE Obscurance::IO)
   target_compile_definitions(obscurance PRIVATE OBSCURANCE_CLI_HAS_VDB)
 endif ()

@@ -36,6 +36,7 @@ struct ObscuranceCommandLineOptions
   std::string ArrayName; ///< point array to use; empty: the active scalars
   int Component = 0;
   bool UseInputObscurance = false; ///< take Obscurance/Saliency arrays from the input
+  std::string DICOMSeries; ///< a DICOM folder's series: its number or UID; empty: the only one
 
   // Raw input (given by --raw-dims).
   bool Raw = false;
@@ -75,6 +76,8 @@ struct ObscuranceCommandLineOptions
   double Azimuth = 30.0;
   double Elevation = 20.0;
   double Roll = 0.0; ///< degrees about the view direction (180: upside down)
+  double ViewUp[3] = { 0.0, 0.0, 1.0 }; ///< the world axis shown upwards (not normalised)
+  bool ViewUpGiven = false; ///< --view-up given: it also orients the --best/--worst-view camera
   double Zoom = 1.0;
   double Background[3] = { 0.1, 0.1, 0.12 };
   double Low = 0.0;
@@ -85,6 +88,7 @@ struct ObscuranceCommandLineOptions
   double SaliencyThreshold = 0.2;
   double SaliencyGain = 1.0;
   double SampleDistance = 0.0; ///< world units; 0: half the smallest spacing
+  bool Jittering = true;       ///< random ray starts: fine noise instead of wood-grain bands
   std::string ReportJson;      ///< parameters and timings as JSON
 
   bool Quiet = false;

@@ -3,7 +3,6 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
-#include "vtkDICOMImageReader.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
@@ -15,17 +14,15 @@
 #include "vtkImageCubePhantomSource.h"
 #include "vtkImageData.h"
 #include "vtkImageObscurance.h"
-#include "vtkImageReader2.h"
+#include "vtkMatrix3x3.h"
 #include "vtkImageSaliency.h"
 #include "vtkImageVesselTreeSource.h"
-#include "vtkMetaImageReader.h"
 #include "vtkNew.h"
-#include "vtkNrrdReader.h"
 #include "vtkObscuranceTransferFunctionPresets.h"
 #include "vtkObscuranceTransferFunctionReader.h"
+#include "vtkObscuranceVolumeReader.h"
 #include "vtkObscuranceVolumeShading.h"
 #ifdef OBSCURANCE_CLI_HAS_VDB
-#include "vtkObscuranceVDBReader.h"
 #include "vtkObscuranceVDBWriter.h"
 #endif
 #include "vtkPNGWriter.h"
@@ -40,9 +37,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkXMLImageDataReader.h"
 #include "vtkXMLImageDataWriter.h"
-#include "vtksys/Directory.hxx"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
@@ -156,6 +151,24 @@ public:
     algorithm->AddObserver(vtkCommand::EndEvent, this->Callback);
   }
 
+  /// Steps that are not VTK algorithms (the renders): the bar at `fraction` under `label`.
+  void Report(const std::string& label, double fraction)
+  {
+    if (this->Enabled)
+    {
+      this->Current = label;
+      this->Draw(fraction);
+    }
+  }
+  void Finish()
+  {
+    if (this->Shown >= 0)
+    {
+      this->Shown = -1;
+      std::cerr << "\r" << std::string(64, ' ') << "\r" << std::flush;
+    }
+  }
+
 private:
   void Show(vtkObject* caller, double fraction)
   {
@@ -166,6 +179,10 @@ private:
         this->Current = entry.second;
       }
     }
+    this->Draw(fraction);
+  }
+  void Draw(double fraction)
+  {
     const int percent = std::max(0, std::min(100, static_cast<int>(fraction * 100.0)));
     if (percent == this->Shown)
     {
@@ -177,14 +194,6 @@ private:
     std::cerr << "\r" << std::left << std::setw(24) << this->Current.substr(0, 24) << " ["
               << std::string(filled, '#') << std::string(width - filled, '.') << "] "
               << std::right << std::setw(3) << percent << "%" << std::flush;
-  }
-  void Finish()
-  {
-    if (this->Shown >= 0)
-    {
-      this->Shown = -1;
-      std::cerr << "\r" << std::string(64, ' ') << "\r" << std::flush;
-    }
   }
 
   bool Enabled;
@@ -238,26 +247,6 @@ std::string JsonString(const std::string& text)
   }
   out << '"';
   return out.str();
-}
-
-int RawScalarType(const std::string& name, int& size)
-{
-  const std::vector<std::pair<std::string, std::pair<int, int>>> types = {
-    { "uint8", { VTK_UNSIGNED_CHAR, 1 } }, { "int8", { VTK_SIGNED_CHAR, 1 } },
-    { "uint16", { VTK_UNSIGNED_SHORT, 2 } }, { "int16", { VTK_SHORT, 2 } },
-    { "uint32", { VTK_UNSIGNED_INT, 4 } }, { "int32", { VTK_INT, 4 } },
-    { "float32", { VTK_FLOAT, 4 } }, { "float64", { VTK_DOUBLE, 8 } }
-  };
-  for (const auto& type : types)
-  {
-    if (type.first == name)
-    {
-      size = type.second.second;
-      return type.second.first;
-    }
-  }
-  size = 0;
-  return VTK_VOID;
 }
 
 /// The look of a phantom, used when no preset or file is given.
@@ -344,6 +333,7 @@ private:
   double MaxDistance = 0.0;
   vtkNew<vtkViewpointSaliency> Views;
   int ChosenView = -1;
+  double ChosenDirection[3] = { 0.0, 0.0, 0.0 }; // world axes, from the centre to the camera
   std::vector<std::string> Images;
 };
 
@@ -351,12 +341,11 @@ void Command::Check()
 {
   const auto& o = this->Options;
 #ifndef OBSCURANCE_CLI_HAS_VDB
-  const bool vdbIn = !o.Input.empty() && HasExtension(o.Input, ".vdb");
-  const bool vdbOut = !o.Output.empty() && HasExtension(o.Output, ".vdb");
-  if (vdbIn || vdbOut)
+  // (A .vdb input is refused by the reader, with the same words.)
+  if (!o.Output.empty() && HasExtension(o.Output, ".vdb"))
   {
     throw Failure{ ObscuranceExitBadInput,
-      (vdbIn ? o.Input : o.Output) +
+      o.Output +
         ": .vdb files need OpenVDB support, and this build of obscurance has none (the "
         "Obscurance::IO module); use .vti" };
   }
@@ -429,141 +418,39 @@ void Command::Read()
 
   const std::string& path = o.Input;
   this->InputName = vtksys::SystemTools::GetFilenameName(path);
-  if (!vtksys::SystemTools::FileExists(path))
-  {
-    throw Failure{ ObscuranceExitBadInput, path + ": no such file or folder" };
-  }
-  vtkSmartPointer<vtkAlgorithm> reader;
-  std::string kind;
+  // Every format, raw data and DICOM: the same reader as the viewer and the examples.
+  vtkNew<vtkObscuranceVolumeReader> reader;
+  reader->SetFileName(path.c_str());
   if (o.Raw)
   {
-    int size = 0;
-    const int type = RawScalarType(o.RawType, size);
-    const unsigned long long expected =
-      static_cast<unsigned long long>(o.RawHeaderBytes) +
-      static_cast<unsigned long long>(o.RawDimensions[0]) * o.RawDimensions[1] *
-        o.RawDimensions[2] * size;
-    const unsigned long long actual = vtksys::SystemTools::FileLength(path);
-    if (vtksys::SystemTools::FileIsDirectory(path) || actual != expected)
-    {
-      std::ostringstream message;
-      message << path << ": the raw file holds " << actual << " bytes, but --raw-dims "
-              << o.RawDimensions[0] << "," << o.RawDimensions[1] << "," << o.RawDimensions[2]
-              << " of " << o.RawType << " with a " << o.RawHeaderBytes << "-byte header need "
-              << expected;
-      throw Failure{ ObscuranceExitBadInput, message.str() };
-    }
-    auto raw = vtkSmartPointer<vtkImageReader2>::New();
-    raw->SetFileName(path.c_str());
-    raw->SetFileDimensionality(3);
-    raw->SetDataScalarType(type);
-    raw->SetNumberOfScalarComponents(1);
-    raw->SetDataExtent(0, o.RawDimensions[0] - 1, 0, o.RawDimensions[1] - 1, 0,
-      o.RawDimensions[2] - 1);
-    raw->SetDataSpacing(o.RawSpacing[0], o.RawSpacing[1], o.RawSpacing[2]);
-    raw->SetDataOrigin(o.RawOrigin[0], o.RawOrigin[1], o.RawOrigin[2]);
-    raw->SetHeaderSize(static_cast<unsigned long>(o.RawHeaderBytes));
-    raw->FileLowerLeftOn(); // the file's first row is y = 0, as in VTK's own images
-    if (o.RawBigEndian)
-    {
-      raw->SetDataByteOrderToBigEndian();
-    }
-    else
-    {
-      raw->SetDataByteOrderToLittleEndian();
-    }
-    reader = raw;
-    kind = "raw";
+    reader->SetRawDimensions(o.RawDimensions[0], o.RawDimensions[1], o.RawDimensions[2]);
+    reader->SetRawScalarTypeFromName(o.RawType.c_str()); // the parser checked the name
+    reader->SetRawSpacing(o.RawSpacing[0], o.RawSpacing[1], o.RawSpacing[2]);
+    reader->SetRawOrigin(o.RawOrigin[0], o.RawOrigin[1], o.RawOrigin[2]);
+    reader->SetRawBigEndian(o.RawBigEndian);
+    reader->SetRawHeaderBytes(o.RawHeaderBytes);
   }
-  else if (vtksys::SystemTools::FileIsDirectory(path))
+  if (!o.DICOMSeries.empty())
   {
-    vtksys::Directory folder;
-    unsigned long files = 0;
-    if (folder.Load(path))
-    {
-      for (unsigned long i = 0; i < folder.GetNumberOfFiles(); ++i)
-      {
-        files += !vtksys::SystemTools::FileIsDirectory(path + "/" + folder.GetFile(i));
-      }
-    }
-    if (files == 0)
-    {
-      throw Failure{ ObscuranceExitBadInput,
-        path + ": cannot read it as DICOM: the folder holds no files" };
-    }
-    auto dicom = vtkSmartPointer<vtkDICOMImageReader>::New();
-    dicom->SetDirectoryName(path.c_str());
-    reader = dicom;
-    kind = "DICOM";
-  }
-  else if (HasExtension(path, ".vti"))
-  {
-    auto xml = vtkSmartPointer<vtkXMLImageDataReader>::New();
-    this->Messages.Watch(xml);
-    if (!xml->CanReadFile(path.c_str()))
-    {
-      this->Messages.Take();
-      throw Failure{ ObscuranceExitBadInput, path + ": not a VTK XML image (.vti) file" };
-    }
-    xml->SetFileName(path.c_str());
-    reader = xml;
-    kind = "VTK XML image";
-  }
-#ifdef OBSCURANCE_CLI_HAS_VDB
-  else if (HasExtension(path, ".vdb"))
-  {
-    if (!vtkObscuranceVDBReader::CanReadFile(path.c_str()))
-    {
-      throw Failure{ ObscuranceExitBadInput, path + ": not an OpenVDB (.vdb) file" };
-    }
-    auto vdb = vtkSmartPointer<vtkObscuranceVDBReader>::New();
-    vdb->SetFileName(path.c_str());
-    reader = vdb;
-    kind = "OpenVDB";
-  }
-#endif
-  else if (HasExtension(path, ".mha") || HasExtension(path, ".mhd"))
-  {
-    auto meta = vtkSmartPointer<vtkMetaImageReader>::New();
-    if (!meta->CanReadFile(path.c_str()))
-    {
-      throw Failure{ ObscuranceExitBadInput, path + ": not a MetaImage (.mha/.mhd) file" };
-    }
-    meta->SetFileName(path.c_str());
-    reader = meta;
-    kind = "MetaImage";
-  }
-  else if (HasExtension(path, ".nrrd") || HasExtension(path, ".nhdr"))
-  {
-    auto nrrd = vtkSmartPointer<vtkNrrdReader>::New();
-    if (!nrrd->CanReadFile(path.c_str()))
-    {
-      throw Failure{ ObscuranceExitBadInput, path + ": not a NRRD (.nrrd/.nhdr) file" };
-    }
-    nrrd->SetFileName(path.c_str());
-    reader = nrrd;
-    kind = "NRRD";
-  }
-  else
-  {
-    throw Failure{ ObscuranceExitBadInput,
-      path + ": unknown file type '" + vtksys::SystemTools::GetFilenameLastExtension(path) +
-        "' (expected .vti, .mha, .mhd, .nrrd, .nhdr or .vdb, a DICOM folder, or raw data with "
-        "--raw-dims)" };
+    reader->SetDICOMSeries(o.DICOMSeries.c_str());
   }
   this->Messages.Watch(reader);
   this->Messages.Watch(reader->GetExecutive());
   this->Progress.Watch(reader, "read");
-  Timed(this->Steps, "read " + this->InputName + " (" + kind + ")", [&] { reader->Update(); });
-  const std::string error = this->Messages.Take();
-  vtkImageData* image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (!error.empty() || !image || image->GetNumberOfPoints() == 0 ||
-    image->GetPointData()->GetNumberOfArrays() == 0)
+  std::string step = "read " + this->InputName;
+  Timed(this->Steps, step, [&] { reader->Update(); });
+  this->Messages.Take();
+  const std::string error = reader->GetErrorMessage();
+  if (!error.empty())
   {
-    throw Failure{ ObscuranceExitBadInput,
-      path + ": cannot read it as " + kind + (error.empty() ? ": no voxels" : ": " + error) };
+    throw Failure{ ObscuranceExitBadInput, error };
   }
-  this->Input = image;
+  this->Steps.back().first += std::string(" (") + reader->GetFormatName() + ")";
+  this->Input = reader->GetOutput();
+  if (*reader->GetDICOMSeriesDescription())
+  {
+    this->InputName += std::string(" (DICOM series ") + reader->GetDICOMSeriesDescription() + ")";
+  }
 }
 
 void Command::SelectArray()
@@ -828,6 +715,31 @@ void Command::ComputeViews()
   }
   this->ChosenView = o.View == ViewChoice::Best ? this->Views->GetMostSalientView()
                                                 : this->Views->GetLeastSalientView();
+  // The viewpoint in world axes (the filter's are the image's; the camera goes through the
+  // direction matrix), for the printout and the report.
+  double u[3];
+  this->Views->GetViewpointDirection(this->ChosenView, u);
+  const double* d = this->Volume->GetDirectionMatrix()->GetData();
+  double norm = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    this->ChosenDirection[i] = d[3 * i] * u[0] + d[3 * i + 1] * u[1] + d[3 * i + 2] * u[2];
+    norm += this->ChosenDirection[i] * this->ChosenDirection[i];
+  }
+  for (double& c : this->ChosenDirection)
+  {
+    c /= std::sqrt(norm);
+  }
+  if (!o.Quiet)
+  {
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(3)
+         << (o.View == ViewChoice::Best ? "best view: " : "worst view: ") << "viewpoint "
+         << this->ChosenView << " of " << o.Viewpoints << ", camera from the centre along ("
+         << this->ChosenDirection[0] << ", " << this->ChosenDirection[1] << ", "
+         << this->ChosenDirection[2] << ")\n";
+    std::cout << line.str();
+  }
 }
 
 void Command::WriteOutput()
@@ -901,9 +813,11 @@ void Command::Render()
   mapper->SetInputData(this->Volume);
   const double* spacing = this->Volume->GetSpacing();
   const double smallest = std::min(spacing[0], std::min(spacing[1], spacing[2]));
-  // Half-voxel steps: longer ones give wood-grain bands on flat walls.
+  // Half-voxel steps and jittered ray starts: longer steps, or every ray starting on the
+  // same sampling grid, give wood-grain bands on flat walls (docs/banding.md measures them).
   mapper->AutoAdjustSampleDistancesOff();
   mapper->SetSampleDistance(o.SampleDistance > 0.0 ? o.SampleDistance : 0.5 * smallest);
+  mapper->SetUseJittering(o.Jittering);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(this->Property);
@@ -922,14 +836,50 @@ void Command::Render()
   if (this->ChosenView >= 0)
   {
     this->Views->PlaceCamera(camera, this->ChosenView);
+    if (o.ViewUpGiven)
+    {
+      // The user's up, made perpendicular to the view (kept unless nearly along it).
+      double up[3] = { o.ViewUp[0], o.ViewUp[1], o.ViewUp[2] };
+      const double* w = this->ChosenDirection;
+      const double along = up[0] * w[0] + up[1] * w[1] + up[2] * w[2];
+      double norm = 0.0;
+      for (int i = 0; i < 3; ++i)
+      {
+        up[i] -= along * w[i];
+        norm += up[i] * up[i];
+      }
+      if (norm > 1e-6 * (o.ViewUp[0] * o.ViewUp[0] + o.ViewUp[1] * o.ViewUp[1] +
+                          o.ViewUp[2] * o.ViewUp[2]))
+      {
+        camera->SetViewUp(up);
+      }
+    }
   }
   else
   {
+    // The front: -y made perpendicular to the up vector (from +z when up is along y).
+    double up[3] = { o.ViewUp[0], o.ViewUp[1], o.ViewUp[2] };
+    const double length = std::sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]);
+    for (double& c : up)
+    {
+      c /= length;
+    }
+    double front[3] = { 0.0, -1.0, 0.0 };
+    if (std::abs(up[1]) > 0.999)
+    {
+      front[1] = 0.0;
+      front[2] = 1.0;
+    }
+    const double along = front[0] * up[0] + front[1] * up[1] + front[2] * up[2];
+    for (int i = 0; i < 3; ++i)
+    {
+      front[i] -= along * up[i];
+    }
     double centre[3];
     this->Volume->GetCenter(centre);
     camera->SetFocalPoint(centre);
-    camera->SetPosition(centre[0], centre[1] - 1.0, centre[2]);
-    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->SetPosition(centre[0] + front[0], centre[1] + front[1], centre[2] + front[2]);
+    camera->SetViewUp(up);
     renderer->ResetCamera();
     camera->Azimuth(o.Azimuth);
     camera->Elevation(o.Elevation);
@@ -973,6 +923,7 @@ void Command::Render()
     mapMapper->SetInputData(image);
     mapMapper->AutoAdjustSampleDistancesOff();
     mapMapper->SetSampleDistance(mapper->GetSampleDistance());
+    mapMapper->SetUseJittering(o.Jittering);
     this->Messages.Watch(mapMapper);
     vtkNew<vtkColorTransferFunction> blueToRed;
     blueToRed->SetColorSpaceToHSV();
@@ -991,8 +942,13 @@ void Command::Render()
 
   const std::string stem = o.Png.substr(0, o.Png.size() - 4);
   bool checked = false;
+  // The renders raise no progress of their own (1.5 to 3 s each on llvmpipe): the bar
+  // advances by image, half of each at the render, the rest when its PNG is written.
+  const double images = static_cast<double>(o.Modes.size());
+  double done = 0.0;
   for (RenderMode mode : o.Modes)
   {
+    this->Progress.Report(std::string("render ") + RenderModeName(mode), done / images);
     const std::string file =
       o.Modes.size() == 1 ? o.Png : stem + "-" + RenderModeName(mode) + ".png";
     renderer->RemoveAllViewProps();
@@ -1016,6 +972,7 @@ void Command::Render()
     shading->SetSaliencyGain(o.SaliencyGain);
 
     Timed(this->Steps, std::string("render ") + RenderModeName(mode), [&] { window->Render(); });
+    this->Progress.Report(std::string("render ") + RenderModeName(mode), (done + 0.5) / images);
     if (!checked)
     {
       checked = true;
@@ -1049,7 +1006,10 @@ void Command::Render()
       throw Failure{ ObscuranceExitFailure, file + ": cannot write the image: " + error };
     }
     this->Images.push_back(file);
+    done += 1.0;
+    this->Progress.Report(std::string("render ") + RenderModeName(mode), done / images);
   }
+  this->Progress.Finish();
 }
 
 void Command::Report()
@@ -1102,7 +1062,9 @@ void Command::Report()
        << ",\n  \"density\": " << JsonString(o.DensityMode ? "opacity" : "intensity")
        << ",\n  \"spectral\": " << (this->NeedSpectral ? "true" : "false")
        << ",\n  \"saliency\": " << (this->Saliency ? "true" : "false")
-       << ",\n  \"view\": " << this->ChosenView << ",\n  \"images\": [";
+       << ",\n  \"view\": " << this->ChosenView << ",\n  \"view_direction\": ["
+       << this->ChosenDirection[0] << ", " << this->ChosenDirection[1] << ", "
+       << this->ChosenDirection[2] << "],\n  \"images\": [";
   for (std::size_t i = 0; i < this->Images.size(); ++i)
   {
     json << (i ? ", " : "") << JsonString(this->Images[i]);
@@ -1152,6 +1114,7 @@ int Command::Run()
   }
   catch (const Failure& failure)
   {
+    this->Progress.Finish(); // the error starts a line of its own
     std::cerr << "obscurance: error: " << failure.Message << "\n";
     return failure.Status;
   }

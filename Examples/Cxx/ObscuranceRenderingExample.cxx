@@ -24,8 +24,10 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkXMLImageDataReader.h"
 
+#include "ObscuranceInputOptions.h"
+
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -35,7 +37,7 @@ namespace
 {
 struct Options
 {
-  std::string Input;               // a .vti file; empty: a phantom
+  ObscuranceInputOptions Source;   // the obscurance program's input flags; no input: a phantom
   std::string Phantom = "vessels"; // vessels, cube, spheres
   int Size = 128;
   std::string Preset;            // angio, ct, cube, spheres; default from the input
@@ -55,8 +57,8 @@ void Usage(const char* program)
     << "Renders a volume with VTK's shading (left) and with obscurance shading (right) and\n"
     << "writes PREFIX-plain.png, PREFIX-obscurance.png and PREFIX-side-by-side.png.\n"
     << "Needs an X display (none: xvfb-run -a -s \"-screen 0 1280x1024x24\" " << program << ").\n\n"
-    << "  --input FILE.vti     a volume (point scalars), e.g. ../shared/data/aneurism.vti or\n"
-    << "                       headsq_quarter_ct.vti; default: a phantom\n"
+    << ObscuranceInputOptions::Help()
+    << "                       (e.g. ../shared/data/aneurism.vti; default: a phantom)\n"
     << "  --phantom NAME       vessels (aneurism-like, default), cube (Fig. 4), spheres\n"
     << "  --size N             phantom size N^3 (default 128)\n"
     << "  --preset NAME        transfer functions: angio, ct, cube, spheres (default: from the\n"
@@ -73,64 +75,43 @@ void Usage(const char* program)
 
 bool Parse(int argc, char* argv[], Options& o)
 {
-  for (int i = 1; i < argc; ++i)
+  // The project's one parser (and the obscurance program's input flags).
+  ObscuranceArgumentParser p;
+  o.Source.AddTo(p);
+  auto text = [](std::string& target) {
+    return [&target](const std::string&, const std::string& value) {
+      target = value;
+      return true;
+    };
+  };
+  p.AddOption("--phantom", text(o.Phantom));
+  p.AddOption("--preset", text(o.Preset));
+  p.AddOption("--mode", text(o.Mode));
+  p.AddOption("--output", text(o.Output));
+  p.AddOption("--size",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 16, 512, o.Size); });
+  p.AddOption("--width",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 64, 8192, o.Width); });
+  p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
+    return p.Int(f, v, 1, 1 << 20, o.Directions);
+  });
+  p.AddOption("--low",
+    [&](const std::string& f, const std::string& v) { return p.Number(f, v, 0.0, 1.0, o.Low); });
+  p.AddOption("--high",
+    [&](const std::string& f, const std::string& v) { return p.Number(f, v, 0.0, 1.0, o.High); });
+  p.AddSwitch("--ambient-only", [&] { o.AmbientOnly = true; });
+  p.AddHelp("-h,--help");
+  std::string error;
+  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
   {
-    const std::string a = argv[i];
-    const bool v = i + 1 < argc;
-    if (a == "--help" || a == "-h")
-    {
+    case ObscuranceArgumentParser::Result::Help:
       Usage(argv[0]);
       std::exit(EXIT_SUCCESS);
-    }
-    else if (a == "--input" && v)
-    {
-      o.Input = argv[++i];
-    }
-    else if (a == "--phantom" && v)
-    {
-      o.Phantom = argv[++i];
-    }
-    else if (a == "--size" && v)
-    {
-      o.Size = std::atoi(argv[++i]);
-    }
-    else if (a == "--preset" && v)
-    {
-      o.Preset = argv[++i];
-    }
-    else if (a == "--mode" && v)
-    {
-      o.Mode = argv[++i];
-    }
-    else if (a == "--ambient-only")
-    {
-      o.AmbientOnly = true;
-    }
-    else if (a == "--low" && v)
-    {
-      o.Low = std::atof(argv[++i]);
-    }
-    else if (a == "--high" && v)
-    {
-      o.High = std::atof(argv[++i]);
-    }
-    else if (a == "--directions" && v)
-    {
-      o.Directions = std::atoi(argv[++i]);
-    }
-    else if (a == "--width" && v)
-    {
-      o.Width = std::atoi(argv[++i]);
-    }
-    else if (a == "--output" && v)
-    {
-      o.Output = argv[++i];
-    }
-    else
-    {
-      std::cerr << "Unknown or incomplete option: " << a << "\n";
+    case ObscuranceArgumentParser::Result::Error:
+      std::cerr << error << "\n";
       return false;
-    }
+    default:
+      break;
   }
   if (o.Phantom != "vessels" && o.Phantom != "cube" && o.Phantom != "spheres")
   {
@@ -246,21 +227,19 @@ int main(int argc, char* argv[])
   // The volume.
   vtkSmartPointer<vtkImageData> volume;
   std::string preset = options.Preset;
-  if (!options.Input.empty())
+  if (!options.Source.Input.empty())
   {
-    vtkNew<vtkXMLImageDataReader> reader;
-    if (!reader->CanReadFile(options.Input.c_str()))
+    std::string error;
+    volume = options.Source.Read(error);
+    if (!volume)
     {
-      std::cerr << "Cannot read " << options.Input << "\n";
-      return EXIT_FAILURE;
+      std::cerr << "error: " << error << "\n";
+      return 2; // bad input, as the obscurance program
     }
-    reader->SetFileName(options.Input.c_str());
-    reader->Update();
-    volume = reader->GetOutput();
     if (!volume->GetPointData()->GetScalars())
     {
-      std::cerr << options.Input << " has no point scalars\n";
-      return EXIT_FAILURE;
+      std::cerr << options.Source.Input << " has no point scalars\n";
+      return 2;
     }
     if (preset.empty())
     {
@@ -324,8 +303,11 @@ int main(int argc, char* argv[])
   {
     Half& h = halves[i];
     h.Mapper->SetInputData(volume);
+    // Half the smallest spacing and jittered rays: no wood-grain bands (docs/banding.md).
     h.Mapper->AutoAdjustSampleDistancesOff();
-    h.Mapper->SetSampleDistance(0.5 * volume->GetSpacing()[0]);
+    const double* spacing = volume->GetSpacing();
+    h.Mapper->SetSampleDistance(0.5 * std::min(spacing[0], std::min(spacing[1], spacing[2])));
+    h.Mapper->SetUseJittering(1);
     h.Property->SetColor(colour);
     h.Property->SetScalarOpacity(opacity);
     h.Property->SetInterpolationType(

@@ -2,6 +2,7 @@
 // of bad input (named flag, value, range, combination), and random argument lists (never a
 // crash; every error names something).
 #define CATCH_CONFIG_MAIN
+#include "ObscuranceArgumentParser.h"
 #include "ObscuranceCommandLineOptions.h"
 
 #include <catch2/catch.hpp>
@@ -215,6 +216,31 @@ TEST_CASE("Options: bad flags and values name what is wrong", "[cli]")
     "--use-input-obscurance: needs an input file");
   ExpectError({ "--phantom", "cube", "--raw-dims", "2,2,2", "--png", "a.png" },
     "--raw-dims: needs an input file");
+  ExpectError(with({ "--view-up", "0,0,0" }), "--view-up: the up vector must not be zero");
+  ExpectError(with({ "--view-up", "0,1" }), "--view-up: expected three comma-separated numbers");
+  ExpectError(with({ "--view-up", "0,nan,1" }), "--view-up: expected a finite number");
+  ExpectError(with({ "--dicom-series", "" }), "--dicom-series: empty series");
+  ExpectError({ "--phantom", "cube", "--dicom-series", "2", "--png", "a.png" },
+    "--dicom-series: needs a DICOM folder");
+  ExpectError(with({ "--raw-dims", "2,2,2", "--dicom-series", "2" }),
+    "--dicom-series: needs a DICOM folder");
+}
+
+TEST_CASE("Options: the view-up vector and the DICOM series", "[cli]")
+{
+  ObscuranceCommandLineOptions o;
+  std::string error;
+  REQUIRE(Parse({ "ct", "--png", "a.png" }, o, error) == ParseOutcome::Run);
+  CHECK_FALSE(o.ViewUpGiven);
+  CHECK(o.ViewUp[2] == 1.0);
+  CHECK(o.DICOMSeries.empty());
+  REQUIRE(Parse({ "ct", "--png", "a.png", "--view-up=0,-2,0.5", "--dicom-series", "1.2.3" }, o,
+            error) == ParseOutcome::Run);
+  CHECK(o.ViewUpGiven);
+  CHECK(o.ViewUp[0] == 0.0);
+  CHECK(o.ViewUp[1] == -2.0);
+  CHECK(o.ViewUp[2] == 0.5);
+  CHECK(o.DICOMSeries == "1.2.3");
 }
 
 TEST_CASE("Options: extreme but valid values", "[cli]")
@@ -263,4 +289,47 @@ TEST_CASE("Options: random argument lists never crash and errors name something"
     }
   }
   CHECK(runs > 0);
+}
+
+TEST_CASE("ObscuranceArgumentParser: the rules every program shares", "[cli]")
+{
+  // A small program's parser: one switch, one option, one repeatable option, no positional.
+  int count = 0;
+  std::vector<std::string> names;
+  bool flag = false;
+  ObscuranceArgumentParser p;
+  p.AddSwitch("-f,--flag", [&] { flag = true; });
+  p.AddOption("--count", [&](const std::string& f, const std::string& v) {
+    return p.Int(f, v, -5, 5, count);
+  });
+  p.AddOption(
+    "--name", [&](const std::string&, const std::string& v) {
+      names.push_back(v);
+      return true;
+    },
+    true);
+  p.AddHelp();
+  std::string error;
+  using R = ObscuranceArgumentParser::Result;
+  CHECK(p.Parse({ "--count", "-3", "--name=a", "--name", "b", "-f" }, error) == R::Run);
+  CHECK(error.empty());
+  CHECK(count == -3);
+  CHECK(flag);
+  CHECK(names == std::vector<std::string>{ "a", "b" });
+  CHECK(p.Parse({ "--count=2", "--count", "1" }, error) == R::Error);
+  CHECK(error == "--count: given twice");
+  CHECK(p.Parse({ "--count", "9" }, error) == R::Error);
+  CHECK(error == "--count: expected an integer in -5..5, got '9'");
+  CHECK(p.Parse({ "--count" }, error) == R::Error);
+  CHECK(error == "--count: missing value");
+  CHECK(p.Parse({ "--flag=1" }, error) == R::Error);
+  CHECK(error == "--flag: takes no value");
+  CHECK(p.Parse({ "plain" }, error) == R::Error);
+  CHECK(error == "unexpected argument 'plain' (see --help)");
+  // In order: a problem before the help flag is reported, the help flag before a problem wins.
+  CHECK(p.Parse({ "--bogus=1", "--help" }, error) == R::Error);
+  CHECK(error == "unknown option '--bogus' (see --help)");
+  CHECK(p.Parse({ "-h", "--bogus" }, error) == R::Help);
+  CHECK(p.Parse({ "-fx" }, error) == R::Error); // no bundled short flags
+  CHECK(error == "unknown option '-fx' (see --help)");
 }

@@ -18,8 +18,7 @@ import sys
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkIOImage import (vtkDICOMImageReader, vtkMetaImageReader, vtkNrrdReader,
-                                   vtkPNGReader)
+from vtkmodules.vtkIOImage import vtkMetaImageReader, vtkNrrdReader, vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader
 from vtkmodules.vtkRenderingCore import vtkColorTransferFunction  # noqa: F401
 
@@ -171,13 +170,20 @@ def main():
              "linear", "--dmax", "6"], exe)
         compare_output(out, reference, v, directions=12, rho=1, dmax=6.0)
     elif case == "dicom":
+        # The hand-written series of make_test_volumes.py: slice z at ImagePositionPatient
+        # (0, 0, z * 0.8), axial, PixelSpacing 1.25 (rows) \\ 1 (columns), stored v * 4. Its
+        # known geometry, not another DICOM reader, is the reference: index (i, j, k) is
+        # column i, row j of slice k, at origin 0 with the volume's own spacing.
         path = os.path.join(data, "dicom")
         run([path, "--output", out, "--directions", "12"], exe)
-        reference = read(vtkDICOMImageReader, path, directory=True)
-        values = scalars(reference)
-        check(sorted(values.ravel().tolist()) == sorted((v.astype(np.uint16) * 4).ravel().tolist()),
-              "the DICOM folder holds the volume's voxels")
-        compare_output(out, reference, values, directions=12)
+        reference = vtkImageData()
+        reference.SetDimensions(v.shape[2], v.shape[1], v.shape[0])
+        reference.SetSpacing(1.0, 1.25, 0.8)
+        got = read(vtkXMLImageDataReader, out)
+        check(np.allclose(got.GetOrigin(), (0.0, 0.0, 0.0)), "origin %s" % (got.GetOrigin(),))
+        direction = [got.GetDirectionMatrix().GetElement(i, j) for i in range(3) for j in range(3)]
+        check(np.allclose(direction, np.eye(3).ravel()), "direction %s" % direction)
+        compare_output(out, reference, v.astype(np.uint16) * 4, directions=12)
     elif case == "spectral-saliency":
         # Spectral obscurance with a transfer-function file, opacity density, saliency.
         path = os.path.join(data, "vol.vti")
@@ -197,9 +203,10 @@ def main():
         report = os.path.join(work, "render.json")
         modes = ["plain", "obscurance", "obscurance-only", "low-high", "spectral", "saliency",
                  "saliency-map"]
-        run(["--phantom", "vessels", "--phantom-size", "32", "--directions", "12",
-             "--viewpoints", "12", "--best-view", "--png", png, "--mode", ",".join(modes),
-             "--size", "96x80", "--output", out, "--spectral", "--report-json", report], exe)
+        result = run(["--phantom", "vessels", "--phantom-size", "32", "--directions", "12",
+                      "--viewpoints", "12", "--best-view", "--png", png, "--mode",
+                      ",".join(modes), "--size", "96x80", "--output", out, "--spectral",
+                      "--report-json", report], exe)
         means = {}
         for mode in modes:
             path = os.path.join(work, "render-%s.png" % mode)
@@ -222,6 +229,27 @@ def main():
         check(r["directions"] == 12 and r["view"] >= 0 and len(r["images"]) == len(modes),
               "the JSON report")
         check(any(t["step"].startswith("obscurance") for t in r["timings"]), "timed obscurance")
+        # --best-view prints the viewpoint it chose, the same as the report's.
+        direction = np.array(r["view_direction"])
+        printed = "best view: viewpoint %d of 12, camera from the centre along (%s)" % (
+            r["view"], ", ".join("%.3f" % c for c in direction))
+        check(printed in result.stdout, "--best-view printed '%s'" % printed)
+        check(abs(np.linalg.norm(direction) - 1.0) < 1e-6, "the view direction is a unit vector")
+        # --view-up 0,0,-1 seen from the front is the default view turned upside down: the
+        # same camera as --roll 180, hence the same pixels.
+        images = {}
+        for name, extra in (("up-down", ["--view-up", "0,0,-1"]), ("roll", ["--roll", "180"]),
+                            ("default", [])):
+            path = os.path.join(work, "view-%s.png" % name)
+            run(["--phantom", "cube", "--phantom-size", "24", "--directions", "12", "--png",
+                 path, "--mode", "plain", "--size", "64", "--azimuth", "0", "--elevation", "0"]
+                + extra, exe)
+            images[name] = scalars(read(vtkPNGReader, path)).astype(np.float64)
+        check(np.abs(images["up-down"] - images["roll"]).max() <= 2,
+              "--view-up 0,0,-1 renders as --roll 180 (largest difference %g)" %
+              np.abs(images["up-down"] - images["roll"]).max())
+        check(np.abs(images["up-down"] - images["default"]).max() > 50,
+              "and differs from the default view")
         # Re-render from the written volume: same pixels as the first run.
         png2 = os.path.join(work, "reuse.png")
         run([out, "--use-input-obscurance", "--png", png2, "--mode", "obscurance",
