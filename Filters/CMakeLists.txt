@@ -13,11 +13,31 @@ set(private_classes
   vtkObscuranceDirections
   vtkSparseObscuranceVDB)
 
+# The filters' kernels and shared pieces (private, included by the filters' sources):
+# vtkImageObscurance's is vtkObscuranceDenseSweep.h and what it includes, from the paper's
+# line sweep (vtkObscuranceLineSweep.h) and its rho tables to the cache-level bundle sweep;
+# vtkSparseImageObscurance's reuses the line sweep and the tables.
 set(private_headers
+  vtkObscuranceAccumulators.h
+  vtkObscuranceBundleLayout.h
+  vtkObscuranceBundleOcclusion.h
+  vtkObscuranceBundleSweep.h
+  vtkObscuranceConstantLines.h
+  vtkObscuranceDenseSweep.h
+  vtkObscuranceDensitySources.h
   vtkObscuranceDistanceFunction.h
   vtkObscuranceLineGeometry.h
+  vtkObscuranceLineSweep.h
+  vtkObscuranceOcclusionTables.h
+  vtkObscuranceParameters.h
   vtkObscurancePieceRequest.h
-  vtkPhantomSourceHelpers.h)
+  vtkObscurancePlatform.h
+  vtkImageSaliencyKernel.h
+  vtkPhantomSourceHelpers.h
+  vtkSaliencyInputs.h
+  vtkSparseObscuranceInternals.h
+  vtkSparseObscuranceSweep.h
+  vtkViewpointSaliencyKernel.h)
 
 vtk_module_add_module(Obscurance::Filters
   CLASSES ${classes}

@@ -1,5 +1,8 @@
 #include "vtkImageSaliencyOpacity.h"
 
+#include "vtkObscuranceParameters.h"
+#include "vtkSaliencyInputs.h"
+
 #include "vtkAlgorithmOutput.h"
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
@@ -139,9 +142,7 @@ bool Covers(const int outer[6], const int inner[6])
 vtkImageSaliencyOpacity::vtkImageSaliencyOpacity()
 {
   this->SetNumberOfInputPorts(2);
-  this->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
-  this->SetInputArrayToProcess(1, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Saliency");
+  vtkSaliencyInputs::SelectDefaultArrays(this);
 }
 
 //------------------------------------------------------------------------------
@@ -153,24 +154,20 @@ vtkImageSaliencyOpacity::~vtkImageSaliencyOpacity()
 //------------------------------------------------------------------------------
 vtkMTimeType vtkImageSaliencyOpacity::GetMTime()
 {
-  vtkMTimeType time = this->Superclass::GetMTime();
-  if (this->OpacityTransferFunction)
-  {
-    time = std::max(time, this->OpacityTransferFunction->GetMTime());
-  }
-  return time;
+  return vtkObscuranceParameters::WithFunctions(
+    this->Superclass::GetMTime(), this->OpacityTransferFunction);
 }
 
 //------------------------------------------------------------------------------
 void vtkImageSaliencyOpacity::SetSaliencyInputConnection(vtkAlgorithmOutput* output)
 {
-  this->SetInputConnection(1, output);
+  this->SetInputConnection(vtkSaliencyInputs::SaliencyPort, output);
 }
 
 //------------------------------------------------------------------------------
 void vtkImageSaliencyOpacity::SetSaliencyInputData(vtkDataObject* data)
 {
-  this->SetInputData(1, data);
+  this->SetInputData(vtkSaliencyInputs::SaliencyPort, data);
 }
 
 //------------------------------------------------------------------------------
@@ -203,12 +200,7 @@ double vtkImageSaliencyOpacity::ModulateOpacity(
 //------------------------------------------------------------------------------
 int vtkImageSaliencyOpacity::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  }
-  return 1;
+  return vtkSaliencyInputs::FillInputPortInformation(port, info);
 }
 
 //------------------------------------------------------------------------------
@@ -225,15 +217,13 @@ int vtkImageSaliencyOpacity::RequestData(
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  vtkImageData* volume = vtkImageData::GetData(inputVector[0]);
-  vtkImageData* saliencyImage = inputVector[1]->GetNumberOfInformationObjects() > 0
-    ? vtkImageData::GetData(inputVector[1])
-    : volume;
-  if (!output || !volume || !saliencyImage)
+  vtkSaliencyInputs::Images images;
+  if (!images.Get(this, inputVector) || !output)
   {
-    vtkErrorMacro("The inputs must be vtkImageData (the volume, and optionally the saliency)");
     return 0;
   }
+  vtkImageData* volume = images.Volume;
+  vtkImageData* saliencyImage = images.Saliency;
   output->Initialize();
   if (!this->OpacityTransferFunction)
   {

@@ -21,6 +21,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace vtkObscurancePieceRequest
 {
@@ -62,6 +63,47 @@ inline void RequestInputExtent(vtkInformation* inInfo, const int extent[6])
   inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
   inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
   inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+}
+
+/// A halo that covers any extent: the whole extent along that axis.
+constexpr long long WholeAxis = 1LL << 40;
+
+/**
+ * The halo, in voxels along each axis of `whole`, of a neighbourhood of world radius
+ * `distance`: ceil(distance / spacing_j), at most the axis's length; the whole axis when
+ * the spacing or the distance is not usable (RequestData reports those).
+ */
+inline void DistanceHalo(
+  double distance, const double spacing[3], const int whole[6], long long halo[3])
+{
+  for (int j = 0; j < 3; ++j)
+  {
+    const double size = static_cast<double>(whole[2 * j + 1]) - whole[2 * j];
+    double h = (spacing[j] > 0 && distance > 0) ? std::ceil(distance / spacing[j]) : size;
+    h = std::isfinite(h) ? std::max(0.0, std::min(h, size)) : std::max(0.0, size);
+    halo[j] = static_cast<long long>(h);
+  }
+}
+
+/**
+ * RequestUpdateExtent of a filter whose output voxels depend on the input voxels within
+ * halo[j] voxels along axis j: the requested output extent (a piece asked for by number
+ * becomes its extent) grown by the halo on each side, clamped to `whole`, asked of the
+ * input.  In 64 bits: a halo as long as an axis of 2^31 voxels must not overflow an int.
+ */
+inline void RequestGrownExtent(
+  vtkInformation* inInfo, vtkInformation* outInfo, const int whole[6], const long long halo[3])
+{
+  int extent[6];
+  ResolveOutputExtent(outInfo, whole, extent);
+  for (int j = 0; j < 3; ++j)
+  {
+    extent[2 * j] =
+      static_cast<int>(std::max<long long>(whole[2 * j], extent[2 * j] - halo[j]));
+    extent[2 * j + 1] =
+      static_cast<int>(std::min<long long>(whole[2 * j + 1], extent[2 * j + 1] + halo[j]));
+  }
+  RequestInputExtent(inInfo, extent);
 }
 }
 

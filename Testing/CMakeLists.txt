@@ -5,6 +5,7 @@ include(Catch)
 
 set(unit_tests
   Cxx/TestObscuranceDirections.cxx
+  Cxx/TestObscuranceLineSweep.cxx
   Cxx/TestImageObscurance.cxx
   Cxx/TestPhantomSources.cxx
   Cxx/TestImageSaliency.cxx
@@ -106,6 +107,28 @@ foreach (name IN LISTS rendering_tests)
     FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;ERR\\|;instance(s)? still around"
     SKIP_RETURN_CODE 125)
 endforeach ()
+
+# --- Other compilers --------------------------------------------------------------------------
+# Filters must build with Clang as well as GCC, with the portable fallbacks of
+# vtkObscurancePlatform.h, and without OpenVDB: its sources compiled syntax only (about a
+# minute on the 2-core machine), skipped where no clang++ is installed (Debian: clang-14).
+find_program(OBSCURANCE_CLANGXX NAMES clang++ clang++-16 clang++-15 clang++-14
+  DOC "Clang compiler for the 'build: Filters with clang' test")
+if (OBSCURANCE_CLANGXX)
+  file(GLOB _filters_sources "${PROJECT_SOURCE_DIR}/Filters/*.cxx")
+  get_target_property(_vtk_includes VTK::CommonCore INTERFACE_INCLUDE_DIRECTORIES)
+  # Lists travel to the script with '|' for ';' (add_test would split them into arguments).
+  string(REPLACE ";" "|" _filters_sources "${_filters_sources}")
+  string(REPLACE ";" "|" _vtk_includes "${_vtk_includes}")
+  add_test(NAME "build: Filters with clang"
+    COMMAND "${CMAKE_COMMAND}" "-DCOMPILER=${OBSCURANCE_CLANGXX}"
+      "-DSOURCES=${_filters_sources}"
+      "-DFALLBACK_SOURCES=${PROJECT_SOURCE_DIR}/Filters/vtkImageObscurance.cxx"
+      "-DINCLUDES=${PROJECT_SOURCE_DIR}/Filters|${CMAKE_BINARY_DIR}/Filters"
+      "-DSYSTEM_INCLUDES=${_vtk_includes}"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckClang.cmake")
+  set_tests_properties("build: Filters with clang" PROPERTIES LABELS clang TIMEOUT 600)
+endif ()
 
 # --- Examples --------------------------------------------------------------------------------
 add_test(NAME "example: ObscuranceDemo --help" COMMAND ObscuranceDemo --help)

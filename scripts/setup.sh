@@ -16,6 +16,7 @@ packages=(
   libvtk9-dev python3-vtk9 vtk9
   libopenvdb-dev libboost-iostreams-dev python3-imath
   libglm-dev catch2
+  clang-14 # the test 'build: Filters with clang' (Testing/CheckClang.cmake)
   openmpi-bin libopenmpi-dev python3-mpi4py
   xvfb xauth libgl1-mesa-dri
   python3-numpy python3-matplotlib

@@ -274,4 +274,34 @@ Result Compute(vtkImageData* input, const Parameters& parameters)
   }
   return result;
 }
+
+LineOccluders NearestOccluders(const std::vector<double>& density)
+{
+  const int n = static_cast<int>(density.size());
+  LineOccluders result;
+  result.Behind.assign(density.size(), -1);
+  result.Ahead.assign(density.size(), -1);
+  for (int k = 0; k < n; ++k)
+  {
+    if (std::isnan(density[k]))
+    {
+      continue;
+    }
+    for (int q = k - 1; q >= 0 && result.Behind[k] < 0; --q)
+    {
+      if (density[q] > density[k]) // false for NaN
+      {
+        result.Behind[k] = q;
+      }
+    }
+    for (int q = k + 1; q < n && result.Ahead[k] < 0; ++q)
+    {
+      if (density[q] > density[k])
+      {
+        result.Ahead[k] = q;
+      }
+    }
+  }
+  return result;
+}
 }

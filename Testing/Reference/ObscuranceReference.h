@@ -40,6 +40,16 @@ std::vector<std::array<double, 3>> Directions(int count);
 
 /// The obscurance of every voxel of the input's point scalars (array 0 of point data).
 Result Compute(vtkImageData* input, const Parameters& parameters);
+
+/// The nearest occluders of every position of one line: the nearest position before it
+/// (Behind) and after it (Ahead) of strictly higher density, -1 where there is none.  NaN
+/// neither occludes nor is occluded (both -1).
+struct LineOccluders
+{
+  std::vector<int> Behind;
+  std::vector<int> Ahead;
+};
+LineOccluders NearestOccluders(const std::vector<double>& density);
 }
 
 #endif

@@ -1,0 +1,267 @@
+/**
+ * @file   vtkObscuranceDenseSweep.h
+ * @brief  vtkImageObscurance's sweep of every direction pair, for the input's type and mode.
+ *
+ * Private to Obscurance::Filters.  Dispatcher picks the density and colour sources for the
+ * scalar type and the density mode (tabulating opacities and colours where needed) and
+ * SweepAll runs the PairSweep of every direction pair over the lines that meet the output
+ * extent, adding to the accumulators.
+ */
+#ifndef vtkObscuranceDenseSweep_h
+#define vtkObscuranceDenseSweep_h
+
+#include "vtkImageObscurance.h" // DensityModes
+#include "vtkObscuranceAccumulators.h"
+#include "vtkObscuranceBundleLayout.h"
+#include "vtkObscuranceBundleSweep.h"
+#include "vtkObscuranceConstantLines.h"
+#include "vtkObscuranceDensitySources.h"
+#include "vtkObscuranceLineGeometry.h"
+#include "vtkObscuranceLineSweep.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkSMPTools.h"
+
+#include <glm/vec3.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+// Internal linkage, like the rest of the kernel: these headers are included into one
+// translation unit each, and the inliner then treats the kernel as that unit's own code.
+namespace
+{
+/// Runs all direction pairs for one density/colour source.
+struct SweepSettings
+{
+  const std::vector<glm::dvec3>* Directions;
+  double Spacing[3];
+  double MaxDistance;
+  int Function;
+  int InExtent[6];
+  int OutExtent[6];
+  const float* ColourTable;
+  const double* Ambient;
+  std::uint32_t* Obscurance;
+  std::int32_t* Spectral;
+  double ObscuranceScale;
+  double SpectralScale;
+  vtkAlgorithm* Filter; // progress and abort
+};
+
+template <bool SpectralOn, bool ColourByDensity, typename Density, typename Colours>
+bool SweepAll(const SweepSettings& s, Density density, Colours colours)
+{
+  const auto& directions = *s.Directions;
+  const std::size_t pairs = directions.size() / 2;
+  const glm::dvec3 spacing(s.Spacing[0], s.Spacing[1], s.Spacing[2]);
+  DirectionPair pair;
+  pair.In.Set(s.InExtent);
+  pair.Out.Set(s.OutExtent);
+  ConstantLines<typename Density::Type> constant;
+  constant.Build(pair.In, density);
+  for (std::size_t d = 0; d < pairs; ++d)
+  {
+    const glm::dvec3 u = directions[2 * d];
+    const int m = vtkObscuranceLineGeometry::MajorAxis(u / spacing);
+    pair.Line.Build(u, spacing, pair.In.Lo(m), pair.In.Hi(m));
+    const vtkObscuranceLineGeometry& line = pair.Line;
+    const int a = line.Minor[0];
+    const int b = line.Minor[1];
+
+    const double stepsLimit = std::floor(s.MaxDistance / s.Spacing[m]);
+    const int maxSteps = static_cast<int>(
+      std::min<double>(stepsLimit, pair.In.Hi(m) - pair.In.Lo(m)));
+    pair.Rho.Build(line, s.Spacing, s.MaxDistance, s.Function, maxSteps, s.ObscuranceScale);
+    pair.Matrix.Build(pair.Rho, line, pair.In.Hi(m) - pair.In.Lo(m) + 1, SpectralOn);
+
+    pair.InDelta.resize(pair.In.Hi(m) - pair.In.Lo(m) + 1);
+    for (int t = pair.In.Lo(m); t <= pair.In.Hi(m); ++t)
+    {
+      pair.InDelta[t - pair.In.Lo(m)] = (t - pair.In.Lo(m)) * pair.In.Stride[m] +
+        static_cast<vtkIdType>(line.OffsetAt(0, t)) * pair.In.Stride[a] +
+        static_cast<vtkIdType>(line.OffsetAt(1, t)) * pair.In.Stride[b];
+    }
+    pair.OutDelta.resize(pair.Out.Hi(m) - pair.Out.Lo(m) + 1);
+    for (int t = pair.Out.Lo(m); t <= pair.Out.Hi(m); ++t)
+    {
+      pair.OutDelta[t - pair.Out.Lo(m)] = (t - pair.Out.Lo(m)) * pair.Out.Stride[m] +
+        static_cast<vtkIdType>(line.OffsetAt(0, t)) * pair.Out.Stride[a] +
+        static_cast<vtkIdType>(line.OffsetAt(1, t)) * pair.Out.Stride[b];
+    }
+
+    // Keys of the lines that meet the output extent.
+    int minA, maxA, minB, maxB;
+    line.OffsetRange(0, pair.Out.Lo(m), pair.Out.Hi(m), minA, maxA);
+    line.OffsetRange(1, pair.Out.Lo(m), pair.Out.Hi(m), minB, maxB);
+
+    PairSweep<Density, Colours, SpectralOn, ColourByDensity> sweep;
+    sweep.Pair = &pair;
+    sweep.GetDensity = density;
+    sweep.GetColour = colours;
+    sweep.ColourTable = s.ColourTable;
+    for (int c = 0; c < 3; ++c)
+    {
+      sweep.AmbientF[c] = static_cast<float>(s.Ambient[c]);
+    }
+    sweep.Obscurance = s.Obscurance;
+    sweep.Spectral = s.Spectral;
+    sweep.ObscuranceScale = s.ObscuranceScale;
+    sweep.SpectralScale = s.SpectralScale;
+    sweep.KeyRange[0] = pair.Out.Lo(a) - maxA;
+    sweep.KeyRange[1] = pair.Out.Hi(a) - minA;
+    sweep.Constant = &constant;
+    if (m == 0)
+    {
+      sweep.ColourLineStride = 3 * static_cast<std::size_t>(pair.In.Hi(m) - pair.In.Lo(m) + 1);
+      sweep.ColourRowStride = 3;
+    }
+    sweep.Common = constant.GetCommonValue();
+    // Runs of equal voxels as stack entries pay where they are long: 4 voxels on average.
+    sweep.ByRuns = constant.GetEqualNeighbours() >= 0.75;
+    vtkSMPTools::For(pair.Out.Lo(b) - maxB, pair.Out.Hi(b) - minB + 1, sweep);
+
+    s.Filter->UpdateProgress(static_cast<double>(d + 1) / pairs);
+    if (s.Filter->GetAbortExecute())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Picks density and colour sources for the scalar type and mode, then sweeps.
+struct Dispatcher
+{
+  SweepSettings Settings;
+  int Mode;
+  vtkPiecewiseFunction* Opacity;
+  vtkColorTransferFunction* Colour;
+  int Stride;
+  std::vector<float> OpacityValues; // per voxel or per value
+  std::vector<float> ColourValues;  // RGB per voxel or per value
+  vtkIdType NaNCount = 0;
+
+  template <typename T>
+  bool Run(const T* scalars, vtkIdType voxels)
+  {
+    this->CountNaN(scalars, voxels);
+    if (this->Colour)
+    {
+      this->BuildColours(scalars, voxels);
+      this->Settings.ColourTable = this->ColourValues.data();
+      this->Settings.SpectralScale = SpectralScaleFor(this->ColourValues,
+        this->Settings.Ambient, this->Settings.Directions->size());
+      return this->RunWithColours<true>(scalars, voxels);
+    }
+    return this->RunWithColours<false>(scalars, voxels);
+  }
+
+private:
+  template <bool SpectralOn, typename T>
+  bool RunWithColours(const T* scalars, vtkIdType voxels)
+  {
+    const ColourIndex<T> colours{ scalars, this->Stride };
+    if (this->Mode == vtkImageObscurance::Intensity)
+    {
+      // An 8/16-bit intensity is its own colour-table index: no colour gather.
+      return SweepAll<SpectralOn, UsesLookupTable<T>()>(
+        this->Settings, IntensityDensity<T>{ scalars, this->Stride }, colours);
+    }
+    this->BuildOpacities(scalars, voxels);
+    if constexpr (UsesLookupTable<T>())
+    {
+      return SweepAll<SpectralOn, false>(this->Settings,
+        TableDensity<T>{ scalars, this->Stride, this->OpacityValues.data() }, colours);
+    }
+    else
+    {
+      return SweepAll<SpectralOn, false>(
+        this->Settings, ArrayDensity{ this->OpacityValues.data() }, colours);
+    }
+  }
+
+  template <typename T>
+  void CountNaN(const T* scalars, vtkIdType voxels)
+  {
+    if constexpr (std::is_integral<T>::value)
+    {
+      return;
+    }
+    std::atomic<vtkIdType> count(0);
+    const int stride = this->Stride;
+    vtkSMPTools::For(0, voxels, [&](vtkIdType begin, vtkIdType end) {
+      vtkIdType local = 0;
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        local += IsNaN(scalars[i * stride]) ? 1 : 0;
+      }
+      count += local;
+    });
+    this->NaNCount = count;
+  }
+
+  /// Evaluates `value -> out[0..width)` for every value (8/16-bit) or every voxel.
+  template <typename T, typename Evaluate>
+  void Tabulate(const T* scalars, vtkIdType voxels, int width, std::vector<float>& out,
+    Evaluate evaluate)
+  {
+    if constexpr (UsesLookupTable<T>())
+    {
+      const long lowest = static_cast<long>(std::numeric_limits<T>::lowest());
+      const long count = static_cast<long>(std::numeric_limits<T>::max()) - lowest + 1;
+      out.resize(static_cast<std::size_t>(count) * width);
+      for (long v = 0; v < count; ++v)
+      {
+        evaluate(static_cast<double>(v + lowest), out.data() + v * width);
+      }
+      return;
+    }
+    out.resize(static_cast<std::size_t>(voxels) * width);
+    const int stride = this->Stride;
+    vtkSMPTools::For(0, voxels, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        evaluate(static_cast<double>(scalars[i * stride]), out.data() + i * width);
+      }
+    });
+  }
+
+  template <typename T>
+  void BuildOpacities(const T* scalars, vtkIdType voxels)
+  {
+    // In VTK 9.1 GetValue and GetColor only read the nodes, so the threads may share them.
+    vtkPiecewiseFunction* opacity = this->Opacity;
+    this->Tabulate(scalars, voxels, 1, this->OpacityValues, [opacity](double value, float* out) {
+      *out = std::isnan(value) ? std::numeric_limits<float>::quiet_NaN()
+                               : static_cast<float>(opacity->GetValue(value));
+    });
+  }
+
+  template <typename T>
+  void BuildColours(const T* scalars, vtkIdType voxels)
+  {
+    vtkColorTransferFunction* colour = this->Colour;
+    this->Tabulate(scalars, voxels, 3, this->ColourValues, [colour](double value, float* out) {
+      double c[3] = { 0, 0, 0 };
+      if (!std::isnan(value))
+      {
+        colour->GetColor(value, c);
+      }
+      for (int j = 0; j < 3; ++j)
+      {
+        out[j] = static_cast<float>(c[j]);
+      }
+    });
+  }
+};
+} // namespace
+
+#endif

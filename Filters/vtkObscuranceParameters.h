@@ -1,0 +1,151 @@
+/**
+ * @file   vtkObscuranceParameters.h
+ * @brief  The parameters vtkImageObscurance and vtkSparseImageObscurance share, handled once.
+ *
+ * Private to Obscurance::Filters.  Both filters compute the same obscurance, so their common
+ * parameters (NumberOfDirections, MaxDistance and AutomaticMaxDistance, DistanceFunction,
+ * DensityMode with its OpacityTransferFunction, InputComponent) are resolved, named and
+ * checked here (through the filters' public getters, or given their members): a new
+ * check or a fix lands in both.
+ */
+#ifndef vtkObscuranceParameters_h
+#define vtkObscuranceParameters_h
+
+#include "vtkObscuranceDirections.h"
+
+#include "vtkDataArray.h"
+#include "vtkObject.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkSetGet.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vtkObscuranceParameters
+{
+/// The rho function's name, for GetDistanceFunctionAsString and PrintSelf.
+inline const char* DistanceFunctionName(int function)
+{
+  switch (function)
+  {
+    case 0:
+      return "AllOrNothing";
+    case 1:
+      return "Linear";
+    case 2:
+      return "Exponential";
+    default:
+      return "SquareRoot";
+  }
+}
+
+/// The automatic MaxDistance: 64 times the smallest spacing.
+inline double AutomaticMaxDistance(const double spacing[3])
+{
+  return 64.0 * std::min({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
+}
+
+/// MaxDistance for `spacing`, resolving the automatic default.
+inline double ResolveMaxDistance(bool automatic, double maxDistance, const double spacing[3])
+{
+  return automatic ? AutomaticMaxDistance(spacing) : maxDistance;
+}
+
+/// SetMaxDistance of a filter's `maxDistance` and `automatic` members: an explicit distance
+/// turns AutomaticMaxDistance off.
+inline void SetMaxDistance(
+  vtkObject* self, double& maxDistance, bool& automatic, double dmax)
+{
+  if (maxDistance != dmax || automatic)
+  {
+    maxDistance = dmax;
+    automatic = false;
+    self->Modified();
+  }
+}
+
+/**
+ * The checks of the shared parameters that do not need the input array, for the input
+ * `spacing`; reports the first problem as an error of `self`.
+ */
+template <typename Filter>
+bool Validate(Filter* self, const double spacing[3])
+{
+  if (!vtkObscuranceDirections::IsValidCount(self->GetNumberOfDirections()))
+  {
+    vtkErrorWithObjectMacro(self, "NumberOfDirections must be 12, 42, 162, 642 or 2562, not "
+        << self->GetNumberOfDirections());
+    return false;
+  }
+  for (int j = 0; j < 3; ++j)
+  {
+    if (!(spacing[j] > 0.0) || !std::isfinite(spacing[j]))
+    {
+      vtkErrorWithObjectMacro(self, "Input spacing must be positive and finite, got ("
+          << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << ")");
+      return false;
+    }
+  }
+  const double dmax =
+    ResolveMaxDistance(self->GetAutomaticMaxDistance(), self->GetMaxDistance(), spacing);
+  if (!(dmax > 0.0) || !std::isfinite(dmax))
+  {
+    vtkErrorWithObjectMacro(self, "MaxDistance must be positive and finite, got " << dmax);
+    return false;
+  }
+  if (self->GetDensityMode() == Filter::Opacity && !self->GetOpacityTransferFunction())
+  {
+    vtkErrorWithObjectMacro(self, "DensityMode is Opacity but no OpacityTransferFunction is set");
+    return false;
+  }
+  if (self->GetInputComponent() < 0)
+  {
+    vtkErrorWithObjectMacro(
+      self, "InputComponent must be non-negative, got " << self->GetInputComponent());
+    return false;
+  }
+  return true;
+}
+
+/// Checks that the input array exists, has the component asked for and one tuple per voxel.
+template <typename Filter>
+bool ValidateInputArray(Filter* self, vtkDataArray* scalars, vtkIdType voxels)
+{
+  if (!scalars)
+  {
+    vtkErrorWithObjectMacro(
+      self, "No input array to process (set point scalars or SetInputArrayToProcess)");
+    return false;
+  }
+  if (self->GetInputComponent() >= scalars->GetNumberOfComponents())
+  {
+    vtkErrorWithObjectMacro(self, "InputComponent "
+        << self->GetInputComponent() << " does not exist: the array '"
+        << (scalars->GetName() ? scalars->GetName() : "") << "' has "
+        << scalars->GetNumberOfComponents() << " components");
+    return false;
+  }
+  if (scalars->GetNumberOfTuples() != voxels)
+  {
+    vtkErrorWithObjectMacro(self, "The input array must have one tuple per point");
+    return false;
+  }
+  return true;
+}
+
+/// GetMTime of a filter that reads transfer functions: theirs count too (null ones do not).
+template <typename... Functions>
+vtkMTimeType WithFunctions(vtkMTimeType time, Functions*... functions)
+{
+  for (vtkObject* function : { static_cast<vtkObject*>(functions)... })
+  {
+    if (function)
+    {
+      time = std::max(time, function->GetMTime());
+    }
+  }
+  return time;
+}
+}
+
+#endif
