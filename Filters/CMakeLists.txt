@@ -44,13 +44,11 @@ vtk_module_add_module(Obscurance::Filters
   PRIVATE_CLASSES ${private_classes}
   PRIVATE_HEADERS ${private_headers})
 
-# Our sources use C++17 (OpenVDB needs it); VTK's public headers stay C++11-clean.
+# Our sources use C++17; VTK's public headers stay C++11-clean.
 vtk_module_set_properties(Obscurance::Filters CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+# Nothing beyond VTK (and the header-only glm): vtkSparseImageObscurance::WriteVDB's OpenVDB
+# side is in Obscurance::IO, which registers it when loaded (vtkSparseObscuranceVDB.h).
 vtk_module_link(Obscurance::Filters PRIVATE glm::glm)
-if (OBSCURANCE_USE_OPENVDB)
-  vtk_module_link(Obscurance::Filters PRIVATE OpenVDB::openvdb)
-  vtk_module_definitions(Obscurance::Filters PRIVATE OBSCURANCE_HAVE_OPENVDB=1)
-endif ()
 
 # The saliency kernels vectorise their square roots only when sqrt need not set errno (we
 # never read errno).

@@ -336,16 +336,9 @@ int vtkImageObscurance::RequestData(
 void vtkImageObscurance::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "NumberOfDirections: " << this->NumberOfDirections << "\n";
-  os << indent << "MaxDistance: " << this->MaxDistance << "\n";
-  os << indent << "AutomaticMaxDistance: " << (this->AutomaticMaxDistance ? "On" : "Off") << "\n";
-  os << indent << "DistanceFunction: " << this->GetDistanceFunctionAsString() << "\n";
-  os << indent << "DensityMode: " << (this->DensityMode == Opacity ? "Opacity" : "Intensity")
-     << "\n";
-  os << indent << "OpacityTransferFunction: " << this->OpacityTransferFunction << "\n";
+  vtkObscuranceParameters::Print(this, os, indent);
   os << indent << "ColorTransferFunction: " << this->ColorTransferFunction << "\n";
   os << indent << "AmbientColor: (" << this->AmbientColor[0] << ", " << this->AmbientColor[1]
      << ", " << this->AmbientColor[2] << ")\n";
-  os << indent << "InputComponent: " << this->InputComponent << "\n";
   os << indent << "NumberOfNaNVoxels: " << this->NumberOfNaNVoxels << "\n";
 }

@@ -1,6 +1,5 @@
 #include "vtkImageSaliencyOpacity.h"
 
-#include "vtkObscuranceParameters.h"
 #include "vtkSaliencyInputs.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -23,8 +22,8 @@
 #include <type_traits>
 #include <vector>
 
-vtkStandardNewMacro(vtkImageSaliencyOpacity);
-vtkCxxSetObjectMacro(vtkImageSaliencyOpacity, OpacityTransferFunction, vtkPiecewiseFunction);
+// New, the constructor, destructor, GetMTime and the saliency input plumbing.
+vtkSaliencyInputsCxxMacro(vtkImageSaliencyOpacity);
 
 namespace
 {
@@ -139,38 +138,6 @@ bool Covers(const int outer[6], const int inner[6])
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkImageSaliencyOpacity::vtkImageSaliencyOpacity()
-{
-  this->SetNumberOfInputPorts(2);
-  vtkSaliencyInputs::SelectDefaultArrays(this);
-}
-
-//------------------------------------------------------------------------------
-vtkImageSaliencyOpacity::~vtkImageSaliencyOpacity()
-{
-  this->SetOpacityTransferFunction(nullptr);
-}
-
-//------------------------------------------------------------------------------
-vtkMTimeType vtkImageSaliencyOpacity::GetMTime()
-{
-  return vtkObscuranceParameters::WithFunctions(
-    this->Superclass::GetMTime(), this->OpacityTransferFunction);
-}
-
-//------------------------------------------------------------------------------
-void vtkImageSaliencyOpacity::SetSaliencyInputConnection(vtkAlgorithmOutput* output)
-{
-  this->SetInputConnection(vtkSaliencyInputs::SaliencyPort, output);
-}
-
-//------------------------------------------------------------------------------
-void vtkImageSaliencyOpacity::SetSaliencyInputData(vtkDataObject* data)
-{
-  this->SetInputData(vtkSaliencyInputs::SaliencyPort, data);
-}
-
-//------------------------------------------------------------------------------
 const char* vtkImageSaliencyOpacity::GetModeAsString()
 {
   return this->Mode == ThresholdGain ? "ThresholdGain" : "Multiply";
@@ -198,12 +165,6 @@ double vtkImageSaliencyOpacity::ModulateOpacity(
 }
 
 //------------------------------------------------------------------------------
-int vtkImageSaliencyOpacity::FillInputPortInformation(int port, vtkInformation* info)
-{
-  return vtkSaliencyInputs::FillInputPortInformation(port, info);
-}
-
-//------------------------------------------------------------------------------
 int vtkImageSaliencyOpacity::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -216,15 +177,11 @@ int vtkImageSaliencyOpacity::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkImageData* output = vtkImageData::GetData(outputVector);
-  vtkSaliencyInputs::Images images;
-  if (!images.Get(this, inputVector) || !output)
+  vtkImageData *output, *volume, *saliencyImage;
+  if (!vtkSaliencyInputs::Get(this, inputVector, outputVector, output, volume, saliencyImage))
   {
     return 0;
   }
-  vtkImageData* volume = images.Volume;
-  vtkImageData* saliencyImage = images.Saliency;
-  output->Initialize();
   if (!this->OpacityTransferFunction)
   {
     vtkErrorMacro("No OpacityTransferFunction: there is no opacity to modulate");
@@ -248,30 +205,9 @@ int vtkImageSaliencyOpacity::RequestData(
   }
 
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);
-  if (!scalars)
-  {
-    vtkErrorMacro("No volume scalars (set point scalars or SetInputArrayToProcess(0, ...))");
-    return 0;
-  }
-  if (this->InputComponent >= scalars->GetNumberOfComponents())
-  {
-    vtkErrorMacro("InputComponent " << this->InputComponent << " does not exist: the array has "
-                                    << scalars->GetNumberOfComponents() << " components");
-    return 0;
-  }
   vtkDataArray* saliency = this->GetInputArrayToProcess(1, saliencyImage);
-  if (!saliency)
+  if (!vtkSaliencyInputs::ValidateArrays(this, scalars, this->InputComponent, saliency))
   {
-    const char* name = this->GetInputArrayInformation(1)->Get(vtkDataObject::FIELD_NAME());
-    vtkErrorMacro("No saliency array '" << (name ? name : "")
-                                        << "' (connect vtkImageSaliency's output with "
-                                           "SetSaliencyInputConnection)");
-    return 0;
-  }
-  if (saliency->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro(
-      "The saliency array must have 1 component, not " << saliency->GetNumberOfComponents());
     return 0;
   }
   if (scalars->GetNumberOfTuples() != volume->GetNumberOfPoints() ||

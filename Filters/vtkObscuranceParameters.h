@@ -14,6 +14,7 @@
 #include "vtkObscuranceDirections.h"
 
 #include "vtkDataArray.h"
+#include "vtkIndent.h"
 #include "vtkObject.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkSetGet.h"
@@ -131,6 +132,21 @@ bool ValidateInputArray(Filter* self, vtkDataArray* scalars, vtkIdType voxels)
     return false;
   }
   return true;
+}
+
+/// PrintSelf of the shared parameters, in the order of the filters' headers.
+template <typename Filter>
+void Print(Filter* self, ostream& os, vtkIndent indent)
+{
+  os << indent << "NumberOfDirections: " << self->GetNumberOfDirections() << "\n";
+  os << indent << "MaxDistance: " << self->GetMaxDistance() << "\n";
+  os << indent << "AutomaticMaxDistance: " << (self->GetAutomaticMaxDistance() ? "On" : "Off")
+     << "\n";
+  os << indent << "DistanceFunction: " << self->GetDistanceFunctionAsString() << "\n";
+  os << indent << "DensityMode: "
+     << (self->GetDensityMode() == Filter::Opacity ? "Opacity" : "Intensity") << "\n";
+  os << indent << "OpacityTransferFunction: " << self->GetOpacityTransferFunction() << "\n";
+  os << indent << "InputComponent: " << self->GetInputComponent() << "\n";
 }
 
 /// GetMTime of a filter that reads transfer functions: theirs count too (null ones do not).

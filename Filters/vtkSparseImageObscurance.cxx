@@ -462,14 +462,7 @@ void vtkSparseImageObscurance::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Threshold: " << this->Threshold << "\n";
-  os << indent << "NumberOfDirections: " << this->NumberOfDirections << "\n";
-  os << indent << "MaxDistance: " << this->MaxDistance << "\n";
-  os << indent << "AutomaticMaxDistance: " << (this->AutomaticMaxDistance ? "On" : "Off") << "\n";
-  os << indent << "DistanceFunction: " << this->GetDistanceFunctionAsString() << "\n";
-  os << indent << "DensityMode: " << (this->DensityMode == Opacity ? "Opacity" : "Intensity")
-     << "\n";
-  os << indent << "OpacityTransferFunction: " << this->OpacityTransferFunction << "\n";
-  os << indent << "InputComponent: " << this->InputComponent << "\n";
+  vtkObscuranceParameters::Print(this, os, indent);
   os << indent << "SlabThickness: " << this->SlabThickness << "\n";
   os << indent << "InactiveValue: " << this->InactiveValue << "\n";
   os << indent << "NumberOfActiveVoxels: " << this->NumberOfActiveVoxels << "\n";

@@ -27,7 +27,7 @@
  * - point array "VoxelIndex" (int, 3 components): the voxel's global structured index.
  *
  * CopyToImage() fills a dense vtkImageData of any sub-extent from the result, and WriteVDB()
- * saves it as an OpenVDB FloatGrid (when the project is built with OpenVDB).
+ * saves it as an OpenVDB FloatGrid (through Obscurance::IO, built with OpenVDB).
  *
  * Parameters are those of vtkImageObscurance (NumberOfDirections, MaxDistance,
  * AutomaticMaxDistance, DistanceFunction, DensityMode, OpacityTransferFunction,
@@ -195,11 +195,13 @@ public:
    * Saves the last result as an OpenVDB file holding one FloatGrid named "obscurance"
    * (background InactiveValue, active voxels = the active voxels, index-to-world transform
    * of the input).  Returns false with an error when there is no result, the file cannot be
-   * written or the project was built without OpenVDB.
+   * written or there is no OpenVDB writer: the writer is in Obscurance::IO (built only with
+   * OpenVDB), which registers it when its library is loaded (linked by the program, or
+   * imported with vtkobscurance in Python); Obscurance::Filters itself needs no OpenVDB.
    */
   bool WriteVDB(const char* fileName);
 
-  /// True when WriteVDB() is available (the project was built with OpenVDB).
+  /// True when WriteVDB() is available (Obscurance::IO, built with OpenVDB, is loaded).
   static bool HasVDBSupport();
 
   /**

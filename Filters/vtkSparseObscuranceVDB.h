@@ -1,19 +1,21 @@
 /**
  * @class   vtkSparseObscuranceVDB
- * @brief   Writes a sparse obscurance result as an OpenVDB FloatGrid (private).
+ * @brief   Where vtkSparseImageObscurance::WriteVDB finds its OpenVDB writer (private).
  *
- * Kept apart from vtkSparseImageObscurance so that OpenVDB's headers stay out of every
- * public header and out of the filter's own translation unit.  Without OpenVDB
- * (OBSCURANCE_USE_OPENVDB off) Write() fails and says so.
+ * Obscurance::Filters needs nothing beyond VTK: the OpenVDB writing lives in Obscurance::IO
+ * (IO/vtkObscuranceSparseVDBExport.cxx), which registers it here when its library is
+ * loaded (linking Obscurance::IO, or importing vtkobscurance in Python).  Without it,
+ * Write() fails and says what is missing.
  */
 #ifndef vtkSparseObscuranceVDB_h
 #define vtkSparseObscuranceVDB_h
 
+#include "vtkObscuranceFiltersModule.h" // for export macro
 #include "vtkType.h"
 
 #include <string>
 
-class vtkSparseObscuranceVDB
+class VTKOBSCURANCEFILTERS_EXPORT vtkSparseObscuranceVDB
 {
 public:
   /// One active voxel list and the image geometry it lives in.
@@ -33,10 +35,16 @@ public:
     std::string DistanceFunction;
   };
 
-  /// True when built with OpenVDB.
+  /// Writes `grid` as the FloatGrid "obscurance" of `fileName`; false with `error` set.
+  using WriteFunction = bool (*)(const char* fileName, const Grid& grid, std::string& error);
+
+  /// Called by Obscurance::IO when it loads.
+  static void RegisterWriter(WriteFunction write);
+
+  /// True when a writer is registered (Obscurance::IO is loaded).
   static bool IsAvailable();
 
-  /// Writes `grid` as the FloatGrid "obscurance" of `fileName`; false with `error` set.
+  /// Writes through the registered writer; fails with `error` set when there is none.
   static bool Write(const char* fileName, const Grid& grid, std::string& error);
 };
 

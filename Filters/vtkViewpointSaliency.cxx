@@ -1,6 +1,5 @@
 #include "vtkViewpointSaliency.h"
 
-#include "vtkObscuranceParameters.h"
 #include "vtkSaliencyInputs.h"
 
 #include "vtkObscuranceDirections.h"
@@ -31,48 +30,10 @@
 #include <thread>
 #include <type_traits>
 
-vtkStandardNewMacro(vtkViewpointSaliency);
-vtkCxxSetObjectMacro(vtkViewpointSaliency, OpacityTransferFunction, vtkPiecewiseFunction);
+// New, the constructor, destructor, GetMTime and the saliency input plumbing.
+vtkSaliencyInputsCxxMacro(vtkViewpointSaliency);
 
 #include "vtkViewpointSaliencyKernel.h"
-
-//------------------------------------------------------------------------------
-vtkViewpointSaliency::vtkViewpointSaliency()
-{
-  this->SetNumberOfInputPorts(2);
-  vtkSaliencyInputs::SelectDefaultArrays(this);
-}
-
-//------------------------------------------------------------------------------
-vtkViewpointSaliency::~vtkViewpointSaliency()
-{
-  this->SetOpacityTransferFunction(nullptr);
-}
-
-//------------------------------------------------------------------------------
-vtkMTimeType vtkViewpointSaliency::GetMTime()
-{
-  return vtkObscuranceParameters::WithFunctions(
-    this->Superclass::GetMTime(), this->OpacityTransferFunction);
-}
-
-//------------------------------------------------------------------------------
-void vtkViewpointSaliency::SetSaliencyInputConnection(vtkAlgorithmOutput* output)
-{
-  this->SetInputConnection(vtkSaliencyInputs::SaliencyPort, output);
-}
-
-//------------------------------------------------------------------------------
-void vtkViewpointSaliency::SetSaliencyInputData(vtkDataObject* data)
-{
-  this->SetInputData(vtkSaliencyInputs::SaliencyPort, data);
-}
-
-//------------------------------------------------------------------------------
-int vtkViewpointSaliency::FillInputPortInformation(int port, vtkInformation* info)
-{
-  return vtkSaliencyInputs::FillInputPortInformation(port, info);
-}
 
 //------------------------------------------------------------------------------
 int vtkViewpointSaliency::RequestInformation(
@@ -108,15 +69,12 @@ int vtkViewpointSaliency::RequestData(
 {
   this->MostSalientView = this->LeastSalientView = this->MostSalientPerUnitAreaView = -1;
   this->Directions.clear();
-  vtkTable* output = vtkTable::GetData(outputVector);
-  vtkSaliencyInputs::Images images;
-  if (!images.Get(this, inputVector) || !output)
+  vtkTable* output;
+  vtkImageData *volume, *saliencyImage;
+  if (!vtkSaliencyInputs::Get(this, inputVector, outputVector, output, volume, saliencyImage))
   {
     return 0;
   }
-  vtkImageData* volume = images.Volume;
-  vtkImageData* saliencyImage = images.Saliency;
-  output->Initialize();
 
   if (!vtkObscuranceDirections::IsValidCount(this->NumberOfViewpoints))
   {
@@ -157,30 +115,9 @@ int vtkViewpointSaliency::RequestData(
   }
 
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);
-  if (!scalars)
-  {
-    vtkErrorMacro("No volume scalars (set point scalars or SetInputArrayToProcess(0, ...))");
-    return 0;
-  }
-  if (this->InputComponent >= scalars->GetNumberOfComponents())
-  {
-    vtkErrorMacro("InputComponent " << this->InputComponent << " does not exist: the array has "
-                                    << scalars->GetNumberOfComponents() << " components");
-    return 0;
-  }
   vtkDataArray* saliency = this->GetInputArrayToProcess(1, saliencyImage);
-  if (!saliency)
+  if (!vtkSaliencyInputs::ValidateArrays(this, scalars, this->InputComponent, saliency))
   {
-    const char* name = this->GetInputArrayInformation(1)->Get(vtkDataObject::FIELD_NAME());
-    vtkErrorMacro("No saliency array '" << (name ? name : "")
-                                        << "' (connect vtkImageSaliency's output with "
-                                           "SetSaliencyInputConnection)");
-    return 0;
-  }
-  if (saliency->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro(
-      "The saliency array must have 1 component, not " << saliency->GetNumberOfComponents());
     return 0;
   }
   const vtkIdType n = volume->GetNumberOfPoints();

@@ -9,9 +9,12 @@ set(private_classes
   vtkObscuranceVDBFileLayout
   vtkObscuranceVDBTreeLayout)
 
+# vtkObscuranceSparseVDBExport.cxx: vtkSparseImageObscurance::WriteVDB's OpenVDB writer,
+# registered with Obscurance::Filters when this library loads (Filters has no OpenVDB).
 vtk_module_add_module(Obscurance::IO
   CLASSES ${classes}
   PRIVATE_CLASSES ${private_classes}
+  SOURCES vtkObscuranceSparseVDBExport.cxx
   PRIVATE_HEADERS vtkObscuranceVDBByteCursor.h)
 
 vtk_module_set_properties(Obscurance::IO CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
