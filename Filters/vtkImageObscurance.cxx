@@ -107,7 +107,8 @@ vtkMTimeType vtkImageObscurance::GetMTime()
 //------------------------------------------------------------------------------
 void vtkImageObscurance::SetMaxDistance(double dmax)
 {
-  vtkObscuranceParameters::SetMaxDistance(this, this->MaxDistance, this->AutomaticMaxDistance, dmax);
+  vtkObscuranceParameters::SetMaxDistance(
+    this, this->MaxDistance, this->AutomaticMaxDistance, dmax);
 }
 
 //------------------------------------------------------------------------------

@@ -68,8 +68,8 @@ inline void* AllocateAccumulators(vtkIdType values)
  * voxel, may be null) holds sum(ambient - rho C) in units of 1 / spectralScale and becomes
  * ambient - mean.  Through memcpy, to stay within the aliasing rules.
  */
-inline void ConvertAccumulators(void* sums, void* colourSums, vtkIdType voxels, std::size_t directions,
-  double obscuranceScale, double spectralScale, const double ambient[3])
+inline void ConvertAccumulators(void* sums, void* colourSums, vtkIdType voxels,
+  std::size_t directions, double obscuranceScale, double spectralScale, const double ambient[3])
 {
   const double nd = static_cast<double>(directions);
   const double obscuranceUnit = 1.0 / (obscuranceScale * nd);

@@ -99,7 +99,9 @@ struct LineBuffers
   const float* ColourOf(int k) const
   {
     return this->Owner->ColourTable +
-      3 * this->Owner->ColourAt(*this->Buffers, this->Base + static_cast<std::size_t>(k) * BundleSize);
+      3 *
+        this->Owner->ColourAt(
+          *this->Buffers, this->Base + static_cast<std::size_t>(k) * BundleSize);
   }
 
   void Colour(int at, int by, float rho, float occluded) const
@@ -239,7 +241,8 @@ struct MatrixOcclusion : LineBuffers<Sweep>
   /// Deficits of voxels [first, last] occluded by `by` alone.
   void AddRow(int first, int last, int by) const
   {
-    const std::uint32_t* OBSCURANCE_RESTRICT from = this->Owner->Pair->Matrix.GetDeficit() + this->Row(by);
+    const std::uint32_t* OBSCURANCE_RESTRICT from =
+      this->Owner->Pair->Matrix.GetDeficit() + this->Row(by);
     std::uint32_t* OBSCURANCE_RESTRICT deficit = this->Deficit;
     for (int i = first; i <= last; ++i)
     {

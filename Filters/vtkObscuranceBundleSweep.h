@@ -137,6 +137,12 @@ private:
     int FullGatherLo, FullGatherHi; // where every candidate line gathers
   };
 
+  /**
+   * The steps that hold per-voxel loops (Gather, SweepLines, ScatterBundle) are kept out of
+   * line: each then gets its own register allocation, which executes fewer instructions
+   * than one merged function (callgrind, docs/benchmarks/core-readable.md); the calls are
+   * per bundle.
+   */
   void SweepBundle(BundleBuffers<D>& buf, int keyA0, int keyB, int count)
   {
     LineSpan spans[BundleSize];
@@ -298,7 +304,7 @@ private:
 
   /// Copies the gathered voxels of the candidate lines (densities, and colour indices where
   /// they are not the density) into the bundle buffers.
-  OBSCURANCE_ALWAYS_INLINE void Gather(BundleBuffers<D>& buf, const LineSpan* spans,
+  OBSCURANCE_NOINLINE void Gather(BundleBuffers<D>& buf, const LineSpan* spans,
     std::uint32_t candidates, int keyA0, int keyB, const Rows& rows) const
   {
     const DirectionPair& p = *this->Pair;
@@ -344,8 +350,10 @@ private:
         if (t + PrefetchDistance <= gatherHi)
         {
           const vtkIdType ahead = inBase + p.InDelta[t + PrefetchDistance - p.In.Lo(m)];
-          vtkObscurancePlatform::PrefetchRead(this->GetDensity.Address(ahead + candidateLo * inStep));
-          vtkObscurancePlatform::PrefetchRead(this->GetDensity.Address(ahead + candidateHi * inStep));
+          vtkObscurancePlatform::PrefetchRead(
+            this->GetDensity.Address(ahead + candidateLo * inStep));
+          vtkObscurancePlatform::PrefetchRead(
+            this->GetDensity.Address(ahead + candidateHi * inStep));
         }
         const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
         D* density = buf.Density.data() + slot;
@@ -371,7 +379,7 @@ private:
    * most neighbours are equal, else voxel by voxel (a line of one value is skipped).  Sets
    * the rows each line wrote and the output rows [touchedLo, touchedHi] to scatter.
    */
-  OBSCURANCE_ALWAYS_INLINE void SweepLines(BundleBuffers<D>& buf, LineSpan* spans,
+  OBSCURANCE_NOINLINE void SweepLines(BundleBuffers<D>& buf, LineSpan* spans,
     std::uint32_t candidates, int count, int lo, int& touchedLo, int& touchedHi) const
   {
     using vtkObscuranceLineSweep::StridedLine;
@@ -431,8 +439,9 @@ private:
    * Adds the deficits of the bundle's lines at output positions [touchedLo, touchedHi] to
    * the accumulators; every line holds all its output positions in [fullOutLo, fullOutHi].
    */
-  void ScatterBundle(const BundleBuffers<D>& buf, const LineSpan* spans, int count, int lo,
-    int keyA0, int keyB, int touchedLo, int touchedHi, int fullOutLo, int fullOutHi)
+  OBSCURANCE_NOINLINE void ScatterBundle(const BundleBuffers<D>& buf, const LineSpan* spans,
+    int count, int lo, int keyA0, int keyB, int touchedLo, int touchedHi, int fullOutLo,
+    int fullOutHi)
   {
     const DirectionPair& p = *this->Pair;
     const int m = p.Line.Major;
@@ -484,7 +493,8 @@ private:
           {
             vtkObscurancePlatform::PrefetchWrite(this->Spectral + 3 * (ahead + j * outStep));
           }
-          vtkObscurancePlatform::PrefetchWrite(this->Spectral + 3 * (ahead + (count - 1) * outStep) + 2);
+          vtkObscurancePlatform::PrefetchWrite(
+            this->Spectral + 3 * (ahead + (count - 1) * outStep) + 2);
         }
       }
       const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
@@ -520,7 +530,10 @@ private:
   }
 
   /// Fixed-point value of a colour deficit (rounded half away from zero).
-  static std::int32_t Round(float q) { return static_cast<std::int32_t>(q + (q < 0 ? -0.5f : 0.5f)); }
+  static std::int32_t Round(float q)
+  {
+    return static_cast<std::int32_t>(q + (q < 0 ? -0.5f : 0.5f));
+  }
 
   /// Adds the deficits of bundle slot `slot` (colour at `colourSlot`) to the accumulators
   /// of output voxel `voxel`.

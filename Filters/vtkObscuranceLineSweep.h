@@ -26,8 +26,10 @@
  * the span of voxels that got a contribution; NoRange ignores them).
  *
  * NaN densities never occlude and are never occluded: they are skipped, and they end runs.
- * The densities are read through a `Line`: `line[k]` is the density at position k
- * (StridedLine for a column of a buffer, a plain pointer or std::vector for a line alone).
+ * The densities are read through a `Line`, passed by value (a pointer-sized view: a copy
+ * the compiler keeps in registers, where a reference would be reloaded after every store it
+ * cannot prove unrelated): `line[k]` is the density at position k (StridedLine for a column
+ * of a buffer, a plain pointer for a line alone).
  */
 #ifndef vtkObscuranceLineSweep_h
 #define vtkObscuranceLineSweep_h
@@ -92,8 +94,7 @@ struct Stack
  * occluder ahead when it is popped.
  */
 template <typename D, typename Line, typename Occlusion, typename Range>
-void SweepVoxels(
-  const Line& density, int n, Stack<D>& stack, const Occlusion& occlusion, Range& range)
+void SweepVoxels(Line density, int n, Stack<D>& stack, const Occlusion& occlusion, Range& range)
 {
   D* stackValue = stack.Value.data();
   int* stackPosition = stack.End.data();
@@ -142,8 +143,8 @@ void SweepVoxels(
  * occluders of the voxels within, need to be readable through `density`).
  */
 template <typename D, typename Line, typename Occlusion, typename Range>
-void SweepRuns(const Line& density, int n, int gathered0, int gathered1, D common,
-  Stack<D>& stack, const Occlusion& occlusion, Range& range)
+void SweepRuns(Line density, int n, int gathered0, int gathered1, D common, Stack<D>& stack,
+  const Occlusion& occlusion, Range& range)
 {
   D* stackValue = stack.Value.data();
   int* stackStart = stack.Start.data();

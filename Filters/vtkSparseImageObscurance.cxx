@@ -68,7 +68,8 @@ vtkMTimeType vtkSparseImageObscurance::GetMTime()
 //------------------------------------------------------------------------------
 void vtkSparseImageObscurance::SetMaxDistance(double dmax)
 {
-  vtkObscuranceParameters::SetMaxDistance(this, this->MaxDistance, this->AutomaticMaxDistance, dmax);
+  vtkObscuranceParameters::SetMaxDistance(
+    this, this->MaxDistance, this->AutomaticMaxDistance, dmax);
 }
 
 //------------------------------------------------------------------------------

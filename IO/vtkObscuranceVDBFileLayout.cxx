@@ -1,5 +1,7 @@
 #include "vtkObscuranceVDBFileLayout.h"
 
+#include "vtkObscuranceVDBFormatScope.h"
+
 #include "vtkObscuranceVDBByteCursor.h"
 
 #include <cstdint>
@@ -34,7 +36,7 @@ bool vtkObscuranceVDBFileLayout::Check(
   {
     *layout = found;
   }
-  if (version < 222)
+  if (version < vtkObscuranceVDBFormatScope::FirstFileVersion)
   {
     return true; // an older layout: left to OpenVDB
   }

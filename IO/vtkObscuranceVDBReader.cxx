@@ -1,6 +1,7 @@
 #include "vtkObscuranceVDBReader.h"
 
 #include "vtkObscuranceVDBFileChecksum.h"
+#include "vtkObscuranceVDBFormatScope.h"
 #include "vtkObscuranceVDBFileLayout.h"
 #include "vtkObscuranceVDBTreeLayout.h"
 
@@ -270,9 +271,9 @@ int vtkObscuranceVDBReader::RequestInformation(
     // checks before OpenVDB reads any of it: OpenVDB 10 writes past its buffers or
     // allocates without bound on some damaged files (docs/openvdb.md).  Chunks are also
     // decompressed, unless the checksum already vouches for the bytes.
-    std::string error;
+    std::string error = vtkObscuranceVDBFormatScope::CheckLibrary();
     vtkObscuranceVDBFileLayout::Layout layout;
-    if (!vtkObscuranceVDBFileLayout::Check(fileName, error, &layout) ||
+    if (!error.empty() || !vtkObscuranceVDBFileLayout::Check(fileName, error, &layout) ||
       (this->VerifyLayout &&
         !vtkObscuranceVDBTreeLayout::Check(fileName, layout, !verified, error)))
     {

@@ -1,6 +1,7 @@
 #include "vtkObscuranceVDBTreeLayout.h"
 
 #include "vtkObscuranceVDBByteCursor.h"
+#include "vtkObscuranceVDBFormatScope.h"
 
 #include <openvdb/Metadata.h>
 #include <openvdb/math/Maps.h>
@@ -22,8 +23,8 @@
 
 namespace
 {
-// OpenVDB 10's constants (io/Compression.h, version.h), restated so that the walk reads as
-// the format it checks.
+// OpenVDB 10's constants (io/Compression.h), restated so that the walk reads as the format it
+// checks; the versions it walks are in vtkObscuranceVDBFormatScope.h.
 constexpr std::uint32_t CompressZip = 0x1;
 constexpr std::uint32_t CompressActiveMask = 0x2;
 constexpr std::uint32_t CompressBlosc = 0x4;
@@ -34,8 +35,6 @@ constexpr int MaskAndNoInactiveVals = 3;
 constexpr int MaskAndOneInactiveVal = 4;
 constexpr int MaskAndTwoInactiveVals = 5;
 constexpr int NoMaskAndAllVals = 6;
-constexpr std::uint32_t FirstWalkedVersion = 222; // OPENVDB_FILE_VERSION_NODE_MASK_COMPRESSION
-constexpr std::uint32_t LastWalkedVersion = 224;  // OPENVDB_FILE_VERSION_MULTIPASS_IO
 constexpr std::uint64_t BloscHeaderBytes = 16;    // BLOSC_MIN_HEADER_LENGTH
 constexpr std::uint64_t BloscPadBytes = 128;      // points/StreamCompression.h BLOSC_PAD_BYTES
 
@@ -771,13 +770,9 @@ bool GridWalk::CheckDelayedLoad()
 bool vtkObscuranceVDBTreeLayout::Check(const std::string& fileName,
   const vtkObscuranceVDBFileLayout::Layout& layout, bool decompress, std::string& error)
 {
-  if (!layout.Walked || layout.FormatVersion < FirstWalkedVersion ||
-    layout.FormatVersion > LastWalkedVersion)
+  error = vtkObscuranceVDBFormatScope::CheckFileVersion(layout.FormatVersion, layout.Walked);
+  if (!error.empty())
   {
-    error = "refusing a file of OpenVDB format version " + std::to_string(layout.FormatVersion) +
-      (layout.Walked ? "" : " without grid offsets") + ": only versions " +
-      std::to_string(FirstWalkedVersion) + " to " + std::to_string(LastWalkedVersion) +
-      " written by io::File can be verified";
     return false;
   }
   std::ifstream in;

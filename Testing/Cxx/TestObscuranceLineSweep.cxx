@@ -85,18 +85,18 @@ struct RecordingRange
   }
 };
 
-/// A line that counts reads outside [Lo, Hi].
+/// A line that counts reads outside [Lo, Hi] (in *OutsideReads: the sweeps copy the line).
 template <typename D>
 struct CheckedLine
 {
   const std::vector<D>* Values;
   int Lo, Hi;
-  mutable int OutsideReads = 0;
+  int* OutsideReads;
   D operator[](int k) const
   {
     if (k < this->Lo || k > this->Hi)
     {
-      ++this->OutsideReads;
+      ++*this->OutsideReads;
     }
     return (*this->Values)[static_cast<std::size_t>(k)];
   }
@@ -224,14 +224,15 @@ TEST_CASE("line sweep by runs: the common ends are never read")
                   << gathered1 << "]");
     const ObscuranceReference::LineOccluders expected =
       ObscuranceReference::NearestOccluders(AsDoubles(line));
-    CheckedLine<std::uint8_t> checked{ &line, gathered0, gathered1 };
+    int outsideReads = 0;
+    const CheckedLine<std::uint8_t> checked{ &line, gathered0, gathered1, &outsideReads };
     vtkObscuranceLineSweep::Stack<std::uint8_t> stack;
     stack.Reserve(line.size());
     RecordingOcclusion occlusion(line.size());
     vtkObscuranceLineSweep::NoRange range;
     vtkObscuranceLineSweep::SweepRuns(
       checked, n, gathered0, gathered1, common, stack, occlusion, range);
-    CHECK(checked.OutsideReads == 0);
+    CHECK(outsideReads == 0);
     CHECK(occlusion.Behind == expected.Behind);
     CHECK(occlusion.Ahead == expected.Ahead);
   }
