@@ -1,7 +1,9 @@
 # Benchmarks: standalone programs, not tests (they take minutes and their numbers depend on
 # the machine).  Run them by hand; see docs/benchmarks/ and docs/error-vs-runtime.md.
+# BenchmarkObscuranceUpdate is the child of compare_libraries.py (two builds of the library,
+# interleaved in one run; docs/benchmarks/core-readable.md).
 
-foreach (program IN ITEMS BenchmarkObscurance ErrorVsRuntime)
+foreach (program IN ITEMS BenchmarkObscurance BenchmarkObscuranceUpdate ErrorVsRuntime)
   add_executable(${program} ${program}.cxx BenchmarkCommon.h)
   target_link_libraries(${program} PRIVATE
     Obscurance::Filters ObscuranceReference
