@@ -1,6 +1,7 @@
 #include "vtkImageSaliencyOpacity.h"
 
 #include "vtkObscurancePassPointData.h"
+#include "vtkSaliencyInputs.h"
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkArrayDispatch.h"
@@ -22,8 +23,8 @@
 #include <type_traits>
 #include <vector>
 
-vtkStandardNewMacro(vtkImageSaliencyOpacity);
-vtkCxxSetObjectMacro(vtkImageSaliencyOpacity, OpacityTransferFunction, vtkPiecewiseFunction);
+// New, the constructor, destructor, GetMTime and the saliency input plumbing.
+vtkSaliencyInputsCxxMacro(vtkImageSaliencyOpacity);
 
 namespace
 {
@@ -138,44 +139,6 @@ bool Covers(const int outer[6], const int inner[6])
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkImageSaliencyOpacity::vtkImageSaliencyOpacity()
-{
-  this->SetNumberOfInputPorts(2);
-  this->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
-  this->SetInputArrayToProcess(1, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Saliency");
-}
-
-//------------------------------------------------------------------------------
-vtkImageSaliencyOpacity::~vtkImageSaliencyOpacity()
-{
-  this->SetOpacityTransferFunction(nullptr);
-}
-
-//------------------------------------------------------------------------------
-vtkMTimeType vtkImageSaliencyOpacity::GetMTime()
-{
-  vtkMTimeType time = this->Superclass::GetMTime();
-  if (this->OpacityTransferFunction)
-  {
-    time = std::max(time, this->OpacityTransferFunction->GetMTime());
-  }
-  return time;
-}
-
-//------------------------------------------------------------------------------
-void vtkImageSaliencyOpacity::SetSaliencyInputConnection(vtkAlgorithmOutput* output)
-{
-  this->SetInputConnection(1, output);
-}
-
-//------------------------------------------------------------------------------
-void vtkImageSaliencyOpacity::SetSaliencyInputData(vtkDataObject* data)
-{
-  this->SetInputData(1, data);
-}
-
-//------------------------------------------------------------------------------
 const char* vtkImageSaliencyOpacity::GetModeAsString()
 {
   return this->Mode == ThresholdGain ? "ThresholdGain" : "Multiply";
@@ -203,17 +166,6 @@ double vtkImageSaliencyOpacity::ModulateOpacity(
 }
 
 //------------------------------------------------------------------------------
-int vtkImageSaliencyOpacity::FillInputPortInformation(int port, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  }
-  return 1;
-}
-
-//------------------------------------------------------------------------------
 int vtkImageSaliencyOpacity::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -226,17 +178,11 @@ int vtkImageSaliencyOpacity::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkImageData* output = vtkImageData::GetData(outputVector);
-  vtkImageData* volume = vtkImageData::GetData(inputVector[0]);
-  vtkImageData* saliencyImage = inputVector[1]->GetNumberOfInformationObjects() > 0
-    ? vtkImageData::GetData(inputVector[1])
-    : volume;
-  if (!output || !volume || !saliencyImage)
+  vtkImageData *output, *volume, *saliencyImage;
+  if (!vtkSaliencyInputs::Get(this, inputVector, outputVector, output, volume, saliencyImage))
   {
-    vtkErrorMacro("The inputs must be vtkImageData (the volume, and optionally the saliency)");
     return 0;
   }
-  output->Initialize();
   if (!this->OpacityTransferFunction)
   {
     vtkErrorMacro("No OpacityTransferFunction: there is no opacity to modulate");
@@ -260,30 +206,9 @@ int vtkImageSaliencyOpacity::RequestData(
   }
 
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);
-  if (!scalars)
-  {
-    vtkErrorMacro("No volume scalars (set point scalars or SetInputArrayToProcess(0, ...))");
-    return 0;
-  }
-  if (this->InputComponent >= scalars->GetNumberOfComponents())
-  {
-    vtkErrorMacro("InputComponent " << this->InputComponent << " does not exist: the array has "
-                                    << scalars->GetNumberOfComponents() << " components");
-    return 0;
-  }
   vtkDataArray* saliency = this->GetInputArrayToProcess(1, saliencyImage);
-  if (!saliency)
+  if (!vtkSaliencyInputs::ValidateArrays(this, scalars, this->InputComponent, saliency))
   {
-    const char* name = this->GetInputArrayInformation(1)->Get(vtkDataObject::FIELD_NAME());
-    vtkErrorMacro("No saliency array '" << (name ? name : "")
-                                        << "' (connect vtkImageSaliency's output with "
-                                           "SetSaliencyInputConnection)");
-    return 0;
-  }
-  if (saliency->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro(
-      "The saliency array must have 1 component, not " << saliency->GetNumberOfComponents());
     return 0;
   }
   if (scalars->GetNumberOfTuples() != volume->GetNumberOfPoints() ||

@@ -4,15 +4,20 @@ set(classes
   vtkObscuranceVDBReader
   vtkObscuranceVDBWriter)
 
+# The checks that keep damaged files away from OpenVDB 10's reader, and the versions they
+# were written for (vtkObscuranceVDBFormatScope.h).
 set(private_classes
   vtkObscuranceVDBFileChecksum
   vtkObscuranceVDBFileLayout
   vtkObscuranceVDBTreeLayout)
 
+# vtkObscuranceSparseVDBExport.cxx: vtkSparseImageObscurance::WriteVDB's OpenVDB writer,
+# registered with Obscurance::Filters when this library loads (Filters has no OpenVDB).
 vtk_module_add_module(Obscurance::IO
   CLASSES ${classes}
   PRIVATE_CLASSES ${private_classes}
-  PRIVATE_HEADERS vtkObscuranceVDBByteCursor.h)
+  SOURCES vtkObscuranceSparseVDBExport.cxx
+  PRIVATE_HEADERS vtkObscuranceVDBByteCursor.h vtkObscuranceVDBFormatScope.h)
 
 vtk_module_set_properties(Obscurance::IO CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 vtk_module_link(Obscurance::IO PRIVATE OpenVDB::openvdb)
