@@ -4,12 +4,12 @@ set(classes
   vtkObscuranceVDBReader
   vtkObscuranceVDBWriter)
 
-# The checks that keep damaged files away from OpenVDB 10's reader, and the versions they
-# were written for (vtkObscuranceVDBFormatScope.h).
+# FileChecks/: the checks that keep damaged files away from OpenVDB 10's reader, private to
+# this module, and the versions they were written for (vtkObscuranceVDBFormatScope.h).
 set(private_classes
-  vtkObscuranceVDBFileChecksum
-  vtkObscuranceVDBFileLayout
-  vtkObscuranceVDBTreeLayout)
+  FileChecks/vtkObscuranceVDBFileChecksum
+  FileChecks/vtkObscuranceVDBFileLayout
+  FileChecks/vtkObscuranceVDBTreeLayout)
 
 # vtkObscuranceSparseVDBExport.cxx: vtkSparseImageObscurance::WriteVDB's OpenVDB writer,
 # registered with Obscurance::Filters when this library loads (Filters has no OpenVDB).
@@ -17,7 +17,7 @@ vtk_module_add_module(Obscurance::IO
   CLASSES ${classes}
   PRIVATE_CLASSES ${private_classes}
   SOURCES vtkObscuranceSparseVDBExport.cxx
-  PRIVATE_HEADERS vtkObscuranceVDBByteCursor.h vtkObscuranceVDBFormatScope.h)
+  PRIVATE_HEADERS FileChecks/vtkObscuranceVDBByteCursor.h FileChecks/vtkObscuranceVDBFormatScope.h)
 
 vtk_module_set_properties(Obscurance::IO CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 vtk_module_link(Obscurance::IO PRIVATE OpenVDB::openvdb)

@@ -1,9 +1,9 @@
 #include "vtkObscuranceVDBReader.h"
 
-#include "vtkObscuranceVDBFileChecksum.h"
-#include "vtkObscuranceVDBFormatScope.h"
-#include "vtkObscuranceVDBFileLayout.h"
-#include "vtkObscuranceVDBTreeLayout.h"
+#include "FileChecks/vtkObscuranceVDBFileChecksum.h"
+#include "FileChecks/vtkObscuranceVDBFormatScope.h"
+#include "FileChecks/vtkObscuranceVDBFileLayout.h"
+#include "FileChecks/vtkObscuranceVDBTreeLayout.h"
 
 #include "vtkDataObject.h"
 #include "vtkFloatArray.h"

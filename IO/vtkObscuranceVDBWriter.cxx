@@ -1,6 +1,6 @@
 #include "vtkObscuranceVDBWriter.h"
 
-#include "vtkObscuranceVDBFileChecksum.h"
+#include "FileChecks/vtkObscuranceVDBFileChecksum.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"

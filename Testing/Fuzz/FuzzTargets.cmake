@@ -27,8 +27,8 @@ if (TARGET Obscurance::IO OR obscurance_fuzz_standalone)
   endif ()
   obscurance_fuzz_target(VDBReader
     MODULE Obscurance::IO
-    SOURCES IO/vtkObscuranceVDBReader.cxx IO/vtkObscuranceVDBFileChecksum.cxx
-      IO/vtkObscuranceVDBFileLayout.cxx IO/vtkObscuranceVDBTreeLayout.cxx
+    SOURCES IO/vtkObscuranceVDBReader.cxx IO/FileChecks/vtkObscuranceVDBFileChecksum.cxx
+      IO/FileChecks/vtkObscuranceVDBFileLayout.cxx IO/FileChecks/vtkObscuranceVDBTreeLayout.cxx
     EXPORT_HEADERS vtkObscuranceIOModule
     VTK CommonCore CommonDataModel CommonExecutionModel CommonMath IOCore vtksys
     LIBRARIES OpenVDB::openvdb obscurance_fuzz_vdb_codecs)

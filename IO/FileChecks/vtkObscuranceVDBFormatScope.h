@@ -42,7 +42,7 @@ inline std::string CheckLibrary()
     std::to_string(LibraryMajorVersion) + " (file format versions " +
     std::to_string(FirstFileVersion) + " to " + std::to_string(LastFileVersion) +
     "); this build uses OpenVDB " OPENVDB_LIBRARY_VERSION_STRING
-    ", whose reader they do not describe (IO/vtkObscuranceVDBFormatScope.h)";
+    ", whose reader they do not describe (IO/FileChecks/vtkObscuranceVDBFormatScope.h)";
 }
 
 /// The error for a file of another format version ("" when it is one of those walked).
