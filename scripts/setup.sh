@@ -67,8 +67,9 @@ if [ ${#paraview_missing[@]} -gt 0 ] && [ "${OBSCURANCE_PARAVIEW_PLUGIN:-ON}" !=
   echo "setup: installing ${paraview_missing[*]} (for the ParaView plugin)"
   sudo=()
   [ "$(id -u)" -ne 0 ] && sudo=(sudo)
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
-    --no-install-recommends "${paraview_missing[@]}" >/dev/null ||
+  { "${sudo[@]}" apt-get update -qq &&
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+      --no-install-recommends "${paraview_missing[@]}" >/dev/null; } ||
     echo "setup: could not install ${paraview_missing[*]}: the ParaView plugin is skipped" >&2
 fi
 if [ "${OBSCURANCE_PARAVIEW_PLUGIN:-ON}" != OFF ] && [ ! -f "$build/paraview-prefix/.complete" ]; then
