@@ -96,23 +96,17 @@ bool ParseOptions(int argc, char* argv[], Options& o)
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
   // strict numbers; a problem is thrown (main prints it with the usage).
   ObscuranceArgumentParser p;
-  auto text = [](std::string& target) {
-    return [&target](const std::string&, const std::string& value) {
-      target = value;
-      return true;
-    };
-  };
   auto list = [](std::vector<std::string>& target) {
     return [&target](const std::string&, const std::string& value) {
       target = Split(value);
       return true;
     };
   };
-  p.AddOption("--data", text(o.DataDir));
+  p.AddText("--data", o.DataDir);
   p.AddOption("--volumes", list(o.Volumes));
   p.AddOption("--tests", list(o.Tests));
-  p.AddOption("--json", text(o.Json));
-  p.AddOption("--volume", text(o.SingleVolume));
+  p.AddText("--json", o.Json);
+  p.AddText("--volume", o.SingleVolume);
   p.AddOption("--repeat",
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 1, 1000000, o.Repeat); });
   p.AddOption("--block",

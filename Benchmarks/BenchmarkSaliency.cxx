@@ -77,15 +77,9 @@ bool Parse(int argc, char* argv[], Options& options)
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
   // strict numbers.
   ObscuranceArgumentParser p;
-  auto text = [](std::string& target) {
-    return [&target](const std::string&, const std::string& value) {
-      target = value;
-      return true;
-    };
-  };
-  p.AddOption("--data", text(options.DataDir));
-  p.AddOption("--volume", text(options.Volume));
-  p.AddOption("--json", text(options.Json));
+  p.AddText("--data", options.DataDir);
+  p.AddText("--volume", options.Volume);
+  p.AddText("--json", options.Json);
   p.AddOption("--repeat", [&](const std::string& f, const std::string& v) {
     return p.Int(f, v, 1, 1000000, options.Repeat);
   });

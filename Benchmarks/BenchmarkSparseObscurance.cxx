@@ -76,12 +76,6 @@ bool ParseOptions(int argc, char* argv[], Options& o)
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
   // strict numbers; a problem is thrown (main prints it).
   ObscuranceArgumentParser p;
-  auto text = [](std::string& target) {
-    return [&target](const std::string&, const std::string& value) {
-      target = value;
-      return true;
-    };
-  };
   auto integer = [&](int low, int high, int& target) {
     return [&p, low, high, &target](const std::string& f, const std::string& v) {
       return p.Int(f, v, low, high, target);
@@ -99,8 +93,8 @@ bool ParseOptions(int argc, char* argv[], Options& o)
   p.AddOption("--dmax", [&](const std::string& f, const std::string& v) {
     return p.Number(f, v, 0.0, 1e30, o.MaxDistance, true);
   });
-  p.AddOption("--data", text(o.DataDir));
-  p.AddOption("--json", text(o.Json));
+  p.AddText("--data", o.DataDir);
+  p.AddText("--json", o.Json);
   p.AddSwitch("--skip-large", [&] { o.SkipLarge = true; });
   p.AddHelp("-h,--help");
   std::string error;

@@ -82,12 +82,6 @@ bool Parse(int argc, char* argv[], Options& o)
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
   // strict numbers (main handles --help before).
   ObscuranceArgumentParser parser;
-  auto text = [](std::string& target) {
-    return [&target](const std::string&, const std::string& value) {
-      target = value;
-      return true;
-    };
-  };
   auto integers = [&](std::vector<int>& target) {
     return [&parser, &target](const std::string& f, const std::string& v) {
       target.clear();
@@ -120,14 +114,14 @@ bool Parse(int argc, char* argv[], Options& o)
   parser.AddOption("--noise", [&](const std::string& f, const std::string& v) {
     return parser.Int(f, v, 0, 255, o.Noise);
   });
-  parser.AddOption("--write", text(o.WriteDir));
-  parser.AddOption("--json", text(o.Json));
-  parser.AddOption("--markdown", text(o.Markdown));
+  parser.AddText("--write", o.WriteDir);
+  parser.AddText("--json", o.Json);
+  parser.AddText("--markdown", o.Markdown);
   parser.AddOption("--child-pieces", [&](const std::string& f, const std::string& v) {
     o.Child = true;
     return parser.Int(f, v, 1, 1 << 20, o.ChildPieces);
   });
-  parser.AddOption("--child-filter", text(o.ChildFilter));
+  parser.AddText("--child-filter", o.ChildFilter);
   std::string error;
   if (parser.Parse(std::vector<std::string>(argv + 1, argv + argc), error) !=
     ObscuranceArgumentParser::Result::Run)

@@ -164,15 +164,9 @@ int main(int argc, char* argv[])
     // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
     // strict numbers.
     ObscuranceArgumentParser p;
-    auto text = [](std::string& target) {
-      return [&target](const std::string&, const std::string& value) {
-        target = value;
-        return true;
-      };
-    };
-    p.AddOption("--data", text(options.DataDir));
-    p.AddOption("--dir", text(options.Dir));
-    p.AddOption("--json", text(options.Json));
+    p.AddText("--data", options.DataDir);
+    p.AddText("--dir", options.Dir);
+    p.AddText("--json", options.Json);
     p.AddOption("--size", [&](const std::string& f, const std::string& v) {
       return p.Int(f, v, 1, 1 << 14, options.Size);
     });

@@ -80,15 +80,9 @@ void ParseOptions(int argc, char* argv[], Options& o)
   // strict numbers; a problem is thrown (main prints it).
   bool quick = false;
   ObscuranceArgumentParser p;
-  auto text = [](std::string& target) {
-    return [&target](const std::string&, const std::string& value) {
-      target = value;
-      return true;
-    };
-  };
-  p.AddOption("--data", text(o.DataDir));
-  p.AddOption("--csv", text(o.Csv));
-  p.AddOption("--json", text(o.Json));
+  p.AddText("--data", o.DataDir);
+  p.AddText("--csv", o.Csv);
+  p.AddText("--json", o.Json);
   p.AddOption("--volumes", [&](const std::string&, const std::string& v) {
     o.Volumes = Split(v);
     return true;

@@ -105,6 +105,14 @@ void ObscuranceArgumentParser::AddOption(
   this->In->Options.push_back({ names, nullptr, std::move(handler), repeatable });
 }
 
+void ObscuranceArgumentParser::AddText(const std::string& names, std::string& target)
+{
+  this->AddOption(names, [&target](const std::string&, const std::string& value) {
+    target = value;
+    return true;
+  });
+}
+
 void ObscuranceArgumentParser::SetPositional(const std::string& name, Handler handler)
 {
   this->In->PositionalName = name;

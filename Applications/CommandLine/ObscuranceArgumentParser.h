@@ -38,6 +38,9 @@ public:
   /// Names: "--name" or "-n,--name".
   void AddSwitch(const std::string& names, Switch action);
   void AddOption(const std::string& names, Handler handler, bool repeatable = false);
+  /// An option whose value is stored as given (a file name, a mode); `target` must outlive
+  /// Parse().
+  void AddText(const std::string& names, std::string& target);
   /// Plain arguments; `name` is the flag name the handler gets ("input").  Without one,
   /// a plain argument is an error ("unexpected argument 'x'").
   void SetPositional(const std::string& name, Handler handler);

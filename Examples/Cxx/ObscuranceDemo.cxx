@@ -82,14 +82,8 @@ bool ParseOptions(int argc, char* argv[], Options& options, int& status)
 {
   // The project's one parser: --flag value or --flag=value, strict numbers.
   ObscuranceArgumentParser p;
-  auto text = [](std::string& target) {
-    return [&target](const std::string&, const std::string& value) {
-      target = value;
-      return true;
-    };
-  };
-  p.AddOption("--output", text(options.Output));
-  p.AddOption("--data", text(options.Data));
+  p.AddText("--output", options.Output);
+  p.AddText("--data", options.Data);
   p.AddOption("--size", [&](const std::string& f, const std::string& v) {
     return p.Int(f, v, 16, 4096, options.Size);
   });

@@ -90,14 +90,8 @@ bool Parse(int argc, char* argv[], Options& o, std::string& error)
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
   // strict numbers (main handles --help before, on every rank).
   ObscuranceArgumentParser p;
-  auto text = [](std::string& target) {
-    return [&target](const std::string&, const std::string& value) {
-      target = value;
-      return true;
-    };
-  };
-  p.AddOption("--input", text(o.Input));
-  p.AddOption("--output", text(o.Output));
+  p.AddText("--input", o.Input);
+  p.AddText("--output", o.Output);
   p.AddOption("--size",
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 2, 1 << 14, o.Size); });
   p.AddOption("--noise",

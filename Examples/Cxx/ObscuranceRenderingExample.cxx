@@ -78,16 +78,10 @@ bool Parse(int argc, char* argv[], Options& o)
   // The project's one parser (and the obscurance program's input flags).
   ObscuranceArgumentParser p;
   o.Source.AddTo(p);
-  auto text = [](std::string& target) {
-    return [&target](const std::string&, const std::string& value) {
-      target = value;
-      return true;
-    };
-  };
-  p.AddOption("--phantom", text(o.Phantom));
-  p.AddOption("--preset", text(o.Preset));
-  p.AddOption("--mode", text(o.Mode));
-  p.AddOption("--output", text(o.Output));
+  p.AddText("--phantom", o.Phantom);
+  p.AddText("--preset", o.Preset);
+  p.AddText("--mode", o.Mode);
+  p.AddText("--output", o.Output);
   p.AddOption("--size",
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 16, 512, o.Size); });
   p.AddOption("--width",

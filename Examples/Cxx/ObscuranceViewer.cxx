@@ -140,15 +140,9 @@ bool Parse(int argc, char* argv[], Options& o)
   // --flag=value, strict numbers, the first problem reported.
   ObscuranceArgumentParser p;
   o.Source.AddTo(p);
-  auto text = [](std::string& target) {
-    return [&target](const std::string&, const std::string& value) {
-      target = value;
-      return true;
-    };
-  };
-  p.AddOption("--phantom", text(o.Phantom));
-  p.AddOption("--preset", text(o.Preset));
-  p.AddOption("--screenshot", text(o.Screenshot));
+  p.AddText("--phantom", o.Phantom);
+  p.AddText("--preset", o.Preset);
+  p.AddText("--screenshot", o.Screenshot);
   p.AddOption("--volume",
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 16, 1024, o.Volume); });
   p.AddOption("--width",
