@@ -40,8 +40,15 @@ set(private_headers
   vtkSparseObscuranceSweep.h
   vtkViewpointSaliencyKernel.h)
 
+# Installed with the public headers, not wrapped: the parameter and input declarations that
+# two filters each share (macros; the wrappers see them expanded in the filters' headers).
+set(nowrap_headers
+  vtkObscuranceParameterMacros.h
+  vtkSaliencyInputMacros.h)
+
 vtk_module_add_module(Obscurance::Filters
   CLASSES ${classes}
+  NOWRAP_HEADERS ${nowrap_headers}
   PRIVATE_CLASSES ${private_classes}
   PRIVATE_HEADERS ${private_headers})
 

@@ -36,7 +36,7 @@
 // layout and sweep, and the accumulators.  This file is the VTK class around it.
 
 vtkStandardNewMacro(vtkImageObscurance);
-vtkCxxSetObjectMacro(vtkImageObscurance, OpacityTransferFunction, vtkPiecewiseFunction);
+vtkObscuranceParametersCxxMacro(vtkImageObscurance);
 vtkCxxSetObjectMacro(vtkImageObscurance, ColorTransferFunction, vtkColorTransferFunction);
 
 namespace
@@ -106,19 +106,6 @@ vtkMTimeType vtkImageObscurance::GetMTime()
 }
 
 //------------------------------------------------------------------------------
-void vtkImageObscurance::SetMaxDistance(double dmax)
-{
-  vtkObscuranceParameters::SetMaxDistance(
-    this, this->MaxDistance, this->AutomaticMaxDistance, dmax);
-}
-
-//------------------------------------------------------------------------------
-const char* vtkImageObscurance::GetDistanceFunctionAsString()
-{
-  return vtkObscuranceParameters::DistanceFunctionName(this->DistanceFunction);
-}
-
-//------------------------------------------------------------------------------
 bool vtkImageObscurance::GetDirections(int count, vtkDoubleArray* directions)
 {
   if (!directions)
@@ -138,13 +125,6 @@ bool vtkImageObscurance::GetDirections(int count, vtkDoubleArray* directions)
     directions->SetTuple3(static_cast<vtkIdType>(i), generated[i].x, generated[i].y, generated[i].z);
   }
   return true;
-}
-
-//------------------------------------------------------------------------------
-double vtkImageObscurance::ResolveMaxDistance(const double spacing[3]) const
-{
-  return vtkObscuranceParameters::ResolveMaxDistance(
-    this->AutomaticMaxDistance, this->MaxDistance, spacing);
 }
 
 //------------------------------------------------------------------------------
@@ -177,20 +157,17 @@ int vtkImageObscurance::RequestInformation(
 int vtkImageObscurance::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  int whole[6];
-  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  double spacing[3] = { 1, 1, 1 };
-  if (inInfo->Has(vtkDataObject::SPACING()))
-  {
-    inInfo->Get(vtkDataObject::SPACING(), spacing);
-  }
   // Occluders farther than dmax do not count, so a halo of dmax gives exact pieces.
-  long long halo[3];
-  vtkObscurancePieceRequest::DistanceHalo(this->ResolveMaxDistance(spacing), spacing, whole, halo);
-  vtkObscurancePieceRequest::RequestGrownExtent(
-    inInfo, outputVector->GetInformationObject(0), whole, halo);
-  return 1;
+  return vtkObscurancePieceRequest::RequestHaloExtent(inputVector, outputVector,
+    [this](vtkInformation* inInfo, const int whole[6], long long halo[3]) {
+      double spacing[3] = { 1, 1, 1 };
+      if (inInfo->Has(vtkDataObject::SPACING()))
+      {
+        inInfo->Get(vtkDataObject::SPACING(), spacing);
+      }
+      vtkObscurancePieceRequest::DistanceHalo(
+        this->ResolveMaxDistance(spacing), spacing, whole, halo);
+    });
 }
 
 //------------------------------------------------------------------------------

@@ -26,6 +26,15 @@
  * Output: the input's geometry with the point arrays "Obscurance" (float, active scalars)
  * and, only when a colour function is set, "SpectralObscurance" (float, 3 components).
  *
+ * Parameters shared with vtkSparseImageObscurance (declared once, in
+ * vtkObscuranceParameterMacros.h, which describes each): NumberOfDirections (12, 42, 162,
+ * 642 or 2562; default 42), MaxDistance (dmax in world units, positive and finite; setting
+ * it turns AutomaticMaxDistance off), AutomaticMaxDistance (default on: 64 times the
+ * smallest spacing, resolved when the pipeline runs), DistanceFunction (AllOrNothing,
+ * Linear, Exponential or SquareRoot, the default), DensityMode (Intensity, the default, or
+ * Opacity, which needs an OpacityTransferFunction), OpacityTransferFunction and
+ * InputComponent (default 0).  Bad values make RequestData fail with an error.
+ *
  * Streaming: the filter asks for its output extent grown by ceil(MaxDistance / spacing_j)
  * voxels on each axis and uses the global line definition, so piecewise results equal the
  * whole-volume result.
@@ -45,7 +54,8 @@
 #define vtkImageObscurance_h
 
 #include "vtkImageAlgorithm.h"
-#include "vtkObscuranceFiltersModule.h" // for export macro
+#include "vtkObscuranceFiltersModule.h"    // for export macro
+#include "vtkObscuranceParameterMacros.h" // for the shared parameters
 
 class vtkColorTransferFunction;
 class vtkDoubleArray;
@@ -58,79 +68,8 @@ public:
   vtkTypeMacro(vtkImageObscurance, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// How the distance to the nearest occluder becomes a contribution.
-  enum DistanceFunctions
-  {
-    AllOrNothing = 0, ///< rho = 0: ambient occlusion
-    Linear = 1,       ///< rho = d / dmax: vicinity shading
-    Exponential = 2,  ///< rho = 1 - exp(-d / dmax)
-    SquareRoot = 3    ///< rho = sqrt(d / dmax)
-  };
-
-  /// What is compared to decide occlusion.
-  enum DensityModes
-  {
-    Intensity = 0, ///< the input scalar itself (independent of any transfer function)
-    Opacity = 1    ///< the scalar's opacity under OpacityTransferFunction
-  };
-
-  ///@{
-  /**
-   * Number of directions: 12, 42, 162, 642 or 2562 (icosphere levels 0..4).  Any other
-   * value makes RequestData fail with an error.  Default 42 (the paper's minimum for a
-   * final image; 12 is enough while editing, 162 is its high quality setting).
-   */
-  vtkSetMacro(NumberOfDirections, int);
-  vtkGetMacro(NumberOfDirections, int);
-  ///@}
-
-  ///@{
-  /**
-   * Maximum occluder distance dmax in world units.  Setting it turns
-   * AutomaticMaxDistance off.  Must be positive and finite: anything else makes
-   * RequestData fail with an error.  Default: automatic (64 times the smallest spacing).
-   */
-  virtual void SetMaxDistance(double dmax);
-  vtkGetMacro(MaxDistance, double);
-  ///@}
-
-  ///@{
-  /**
-   * When on (the default), MaxDistance is 64 times the input's smallest spacing, resolved
-   * when the pipeline runs (GetMaxDistance() then returns the value used).
-   */
-  vtkSetMacro(AutomaticMaxDistance, bool);
-  vtkGetMacro(AutomaticMaxDistance, bool);
-  vtkBooleanMacro(AutomaticMaxDistance, bool);
-  ///@}
-
-  ///@{
-  /// The rho function.  Default SquareRoot; values are clamped to the enum's range.
-  vtkSetClampMacro(DistanceFunction, int, AllOrNothing, SquareRoot);
-  vtkGetMacro(DistanceFunction, int);
-  void SetDistanceFunctionToAllOrNothing() { this->SetDistanceFunction(AllOrNothing); }
-  void SetDistanceFunctionToLinear() { this->SetDistanceFunction(Linear); }
-  void SetDistanceFunctionToExponential() { this->SetDistanceFunction(Exponential); }
-  void SetDistanceFunctionToSquareRoot() { this->SetDistanceFunction(SquareRoot); }
-  const char* GetDistanceFunctionAsString();
-  ///@}
-
-  ///@{
-  /**
-   * Density used for the occlusion test.  Default Intensity.  Opacity needs an
-   * OpacityTransferFunction (RequestData fails without one).
-   */
-  vtkSetClampMacro(DensityMode, int, Intensity, Opacity);
-  vtkGetMacro(DensityMode, int);
-  void SetDensityModeToIntensity() { this->SetDensityMode(Intensity); }
-  void SetDensityModeToOpacity() { this->SetDensityMode(Opacity); }
-  ///@}
-
-  ///@{
-  /// Scalar-to-opacity function for the Opacity density mode.  Default none.
-  virtual void SetOpacityTransferFunction(vtkPiecewiseFunction*);
-  vtkGetObjectMacro(OpacityTransferFunction, vtkPiecewiseFunction);
-  ///@}
+  /// The parameters shared with vtkSparseImageObscurance (see the class description).
+  vtkObscuranceParametersMacro();
 
   ///@{
   /**
@@ -145,12 +84,6 @@ public:
   /// Colour of unoccluded directions in spectral obscurance.  Default white (1, 1, 1).
   vtkSetVector3Macro(AmbientColor, double);
   vtkGetVector3Macro(AmbientColor, double);
-  ///@}
-
-  ///@{
-  /// Component of the input array used as the scalar.  Default 0; must exist.
-  vtkSetMacro(InputComponent, int);
-  vtkGetMacro(InputComponent, int);
   ///@}
 
   /**
@@ -188,20 +121,12 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  /// MaxDistance for the given spacing, resolving the automatic default.
-  double ResolveMaxDistance(const double spacing[3]) const;
   /// Checks the parameters that do not need the input; reports the first problem.
   bool ValidateParameters(const double spacing[3]);
 
-  int NumberOfDirections = 42;
-  double MaxDistance = 64.0;
-  bool AutomaticMaxDistance = true;
-  int DistanceFunction = SquareRoot;
-  int DensityMode = Intensity;
-  vtkPiecewiseFunction* OpacityTransferFunction = nullptr;
+  vtkObscuranceParameterMembersMacro();
   vtkColorTransferFunction* ColorTransferFunction = nullptr;
   double AmbientColor[3] = { 1.0, 1.0, 1.0 };
-  int InputComponent = 0;
   bool PassInputArrays = false;
   vtkIdType NumberOfNaNVoxels = 0;
 

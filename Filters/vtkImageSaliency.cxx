@@ -1,5 +1,6 @@
 #include "vtkImageSaliency.h"
 
+#include "vtkObscuranceParameters.h"
 #include "vtkObscurancePassPointData.h"
 
 #include "vtkObscurancePieceRequest.h"
@@ -94,17 +95,14 @@ int vtkImageSaliency::RequestInformation(
 int vtkImageSaliency::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  int whole[6];
-  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
   // The [0, 1] scale is the maximum over the whole volume; otherwise the neighbourhood
   // (an invalid radius fails later in RequestData; any halo will do until then).
-  const long long radius = std::min(MaxRadius, std::max(0, this->NeighborhoodRadius));
-  const long long halo = this->NeedsWholeVolume() ? vtkObscurancePieceRequest::WholeAxis : radius;
-  const long long halos[3] = { halo, halo, halo };
-  vtkObscurancePieceRequest::RequestGrownExtent(
-    inInfo, outputVector->GetInformationObject(0), whole, halos);
-  return 1;
+  return vtkObscurancePieceRequest::RequestHaloExtent(inputVector, outputVector,
+    [this](vtkInformation*, const int*, long long halo[3]) {
+      const long long radius = std::min(MaxRadius, std::max(0, this->NeighborhoodRadius));
+      halo[0] = halo[1] = halo[2] =
+        this->NeedsWholeVolume() ? vtkObscurancePieceRequest::WholeAxis : radius;
+    });
 }
 
 //------------------------------------------------------------------------------
@@ -159,14 +157,9 @@ int vtkImageSaliency::RequestData(
 
   double spacing[3];
   input->GetSpacing(spacing);
-  for (int j = 0; j < 3; ++j)
+  if (!vtkObscuranceParameters::ValidateSpacing(this, spacing, "Input"))
   {
-    if (!(spacing[j] > 0.0) || !std::isfinite(spacing[j]))
-    {
-      vtkErrorMacro("Input spacing must be positive and finite, got ("
-        << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << ")");
-      return 0;
-    }
+    return 0;
   }
 
   vtkDataArray* obscurance = this->GetInputArrayToProcess(0, inputVector);

@@ -29,9 +29,7 @@
 
 #include "vtkImageAlgorithm.h"
 #include "vtkObscuranceFiltersModule.h" // for export macro
-
-class vtkAlgorithmOutput;
-class vtkPiecewiseFunction;
+#include "vtkSaliencyInputMacros.h"     // for the shared inputs
 
 class VTKOBSCURANCEFILTERS_EXPORT vtkImageSaliencyOpacity : public vtkImageAlgorithm
 {
@@ -70,26 +68,12 @@ public:
   vtkGetMacro(Gain, double);
   ///@}
 
-  /// Includes the opacity function's modification time (editing it re-executes the filter).
-  vtkMTimeType GetMTime() override;
-
-  ///@{
-  /// Scalar-to-opacity function.  Required; default none.
-  virtual void SetOpacityTransferFunction(vtkPiecewiseFunction*);
-  vtkGetObjectMacro(OpacityTransferFunction, vtkPiecewiseFunction);
-  ///@}
-
-  ///@{
-  /// Component of the volume's array used as the scalar.  Default 0; must exist.
-  vtkSetClampMacro(InputComponent, int, 0, VTK_INT_MAX);
-  vtkGetMacro(InputComponent, int);
-  ///@}
-
-  ///@{
-  /// The saliency image (port 1, optional: without it the volume must carry the array).
-  void SetSaliencyInputConnection(vtkAlgorithmOutput* output);
-  void SetSaliencyInputData(vtkDataObject* data);
-  ///@}
+  /**
+   * Shared with vtkViewpointSaliency (vtkSaliencyInputMacros.h): OpacityTransferFunction (required;
+   * editing it re-executes the filter), InputComponent (default 0, must exist),
+   * SetSaliencyInputConnection and SetSaliencyInputData (the saliency image of port 1).
+   */
+  vtkSaliencyInputsMacro();
 
   /**
    * The modulated opacity of one sample: `opacity` (clamped to [0, 1]) and `saliency`
@@ -102,15 +86,13 @@ protected:
   vtkImageSaliencyOpacity();
   ~vtkImageSaliencyOpacity() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Mode = Multiply;
   double Threshold = 0.2;
   double Gain = 1.0;
-  vtkPiecewiseFunction* OpacityTransferFunction = nullptr;
-  int InputComponent = 0;
+  vtkSaliencyInputMembersMacro();
 
 private:
   vtkImageSaliencyOpacity(const vtkImageSaliencyOpacity&) = delete;

@@ -3,10 +3,10 @@
  * @brief  The parameters vtkImageObscurance and vtkSparseImageObscurance share, handled once.
  *
  * Private to Obscurance::Filters.  Both filters compute the same obscurance, so their common
- * parameters (NumberOfDirections, MaxDistance and AutomaticMaxDistance, DistanceFunction,
- * DensityMode with its OpacityTransferFunction, InputComponent) are resolved, named and
- * checked here (through the filters' public getters, or given their members): a new
- * check or a fix lands in both.
+ * parameters (declared by vtkObscuranceParameterMacros.h: NumberOfDirections, MaxDistance
+ * and AutomaticMaxDistance, DistanceFunction, DensityMode with its OpacityTransferFunction,
+ * InputComponent) are defined (vtkObscuranceParametersCxxMacro), resolved, named and checked
+ * here: a new check or a fix lands in both.
  */
 #ifndef vtkObscuranceParameters_h
 #define vtkObscuranceParameters_h
@@ -65,6 +65,22 @@ inline void SetMaxDistance(
   }
 }
 
+/// Checks that `spacing` (of the `what` image) is positive and finite, as every filter here
+/// needs; reports a problem as an error of `self`.
+inline bool ValidateSpacing(vtkObject* self, const double spacing[3], const char* what)
+{
+  for (int j = 0; j < 3; ++j)
+  {
+    if (!(spacing[j] > 0.0) || !std::isfinite(spacing[j]))
+    {
+      vtkErrorWithObjectMacro(self, << what << " spacing must be positive and finite, got ("
+          << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << ")");
+      return false;
+    }
+  }
+  return true;
+}
+
 /**
  * The checks of the shared parameters that do not need the input array, for the input
  * `spacing`; reports the first problem as an error of `self`.
@@ -78,14 +94,9 @@ bool Validate(Filter* self, const double spacing[3])
         << self->GetNumberOfDirections());
     return false;
   }
-  for (int j = 0; j < 3; ++j)
+  if (!ValidateSpacing(self, spacing, "Input"))
   {
-    if (!(spacing[j] > 0.0) || !std::isfinite(spacing[j]))
-    {
-      vtkErrorWithObjectMacro(self, "Input spacing must be positive and finite, got ("
-          << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << ")");
-      return false;
-    }
+    return false;
   }
   const double dmax =
     ResolveMaxDistance(self->GetAutomaticMaxDistance(), self->GetMaxDistance(), spacing);
@@ -163,5 +174,27 @@ vtkMTimeType WithFunctions(vtkMTimeType time, Functions*... functions)
   return time;
 }
 }
+
+/**
+ * The shared parameters' methods, for the filter's .cxx file (as vtkCxxSetObjectMacro):
+ * SetOpacityTransferFunction, SetMaxDistance (an explicit distance turns
+ * AutomaticMaxDistance off), GetDistanceFunctionAsString and ResolveMaxDistance.
+ */
+#define vtkObscuranceParametersCxxMacro(thisClass)                                             \
+  vtkCxxSetObjectMacro(thisClass, OpacityTransferFunction, vtkPiecewiseFunction);              \
+  void thisClass::SetMaxDistance(double dmax)                                                  \
+  {                                                                                            \
+    vtkObscuranceParameters::SetMaxDistance(                                                   \
+      this, this->MaxDistance, this->AutomaticMaxDistance, dmax);                              \
+  }                                                                                            \
+  const char* thisClass::GetDistanceFunctionAsString()                                         \
+  {                                                                                            \
+    return vtkObscuranceParameters::DistanceFunctionName(this->DistanceFunction);              \
+  }                                                                                            \
+  double thisClass::ResolveMaxDistance(const double spacing[3]) const                          \
+  {                                                                                            \
+    return vtkObscuranceParameters::ResolveMaxDistance(                                        \
+      this->AutomaticMaxDistance, this->MaxDistance, spacing);                                 \
+  }
 
 #endif

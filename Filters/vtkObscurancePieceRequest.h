@@ -17,6 +17,7 @@
 
 #include "vtkExtentTranslator.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -104,6 +105,24 @@ inline void RequestGrownExtent(
       static_cast<int>(std::min<long long>(whole[2 * j + 1], extent[2 * j + 1] + halo[j]));
   }
   RequestInputExtent(inInfo, extent);
+}
+
+/**
+ * RequestUpdateExtent of a filter with a halo on its input port 0: `haloOf(inInfo, whole,
+ * halo)` fills the halo for the input's information and whole extent, then the grown
+ * extent is requested (RequestGrownExtent).  Returns 1, as RequestUpdateExtent does.
+ */
+template <typename HaloFunction>
+int RequestHaloExtent(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector, HaloFunction&& haloOf)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  int whole[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  long long halo[3];
+  haloOf(inInfo, whole, halo);
+  RequestGrownExtent(inInfo, outputVector->GetInformationObject(0), whole, halo);
+  return 1;
 }
 }
 

@@ -34,7 +34,7 @@
 // direction pair in vtkSparseObscuranceInternals.h; this file is the VTK class around them.
 
 vtkStandardNewMacro(vtkSparseImageObscurance);
-vtkCxxSetObjectMacro(vtkSparseImageObscurance, OpacityTransferFunction, vtkPiecewiseFunction);
+vtkObscuranceParametersCxxMacro(vtkSparseImageObscurance);
 
 //------------------------------------------------------------------------------
 vtkSparseImageObscurance::vtkSparseImageObscurance()
@@ -66,29 +66,9 @@ vtkMTimeType vtkSparseImageObscurance::GetMTime()
 }
 
 //------------------------------------------------------------------------------
-void vtkSparseImageObscurance::SetMaxDistance(double dmax)
-{
-  vtkObscuranceParameters::SetMaxDistance(
-    this, this->MaxDistance, this->AutomaticMaxDistance, dmax);
-}
-
-//------------------------------------------------------------------------------
-const char* vtkSparseImageObscurance::GetDistanceFunctionAsString()
-{
-  return vtkObscuranceParameters::DistanceFunctionName(this->DistanceFunction);
-}
-
-//------------------------------------------------------------------------------
 bool vtkSparseImageObscurance::HasVDBSupport()
 {
   return vtkSparseObscuranceVDB::IsAvailable();
-}
-
-//------------------------------------------------------------------------------
-double vtkSparseImageObscurance::ResolveMaxDistance(const double spacing[3]) const
-{
-  return vtkObscuranceParameters::ResolveMaxDistance(
-    this->AutomaticMaxDistance, this->MaxDistance, spacing);
 }
 
 //------------------------------------------------------------------------------

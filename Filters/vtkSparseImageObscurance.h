@@ -31,7 +31,9 @@
  *
  * Parameters are those of vtkImageObscurance (NumberOfDirections, MaxDistance,
  * AutomaticMaxDistance, DistanceFunction, DensityMode, OpacityTransferFunction,
- * InputComponent, input array selection) plus Threshold, SlabThickness and InactiveValue.
+ * InputComponent, input array selection: declared once for both, in
+ * vtkObscuranceParameterMacros.h, with the same defaults) plus Threshold, SlabThickness
+ * and InactiveValue.
  * Spectral obscurance is not computed by this filter (use vtkImageObscurance).
  *
  * Bad parameters or input (NaN threshold, dmax <= 0, a wrong number of directions, Opacity
@@ -43,7 +45,8 @@
 #ifndef vtkSparseImageObscurance_h
 #define vtkSparseImageObscurance_h
 
-#include "vtkObscuranceFiltersModule.h" // for export macro
+#include "vtkObscuranceFiltersModule.h"    // for export macro
+#include "vtkObscuranceParameterMacros.h" // for the shared parameters
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkImageData;
@@ -55,22 +58,6 @@ public:
   static vtkSparseImageObscurance* New();
   vtkTypeMacro(vtkSparseImageObscurance, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  /// Same values as vtkImageObscurance::DistanceFunctions.
-  enum DistanceFunctions
-  {
-    AllOrNothing = 0, ///< rho = 0
-    Linear = 1,       ///< rho = d / dmax
-    Exponential = 2,  ///< rho = 1 - exp(-d / dmax)
-    SquareRoot = 3    ///< rho = sqrt(d / dmax)
-  };
-
-  /// Same values as vtkImageObscurance::DensityModes.
-  enum DensityModes
-  {
-    Intensity = 0, ///< the input scalar itself
-    Opacity = 1    ///< the scalar's opacity under OpacityTransferFunction
-  };
 
   ///@{
   /**
@@ -84,67 +71,8 @@ public:
   vtkGetMacro(Threshold, double);
   ///@}
 
-  ///@{
-  /**
-   * Number of directions: 12, 42, 162, 642 or 2562; anything else makes RequestData fail.
-   * Default 42.
-   */
-  vtkSetMacro(NumberOfDirections, int);
-  vtkGetMacro(NumberOfDirections, int);
-  ///@}
-
-  ///@{
-  /**
-   * Maximum occluder distance dmax in world units, positive and finite.  Setting it turns
-   * AutomaticMaxDistance off.  Default: automatic (64 times the smallest spacing).
-   */
-  virtual void SetMaxDistance(double dmax);
-  vtkGetMacro(MaxDistance, double);
-  ///@}
-
-  ///@{
-  /**
-   * When on (the default), MaxDistance is 64 times the input's smallest spacing, resolved
-   * when the filter runs (GetMaxDistance() then returns the value used).
-   */
-  vtkSetMacro(AutomaticMaxDistance, bool);
-  vtkGetMacro(AutomaticMaxDistance, bool);
-  vtkBooleanMacro(AutomaticMaxDistance, bool);
-  ///@}
-
-  ///@{
-  /// The rho function.  Default SquareRoot; clamped to the enum's range.
-  vtkSetClampMacro(DistanceFunction, int, AllOrNothing, SquareRoot);
-  vtkGetMacro(DistanceFunction, int);
-  void SetDistanceFunctionToAllOrNothing() { this->SetDistanceFunction(AllOrNothing); }
-  void SetDistanceFunctionToLinear() { this->SetDistanceFunction(Linear); }
-  void SetDistanceFunctionToExponential() { this->SetDistanceFunction(Exponential); }
-  void SetDistanceFunctionToSquareRoot() { this->SetDistanceFunction(SquareRoot); }
-  const char* GetDistanceFunctionAsString();
-  ///@}
-
-  ///@{
-  /**
-   * Density used for the threshold and the occlusion test.  Default Intensity.  Opacity
-   * needs an OpacityTransferFunction (RequestData fails without one).
-   */
-  vtkSetClampMacro(DensityMode, int, Intensity, Opacity);
-  vtkGetMacro(DensityMode, int);
-  void SetDensityModeToIntensity() { this->SetDensityMode(Intensity); }
-  void SetDensityModeToOpacity() { this->SetDensityMode(Opacity); }
-  ///@}
-
-  ///@{
-  /// Scalar-to-opacity function for the Opacity density mode.  Default none.
-  virtual void SetOpacityTransferFunction(vtkPiecewiseFunction*);
-  vtkGetObjectMacro(OpacityTransferFunction, vtkPiecewiseFunction);
-  ///@}
-
-  ///@{
-  /// Component of the input array used as the scalar.  Default 0; must exist.
-  vtkSetMacro(InputComponent, int);
-  vtkGetMacro(InputComponent, int);
-  ///@}
+  /// The parameters shared with vtkImageObscurance (see the class description).
+  vtkObscuranceParametersMacro();
 
   ///@{
   /**
@@ -218,19 +146,13 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double ResolveMaxDistance(const double spacing[3]) const;
+  /// Checks the parameters that do not need the input; reports the first problem.
   bool ValidateParameters(const double spacing[3]);
   /// Stops a streaming loop after an error or an abort.
   int StopStreaming(vtkInformation* request, int result);
 
+  vtkObscuranceParameterMembersMacro();
   double Threshold = 0.0;
-  int NumberOfDirections = 42;
-  double MaxDistance = 64.0;
-  bool AutomaticMaxDistance = true;
-  int DistanceFunction = SquareRoot;
-  int DensityMode = Intensity;
-  vtkPiecewiseFunction* OpacityTransferFunction = nullptr;
-  int InputComponent = 0;
   int SlabThickness = 0;
   float InactiveValue = 1.0f;
   vtkIdType NumberOfActiveVoxels = 0;

@@ -4,6 +4,7 @@
 
 #include "vtkObscuranceDirections.h"
 #include "vtkObscuranceLineGeometry.h"
+#include "vtkObscuranceParameters.h"
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkArrayDispatch.h"
@@ -107,14 +108,9 @@ int vtkViewpointSaliency::RequestData(
   }
   double spacing[3];
   volume->GetSpacing(spacing);
-  for (int j = 0; j < 3; ++j)
+  if (!vtkObscuranceParameters::ValidateSpacing(this, spacing, "Volume"))
   {
-    if (!(spacing[j] > 0.0) || !std::isfinite(spacing[j]))
-    {
-      vtkErrorMacro("Volume spacing must be positive and finite, got ("
-        << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << ")");
-      return 0;
-    }
+    return 0;
   }
 
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);

@@ -81,14 +81,13 @@
 #define vtkViewpointSaliency_h
 
 #include "vtkObscuranceFiltersModule.h" // for export macro
+#include "vtkSaliencyInputMacros.h"     // for the shared inputs
 #include "vtkTableAlgorithm.h"
 
 #include <vector> // for the per-view results
 
-class vtkAlgorithmOutput;
 class vtkCamera;
 class vtkTable;
-class vtkPiecewiseFunction;
 
 class VTKOBSCURANCEFILTERS_EXPORT vtkViewpointSaliency : public vtkTableAlgorithm
 {
@@ -106,21 +105,6 @@ public:
   vtkGetMacro(NumberOfViewpoints, int);
   ///@}
 
-  /// Includes the opacity function's modification time (editing it re-executes the filter).
-  vtkMTimeType GetMTime() override;
-
-  ///@{
-  /// Scalar-to-opacity function of the rendering.  Required; default none.
-  virtual void SetOpacityTransferFunction(vtkPiecewiseFunction*);
-  vtkGetObjectMacro(OpacityTransferFunction, vtkPiecewiseFunction);
-  ///@}
-
-  ///@{
-  /// Component of the volume's array used as the scalar.  Default 0; must exist.
-  vtkSetClampMacro(InputComponent, int, 0, VTK_INT_MAX);
-  vtkGetMacro(InputComponent, int);
-  ///@}
-
   ///@{
   /**
    * A ray counts in ProjectedArea when its accumulated opacity is greater than this.
@@ -130,11 +114,12 @@ public:
   vtkGetMacro(AreaOpacityThreshold, double);
   ///@}
 
-  ///@{
-  /// The saliency image (port 1, optional: without it the volume must carry the array).
-  void SetSaliencyInputConnection(vtkAlgorithmOutput* output);
-  void SetSaliencyInputData(vtkDataObject* data);
-  ///@}
+  /**
+   * Shared with vtkImageSaliencyOpacity (vtkSaliencyInputMacros.h): OpacityTransferFunction (required;
+   * editing it re-executes the filter), InputComponent (default 0, must exist),
+   * SetSaliencyInputConnection and SetSaliencyInputData (the saliency image of port 1).
+   */
+  vtkSaliencyInputsMacro();
 
   ///@{
   /**
@@ -167,14 +152,12 @@ protected:
   vtkViewpointSaliency();
   ~vtkViewpointSaliency() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  vtkSaliencyInputMembersMacro();
   int NumberOfViewpoints = 162;
-  vtkPiecewiseFunction* OpacityTransferFunction = nullptr;
-  int InputComponent = 0;
   double AreaOpacityThreshold = 0.0;
 
   // Results of the last execution.
