@@ -69,9 +69,10 @@ public:
   ///@}
 
   /**
-   * Shared with vtkViewpointSaliency (vtkSaliencyInputMacros.h): OpacityTransferFunction (required;
-   * editing it re-executes the filter), InputComponent (default 0, must exist),
-   * SetSaliencyInputConnection and SetSaliencyInputData (the saliency image of port 1).
+   * Shared with vtkViewpointSaliency (vtkSaliencyInputMacros.h describes each):
+   * OpacityTransferFunction (required; editing it re-executes the filter), InputComponent
+   * (default 0, must exist), SetSaliencyInputConnection and SetSaliencyInputData (the
+   * saliency image of port 1).
    */
   vtkSaliencyInputsMacro();
 

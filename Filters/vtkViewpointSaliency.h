@@ -115,9 +115,10 @@ public:
   ///@}
 
   /**
-   * Shared with vtkImageSaliencyOpacity (vtkSaliencyInputMacros.h): OpacityTransferFunction (required;
-   * editing it re-executes the filter), InputComponent (default 0, must exist),
-   * SetSaliencyInputConnection and SetSaliencyInputData (the saliency image of port 1).
+   * Shared with vtkImageSaliencyOpacity (vtkSaliencyInputMacros.h describes each):
+   * OpacityTransferFunction (required; editing it re-executes the filter), InputComponent
+   * (default 0, must exist), SetSaliencyInputConnection and SetSaliencyInputData (the
+   * saliency image of port 1).
    */
   vtkSaliencyInputsMacro();
 
