@@ -91,10 +91,10 @@ std::vector<std::string> Split(const std::string& text)
   return parts;
 }
 
-bool ParseOptions(int argc, char* argv[], Options& o)
+bool ParseOptions(int argc, char* argv[], Options& o, int& status)
 {
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
-  // strict numbers; a problem is thrown (main prints it with the usage).
+  // strict numbers, the same help and error output as every program of the project.
   ObscuranceArgumentParser p;
   auto list = [](std::vector<std::string>& target) {
     return [&target](const std::string&, const std::string& value) {
@@ -121,23 +121,17 @@ bool ParseOptions(int argc, char* argv[], Options& o)
   p.AddSwitch("--single", [&] { o.Single = true; });
   p.AddSwitch("--spectral", [&] { o.Spectral = true; });
   p.AddHelp("-h,--help");
-  std::string error;
-  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
+  if (!p.ParseProgramArguments(argc, argv, Usage, status))
   {
-    case ObscuranceArgumentParser::Result::Help:
-      Usage(std::cout);
-      std::exit(0);
-    case ObscuranceArgumentParser::Result::Error:
-      throw std::invalid_argument(error);
-    default:
-      break;
+    return false;
   }
   const std::vector<std::string> known = Options().Tests;
   for (const std::string& test : o.Tests)
   {
     if (std::find(known.begin(), known.end(), test) == known.end())
     {
-      throw std::invalid_argument("unknown test " + test + " (see --help)");
+      status = ObscuranceArgumentParser::UsageError(argv[0], "unknown test " + test);
+      return false;
     }
   }
   if (o.Quick)
@@ -738,15 +732,10 @@ std::string VolumeJson(const VolumeBenchmark& b, Bench::JsonObject& extra, int p
 int main(int argc, char* argv[])
 {
   Options o;
-  try
+  int status = EXIT_SUCCESS;
+  if (!ParseOptions(argc, argv, o, status))
   {
-    ParseOptions(argc, argv, o);
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << "BenchmarkObscurance: " << e.what() << "\n";
-    Usage(std::cerr);
-    return 2;
+    return status;
   }
   if (o.Single)
   {

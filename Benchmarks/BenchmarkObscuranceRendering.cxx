@@ -45,9 +45,9 @@ struct Options
   std::string Json;
 };
 
-void Usage(const char* program)
+void Usage(std::ostream& os, const char* program)
 {
-  std::cout
+  os
     << "Usage: " << program << " [options]\n\n"
     << "Median frame time of a vtkGPUVolumeRayCastMapper rendering with obscurance shading\n"
     << "(vtkObscuranceVolumeShading, Modulate) and without, in the same run, and their ratio.\n"
@@ -78,7 +78,7 @@ std::vector<std::string> Split(const std::string& text)
   return parts;
 }
 
-bool Parse(int argc, char* argv[], Options& options)
+bool Parse(int argc, char* argv[], Options& options, int& status)
 {
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
   // strict numbers.
@@ -117,23 +117,15 @@ bool Parse(int argc, char* argv[], Options& options)
     return true;
   });
   p.AddHelp("-h,--help");
-  std::string error;
-  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
+  if (!p.ParseProgramArguments(argc, argv, [&](std::ostream& os) { Usage(os, argv[0]); }, status))
   {
-    case ObscuranceArgumentParser::Result::Help:
-      Usage(argv[0]);
-      std::exit(EXIT_SUCCESS);
-    case ObscuranceArgumentParser::Result::Error:
-      std::cerr << error << "\n";
-      return false;
-    default:
-      break;
+    return false;
   }
   for (int size : options.Sizes)
   {
     if (size < 16 || size > 1024)
     {
-      std::cerr << "Sizes must be in [16, 1024]\n";
+      status = ObscuranceArgumentParser::UsageError(argv[0], "Sizes must be in [16, 1024]");
       return false;
     }
   }
@@ -141,11 +133,11 @@ bool Parse(int argc, char* argv[], Options& options)
   {
     if (phantom != "vessels" && phantom != "spheres")
     {
-      std::cerr << "Unknown phantom: " << phantom << "\n";
+      status = ObscuranceArgumentParser::UsageError(argv[0], std::string("Unknown phantom: ") + phantom);
       return false;
     }
   }
-  return options.Frames > 0 && options.Width > 0 && options.Height > 0;
+  return true; // --frames and --window are range-checked by the parser
 }
 
 double Median(std::vector<double> values)
@@ -243,10 +235,10 @@ std::string JsonEscape(const std::string& text)
 int main(int argc, char* argv[])
 {
   Options options;
-  if (!Parse(argc, argv, options))
+  int status = EXIT_SUCCESS;
+  if (!Parse(argc, argv, options, status))
   {
-    Usage(argv[0]);
-    return EXIT_FAILURE;
+    return status;
   }
   if (!std::getenv("DISPLAY"))
   {

@@ -8,6 +8,7 @@
 // other users too).  Intensity density, SquareRoot rho; dmax 64 and one thread by default;
 // --spectral adds a three-point colour function over the scalar range.
 #include "BenchmarkCommon.h"
+#include "ObscuranceArgumentParser.h"
 
 #include "vtkImageObscurance.h"
 
@@ -21,49 +22,56 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
+#include <iostream>
 #include <string>
 
 int main(int argc, char* argv[])
 {
-  if (argc < 3 || std::strcmp(argv[1], "--help") == 0)
-  {
-    std::printf("Usage: BenchmarkObscuranceUpdate VOLUME.vti DIRECTIONS [--spectral] "
-                "[--dmax D] [--threads N]\nPrints the CPU seconds of one Update().\n");
-    return argc < 3 ? 1 : 0;
-  }
+  // The project's one parser: strict numbers, the same help and error output as every program.
+  std::string volume;
+  int directions = 0;
   bool spectral = false;
   double dmax = 64.0;
   int threads = 1;
-  for (int i = 3; i < argc; ++i)
+  ObscuranceArgumentParser p;
+  p.SetPositional("input", [&](const std::string&, const std::string& v) {
+    if (volume.empty())
+    {
+      volume = v;
+      return true;
+    }
+    return directions == 0 ? p.Int("DIRECTIONS", v, 1, 1 << 20, directions)
+                           : p.Fail("unexpected argument '" + v + "' (see --help)");
+  });
+  p.AddSwitch("--spectral", [&] { spectral = true; });
+  p.AddOption("--dmax", [&](const std::string& f, const std::string& v) {
+    return p.Number(f, v, 0.0, 1e30, dmax, true);
+  });
+  p.AddOption("--threads",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 0, 4096, threads); });
+  p.AddHelp("-h,--help");
+  int status = EXIT_SUCCESS;
+  if (!p.ParseProgramArguments(argc, argv,
+        [](std::ostream& os) {
+          os << "Usage: BenchmarkObscuranceUpdate VOLUME.vti DIRECTIONS [--spectral] "
+                "[--dmax D] [--threads N]\nPrints the CPU seconds of one Update().\n";
+        },
+        status))
   {
-    const std::string a = argv[i];
-    if (a == "--spectral")
-    {
-      spectral = true;
-    }
-    else if (a == "--dmax" && i + 1 < argc)
-    {
-      dmax = std::atof(argv[++i]);
-    }
-    else if (a == "--threads" && i + 1 < argc)
-    {
-      threads = std::atoi(argv[++i]);
-    }
-    else
-    {
-      std::fprintf(stderr, "unknown option %s\n", argv[i]);
-      return 1;
-    }
+    return status;
+  }
+  if (directions == 0)
+  {
+    return ObscuranceArgumentParser::UsageError(argv[0], "expected VOLUME.vti DIRECTIONS");
   }
   vtkSMPTools::Initialize(threads);
   vtkNew<vtkXMLImageDataReader> reader;
-  reader->SetFileName(argv[1]);
+  reader->SetFileName(volume.c_str());
   reader->Update();
   vtkImageData* image = reader->GetOutput();
   if (!image || !image->GetPointData()->GetScalars())
   {
-    std::fprintf(stderr, "cannot read %s\n", argv[1]);
+    std::fprintf(stderr, "cannot read %s\n", volume.c_str());
     return 1;
   }
   double range[2];
@@ -75,7 +83,7 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkImageObscurance> filter;
   filter->SetInputData(image);
-  filter->SetNumberOfDirections(std::atoi(argv[2]));
+  filter->SetNumberOfDirections(directions);
   filter->SetMaxDistance(dmax);
   if (spectral)
   {

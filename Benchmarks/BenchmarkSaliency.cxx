@@ -72,7 +72,7 @@ void Usage(std::ostream& os)
         "  --help          this text\n";
 }
 
-bool Parse(int argc, char* argv[], Options& options)
+bool Parse(int argc, char* argv[], Options& options, int& status)
 {
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
   // strict numbers.
@@ -87,19 +87,7 @@ bool Parse(int argc, char* argv[], Options& options)
     return p.Int(f, v, 0, 4096, options.Threads);
   });
   p.AddHelp("-h,--help");
-  std::string error;
-  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
-  {
-    case ObscuranceArgumentParser::Result::Help:
-      Usage(std::cout);
-      std::exit(0);
-    case ObscuranceArgumentParser::Result::Error:
-      std::cerr << error << "\n";
-      Usage(std::cerr);
-      return false;
-    default:
-      return true;
-  }
+  return p.ParseProgramArguments(argc, argv, Usage, status);
 }
 
 struct Result
@@ -174,15 +162,10 @@ std::string JsonList(const std::vector<double>& values)
 int main(int argc, char* argv[])
 {
   Options options;
-  try
+  int status = EXIT_SUCCESS;
+  if (!Parse(argc, argv, options, status))
   {
-    if (!Parse(argc, argv, options))
-      return 2;
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << e.what() << "\n";
-    return 2;
+    return status;
   }
   vtkSMPTools::Initialize(options.Threads);
 

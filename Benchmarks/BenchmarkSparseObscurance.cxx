@@ -71,10 +71,10 @@ void Usage(std::ostream& os)
         "  --help           this text\n";
 }
 
-bool ParseOptions(int argc, char* argv[], Options& o)
+bool ParseOptions(int argc, char* argv[], Options& o, int& status)
 {
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
-  // strict numbers; a problem is thrown (main prints it).
+  // strict numbers, the same help and error output as every program of the project.
   ObscuranceArgumentParser p;
   auto integer = [&](int low, int high, int& target) {
     return [&p, low, high, &target](const std::string& f, const std::string& v) {
@@ -97,17 +97,7 @@ bool ParseOptions(int argc, char* argv[], Options& o)
   p.AddText("--json", o.Json);
   p.AddSwitch("--skip-large", [&] { o.SkipLarge = true; });
   p.AddHelp("-h,--help");
-  std::string error;
-  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
-  {
-    case ObscuranceArgumentParser::Result::Help:
-      Usage(std::cout);
-      std::exit(0);
-    case ObscuranceArgumentParser::Result::Error:
-      throw std::invalid_argument(error);
-    default:
-      return true;
-  }
+  return p.ParseProgramArguments(argc, argv, Usage, status);
 }
 
 vtkSmartPointer<vtkSparseImageObscurance> MakeSparse(const Options& o)
@@ -293,14 +283,10 @@ Bench::JsonObject Check(
 int main(int argc, char* argv[])
 {
   Options o;
-  try
+  int status = EXIT_SUCCESS;
+  if (!ParseOptions(argc, argv, o, status))
   {
-    ParseOptions(argc, argv, o);
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << "BenchmarkSparseObscurance: " << e.what() << "\n";
-    return EXIT_FAILURE;
+    return status;
   }
   Bench::JsonObject machine = Bench::MachineJson();
   std::cout << "Machine: " << Bench::CpuModel() << ", " << vtkSMPTools::GetBackend() << " with "

@@ -43,9 +43,9 @@ struct Options
   std::string ChildFilter;
 };
 
-void Usage(const char* program)
+void Usage(std::ostream& os, const char* program)
 {
-  std::cout
+  os
     << "Usage: " << program << " [options]\n\n"
     << "Obscurance (and obscurance -> saliency) of a dense N^3 phantom, streamed in pieces;\n"
     << "wall time, CPU time and peak resident memory per number of pieces, each configuration\n"
@@ -77,7 +77,7 @@ std::vector<std::string> Split(const std::string& text)
   return items;
 }
 
-bool Parse(int argc, char* argv[], Options& o)
+bool Parse(int argc, char* argv[], Options& o, int& status)
 {
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
   // strict numbers (main handles --help before).
@@ -122,18 +122,17 @@ bool Parse(int argc, char* argv[], Options& o)
     return parser.Int(f, v, 1, 1 << 20, o.ChildPieces);
   });
   parser.AddText("--child-filter", o.ChildFilter);
-  std::string error;
-  if (parser.Parse(std::vector<std::string>(argv + 1, argv + argc), error) !=
-    ObscuranceArgumentParser::Result::Run)
+  parser.AddHelp("-h,--help");
+  if (!parser.ParseProgramArguments(
+        argc, argv, [&](std::ostream& os) { Usage(os, argv[0]); }, status))
   {
-    std::cerr << "ERROR: " << error << "\n";
     return false;
   }
   for (int p : o.Pieces)
   {
     if (p < 1)
     {
-      std::cerr << "ERROR: --pieces must be positive\n";
+      status = ObscuranceArgumentParser::UsageError(argv[0], "--pieces must be positive");
       return false;
     }
   }
@@ -141,13 +140,13 @@ bool Parse(int argc, char* argv[], Options& o)
   {
     if (f != "obscurance" && f != "saliency")
     {
-      std::cerr << "ERROR: unknown filter " << f << "\n";
+      status = ObscuranceArgumentParser::UsageError(argv[0], std::string("unknown filter ") + f);
       return false;
     }
   }
   if (o.Size < 8 || !(o.MaxDistance > 0))
   {
-    std::cerr << "ERROR: --size must be >= 8 and --max-distance > 0\n";
+    status = ObscuranceArgumentParser::UsageError(argv[0], "--size must be >= 8 and --max-distance > 0");
     return false;
   }
   return true;
@@ -296,18 +295,11 @@ struct Row
 
 int main(int argc, char* argv[])
 {
-  for (int i = 1; i < argc; ++i)
-  {
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h")
-    {
-      Usage(argv[0]);
-      return EXIT_SUCCESS;
-    }
-  }
   Options o;
-  if (!Parse(argc, argv, o))
+  int status = EXIT_SUCCESS;
+  if (!Parse(argc, argv, o, status))
   {
-    return EXIT_FAILURE;
+    return status;
   }
   if (o.Child)
   {

@@ -177,18 +177,10 @@ int main(int argc, char* argv[])
       return p.Int(f, v, 1, 1000000, options.Repeat);
     });
     p.AddHelp("-h,--help");
-    std::string error;
-    switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
+    int status = EXIT_SUCCESS;
+    if (!p.ParseProgramArguments(argc, argv, Usage, status))
     {
-      case ObscuranceArgumentParser::Result::Help:
-        Usage(std::cout);
-        return EXIT_SUCCESS;
-      case ObscuranceArgumentParser::Result::Error:
-        std::cerr << error << "\n";
-        Usage(std::cerr);
-        return EXIT_FAILURE;
-      default:
-        break;
+      return status;
     }
   }
   if (options.Size < 2)

@@ -73,3 +73,24 @@ target_compile_definitions(BenchmarkSparseObscurance PRIVATE
   "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
 set_target_properties(BenchmarkSparseObscurance PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 # --- end BenchmarkSparseObscurance ---
+
+# --- Every program's arguments: the same help and error output, the same statuses ----------
+if (BUILD_TESTING)
+  set(_programs obscurance ObscuranceViewer ObscuranceDemo ObscuranceRenderingExample
+    ObscuranceApiTour BenchmarkObscurance BenchmarkObscuranceUpdate ErrorVsRuntime
+    BenchmarkSaliency BenchmarkObscuranceRendering BenchmarkSparseObscurance
+    BenchmarkStreaming BenchmarkVDBIO ObscuranceMPI)
+  set(_program_files "")
+  foreach (_program IN LISTS _programs)
+    if (TARGET ${_program})
+      list(APPEND _program_files "$<TARGET_FILE:${_program}>")
+    endif ()
+  endforeach ()
+  list(JOIN _program_files "|" _program_files)
+  add_test(NAME "programs: --help and a bad option answered alike"
+    COMMAND "${CMAKE_COMMAND}" "-DPROGRAMS=${_program_files}"
+      -P "${CMAKE_SOURCE_DIR}/Testing/CheckProgramArguments.cmake")
+  set_tests_properties("programs: --help and a bad option answered alike" PROPERTIES
+    LABELS cli TIMEOUT 300 ENVIRONMENT
+    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif ()

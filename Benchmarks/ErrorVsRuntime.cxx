@@ -74,10 +74,10 @@ std::vector<std::string> Split(const std::string& text)
   return parts;
 }
 
-void ParseOptions(int argc, char* argv[], Options& o)
+bool ParseOptions(int argc, char* argv[], Options& o, int& status)
 {
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
-  // strict numbers; a problem is thrown (main prints it).
+  // strict numbers, the same help and error output as every program of the project.
   bool quick = false;
   ObscuranceArgumentParser p;
   p.AddText("--data", o.DataDir);
@@ -107,16 +107,9 @@ void ParseOptions(int argc, char* argv[], Options& o)
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 1, 1000000, o.Repeat); });
   p.AddSwitch("--quick", [&] { quick = true; });
   p.AddHelp("-h,--help");
-  std::string error;
-  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
+  if (!p.ParseProgramArguments(argc, argv, Usage, status))
   {
-    case ObscuranceArgumentParser::Result::Help:
-      Usage(std::cout);
-      std::exit(0);
-    case ObscuranceArgumentParser::Result::Error:
-      throw std::invalid_argument(error);
-    default:
-      break;
+    return false;
   }
   if (quick)
   {
@@ -126,18 +119,19 @@ void ParseOptions(int argc, char* argv[], Options& o)
                          [&](int d) { return d >= o.Reference; }),
       o.Directions.end());
   }
+  std::vector<int> counts = o.Directions;
+  counts.push_back(o.Reference);
   vtkNew<vtkDoubleArray> probe;
-  for (int d : o.Directions)
+  for (int d : counts)
   {
     if (!vtkImageObscurance::GetDirections(d, probe))
     {
-      throw std::invalid_argument("not a direction count: " + std::to_string(d));
+      status = ObscuranceArgumentParser::UsageError(
+        argv[0], "not a direction count: " + std::to_string(d));
+      return false;
     }
   }
-  if (!vtkImageObscurance::GetDirections(o.Reference, probe))
-  {
-    throw std::invalid_argument("not a direction count: " + std::to_string(o.Reference));
-  }
+  return true;
 }
 
 /// A real volume, a phantom (cubeN, vesselsN), or the aneurism's stand-in without data.
@@ -229,15 +223,10 @@ Errors Compare(const std::vector<float>& o, const std::vector<float>& reference)
 int main(int argc, char* argv[])
 {
   Options o;
-  try
+  int status = EXIT_SUCCESS;
+  if (!ParseOptions(argc, argv, o, status))
   {
-    ParseOptions(argc, argv, o);
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << "ErrorVsRuntime: " << e.what() << "\n";
-    Usage(std::cerr);
-    return 2;
+    return status;
   }
 
   Bench::JsonObject machine = Bench::MachineJson();

@@ -99,9 +99,9 @@ if (OBSCURANCE_BUILD_MPI)
   if (NOT _obscurance_mpi_default)
     message(FATAL_ERROR "OBSCURANCE_BUILD_MPI is ON but MPI or VTK::ParallelMPI was not found")
   endif ()
-  add_executable(ObscuranceMPI Cxx/ObscuranceMPI.cxx)
+  add_executable(ObscuranceMPI Cxx/ObscuranceMPI.cxx Cxx/ObscuranceInputOptions.h)
   target_link_libraries(ObscuranceMPI PRIVATE
-    Obscurance::Filters ObscuranceCommandLineOptions
+    Obscurance::Filters Obscurance::IOVolume ObscuranceCommandLineOptions
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML
     VTK::IOParallelXML VTK::ParallelCore VTK::ParallelMPI)
   set_target_properties(ObscuranceMPI PROPERTIES CXX_STANDARD 17)
@@ -148,6 +148,7 @@ endif ()
 add_executable(ObscuranceApiTour Cxx/ObscuranceApiTour.cxx)
 target_link_libraries(ObscuranceApiTour PRIVATE
   Obscurance::Filters Obscurance::Rendering
+  ObscuranceCommandLineOptions # ObscuranceArgumentParser, the project's one parser
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS ObscuranceApiTour

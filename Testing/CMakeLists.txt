@@ -163,6 +163,19 @@ if (TARGET ObscuranceMPI)
       --check --output "${_mpi_output}/vessels-saliency.pvti")
   list(APPEND _mpi_tests "mpi: 2 ranks, obscurance equals serial"
     "mpi: 2 ranks, obscurance and saliency equal serial")
+  # Any format of the obscurance program, through the same reader and flags: the CLI's test
+  # volumes (Applications/CommandLine/Testing/make_test_volumes.py).
+  set(_mpi_cli_data "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-data")
+  add_test(NAME "mpi: 2 ranks, a MetaImage input equals serial"
+    COMMAND ${_mpirun} --input "${_mpi_cli_data}/vol.mha" --directions 12 --max-distance 4
+      --threads 1 --check)
+  add_test(NAME "mpi: 2 ranks, a DICOM folder equals serial"
+    COMMAND ${_mpirun} "${_mpi_cli_data}/dicom" --directions 12 --max-distance 4 --saliency
+      --threads 1 --check)
+  set_tests_properties("mpi: 2 ranks, a MetaImage input equals serial"
+    "mpi: 2 ranks, a DICOM folder equals serial" PROPERTIES FIXTURES_REQUIRED cli_volumes)
+  list(APPEND _mpi_tests "mpi: 2 ranks, a MetaImage input equals serial"
+    "mpi: 2 ranks, a DICOM folder equals serial")
   set(_mpi_ct "${OBSCURANCE_DATA_DIR}/headsq_quarter_ct.vti")
   if (EXISTS "${_mpi_ct}")
     # A real CT (int16, anisotropic spacing), each rank reading only its extent and halo.
@@ -214,6 +227,14 @@ add_test(NAME "python: TestPythonPackage"
     --version "${PROJECT_VERSION}" --readme "${CMAKE_SOURCE_DIR}/README.md")
 set_tests_properties("python: TestPythonPackage" PROPERTIES
   LABELS python TIMEOUT 120
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
+
+# The one reader by extent: .vti and .pvti pieces, as the MPI ranks read them.
+add_test(NAME "python: TestVolumeReaderExtents"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestVolumeReaderExtents.py"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/reader-extents")
+set_tests_properties("python: TestVolumeReaderExtents" PROPERTIES
+  LABELS python TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAIL: "
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
 
 if (OBSCURANCE_USE_OPENVDB)

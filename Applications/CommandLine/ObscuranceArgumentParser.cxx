@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <set>
 #include <sstream>
 
@@ -413,4 +414,48 @@ std::vector<std::string> ObscuranceArgumentParser::Split(const std::string& text
     }
     start = at + 1;
   }
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+std::string ProgramName(const char* argv0)
+{
+  const std::string path = argv0 ? argv0 : "program";
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+} // namespace
+
+bool ObscuranceArgumentParser::ParseProgramArguments(
+  int argc, char* argv[], const Usage& usage, int& status, const std::string& version)
+{
+  std::string error;
+  const std::vector<std::string> arguments(argv + (argc > 0 ? 1 : 0), argv + argc);
+  switch (this->Parse(arguments, error))
+  {
+    case Result::Help:
+      usage(std::cout);
+      status = EXIT_SUCCESS;
+      return false;
+    case Result::Version:
+      std::cout << ProgramName(argc > 0 ? argv[0] : nullptr) << " " << version << "\n";
+      status = EXIT_SUCCESS;
+      return false;
+    case Result::Error:
+      status = UsageError(argc > 0 ? argv[0] : nullptr, error);
+      return false;
+    case Result::Run:
+      break;
+  }
+  status = EXIT_SUCCESS;
+  return true;
+}
+
+int ObscuranceArgumentParser::UsageError(const char* argv0, const std::string& message)
+{
+  const std::string name = ProgramName(argv0);
+  std::cerr << name << ": error: " << message << "\nRun '" << name
+            << " --help' for the options.\n";
+  return EXIT_FAILURE;
 }

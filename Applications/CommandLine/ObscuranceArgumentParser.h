@@ -1,6 +1,7 @@
 // The project's one argument parser, for the `obscurance` program and the example and
 // benchmark programs: CLI11 (Debian libcli11-dev) underneath, with the project's rules and
-// messages on top.  Like ParseObscuranceCommandLine(), it never exits, prints or throws.
+// messages on top.  Parse(), like ParseObscuranceCommandLine(), never exits, prints or
+// throws; ParseProgramArguments() is what a program's main() does with its result.
 //
 // Rules: arguments are read in order and the first problem is the one reported; "--flag
 // value" and "--flag=value"; a value may start with '-' when it is a number ("--azimuth
@@ -12,6 +13,7 @@
 #define ObscuranceArgumentParser_h
 
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,6 +54,24 @@ public:
 
   /// Parses the arguments (without the program name).
   Result Parse(const std::vector<std::string>& arguments, std::string& error);
+
+  /// Writes a program's usage text.
+  using Usage = std::function<void(std::ostream&)>;
+
+  /**
+   * What every program of the project does with its arguments, so that they all behave
+   * alike: parses argv; a help flag writes `usage` to stdout and --version writes
+   * "PROGRAM VERSION", both ending the program with status 0; a problem is reported as by
+   * UsageError() and ends it with status 1.  Returns true when the program should go on;
+   * otherwise `status` is what main() returns.
+   */
+  bool ParseProgramArguments(int argc, char* argv[], const Usage& usage, int& status,
+    const std::string& version = std::string());
+
+  /// Writes "PROGRAM: error: MESSAGE" and "Run 'PROGRAM --help' for the options." to stderr,
+  /// as the `obscurance` program does, and returns 1, its status for a bad option.  For the
+  /// checks a program makes after parsing (an option that depends on another).
+  static int UsageError(const char* argv0, const std::string& message);
 
   ///@{
   /// Strict values for handlers (Fail() with "FLAG: expected ..., got 'TEXT'" otherwise).

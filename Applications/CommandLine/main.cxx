@@ -1,8 +1,10 @@
 // obscurance: the command-line renderer of VTK Obscurance.  `obscurance --help` lists the
 // options; ObscuranceCommandLineOptions.cxx parses them, ObscuranceCommandLineRun.cxx runs.
+#include "ObscuranceArgumentParser.h"
 #include "ObscuranceCommandLineOptions.h"
 #include "ObscuranceCommandLineRun.h"
 
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -21,8 +23,9 @@ int main(int argc, char* argv[])
       std::cout << "obscurance (VTK Obscurance) " OBSCURANCE_VERSION "\n";
       return ObscuranceExitSuccess;
     case ParseOutcome::Error:
-      std::cerr << "obscurance: error: " << error << "\nRun 'obscurance --help' for the options.\n";
-      return ObscuranceExitBadOptions;
+      // The same output as every program of the project (ObscuranceArgumentParser).
+      static_assert(ObscuranceExitBadOptions == EXIT_FAILURE, "UsageError's status");
+      return ObscuranceArgumentParser::UsageError("obscurance", error);
     case ParseOutcome::Run:
       break;
   }

@@ -2,6 +2,7 @@
 // "doc:begin" and "doc:end" comments, and a test checks that the document shows them word
 // for word.  The program runs each part on a phantom, checks what it gets and returns 0
 // when every check holds.  The rendering part needs an X display (xvfb-run -a).
+#include "ObscuranceArgumentParser.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
@@ -51,16 +52,24 @@ public:
 
 int main(int argc, char* argv[])
 {
-  const bool render = !(argc > 1 && std::strcmp(argv[1], "--no-render") == 0);
-  if (argc > 1 && !render)
+  // The project's one parser, the same help and error output as every program.
+  bool render = true;
+  ObscuranceArgumentParser parser;
+  parser.AddSwitch("--no-render", [&] { render = false; });
+  parser.AddHelp("-h,--help");
+  int status = EXIT_SUCCESS;
+  if (!parser.ParseProgramArguments(argc, argv,
+        [&](std::ostream& os) {
+          os << "Usage: " << argv[0] << " [--no-render]\n"
+             << "Runs the snippets of docs/api-cxx.md on phantoms and checks their results.\n";
+        },
+        status))
+  {
+    return status;
+  }
+  if (!render)
   {
     std::cout << "skipping the rendering part\n";
-  }
-  else if (argc > 1)
-  {
-    std::cout << "Usage: " << argv[0] << " [--no-render]\n"
-              << "Runs the snippets of docs/api-cxx.md on phantoms and checks their results.\n";
-    return std::strcmp(argv[1], "--help") == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
   }
 
   vtkNew<vtkImageCubePhantomSource> cube;

@@ -53,9 +53,9 @@ struct Options
   std::string Data = OBSCURANCE_DATA_DIR; // real volumes, optional
 };
 
-void PrintHelp(const char* program)
+void PrintHelp(std::ostream& os, const char* program)
 {
-  std::cout << "Usage: " << program << " [options]\n"
+  os << "Usage: " << program << " [options]\n"
             << "Renders two phantoms offscreen (GPU ray casting, plain VTK shading and obscurance\n"
             << "shading), computes their obscurance with vtkImageObscurance and writes into the\n"
             << "output folder,\n"
@@ -94,20 +94,7 @@ bool ParseOptions(int argc, char* argv[], Options& options, int& status)
     return p.Int(f, v, 12, 2562, options.Directions);
   });
   p.AddHelp("-h,--help");
-  std::string error;
-  status = EXIT_SUCCESS;
-  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
-  {
-    case ObscuranceArgumentParser::Result::Help:
-      PrintHelp(argv[0]);
-      return false;
-    case ObscuranceArgumentParser::Result::Error:
-      std::cerr << error << "\n";
-      status = EXIT_FAILURE;
-      return false;
-    default:
-      return true;
-  }
+  return p.ParseProgramArguments(argc, argv, [&](std::ostream& os) { PrintHelp(os, argv[0]); }, status);
 }
 
 /// One phantom with its look: what main() renders and computes.

@@ -109,19 +109,19 @@ struct ObscuranceInputOptions
   /// The usage lines of these flags.
   static const char* Help()
   {
-    return "  --input FILE         a volume: .vti, .mha/.mhd, .nrrd/.nhdr, .vdb, a DICOM folder,\n"
-           "                       or raw data with --raw-dims\n"
+    return "  --input FILE         a volume: .vti, .pvti, .mha/.mhd, .nrrd/.nhdr, .vdb, a DICOM\n"
+           "                       folder, or raw data with --raw-dims\n"
            "  --dicom-series S     a DICOM folder's series: its number or SeriesInstanceUID\n"
            "  --raw-dims X,Y,Z, --raw-type T (uint8 ... float64), --raw-spacing X,Y,Z,\n"
            "  --raw-origin X,Y,Z, --raw-endian little|big, --raw-header-bytes N\n"
            "                       raw input, as in the obscurance program\n";
   }
 
-  /// Reads Input; null with `error` set (one line naming the file) when it cannot.
-  /// `format`, when given, gets the reader's format name ("DICOM", "VTK XML image", ...).
-  vtkSmartPointer<vtkImageData> Read(std::string& error, std::string* format = nullptr) const
+  /// A reader configured from the flags, not yet updated, for a pipeline that updates it
+  /// piece by piece (the MPI example); its errors go to GetErrorMessage() only.
+  vtkSmartPointer<vtkObscuranceVolumeReader> MakeReader() const
   {
-    vtkNew<vtkObscuranceVolumeReader> reader;
+    auto reader = vtkSmartPointer<vtkObscuranceVolumeReader>::New();
     // The reader's message says it all; VTK's own printout of the same error is not needed.
     vtkNew<vtkCallbackCommandQuiet> quiet;
     reader->AddObserver(vtkCommand::ErrorEvent, quiet);
@@ -141,6 +141,14 @@ struct ObscuranceInputOptions
     {
       reader->SetDICOMSeries(this->DICOMSeries.c_str());
     }
+    return reader;
+  }
+
+  /// Reads Input; null with `error` set (one line naming the file) when it cannot.
+  /// `format`, when given, gets the reader's format name ("DICOM", "VTK XML image", ...).
+  vtkSmartPointer<vtkImageData> Read(std::string& error, std::string* format = nullptr) const
+  {
+    vtkSmartPointer<vtkObscuranceVolumeReader> reader = this->MakeReader();
     reader->Update();
     error = reader->GetErrorMessage();
     if (format)

@@ -12,6 +12,7 @@
 // rank 0 and compares them (and the written .pvti) with a serial run.  See --help and
 // docs/large-volumes.md.
 #include "ObscuranceArgumentParser.h"
+#include "ObscuranceInputOptions.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -30,7 +31,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTrivialProducer.h"
-#include "vtkXMLImageDataReader.h"
 #include "vtkXMLPImageDataReader.h"
 #include "vtkXMLPImageDataWriter.h"
 
@@ -49,7 +49,7 @@ namespace
 {
 struct Options
 {
-  std::string Input; // .vti or .pvti; empty: the vessel phantom
+  ObscuranceInputOptions Input; // every format of the obscurance program; none: the phantom
   int Size = 96;     // phantom size
   int Noise = 0;     // phantom background noise
   int Directions = 42;
@@ -61,16 +61,17 @@ struct Options
   int Threads = 0;
 };
 
-void Usage(const char* program)
+void Usage(std::ostream& os, const char* program)
 {
-  std::cout
+  os
     << "Usage: mpirun -np N " << program << " [options]\n\n"
     << "Computes the obscurance (and, with --saliency, the saliency) of a volume on N MPI\n"
     << "ranks, one piece per rank, with VTK's distributed pipeline.  Without mpirun it runs\n"
     << "as one rank.\n\n"
-    << "  --input FILE         a .vti (each rank reads only its extent and halo) or a .pvti\n"
-    << "                       (each rank reads only the pieces it needs); default: the vessel\n"
-    << "                       phantom (vtkImageVesselTreeSource)\n"
+    << ObscuranceInputOptions::Help()
+    << "                       (.vti: each rank reads only its extent and halo; .pvti: only\n"
+    << "                       the pieces it needs; other formats: each rank reads the file);\n"
+    << "                       default: the vessel phantom (vtkImageVesselTreeSource)\n"
     << "  --size N             phantom size N^3 (default 96)\n"
     << "  --noise A            phantom background noise amplitude 0..20 (default 0)\n"
     << "  --directions N       obscurance directions: 12, 42 (default), 162\n"
@@ -85,12 +86,14 @@ void Usage(const char* program)
     << "  --help               this text\n";
 }
 
-bool Parse(int argc, char* argv[], Options& o, std::string& error)
+/// Every rank parses the same arguments, so every rank reaches the same verdict; only
+/// rank 0 prints.
+bool Parse(int argc, char* argv[], Options& o, bool print, int& status)
 {
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
-  // strict numbers (main handles --help before, on every rank).
+  // strict numbers, the same help and error output as every program of the project.
   ObscuranceArgumentParser p;
-  p.AddText("--input", o.Input);
+  o.Input.AddTo(p);
   p.AddText("--output", o.Output);
   p.AddOption("--size",
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 2, 1 << 14, o.Size); });
@@ -109,28 +112,17 @@ bool Parse(int argc, char* argv[], Options& o, std::string& error)
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 0, 4096, o.Threads); });
   p.AddSwitch("--saliency", [&] { o.Saliency = true; });
   p.AddSwitch("--check", [&] { o.Check = true; });
-  if (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error) !=
-    ObscuranceArgumentParser::Result::Run)
+  p.AddHelp("-h,--help");
+  // --size and --max-distance are range-checked by the parser.
+  if (print)
   {
-    return false;
+    return p.ParseProgramArguments(
+      argc, argv, [&](std::ostream& os) { Usage(os, argv[0]); }, status);
   }
-  if (o.Size < 2)
-  {
-    error = "--size must be at least 2";
-    return false;
-  }
-  if (o.MaxDistance < 0 || !std::isfinite(o.MaxDistance))
-  {
-    error = "--max-distance must be positive";
-    return false;
-  }
-  return true;
-}
-
-bool EndsWith(const std::string& text, const std::string& suffix)
-{
-  return text.size() >= suffix.size() &&
-    text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+  std::string error;
+  const auto result = p.Parse(std::vector<std::string>(argv + 1, argv + argc), error);
+  status = result == ObscuranceArgumentParser::Result::Error ? EXIT_FAILURE : EXIT_SUCCESS;
+  return result == ObscuranceArgumentParser::Result::Run;
 }
 
 double Now()
@@ -158,30 +150,24 @@ double PeakMiB()
 struct Pipeline
 {
   vtkSmartPointer<vtkAlgorithm> Source;
+  vtkSmartPointer<vtkObscuranceVolumeReader> Reader; // with --input
   vtkNew<vtkImageObscurance> Obscurance;
   vtkNew<vtkImageSaliency> Saliency;
   int ObscuranceRuns = 0;
 
   explicit Pipeline(const Options& o)
   {
-    if (o.Input.empty())
+    if (o.Input.Input.empty())
     {
       auto vessels = vtkSmartPointer<vtkImageVesselTreeSource>::New();
       vessels->SetSize(o.Size);
       vessels->SetBackgroundNoise(o.Noise);
       this->Source = vessels;
     }
-    else if (EndsWith(o.Input, ".pvti"))
-    {
-      auto reader = vtkSmartPointer<vtkXMLPImageDataReader>::New();
-      reader->SetFileName(o.Input.c_str());
-      this->Source = reader;
-    }
     else
     {
-      auto reader = vtkSmartPointer<vtkXMLImageDataReader>::New();
-      reader->SetFileName(o.Input.c_str());
-      this->Source = reader;
+      this->Reader = o.Input.MakeReader();
+      this->Source = this->Reader;
     }
     this->Obscurance->SetInputConnection(this->Source->GetOutputPort());
     this->Obscurance->SetNumberOfDirections(o.Directions);
@@ -277,29 +263,12 @@ int main(int argc, char* argv[])
   const int rank = controller->GetLocalProcessId();
   const int ranks = controller->GetNumberOfProcesses();
 
-  // Every rank parses the same arguments, so every rank reaches the same verdict.
   Options o;
-  std::string error;
-  for (int i = 1; i < argc; ++i)
+  int parseStatus = EXIT_SUCCESS;
+  if (!Parse(argc, argv, o, rank == 0, parseStatus))
   {
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h")
-    {
-      if (rank == 0)
-      {
-        Usage(argv[0]);
-      }
-      controller->Finalize();
-      return EXIT_SUCCESS;
-    }
-  }
-  if (!Parse(argc, argv, o, error))
-  {
-    if (rank == 0)
-    {
-      std::cerr << "ERROR: " << error << " (see --help)\n";
-    }
     controller->Finalize();
-    return EXIT_FAILURE;
+    return parseStatus;
   }
   if (o.Threads > 0)
   {
@@ -363,6 +332,12 @@ int main(int argc, char* argv[])
   {
     if (rank == 0)
     {
+      // The reader's errors are quiet (ObscuranceInputOptions): its message, once.
+      const std::string readError = pipeline.Reader ? pipeline.Reader->GetErrorMessage() : "";
+      if (!readError.empty())
+      {
+        std::cerr << "ERROR: " << readError << "\n";
+      }
       std::cerr << "ERROR: the pipeline failed on at least one rank (see the messages above)\n";
     }
     controller->Finalize();

@@ -50,9 +50,9 @@ struct Options
   std::string Output = "obscurance-rendering";
 };
 
-void Usage(const char* program)
+void Usage(std::ostream& os, const char* program)
 {
-  std::cout
+  os
     << "Usage: " << program << " [options]\n\n"
     << "Renders a volume with VTK's shading (left) and with obscurance shading (right) and\n"
     << "writes PREFIX-plain.png, PREFIX-obscurance.png and PREFIX-side-by-side.png.\n"
@@ -73,7 +73,7 @@ void Usage(const char* program)
     << "  --help               this text\n";
 }
 
-bool Parse(int argc, char* argv[], Options& o)
+bool Parse(int argc, char* argv[], Options& o, int& status)
 {
   // The project's one parser (and the obscurance program's input flags).
   ObscuranceArgumentParser p;
@@ -95,29 +95,21 @@ bool Parse(int argc, char* argv[], Options& o)
     [&](const std::string& f, const std::string& v) { return p.Number(f, v, 0.0, 1.0, o.High); });
   p.AddSwitch("--ambient-only", [&] { o.AmbientOnly = true; });
   p.AddHelp("-h,--help");
-  std::string error;
-  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
+  if (!p.ParseProgramArguments(argc, argv, [&](std::ostream& os) { Usage(os, argv[0]); }, status))
   {
-    case ObscuranceArgumentParser::Result::Help:
-      Usage(argv[0]);
-      std::exit(EXIT_SUCCESS);
-    case ObscuranceArgumentParser::Result::Error:
-      std::cerr << error << "\n";
-      return false;
-    default:
-      break;
+    return false;
   }
   if (o.Phantom != "vessels" && o.Phantom != "cube" && o.Phantom != "spheres")
   {
-    std::cerr << "Unknown phantom: " << o.Phantom << "\n";
+    status = ObscuranceArgumentParser::UsageError(argv[0], std::string("Unknown phantom: ") + o.Phantom);
     return false;
   }
   if (o.Mode != "modulate" && o.Mode != "spectral" && o.Mode != "obscurance")
   {
-    std::cerr << "Unknown mode: " << o.Mode << "\n";
+    status = ObscuranceArgumentParser::UsageError(argv[0], std::string("Unknown mode: ") + o.Mode);
     return false;
   }
-  return o.Size >= 16 && o.Size <= 512 && o.Width >= 64;
+  return true; // --size and --width are range-checked by the parser
 }
 
 /// Transfer functions for a preset; `range` is the scalar range of the volume.
@@ -207,10 +199,10 @@ bool WritePNG(vtkImageData* image, const int voi[6], const std::string& file)
 int main(int argc, char* argv[])
 {
   Options options;
-  if (!Parse(argc, argv, options))
+  int status = EXIT_SUCCESS;
+  if (!Parse(argc, argv, options, status))
   {
-    Usage(argv[0]);
-    return EXIT_FAILURE;
+    return status;
   }
   if (!std::getenv("DISPLAY"))
   {

@@ -94,9 +94,9 @@ struct Options
   double Timeout = 300.0;
 };
 
-void Usage(const char* program)
+void Usage(std::ostream& os, const char* program)
 {
-  std::cout
+  os
     << "Usage: " << program << " [options]\n\n"
     << "Interactive obscurance-based volume rendering (Ruiz et al. 2008).  Sliders: low, high\n"
     << "(shader uniforms, immediate), opacity threshold and window (recompute the obscurance:\n"
@@ -134,7 +134,7 @@ bool IsDirectionCount(int n)
   return n == 12 || n == 42 || n == 162 || n == 642 || n == 2562;
 }
 
-bool Parse(int argc, char* argv[], Options& o)
+bool Parse(int argc, char* argv[], Options& o, int& status)
 {
   // The project's one parser (and the obscurance program's input flags): --flag value or
   // --flag=value, strict numbers, the first problem reported.
@@ -166,37 +166,29 @@ bool Parse(int argc, char* argv[], Options& o)
   p.AddSwitch("--test", [&] { o.Test = true; });
   p.AddSwitch("--print-geometry", [&] { o.PrintGeometry = true; });
   p.AddHelp("-h,--help");
-  std::string error;
-  switch (p.Parse(std::vector<std::string>(argv + 1, argv + argc), error))
+  if (!p.ParseProgramArguments(argc, argv, [&](std::ostream& os) { Usage(os, argv[0]); }, status))
   {
-    case ObscuranceArgumentParser::Result::Help:
-      Usage(argv[0]);
-      std::exit(EXIT_SUCCESS);
-    case ObscuranceArgumentParser::Result::Error:
-      std::cerr << error << "\n";
-      return false;
-    default:
-      break;
+    return false;
   }
   if (o.Phantom != "vessels" && o.Phantom != "cube" && o.Phantom != "spheres")
   {
-    std::cerr << "Unknown phantom: " << o.Phantom << "\n";
+    status = ObscuranceArgumentParser::UsageError(argv[0], std::string("Unknown phantom: ") + o.Phantom);
     return false;
   }
   if (!o.Preset.empty() &&
     vtkObscuranceTransferFunctionPresets::GetPresetFromName(o.Preset.c_str()) < 0)
   {
-    std::cerr << "Unknown preset: " << o.Preset << "\n";
+    status = ObscuranceArgumentParser::UsageError(argv[0], std::string("Unknown preset: ") + o.Preset);
     return false;
   }
   if (!IsDirectionCount(o.Coarse) || !IsDirectionCount(o.Fine))
   {
-    std::cerr << "--coarse and --fine must be 12, 42, 162, 642 or 2562\n";
+    status = ObscuranceArgumentParser::UsageError(argv[0], "--coarse and --fine must be 12, 42, 162, 642 or 2562");
     return false;
   }
   if (o.Volume < 16 || o.Volume > 1024 || o.Width < 200 || o.Width > 4096 || !(o.Timeout > 0))
   {
-    std::cerr << "--volume must be in [16, 1024], --width in [200, 4096], --timeout > 0\n";
+    status = ObscuranceArgumentParser::UsageError(argv[0], "--volume must be in [16, 1024], --width in [200, 4096], --timeout > 0");
     return false;
   }
   return true;
@@ -1236,10 +1228,10 @@ int PrintGeometry(const Options& o)
 int main(int argc, char* argv[])
 {
   Options options;
-  if (!Parse(argc, argv, options))
+  int status = EXIT_SUCCESS;
+  if (!Parse(argc, argv, options, status))
   {
-    Usage(argv[0]);
-    return EXIT_FAILURE;
+    return status;
   }
   if (options.PrintGeometry)
   {

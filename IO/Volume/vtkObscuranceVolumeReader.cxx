@@ -8,12 +8,17 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMetaImageReader.h"
+#include "vtkNew.h"
 #include "vtkNrrdReader.h"
 #include "vtkObjectFactory.h"
 #include "vtkObscuranceDICOMSeries.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkXMLDataElement.h"
+#include "vtkXMLDataParser.h"
 #include "vtkXMLImageDataReader.h"
+#include "vtkXMLPImageDataReader.h"
+#include "vtkXMLReader.h"
 #include "vtksys/SystemTools.hxx"
 #if VTK_MODULE_ENABLE_Obscurance_IO
 #include "vtkObscuranceVDBReader.h"
@@ -33,6 +38,7 @@ public:
   std::string Error;
   std::string SeriesDescription;
   bool IsDICOM = false;
+  bool ReadsExtents = false; // VTK XML: reads only the requested extent (pieces, streaming)
   double Origin[3] = { 0.0, 0.0, 0.0 };
   double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
   vtkObscuranceErrorCatcher Catcher;
@@ -46,6 +52,50 @@ std::string LowerExtension(const std::string& path)
   std::transform(extension.begin(), extension.end(), extension.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return extension;
+}
+
+/// VTK's .pvti reader fills a missing or unreadable piece with whatever memory held, without
+/// an error: every piece the summary names must exist and be a VTK XML image.  Returns the
+/// problem, or an empty string.
+std::string CheckParallelPieces(const std::string& path)
+{
+  vtkNew<vtkXMLDataParser> parser;
+  parser->SetFileName(path.c_str());
+  if (!parser->Parse() || !parser->GetRootElement())
+  {
+    return "not an XML file";
+  }
+  vtkXMLDataElement* image = parser->GetRootElement()->FindNestedElementWithName("PImageData");
+  if (!image)
+  {
+    return "no PImageData element";
+  }
+  const std::string folder = vtksys::SystemTools::GetFilenamePath(path);
+  int pieces = 0;
+  for (int i = 0; i < image->GetNumberOfNestedElements(); ++i)
+  {
+    vtkXMLDataElement* piece = image->GetNestedElement(i);
+    if (std::string(piece->GetName()) != "Piece")
+    {
+      continue;
+    }
+    ++pieces;
+    const char* source = piece->GetAttribute("Source");
+    if (!source || !*source)
+    {
+      return "piece " + std::to_string(pieces - 1) + " has no Source";
+    }
+    const std::string file = vtksys::SystemTools::FileIsFullPath(source)
+      ? std::string(source)
+      : (folder.empty() ? std::string(source) : folder + "/" + source);
+    vtkNew<vtkXMLImageDataReader> reader;
+    if (!vtksys::SystemTools::FileExists(file, true) || !reader->CanReadFile(file.c_str()))
+    {
+      return "piece " + std::to_string(pieces - 1) + " (" + std::string(source) +
+        ") is missing or not a VTK XML image";
+    }
+  }
+  return pieces > 0 ? std::string() : std::string("no pieces");
 }
 
 const char* RawTypeName(int type)
@@ -222,6 +272,7 @@ bool vtkObscuranceVolumeReader::PrepareReader()
   in.Error.clear();
   in.SeriesDescription.clear();
   in.IsDICOM = false;
+  in.ReadsExtents = false;
   this->SetErrorCode(vtkErrorCode::NoError);
   if (!this->FileName || !*this->FileName)
   {
@@ -258,20 +309,36 @@ bool vtkObscuranceVolumeReader::PrepareReader()
     in.IsDICOM = true;
     return true;
   }
-  if (extension == ".vti")
+  if (extension == ".vti" || extension == ".pvti")
   {
-    auto xml = vtkSmartPointer<vtkXMLImageDataReader>::New();
+    const bool parallel = extension == ".pvti";
+    vtkSmartPointer<vtkXMLReader> xml;
+    if (parallel)
+    {
+      xml = vtkSmartPointer<vtkXMLPImageDataReader>::New();
+    }
+    else
+    {
+      xml = vtkSmartPointer<vtkXMLImageDataReader>::New();
+    }
     in.Catcher.Watch(xml);
     const bool readable = xml->CanReadFile(path.c_str()) != 0;
     in.Catcher.TakeError();
     in.Catcher.TakeWarnings();
-    in.Format = "VTK XML image";
+    in.Format = parallel ? "VTK parallel XML image" : "VTK XML image";
     if (!readable)
     {
-      return this->Fail(path + ": not a VTK XML image (.vti) file", vtkErrorCode::FileFormatError);
+      return this->Fail(path + ": not a " + in.Format + " (" + extension + ") file",
+        vtkErrorCode::FileFormatError);
+    }
+    const std::string pieceProblem = parallel ? CheckParallelPieces(path) : std::string();
+    if (!pieceProblem.empty())
+    {
+      return this->Fail(path + ": " + pieceProblem, vtkErrorCode::FileFormatError);
     }
     xml->SetFileName(path.c_str());
     in.Reader = xml;
+    in.ReadsExtents = true;
     return true;
   }
   if (extension == ".vdb")
@@ -370,7 +437,18 @@ int vtkObscuranceVolumeReader::RequestData(
   {
     return 0; // RequestInformation failed and said why
   }
-  in.Reader->Update();
+  if (in.ReadsExtents)
+  {
+    // Only the extent downstream asks for: a piece per MPI rank, or a streamed block.
+    int extent[6];
+    vtkStreamingDemandDrivenPipeline::GetUpdateExtent(
+      outputVector->GetInformationObject(0), extent);
+    in.Reader->UpdateExtent(extent);
+  }
+  else
+  {
+    in.Reader->Update();
+  }
   const std::string error = in.Catcher.TakeError();
   for (const auto& warning : in.Catcher.TakeWarnings())
   {
