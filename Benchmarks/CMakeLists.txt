@@ -26,6 +26,16 @@ target_compile_definitions(BenchmarkSaliency PRIVATE
 set_target_properties(BenchmarkSaliency PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 # --- end BenchmarkSaliency ---
 
+# --- BenchmarkClinical: vtkImageObscurance at 512 x 512 x 2N (docs/benchmarks/clinical.md) ---
+add_executable(BenchmarkClinical BenchmarkClinical.cxx BenchmarkCommon.h)
+target_link_libraries(BenchmarkClinical PRIVATE
+  Obscurance::Filters Obscurance::Rendering ObscuranceCommandLineOptions
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::ImagingCore VTK::IOXML
+  VTK::RenderingCore VTK::vtksys)
+target_compile_definitions(BenchmarkClinical PRIVATE
+  "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
+set_target_properties(BenchmarkClinical PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+
 # --- BenchmarkObscuranceRendering (Rendering/: vtkObscuranceVolumeShading) ------------------
 # Frame time with obscurance shading vs. without, same run; prints a table, --json FILE.
 # Needs an X display (xvfb-run).  Not a test.
@@ -78,6 +88,7 @@ set_target_properties(BenchmarkSparseObscurance PROPERTIES CXX_STANDARD 17 CXX_S
 if (BUILD_TESTING)
   set(_programs obscurance ObscuranceViewer ObscuranceDemo ObscuranceRenderingExample
     ObscuranceApiTour BenchmarkObscurance BenchmarkObscuranceUpdate ErrorVsRuntime
+    BenchmarkClinical
     BenchmarkSaliency BenchmarkObscuranceRendering BenchmarkSparseObscurance
     BenchmarkStreaming BenchmarkVDBIO ObscuranceMPI)
   set(_program_files "")

@@ -1,0 +1,368 @@
+// BenchmarkClinical: vtkImageObscurance at hospital CT sizes, the way a user edits a transfer
+// function: the shared CTs as they are (256 x 256 x N) and resampled to 512 x 512 x 2N, with
+// linear interpolation (smooth) and nearest neighbour (the noise kept), density from the
+// ct-bone and ct-soft-tissue presets' opacity and from the intensity.
+//
+//   BenchmarkClinical [--data DIR] [--volumes a,b] [--grids LIST] [--densities LIST]
+//                     [--directions LIST] [--repeat N] [--dmax D] [--quick] [--json FILE]
+//
+// Timings are medians of --repeat runs of Update() (wall and CPU time; on a shared machine
+// the CPU time is the steadier of the two).  Peak memory is measured in a child process per
+// configuration (this program with --single) as VmHWM above the resident size just before
+// Update(), that is above input + transfer functions; the output's size is reported beside
+// it.  The resampled volumes are made by this program, so nothing large is stored.
+#include "BenchmarkCommon.h"
+
+#include "ObscuranceArgumentParser.h"
+#include "vtkImageObscurance.h"
+#include "vtkObscuranceTransferFunctionPresets.h"
+
+#include "vtkImageResample.h"
+#include "vtkPiecewiseFunction.h"
+
+#include <cstdlib>
+#include <iostream>
+
+#ifndef OBSCURANCE_DATA_DIR
+#define OBSCURANCE_DATA_DIR "../shared/data"
+#endif
+
+namespace
+{
+constexpr double MiB = 1024.0 * 1024.0;
+
+struct Options
+{
+  std::string DataDir = OBSCURANCE_DATA_DIR;
+  std::vector<std::string> Volumes = { "stanford_cthead", "lidc2_ct_chest" };
+  std::vector<std::string> Grids = { "native", "linear", "nearest" };
+  std::vector<std::string> Densities = { "ct-bone", "ct-soft-tissue", "intensity" };
+  std::vector<int> Directions = { 12, 162 };
+  int Repeat = 3;
+  double MaxDistance = 64.0;
+  bool Memory = true;
+  std::string Json;
+  // --single (child) mode: one configuration, its peak memory
+  bool Single = false;
+};
+
+void Usage(std::ostream& os)
+{
+  os << "Usage: BenchmarkClinical [options]\n"
+        "Times vtkImageObscurance (SquareRoot rho) on the shared CTs at their size and\n"
+        "resampled to 512 x 512 x 2N, with preset-opacity and intensity density.\n\n"
+        "  --data DIR          folder with the .vti volumes (default " OBSCURANCE_DATA_DIR ")\n"
+        "  --volumes LIST      default stanford_cthead,lidc2_ct_chest\n"
+        "  --grids LIST        native, linear, nearest (default all three; linear and nearest\n"
+        "                      are 512 x 512 x 2N)\n"
+        "  --densities LIST    ct-bone, ct-soft-tissue, intensity (default all three)\n"
+        "  --directions LIST   default 12,162\n"
+        "  --repeat N          runs per timing, the median is reported (default 3)\n"
+        "  --dmax D            world units (default 64)\n"
+        "  --no-memory         skip the peak-memory child processes\n"
+        "  --quick             12 directions, native and linear grids, one run, no memory\n"
+        "  --json FILE         also write the results as JSON\n"
+        "  --help              this text\n";
+}
+
+bool Parse(int argc, char* argv[], Options& o, int& status)
+{
+  ObscuranceArgumentParser p;
+  auto list = [&p](std::vector<std::string>& target, const std::vector<std::string>& allowed) {
+    return [&p, &target, allowed](const std::string& f, const std::string& v) {
+      target = ObscuranceArgumentParser::Split(v, ',');
+      for (const std::string& item : target)
+      {
+        int index = 0;
+        if (!allowed.empty() && !p.Choice(f, item, allowed, index))
+        {
+          return false;
+        }
+      }
+      return !target.empty() || p.Fail(f + ": empty list");
+    };
+  };
+  bool quick = false;
+  p.AddText("--data", o.DataDir);
+  p.AddOption("--volumes", list(o.Volumes, {}));
+  p.AddOption("--grids", list(o.Grids, { "native", "linear", "nearest" }));
+  p.AddOption(
+    "--densities", list(o.Densities, { "ct-bone", "ct-soft-tissue", "intensity" }));
+  p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
+    o.Directions.clear();
+    for (const std::string& item : ObscuranceArgumentParser::Split(v, ','))
+    {
+      int count = 0;
+      if (!p.Int(f, item, 12, 2562, count))
+      {
+        return false;
+      }
+      o.Directions.push_back(count);
+    }
+    return true;
+  });
+  p.AddOption("--repeat",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 1, 1000, o.Repeat); });
+  p.AddOption("--dmax", [&](const std::string& f, const std::string& v) {
+    return p.Number(f, v, 0.0, 1e30, o.MaxDistance, true);
+  });
+  p.AddSwitch("--no-memory", [&] { o.Memory = false; });
+  p.AddSwitch("--quick", [&] { quick = true; });
+  p.AddSwitch("--single", [&] { o.Single = true; });
+  p.AddText("--json", o.Json);
+  p.AddHelp("-h,--help");
+  if (!p.ParseProgramArguments(argc, argv, Usage, status))
+  {
+    return false;
+  }
+  if (quick)
+  {
+    o.Directions = { 12 };
+    o.Grids = { "native", "linear" };
+    o.Repeat = 1;
+    o.Memory = false;
+  }
+  return true;
+}
+
+/// The volume on its grid: "native", or 512 x 512 x 2N by linear or nearest resampling.
+vtkSmartPointer<vtkImageData> MakeGrid(vtkImageData* native, const std::string& grid)
+{
+  if (grid == "native")
+  {
+    return native;
+  }
+  int dims[3];
+  native->GetDimensions(dims);
+  vtkNew<vtkImageResample> resample;
+  resample->SetInputData(native);
+  resample->SetMagnificationFactors(512.0 / dims[0], 512.0 / dims[1], 2.0);
+  if (grid == "linear")
+  {
+    resample->SetInterpolationModeToLinear();
+  }
+  else
+  {
+    resample->SetInterpolationModeToNearestNeighbor();
+  }
+  resample->Update();
+  return resample->GetOutput();
+}
+
+/// A configured filter; `opacity` gets the preset's function (unused for intensity).
+void Configure(vtkImageObscurance* filter, vtkImageData* image, const std::string& density,
+  int directions, double dmax, vtkPiecewiseFunction* opacity)
+{
+  filter->SetInputData(image);
+  filter->SetNumberOfDirections(directions);
+  filter->SetMaxDistance(dmax);
+  filter->SetDistanceFunctionToSquareRoot();
+  if (density != "intensity")
+  {
+    vtkNew<vtkObscuranceTransferFunctionPresets> presets;
+    presets->SetPresetFromName(density.c_str());
+    presets->SetScalarRange(image->GetScalarRange());
+    presets->Build(opacity, nullptr);
+    filter->SetOpacityTransferFunction(opacity);
+    filter->SetDensityModeToOpacity();
+  }
+}
+
+/// The fraction of voxels the opacity function makes visible (opacity > 0).
+double VisibleFraction(vtkImageData* image, vtkPiecewiseFunction* opacity)
+{
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  const vtkIdType n = scalars->GetNumberOfTuples();
+  vtkIdType visible = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    visible += opacity->GetValue(scalars->GetComponent(i, 0)) > 0.0 ? 1 : 0;
+  }
+  return n > 0 ? static_cast<double>(visible) / n : 0.0;
+}
+
+std::string GridText(vtkImageData* image)
+{
+  int d[3];
+  image->GetDimensions(d);
+  return std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]);
+}
+
+int RunSingle(const Options& o)
+{
+  std::string error;
+  Bench::Volume volume =
+    Bench::ReadVolume(o.DataDir + "/" + o.Volumes.at(0) + ".vti", o.Volumes.at(0), error);
+  if (!volume.Image)
+  {
+    std::cerr << "BenchmarkClinical --single: " << error << "\n";
+    return EXIT_FAILURE;
+  }
+  vtkSmartPointer<vtkImageData> image = MakeGrid(volume.Image, o.Grids.at(0));
+  volume.Image = nullptr; // only the grid stays resident
+  vtkNew<vtkPiecewiseFunction> opacity;
+  vtkNew<vtkImageObscurance> filter;
+  Configure(filter, image, o.Densities.at(0), o.Directions.at(0), o.MaxDistance, opacity);
+  const bool reset = Bench::ResetPeakMemory();
+  const long before = Bench::ProcStatusKiB("VmRSS");
+  filter->Update();
+  const long peak = Bench::ProcStatusKiB("VmHWM");
+  const double outputMiB =
+    filter->GetOutput()->GetPointData()->GetArray("Obscurance")->GetActualMemorySize() / 1024.0;
+  std::cout << "peak_above_input_mib " << (reset ? (peak - before) / 1024.0 : -1.0)
+            << " output_mib " << outputMiB << "\n";
+  return EXIT_SUCCESS;
+}
+
+struct Row
+{
+  std::string Volume, Grid, GridSize, Density;
+  int Directions = 0;
+  double Voxels = 0, Visible = 1, Wall = 0, Cpu = 0, PeakAboveInput = -1, Output = 0;
+  std::vector<double> Walls, Cpus;
+};
+
+/// Peak memory of one configuration, from a child process; -1 when it fails.
+void MeasureMemory(const char* argv0, const Options& o, Row& row)
+{
+  std::ostringstream command;
+  command << Bench::ShellQuote(Bench::SelfPath(argv0)) << " --single --data "
+          << Bench::ShellQuote(o.DataDir) << " --volumes " << row.Volume << " --grids "
+          << row.Grid << " --densities " << row.Density << " --directions " << row.Directions
+          << " --dmax " << o.MaxDistance;
+  int status = 0;
+  std::istringstream out(Bench::Capture(command.str(), status));
+  std::string key;
+  double value = 0;
+  while (status == 0 && out >> key >> value)
+  {
+    if (key == "peak_above_input_mib")
+    {
+      row.PeakAboveInput = value;
+    }
+  }
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Options o;
+  int status = EXIT_SUCCESS;
+  if (!Parse(argc, argv, o, status))
+  {
+    return status;
+  }
+  if (o.Single)
+  {
+    return RunSingle(o);
+  }
+  std::cout << "Machine: " << Bench::CpuModel() << ", " << vtkSMPTools::GetBackend() << " with "
+            << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads, load average "
+            << Bench::LoadAverage() << " at start\n"
+            << "vtkImageObscurance, SquareRoot rho, dmax " << o.MaxDistance << ", medians of "
+            << o.Repeat << " runs\n\n";
+  std::vector<Row> rows;
+  std::vector<std::string> skipped;
+  for (const std::string& name : o.Volumes)
+  {
+    std::string error;
+    Bench::Volume volume = Bench::ReadVolume(o.DataDir + "/" + name + ".vti", name, error);
+    if (!volume.Image)
+    {
+      skipped.push_back(name + ": " + error);
+      std::cout << "skipped " << name << ": " << error << "\n";
+      continue;
+    }
+    for (const std::string& grid : o.Grids)
+    {
+      vtkSmartPointer<vtkImageData> image = MakeGrid(volume.Image, grid);
+      for (const std::string& density : o.Densities)
+      {
+        double visible = 1.0;
+        for (int directions : o.Directions)
+        {
+          Row row;
+          row.Volume = name;
+          row.Grid = grid;
+          row.GridSize = GridText(image);
+          row.Density = density;
+          row.Directions = directions;
+          row.Voxels = static_cast<double>(image->GetNumberOfPoints());
+          for (int run = 0; run < o.Repeat; ++run)
+          {
+            vtkNew<vtkPiecewiseFunction> opacity;
+            vtkNew<vtkImageObscurance> filter;
+            Configure(filter, image, density, directions, o.MaxDistance, opacity);
+            if (run == 0 && directions == o.Directions.front() && density != "intensity")
+            {
+              visible = VisibleFraction(image, opacity);
+            }
+            const double wall0 = Bench::Now(), cpu0 = Bench::CpuSeconds();
+            filter->Update();
+            row.Walls.push_back(Bench::Now() - wall0);
+            row.Cpus.push_back(Bench::CpuSeconds() - cpu0);
+            row.Output = row.Voxels * sizeof(float) / MiB;
+          }
+          row.Visible = visible;
+          row.Wall = Bench::Median(row.Walls);
+          row.Cpu = Bench::Median(row.Cpus);
+          if (o.Memory)
+          {
+            MeasureMemory(argv[0], o, row);
+          }
+          std::cout << std::left << std::setw(16) << name << std::setw(9) << grid
+                    << std::setw(13) << row.GridSize << std::setw(15) << density << std::right
+                    << std::setw(5) << directions << std::fixed << std::setprecision(3)
+                    << std::setw(9) << row.Wall << " s wall" << std::setw(9) << row.Cpu
+                    << " s CPU  visible " << std::setprecision(2) << 100.0 * row.Visible
+                    << "%";
+          if (row.PeakAboveInput >= 0)
+          {
+            std::cout << "  peak " << std::setprecision(0) << row.PeakAboveInput
+                      << " MiB above input: output " << row.Output << " + "
+                      << row.PeakAboveInput - row.Output << " MiB";
+          }
+          std::cout << std::defaultfloat << std::setprecision(6) << "\n";
+          rows.push_back(row);
+        }
+      }
+    }
+  }
+  if (!o.Json.empty())
+  {
+    std::vector<std::string> items;
+    for (const Row& row : rows)
+    {
+      Bench::JsonObject item;
+      item.String("volume", row.Volume)
+        .String("grid", row.Grid)
+        .String("dimensions", row.GridSize)
+        .String("density", row.Density)
+        .Number("directions", row.Directions)
+        .Number("voxels", row.Voxels)
+        .Number("visible_fraction", row.Visible)
+        .Number("median_wall_seconds", row.Wall)
+        .Number("median_cpu_seconds", row.Cpu)
+        .Add("wall_seconds", Bench::JsonArray(row.Walls))
+        .Add("cpu_seconds", Bench::JsonArray(row.Cpus))
+        .Number("peak_above_input_mib", row.PeakAboveInput)
+        .Number("output_mib", row.Output)
+        .Number("peak_above_input_and_output_mib",
+          row.PeakAboveInput >= 0 ? row.PeakAboveInput - row.Output : -1.0);
+      items.push_back(item.Text(4));
+    }
+    Bench::JsonObject root;
+    root.Add("machine", Bench::MachineJson().Text(2))
+      .String("program", "BenchmarkClinical")
+      .String("distance_function", "SquareRoot")
+      .Number("dmax", o.MaxDistance)
+      .Number("repeat", o.Repeat)
+      .Add("skipped", Bench::JsonStringArray(skipped))
+      .Add("rows", Bench::JsonLines(items))
+      .Number("load_average_at_end", Bench::LoadAverage());
+    std::ofstream out(o.Json);
+    out << root.Text() << "\n";
+    std::cout << "\nwrote " << o.Json << "\n";
+  }
+  return EXIT_SUCCESS;
+}
