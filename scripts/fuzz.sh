@@ -3,14 +3,17 @@
 #
 #   scripts/fuzz.sh TARGET SECONDS [libFuzzer options...]   # e.g. scripts/fuzz.sh TransferFunction 600
 #   scripts/fuzz.sh --list                                  # the targets
+#   scripts/fuzz.sh --keep TARGET                           # minimize the working corpus into
+#                                                           # Testing/Fuzz/corpus/TARGET
 #
 # Builds the targets of Testing/Fuzz into $OBSCURANCE_FUZZ_BUILD_DIR (default build-fuzz/)
 # the first time, then runs Fuzz<TARGET> under `nice` on a working corpus (build-fuzz/
-# corpus/TARGET, grown from Testing/Fuzz/seeds/TARGET) for SECONDS seconds.  An input that
-# crashes is written to build-fuzz/artifacts/TARGET/; keep it as a regression in
-# Testing/Fuzz/regressions/TARGET/ once fixed.  The last line printed is a summary (target,
-# seconds, executions, corpus size, result).  Exit status: libFuzzer's (0 when nothing was
-# found), 125 when clang or libFuzzer is missing (install clang-14 and libclang-rt-14-dev).
+# corpus/TARGET, grown from Testing/Fuzz/seeds/TARGET and the kept corpus Testing/Fuzz/
+# corpus/TARGET) for SECONDS seconds.  An input that crashes is written to build-fuzz/
+# artifacts/TARGET/; keep it as a regression in Testing/Fuzz/regressions/TARGET/ once fixed.
+# The last line printed is a summary (target, seconds, executions, corpus size, result).
+# Exit status: libFuzzer's (0 when nothing was found), 125 when clang or libFuzzer is
+# missing (install clang-14 and libclang-rt-14-dev).
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -19,6 +22,18 @@ fuzz=$root/Testing/Fuzz
 
 if [ "${1:-}" = --list ]; then
   sed -n 's/^obscurance_fuzz_target(\([A-Za-z0-9]*\).*/\1/p' "$fuzz/FuzzTargets.cmake"
+  exit 0
+fi
+if [ "${1:-}" = --keep ] && [ $# -eq 2 ]; then
+  # libFuzzer's merge: the inputs of the working corpus that add coverage to the kept one.
+  target=$2
+  kept=$fuzz/corpus/$target
+  mkdir -p "$kept"
+  before=$(find "$kept" -type f | wc -l)
+  "$build/Fuzz$target" -merge=1 -timeout=30 -rss_limit_mb=4096 "$kept" "$build/corpus/$target" \
+    >"$build/keep-$target.log" 2>&1
+  echo "fuzz keep: target $target, kept corpus $before -> $(find "$kept" -type f | wc -l) files" \
+    "($(du -sh "$kept" | cut -f1))"
   exit 0
 fi
 if [ $# -lt 2 ]; then
@@ -69,7 +84,8 @@ status=0
 # The seeds and the regressions join the working corpus; new inputs go to the corpus only.
 ASAN_OPTIONS=${ASAN_OPTIONS:-allocator_may_return_null=1:detect_leaks=1} \
   LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$fuzz/lsan.supp} nice "$build/Fuzz$target" "${options[@]}" "$@" "$corpus" "$fuzz/seeds/$target" \
-  $( [ -d "$fuzz/regressions/$target" ] && echo "$fuzz/regressions/$target" ) >"$log" 2>&1 ||
+  $( [ -d "$fuzz/regressions/$target" ] && echo "$fuzz/regressions/$target" ) \
+  $( [ -d "$fuzz/corpus/$target" ] && echo "$fuzz/corpus/$target" ) >"$log" 2>&1 ||
   status=$?
 # Targets run with -ignore_crashes (seeds/TARGET.options) are judged by their reports:
 # libFuzzer's status then counts the ignored ones; any sanitizer error other than an absurd

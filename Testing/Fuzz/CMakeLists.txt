@@ -9,7 +9,8 @@
 #    are compiled into it (instrumented), VTK and OpenVDB are linked as installed.
 #
 # A target is Fuzz<Name>.cxx here, seeds/<Name>/ its seed corpus (and seeds/<Name>.dict an
-# optional libFuzzer dictionary), regressions/<Name>/ the inputs that once failed.
+# optional libFuzzer dictionary), regressions/<Name>/ the inputs that once failed, and
+# corpus/<Name>/ the minimized corpus of the runs so far (scripts/fuzz.sh --keep TARGET).
 if (CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   cmake_minimum_required(VERSION 3.16)
   project(ObscuranceFuzz LANGUAGES C CXX)
@@ -122,9 +123,15 @@ set(OBSCURANCE_FUZZ_BUILD_DIR "${obscurance_root}/build-fuzz" CACHE PATH
 set(OBSCURANCE_FUZZ_SHORT_RUN_SECONDS 15 CACHE STRING
   "Seconds of fuzzing per target in the test suite's short runs (0: none)")
 foreach (name IN LISTS obscurance_fuzz_targets)
+  # corpus/<Name>/: the minimized corpus of the fuzzing runs, kept (scripts/fuzz.sh --keep).
+  set(_corpus "")
+  if (IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}")
+    set(_corpus "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}")
+  endif ()
   add_test(NAME "fuzz: regressions ${name}"
     COMMAND ObscuranceFuzzRegressions ${name}
-      "${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name}" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}")
+      "${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name}" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}"
+      ${_corpus})
   set_tests_properties("fuzz: regressions ${name}" PROPERTIES LABELS fuzz TIMEOUT 120)
   if (OBSCURANCE_FUZZ_SHORT_RUN_SECONDS GREATER 0 AND NOT obscurance_fuzz_${name}_no_short_run)
     # scripts/fuzz.sh exits 125 (skip) without clang/libFuzzer; it builds
