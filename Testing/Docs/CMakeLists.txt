@@ -1,0 +1,47 @@
+# Checks of the docs themselves (issue 19): every measured figure in README.md and docs/*.md
+# against the committed JSON it names, and each gallery picture's effect measured on a small
+# version of its scene.  Kept apart from Testing/CMakeLists.txt, which registers the library's
+# tests.
+
+# Plain Python, no build output: fails when a figure has no source or differs from its JSON.
+add_test(NAME "docs: measured figures match their JSON"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/scripts/check_docs_numbers.py"
+    --exclude "${CMAKE_SOURCE_DIR}/docs/robustness.md")
+set_tests_properties("docs: measured figures match their JSON" PROPERTIES
+  LABELS docs TIMEOUT 60)
+# docs/robustness.md is being rewritten on another branch (issue 19, section 1: fuzzing hours,
+# valgrind scope); its figures get their markers there.  Until then this entry shows in ctest's
+# summary as not run, instead of the page being silently left out.
+add_test(NAME "docs: measured figures in docs/robustness.md"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/scripts/check_docs_numbers.py"
+    "${CMAKE_SOURCE_DIR}/docs/robustness.md")
+set_tests_properties("docs: measured figures in docs/robustness.md" PROPERTIES
+  LABELS docs TIMEOUT 60 DISABLED TRUE)
+
+# The checker must fail on a wrong figure: a copy of a page with one number changed.
+add_test(NAME "docs: the figure checker catches a wrong number"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_checker.py"
+    "${CMAKE_SOURCE_DIR}/scripts/check_docs_numbers.py"
+    "${CMAKE_CURRENT_BINARY_DIR}/checker")
+set_tests_properties("docs: the figure checker catches a wrong number" PROPERTIES
+  LABELS docs TIMEOUT 60)
+
+# The gallery's effects on 64^3 phantoms at 128 x 128 pixels (a few seconds each on llvmpipe).
+execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import numpy, scipy, PIL"
+  RESULT_VARIABLE _gallery_modules OUTPUT_QUIET ERROR_QUIET)
+foreach (_figure IN ITEMS bleeding rho dmax directions lowhigh)
+  set(_name "gallery: ${_figure} shows its effect")
+  if (_gallery_modules EQUAL 0)
+    add_test(NAME "${_name}"
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_gallery_effects.py"
+        --exe "$<TARGET_FILE:obscurance>" --work "${CMAKE_CURRENT_BINARY_DIR}/gallery"
+        --json "${CMAKE_CURRENT_BINARY_DIR}/gallery/${_figure}.json" ${_figure})
+    set_tests_properties("${_name}" PROPERTIES
+      LABELS "docs;rendering" TIMEOUT 240 FAIL_REGULAR_EXPRESSION "FAIL: ")
+  else ()
+    # Reported as skipped, with the reason, rather than left out.
+    add_test(NAME "${_name}" COMMAND "${CMAKE_COMMAND}" -E echo
+      "skipped: numpy, scipy or PIL missing for ${Python3_EXECUTABLE} (python3-numpy, python3-scipy, python3-pil)")
+    set_tests_properties("${_name}" PROPERTIES LABELS "docs;rendering" DISABLED TRUE)
+  endif ()
+endforeach ()
