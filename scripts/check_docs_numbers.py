@@ -20,7 +20,7 @@ figure must be covered by a marker, an HTML comment that the rendered page does 
         which); they are not checked.
 
     /usr/bin/python3 scripts/check_docs_numbers.py [--exclude FILE.md] [FILE.md ...]
-        # default: README.md and docs/*.md
+        # default: README.md, Rendering/README.md and docs/*.md
 
 Exit status 0 when every figure is backed, 1 otherwise (each failure names file, line and
 figure), 2 on a marker that names a missing or unreadable JSON file.
@@ -203,11 +203,12 @@ class Checker:
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("files", nargs="*", type=pathlib.Path,
-                        help="Markdown files (default: README.md and docs/*.md)")
+                        help="Markdown files (default: README.md, Rendering/README.md, docs/*.md)")
     parser.add_argument("--exclude", action="append", default=[], type=pathlib.Path,
                         help="leave this file out (may be repeated)")
     args = parser.parse_args()
-    files = args.files or [REPO / "README.md"] + sorted((REPO / "docs").glob("*.md"))
+    files = args.files or [REPO / "README.md", REPO / "Rendering" / "README.md"] + sorted(
+        (REPO / "docs").glob("*.md"))
     excluded = {p.resolve() for p in args.exclude}
     files = [p for p in files if p.resolve() not in excluded]
     checker = Checker()
