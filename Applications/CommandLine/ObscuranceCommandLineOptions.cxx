@@ -99,6 +99,7 @@ ParseOutcome ParseObscuranceCommandLine(const std::vector<std::string>& argument
     { "--worst-view", [&] { o.View = ViewChoice::Worst; ++viewFlags; } },
     { "--ambient-only", [&] { o.AmbientOnly = true; } },
     { "--no-jittering", [&] { o.Jittering = false; } },
+    { "--no-shading", [&] { o.Shading = false; } },
     { "--use-input-obscurance", [&] { o.UseInputObscurance = true; } },
     { "-q,--quiet", [&] { o.Quiet = true; } },
     { "--progress", [&] { o.Progress = 1; } },
@@ -571,6 +572,8 @@ Outputs:
   --no-jittering            start every ray exactly on the volume's surface (VTK's
                             default): wood-grain bands on flat surfaces instead of the fine
                             noise of the default, jittered ray starts (docs/banding.md)
+  --no-shading              no Blinn-Phong lighting (VTK's default for a volume): the
+                            transfer function's colours, unlit
   --report-json FILE        the parameters and the seconds of each step, as JSON
 Other:
   --quiet, -q               no progress bar and no timing summary

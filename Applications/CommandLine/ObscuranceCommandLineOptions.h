@@ -89,6 +89,7 @@ struct ObscuranceCommandLineOptions
   double SaliencyGain = 1.0;
   double SampleDistance = 0.0; ///< world units; 0: half the smallest spacing
   bool Jittering = true;       ///< random ray starts: fine noise instead of wood-grain bands
+  bool Shading = true;         ///< Blinn-Phong shading (off: VTK's unlit default)
   std::string ReportJson;      ///< parameters and timings as JSON
 
   bool Quiet = false;

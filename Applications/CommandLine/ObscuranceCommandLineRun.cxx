@@ -528,6 +528,14 @@ void Command::SelectArray()
 void Command::BuildTransferFunction()
 {
   const auto& o = this->Options;
+  // A phantom, or a volume this program wrote from one, keeps the phantom's look.
+  std::string phantom = o.Phantom;
+  auto recorded =
+    vtkStringArray::SafeDownCast(this->Input->GetFieldData()->GetAbstractArray(PhantomField));
+  if (phantom.empty() && recorded && recorded->GetNumberOfValues() == 1)
+  {
+    phantom = recorded->GetValue(0);
+  }
   if (!o.TransferFunctionFile.empty())
   {
     vtkNew<vtkObscuranceTransferFunctionReader> reader;
@@ -556,21 +564,22 @@ void Command::BuildTransferFunction()
     }
     this->Property->SetScalarOpacity(this->Opacity);
     this->Property->SetColor(this->Color);
-    this->Property->SetInterpolationTypeToLinear();
+    // The cube phantom's values are labels: interpolated, the floor gets fringes of the
+    // walls' colours, whatever the file says.
+    if (phantom == "cube")
+    {
+      this->Property->SetInterpolationTypeToNearest();
+    }
+    else
+    {
+      this->Property->SetInterpolationTypeToLinear();
+    }
     this->Property->ShadeOn();
     this->Property->SetAmbient(0.2);
     this->Property->SetDiffuse(0.8);
     this->Property->SetSpecular(0.2);
     this->TransferFunctionName = "file " + vtksys::SystemTools::GetFilenameName(o.TransferFunctionFile);
     return;
-  }
-  // A phantom, or a volume this program wrote from one, keeps the phantom's look.
-  std::string phantom = o.Phantom;
-  auto recorded =
-    vtkStringArray::SafeDownCast(this->Input->GetFieldData()->GetAbstractArray(PhantomField));
-  if (phantom.empty() && recorded && recorded->GetNumberOfValues() == 1)
-  {
-    phantom = recorded->GetValue(0);
   }
   if (o.Preset.empty() && (phantom == "cube" || phantom == "vessels" || phantom == "spheres"))
   {
@@ -818,6 +827,10 @@ void Command::Render()
   mapper->AutoAdjustSampleDistancesOff();
   mapper->SetSampleDistance(o.SampleDistance > 0.0 ? o.SampleDistance : 0.5 * smallest);
   mapper->SetUseJittering(o.Jittering);
+  if (!o.Shading)
+  {
+    this->Property->ShadeOff(); // VTK's default: the transfer function's colour, unlit
+  }
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(this->Property);
