@@ -20,6 +20,8 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import gallery_measures as measures  # noqa: E402
 
 
 class Gallery:
@@ -33,6 +35,8 @@ class Gallery:
         self.phantom = args.phantom_size
         self.lines = []
         self.renderer = ""
+        # Every number the page prints, with the run it comes from (gallery/gallery.json).
+        self.record = {"runs": {}, "measures": {}}
 
     def run(self, name, arguments):
         """Runs the program; returns its JSON report."""
@@ -47,7 +51,11 @@ class Gallery:
             shutil.rmtree(self.work, ignore_errors=True)
             raise SystemExit("obscurance failed (status %d)" % result.returncode)
         with open(report) as f:
-            return json.load(f)
+            data = json.load(f)
+        self.record["runs"][name] = {"timings": data["timings"],
+                                     "total_seconds": data["total_seconds"],
+                                     "obscurance_seconds": round(self.seconds(data, "obscurance"), 2)}
+        return data
 
     def png(self, name):
         return os.path.join(self.images, name + ".png")
@@ -120,11 +128,13 @@ def main():
     all_scenes = scenes(args)
     directions = "12" if args.quick else "42"
 
+    g.lines.append("<!-- all numbers from: gallery/gallery.json -->")
     g.text("# Gallery",
            "Made by `scripts/demo.sh` (which runs `scripts/gallery.py`): every image is one "
            "run of the `obscurance` program, whose command line is given in "
            "`docs/gallery/commands.txt`. Images %dx%d, GPU ray casting "
-           "(`vtkGPUVolumeRayCastMapper`, half-voxel steps) with obscurance shading "
+           "(`vtkGPUVolumeRayCastMapper`, half-voxel steps, jittered ray starts against "
+           "wood-grain bands: [banding.md](banding.md)) with obscurance shading "
            "(`vtkObscuranceVolumeShading`); obscurance by `vtkImageObscurance`. Unless a "
            "caption says otherwise: %s directions, dmax 64 voxels, rho = sqrt(d/dmax), "
            "intensity densities. Seconds are wall-clock times of this run on a shared, "
@@ -141,10 +151,14 @@ def main():
         return real_run(name, arguments)
     g.run = logged
 
-    # 1. Plain vs obscurance, every scene; each run also writes its volume for reuse.
+    # 1. What VTK gives, then obscurance, every scene; each run also writes its volume.
     g.text("## Plain shading vs obscurance shading",
-           "VTK's Blinn-Phong shading alone (left), the same view with the shaded colour "
-           "multiplied by the obscurance (eq. 5, middle) and the obscurance alone (right).")
+           "What a VTK 9.1 user has today: the GPU ray caster unshaded (VTK's default, first "
+           "column) and with Blinn-Phong shading (second); VTK 9.1's volume property and GPU "
+           "mapper have no volumetric shadow, scattering or ambient-occlusion option (the "
+           "installed headers have none), so these are its alternatives. Then the same view "
+           "with the shaded colour multiplied by the obscurance (eq. 5) and the obscurance "
+           "alone.")
     volumes = {}
     for name, title, source, look, camera in all_scenes:
         volumes[name] = os.path.join(g.work, name + ".vti")
@@ -152,78 +166,140 @@ def main():
             "--directions", directions, "--saliency", "--spectral", "--viewpoints", "42",
             "--output", volumes[name], "--png", g.png(name),
             "--mode", "plain,obscurance,obscurance-only"])
+        g.run(name + "-unshaded", [volumes[name]] + look + camera + [
+            "--no-shading", "--png", g.png(name + "-unshaded"), "--mode", "plain"])
+        shaded = measures.difference(measures.load(g.png(name + "-plain")),
+                                     measures.load(g.png(name + "-obscurance")))
+        g.record["measures"][name + "-plain-vs-obscurance"] = shaded
         g.text("### %s" % title,
-               "Obscurance %.2f s, spectral obscurance included; transfer function: %s." %
-               (g.seconds(r, "obscurance"), r["transfer_function"]))
-        g.table([(name + "-plain", "plain"), (name + "-obscurance", "obscurance (eq. 5)"),
+               "Obscurance %.2f s, spectral obscurance included; transfer function: %s. The "
+               "obscurance changes the shaded image by %.1f grey levels on average over the "
+               "visible pixels (99th percentile %.0f)." %
+               (g.record["runs"][name]["obscurance_seconds"], r["transfer_function"],
+                shaded["mean"], shaded["p99"]))
+        g.table([(name + "-unshaded", "VTK default (unshaded)"),
+                 (name + "-plain", "VTK Blinn-Phong"),
+                 (name + "-obscurance", "obscurance (eq. 5)"),
                  (name + "-obscurance-only", "obscurance only")])
     sweep_name, sweep_title, sweep_source, sweep_look, sweep_camera = next(
         s for s in reversed(all_scenes) if s[0] in ("aneurism", "vessels"))
     sweep_source = sweep_source + sweep_look
 
-    # 2. The four rho functions.
-    g.text("## The four rho functions",
-           "%s, obscurance only. All-or-nothing counts only unoccluded directions (ambient "
-           "occlusion); linear, exponential and square root let far occluders count less "
-           "(vicinity shading)." % sweep_title)
-    cells = []
+    def apart_text(prefix, tags):
+        result = measures.panels_apart([g.png(t) for t in tags])
+        g.record["measures"][prefix] = result
+        neighbours = [p for p in result["pairs"] if p["b"] == p["a"] + 1]
+        return ("Neighbouring panels differ by %s grey levels on average over the visible "
+                "pixels (99th percentiles %s)." % (
+                    ", ".join("%.1f" % p["mean"] for p in neighbours),
+                    ", ".join("%.0f" % p["p99"] for p in neighbours)))
+
+    # 2. The four rho functions, at a dmax of an eighth of the volume: with the default 64
+    # voxels most occluders are near (d << dmax), where the four functions nearly agree.
+    rho_dmax = str(max(2, (256 if sweep_name == "aneurism" else args.phantom_size) // 8))
+    cells, tags = [], []
     for rho, label in (("all-or-nothing", "all-or-nothing (rho = 0)"),
                        ("linear", "linear (d/dmax)"),
                        ("exponential", "exponential (1 - exp(-d/dmax))"),
                        ("sqrt", "square root (sqrt(d/dmax))")):
-        r = g.run("rho-" + rho, sweep_source + sweep_camera + [
-            "--directions", directions, "--rho", rho, "--png", g.png("rho-" + rho),
+        g.run("rho-" + rho, sweep_source + sweep_camera + [
+            "--directions", directions, "--rho", rho, "--dmax", rho_dmax,
+            "--png", g.png("rho-" + rho),
             "--mode", "obscurance-only"])
-        cells.append(("rho-" + rho, "%s, %.2f s" % (label, g.seconds(r, "obscurance"))))
+        cells.append(("rho-" + rho, "%s, %.2f s" %
+                      (label, g.record["runs"]["rho-" + rho]["obscurance_seconds"])))
+        tags.append("rho-" + rho)
+    g.text("## The four rho functions",
+           "%s, obscurance only, dmax %s voxels (an eighth of the volume: with 64 most "
+           "occluders are much nearer than dmax, where the four functions nearly agree). "
+           "All-or-nothing counts only unoccluded directions (ambient occlusion); linear, "
+           "exponential and square root let far occluders count less (vicinity shading), "
+           "square root the least, so its image is the lightest; linear and exponential are "
+           "close by definition (1 - exp(-x) = x - x^2/2 + ...). %s" %
+           (sweep_title, rho_dmax, apart_text("rho", tags)))
     g.table(cells)
 
     # 3. Fig. 5: dmax and the number of directions.
-    g.text("## dmax and the number of directions (Fig. 5)",
-           "%s, obscurance only. Top: dmax 8, 64 and 256 voxels at %s directions: a small "
-           "dmax shows only creases, a large one darkens whole regions. Bottom: 12, 42 and 162 "
-           "directions at dmax 64: few directions give streaks. The cost does not depend on "
-           "dmax and grows with the directions." % (sweep_title, directions))
-    cells = []
+    cells, tags = [], []
     for dmax in ("8", "64", "256"):
-        r = g.run("dmax-" + dmax, sweep_source + sweep_camera + [
+        g.run("dmax-" + dmax, sweep_source + sweep_camera + [
             "--directions", directions, "--dmax", dmax, "--png", g.png("dmax-" + dmax),
             "--mode", "obscurance-only"])
-        cells.append(("dmax-" + dmax, "dmax %s, %.2f s" % (dmax, g.seconds(r, "obscurance"))))
-    g.table(cells)
-    cells = []
+        cells.append(("dmax-" + dmax, "dmax %s, %.2f s" %
+                      (dmax, g.record["runs"]["dmax-" + dmax]["obscurance_seconds"])))
+        tags.append("dmax-" + dmax)
+    dmax_text = apart_text("dmax", tags)
+    dmax_cells = cells
+    cells, tags = [], []
     for count in ("12", "42", "162"):
-        r = g.run("directions-" + count, sweep_source + sweep_camera + [
+        g.run("directions-" + count, sweep_source + sweep_camera + [
             "--directions", count, "--png", g.png("directions-" + count),
             "--mode", "obscurance-only"])
         cells.append(("directions-" + count, "%s directions, %.2f s" %
-                      (count, g.seconds(r, "obscurance"))))
+                      (count, g.record["runs"]["directions-" + count]["obscurance_seconds"])))
+        tags.append("directions-" + count)
+    g.text("## dmax and the number of directions (Fig. 5)",
+           "%s, obscurance only. Top: dmax 8, 64 and 256 voxels at %s directions: a small "
+           "dmax shows only creases, a large one darkens whole regions. %s Bottom: 12, 42 and "
+           "162 directions at dmax 64: few directions give streaks. %s The cost grows with the "
+           "directions and hardly with dmax." %
+           (sweep_title, directions, dmax_text, apart_text("directions", tags)))
+    g.table(dmax_cells)
     g.table(cells)
 
     # 4. Fig. 1: low/high.
     lh_name, lh_title, _, lh_look, lh_camera = all_scenes[-1]
-    g.text("## Low and high thresholds (Fig. 1)",
-           "%s, obscurance shading: obscurance below Low becomes 0 (black), above High 1 "
-           "(unshaded); between them it keeps its value. Low = High is a hard split into "
-           "shadowed and lit." % lh_title)
-    cells = []
+    cells, values = [], []
     for low, high in (("0", "1"), ("0.3", "0.7"), ("0.5", "0.5")):
         tag = "lowhigh-%s-%s" % (low, high)
         g.run(tag, [volumes[lh_name], "--use-input-obscurance"] + lh_look + lh_camera + [
             "--png", g.png(tag), "--mode", "low-high", "--low", low, "--high", high])
+        values.append(measures.contrast(g.png(tag)))
         cells.append((tag, "low %s, high %s" % (low, high)))
+    g.record["measures"]["lowhigh_contrast"] = values
+    g.text("## Low and high thresholds (Fig. 1)",
+           "%s, obscurance shading: obscurance below Low becomes 0 (black), above High 1 "
+           "(unshaded); between them it is stretched from 0 to 1. Raising Low and lowering "
+           "High raises the contrast; Low = High is a hard split into shadowed and lit. RMS "
+           "contrast (standard deviation of the luminance over the visible pixels): %s grey "
+           "levels." % (lh_title, ", ".join("%.1f" % v for v in values)))
     g.table(cells)
 
-    # 5. Spectral obscurance.
+    # 5. Spectral obscurance: a scene where coloured occluders tint their neighbours.
+    tf = os.path.join(ROOT, "scripts", "cube-colour-bleeding.tf")
+    cube_name = all_scenes[0][0]
+    cube_source, cube_camera = all_scenes[0][2], all_scenes[0][4]
+    r = g.run("bleeding", cube_source + cube_camera + [
+        "--tf", tf, "--density", "opacity", "--directions", directions,
+        "--png", g.png("bleeding"), "--mode", "plain,obscurance,spectral"])
+    g.run("spectral-" + cube_name, [volumes[cube_name], "--use-input-obscurance"] +
+          cube_camera + ["--png", g.png("spectral-" + cube_name), "--mode", "spectral"])
+    tint = measures.colour_bleeding(g.png("bleeding-plain"), g.png("bleeding-spectral"))
+    control = measures.colour_bleeding(g.png(cube_name + "-plain"),
+                                       g.png("spectral-" + cube_name))
+    g.record["measures"]["bleeding"] = tint
+    g.record["measures"]["bleeding_control"] = control
+
+    def shown(value):
+        return "unmeasured" if value is None else "%.3f" % value
+
     g.text("## Spectral obscurance (colour bleeding)",
-           "The shaded colour times the RGB spectral obscurance: occluders tint what they "
-           "occlude with their own colour (white where nothing occludes).")
-    cells = []
-    for name, title, _, look, camera in all_scenes[:2]:
-        g.run("spectral-" + name, [volumes[name], "--use-input-obscurance"] + look +
-              camera + ["--png", g.png("spectral-" + name), "--mode", "spectral"])
-        cells.append((name + "-obscurance", "%s: grey obscurance" % name))
-        cells.append(("spectral-" + name, "%s: spectral obscurance" % name))
-    g.table(cells)
+           "The shaded colour times the RGB spectral obscurance: an occluder tints what it "
+           "occludes with its own colour (white where nothing occludes). The cube phantom "
+           "with `scripts/cube-colour-bleeding.tf` and `--density opacity`: the green and blue "
+           "walls are denser than the white floor, so they occlude it and the floor next to "
+           "the blue wall takes a blue tint (obscurance %.2f s). Measured: the floor's "
+           "blue/red ratio within 0.06 image widths of the blue wall, over the same ratio far "
+           "from both walls, in the spectral image and divided by the same in the plain one: "
+           "%s (1 is no tint). The tint is subtle because eq. 3 weighs an occluder's colour by "
+           "rho(d), small for the nearest occluders, which cover most of the floor's view of "
+           "a wall. Last, the "
+           "phantom's own look, where the floor is the densest label, is occluded by nothing "
+           "and stays white: %s." % (g.record["runs"]["bleeding"]["obscurance_seconds"],
+                                     shown(tint["tint"]), shown(control["tint"])))
+    g.table([("bleeding-plain", "plain"), ("bleeding-obscurance", "grey obscurance"),
+             ("bleeding-spectral", "spectral obscurance"),
+             ("spectral-" + cube_name, "spectral, phantom's own look")])
 
     # 6. Figs. 6 and 7: saliency.
     sal_name, sal_title, sal_look = sweep_name, sweep_title, sweep_look
@@ -244,9 +320,14 @@ def main():
              ("saliency-worst-obscurance", "obscurance, least salient view"),
              ("saliency-best-saliency", "opacity x saliency (threshold-gain), most salient")])
 
-    g.text("Total time for the gallery: %.0f s." % (time.time() - started))
+    g.record["total_seconds"] = round(time.time() - started)
+    g.record["size"] = args.size
+    g.text("Total time for the gallery: %d s." % g.record["total_seconds"])
     with open(os.path.join(g.images, "commands.txt"), "w") as f:
         f.write("\n".join(commands) + "\n")
+    with open(os.path.join(g.images, "gallery.json"), "w") as f:
+        json.dump(g.record, f, indent=1)
+        f.write("\n")
     # Only the images and the command list are kept; the volumes and reports are large.
     shutil.rmtree(g.work)
     for leftover in os.listdir(g.images):
