@@ -3,10 +3,18 @@
 
 Runs Benchmarks/ErrorVsRuntime (or reads a JSON file it wrote) and writes
 docs/error-vs-runtime.md, a log-log plot docs/error-vs-runtime.png and the raw numbers
-docs/error-vs-runtime.json.
+docs/error-vs-runtime.json.  With --images it also renders each volume with the `obscurance`
+program at each direction count and at 2562 directions (same view, 256 x 256 pixels,
+obscurance mode) and compares the images over the visible pixels: mean and 99th percentile
+of the absolute pixel difference and the PSNR, against the obscurance's run time in the same
+program run (docs/error-vs-runtime-image.json and .png).  Needs an X display (xvfb-run -a).
 
     /usr/bin/python3 scripts/error_vs_runtime.py --build-dir ../build
     /usr/bin/python3 scripts/error_vs_runtime.py --input results.json   # no new run
+    xvfb-run -a /usr/bin/python3 scripts/error_vs_runtime.py --input docs/error-vs-runtime.json \
+        --images --build-dir build                       # new image run, old voxel numbers
+    /usr/bin/python3 scripts/error_vs_runtime.py --input docs/error-vs-runtime.json \
+        --image-input docs/error-vs-runtime-image.json   # the report again, no run
 
 Needs matplotlib (Debian: python3-matplotlib).  The 2562-direction reference takes about a
 minute per 256^3 volume on two cores; --quick uses 642 directions as the reference instead.
@@ -31,6 +39,23 @@ METRICS = [("rmse", "RMSE", "o", "-"), ("p99_abs", "99th percentile", "s", "--")
 # is visible side by side but leaves the impression of shape unchanged.
 FINAL_LEVEL = 0.02
 EDIT_LEVEL = 0.05
+# The same two uses in what the viewer sees (8-bit levels of the rendered image, 99th
+# percentile over the visible pixels): 3 levels (about 1%) is below what shows in a smooth
+# gradient, so a final image at that level looks like the reference; 10 levels (4%) shows
+# only side by side, with the shadows in the same places: enough while editing.
+FINAL_PIXELS = 3.0
+EDIT_PIXELS = 10.0
+IMAGE_SIZE = 256
+REFERENCE_DIRECTIONS = 2562
+# The views of the gallery (scripts/gallery.py), so that the pictures are those a user sees.
+IMAGE_SCENES = [
+    ("aneurism", ["{data}/aneurism.vti", "--preset", "angiography"],
+     ["--azimuth", "20", "--elevation", "10", "--zoom", "1.3"]),
+    ("stanford_cthead", ["{data}/stanford_cthead.vti", "--preset", "ct-bone"],
+     ["--azimuth", "-30", "--elevation", "-10", "--roll", "180", "--zoom", "1.2"]),
+    ("cube128", ["--phantom", "cube", "--phantom-size", "128"],
+     ["--azimuth", "135", "--elevation", "30"]),
+]
 
 
 def parse_arguments():
@@ -49,6 +74,10 @@ def parse_arguments():
     parser.add_argument("--repeat", type=int, help="timed runs per count (passed on)")
     parser.add_argument("--quick", action="store_true",
                         help="one run per count and a 642-direction reference (passed on)")
+    parser.add_argument("--images", action="store_true",
+                        help="also measure the rendered images' error (runs `obscurance`)")
+    parser.add_argument("--image-input",
+                        help="read the image measurements from this JSON instead of running")
     return parser.parse_args()
 
 
@@ -85,6 +114,204 @@ def run_program(args):
         if completed.returncode != 0 or not output.is_file():
             sys.exit(f"error_vs_runtime.py: ErrorVsRuntime failed (exit {completed.returncode})")
         return json.loads(output.read_text())
+
+
+def find_obscurance(args):
+    build = pathlib.Path(args.build_dir) if args.build_dir else REPO / "build"
+    exe = build / "bin" / "obscurance"
+    if not (exe.is_file() and os.access(exe, os.X_OK)):
+        sys.exit(f"error_vs_runtime.py: {exe} not found; build it or pass --build-dir")
+    return exe
+
+
+def run_images(args, counts):
+    """Renders every scene at each count and at the reference; returns the measurements."""
+    sys.path.insert(0, str(REPO / "scripts"))
+    import gallery_measures as measures
+    exe = find_obscurance(args)
+    data = args.data or str(REPO.parent / "shared" / "data")
+    load = os.getloadavg()[0]
+    out = {"program": "obscurance (Applications/CommandLine), one run per image",
+           "machine": {"date": datetime.datetime.now(datetime.timezone.utc)
+                       .strftime("%Y-%m-%d %H:%M UTC"),
+                       "logical_cores": os.cpu_count(), "load_average_at_start": load,
+                       "note": "a shared, loaded 2-core machine without a GPU (Mesa llvmpipe):"
+                               " times are single runs and carry the load's noise"},
+           "settings": {"size": IMAGE_SIZE, "mode": "obscurance", "jittering": True,
+                        "reference_directions": REFERENCE_DIRECTIONS,
+                        "final_pixels": FINAL_PIXELS, "edit_pixels": EDIT_PIXELS,
+                        "percentile": 99},
+           "volumes": []}
+    with tempfile.TemporaryDirectory() as work:
+        for name, source, camera in IMAGE_SCENES:
+            source = [a.format(data=data) for a in source]
+            if source[0].endswith(".vti") and not os.path.exists(source[0]):
+                print(f"skipped {name}: {source[0]} not found", flush=True)
+                continue
+            rows = {}
+            for count in list(counts) + [REFERENCE_DIRECTIONS]:
+                png = os.path.join(work, f"{name}-{count}.png")
+                report = os.path.join(work, f"{name}-{count}.json")
+                command = [str(exe)] + source + camera + [
+                    "--directions", str(count), "--size", str(IMAGE_SIZE), "--mode",
+                    "obscurance", "--png", png, "--report-json", report, "--quiet"]
+                print("running:", " ".join(command), flush=True)
+                if subprocess.run(command).returncode != 0:
+                    sys.exit(f"error_vs_runtime.py: obscurance failed on {name}")
+                timings = json.loads(pathlib.Path(report).read_text())["timings"]
+                seconds = sum(t["seconds"] for t in timings
+                              if t["step"].startswith("obscurance"))
+                rows[count] = (png, seconds)
+            reference = measures.load(rows[REFERENCE_DIRECTIONS][0])
+            results = []
+            for count in counts:
+                image = measures.load(rows[count][0])
+                d = measures.difference(image, reference,
+                                        measures.visible(image, reference))
+                results.append({"directions": count, "obscurance_s": rows[count][1],
+                                "mean_abs": d["mean"], "p99_abs": d["p99"],
+                                "psnr_db": d["psnr_db"], "visible_pixels": d["pixels"]})
+            out["volumes"].append({"name": name, "synthetic": not source[0].endswith(".vti"),
+                                   "command": " ".join(["obscurance"] + [
+                                       os.path.relpath(a, REPO.parent) if os.path.isabs(a)
+                                       else a for a in source + camera]),
+                                   "reference_obscurance_s": rows[REFERENCE_DIRECTIONS][1],
+                                   "results": results})
+    return out
+
+
+def plot_images(images, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    figure, (left, right) = plt.subplots(1, 2, figsize=(12, 5.5), dpi=100)
+    for v, volume in enumerate(images["volumes"]):
+        colour = colours[v % len(colours)]
+        rows = volume["results"]
+        times = [r["obscurance_s"] for r in rows]
+        for key, label, marker, style in (("p99_abs", "99th percentile", "s", "--"),
+                                          ("mean_abs", "mean", "o", "-")):
+            values = [max(r[key], 0.05) for r in rows]  # log scale: no zeros
+            left.plot(times, values, marker=marker, linestyle=style, color=colour,
+                      label=f"{volume['name']}: {label}")
+            for r, t, e in zip(rows, times, values):
+                left.annotate(str(r["directions"]), (t, e), textcoords="offset points",
+                              xytext=(4, 4), fontsize=7, color=colour)
+        psnr = [min(r["psnr_db"], 80) for r in rows]
+        right.plot(times, psnr, marker="o", color=colour, label=volume["name"])
+        for r, t, e in zip(rows, times, psnr):
+            right.annotate(str(r["directions"]), (t, e), textcoords="offset points",
+                           xytext=(4, 4), fontsize=7, color=colour)
+    for level in (FINAL_PIXELS, EDIT_PIXELS):
+        left.axhline(level, color="grey", linewidth=0.6, linestyle="-.")
+    left.set_xscale("log")
+    left.set_yscale("log")
+    left.set_xlabel("obscurance run time (s, one run, loaded 2-core machine)")
+    left.set_ylabel("|pixel - pixel at %d directions| (8-bit levels)"
+                    % images["settings"]["reference_directions"])
+    left.set_title("Rendered image's error over the visible pixels\n(labels: directions; "
+                   "dash-dot: %g and %g levels)" % (FINAL_PIXELS, EDIT_PIXELS))
+    left.grid(True, which="both", linewidth=0.3)
+    left.legend(fontsize=7, loc="lower left")
+    right.set_xscale("log")
+    right.set_xlabel("obscurance run time (s)")
+    right.set_ylabel("PSNR (dB) against %d directions" % images["settings"]["reference_directions"])
+    right.set_title("PSNR over the visible pixels")
+    right.grid(True, which="both", linewidth=0.3)
+    right.legend(fontsize=7, loc="lower right")
+    figure.tight_layout()
+    figure.savefig(path)
+    plt.close(figure)
+
+
+def image_section(images, plot_name):
+    """The image-space part of the report, its recommendation computed from the numbers."""
+    reference = images["settings"]["reference_directions"]
+    m = images["machine"]
+    out = ["## What the viewer sees: the rendered image's error", "",
+           f"Each volume rendered by the `obscurance` program in the obscurance mode (eq. 5), "
+           f"{images['settings']['size']} x {images['settings']['size']} pixels, the "
+           f"gallery's view and transfer function, jittered rays, with the obscurance at each "
+           f"count and at {reference} directions; the images are compared over the visible "
+           "pixels (those that differ from the background in either image): mean and 99th "
+           "percentile of the absolute difference (8-bit levels, largest channel), and the "
+           "PSNR.  Times are the obscurance step of the same program runs, one run each: "
+           f"{m['note']}; measured {m['date']}, load average "
+           f"{m['load_average_at_start']:.2f} at the start.  Raw numbers: "
+           "`error-vs-runtime-image.json`.", "",
+           "<!-- numbers from: error-vs-runtime-image.json -->",
+           f"![image error against run time]({plot_name})", "",
+           "<!-- numbers from: error-vs-runtime-image.json -->",
+           "| volume | directions | obscurance s | mean abs | p99 abs | PSNR dB |",
+           "|---|---:|---:|---:|---:|---:|"]
+    for volume in images["volumes"]:
+        for r in volume["results"]:
+            out.append(f"| {volume['name']} | {r['directions']} | {r['obscurance_s']:.2f} | "
+                       f"{r['mean_abs']:.2f} | {r['p99_abs']:.1f} | {r['psnr_db']:.1f} |")
+        out.append(f"| {volume['name']} | {reference} (reference) | "
+                   f"{volume['reference_obscurance_s']:.2f} | | | |")
+    out += ["", "<!-- numbers from: error-vs-runtime-image.json -->"]
+    edit_counts, final_counts = [], []
+    for volume in images["volumes"]:
+        rows = volume["results"]
+        edit = smallest(rows, lambda r: r["p99_abs"] <= EDIT_PIXELS)
+        final = smallest(rows, lambda r: r["p99_abs"] <= FINAL_PIXELS)
+        edit_counts.append(edit["directions"] if edit else None)
+        final_counts.append(final["directions"] if final else None)
+        text = f"- **{volume['name']}**: "
+        text += (f"{edit['directions']} directions keep 99% of the visible pixels within "
+                 f"{EDIT_PIXELS:g} levels of the {reference}-direction image "
+                 f"({edit['obscurance_s']:.2f} s)" if edit else
+                 f"no measured count keeps 99% of the visible pixels within {EDIT_PIXELS:g} "
+                 "levels")
+        text += (f"; {final['directions']} directions within {FINAL_PIXELS:g} levels "
+                 f"({final['obscurance_s']:.2f} s, PSNR {final['psnr_db']:.1f} dB)." if final
+                 else f"; no measured count keeps them within {FINAL_PIXELS:g} levels.")
+        out.append(text)
+    images["recommendation"] = {}
+    out += ["", "<!-- numbers from: error-vs-runtime-image.json -->", "### Recommendation", ""]
+    # A 99th percentile of integer pixel differences moves in whole levels: a count one level
+    # above the final limit is reported as such, with its PSNR, rather than skipped.
+    near_counts = []
+    for volume in images["volumes"]:
+        near = smallest(volume["results"], lambda r: r["p99_abs"] <= FINAL_PIXELS + 1)
+        near_counts.append(near["directions"] if near else None)
+    if None in edit_counts or None in final_counts or None in near_counts:
+        out.append("Not every volume reaches both levels at the measured counts: see the table.")
+        out.append("")
+        return out
+    edit, final, near = max(edit_counts), max(final_counts), max(near_counts)
+    near_psnr = [r["psnr_db"] for v in images["volumes"] for r in v["results"]
+                 if r["directions"] == near]
+    images["recommendation"] = {"editing_directions": edit, "final_directions": near,
+                                "strict_final_directions": final,
+                                "final_psnr_db_min": round(min(near_psnr), 1),
+                                "final_psnr_db_max": round(max(near_psnr), 1)}
+    text = (f"On these volumes: **{edit} directions while editing** (every volume's rendering "
+            f"within {EDIT_PIXELS:g} levels of the reference at the 99th percentile)")
+    if near < final:
+        text += (f"; **{near} directions for final images**: their 99th percentile is at most "
+                 f"one level above the {FINAL_PIXELS:g}-level limit (a percentile of integer "
+                 f"pixel differences moves in whole levels) and their PSNR is "
+                 f"{min(near_psnr):.1f}-{max(near_psnr):.1f} dB; **{final} directions** where "
+                 f"every volume must stay within the {FINAL_PIXELS:g} levels.")
+    else:
+        text += (f"; **{final} directions for final images** (within {FINAL_PIXELS:g} levels, "
+                 f"PSNR {min(near_psnr):.1f}-{max(near_psnr):.1f} dB).")
+    out.append(text)
+    out += ["", "<!-- not measured: the reasons for the two levels, chosen before the run -->",
+            f"The levels are a choice made before the run: {FINAL_PIXELS:g} of 255 levels "
+            "(about 1% of the range) is below what shows in a smooth gradient, so a final "
+            f"image there looks like the reference; {EDIT_PIXELS:g} levels (4%) show only side "
+            "by side, with the shadows in the same places.  The rendered image's error is "
+            "smaller than the voxel error of the same count: the shading multiplies O by "
+            "colours below 1, and only the voxels the transfer function shows count.  Fewer "
+            "directions than recommended for editing still give the shadows in the right "
+            "places, faster: the viewer uses 12 while a slider moves."]
+    out.append("")
+    return out
 
 
 def plot(results, path):
@@ -168,6 +395,11 @@ def interpretation(results):
     if rates:
         rates.sort()
         median = rates[len(rates) // 2]
+        results.setdefault("report", {}).update({
+            "rmse_ratio_per_level_min": round(min(rates), 1),
+            "rmse_ratio_per_level_max": round(max(rates), 1),
+            "rmse_ratio_per_level_median": round(median, 1),
+            "error_exponent": round(math.log(median, 4), 2), "directions_per_level": 4})
         lines.append(f"- Each icosphere level (about 4x the directions and 4x the time) divides "
                      f"the RMSE by {min(rates):.1f} to {max(rates):.1f} (median {median:.1f}), "
                      f"so the error falls roughly like time^-{math.log(median, 4):.2f}.  The "
@@ -195,18 +427,21 @@ def interpretation(results):
     return lines
 
 
-def markdown(results, image_name):
+def markdown(results, image_name, images=None, image_plot=None):
     machine = results["machine"]
     settings = results["settings"]
     reference = settings["reference_directions"]
     counts = sorted({r["directions"] for v in results["volumes"] for r in v["results"]})
     counts_text = ", ".join(str(c) for c in counts[:-1]) + " and " + str(counts[-1]) \
         if len(counts) > 1 else str(counts[0])
-    out = ["# Obscurance error against run time", "",
+    out = ["<!-- all numbers from: error-vs-runtime.json -->",
+           "# Obscurance error against run time", "",
            "How many directions does the obscurance need?  For each volume the obscurance O at "
            f"{counts_text} directions is compared with a {reference}-direction result over "
            "all voxels: RMSE, 99th percentile and maximum of the absolute difference.  Times "
-           f"are medians of {settings['repeat']} runs of the whole filter.", "",
+           f"are medians of {settings['repeat']} runs of the whole filter."
+           + ("  The last section compares the rendered images instead, what a viewer sees, "
+              "and ends with the recommended counts." if images else ""), "",
            f"Settings: {settings['density']} density, {settings['distance_function']} rho, "
            f"dmax {settings['max_distance']:g} (world units).", "",
            f"Machine: {machine['cpu']}, {machine['logical_cores']} logical cores, "
@@ -243,10 +478,16 @@ def markdown(results, image_name):
             "brightness by 2%, about the smallest step a viewer notices (final images); "
             f"{EDIT_LEVEL} is visible side by side, which we take as good enough while editing "
             "a transfer function."]
+    results.setdefault("report", {}).update({
+        "final_level_percent": round(FINAL_LEVEL * 100), "percentile": 99})
     if ratios:
+        results["report"].update({"max_over_p99_min": round(min(ratios), 1),
+                                  "max_over_p99_max": round(max(ratios), 1)})
         out[-1] += (f"  The maximum error is {min(ratios):.1f} to {max(ratios):.1f} times the "
                     "99th percentile: the worst voxels are a small minority.")
     out.append("")
+    if images:
+        out += image_section(images, image_plot)
     return "\n".join(out)
 
 
@@ -266,10 +507,21 @@ def main():
     image = output / "error-vs-runtime.png"
     plot(results, image)
     raw = output / "error-vs-runtime.json"
-    if not args.input or pathlib.Path(args.input).resolve() != raw.resolve():
-        raw.write_text(json.dumps(results, indent=2) + "\n")
+    images = None
+    if args.image_input:
+        images = json.loads(pathlib.Path(args.image_input).read_text())
+    elif args.images:
+        counts = sorted({r["directions"] for v in results["volumes"] for r in v["results"]})
+        images = run_images(args, counts)
+    image_plot = output / "error-vs-runtime-image.png"
+    if images:
+        plot_images(images, image_plot)
     report = output / "error-vs-runtime.md"
-    report.write_text(markdown(results, image.name))
+    report.write_text(markdown(results, image.name, images, image_plot.name))
+    # The derived figures the text prints are kept with the numbers they come from.
+    raw.write_text(json.dumps(results, indent=2) + "\n")
+    if images:
+        (output / "error-vs-runtime-image.json").write_text(json.dumps(images, indent=2) + "\n")
     print(f"wrote {report}, {image} and {raw}")
 
 
