@@ -11,8 +11,8 @@ figure must be covered by a marker, an HTML comment that the rendered page does 
     <!-- numbers from: benchmarks/obscurance.json, error-vs-runtime.json -->
         (on the line before the block, or inside it) every figure of the block, and every
         number in a table cell of its own, must equal, at its printed precision, a number
-        in one of these JSON files (paths relative to the Markdown file); s/ms, % and
-        fractions are converted (x1000, x100 and back).
+        in one of these JSON files (paths relative to the Markdown file); s and ms, %
+        and fractions, bytes and MB or MiB are converted.
     <!-- all numbers from: gallery.json -->
         the same for every block below it in the file that has no marker of its own.
     <!-- not measured: REASON -->
@@ -21,6 +21,9 @@ figure must be covered by a marker, an HTML comment that the rendered page does 
 
     /usr/bin/python3 scripts/check_docs_numbers.py [--exclude FILE.md] [FILE.md ...]
         # default: README.md, Rendering/README.md and docs/*.md
+
+A figure printed with few digits can match an unrelated number of its JSON by chance: the
+check catches stale, invented and mistyped figures, not every slip of a digit.
 
 Exit status 0 when every figure is backed, 1 otherwise (each failure names file, line and
 figure), 2 on a marker that names a missing or unreadable JSON file.
