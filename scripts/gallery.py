@@ -176,7 +176,11 @@ def main():
                "obscurance changes the shaded image by %.1f grey levels on average over the "
                "visible pixels (99th percentile %.0f)." %
                (g.record["runs"][name]["obscurance_seconds"], r["transfer_function"],
-                shaded["mean"], shaded["p99"]))
+                shaded["mean"], shaded["p99"]) +
+               (" The horizontal terraces on the skull are the CT's slices, 2 voxels apart "
+                "along z: they stay with jittered rays and with a much finer ray step, so they "
+                "are in the data, not sampling bands ([banding.md](banding.md))."
+                if name == "cthead" else ""))
         g.table([(name + "-unshaded", "VTK default (unshaded)"),
                  (name + "-plain", "VTK Blinn-Phong"),
                  (name + "-obscurance", "obscurance (eq. 5)"),
