@@ -19,7 +19,7 @@ packages=(
   clang-14 # the test 'build: Filters with clang' (Testing/CheckClang.cmake)
   openmpi-bin libopenmpi-dev python3-mpi4py
   xvfb xauth libgl1-mesa-dri
-  python3-numpy python3-matplotlib
+  python3-numpy python3-matplotlib python3-scipy python3-pil # the gallery: tests
   libvtk-dicom-dev python3-vtk-dicom python3-venv libcli11-dev
 )
 # Only for the modes that need them: scripts/fuzz.sh (libFuzzer) and scripts/test.sh --valgrind.
