@@ -1,7 +1,8 @@
 // BenchmarkClinical: vtkImageObscurance at hospital CT sizes, the way a user edits a transfer
 // function: the shared CTs as they are (256 x 256 x N) and resampled to 512 x 512 x 2N, with
 // linear interpolation (smooth) and nearest neighbour (the noise kept), density from the
-// ct-bone and ct-soft-tissue presets' opacity and from the intensity.
+// ct-bone and ct-soft-tissue presets' opacity and from the intensity, every voxel computed
+// or only those the preset shows (VisibleVoxelsOnly; intensity rows take ct-bone's).
 //
 //   BenchmarkClinical [--data DIR] [--volumes a,b] [--grids LIST] [--densities LIST]
 //                     [--directions LIST] [--repeat N] [--dmax D] [--quick] [--json FILE]
@@ -37,6 +38,7 @@ struct Options
   std::vector<std::string> Volumes = { "stanford_cthead", "lidc2_ct_chest" };
   std::vector<std::string> Grids = { "native", "linear", "nearest" };
   std::vector<std::string> Densities = { "ct-bone", "ct-soft-tissue", "intensity" };
+  std::vector<std::string> Visibility = { "all" }; // "all", "visible" (VisibleVoxelsOnly)
   std::vector<int> Directions = { 12, 162 };
   int Repeat = 3;
   double MaxDistance = 64.0;
@@ -56,6 +58,9 @@ void Usage(std::ostream& os)
         "  --grids LIST        native, linear, nearest (default all three; linear and nearest\n"
         "                      are 512 x 512 x 2N)\n"
         "  --densities LIST    ct-bone, ct-soft-tissue, intensity (default all three)\n"
+        "  --voxels LIST       all (every voxel exact), visible (VisibleVoxelsOnly: the\n"
+        "                      voxels the preset shows; intensity rows use ct-bone's)\n"
+        "                      (default all)\n"
         "  --directions LIST   default 12,162\n"
         "  --repeat N          runs per timing, the median is reported (default 3)\n"
         "  --dmax D            world units (default 64)\n"
@@ -88,6 +93,7 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
   p.AddOption("--grids", list(o.Grids, { "native", "linear", "nearest" }));
   p.AddOption(
     "--densities", list(o.Densities, { "ct-bone", "ct-soft-tissue", "intensity" }));
+  p.AddOption("--voxels", list(o.Visibility, { "all", "visible" }));
   p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
     o.Directions.clear();
     for (const std::string& item : ObscuranceArgumentParser::Split(v, ','))
@@ -149,23 +155,25 @@ vtkSmartPointer<vtkImageData> MakeGrid(vtkImageData* native, const std::string& 
   return resample->GetOutput();
 }
 
-/// A configured filter; `opacity` gets the preset's function (unused for intensity).
+/// A configured filter; `opacity` gets the preset's function (ct-bone's for intensity, used
+/// only for the visible voxels).
 void Configure(vtkImageObscurance* filter, vtkImageData* image, const std::string& density,
-  int directions, double dmax, vtkPiecewiseFunction* opacity)
+  const std::string& voxels, int directions, double dmax, vtkPiecewiseFunction* opacity)
 {
   filter->SetInputData(image);
   filter->SetNumberOfDirections(directions);
   filter->SetMaxDistance(dmax);
   filter->SetDistanceFunctionToSquareRoot();
+  vtkNew<vtkObscuranceTransferFunctionPresets> presets;
+  presets->SetPresetFromName(density == "intensity" ? "ct-bone" : density.c_str());
+  presets->SetScalarRange(image->GetScalarRange());
+  presets->Build(opacity, nullptr);
+  filter->SetOpacityTransferFunction(opacity);
   if (density != "intensity")
   {
-    vtkNew<vtkObscuranceTransferFunctionPresets> presets;
-    presets->SetPresetFromName(density.c_str());
-    presets->SetScalarRange(image->GetScalarRange());
-    presets->Build(opacity, nullptr);
-    filter->SetOpacityTransferFunction(opacity);
     filter->SetDensityModeToOpacity();
   }
+  filter->SetVisibleVoxelsOnly(voxels == "visible");
 }
 
 /// The fraction of voxels the opacity function makes visible (opacity > 0).
@@ -202,7 +210,8 @@ int RunSingle(const Options& o)
   volume.Image = nullptr; // only the grid stays resident
   vtkNew<vtkPiecewiseFunction> opacity;
   vtkNew<vtkImageObscurance> filter;
-  Configure(filter, image, o.Densities.at(0), o.Directions.at(0), o.MaxDistance, opacity);
+  Configure(filter, image, o.Densities.at(0), o.Visibility.at(0), o.Directions.at(0),
+    o.MaxDistance, opacity);
   const bool reset = Bench::ResetPeakMemory();
   const long before = Bench::ProcStatusKiB("VmRSS");
   filter->Update();
@@ -216,7 +225,7 @@ int RunSingle(const Options& o)
 
 struct Row
 {
-  std::string Volume, Grid, GridSize, Density;
+  std::string Volume, Grid, GridSize, Density, Computed; // Computed: "all" or "visible"
   int Directions = 0;
   double Voxels = 0, Visible = 1, Wall = 0, Cpu = 0, PeakAboveInput = -1, Output = 0;
   std::vector<double> Walls, Cpus;
@@ -228,7 +237,8 @@ void MeasureMemory(const char* argv0, const Options& o, Row& row)
   std::ostringstream command;
   command << Bench::ShellQuote(Bench::SelfPath(argv0)) << " --single --data "
           << Bench::ShellQuote(o.DataDir) << " --volumes " << row.Volume << " --grids "
-          << row.Grid << " --densities " << row.Density << " --directions " << row.Directions
+          << row.Grid << " --densities " << row.Density << " --voxels " << row.Computed
+          << " --directions " << row.Directions
           << " --dmax " << o.MaxDistance;
   int status = 0;
   std::istringstream out(Bench::Capture(command.str(), status));
@@ -263,6 +273,14 @@ int main(int argc, char* argv[])
             << o.Repeat << " runs\n\n";
   std::vector<Row> rows;
   std::vector<std::string> skipped;
+  std::vector<std::pair<std::string, std::string>> densityChoices; // density, voxels
+  for (const std::string& density : o.Densities)
+  {
+    for (const std::string& voxels : o.Visibility)
+    {
+      densityChoices.emplace_back(density, voxels);
+    }
+  }
   for (const std::string& name : o.Volumes)
   {
     std::string error;
@@ -276,12 +294,15 @@ int main(int argc, char* argv[])
     for (const std::string& grid : o.Grids)
     {
       vtkSmartPointer<vtkImageData> image = MakeGrid(volume.Image, grid);
-      for (const std::string& density : o.Densities)
+      for (const auto& choice : densityChoices)
       {
+        const std::string& density = choice.first;
+        const std::string& voxels = choice.second;
         double visible = 1.0;
         for (int directions : o.Directions)
         {
           Row row;
+          row.Computed = voxels;
           row.Volume = name;
           row.Grid = grid;
           row.GridSize = GridText(image);
@@ -292,8 +313,8 @@ int main(int argc, char* argv[])
           {
             vtkNew<vtkPiecewiseFunction> opacity;
             vtkNew<vtkImageObscurance> filter;
-            Configure(filter, image, density, directions, o.MaxDistance, opacity);
-            if (run == 0 && directions == o.Directions.front() && density != "intensity")
+            Configure(filter, image, density, voxels, directions, o.MaxDistance, opacity);
+            if (run == 0 && directions == o.Directions.front())
             {
               visible = VisibleFraction(image, opacity);
             }
@@ -311,7 +332,8 @@ int main(int argc, char* argv[])
             MeasureMemory(argv[0], o, row);
           }
           std::cout << std::left << std::setw(16) << name << std::setw(9) << grid
-                    << std::setw(13) << row.GridSize << std::setw(15) << density << std::right
+                    << std::setw(13) << row.GridSize << std::setw(15) << density
+                    << std::setw(8) << voxels << std::right
                     << std::setw(5) << directions << std::fixed << std::setprecision(3)
                     << std::setw(9) << row.Wall << " s wall" << std::setw(9) << row.Cpu
                     << " s CPU  visible " << std::setprecision(2) << 100.0 * row.Visible
@@ -338,6 +360,7 @@ int main(int argc, char* argv[])
         .String("grid", row.Grid)
         .String("dimensions", row.GridSize)
         .String("density", row.Density)
+        .String("computed_voxels", row.Computed)
         .Number("directions", row.Directions)
         .Number("voxels", row.Voxels)
         .Number("visible_fraction", row.Visible)

@@ -162,6 +162,11 @@ bool vtkImageObscurance::ValidateParameters(const double spacing[3])
       return false;
     }
   }
+  if (this->VisibleVoxelsOnly && !this->OpacityTransferFunction)
+  {
+    vtkErrorMacro("VisibleVoxelsOnly needs an OpacityTransferFunction (what is visible)");
+    return false;
+  }
   return true;
 }
 
@@ -278,6 +283,11 @@ int vtkImageObscurance::RequestData(
   dispatcher.Opacity = this->OpacityTransferFunction;
   dispatcher.Colour = this->ColorTransferFunction;
   dispatcher.Stride = scalars->GetNumberOfComponents();
+  dispatcher.VisibleOnly = this->VisibleVoxelsOnly;
+  if (this->VisibleVoxelsOnly)
+  {
+    scalars->GetRange(dispatcher.DataRange, this->InputComponent);
+  }
 
   // Sweep.
   bool completed = false;
@@ -349,5 +359,6 @@ void vtkImageObscurance::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AmbientColor: (" << this->AmbientColor[0] << ", " << this->AmbientColor[1]
      << ", " << this->AmbientColor[2] << ")\n";
   os << indent << "PassInputArrays: " << (this->PassInputArrays ? "On" : "Off") << "\n";
+  os << indent << "VisibleVoxelsOnly: " << (this->VisibleVoxelsOnly ? "On" : "Off") << "\n";
   os << indent << "NumberOfNaNVoxels: " << this->NumberOfNaNVoxels << "\n";
 }

@@ -171,6 +171,23 @@ public:
   vtkBooleanMacro(PassInputArrays, bool);
   ///@}
 
+  ///@{
+  /**
+   * On: only the voxels that a volume rendering through OpacityTransferFunction can see are
+   * computed (exactly, as with it off); every other voxel gets obscurance 1 and AmbientColor.
+   * A voxel counts as seen when the scalar range of its 3 x 3 x 3 neighbourhood meets a
+   * stretch of the opacity function that is not zero everywhere, widened by 1/256 of the
+   * data range: the ray caster interpolates the scalars before the opacity lookup, so this
+   * covers every sample it can see.  Lines without such a voxel are not swept, which saves
+   * most in the Intensity density mode (invisible tissue occludes but needs no result).
+   * Needs an OpacityTransferFunction (RequestData fails without one), also in the Intensity
+   * mode; the result then depends on the function, and editing it recomputes.  Default off.
+   */
+  vtkSetMacro(VisibleVoxelsOnly, bool);
+  vtkGetMacro(VisibleVoxelsOnly, bool);
+  vtkBooleanMacro(VisibleVoxelsOnly, bool);
+  ///@}
+
   /// Number of NaN voxels seen by the last execution (they never occlude, O = 1).
   vtkGetMacro(NumberOfNaNVoxels, vtkIdType);
 
@@ -203,6 +220,7 @@ protected:
   double AmbientColor[3] = { 1.0, 1.0, 1.0 };
   int InputComponent = 0;
   bool PassInputArrays = false;
+  bool VisibleVoxelsOnly = false;
   vtkIdType NumberOfNaNVoxels = 0;
 
 private:

@@ -80,6 +80,7 @@ struct BundleBuffers
   std::vector<vtkIdType> Colour;    // [row][line]: where the voxel's colour is
   vtkObscuranceLineSweep::Stack<D> Stack; // of the line being swept
   std::vector<std::uint32_t> RowLines; // [row]: lines with a voxel of another value there
+  std::vector<std::uint32_t> VisibleRowLines; // [row]: lines with a visible voxel there
   /// `colour`: spectral output; `colourIndices`: colours looked up by voxel, not by density.
   void Reserve(std::size_t rows, bool colour, bool colourIndices)
   {
@@ -93,6 +94,7 @@ struct BundleBuffers
       this->ColourDeficit.resize(colour ? 3 * n : 0);
       this->Stack.Reserve(rows);
       this->RowLines.resize(rows);
+      this->VisibleRowLines.resize(rows);
     }
   }
 };

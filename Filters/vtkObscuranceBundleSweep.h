@@ -62,6 +62,7 @@ public:
   double SpectralScale;
   int KeyRange[2]; // first minor axis keys
   const ConstantLines<D>* Constant;
+  const ConstantLines<std::uint8_t>* Visible = nullptr; // VisibleVoxelsOnly: lines worth sweeping
   D Common; // the most common value
   bool ByRuns; // sweep run by run (most neighbours equal), else voxel by voxel
   // Colour deficits of line j at bundle row r: ColourDeficit[j * LineStride + r * RowStride].
@@ -240,6 +241,12 @@ private:
     if (count < BundleSize)
     {
       candidates &= (std::uint32_t(1) << count) - 1;
+    }
+    if (candidates != 0 && this->Visible)
+    {
+      // A line without a visible voxel only writes voxels nobody sees.
+      candidates &= this->Visible->CandidateLines(
+        this->Pair->Line, keyA0, keyB, lo, hi, buf.VisibleRowLines.data());
     }
     if (candidates == 0)
     {

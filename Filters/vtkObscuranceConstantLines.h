@@ -97,49 +97,59 @@ public:
           {
             d[x] = !(v[x] == value); // NaN differs
           }
-          std::uint64_t* wordsX =
-            allX + (y + static_cast<std::size_t>(ny) * z) * perRowX + 1;
-          for (int x0 = 0; x0 < nx; x0 += 64)
-          {
-            std::uint64_t word = 0;
-#if OBSCURANCE_LITTLE_ENDIAN
-            for (int k = 0; k < 8; ++k)
-            {
-              std::uint64_t bytes; // eight 0/1 bytes -> eight bits, the first one lowest
-              std::memcpy(&bytes, d + x0 + 8 * k, 8);
-              word |= ((bytes * 0x0102040810204080ull) >> 56) << (8 * k);
-            }
-#else
-            for (int k = 0; k < 64; ++k)
-            {
-              word |= static_cast<std::uint64_t>(d[x0 + k]) << k;
-            }
-#endif
-            if (nx - x0 < 64)
-            {
-              word &= (std::uint64_t(1) << (nx - x0)) - 1;
-            }
-            wordsX[x0 >> 6] = word;
-          }
-          const int bit = y & 63;
-          std::uint64_t* by = bitsY.data();
-          for (int x = 0; x < nx; ++x)
-          {
-            by[x] |= static_cast<std::uint64_t>(d[x]) << bit;
-          }
-          if (bit == 63 || y == ny - 1)
-          {
-            for (int x = 0; x < nx; ++x)
-            {
-              wordsY[x * perRowY + 1 + (y >> 6)] = by[x];
-              by[x] = 0;
-            }
-          }
+          PackRow(d, nx, y, allX + (y + static_cast<std::size_t>(ny) * z) * perRowX + 1,
+            bitsY.data(), wordsY, perRowY, ny);
         }
       }
       equal += localEqual;
     });
     this->EqualNeighbours = static_cast<double>(equal.load()) / static_cast<double>(voxels);
+  }
+
+  /**
+   * Sets the bits from a per-row function instead of a density: `rowBits(y, z, bytes)` (box
+   * coordinates from 0) writes 0 or 1 for each voxel of the row (nx bytes, padded to 64).
+   * The common value is then 0.  For masks such as the voxels a rendering can see.
+   */
+  template <typename RowBits>
+  void BuildFromRows(const SweepBox& box, RowBits rowBits)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      this->Lo[j] = box.Lo(j);
+      this->Size[j] = box.Hi(j) - box.Lo(j) + 1;
+    }
+    this->Common = D();
+    const int nx = this->Size[0], ny = this->Size[1], nz = this->Size[2];
+    Layout& alongX = this->Layouts[0];
+    Layout& alongY = this->Layouts[1];
+    alongX.Allocate(nx, static_cast<std::size_t>(ny) * nz);
+    alongY.Allocate(ny, static_cast<std::size_t>(nx) * nz);
+    vtkSMPTools::For(0, nz, [&](vtkIdType z0, vtkIdType z1) {
+      std::vector<std::uint8_t> bytes(static_cast<std::size_t>(nx + 63) / 64 * 64, 0);
+      std::vector<std::uint64_t> bitsY(static_cast<std::size_t>(nx), 0);
+      for (int z = static_cast<int>(z0); z < z1; ++z)
+      {
+        std::uint64_t* wordsY =
+          alongY.Words.data() + static_cast<std::size_t>(nx) * z * alongY.PerRow;
+        for (int y = 0; y < ny; ++y)
+        {
+          rowBits(y, z, bytes.data());
+          PackRow(bytes.data(), nx, y,
+            alongX.Words.data() + (y + static_cast<std::size_t>(ny) * z) * alongX.PerRow + 1,
+            bitsY.data(), wordsY, alongY.PerRow, ny);
+        }
+      }
+    });
+  }
+
+  /// The bit of the voxel at box coordinates (x, y, z).
+  bool IsSet(int x, int y, int z) const
+  {
+    const Layout& alongX = this->Layouts[0];
+    const std::uint64_t* words = alongX.Words.data() +
+      (y + static_cast<std::size_t>(this->Size[1]) * z) * alongX.PerRow + 1;
+    return (words[x >> 6] >> (x & 63)) & 1;
   }
 
   /// Fraction of voxels equal to their neighbour along x: long runs of equal voxels where
@@ -198,6 +208,50 @@ private:
       this->Words.assign(this->PerRow * rows, 0);
     }
   };
+
+  /**
+   * Packs one row's 0/1 bytes into its x bits (wordsX) and into bit y & 63 of the y words
+   * of each x (bitsY, flushed to wordsY every 64 rows and at the last row).
+   */
+  static OBSCURANCE_ALWAYS_INLINE void PackRow(const std::uint8_t* d, int nx, int y,
+    std::uint64_t* wordsX, std::uint64_t* by, std::uint64_t* wordsY, std::size_t perRowY, int ny)
+  {
+    for (int x0 = 0; x0 < nx; x0 += 64)
+    {
+      std::uint64_t word = 0;
+#if OBSCURANCE_LITTLE_ENDIAN
+      for (int k = 0; k < 8; ++k)
+      {
+        std::uint64_t bytes; // eight 0/1 bytes -> eight bits, the first one lowest
+        std::memcpy(&bytes, d + x0 + 8 * k, 8);
+        word |= ((bytes * 0x0102040810204080ull) >> 56) << (8 * k);
+      }
+#else
+      for (int k = 0; k < 64; ++k)
+      {
+        word |= static_cast<std::uint64_t>(d[x0 + k]) << k;
+      }
+#endif
+      if (nx - x0 < 64)
+      {
+        word &= (std::uint64_t(1) << (nx - x0)) - 1;
+      }
+      wordsX[x0 >> 6] = word;
+    }
+    const int bit = y & 63;
+    for (int x = 0; x < nx; ++x)
+    {
+      by[x] |= static_cast<std::uint64_t>(d[x]) << bit;
+    }
+    if (bit == 63 || y == ny - 1)
+    {
+      for (int x = 0; x < nx; ++x)
+      {
+        wordsY[x * perRowY + 1 + (y >> 6)] = by[x];
+        by[x] = 0;
+      }
+    }
+  }
 
   /// The most frequent value of a sample of voxels.
   template <typename Density>

@@ -18,6 +18,7 @@
 #include "vtkObscuranceDensitySources.h"
 #include "vtkObscuranceLineGeometry.h"
 #include "vtkObscuranceLineSweep.h"
+#include "vtkObscuranceVisibleVoxels.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkColorTransferFunction.h"
@@ -53,6 +54,7 @@ struct SweepSettings
   std::int32_t* Spectral;
   double ObscuranceScale;
   double SpectralScale;
+  const ConstantLines<std::uint8_t>* Visible = nullptr; // null: every voxel is computed
   vtkAlgorithm* Filter; // progress and abort
 };
 
@@ -118,6 +120,7 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
     sweep.KeyRange[0] = pair.Out.Lo(a) - maxA;
     sweep.KeyRange[1] = pair.Out.Hi(a) - minA;
     sweep.Constant = &constant;
+    sweep.Visible = s.Visible;
     if (m == 0)
     {
       sweep.ColourLineStride = 3 * static_cast<std::size_t>(pair.In.Hi(m) - pair.In.Lo(m) + 1);
@@ -149,22 +152,76 @@ struct Dispatcher
   std::vector<float> ColourValues;  // RGB per voxel or per value
   vtkIdType NaNCount = 0;
 
+  bool VisibleOnly = false;
+  double DataRange[2] = { 0.0, 0.0 }; // of the input scalars, for the visible voxels' margin
+  ConstantLines<std::uint8_t> Visible;
+
   template <typename T>
   bool Run(const T* scalars, vtkIdType voxels)
   {
     this->CountNaN(scalars, voxels);
+    this->Settings.Visible = nullptr;
+    if (this->VisibleOnly)
+    {
+      SweepBox box;
+      box.Set(this->Settings.InExtent);
+      FindVisibleVoxels(box, scalars, this->Stride, this->Opacity, this->DataRange, this->Visible);
+      this->Settings.Visible = &this->Visible;
+    }
+    bool completed;
     if (this->Colour)
     {
       this->BuildColours(scalars, voxels);
       this->Settings.ColourTable = this->ColourValues.data();
       this->Settings.SpectralScale = SpectralScaleFor(this->ColourValues,
         this->Settings.Ambient, this->Settings.Directions->size());
-      return this->RunWithColours<true>(scalars, voxels);
+      completed = this->RunWithColours<true>(scalars, voxels);
     }
-    return this->RunWithColours<false>(scalars, voxels);
+    else
+    {
+      completed = this->RunWithColours<false>(scalars, voxels);
+    }
+    if (completed && this->VisibleOnly)
+    {
+      this->ClearInvisible();
+    }
+    return completed;
   }
 
 private:
+  /// Invisible output voxels get no deficit (obscurance 1, the ambient colour), whatever the
+  /// lines swept through them for their visible neighbours left there.
+  void ClearInvisible()
+  {
+    const int* in = this->Settings.InExtent;
+    const int* out = this->Settings.OutExtent;
+    const int nx = out[1] - out[0] + 1, ny = out[3] - out[2] + 1;
+    std::uint32_t* sums = this->Settings.Obscurance;
+    std::int32_t* colours = this->Settings.Spectral;
+    const ConstantLines<std::uint8_t>& visible = this->Visible;
+    vtkSMPTools::For(0, out[5] - out[4] + 1, [&](vtkIdType z0, vtkIdType z1) {
+      for (vtkIdType z = z0; z < z1; ++z)
+      {
+        for (int y = 0; y < ny; ++y)
+        {
+          const vtkIdType row = (z * ny + y) * static_cast<vtkIdType>(nx);
+          for (int x = 0; x < nx; ++x)
+          {
+            if (!visible.IsSet(x + out[0] - in[0], y + out[2] - in[2],
+                  static_cast<int>(z) + out[4] - in[4]))
+            {
+              sums[row + x] = 0;
+              if (colours)
+              {
+                std::fill(colours + 3 * (row + x), colours + 3 * (row + x) + 3, 0);
+              }
+            }
+          }
+        }
+      }
+    });
+  }
+
   template <bool SpectralOn, typename T>
   bool RunWithColours(const T* scalars, vtkIdType voxels)
   {

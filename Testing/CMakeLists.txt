@@ -17,7 +17,8 @@ set(unit_tests
   Cxx/TestSparseImageObscurance.cxx
   Cxx/TestPassInputArrays.cxx
   Cxx/TestViewpointCameras.cxx
-  Cxx/TestTransferFunctionEdits.cxx)
+  Cxx/TestTransferFunctionEdits.cxx
+  Cxx/TestVisibleVoxelsOnly.cxx)
 if (OBSCURANCE_USE_OPENVDB)
   list(APPEND unit_tests Cxx/TestObscuranceVDBIO.cxx)
   # Reads vtkSparseImageObscurance's .vdb back with OpenVDB itself.
