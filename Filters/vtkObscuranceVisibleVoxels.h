@@ -90,6 +90,10 @@ public:
   /// Whether the function may be above zero somewhere in [lo, hi].
   bool Meets(double lo, double hi) const
   {
+    if (this->Intervals.size() == 1) // the usual case: one band or ramp
+    {
+      return (this->Intervals[0].first <= hi) & (this->Intervals[0].second >= lo);
+    }
     // The first interval that does not end before lo.
     auto it = std::lower_bound(this->Intervals.begin(), this->Intervals.end(), lo,
       [](const std::pair<double, double>& interval, double value) { return interval.second < value; });
@@ -120,43 +124,84 @@ void FindVisibleVoxels(const SweepBox& box, const T* scalars, int stride,
     size[j] = box.Hi(j) - box.Lo(j) + 1;
   }
   const vtkIdType strideY = box.Stride[1], strideZ = box.Stride[2];
+  // Rows come in y order within a slice on each thread: the ranges over z - 1 .. z + 1 of
+  // rows y - 1, y and y + 1 are kept from one row to the next, one new row each time.
+  struct Window
+  {
+    int Y = -2, Z = -1;
+    std::vector<double> Lows[3], Highs[3]; // rows y - 1, y, y + 1 (over z - 1 .. z + 1)
+  };
+  const int nx = size[0];
+  auto rangeOverZ = [&](int y, int z, std::vector<double>& lows, std::vector<double>& highs) {
+    lows.assign(static_cast<std::size_t>(nx), std::numeric_limits<double>::infinity());
+    highs.assign(static_cast<std::size_t>(nx), -std::numeric_limits<double>::infinity());
+    if (y < 0 || y >= size[1])
+    {
+      return;
+    }
+    for (int zz = std::max(0, z - 1); zz <= std::min(size[2] - 1, z + 1); ++zz)
+    {
+      const T* row = scalars + (zz * strideZ + y * strideY) * stride;
+      for (int x = 0; x < nx; ++x)
+      {
+        const double v = static_cast<double>(row[x * stride]);
+        if (v == v) // not NaN
+        {
+          lows[x] = std::min(lows[x], v);
+          highs[x] = std::max(highs[x], v);
+        }
+      }
+    }
+  };
   visible.BuildFromRows(box, [&](int y, int z, std::uint8_t* bytes) {
-    const int nx = size[0];
     if (intervals.Empty())
     {
       std::fill(bytes, bytes + nx, 0);
       return;
     }
-    // The range over the 3 x 3 rows around (y, z), then over x - 1 .. x + 1.
-    thread_local std::vector<double> lows, highs;
-    lows.assign(static_cast<std::size_t>(nx), std::numeric_limits<double>::infinity());
-    highs.assign(static_cast<std::size_t>(nx), -std::numeric_limits<double>::infinity());
-    for (int zz = std::max(0, z - 1); zz <= std::min(size[2] - 1, z + 1); ++zz)
+    thread_local Window window;
+    if (window.Z != z || window.Y != y - 1 || window.Lows[0].size() != static_cast<std::size_t>(nx))
     {
-      for (int yy = std::max(0, y - 1); yy <= std::min(size[1] - 1, y + 1); ++yy)
+      for (int k = 0; k < 3; ++k)
       {
-        const T* row = scalars + (zz * strideZ + yy * strideY) * stride;
-        for (int x = 0; x < nx; ++x)
-        {
-          const double v = static_cast<double>(row[x * stride]);
-          if (v == v) // not NaN
-          {
-            lows[x] = std::min(lows[x], v);
-            highs[x] = std::max(highs[x], v);
-          }
-        }
+        rangeOverZ(y - 1 + k, z, window.Lows[k], window.Highs[k]);
       }
     }
+    else
+    {
+      std::swap(window.Lows[0], window.Lows[1]);
+      std::swap(window.Highs[0], window.Highs[1]);
+      std::swap(window.Lows[1], window.Lows[2]);
+      std::swap(window.Highs[1], window.Highs[2]);
+      rangeOverZ(y + 1, z, window.Lows[2], window.Highs[2]);
+    }
+    window.Y = y;
+    window.Z = z;
+    const double* l0 = window.Lows[0].data();
+    const double* l1 = window.Lows[1].data();
+    const double* l2 = window.Lows[2].data();
+    const double* h0 = window.Highs[0].data();
+    const double* h1 = window.Highs[1].data();
+    const double* h2 = window.Highs[2].data();
+    double loPrevious = std::numeric_limits<double>::infinity();
+    double hiPrevious = -loPrevious;
+    double loHere = std::min(l0[0], std::min(l1[0], l2[0]));
+    double hiHere = std::max(h0[0], std::max(h1[0], h2[0]));
     for (int x = 0; x < nx; ++x)
     {
-      const int x0 = std::max(0, x - 1), x1 = std::min(nx - 1, x + 1);
-      double lo = lows[x0], hi = highs[x0];
-      for (int xx = x0 + 1; xx <= x1; ++xx)
+      double loNext = std::numeric_limits<double>::infinity(), hiNext = -loNext;
+      if (x + 1 < nx)
       {
-        lo = std::min(lo, lows[xx]);
-        hi = std::max(hi, highs[xx]);
+        loNext = std::min(l0[x + 1], std::min(l1[x + 1], l2[x + 1]));
+        hiNext = std::max(h0[x + 1], std::max(h1[x + 1], h2[x + 1]));
       }
+      const double lo = std::min(loPrevious, std::min(loHere, loNext));
+      const double hi = std::max(hiPrevious, std::max(hiHere, hiNext));
       bytes[x] = lo <= hi && intervals.Meets(lo, hi) ? 1 : 0;
+      loPrevious = loHere;
+      hiPrevious = hiHere;
+      loHere = loNext;
+      hiHere = hiNext;
     }
   });
 }
