@@ -92,7 +92,7 @@ public:
   {
     if (this->Intervals.size() == 1) // the usual case: one band or ramp
     {
-      return (this->Intervals[0].first <= hi) & (this->Intervals[0].second >= lo);
+      return this->Intervals[0].first <= hi && this->Intervals[0].second >= lo;
     }
     // The first interval that does not end before lo.
     auto it = std::lower_bound(this->Intervals.begin(), this->Intervals.end(), lo,
