@@ -37,11 +37,11 @@ if (BUILD_TESTING)
     spectral_obscurance saliency_views)
   set(_figure_pythonpath "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
   foreach (_example IN LISTS _figure_examples)
-    add_test(NAME "example: ${_example}.py --help"
+    obscurance_add_status_test(NAME "example: ${_example}.py --help" STATUS 0
+      EXPECTED "usage: ${_example}.py"
       COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${_example}.py" --help)
     set_tests_properties("example: ${_example}.py --help" PROPERTIES
-      LABELS python ENVIRONMENT "${_figure_pythonpath}" TIMEOUT 60
-      PASS_REGULAR_EXPRESSION "usage: ${_example}.py")
+      LABELS python ENVIRONMENT "${_figure_pythonpath}")
     add_test(NAME "example: ${_example}.py"
       COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Testing/Python/TestFigureExamples.py"
         --examples "${CMAKE_CURRENT_SOURCE_DIR}/Python"
@@ -49,25 +49,22 @@ if (BUILD_TESTING)
     set_tests_properties("example: ${_example}.py" PROPERTIES
       LABELS "python;rendering" ENVIRONMENT "${_figure_pythonpath}" TIMEOUT 180)
   endforeach ()
-  # Bad arguments are refused with a message, before any computation.
-  add_test(NAME "example: plain_vs_obscurance.py bad directions"
+  # Bad arguments are refused with a message and argparse's status 2, before any computation.
+  obscurance_add_status_test(NAME "example: plain_vs_obscurance.py bad directions" STATUS 2
+    EXPECTED "13 is not one of 12, 42, 162, 642, 2562"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/plain_vs_obscurance.py"
       --directions 13)
-  add_test(NAME "example: fig1_low_high.py bad setting"
+  obscurance_add_status_test(NAME "example: fig1_low_high.py bad setting" STATUS 2
+    EXPECTED "need 0 <= LOW <= HIGH <= 1"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/fig1_low_high.py"
       --settings 0.8:0.2)
-  add_test(NAME "example: distance_functions.py missing input"
+  obscurance_add_status_test(NAME "example: distance_functions.py missing input" STATUS 2
+    EXPECTED "no such file"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/distance_functions.py"
       --input "${CMAKE_CURRENT_BINARY_DIR}/no-such-volume.vti")
-  set_tests_properties("example: plain_vs_obscurance.py bad directions" PROPERTIES
-    PASS_REGULAR_EXPRESSION "13 is not one of 12, 42, 162, 642, 2562")
-  set_tests_properties("example: fig1_low_high.py bad setting" PROPERTIES
-    PASS_REGULAR_EXPRESSION "need 0 <= LOW <= HIGH <= 1")
-  set_tests_properties("example: distance_functions.py missing input" PROPERTIES
-    PASS_REGULAR_EXPRESSION "no such file")
   set_tests_properties("example: plain_vs_obscurance.py bad directions"
     "example: fig1_low_high.py bad setting" "example: distance_functions.py missing input"
-    PROPERTIES LABELS python ENVIRONMENT "${_figure_pythonpath}" TIMEOUT 60)
+    PROPERTIES LABELS python ENVIRONMENT "${_figure_pythonpath}")
 endif ()
 
 # --- ObscuranceRenderingExample (Rendering/: vtkObscuranceVolumeShading) --------------------
@@ -126,13 +123,11 @@ vtk_module_autoinit(TARGETS ObscuranceViewer
     VTK::RenderingVolumeOpenGL2)
 install(TARGETS ObscuranceViewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 if (BUILD_TESTING)
-  add_test(NAME "example: ObscuranceViewer --help" COMMAND ObscuranceViewer --help)
-  set_tests_properties("example: ObscuranceViewer --help" PROPERTIES
-    TIMEOUT 30 PASS_REGULAR_EXPRESSION "Usage: .*--test")
-  add_test(NAME "example: ObscuranceViewer bad arguments"
+  obscurance_add_status_test(NAME "example: ObscuranceViewer --help" STATUS 0
+    EXPECTED "Usage: .*--test" COMMAND ObscuranceViewer --help)
+  obscurance_add_status_test(NAME "example: ObscuranceViewer bad arguments" STATUS 1
+    EXPECTED "--coarse and --fine must be 12, 42, 162, 642 or 2562"
     COMMAND ObscuranceViewer --coarse 13)
-  set_tests_properties("example: ObscuranceViewer bad arguments" PROPERTIES
-    TIMEOUT 30 PASS_REGULAR_EXPRESSION "--coarse and --fine must be 12, 42, 162, 642 or 2562")
   # Scripted interaction under the suite's X display: drags the threshold slider, waits for
   # the coarse and the refined obscurance, moves low, presses keys, checks and writes a
   # screenshot.
@@ -153,7 +148,8 @@ target_link_libraries(ObscuranceApiTour PRIVATE
 vtk_module_autoinit(TARGETS ObscuranceApiTour
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 if (BUILD_TESTING)
-  add_test(NAME "docs: api-cxx.md snippets run" COMMAND ObscuranceApiTour)
+  obscurance_add_status_test(NAME "docs: api-cxx.md snippets run" STATUS 0
+    EXPECTED "all checks passed" TIMEOUT 120 COMMAND ObscuranceApiTour)
   add_test(NAME "docs: api-cxx.md shows ObscuranceApiTour.cxx"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Testing/Python/TestDocSnippets.py"
       --cpp "${CMAKE_SOURCE_DIR}/docs/api-cxx.md"
@@ -165,7 +161,7 @@ if (BUILD_TESTING)
     LABELS "docs;python;rendering" TIMEOUT 120
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
   set_tests_properties("docs: api-cxx.md snippets run" PROPERTIES
-    LABELS "docs;rendering" TIMEOUT 120 PASS_REGULAR_EXPRESSION "all checks passed")
+    LABELS "docs;rendering")
   set_tests_properties("docs: api-cxx.md shows ObscuranceApiTour.cxx" PROPERTIES
     LABELS docs TIMEOUT 30)
 endif ()

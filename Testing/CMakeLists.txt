@@ -39,8 +39,11 @@ if (OBSCURANCE_USE_OPENVDB)
   # The VDB tests also write foreign files and inspect files with OpenVDB itself.
   target_link_libraries(ObscuranceUnitTests PRIVATE Obscurance::IO OpenVDB::openvdb)
 endif ()
+# A case that cannot run (no data folder, no address space) prints "SKIPPED: <reason>"
+# (OBSCURANCE_SKIP, Cxx/ObscuranceTestSkip.h): ctest lists it as skipped, not passed.
 # TIMEOUT: the damaged-file tests (TestObscuranceVDBIO) must end, whatever a file claims.
-catch_discover_tests(ObscuranceUnitTests TEST_PREFIX "unit: " PROPERTIES TIMEOUT 900)
+catch_discover_tests(ObscuranceUnitTests TEST_PREFIX "unit: " PROPERTIES TIMEOUT 900
+  SKIP_REGULAR_EXPRESSION "${OBSCURANCE_SKIP_REGULAR_EXPRESSION}")
 
 # Numerical stability on extreme cases and the index/allocation limits (docs/robustness.md).
 add_executable(ObscuranceStabilityTests
@@ -50,7 +53,7 @@ target_link_libraries(ObscuranceStabilityTests PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore)
 set_target_properties(ObscuranceStabilityTests PROPERTIES CXX_STANDARD 17)
 catch_discover_tests(ObscuranceStabilityTests TEST_PREFIX "stability: "
-  PROPERTIES LABELS stability)
+  PROPERTIES LABELS stability SKIP_REGULAR_EXPRESSION "${OBSCURANCE_SKIP_REGULAR_EXPRESSION}")
 
 # Fuzz targets: regression inputs through a plain driver, short libFuzzer runs with clang.
 add_subdirectory(Fuzz)
@@ -171,13 +174,15 @@ if (TARGET ObscuranceMPI)
         --threads 1 --check)
     list(APPEND _mpi_tests "mpi: 2 ranks, saliency of a real CT equals serial")
   else ()
-    message(STATUS "MPI test on a real CT skipped: ${_mpi_ct} not found")
+    obscurance_add_skipped_test(NAME "mpi: 2 ranks, saliency of a real CT equals serial"
+      REASON "${_mpi_ct} not found at configure time (set OBSCURANCE_DATA_DIR)" LABELS mpi)
   endif ()
   # The Python twin (Debian's python3-vtk9 has vtkmodules.vtkParallelMPI; MPI from mpi4py).
   execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import mpi4py"
     RESULT_VARIABLE _no_mpi4py OUTPUT_QUIET ERROR_QUIET)
   if (_no_mpi4py)
-    message(STATUS "Python MPI test skipped: mpi4py not found (Debian: python3-mpi4py)")
+    obscurance_add_skipped_test(NAME "mpi: 2 ranks, Python obscurance_mpi.py equals serial"
+      REASON "mpi4py not found by ${Python3_EXECUTABLE} (Debian: python3-mpi4py)" LABELS mpi)
   else ()
   add_test(NAME "mpi: 2 ranks, Python obscurance_mpi.py equals serial"
     COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS}
@@ -191,7 +196,8 @@ if (TARGET ObscuranceMPI)
   set_tests_properties(${_mpi_tests} PROPERTIES
     LABELS mpi TIMEOUT 180 ENVIRONMENT "${_mpi_environment}"
     FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ")
-  # Bad input: a non-zero exit status and the message, on every rank, within the timeout.
+  # Bad input: ObscuranceMPI's status 1 (EXIT_FAILURE) through mpirun and the message, on
+  # every rank, within the timeout.
   foreach (_case IN ITEMS
       "bad arguments|--directions|--directions: missing value"
       "a missing input|--input,${_mpi_output}/missing.vti|the pipeline failed")
@@ -199,12 +205,16 @@ if (TARGET ObscuranceMPI)
     list(GET _case 0 _what)
     list(GET _case 1 _arguments)
     list(GET _case 2 _message)
-    add_test(NAME "mpi: ${_what} fail cleanly"
-      COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=${_mpirun}" "-DARGUMENTS=${_arguments}"
-        "-DEXPECTED=${_message}" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
+    string(REPLACE "," ";" _arguments "${_arguments}")
+    obscurance_add_status_test(NAME "mpi: ${_what} fail cleanly" STATUS 1 EXPECTED "${_message}"
+      COMMAND ${_mpirun} ${_arguments})
     set_tests_properties("mpi: ${_what} fail cleanly" PROPERTIES
-      LABELS mpi TIMEOUT 60 ENVIRONMENT "${_mpi_environment}")
+      LABELS mpi ENVIRONMENT "${_mpi_environment}")
   endforeach ()
+else ()
+  obscurance_add_skipped_test(NAME "mpi: ObscuranceMPI"
+    REASON "not built: MPI or VTK::ParallelMPI not found, or OBSCURANCE_BUILD_MPI=OFF (docs/large-volumes.md)"
+    LABELS mpi)
 endif ()
 
 # --- Python ----------------------------------------------------------------------------------

@@ -63,8 +63,14 @@ if [ "$mode" = valgrind ]; then
 fi
 
 ctest=(ctest --test-dir "$build" -j2 --output-on-failure "$@")
+status=0
 if [ -z "${DISPLAY:-}" ]; then
   # -noreset: Xvfb resets when its last client leaves, and a client connecting then aborts.
-  exec xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "${ctest[@]}"
+  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "${ctest[@]}" || status=$?
+else
+  "${ctest[@]}" || status=$?
 fi
-exec "${ctest[@]}"
+# ctest lists skipped tests without their reason: print each one's "SKIPPED: ..." (or
+# "SKIP: ...") line from the log.
+"$root/scripts/skip-reasons.sh" "$build/Testing/Temporary/LastTest.log"
+exit "$status"

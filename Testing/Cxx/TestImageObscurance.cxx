@@ -1,6 +1,7 @@
 // vtkImageObscurance against the brute-force reference written from the definition, plus
 // known values, streaming and bad input.
 #include "ObscuranceReference.h"
+#include "ObscuranceTestSkip.h"
 #include "ObscuranceTestUtilities.h"
 
 #include "vtkCallbackCommand.h"
@@ -479,8 +480,7 @@ TEST_CASE("obscurance: a crop of a real volume equals the definition")
   const std::string path = std::string(OBSCURANCE_DATA_DIR) + "/headsq_quarter_ct.vti";
   if (!vtksys::SystemTools::FileExists(path))
   {
-    WARN("skipped: " << path << " not found (the real volumes are optional)");
-    return;
+    OBSCURANCE_SKIP(path << " not found (the real volumes are optional; set OBSCURANCE_DATA_DIR)");
   }
   vtkNew<vtkXMLImageDataReader> reader;
   reader->SetFileName(path.c_str());

@@ -1,6 +1,7 @@
 // vtkObscuranceVDBWriter / vtkObscuranceVDBReader: exact round trips (random, synthetic,
 // filter outputs, real volumes), the file conventions checked with OpenVDB directly,
 // foreign files, and bad input (missing, foreign, truncated and bit-flipped files).
+#include "ObscuranceTestSkip.h"
 #include "ObscuranceTestUtilities.h"
 
 #include "vtkColorTransferFunction.h"
@@ -852,30 +853,43 @@ TEST_CASE("VDB truncated and bit-flipped files are refused", "[vdbio][corrupt]")
   }
 }
 
-TEST_CASE("VDB round trip of the real volumes", "[vdbio][data]")
+namespace
 {
-  const std::string dir = OBSCURANCE_DATA_DIR;
-  for (const char* name : { "tooth.vti", "headsq_quarter_ct.vti", "hydrogen_orbital.vti" })
+// One test case per volume, so that each absent file shows as one skipped ctest entry.
+void CheckRealVolumeRoundTrip(const char* name)
+{
+  const std::string path = std::string(OBSCURANCE_DATA_DIR) + "/" + name;
+  if (!vtksys::SystemTools::FileExists(path, true))
   {
-    const std::string path = dir + "/" + name;
-    if (!vtksys::SystemTools::FileExists(path, true))
-    {
-      WARN("skipped: " << path << " is absent (set OBSCURANCE_DATA_DIR)");
-      continue;
-    }
-    INFO(name);
-    vtkNew<vtkXMLImageDataReader> xml;
-    xml->SetFileName(path.c_str());
-    xml->Update();
-    vtkImageData* image = xml->GetOutput();
-    const std::string file = Scratch("real.vdb");
-    REQUIRE(Write(image, file).Status == 1);
-    const auto r = Read(file);
-    REQUIRE(r.Image);
-    CheckRoundTrip(image->GetPointData()->GetScalars(), r.Image->GetPointData()->GetScalars(), 0.0);
-    for (int k = 0; k < 3; ++k)
-      CHECK(r.Image->GetSpacing()[k] == Approx(image->GetSpacing()[k]).epsilon(1e-12));
+    OBSCURANCE_SKIP(path << " is absent (the real volumes are optional; set OBSCURANCE_DATA_DIR)");
   }
+  vtkNew<vtkXMLImageDataReader> xml;
+  xml->SetFileName(path.c_str());
+  xml->Update();
+  vtkImageData* image = xml->GetOutput();
+  const std::string file = Scratch("real.vdb");
+  REQUIRE(Write(image, file).Status == 1);
+  const auto r = Read(file);
+  REQUIRE(r.Image);
+  CheckRoundTrip(image->GetPointData()->GetScalars(), r.Image->GetPointData()->GetScalars(), 0.0);
+  for (int k = 0; k < 3; ++k)
+    CHECK(r.Image->GetSpacing()[k] == Approx(image->GetSpacing()[k]).epsilon(1e-12));
+}
+}
+
+TEST_CASE("VDB round trip of the real volume tooth.vti", "[vdbio][data]")
+{
+  CheckRealVolumeRoundTrip("tooth.vti");
+}
+
+TEST_CASE("VDB round trip of the real volume headsq_quarter_ct.vti", "[vdbio][data]")
+{
+  CheckRealVolumeRoundTrip("headsq_quarter_ct.vti");
+}
+
+TEST_CASE("VDB round trip of the real volume hydrogen_orbital.vti", "[vdbio][data]")
+{
+  CheckRealVolumeRoundTrip("hydrogen_orbital.vti");
 }
 
 namespace

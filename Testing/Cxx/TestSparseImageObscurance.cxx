@@ -1,6 +1,7 @@
 // vtkSparseImageObscurance against the dense filter and the brute-force reference on the
 // active voxels, plus streaming, storage, CopyToImage and bad input.
 #include "ObscuranceReference.h"
+#include "ObscuranceTestSkip.h"
 #include "ObscuranceTestUtilities.h"
 
 #include "vtkCallbackCommand.h"
@@ -380,8 +381,7 @@ TEST_CASE("sparse obscurance equals dense on a crop of the real aneurism")
   const std::string path = std::string(OBSCURANCE_DATA_DIR) + "/aneurism.vti";
   if (!vtksys::SystemTools::FileExists(path))
   {
-    WARN("skipped: " << path << " not found (the real volumes are optional)");
-    return;
+    OBSCURANCE_SKIP(path << " not found (the real volumes are optional; set OBSCURANCE_DATA_DIR)");
   }
   vtkNew<vtkXMLImageDataReader> reader;
   reader->SetFileName(path.c_str());

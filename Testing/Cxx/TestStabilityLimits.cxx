@@ -3,6 +3,7 @@
 // only generates what is asked, and inputs mapped without backing memory); outputs that
 // cannot be allocated give a clear error, never a crash.
 #include "ObscuranceReference.h"
+#include "ObscuranceTestSkip.h"
 #include "ObscuranceTestUtilities.h"
 
 #include "vtkDataArray.h"
@@ -179,8 +180,7 @@ TEST_CASE("limits: an output of 2^40 voxels that cannot be allocated gives an er
   ReservedMemory memory(voxels);
   if (!memory.Data)
   {
-    WARN("skipped: cannot reserve 1 TiB of address space here");
-    return;
+    OBSCURANCE_SKIP("cannot reserve 1 TiB of address space here (valgrind, or a ulimit -v)");
   }
   vtkNew<vtkUnsignedCharArray> array;
   array->SetArray(static_cast<unsigned char*>(memory.Data), static_cast<vtkIdType>(voxels), 1);
@@ -214,7 +214,7 @@ TEST_CASE("limits: per-voxel working memory that cannot be allocated gives an er
 {
 #ifdef OBSCURANCE_ASAN
   // AddressSanitizer aborts on a failed operator new instead of throwing std::bad_alloc.
-  WARN("skipped under AddressSanitizer");
+  OBSCURANCE_SKIP("under AddressSanitizer, which aborts on a failed operator new");
 #else
   // Opacity mode with a 32-bit input keeps one float per input voxel: 2^38 voxels (1 TiB)
   // cannot be held.  Only one slice is output, so the output itself is small.
@@ -222,8 +222,7 @@ TEST_CASE("limits: per-voxel working memory that cannot be allocated gives an er
   ReservedMemory memory(voxels * sizeof(unsigned int));
   if (!memory.Data)
   {
-    WARN("skipped: cannot reserve 1 TiB of address space here");
-    return;
+    OBSCURANCE_SKIP("cannot reserve 1 TiB of address space here (valgrind, or a ulimit -v)");
   }
   vtkNew<vtkUnsignedIntArray> array;
   array->SetArray(static_cast<unsigned int*>(memory.Data), static_cast<vtkIdType>(voxels), 1);

@@ -1,6 +1,7 @@
 // Streaming: the saliency's fixed [0, 1] scale (ScaleMaximum), obscurance and saliency chained
 // under vtkImageDataStreamer, and the input extent each piece asks of the source (what bounds
 // the memory of a piece).
+#include "ObscuranceTestSkip.h"
 #include "ObscuranceTestUtilities.h"
 
 #include "vtkDataArray.h"
@@ -329,8 +330,7 @@ TEST_CASE("streamed obscurance and saliency of a real CT equal the whole volume"
   const std::string path = std::string(OBSCURANCE_DATA_DIR) + "/headsq_quarter_ct.vti";
   if (!vtksys::SystemTools::FileExists(path))
   {
-    WARN("skipped: " << path << " not found (the real volumes are optional)");
-    return;
+    OBSCURANCE_SKIP(path << " not found (the real volumes are optional; set OBSCURANCE_DATA_DIR)");
   }
   // int16, 64 x 64 x 93, anisotropic spacing 3.2 x 3.2 x 1.5: halos differ per axis.
   vtkNew<vtkXMLImageDataReader> reader;

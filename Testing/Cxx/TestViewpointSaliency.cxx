@@ -1,5 +1,6 @@
 // vtkViewpointSaliency against the brute-force per-view reference written from the
 // definition, phantoms whose salient detail faces +x, the camera helper and bad input.
+#include "ObscuranceTestSkip.h"
 #include "ObscuranceTestUtilities.h"
 #include "SaliencyReference.h"
 
@@ -459,8 +460,7 @@ TEST_CASE("saliency and viewpoint saliency of a real volume equal the definition
   const std::string path = std::string(OBSCURANCE_DATA_DIR) + "/nucleon.vti";
   if (!vtksys::SystemTools::FileExists(path))
   {
-    WARN("skipped: " << path << " not found (the real volumes are optional)");
-    return;
+    OBSCURANCE_SKIP(path << " not found (the real volumes are optional; set OBSCURANCE_DATA_DIR)");
   }
   vtkNew<vtkXMLImageDataReader> reader;
   reader->SetFileName(path.c_str());

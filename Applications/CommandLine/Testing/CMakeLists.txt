@@ -1,7 +1,8 @@
 # Tests of the `obscurance` program: the option parser (Catch2), runs of the program on small
 # volumes in every input format written by make_test_volumes.py (outputs re-read and compared
 # with the library's result by check_cli.py), every render mode, and the error messages for
-# bad files and flags (ExpectFailure.cmake: non-zero status and the expected message).
+# bad files and flags (the documented exit status, exactly, and the expected message:
+# obscurance_add_status_test, cmake/ObscuranceTesting.cmake).
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
@@ -14,12 +15,12 @@ set(_cli_data "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-data")
 set(_cli_work "${_cli_data}/work") # made by make_test_volumes.py
 set(_cli_env "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
 
-add_test(NAME "cli: --help" COMMAND obscurance --help)
-set_tests_properties("cli: --help" PROPERTIES LABELS cli
-  PASS_REGULAR_EXPRESSION "Usage: obscurance .*--preset NAME.*--best-view")
-add_test(NAME "cli: --version" COMMAND obscurance --version)
-set_tests_properties("cli: --version" PROPERTIES LABELS cli
-  PASS_REGULAR_EXPRESSION "obscurance \\(VTK Obscurance\\) ${PROJECT_VERSION}")
+obscurance_add_status_test(NAME "cli: --help" STATUS 0
+  EXPECTED "Usage: obscurance .*--preset NAME.*--best-view.*Exit status: 0 on success, 1 on bad options, 2 on bad input, 3 on"
+  COMMAND obscurance --help)
+obscurance_add_status_test(NAME "cli: --version" STATUS 0
+  EXPECTED "obscurance \\(VTK Obscurance\\) ${PROJECT_VERSION}" COMMAND obscurance --version)
+set_tests_properties("cli: --help" "cli: --version" PROPERTIES LABELS cli)
 
 add_test(NAME "cli: generate test volumes"
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/make_test_volumes.py" "${_cli_data}")
@@ -41,68 +42,78 @@ foreach (case IN LISTS _cli_cases)
 endforeach ()
 set_tests_properties("cli: render" PROPERTIES LABELS "cli;rendering" TIMEOUT 300)
 
-# Bad files and flags: a clear message naming the file or flag, and a non-zero status.
-function (obscurance_expect_failure name expect)
-  list(JOIN ARGN "|" _arguments)
-  add_test(NAME "cli error: ${name}"
-    COMMAND "${CMAKE_COMMAND}" "-DCOMMAND=$<TARGET_FILE:obscurance>|${_arguments}"
-      "-DEXPECT=${expect}" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectFailure.cmake")
-  set_tests_properties("cli error: ${name}" PROPERTIES
-    LABELS cli FIXTURES_REQUIRED cli_volumes TIMEOUT 60)
+# Bad files and flags: a clear message naming the file or flag, and the documented exit status
+# (1 bad options, 2 bad input, 3 a failed computation, write or rendering), exactly.
+function (obscurance_expect_failure name status expect)
+  obscurance_add_status_test(NAME "cli error: ${name}" STATUS ${status} EXPECTED "${expect}"
+    COMMAND obscurance ${ARGN})
+  set_tests_properties("cli error: ${name}" PROPERTIES LABELS cli FIXTURES_REQUIRED cli_volumes)
 endfunction ()
 set(_out "${_cli_work}/error-out.vti")
-obscurance_expect_failure("missing file" "missing\\.vti: no such file"
+obscurance_expect_failure("missing file" 2 "missing\\.vti: no such file"
   "${_cli_data}/missing.vti" --output "${_out}")
-obscurance_expect_failure("truncated .vti" "truncated\\.vti: cannot read it as VTK XML image"
+obscurance_expect_failure("truncated .vti" 2 "truncated\\.vti: cannot read it as VTK XML image"
   "${_cli_data}/truncated.vti" --output "${_out}")
-obscurance_expect_failure("not a .vti" "garbage\\.vti: not a VTK XML image"
+obscurance_expect_failure("not a .vti" 2 "garbage\\.vti: not a VTK XML image"
   "${_cli_data}/garbage.vti" --output "${_out}")
-obscurance_expect_failure("unknown extension" "vol\\.xyz: unknown file type '\\.xyz'"
+obscurance_expect_failure("unknown extension" 2 "vol\\.xyz: unknown file type '\\.xyz'"
   "${_cli_data}/vol.xyz" --output "${_out}")
-obscurance_expect_failure("wrong raw size" "the raw file holds 11536 bytes, but --raw-dims 20,18,15"
+obscurance_expect_failure("wrong raw size" 2 "the raw file holds 11536 bytes, but --raw-dims 20,18,15"
   "${_cli_data}/vol-le16.raw" --raw-dims 20,18,15 --raw-type uint16 --raw-header-bytes 16
   --output "${_out}")
-obscurance_expect_failure("empty DICOM folder" "empty-dicom: cannot read it as DICOM"
+obscurance_expect_failure("empty DICOM folder" 2 "empty-dicom: cannot read it as DICOM"
   "${_cli_data}/empty-dicom" --output "${_out}")
-obscurance_expect_failure("bad transfer-function file" "bad\\.tf:3:13: expected a number, found 'seven'"
+obscurance_expect_failure("bad transfer-function file" 2 "bad\\.tf:3:13: expected a number, found 'seven'"
   "${_cli_data}/vol.vti" --tf "${_cli_data}/bad.tf" --output "${_out}")
-obscurance_expect_failure("missing transfer-function file" "--tf .*nothing\\.tf: cannot open"
+obscurance_expect_failure("missing transfer-function file" 2 "--tf .*nothing\\.tf: cannot open"
   "${_cli_data}/vol.vti" --tf "${_cli_data}/nothing.tf" --output "${_out}")
 if (TARGET Obscurance::IO)
-  obscurance_expect_failure("not a .vdb" "garbage\\.vdb: not an OpenVDB"
+  obscurance_expect_failure("not a .vdb" 2 "garbage\\.vdb: not an OpenVDB"
     "${_cli_data}/garbage.vdb" --output "${_out}")
 else ()
-  obscurance_expect_failure(".vdb without OpenVDB support" "vol\\.vdb: \\.vdb files need OpenVDB support"
+  obscurance_expect_failure(".vdb without OpenVDB support" 2 "vol\\.vdb: \\.vdb files need OpenVDB support"
     "${_cli_data}/vol.vti" --output "${_cli_work}/vol.vdb")
 endif ()
-obscurance_expect_failure("missing array" "no point array 'nope' \\(it has: density\\)"
+obscurance_expect_failure("missing array" 2 "no point array 'nope' \\(it has: density\\)"
   "${_cli_data}/vol.vti" --array nope --output "${_out}")
-obscurance_expect_failure("missing component" "--component 2: the array 'density' has 1 component"
+obscurance_expect_failure("missing component" 2 "--component 2: the array 'density' has 1 component"
   "${_cli_data}/vol.vti" --component 2 --output "${_out}")
-obscurance_expect_failure("missing output folder" "the folder .*no-such-folder does not exist"
+obscurance_expect_failure("missing output folder" 2 "the folder .*no-such-folder does not exist"
   "${_cli_data}/vol.vti" --output "${_cli_work}/no-such-folder/out.vti")
-obscurance_expect_failure("no obscurance to reuse" "has no one-component point array 'Obscurance'"
+obscurance_expect_failure("no obscurance to reuse" 2 "has no one-component point array 'Obscurance'"
   "${_cli_data}/vol.vti" --use-input-obscurance --output "${_out}")
-obscurance_expect_failure("unknown flag" "unknown option '--bogus'" "${_cli_data}/vol.vti" --bogus)
-obscurance_expect_failure("missing value" "--directions: missing value"
+obscurance_expect_failure("unknown flag" 1 "unknown option '--bogus'" "${_cli_data}/vol.vti" --bogus)
+obscurance_expect_failure("missing value" 1 "--directions: missing value"
   "${_cli_data}/vol.vti" --output "${_out}" --directions)
-obscurance_expect_failure("out of range" "--directions: expected 12, 42, 162, 642 or 2562, got '7'"
+obscurance_expect_failure("out of range" 1 "--directions: expected 12, 42, 162, 642 or 2562, got '7'"
   "${_cli_data}/vol.vti" --output "${_out}" --directions 7)
-obscurance_expect_failure("NaN" "--dmax: expected a finite number in \\(0, .*got 'nan'"
+obscurance_expect_failure("NaN" 1 "--dmax: expected a finite number in \\(0, .*got 'nan'"
   "${_cli_data}/vol.vti" --output "${_out}" --dmax nan)
-obscurance_expect_failure("nothing to do" "nothing to do" "${_cli_data}/vol.vti")
+obscurance_expect_failure("nothing to do" 1 "nothing to do" "${_cli_data}/vol.vti")
+
+# Status 3: the input is good, but the output cannot be written or rendered (no file can be
+# created in /proc, even by root).
+obscurance_expect_failure("output cannot be written" 3 "/proc/obscurance-test\\.vti: cannot write it"
+  "${_cli_data}/vol.vti" --output /proc/obscurance-test.vti)
+obscurance_add_status_test(NAME "cli error: rendering without a display" STATUS 3
+  EXPECTED "--png: rendering needs an X display"
+  COMMAND /usr/bin/env -u DISPLAY "$<TARGET_FILE:obscurance>" "${_cli_data}/vol.vti"
+    --png "${_cli_work}/error.png")
+set_tests_properties("cli error: rendering without a display" PROPERTIES
+  LABELS cli FIXTURES_REQUIRED cli_volumes)
 
 # Extreme but valid parameters run to the end (the values themselves are checked against the
 # library in check_cli.py and in the filter's own tests).
-add_test(NAME "cli: extreme parameters"
+obscurance_add_status_test(NAME "cli: extreme parameters" STATUS 0 EXPECTED "wrote .*extreme"
   COMMAND obscurance --phantom cube --phantom-size 8 --directions 2562 --dmax 1e-300
     --saliency --saliency-radius 1 --output "${_cli_work}/extreme-small.vti")
-add_test(NAME "cli: extreme parameters, large dmax"
+obscurance_add_status_test(NAME "cli: extreme parameters, large dmax" STATUS 0
+  EXPECTED "wrote .*extreme"
   COMMAND obscurance --phantom spheres --phantom-size 8 --directions 12 --dmax 1e30
     --rho exponential --spectral --ambient 0,0,0 --density opacity
     --output "${_cli_work}/extreme-large.vti")
 set_tests_properties("cli: extreme parameters" "cli: extreme parameters, large dmax" PROPERTIES
-  LABELS cli FIXTURES_REQUIRED cli_volumes TIMEOUT 60 PASS_REGULAR_EXPRESSION "wrote .*extreme")
+  LABELS cli FIXTURES_REQUIRED cli_volumes)
 
 # DICOM: series of known geometry written with pydicom (independently of VTK and vtk-dicom,
 # pydicom in its own virtual environment), read by the program and by the Python package;
