@@ -91,10 +91,58 @@ def run_obscurance(image, **parameters):
     return values, errors.messages
 
 
-def directions(count):
+def production_directions(count):
+    """vtkImageObscurance.GetDirections, the directions the filter uses."""
     array = vtkDoubleArray()
     assert vtkobscurance.vtkImageObscurance.GetDirections(count, array)
     return [array.GetTuple3(i) for i in range(array.GetNumberOfTuples())]
+
+
+def directions(count):
+    """The icosphere's vertices built here from their definition, independently of the
+    production code (as Testing/Reference/ObscuranceReference.cxx does in C++): the 12
+    vertices (0, +-1, +-phi) and their cyclic permutations, normalised; the 20 faces of
+    mutually neighbouring vertices; each face split into 4 at its normalised edge
+    midpoints, once per level (12, 42, 162, 642, 2562 vertices)."""
+    counts = [12]
+    while len(counts) < 5:
+        counts.append(4 * counts[-1] - 6)
+    if count not in counts:
+        raise ValueError("%d is not an icosphere vertex count" % count)
+
+    def normalised(v):
+        n = math.sqrt(sum(c * c for c in v))
+        return tuple(c / n for c in v)
+
+    phi = (1.0 + math.sqrt(5.0)) / 2.0
+    vertices = []
+    for s1 in (-1, 1):
+        for s2 in (-1, 1):
+            vertices += [normalised((0.0, s1, phi * s2)), normalised((s1, phi * s2, 0.0)),
+                         normalised((phi * s2, 0.0, s1))]
+
+    def dot(a, b):
+        return sum(x * y for x, y in zip(a, b))
+
+    neighbour = max(dot(vertices[0], v) for v in vertices[1:])
+    near = lambda a, b: abs(dot(a, b) - neighbour) < 1e-9
+    faces = [(a, b, c) for ia, a in enumerate(vertices) for ib, b in enumerate(vertices)
+             for ic, c in enumerate(vertices)
+             if ia < ib < ic and near(a, b) and near(b, c) and near(a, c)]
+    assert len(faces) == 20
+    mid = lambda a, b: normalised([x + y for x, y in zip(a, b)])
+    for _ in range(counts.index(count)):
+        refined = []
+        for a, b, c in faces:
+            ab, bc, ca = mid(a, b), mid(b, c), mid(c, a)
+            refined += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        faces = refined
+    unique = {}
+    for face in faces:
+        for v in face:
+            unique.setdefault(tuple(round(c * 1e9) for c in v), v)
+    assert len(unique) == count
+    return list(unique.values())
 
 
 def brute_force(density, spacing, count, dmax, rho):
@@ -285,6 +333,18 @@ class TestImageObscurance(unittest.TestCase):
                 expected = brute_force(density, spacing, count, dmax, RHO[rho])
                 np.testing.assert_allclose(values, expected, rtol=0, atol=1e-5)
                 self.assertLess(values.min(), 1.0)  # the case does test occlusion
+
+    def test_directions_equal_the_definition(self):
+        # The brute force's own icosphere against GetDirections: the same set of unit vectors.
+        for count in (12, 42, 162, 642):
+            with self.subTest(count=count):
+                ours = np.array(directions(count))
+                theirs = np.array(production_directions(count))
+                self.assertEqual(theirs.shape, (count, 3))
+                # Each production direction is one of ours, each of ours matched once.
+                nearest = np.argmin(((theirs[:, None, :] - ours[None, :, :]) ** 2).sum(-1), 1)
+                self.assertEqual(len(set(nearest.tolist())), count)
+                np.testing.assert_allclose(theirs, ours[nearest], rtol=0, atol=1e-12)
 
     def test_bad_number_of_directions_reports_an_error(self):
         values, errors = run_obscurance(make_image(np.zeros((3, 3, 3), dtype=np.float32)),
