@@ -19,7 +19,9 @@ set(obscurance_shading_numeric_tests
   TestObscuranceShadingCorner
   TestObscuranceShadingRefusal
   TestObscuranceShadingLowEqualsHigh
-  TestObscuranceShadingConnection)
+  TestObscuranceShadingConnection
+  TestObscuranceShadingFactors
+  TestObscuranceShadingSaliencyOpacity)
 set(obscurance_shading_tests
   ${obscurance_shading_image_tests} ${obscurance_shading_numeric_tests})
 

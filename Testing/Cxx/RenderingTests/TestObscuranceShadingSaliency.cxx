@@ -1,13 +1,13 @@
 // Fig. 7: saliency-driven opacity on the GPU, on the vessel-tree phantom: (a) obscurance
 // shading without saliency, (b) ThresholdGain with threshold 0.2 and gain 1 (voxels of low
 // saliency transparent, the others unchanged), (c) threshold 0.2 and gain 2 (the others twice
-// as opaque).  The saliency is a stand-in for the saliency filter's: the gradient magnitude
-// of the obscurance scaled to [0, 1] (the paper's is a 5^3 regression of the same gradient).
+// as opaque).  The saliency is the paper's: vtkImageSaliency of the obscurance (the 5^3
+// regression of its gradient, scaled to [0, 1]).
 // Baseline: Testing/Data/Baseline/TestObscuranceShadingSaliency.png
 #include "ObscuranceShadingTestUtilities.h"
 
 #include "vtkDataArray.h"
-#include "vtkImageGradientMagnitude.h"
+#include "vtkImageSaliency.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindowInteractor.h"
 
@@ -25,23 +25,14 @@ int TestObscuranceShadingSaliency(int argc, char* argv[])
   VesselTransferFunctions(colour, opacity);
   auto obscurance = ComputeObscurance(vessels, vtkImageObscurance::SquareRoot, opacity);
 
-  vtkNew<vtkImageGradientMagnitude> gradient;
-  gradient->SetInputData(obscurance);
-  gradient->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Obscurance");
-  gradient->SetDimensionality(3);
-  gradient->Update();
-  auto saliency = vtkSmartPointer<vtkImageData>::New();
-  saliency->CopyStructure(obscurance);
-  vtkDataArray* magnitude = gradient->GetOutput()->GetPointData()->GetScalars();
-  const double maximum = magnitude->GetRange()[1];
-  vtkNew<vtkFloatArray> values;
-  values->SetName("Saliency");
-  values->SetNumberOfTuples(magnitude->GetNumberOfTuples());
-  for (vtkIdType i = 0; i < magnitude->GetNumberOfTuples(); ++i)
+  vtkNew<vtkImageSaliency> saliencyFilter;
+  saliencyFilter->SetInputData(obscurance);
+  saliencyFilter->Update();
+  vtkImageData* saliency = saliencyFilter->GetOutput();
+  if (!Check(saliency->GetPointData()->GetArray("Saliency") != nullptr, "saliency computed"))
   {
-    values->SetValue(i, static_cast<float>(magnitude->GetComponent(i, 0) / maximum));
+    return EXIT_FAILURE;
   }
-  saliency->GetPointData()->AddArray(values);
 
   const double gains[3] = { 0.0, 1.0, 2.0 };
   std::vector<std::unique_ptr<VolumeView>> panels;
