@@ -7,7 +7,8 @@
 #   scripts/test.sh --sanitize      # AddressSanitizer + UndefinedBehaviorSanitizer build
 #                                   # (build-asan/, or OBSCURANCE_ASAN_BUILD_DIR) running the
 #                                   # unit, stability and fuzz-regression tests
-#   scripts/test.sh --valgrind      # valgrind memcheck on a small run of the unit tests
+#   scripts/test.sh --valgrind      # valgrind memcheck on small runs of every part
+#                                   # (scripts/memcheck.sh)
 #
 # The sanitizer build leaves out what cannot run instrumented: the Python tests (an
 # uninstrumented python3 would need libasan preloaded, and then reports CPython's own
@@ -55,11 +56,14 @@ build=${OBSCURANCE_BUILD_DIR:-$root/build}
 
 if [ "$mode" = valgrind ]; then
   OBSCURANCE_SETUP_EXTRA=valgrind OBSCURANCE_SETUP_PACKAGES_ONLY=1 "$root/scripts/setup.sh"
-  # A small run: the fast unit tests of every filter under memcheck (errors and definite
-  # leaks fail); TBB's worker threads keep their stacks until exit, hence "possible" leaks
-  # are not counted (see docs/robustness.md).
-  exec valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite \
-    --show-leak-kinds=definite "$build/bin/ObscuranceStabilityTests" "${@:-[valgrind]}"
+  # Small runs of every part under memcheck (errors and definite leaks fail): the [valgrind]
+  # stability and unit cases, the obscurance program, the shading class (scripts/memcheck.sh
+  # lists them; docs/robustness.md, section 3).  The shading renders: under Xvfb without a
+  # display.
+  if [ -z "${DISPLAY:-}" ]; then
+    exec xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$root/scripts/memcheck.sh" "$build"
+  fi
+  exec "$root/scripts/memcheck.sh" "$build"
 fi
 
 ctest=(ctest --test-dir "$build" -j2 --output-on-failure "$@")

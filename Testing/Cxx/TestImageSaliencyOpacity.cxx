@@ -66,7 +66,7 @@ TEST_CASE("saliency-driven opacity: defaults")
   CHECK(filter->GetMode() == vtkImageSaliencyOpacity::ThresholdGain);
 }
 
-TEST_CASE("saliency-driven opacity: multiply, and threshold with gain 1 and 2")
+TEST_CASE("saliency-driven opacity: multiply, and threshold with gain 1 and 2", "[valgrind]")
 {
   auto ramp = Ramp();
   for (int type : { VTK_UNSIGNED_CHAR, VTK_SHORT, VTK_FLOAT, VTK_DOUBLE })
@@ -183,7 +183,7 @@ TEST_CASE("saliency-driven opacity: a separate saliency input, and streamed piec
   CHECK(covered == 8 * 9 * 8);
 }
 
-TEST_CASE("saliency-driven opacity: bad input gives a clear error, no crash")
+TEST_CASE("saliency-driven opacity: bad input gives a clear error, no crash", "[valgrind]")
 {
   auto ramp = Ramp();
   auto volume = MakeVolume(VTK_UNSIGNED_CHAR);

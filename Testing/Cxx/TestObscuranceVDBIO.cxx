@@ -204,7 +204,7 @@ vtkSmartPointer<vtkImageData> SparseRandom(unsigned seed, const int extent[6], i
 }
 }
 
-TEST_CASE("VDB round trip of random float volumes is exact for active voxels", "[vdbio]")
+TEST_CASE("VDB round trip of random float volumes is exact for active voxels", "[vdbio][valgrind]")
 {
   const int extents[][6] = { { 0, 20, 0, 17, 0, 9 }, { -5, 12, 3, 30, 100, 104 },
     { 0, 0, 0, 0, 0, 0 }, { 7, 7, -3, 40, 2, 2 } };
@@ -591,7 +591,7 @@ TEST_CASE("VDB round trip of a rotated image (direction matrix)", "[vdbio]")
   CHECK(sheared.LastError.find("orthonormal") != std::string::npos);
 }
 
-TEST_CASE("VDB reader produces sub-extents", "[vdbio]")
+TEST_CASE("VDB reader produces sub-extents", "[vdbio][valgrind]")
 {
   const int extent[6] = { 0, 40, 0, 33, 0, 20 };
   auto image = SparseRandom(51, extent, 1);
@@ -616,7 +616,7 @@ TEST_CASE("VDB reader produces sub-extents", "[vdbio]")
   CHECK(bad == 0);
 }
 
-TEST_CASE("VDB reader on foreign OpenVDB files", "[vdbio]")
+TEST_CASE("VDB reader on foreign OpenVDB files", "[vdbio][valgrind]")
 {
   openvdb::initialize();
   const std::string file = Scratch("foreign.vdb");
@@ -713,7 +713,7 @@ TEST_CASE("VDB reader on foreign OpenVDB files", "[vdbio]")
   CHECK(none.LastError.find("no float or vec3s grid") != std::string::npos);
 }
 
-TEST_CASE("VDB bad input gives clear errors and no crash", "[vdbio]")
+TEST_CASE("VDB bad input gives clear errors and no crash", "[vdbio][valgrind]")
 {
   const int extent[6] = { 0, 4, 0, 4, 0, 4 };
   auto image = SparseRandom(61, extent, 1);

@@ -178,7 +178,8 @@ std::function<double(int, int, int, int)> SparseLevels(unsigned seed, double fil
 }
 }
 
-TEST_CASE("sparse obscurance equals dense and the definition: random sparse volumes, every rho")
+TEST_CASE("sparse obscurance equals dense and the definition: random sparse volumes, every rho",
+  "[valgrind]")
 {
   const int extent[6] = { 0, 10, 0, 9, 0, 8 };
   auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, SparseLevels(3, 0.25, 3));
@@ -450,7 +451,7 @@ TEST_CASE("sparse obscurance: storage is proportional to the active voxels")
   CHECK(peak[1] < 96 * 96 * 96); // less than one byte per voxel of the volume
 }
 
-TEST_CASE("sparse obscurance: CopyToImage fills any sub-extent")
+TEST_CASE("sparse obscurance: CopyToImage fills any sub-extent", "[valgrind]")
 {
   const int extent[6] = { 2, 13, 0, 10, -4, 5 };
   const double spacing[3] = { 0.5, 0.5, 1.0 };
@@ -517,7 +518,7 @@ TEST_CASE("sparse obscurance: WriteVDB reports what it cannot do")
   CHECK(events.Errors == 3);
 }
 
-TEST_CASE("sparse obscurance: bad parameters and input give an error, not a crash")
+TEST_CASE("sparse obscurance: bad parameters and input give an error, not a crash", "[valgrind]")
 {
   const int extent[6] = { 0, 4, 0, 4, 0, 4 };
   auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(1, 3));

@@ -17,7 +17,7 @@
 
 #include <random>
 
-TEST_CASE("sparse obscurance: WriteVDB writes a FloatGrid that OpenVDB reads back")
+TEST_CASE("sparse obscurance: WriteVDB writes a FloatGrid that OpenVDB reads back", "[valgrind]")
 {
   REQUIRE(vtkSparseImageObscurance::HasVDBSupport());
   std::mt19937 engine(5);

@@ -128,7 +128,7 @@ void CheckAgainstReference(
 }
 }
 
-TEST_CASE("viewpoint saliency equals the definition: random volumes")
+TEST_CASE("viewpoint saliency equals the definition: random volumes", "[valgrind]")
 {
   SECTION("unit spacing, 12, 42 and 162 views")
   {
@@ -369,7 +369,7 @@ TEST_CASE("viewpoint saliency: accessors, camera placement, inputs")
   }
 }
 
-TEST_CASE("viewpoint saliency: bad input gives a clear error, no crash")
+TEST_CASE("viewpoint saliency: bad input gives a clear error, no crash", "[valgrind]")
 {
   const int extent[6] = { 0, 5, 0, 5, 0, 5 };
   auto volume = MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(1, 4));
