@@ -1,7 +1,8 @@
 # Runs a command and passes only when it exits with exactly the status STATUS and its output
 # (stdout and stderr together) matches the regular expression EXPECTED: the documented
 # status and a clear message, not a crash, a silent success or a failure of another kind.
-#   cmake "-DCOMMAND=program|arg|..." -DSTATUS=2 "-DEXPECTED=regex" [-DTIMEOUT=s] -P ExpectStatus.cmake
+#   cmake "-DCOMMAND=program|arg|..." -DSTATUS=2 "-DEXPECTED=regex" [-DTIMEOUT=s] \
+#     -P ExpectStatus.cmake
 # ("|" separates the program and its arguments: a -D value cannot hold a CMake list reliably.)
 # The project's one such script: tests register it through obscurance_add_status_test
 # (cmake/ObscuranceTesting.cmake).

@@ -195,7 +195,8 @@ int TestObscuranceShadingSaliencyOpacity(int, char*[])
     std::printf("%s: GPU against CPU + plain rendering: largest %d levels, mean %.4f; "
                 "against the unmodulated image: largest %d, %zu values by more than 2\n",
       what.c_str(), d.Maximum, d.Mean, effect.Maximum, effect.Beyond2);
-    ok &= Check(effect.Maximum >= 50 && effect.Beyond2 >= 300, what + ": the mode changes the image");
+    ok &= Check(
+      effect.Maximum >= 50 && effect.Beyond2 >= 300, what + ": the mode changes the image");
     ok &= Check(d.Maximum <= 2 && d.Mean < 0.05, what + ": GPU equals CPU + plain rendering");
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
