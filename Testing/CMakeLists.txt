@@ -213,8 +213,7 @@ if (TARGET ObscuranceMPI)
   endforeach ()
 else ()
   obscurance_add_skipped_test(NAME "mpi: ObscuranceMPI"
-    REASON "not built: MPI or VTK::ParallelMPI not found, or OBSCURANCE_BUILD_MPI=OFF (docs/large-volumes.md)"
-    LABELS mpi)
+    REASON "not built: no MPI or VTK::ParallelMPI, or OBSCURANCE_BUILD_MPI=OFF" LABELS mpi)
 endif ()
 
 # --- Python ----------------------------------------------------------------------------------

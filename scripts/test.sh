@@ -48,7 +48,11 @@ if [ "$mode" = sanitize ]; then
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
   # OpenVDB's own leaks on corrupt files (see the file).
   export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/Testing/Fuzz/lsan.supp}
-  exec ctest --test-dir "$build" -j2 --output-on-failure -R '^(unit:|stability:|fuzz: regressions)' "$@"
+  status=0
+  ctest --test-dir "$build" -j2 --output-on-failure -R '^(unit:|stability:|fuzz: regressions)' \
+    "$@" || status=$?
+  "$root/scripts/skip-reasons.sh" "$build/Testing/Temporary/LastTest.log"
+  exit "$status"
 fi
 
 build=${OBSCURANCE_BUILD_DIR:-$root/build}

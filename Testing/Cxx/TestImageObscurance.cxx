@@ -477,7 +477,7 @@ TEST_CASE("obscurance: bad parameters and input give an error, not a crash")
 
 TEST_CASE("obscurance: a crop of a real volume equals the definition")
 {
-  const std::string path = std::string(OBSCURANCE_DATA_DIR) + "/headsq_quarter_ct.vti";
+  const std::string path = ObscuranceTest::DataFile("headsq_quarter_ct.vti");
   if (!vtksys::SystemTools::FileExists(path))
   {
     OBSCURANCE_SKIP(path << " not found (the real volumes are optional; set OBSCURANCE_DATA_DIR)");

@@ -858,7 +858,7 @@ namespace
 // One test case per volume, so that each absent file shows as one skipped ctest entry.
 void CheckRealVolumeRoundTrip(const char* name)
 {
-  const std::string path = std::string(OBSCURANCE_DATA_DIR) + "/" + name;
+  const std::string path = ObscuranceTest::DataFile(name);
   if (!vtksys::SystemTools::FileExists(path, true))
   {
     OBSCURANCE_SKIP(path << " is absent (the real volumes are optional; set OBSCURANCE_DATA_DIR)");

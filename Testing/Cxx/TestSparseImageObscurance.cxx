@@ -379,7 +379,7 @@ TEST_CASE("sparse obscurance equals dense on a 96^3 vessel phantom, streamed or 
 
 TEST_CASE("sparse obscurance equals dense on a crop of the real aneurism")
 {
-  const std::string path = std::string(OBSCURANCE_DATA_DIR) + "/aneurism.vti";
+  const std::string path = ObscuranceTest::DataFile("aneurism.vti");
   if (!vtksys::SystemTools::FileExists(path))
   {
     OBSCURANCE_SKIP(path << " not found (the real volumes are optional; set OBSCURANCE_DATA_DIR)");

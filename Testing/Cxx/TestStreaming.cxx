@@ -327,7 +327,7 @@ TEST_CASE("obscurance and saliency chained under vtkImageDataStreamer equal the 
 
 TEST_CASE("streamed obscurance and saliency of a real CT equal the whole volume")
 {
-  const std::string path = std::string(OBSCURANCE_DATA_DIR) + "/headsq_quarter_ct.vti";
+  const std::string path = ObscuranceTest::DataFile("headsq_quarter_ct.vti");
   if (!vtksys::SystemTools::FileExists(path))
   {
     OBSCURANCE_SKIP(path << " not found (the real volumes are optional; set OBSCURANCE_DATA_DIR)");

@@ -457,7 +457,7 @@ TEST_CASE("viewpoint saliency: editing the opacity function re-executes")
 
 TEST_CASE("saliency and viewpoint saliency of a real volume equal the definitions")
 {
-  const std::string path = std::string(OBSCURANCE_DATA_DIR) + "/nucleon.vti";
+  const std::string path = ObscuranceTest::DataFile("nucleon.vti");
   if (!vtksys::SystemTools::FileExists(path))
   {
     OBSCURANCE_SKIP(path << " not found (the real volumes are optional; set OBSCURANCE_DATA_DIR)");

@@ -159,8 +159,9 @@ int TestObscuranceShadingFactors(int, char*[])
   view.Shading->AmbientOnlyOff();
 
   // A split O, seen along -z in parallel projection: image columns and x agree, and the rays
-  // of a column stay on one side.  Nearest sampling of O, and a margin of 3 columns (1.5
-  // voxels at this zoom) around the middle, where the column's footprint covers both sides.
+  // of a column stay on one side.  Nearest sampling of O puts the change at the volume's
+  // middle plane (between voxels 31 and 32); 3 columns (about 2.5 voxels at this zoom) on
+  // either side of its image are left out, for the rounding of the projection.
   vtkCamera* camera = view.Renderer->GetActiveCamera();
   camera->SetPosition(0.0, 0.0, 1.0);
   camera->SetFocalPoint(0.0, 0.0, 0.0);
