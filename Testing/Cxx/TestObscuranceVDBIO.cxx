@@ -1,6 +1,7 @@
 // vtkObscuranceVDBWriter / vtkObscuranceVDBReader: exact round trips (random, synthetic,
 // filter outputs, real volumes), the file conventions checked with OpenVDB directly,
 // foreign files, and bad input (missing, foreign, truncated and bit-flipped files).
+#include "ObscuranceTestSkip.h"
 #include "ObscuranceTestUtilities.h"
 
 #include "vtkColorTransferFunction.h"
@@ -203,7 +204,7 @@ vtkSmartPointer<vtkImageData> SparseRandom(unsigned seed, const int extent[6], i
 }
 }
 
-TEST_CASE("VDB round trip of random float volumes is exact for active voxels", "[vdbio]")
+TEST_CASE("VDB round trip of random float volumes is exact for active voxels", "[vdbio][valgrind]")
 {
   const int extents[][6] = { { 0, 20, 0, 17, 0, 9 }, { -5, 12, 3, 30, 100, 104 },
     { 0, 0, 0, 0, 0, 0 }, { 7, 7, -3, 40, 2, 2 } };
@@ -590,7 +591,7 @@ TEST_CASE("VDB round trip of a rotated image (direction matrix)", "[vdbio]")
   CHECK(sheared.LastError.find("orthonormal") != std::string::npos);
 }
 
-TEST_CASE("VDB reader produces sub-extents", "[vdbio]")
+TEST_CASE("VDB reader produces sub-extents", "[vdbio][valgrind]")
 {
   const int extent[6] = { 0, 40, 0, 33, 0, 20 };
   auto image = SparseRandom(51, extent, 1);
@@ -615,7 +616,7 @@ TEST_CASE("VDB reader produces sub-extents", "[vdbio]")
   CHECK(bad == 0);
 }
 
-TEST_CASE("VDB reader on foreign OpenVDB files", "[vdbio]")
+TEST_CASE("VDB reader on foreign OpenVDB files", "[vdbio][valgrind]")
 {
   openvdb::initialize();
   const std::string file = Scratch("foreign.vdb");
@@ -712,7 +713,7 @@ TEST_CASE("VDB reader on foreign OpenVDB files", "[vdbio]")
   CHECK(none.LastError.find("no float or vec3s grid") != std::string::npos);
 }
 
-TEST_CASE("VDB bad input gives clear errors and no crash", "[vdbio]")
+TEST_CASE("VDB bad input gives clear errors and no crash", "[vdbio][valgrind]")
 {
   const int extent[6] = { 0, 4, 0, 4, 0, 4 };
   auto image = SparseRandom(61, extent, 1);
@@ -852,30 +853,43 @@ TEST_CASE("VDB truncated and bit-flipped files are refused", "[vdbio][corrupt]")
   }
 }
 
-TEST_CASE("VDB round trip of the real volumes", "[vdbio][data]")
+namespace
 {
-  const std::string dir = OBSCURANCE_DATA_DIR;
-  for (const char* name : { "tooth.vti", "headsq_quarter_ct.vti", "hydrogen_orbital.vti" })
+// One test case per volume, so that each absent file shows as one skipped ctest entry.
+void CheckRealVolumeRoundTrip(const char* name)
+{
+  const std::string path = ObscuranceTest::DataFile(name);
+  if (!vtksys::SystemTools::FileExists(path, true))
   {
-    const std::string path = dir + "/" + name;
-    if (!vtksys::SystemTools::FileExists(path, true))
-    {
-      WARN("skipped: " << path << " is absent (set OBSCURANCE_DATA_DIR)");
-      continue;
-    }
-    INFO(name);
-    vtkNew<vtkXMLImageDataReader> xml;
-    xml->SetFileName(path.c_str());
-    xml->Update();
-    vtkImageData* image = xml->GetOutput();
-    const std::string file = Scratch("real.vdb");
-    REQUIRE(Write(image, file).Status == 1);
-    const auto r = Read(file);
-    REQUIRE(r.Image);
-    CheckRoundTrip(image->GetPointData()->GetScalars(), r.Image->GetPointData()->GetScalars(), 0.0);
-    for (int k = 0; k < 3; ++k)
-      CHECK(r.Image->GetSpacing()[k] == Approx(image->GetSpacing()[k]).epsilon(1e-12));
+    OBSCURANCE_SKIP(path << " is absent (the real volumes are optional; set OBSCURANCE_DATA_DIR)");
   }
+  vtkNew<vtkXMLImageDataReader> xml;
+  xml->SetFileName(path.c_str());
+  xml->Update();
+  vtkImageData* image = xml->GetOutput();
+  const std::string file = Scratch("real.vdb");
+  REQUIRE(Write(image, file).Status == 1);
+  const auto r = Read(file);
+  REQUIRE(r.Image);
+  CheckRoundTrip(image->GetPointData()->GetScalars(), r.Image->GetPointData()->GetScalars(), 0.0);
+  for (int k = 0; k < 3; ++k)
+    CHECK(r.Image->GetSpacing()[k] == Approx(image->GetSpacing()[k]).epsilon(1e-12));
+}
+}
+
+TEST_CASE("VDB round trip of the real volume tooth.vti", "[vdbio][data]")
+{
+  CheckRealVolumeRoundTrip("tooth.vti");
+}
+
+TEST_CASE("VDB round trip of the real volume headsq_quarter_ct.vti", "[vdbio][data]")
+{
+  CheckRealVolumeRoundTrip("headsq_quarter_ct.vti");
+}
+
+TEST_CASE("VDB round trip of the real volume hydrogen_orbital.vti", "[vdbio][data]")
+{
+  CheckRealVolumeRoundTrip("hydrogen_orbital.vti");
 }
 
 namespace
