@@ -67,8 +67,8 @@ def triple(kind):
 def add_input_arguments(parser):
     """The input flags of the obscurance program: --input and the DICOM and raw options."""
     parser.add_argument("--input", metavar="FILE",
-                        help="a volume instead of a phantom: .vti, .mha/.mhd, .nrrd/.nhdr, "
-                             ".vdb, a DICOM folder, or raw data with --raw-dims (e.g. "
+                        help="a volume instead of a phantom: .vti, .pvti, .mha/.mhd, "
+                             ".nrrd/.nhdr, .vdb, a DICOM folder, or raw data with --raw-dims (e.g. "
                              "../shared/data/aneurism.vti)")
     parser.add_argument("--dicom-series", metavar="N|UID",
                         help="which series of a DICOM folder: its number or SeriesInstanceUID")
@@ -87,9 +87,10 @@ def add_input_arguments(parser):
                         help="bytes to skip at the start of a raw file (default 0)")
 
 
-def read_input(args):
-    """The --input volume, read by vtkObscuranceVolumeReader; exits with its message (and
-    status 2, as the obscurance program) when it cannot be read."""
+def make_reader(args):
+    """A vtkObscuranceVolumeReader for --input and the raw and DICOM flags, not yet updated,
+    for a pipeline that asks for pieces of it (obscurance_mpi.py); its errors are quiet (its
+    GetErrorMessage() says it all)."""
     reader = vtkobscurance.vtkObscuranceVolumeReader()
     reader.SetFileName(args.input)
     if args.raw_dims:
@@ -106,6 +107,13 @@ def read_input(args):
     # The reader's message says it all; VTK's own report of the same error is not needed.
     reader.AddObserver("ErrorEvent", lambda *unused: None)
     reader.GetExecutive().AddObserver("ErrorEvent", lambda *unused: None)
+    return reader
+
+
+def read_input(args):
+    """The --input volume, read by vtkObscuranceVolumeReader; exits with its message (and
+    status 2, as the obscurance program) when it cannot be read."""
+    reader = make_reader(args)
     reader.Update()
     if reader.GetErrorMessage():
         sys.stderr.write("error: %s\n" % reader.GetErrorMessage())

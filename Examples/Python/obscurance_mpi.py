@@ -25,10 +25,10 @@ from vtkmodules.vtkCommonExecutionModel import (
     vtkTrivialProducer,
 )
 from vtkmodules.vtkIOParallelXML import vtkXMLPImageDataWriter
-from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLPImageDataReader
 from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
 from vtkmodules.vtkParallelMPI import vtkMPIController
 
+import obscurance_figures  # the input flags and reader of every example
 import vtkobscurance
 
 PIECE_TAG = 6102
@@ -36,7 +36,9 @@ PIECE_TAG = 6102
 
 def parse(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--input", help="a .vti or .pvti volume (default: the vessel phantom)")
+    # The obscurance program's input flags, read by the same vtkObscuranceVolumeReader
+    # (.pvti and .vti: each rank reads only its extent and halo); none: the vessel phantom.
+    obscurance_figures.add_input_arguments(parser)
     parser.add_argument("--size", type=int, default=64, help="phantom size N^3 (default 64)")
     parser.add_argument("--noise", type=int, default=0, help="phantom background noise 0..20")
     parser.add_argument("--directions", type=int, default=42, help="12, 42 (default), 162")
@@ -55,8 +57,7 @@ def build_pipeline(args):
         source.SetSize(args.size)
         source.SetBackgroundNoise(args.noise)
     else:
-        source = vtkXMLPImageDataReader() if args.input.endswith(".pvti") else vtkXMLImageDataReader()
-        source.SetFileName(args.input)
+        source = obscurance_figures.make_reader(args)
     obscurance = vtkobscurance.vtkImageObscurance()
     obscurance.SetInputConnection(source.GetOutputPort())
     obscurance.SetNumberOfDirections(args.directions)
