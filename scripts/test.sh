@@ -7,7 +7,8 @@
 #   scripts/test.sh --sanitize      # AddressSanitizer + UndefinedBehaviorSanitizer build
 #                                   # (build-asan/, or OBSCURANCE_ASAN_BUILD_DIR) running the
 #                                   # unit, stability and fuzz-regression tests
-#   scripts/test.sh --valgrind      # valgrind memcheck on a small run of the unit tests
+#   scripts/test.sh --valgrind      # valgrind memcheck on small runs of every part
+#                                   # (scripts/memcheck.sh)
 #
 # The sanitizer build leaves out what cannot run instrumented: the Python tests (an
 # uninstrumented python3 would need libasan preloaded, and then reports CPython's own
@@ -47,7 +48,11 @@ if [ "$mode" = sanitize ]; then
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
   # OpenVDB's own leaks on corrupt files (see the file).
   export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/Testing/Fuzz/lsan.supp}
-  exec ctest --test-dir "$build" -j2 --output-on-failure -R '^(unit:|stability:|fuzz: regressions)' "$@"
+  status=0
+  ctest --test-dir "$build" -j2 --output-on-failure -R '^(unit:|stability:|fuzz: regressions)' \
+    "$@" || status=$?
+  "$root/scripts/skip-reasons.sh" "$build/Testing/Temporary/LastTest.log"
+  exit "$status"
 fi
 
 build=${OBSCURANCE_BUILD_DIR:-$root/build}
@@ -55,16 +60,25 @@ build=${OBSCURANCE_BUILD_DIR:-$root/build}
 
 if [ "$mode" = valgrind ]; then
   OBSCURANCE_SETUP_EXTRA=valgrind OBSCURANCE_SETUP_PACKAGES_ONLY=1 "$root/scripts/setup.sh"
-  # A small run: the fast unit tests of every filter under memcheck (errors and definite
-  # leaks fail); TBB's worker threads keep their stacks until exit, hence "possible" leaks
-  # are not counted (see docs/robustness.md).
-  exec valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite \
-    --show-leak-kinds=definite "$build/bin/ObscuranceStabilityTests" "${@:-[valgrind]}"
+  # Small runs of every part under memcheck (errors and definite leaks fail): the [valgrind]
+  # stability and unit cases, the obscurance program, the shading class (scripts/memcheck.sh
+  # lists them; docs/robustness.md, section 3).  The shading renders: under Xvfb without a
+  # display.
+  if [ -z "${DISPLAY:-}" ]; then
+    exec xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$root/scripts/memcheck.sh" "$build"
+  fi
+  exec "$root/scripts/memcheck.sh" "$build"
 fi
 
 ctest=(ctest --test-dir "$build" -j2 --output-on-failure "$@")
+status=0
 if [ -z "${DISPLAY:-}" ]; then
   # -noreset: Xvfb resets when its last client leaves, and a client connecting then aborts.
-  exec xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "${ctest[@]}"
+  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "${ctest[@]}" || status=$?
+else
+  "${ctest[@]}" || status=$?
 fi
-exec "${ctest[@]}"
+# ctest lists skipped tests without their reason: print each one's "SKIPPED: ..." (or
+# "SKIP: ...") line from the log.
+"$root/scripts/skip-reasons.sh" "$build/Testing/Temporary/LastTest.log"
+exit "$status"

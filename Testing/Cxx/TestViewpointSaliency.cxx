@@ -1,5 +1,6 @@
 // vtkViewpointSaliency against the brute-force per-view reference written from the
 // definition, phantoms whose salient detail faces +x, the camera helper and bad input.
+#include "ObscuranceTestSkip.h"
 #include "ObscuranceTestUtilities.h"
 #include "SaliencyReference.h"
 
@@ -127,7 +128,7 @@ void CheckAgainstReference(
 }
 }
 
-TEST_CASE("viewpoint saliency equals the definition: random volumes")
+TEST_CASE("viewpoint saliency equals the definition: random volumes", "[valgrind]")
 {
   SECTION("unit spacing, 12, 42 and 162 views")
   {
@@ -368,7 +369,7 @@ TEST_CASE("viewpoint saliency: accessors, camera placement, inputs")
   }
 }
 
-TEST_CASE("viewpoint saliency: bad input gives a clear error, no crash")
+TEST_CASE("viewpoint saliency: bad input gives a clear error, no crash", "[valgrind]")
 {
   const int extent[6] = { 0, 5, 0, 5, 0, 5 };
   auto volume = MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(1, 4));
@@ -456,11 +457,10 @@ TEST_CASE("viewpoint saliency: editing the opacity function re-executes")
 
 TEST_CASE("saliency and viewpoint saliency of a real volume equal the definitions")
 {
-  const std::string path = std::string(OBSCURANCE_DATA_DIR) + "/nucleon.vti";
+  const std::string path = ObscuranceTest::DataFile("nucleon.vti");
   if (!vtksys::SystemTools::FileExists(path))
   {
-    WARN("skipped: " << path << " not found (the real volumes are optional)");
-    return;
+    OBSCURANCE_SKIP(path << " not found (the real volumes are optional; set OBSCURANCE_DATA_DIR)");
   }
   vtkNew<vtkXMLImageDataReader> reader;
   reader->SetFileName(path.c_str());
