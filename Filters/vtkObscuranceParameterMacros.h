@@ -16,8 +16,9 @@
  *   scalar itself, independent of any transfer function), Opacity = 1 (the scalar's opacity
  *   under OpacityTransferFunction);
  * - NumberOfDirections: 12, 42, 162, 642 or 2562 (icosphere levels 0..4); any other value
- *   makes RequestData fail with an error.  Default 42 (the paper's minimum for a final
- *   image; 12 is enough while editing, 162 is its high quality setting);
+ *   makes RequestData fail with an error.  Default 42.  From the rendered images' error
+ *   (docs/error-vs-runtime.md): 42 while editing a transfer function (12 while a slider
+ *   moves still puts the shadows in the right places), 162 for a final image;
  * - MaxDistance: dmax in world units, positive and finite (anything else makes RequestData
  *   fail with an error); setting it turns AutomaticMaxDistance off;
  * - AutomaticMaxDistance: on (the default), MaxDistance is 64 times the input's smallest
