@@ -3,6 +3,7 @@ set(classes
   vtkImageConcentricSpheresSource
   vtkImageCubePhantomSource
   vtkImageObscurance
+  vtkImageObscurancePreview
   vtkImageSaliency
   vtkImageSaliencyOpacity
   vtkImageVesselTreeSource

@@ -15,6 +15,8 @@ const char* const SpectralTextureUniform = "obsc_spectralTexture";
 const char* const ModeUniform = "obsc_mode";
 const char* const LowUniform = "obsc_low";
 const char* const HighUniform = "obsc_high";
+const char* const FieldScaleUniform = "obsc_fieldScale";
+const char* const FieldShiftUniform = "obsc_fieldShift";
 const char* const SaliencyModeUniform = "obsc_saliencyMode";
 const char* const SaliencyThresholdUniform = "obsc_saliencyThreshold";
 const char* const SaliencyGainUniform = "obsc_saliencyGain";
@@ -152,7 +154,15 @@ void ShaderReplacements::Install(vtkShaderProperty* property, const Features& fe
     uniforms->SetUniformf(name, 0.f);
     this->Uniforms.emplace_back(name);
   };
+  auto addVector = [&](const char* name, float value)
+  {
+    const float v[3] = { value, value, value };
+    uniforms->SetUniform3f(name, v);
+    this->Uniforms.emplace_back(name);
+  };
   addInt(FieldTextureUniform);
+  addVector(FieldScaleUniform, 1.f);
+  addVector(FieldShiftUniform, 0.f);
   addInt(ModeUniform);
   addFloat(LowUniform);
   addFloat(HighUniform);

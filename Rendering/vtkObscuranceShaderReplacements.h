@@ -27,6 +27,8 @@ extern const char* const SpectralTextureUniform;
 extern const char* const ModeUniform;
 extern const char* const LowUniform;
 extern const char* const HighUniform;
+extern const char* const FieldScaleUniform; // volume to obscurance texture coordinates
+extern const char* const FieldShiftUniform;
 extern const char* const SaliencyModeUniform;
 extern const char* const SaliencyThresholdUniform;
 extern const char* const SaliencyGainUniform;

@@ -12,6 +12,10 @@
 #include "vtkVolumeInputHelper.h"
 #include "vtkVolumeTexture.h"
 
+#include "vtkMatrix3x3.h"
+
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace vtkObscuranceShading
@@ -60,6 +64,48 @@ vtkRenderer* FindRenderer(vtkVolume* volume)
     fallback = fallback ? fallback : ren;
   }
   return fallback;
+}
+
+/**
+ * The affine map from the volume texture's coordinates to those of an obscurance texture on
+ * another grid (a coarse preview): both are point data, texel i centred at (i + 0.5) / n.
+ * False when the obscurance's texels do not cover the volume's points or the grids are not
+ * parallel.
+ */
+bool TextureTransform(vtkImageData* volume, const int volumeSize[3], vtkImageData* obscurance,
+  float scale[3], float shift[3])
+{
+  const double* a = volume->GetDirectionMatrix()->GetData();
+  const double* b = obscurance->GetDirectionMatrix()->GetData();
+  for (int i = 0; i < 9; ++i)
+  {
+    if (std::abs(a[i] - b[i]) > 1e-9)
+    {
+      return false;
+    }
+  }
+  int dims[3];
+  obscurance->GetDimensions(dims);
+  for (int c = 0; c < 3; ++c)
+  {
+    const double s = volume->GetSpacing()[c], sc = obscurance->GetSpacing()[c];
+    const double first = volume->GetOrigin()[c] + volume->GetExtent()[2 * c] * s;
+    const double firstCoarse = obscurance->GetOrigin()[c] + obscurance->GetExtent()[2 * c] * sc;
+    const int n = volumeSize[c], N = dims[c];
+    if (!(s > 0.0) || !(sc > 0.0))
+    {
+      return false;
+    }
+    const double tolerance = 1e-6 * std::max(s * n, sc * N);
+    const double low = firstCoarse - 0.5 * sc, high = firstCoarse + (N - 0.5) * sc;
+    if (low > first + tolerance || high < first + (n - 1) * s - tolerance)
+    {
+      return false;
+    }
+    scale[c] = static_cast<float>(n * s / (N * sc));
+    shift[c] = static_cast<float>((first - 0.5 * s - firstCoarse + 0.5 * sc) / (N * sc));
+  }
+  return true;
 }
 
 ShadingInputs Refusal(const std::string& why)
@@ -149,15 +195,22 @@ ShadingInputs CheckShadingInputs(vtkObject* caller, const ShadingRequest& reques
     return Refusal(
       "ObscuranceImage has no one-component point array '" + request.ObscuranceArrayName + "'");
   }
-  if (dims[0] != textureSize[0] || dims[1] != textureSize[1] || dims[2] != textureSize[2])
+  const bool sameDims =
+    dims[0] == textureSize[0] && dims[1] == textureSize[1] && dims[2] == textureSize[2];
+  const int volumeSize[3] = { textureSize[0], textureSize[1], textureSize[2] };
+  if (!sameDims &&
+    (volumeTexture->IsCellData ||
+      !TextureTransform(vtkImageData::SafeDownCast(mapper->GetInput()), volumeSize, image,
+        inputs.TextureScale, inputs.TextureShift)))
   {
     std::ostringstream why;
     why << "ObscuranceImage has dimensions " << dims[0] << " x " << dims[1] << " x " << dims[2]
         << " but the volume texture has " << textureSize[0] << " x " << textureSize[1] << " x "
         << textureSize[2]
-        << (volumeTexture->IsCellData ? " (cell scalars; the obscurance must be point data "
-                                        "of the volume's dimensions)"
-                                      : "");
+        << (volumeTexture->IsCellData
+               ? " (cell scalars; the obscurance must be point data of the volume's dimensions)"
+               : ", and its grid does not cover the volume's points (an obscurance on another "
+                 "grid needs the volume's direction matrix and texels that cover its bounds)");
     return Refusal(why.str());
   }
   inputs.Spectral = FindPointArray(image, request.SpectralObscuranceArrayName);

@@ -5,7 +5,9 @@
  * CheckShadingInputs looks at the GPU mapper that is about to render, its loaded volume
  * texture and the obscurance arrays, and returns either everything the frame needs (the
  * renderer, the arrays, their dimensions) or why the volume must render without
- * obscurance.  It changes nothing but the mapper's loaded texture (PreLoadData).
+ * obscurance.  An obscurance on another grid is accepted when its texels cover the volume's
+ * points (a coarse preview); the frame then maps texture coordinates between the two.
+ * It changes nothing but the mapper's loaded texture (PreLoadData).
  */
 #ifndef vtkObscuranceShadingInputs_h
 #define vtkObscuranceShadingInputs_h
@@ -55,6 +57,10 @@ struct ShadingInputs
   vtkDataArray* Saliency = nullptr; // null: saliency not wanted, or no saliency array
   bool SaliencyMissing = false;     // wanted but the array is absent (a warning, not a refusal)
   int Dims[3] = { 0, 0, 0 };
+  // Volume texture coordinate to obscurance texture coordinate (identity for the volume's
+  // own dimensions; an affine map for an obscurance on a coarser grid that covers it).
+  float TextureScale[3] = { 1.f, 1.f, 1.f };
+  float TextureShift[3] = { 0.f, 0.f, 0.f };
 };
 
 /// Checks `request` against the GPU mapper `caller` that is about to render.

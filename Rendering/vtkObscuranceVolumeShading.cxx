@@ -456,6 +456,9 @@ void vtkObscuranceVolumeShading::OnRenderStart(vtkObject* caller, unsigned long,
   // uploads custom uniforms on every draw, rebuild or not).
   internals->Textures.Activate();
   this->SetFrameUniforms(features.Spectral, features.Saliency);
+  vtkUniforms* uniforms = property->GetFragmentCustomUniforms();
+  uniforms->SetUniform3f(FieldScaleUniform, inputs.TextureScale);
+  uniforms->SetUniform3f(FieldShiftUniform, inputs.TextureShift);
   internals->Active = true;
 }
 

@@ -67,7 +67,11 @@
  * - the mapper is a vtkOpenGLGPUVolumeRayCastMapper (directly, or the GPU mapper of a
  *   vtkSmartVolumeMapper), with a single vtkImageData input of point scalars;
  * - ObscuranceImage has a one-component point array ObscuranceArrayName with the
- *   dimensions of the mapper's input (optional arrays likewise);
+ *   dimensions of the mapper's input (optional arrays likewise), or lies on another grid
+ *   with the input's direction matrix whose texels cover the input's points, such as the
+ *   coarse grid of vtkImageObscurancePreview: the obscurance texture is then sampled through
+ *   the affine map between the two grids' texture coordinates, so the GPU's trilinear
+ *   filtering upsamples it (an approximation of the full-resolution obscurance);
  * - the mapper does not split the volume into blocks (SetPartitions): the obscurance is
  *   sampled at the volume's texture coordinate, which is relative to one block.
  *
@@ -142,8 +146,8 @@ public:
   ///@{
   /**
    * The obscurance image, e.g. vtkImageObscurance's output: a point array
-   * ObscuranceArrayName (one component, in [0, 1]) with the dimensions of the mapper's input,
-   * and optionally SpectralObscuranceArrayName (three components) and SaliencyArrayName.
+   * ObscuranceArrayName (one component, in [0, 1]) with the dimensions of the mapper's input
+   * (or on a grid that covers it, see the requirements above), and optionally SpectralObscuranceArrayName (three components) and SaliencyArrayName.
    * The image is read when it (or its arrays) changed, at the start of the next frame: update
    * the filter that produces it first.  Default none.
    */

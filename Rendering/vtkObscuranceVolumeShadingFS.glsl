@@ -72,9 +72,12 @@ vec3 obscRemap(vec3 o)
 // obscurance fetch.
 vec4 computeLighting(in vec4 color, in int component, in float label)
 {
-  // The volume is one block with the obscurance's dimensions (checked on the
-  // CPU side), so the sample's texture coordinate addresses both textures.
-  vec4 obscField = textureLod(obsc_fieldTexture, g_dataPos, 0.0);
+  // The volume is one block (checked on the CPU side).  The obscurance is on
+  // the volume's grid (scale 1, shift 0) or on a coarser one that covers it (a
+  // preview): the affine map takes the sample's texture coordinate to the
+  // obscurance texture's, whose trilinear filtering does the upsampling.
+  vec3 obscPos = g_dataPos * obsc_fieldScale + obsc_fieldShift;
+  vec4 obscField = textureLod(obsc_fieldTexture, obscPos, 0.0);
   float obscurance = obscRemap(obscField.r);
   vec3 obscFactor = vec3(obscurance);
 //OBSC::Spectral
@@ -94,7 +97,7 @@ vec4 computeLighting(in vec4 color, in int component, in float label)
   if (obsc_mode == 1)
   {
     // Spectral: colour bleeding, one obscurance per colour channel.
-    obscFactor = obscRemap(textureLod(obsc_spectralTexture, g_dataPos, 0.0).rgb);
+    obscFactor = obscRemap(textureLod(obsc_spectralTexture, obscPos, 0.0).rgb);
   }
 
 //@@ AmbientOnlyDeclarations

@@ -7,6 +7,7 @@ set(unit_tests
   Cxx/TestObscuranceDirections.cxx
   Cxx/TestObscuranceLineSweep.cxx
   Cxx/TestImageObscurance.cxx
+  Cxx/TestImageObscurancePreview.cxx
   Cxx/TestPhantomSources.cxx
   Cxx/TestImageSaliency.cxx
   Cxx/TestViewpointSaliency.cxx

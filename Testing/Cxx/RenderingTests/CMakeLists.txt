@@ -19,7 +19,8 @@ set(obscurance_shading_numeric_tests
   TestObscuranceShadingCorner
   TestObscuranceShadingRefusal
   TestObscuranceShadingLowEqualsHigh
-  TestObscuranceShadingConnection)
+  TestObscuranceShadingConnection
+  TestObscuranceShadingCoarse)
 set(obscurance_shading_tests
   ${obscurance_shading_image_tests} ${obscurance_shading_numeric_tests})
 

@@ -1,0 +1,141 @@
+/**
+ * @class   vtkImageObscurancePreview
+ * @brief   APPROXIMATE obscurance for interaction: the exact obscurance of a coarser density.
+ *
+ * While a transfer-function slider moves, the full-resolution obscurance of a clinical CT
+ * (512 x 512 x 226, opacity density) costs over a second; this filter gives a preview in a
+ * fraction of that.  It is an approximation of vtkImageObscurance's result, labelled as one:
+ * its error against the exact obscurance is measured in docs/benchmarks/clinical.md.
+ *
+ * Definition, exactly as implemented:
+ * - Coarse density: the input's voxels are grouped in blocks of ShrinkFactor^3 (index
+ *   f I .. f I + f - 1 from the extent's first voxel on each axis; the last block of an axis
+ *   may be thinner).  A block's density is the mean, in double, over its voxels in memory
+ *   order (x fastest) of the voxel densities, rounded to float.  A voxel's density is its
+ *   scalar (Intensity) or its scalar's opacity OpacityTransferFunction->GetValue(scalar)
+ *   (Opacity): the opacity is applied per voxel before averaging, so thin bright structures
+ *   keep a share of their opacity instead of vanishing between two blocks.
+ * - Coarse grid: one point per block, spacing f times the input's, origin at the centre of
+ *   the first full block (input origin + (f - 1) / 2 spacings along the direction matrix),
+ *   extent 0 .. ceil(n / f) - 1.
+ * - Output: vtkImageObscurance (Intensity mode, float comparisons) of the coarse density on
+ *   the coarse grid, with the same directions, rho and MaxDistance in world units: exact for
+ *   the coarse volume, bit for bit.  The output is on the coarse grid; upsample it, or give
+ *   it to vtkObscuranceVolumeShading, which samples an obscurance on a coarser grid that
+ *   covers the volume through its texture coordinates.
+ *
+ * Progress events are those of the coarse obscurance; SetAbortExecute(1) from a progress
+ * observer aborts it (the output is then empty, and no error is reported).
+ *
+ * The input array is chosen as in vtkImageObscurance (SetInputArrayToProcess, InputComponent).
+ * 8 and 16-bit inputs use a per-value opacity table; wider types call GetValue per voxel.
+ *
+ * @sa vtkImageObscurance vtkObscuranceVolumeShading
+ */
+#ifndef vtkImageObscurancePreview_h
+#define vtkImageObscurancePreview_h
+
+#include "vtkImageAlgorithm.h"
+#include "vtkObscuranceFiltersModule.h" // for export macro
+#include "vtkSmartPointer.h"            // for the coarse density
+
+class vtkImageData;
+class vtkImageObscurance;
+class vtkPiecewiseFunction;
+
+class VTKOBSCURANCEFILTERS_EXPORT vtkImageObscurancePreview : public vtkImageAlgorithm
+{
+public:
+  static vtkImageObscurancePreview* New();
+  vtkTypeMacro(vtkImageObscurancePreview, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Block size f of the coarse density, 2 to 8.  Default 2 (8 times fewer voxels).
+  vtkSetClampMacro(ShrinkFactor, int, 2, 8);
+  vtkGetMacro(ShrinkFactor, int);
+  ///@}
+
+  ///@{
+  /// Directions of the coarse obscurance (12, 42, 162, 642, 2562).  Default 12.
+  vtkSetMacro(NumberOfDirections, int);
+  vtkGetMacro(NumberOfDirections, int);
+  ///@}
+
+  ///@{
+  /**
+   * dmax in world units, the same as the exact filter's so that the preview shows the same
+   * scale of shading.  Setting it turns AutomaticMaxDistance off.  Must be positive and finite.
+   */
+  virtual void SetMaxDistance(double dmax);
+  vtkGetMacro(MaxDistance, double);
+  ///@}
+
+  ///@{
+  /// On (default): 64 times the INPUT's smallest spacing, as vtkImageObscurance resolves it.
+  vtkSetMacro(AutomaticMaxDistance, bool);
+  vtkGetMacro(AutomaticMaxDistance, bool);
+  vtkBooleanMacro(AutomaticMaxDistance, bool);
+  ///@}
+
+  ///@{
+  /// vtkImageObscurance::DistanceFunctions.  Default SquareRoot.
+  vtkSetClampMacro(DistanceFunction, int, 0, 3);
+  vtkGetMacro(DistanceFunction, int);
+  ///@}
+
+  ///@{
+  /// vtkImageObscurance::DensityModes: Intensity (default) or Opacity (needs the function).
+  vtkSetClampMacro(DensityMode, int, 0, 1);
+  vtkGetMacro(DensityMode, int);
+  void SetDensityModeToIntensity() { this->SetDensityMode(0); }
+  void SetDensityModeToOpacity() { this->SetDensityMode(1); }
+  ///@}
+
+  ///@{
+  /// Scalar-to-opacity function of the Opacity density mode.  Default none.
+  virtual void SetOpacityTransferFunction(vtkPiecewiseFunction*);
+  vtkGetObjectMacro(OpacityTransferFunction, vtkPiecewiseFunction);
+  ///@}
+
+  ///@{
+  /// Component of the input array used as the scalar.  Default 0; must exist.
+  vtkSetMacro(InputComponent, int);
+  vtkGetMacro(InputComponent, int);
+  ///@}
+
+  /**
+   * The coarse density of the last execution (float point scalars "CoarseDensity" on the
+   * output's grid): what the preview is the exact obscurance of.  Null before the first run.
+   */
+  vtkImageData* GetCoarseDensity();
+
+  /// Includes the opacity function's modification time (edits in place recompute).
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkImageObscurancePreview();
+  ~vtkImageObscurancePreview() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int ShrinkFactor = 2;
+  int NumberOfDirections = 12;
+  double MaxDistance = 64.0;
+  bool AutomaticMaxDistance = true;
+  int DistanceFunction = 3;
+  int DensityMode = 0;
+  vtkPiecewiseFunction* OpacityTransferFunction = nullptr;
+  int InputComponent = 0;
+
+private:
+  vtkImageObscurancePreview(const vtkImageObscurancePreview&) = delete;
+  void operator=(const vtkImageObscurancePreview&) = delete;
+
+  vtkSmartPointer<vtkImageData> CoarseDensity;
+  vtkSmartPointer<vtkImageObscurance> Exact;
+};
+
+#endif
