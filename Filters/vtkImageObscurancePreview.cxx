@@ -59,38 +59,45 @@ struct CoarseGrid
   }
 };
 
-/// Block means of per-voxel densities; `density(value)` maps a scalar to its density.
+/// Block means of per-voxel densities; `density(value)` maps a scalar to its density.  Each
+/// fine row is read once, in order; a block's sum still runs over its voxels in memory order.
 template <typename T, typename Density>
 void AverageBlocks(const T* scalars, int stride, const int fineDims[3], int f,
   const int coarseDims[3], float* out, const Density& density)
 {
   const vtkIdType fineSlice = static_cast<vtkIdType>(fineDims[0]) * fineDims[1];
   vtkSMPTools::For(0, coarseDims[2], [&](vtkIdType k0, vtkIdType k1) {
+    std::vector<double> sums(static_cast<std::size_t>(coarseDims[0]));
     for (vtkIdType K = k0; K < k1; ++K)
     {
-      const int zEnd = std::min(fineDims[2], static_cast<int>(f * (K + 1)));
+      const int z0 = static_cast<int>(f * K), z1 = std::min(fineDims[2], z0 + f);
       for (int J = 0; J < coarseDims[1]; ++J)
       {
-        const int yEnd = std::min(fineDims[1], f * (J + 1));
-        float* row = out + (K * coarseDims[1] + J) * static_cast<vtkIdType>(coarseDims[0]);
-        for (int I = 0; I < coarseDims[0]; ++I)
+        const int y0 = f * J, y1 = std::min(fineDims[1], y0 + f);
+        std::fill(sums.begin(), sums.end(), 0.0);
+        for (int z = z0; z < z1; ++z)
         {
-          const int xEnd = std::min(fineDims[0], f * (I + 1));
-          double sum = 0.0;
-          int count = 0;
-          for (int z = static_cast<int>(f * K); z < zEnd; ++z)
+          for (int y = y0; y < y1; ++y)
           {
-            for (int y = f * J; y < yEnd; ++y)
+            const T* line = scalars + (z * fineSlice + static_cast<vtkIdType>(y) * fineDims[0]) * stride;
+            for (int I = 0, x = 0; I < coarseDims[0]; ++I)
             {
-              const T* line = scalars + (z * fineSlice + static_cast<vtkIdType>(y) * fineDims[0]) * stride;
-              for (int x = f * I; x < xEnd; ++x)
+              const int xEnd = std::min(fineDims[0], x + f);
+              double sum = sums[I];
+              for (; x < xEnd; ++x)
               {
                 sum += density(line[x * stride]);
-                ++count;
               }
+              sums[I] = sum;
             }
           }
-          row[I] = static_cast<float>(sum / count);
+        }
+        float* row = out + (K * coarseDims[1] + J) * static_cast<vtkIdType>(coarseDims[0]);
+        const int rows = (z1 - z0) * (y1 - y0);
+        for (int I = 0; I < coarseDims[0]; ++I)
+        {
+          const int count = rows * (std::min(fineDims[0], f * I + f) - f * I);
+          row[I] = static_cast<float>(sums[I] / count);
         }
       }
     }
@@ -111,19 +118,22 @@ void ComputeCoarseDensity(const T* scalars, int stride, const int fineDims[3], i
     // One GetValue per representable value (65536 at most), then lookups.
     const long lowest = static_cast<long>(std::numeric_limits<T>::lowest());
     const long highest = static_cast<long>(std::numeric_limits<T>::max());
-    std::vector<double> table(static_cast<std::size_t>(highest - lowest + 1));
+    std::vector<float> table(static_cast<std::size_t>(highest - lowest + 1));
     for (long v = lowest; v <= highest; ++v)
     {
-      table[static_cast<std::size_t>(v - lowest)] = opacity->GetValue(static_cast<double>(v));
+      table[static_cast<std::size_t>(v - lowest)] =
+        static_cast<float>(opacity->GetValue(static_cast<double>(v)));
     }
-    const double* t = table.data();
+    const float* t = table.data();
     AverageBlocks(scalars, stride, fineDims, f, coarseDims, out,
-      [t, lowest](T value) { return t[static_cast<long>(value) - lowest]; });
+      [t, lowest](T value) { return static_cast<double>(t[static_cast<long>(value) - lowest]); });
   }
   else
   {
     AverageBlocks(scalars, stride, fineDims, f, coarseDims, out,
-      [opacity](T value) { return opacity->GetValue(static_cast<double>(value)); });
+      [opacity](T value) {
+        return static_cast<double>(static_cast<float>(opacity->GetValue(static_cast<double>(value))));
+      });
   }
 }
 } // namespace
@@ -315,6 +325,7 @@ int vtkImageObscurancePreview::RequestData(
   exact->SetMaxDistance(dmax);
   exact->SetDistanceFunction(this->DistanceFunction);
   exact->SetDensityModeToIntensity();
+  exact->SetAbortExecute(0); // an abort of an earlier run must not carry over
   exact->Update();
   exact->RemoveObserver(observer);
   vtkImageData* result = exact->GetOutput();

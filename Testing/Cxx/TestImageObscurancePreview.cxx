@@ -46,7 +46,7 @@ vtkSmartPointer<vtkImageData> ReferenceCoarseDensity(
             for (int x = f * I; x < std::min(n[0], f * I + f); ++x)
             {
               const double v = in->GetComponent((z * n[1] + y) * n[0] + x, 0);
-              sum += opacity ? opacity->GetValue(v) : v;
+              sum += opacity ? static_cast<float>(opacity->GetValue(v)) : v;
               ++count;
             }
         out[(K * N[1] + J) * N[0] + I] = static_cast<float>(sum / count);
