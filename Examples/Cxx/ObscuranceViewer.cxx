@@ -6,9 +6,13 @@
 // Low and high are shader uniforms and show on the next frame.  Everything else that
 // changes the obscurance (the opacity function, rho, dmax, the directions) recomputes it in
 // a background thread, so the window never blocks: while a slider moves the obscurance is
-// recomputed with the coarse number of directions (12), and when it stops it is refined
-// with the fine one (162).  A newer request cancels a running computation (AbortExecute),
-// and the main thread swaps each result in from a repeating timer.
+// recomputed as a PREVIEW, an approximation (vtkImageObscurancePreview: the exact
+// obscurance, with the coarse number of directions (12), of the density averaged over 2x2x2
+// blocks, on the coarse grid, which the shading upsamples on the GPU), and when it stops it
+// is computed exactly at full resolution with the fine number (162).  --no-preview makes
+// the coarse stage full-resolution too (exact, 12 directions).  A newer request cancels a
+// running computation (AbortExecute), and the main thread swaps each result in from a
+// repeating timer.
 //
 // --test drives the same code without a user: it waits for the first refinement, moves the
 // threshold slider as a user would (start and move events), waits for the coarse obscurance
@@ -89,6 +93,7 @@ struct Options
   int Width = 800;
   int Coarse = 12;
   int Fine = 162;
+  bool Preview = true;
   bool Test = false;
   std::string Screenshot;
   double Timeout = 300.0;
@@ -123,6 +128,8 @@ void Usage(std::ostream& os, const char* program)
     << "                      panel and the status bar come beside and below it)\n"
     << "  --coarse N          directions while editing (default 12)\n"
     << "  --fine N            directions of the refinement (default 162)\n"
+    << "  --no-preview        the coarse stage at full resolution (default: a preview, the\n"
+    << "                      APPROXIMATE obscurance of the 2x-downsampled density)\n"
     << "  --test              scripted interaction: drive the sliders, check, exit (0: passed)\n"
     << "  --screenshot FILE   with --test: PNG of the final frame\n"
     << "  --timeout S         with --test: fail after S seconds (default 300)\n"
@@ -164,6 +171,7 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
       p.Fail(f + ": the up vector must not be zero, got '" + v + "'");
   });
   p.AddSwitch("--test", [&] { o.Test = true; });
+  p.AddSwitch("--no-preview", [&] { o.Preview = false; });
   p.AddSwitch("--print-geometry", [&] { o.PrintGeometry = true; });
   p.AddHelp("-h,--help");
   if (!p.ParseProgramArguments(argc, argv, [&](std::ostream& os) { Usage(os, argv[0]); }, status))
@@ -632,6 +640,11 @@ private:
     r.Rho = this->Rho;
     r.MaxDistance = this->MaxDistance;
     r.Stages = std::move(stages);
+    // The coarse stage (while a slider moves, and first after a key) is the preview.
+    r.PreviewStages = this->Opt.Preview && r.Stages.front() == this->Opt.Coarse &&
+        (r.Stages.size() > 1 || r.Stages.front() != this->Fine)
+      ? 1
+      : 0;
     this->SubmittedStages = r.Stages;
     this->Submitted = this->Worker->Submit(std::move(r));
     this->BusyFramesAtSubmit = this->BusyFrames.load();
@@ -736,8 +749,8 @@ private:
       << this->Shading->GetLow() << ", high " << this->Shading->GetHigh() << "\n";
     if (this->Shown.Directions)
     {
-      s << "obscurance: " << this->Shown.Directions << " directions (" << this->Shown.Seconds
-        << " s)";
+      s << "obscurance: " << (this->Shown.Preview ? "preview (approximate), " : "")
+        << this->Shown.Directions << " directions (" << this->Shown.Seconds << " s)";
     }
     else
     {
@@ -769,7 +782,18 @@ private:
     {
       this->Shading->SetObscuranceImage(r.Obscurance);
       this->Shown = r;
-      std::cout << "obscurance: " << r.Directions << " directions in " << r.Seconds << " s\n";
+      if (r.Preview)
+      {
+        int d[3];
+        r.Obscurance->GetDimensions(d);
+        std::cout << "obscurance: preview (approximate: 2x-downsampled density, " << d[0] << " x "
+                  << d[1] << " x " << d[2] << "), " << r.Directions << " directions in "
+                  << r.Seconds << " s\n";
+      }
+      else
+      {
+        std::cout << "obscurance: " << r.Directions << " directions in " << r.Seconds << " s\n";
+      }
       this->UpdateStatus();
       this->RenderWindow->Render();
       if (this->Opt.Test)

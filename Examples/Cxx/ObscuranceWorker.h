@@ -7,6 +7,7 @@
 #include "vtkCommand.h"
 #include "vtkImageData.h"
 #include "vtkImageObscurance.h"
+#include "vtkImageObscurancePreview.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -28,6 +29,11 @@ struct ObscuranceRequest
   int Rho = vtkImageObscurance::SquareRoot;
   double MaxDistance = 64.0;
   std::vector<int> Stages; // direction counts, computed and published in order
+  // The first PreviewStages stages are APPROXIMATE previews (vtkImageObscurancePreview: the
+  // exact obscurance of the 2x-downsampled density, on the coarse grid, which the shading
+  // upsamples on the GPU); the others are exact at full resolution.  No spectral preview: a
+  // request with a colour function computes every stage exactly.
+  int PreviewStages = 0;
   unsigned long Generation = 0;
 };
 
@@ -36,6 +42,7 @@ struct ObscuranceResult
 {
   vtkSmartPointer<vtkImageData> Obscurance;
   int Directions = 0;
+  bool Preview = false; // approximate (vtkImageObscurancePreview), on the coarse grid
   double Seconds = 0.0;
   unsigned long Generation = 0;
 };
@@ -131,14 +138,16 @@ private:
         this->HasPending = false;
         this->Working = true;
       }
-      for (int directions : request.Stages)
+      for (std::size_t stage = 0; stage < request.Stages.size(); ++stage)
       {
         if (request.Generation != this->Latest.load())
         {
           break; // superseded
         }
+        const bool preview =
+          static_cast<int>(stage) < request.PreviewStages && !request.Colour;
         ObscuranceResult result;
-        if (this->Compute(request, directions, result))
+        if (this->Compute(request, request.Stages[stage], preview, result))
         {
           std::lock_guard<std::mutex> lock(this->Mutex);
           this->Finished.push_back(result);
@@ -149,18 +158,37 @@ private:
     }
   }
 
-  bool Compute(const ObscuranceRequest& request, int directions, ObscuranceResult& result)
+  bool Compute(
+    const ObscuranceRequest& request, int directions, bool preview, ObscuranceResult& result)
   {
     this->Current = directions;
     const auto start = std::chrono::steady_clock::now();
-    vtkNew<vtkImageObscurance> filter;
-    filter->SetInputData(this->Volume);
-    filter->SetNumberOfDirections(directions);
-    filter->SetMaxDistance(request.MaxDistance);
-    filter->SetDistanceFunction(request.Rho);
-    filter->SetDensityModeToOpacity();
-    filter->SetOpacityTransferFunction(request.Opacity);
-    filter->SetColorTransferFunction(request.Colour);
+    vtkSmartPointer<vtkAlgorithm> filter;
+    if (preview)
+    {
+      // Kept between requests: its first run allocates, later edits reuse the buffers.
+      vtkImageObscurancePreview* p = this->Preview;
+      p->SetInputData(this->Volume);
+      p->SetNumberOfDirections(directions);
+      p->SetMaxDistance(request.MaxDistance);
+      p->SetDistanceFunction(request.Rho);
+      p->SetDensityModeToOpacity();
+      p->SetOpacityTransferFunction(request.Opacity);
+      p->SetAbortExecute(0); // it may have been aborted for an earlier request
+      filter = p;
+    }
+    else
+    {
+      vtkNew<vtkImageObscurance> exact;
+      exact->SetInputData(this->Volume);
+      exact->SetNumberOfDirections(directions);
+      exact->SetMaxDistance(request.MaxDistance);
+      exact->SetDistanceFunction(request.Rho);
+      exact->SetDensityModeToOpacity();
+      exact->SetOpacityTransferFunction(request.Opacity);
+      exact->SetColorTransferFunction(request.Colour);
+      filter = exact.GetPointer();
+    }
     // Progress events come once per direction pair: abort there when superseded.
     struct Cancel
     {
@@ -172,7 +200,7 @@ private:
     progress->SetClientData(&cancel);
     progress->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
       auto* c = static_cast<Cancel*>(data);
-      auto* f = static_cast<vtkImageObscurance*>(caller);
+      auto* f = static_cast<vtkAlgorithm*>(caller);
       if (c->Self->ProgressHook)
       {
         c->Self->ProgressHook(c->Directions, f->GetProgress());
@@ -184,14 +212,18 @@ private:
     });
     filter->AddObserver(vtkCommand::ProgressEvent, progress);
     filter->Update();
-    vtkImageData* output = filter->GetOutput();
-    if (request.Generation != this->Latest.load() ||
+    filter->RemoveObserver(progress);
+    vtkImageData* output = vtkImageData::SafeDownCast(filter->GetOutputDataObject(0));
+    if (request.Generation != this->Latest.load() || !output ||
       !output->GetPointData()->GetArray("Obscurance"))
     {
       return false; // cancelled (or failed, with an error already reported)
     }
-    result.Obscurance = output;
+    // A copy: the preview filter is reused, and the shading reads the image on later frames.
+    result.Obscurance = vtkSmartPointer<vtkImageData>::New();
+    result.Obscurance->ShallowCopy(output);
     result.Directions = directions;
+    result.Preview = preview;
     result.Generation = request.Generation;
     const auto elapsed = std::chrono::steady_clock::now() - start;
     result.Seconds = std::chrono::duration<double>(elapsed).count();
@@ -199,6 +231,7 @@ private:
   }
 
   vtkNew<vtkImageData> Volume;
+  vtkNew<vtkImageObscurancePreview> Preview;
   std::thread Thread;
   std::mutex Mutex;
   std::condition_variable Wake;
