@@ -5,16 +5,28 @@
 //
 //   BenchmarkClinical [--data DIR] [--volumes a,b] [--grids LIST] [--densities LIST]
 //                     [--directions LIST] [--repeat N] [--dmax D] [--quick] [--json FILE]
+//                     [--no-preview] [--image-error]
 //
 // Timings are medians of --repeat runs of Update() (wall and CPU time; on a shared machine
 // the CPU time is the steadier of the two).  Peak memory is measured in a child process per
 // configuration (this program with --single) as VmHWM above the resident size just before
 // Update(), that is above input + transfer functions; the output's size is reported beside
 // it.  The resampled volumes are made by this program, so nothing large is stored.
+//
+// Preview rows (opacity densities): vtkImageObscurancePreview, the APPROXIMATE obscurance the
+// viewer shows while a slider moves (2x-downsampled density, 12 directions), timed from the
+// edit (the opacity function modified) to the new obscurance.  With --image-error (needs an X
+// display: xvfb-run) and 162 among the directions, the volume is rendered with the exact
+// 162-direction obscurance and with the preview (same view, GPU ray casting, the preview
+// sampled on its coarse grid), and the per-pixel difference over the visible pixels is
+// reported (mean and 99th percentile, 8-bit levels), with, for comparison, that of the exact
+// 12-direction obscurance at full resolution when 12 is among the directions.
 #include "BenchmarkCommon.h"
+#include "BenchmarkImageError.h"
 
 #include "ObscuranceArgumentParser.h"
 #include "vtkImageObscurance.h"
+#include "vtkImageObscurancePreview.h"
 #include "vtkObscuranceTransferFunctionPresets.h"
 
 #include "vtkImageResample.h"
@@ -41,6 +53,9 @@ struct Options
   int Repeat = 3;
   double MaxDistance = 64.0;
   bool Memory = true;
+  bool Preview = true;
+  bool ImageError = false;
+  int ImageSize = 512;
   std::string Json;
   // --single (child) mode: one configuration, its peak memory
   bool Single = false;
@@ -60,6 +75,10 @@ void Usage(std::ostream& os)
         "  --repeat N          runs per timing, the median is reported (default 3)\n"
         "  --dmax D            world units (default 64)\n"
         "  --no-memory         skip the peak-memory child processes\n"
+        "  --no-preview        skip the preview rows (vtkImageObscurancePreview)\n"
+        "  --image-error       render exact (162 directions) and preview obscurance and\n"
+        "                      report their pixel difference (needs an X display)\n"
+        "  --image-size N      rendered image size for --image-error (default 512)\n"
         "  --quick             12 directions, native and linear grids, one run, no memory\n"
         "  --json FILE         also write the results as JSON\n"
         "  --help              this text\n";
@@ -107,6 +126,11 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
     return p.Number(f, v, 0.0, 1e30, o.MaxDistance, true);
   });
   p.AddSwitch("--no-memory", [&] { o.Memory = false; });
+  p.AddSwitch("--no-preview", [&] { o.Preview = false; });
+  p.AddSwitch("--image-error", [&] { o.ImageError = true; });
+  p.AddOption("--image-size", [&](const std::string& f, const std::string& v) {
+    return p.Int(f, v, 16, 4096, o.ImageSize);
+  });
   p.AddSwitch("--quick", [&] { quick = true; });
   p.AddSwitch("--single", [&] { o.Single = true; });
   p.AddText("--json", o.Json);
@@ -217,10 +241,67 @@ int RunSingle(const Options& o)
 struct Row
 {
   std::string Volume, Grid, GridSize, Density;
+  std::string Kind = "exact"; // or "preview" (vtkImageObscurancePreview, approximate)
   int Directions = 0;
   double Voxels = 0, Visible = 1, Wall = 0, Cpu = 0, PeakAboveInput = -1, Output = 0;
   std::vector<double> Walls, Cpus;
+  std::string PreviewGrid;
+  Bench::ImageError Error;     // preview rows with --image-error
+  Bench::ImageError Reference; // the same for the exact 12-direction obscurance
 };
+
+/// The preview's row: time from an edit of the opacity function to the new preview, and
+/// (when `exact` is given) its image-space error against the exact obscurance.
+Row RunPreview(const Options& o, const std::string& name, const std::string& grid,
+  vtkImageData* image, const std::string& density, vtkImageData* exact, vtkImageData* exact12)
+{
+  Row row;
+  row.Volume = name;
+  row.Grid = grid;
+  row.GridSize = GridText(image);
+  row.Density = density;
+  row.Kind = "preview";
+  row.Directions = 12;
+  row.Voxels = static_cast<double>(image->GetNumberOfPoints());
+  vtkNew<vtkPiecewiseFunction> opacity;
+  vtkNew<vtkColorTransferFunction> colour;
+  vtkNew<vtkObscuranceTransferFunctionPresets> presets;
+  presets->SetPresetFromName(density.c_str());
+  presets->SetScalarRange(image->GetScalarRange());
+  presets->Build(opacity, colour);
+  vtkNew<vtkImageObscurancePreview> preview;
+  preview->SetInputData(image);
+  preview->SetNumberOfDirections(row.Directions);
+  preview->SetMaxDistance(o.MaxDistance);
+  preview->SetDistanceFunction(vtkImageObscurance::SquareRoot);
+  preview->SetDensityModeToOpacity();
+  preview->SetOpacityTransferFunction(opacity);
+  preview->Update(); // the first run allocates; the rows time edits
+  for (int run = 0; run < o.Repeat; ++run)
+  {
+    opacity->Modified(); // the edit: the slider moved
+    const double wall0 = Bench::Now(), cpu0 = Bench::CpuSeconds();
+    preview->Update();
+    row.Walls.push_back(Bench::Now() - wall0);
+    row.Cpus.push_back(Bench::CpuSeconds() - cpu0);
+  }
+  row.Wall = Bench::Median(row.Walls);
+  row.Cpu = Bench::Median(row.Cpus);
+  row.PreviewGrid = GridText(preview->GetOutput());
+  row.Output = preview->GetOutput()->GetNumberOfPoints() * sizeof(float) / MiB;
+  if (exact)
+  {
+    row.Error = Bench::RenderedObscuranceError(
+      image, opacity, colour, exact, preview->GetOutput(), o.ImageSize);
+    if (exact12)
+    {
+      // What the viewer showed while dragging before the preview: 12 directions, full size.
+      row.Reference =
+        Bench::RenderedObscuranceError(image, opacity, colour, exact, exact12, o.ImageSize);
+    }
+  }
+  return row;
+}
 
 /// Peak memory of one configuration, from a child process; -1 when it fails.
 void MeasureMemory(const char* argv0, const Options& o, Row& row)
@@ -279,6 +360,7 @@ int main(int argc, char* argv[])
       for (const std::string& density : o.Densities)
       {
         double visible = 1.0;
+        vtkSmartPointer<vtkImageData> exact162, exact12; // for the preview's image error
         for (int directions : o.Directions)
         {
           Row row;
@@ -302,6 +384,10 @@ int main(int argc, char* argv[])
             row.Walls.push_back(Bench::Now() - wall0);
             row.Cpus.push_back(Bench::CpuSeconds() - cpu0);
             row.Output = row.Voxels * sizeof(float) / MiB;
+            if ((directions == 162 || directions == 12) && o.ImageError && run + 1 == o.Repeat)
+            {
+              (directions == 162 ? exact162 : exact12) = filter->GetOutput();
+            }
           }
           row.Visible = visible;
           row.Wall = Bench::Median(row.Walls);
@@ -325,6 +411,34 @@ int main(int argc, char* argv[])
           std::cout << std::defaultfloat << std::setprecision(6) << "\n";
           rows.push_back(row);
         }
+        if (o.Preview && density != "intensity")
+        {
+          Row row = RunPreview(o, name, grid, image, density, exact162, exact12);
+          exact12 = exact162 = nullptr;
+          std::cout << std::left << std::setw(16) << name << std::setw(9) << grid
+                    << std::setw(13) << row.GridSize << std::setw(15) << density << std::right
+                    << std::setw(5) << row.Directions << std::fixed << std::setprecision(3)
+                    << std::setw(9) << row.Wall << " s wall" << std::setw(9) << row.Cpu
+                    << " s CPU  PREVIEW (approximate: " << row.PreviewGrid << " density)";
+          if (row.Error.Valid)
+          {
+            std::cout << "  image error vs 162 exact: mean " << std::setprecision(2)
+                      << row.Error.Mean << ", p99 " << row.Error.P99 << ", max "
+                      << row.Error.Max << " levels over " << row.Error.VisiblePixels
+                      << " visible pixels";
+            if (row.Reference.Valid)
+            {
+              std::cout << " (exact 12 directions: mean " << row.Reference.Mean << ", p99 "
+                        << row.Reference.P99 << ")";
+            }
+          }
+          else if (exact162)
+          {
+            std::cout << "  image error not measured: " << row.Error.Why;
+          }
+          std::cout << std::defaultfloat << std::setprecision(6) << "\n";
+          rows.push_back(row);
+        }
       }
     }
   }
@@ -338,6 +452,7 @@ int main(int argc, char* argv[])
         .String("grid", row.Grid)
         .String("dimensions", row.GridSize)
         .String("density", row.Density)
+        .String("kind", row.Kind)
         .Number("directions", row.Directions)
         .Number("voxels", row.Voxels)
         .Number("visible_fraction", row.Visible)
@@ -349,6 +464,28 @@ int main(int argc, char* argv[])
         .Number("output_mib", row.Output)
         .Number("peak_above_input_and_output_mib",
           row.PeakAboveInput >= 0 ? row.PeakAboveInput - row.Output : -1.0);
+      if (row.Kind == "preview")
+      {
+        item.String("preview_grid", row.PreviewGrid).Number("shrink_factor", 2);
+        if (row.Error.Valid)
+        {
+          item.Number("image_error_mean", row.Error.Mean)
+            .Number("image_error_p99", row.Error.P99)
+            .Number("image_error_max", row.Error.Max)
+            .Number("image_visible_pixels", static_cast<double>(row.Error.VisiblePixels))
+            .Number("image_size", o.ImageSize);
+          if (row.Reference.Valid)
+          {
+            item.Number("exact12_image_error_mean", row.Reference.Mean)
+              .Number("exact12_image_error_p99", row.Reference.P99)
+              .Number("exact12_image_error_max", row.Reference.Max);
+          }
+        }
+        else if (!row.Error.Why.empty())
+        {
+          item.String("image_error_not_measured", row.Error.Why);
+        }
+      }
       items.push_back(item.Text(4));
     }
     Bench::JsonObject root;

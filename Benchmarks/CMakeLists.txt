@@ -27,14 +27,18 @@ set_target_properties(BenchmarkSaliency PROPERTIES CXX_STANDARD 17 CXX_STANDARD_
 # --- end BenchmarkSaliency ---
 
 # --- BenchmarkClinical: vtkImageObscurance at 512 x 512 x 2N (docs/benchmarks/clinical.md) ---
-add_executable(BenchmarkClinical BenchmarkClinical.cxx BenchmarkCommon.h)
+# Its --image-error renders (BenchmarkImageError.h): it needs an X display for that only.
+add_executable(BenchmarkClinical BenchmarkClinical.cxx BenchmarkCommon.h BenchmarkImageError.h)
 target_link_libraries(BenchmarkClinical PRIVATE
   Obscurance::Filters Obscurance::Rendering ObscuranceCommandLineOptions
   VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::ImagingCore VTK::IOXML
-  VTK::RenderingCore VTK::vtksys)
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
+  VTK::vtksys)
 target_compile_definitions(BenchmarkClinical PRIVATE
   "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
 set_target_properties(BenchmarkClinical PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+vtk_module_autoinit(TARGETS BenchmarkClinical
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 
 # --- BenchmarkObscuranceRendering (Rendering/: vtkObscuranceVolumeShading) ------------------
 # Frame time with obscurance shading vs. without, same run; prints a table, --json FILE.
