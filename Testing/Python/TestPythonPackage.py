@@ -213,8 +213,11 @@ class TestPackage(unittest.TestCase):
                 errors = ErrorCatcher(f)
                 f.Update()
                 self.assertEqual(errors.messages, [])
-                self.assertEqual(f.GetOutputDataObject(0).GetNumberOfPoints(),
-                                 image.GetNumberOfPoints())
+                expected = image.GetNumberOfPoints()
+                if name == "vtkImageObscurancePreview":
+                    # Approximate, on the coarse grid: ceil(n / 2) points per axis.
+                    expected = int(np.prod([(n + 1) // 2 for n in image.GetDimensions()]))
+                self.assertEqual(f.GetOutputDataObject(0).GetNumberOfPoints(), expected)
                 ran.append(name)
         print("filters run:", ", ".join(ran) or "none")
 
