@@ -120,6 +120,41 @@ int TestObscuranceShadingCoarse(int, char*[])
   ok &= Check(mean < 0.02 && fractionBeyond2 < 0.001 && worst <= 4,
     "through the transform = CPU upsampling, within 8-bit tolerance");
 
+  // The same coarse obscurance with a copy of its first x layer in front (origin one coarse
+  // spacing lower): a non-zero shift in the map, and the same function where the volume is
+  // (clamping repeated the first layer before), so the same image.
+  vtkNew<vtkImageData> padded;
+  int N[3];
+  coarse->GetDimensions(N);
+  padded->SetDimensions(N[0] + 1, N[1], N[2]);
+  padded->SetSpacing(coarse->GetSpacing());
+  padded->SetOrigin(
+    coarse->GetOrigin()[0] - coarse->GetSpacing()[0], coarse->GetOrigin()[1], coarse->GetOrigin()[2]);
+  vtkNew<vtkFloatArray> paddedValues;
+  paddedValues->SetName("Obscurance");
+  paddedValues->SetNumberOfTuples(padded->GetNumberOfPoints());
+  vtkDataArray* values = coarse->GetPointData()->GetArray("Obscurance");
+  for (vtkIdType row = 0; row < static_cast<vtkIdType>(N[1]) * N[2]; ++row)
+  {
+    for (int x = 0; x <= N[0]; ++x)
+    {
+      paddedValues->SetValue(row * (N[0] + 1) + x,
+        static_cast<float>(values->GetComponent(row * N[0] + std::max(x - 1, 0), 0)));
+    }
+  }
+  padded->GetPointData()->AddArray(paddedValues);
+  view.Shading->SetObscuranceImage(padded);
+  window->Render();
+  ok &= Check(view.Shading->IsActive(), "the padded grid is accepted");
+  const auto paddedImage = Capture(window);
+  int worstPadded = 0;
+  for (std::size_t i = 0; i < paddedImage.size(); ++i)
+  {
+    worstPadded = std::max(worstPadded, std::abs(int(paddedImage[i]) - int(throughTransform[i])));
+  }
+  std::printf("padded grid vs the preview's own: max %d\n", worstPadded);
+  ok &= Check(worstPadded <= 1, "a shifted covering grid gives the same image");
+
   // A coarse grid shifted by two fine voxels no longer covers the volume: refused.
   vtkNew<vtkImageData> shifted;
   shifted->ShallowCopy(coarse);
