@@ -126,7 +126,10 @@ void ComputeCoarseDensity(const T* scalars, int stride, const int fineDims[3], i
     }
     const float* t = table.data();
     AverageBlocks(scalars, stride, fineDims, f, coarseDims, out,
-      [t, lowest](T value) { return static_cast<double>(t[static_cast<long>(value) - lowest]); });
+      [t](T value) {
+        return static_cast<double>(
+          t[static_cast<long>(value) - static_cast<long>(std::numeric_limits<T>::lowest())]);
+      });
   }
   else
   {
