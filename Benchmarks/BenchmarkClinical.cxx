@@ -276,7 +276,7 @@ Row RunPreview(const Options& o, const std::string& name, const std::string& gri
   preview->SetDistanceFunction(vtkImageObscurance::SquareRoot);
   preview->SetDensityModeToOpacity();
   preview->SetOpacityTransferFunction(opacity);
-  preview->Update(); // the first run allocates; the rows time edits
+  preview->Update(); // a first run outside the timings: the rows time edits after it
   for (int run = 0; run < o.Repeat; ++run)
   {
     opacity->Modified(); // the edit: the slider moved

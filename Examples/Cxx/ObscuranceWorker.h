@@ -166,7 +166,7 @@ private:
     vtkSmartPointer<vtkAlgorithm> filter;
     if (preview)
     {
-      // Kept between requests: its first run allocates, later edits reuse the buffers.
+      // One filter for every preview: only the opacity function changes between edits.
       vtkImageObscurancePreview* p = this->Preview;
       p->SetInputData(this->Volume);
       p->SetNumberOfDirections(directions);
