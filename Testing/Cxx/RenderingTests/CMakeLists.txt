@@ -21,7 +21,8 @@ set(obscurance_shading_numeric_tests
   TestObscuranceShadingLowEqualsHigh
   TestObscuranceShadingConnection
   TestObscuranceShadingFactors
-  TestObscuranceShadingSaliencyOpacity)
+  TestObscuranceShadingSaliencyOpacity
+  TestObscuranceShadingCoarse)
 set(obscurance_shading_tests
   ${obscurance_shading_image_tests} ${obscurance_shading_numeric_tests})
 
