@@ -5,18 +5,9 @@
 
 # Plain Python, no build output: fails when a figure has no source or differs from its JSON.
 add_test(NAME "docs: measured figures match their JSON"
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/scripts/check_docs_numbers.py"
-    --exclude "${CMAKE_SOURCE_DIR}/docs/robustness.md")
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/scripts/check_docs_numbers.py")
 set_tests_properties("docs: measured figures match their JSON" PROPERTIES
   LABELS docs TIMEOUT 60)
-# docs/robustness.md is being rewritten on another branch (issue 19, section 1: fuzzing hours,
-# valgrind scope); its figures get their markers there.  Until then this entry shows in ctest's
-# summary as not run, instead of the page being silently left out.
-add_test(NAME "docs: measured figures in docs/robustness.md"
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/scripts/check_docs_numbers.py"
-    "${CMAKE_SOURCE_DIR}/docs/robustness.md")
-set_tests_properties("docs: measured figures in docs/robustness.md" PROPERTIES
-  LABELS docs TIMEOUT 60 DISABLED TRUE)
 
 # The checker must fail on a wrong figure: a copy of a page with one number changed.
 add_test(NAME "docs: the figure checker catches a wrong number"
