@@ -13,8 +13,9 @@
  *   may be thinner).  A block's density is the mean, in double, over its voxels in memory
  *   order (x fastest) of the voxel densities, rounded to float.  A voxel's density is its
  *   scalar (Intensity) or its scalar's opacity OpacityTransferFunction->GetValue(scalar)
- *   rounded to float, as vtkImageObscurance compares opacities (Opacity): the opacity is applied per voxel before averaging, so thin bright structures
- *   keep a share of their opacity instead of vanishing between two blocks.
+ *   rounded to float, as vtkImageObscurance compares opacities (Opacity): the opacity is
+ *   applied per voxel before averaging, so thin bright structures keep a share of their
+ *   opacity instead of vanishing between two blocks.
  * - Coarse grid: one point per block, spacing f times the input's, origin at the centre of
  *   the first full block (input origin + (f - 1) / 2 spacings along the direction matrix),
  *   extent 0 .. ceil(n / f) - 1.

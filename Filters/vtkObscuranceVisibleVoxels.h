@@ -96,7 +96,9 @@ public:
     }
     // The first interval that does not end before lo.
     auto it = std::lower_bound(this->Intervals.begin(), this->Intervals.end(), lo,
-      [](const std::pair<double, double>& interval, double value) { return interval.second < value; });
+      [](const std::pair<double, double>& interval, double value) {
+        return interval.second < value;
+      });
     return it != this->Intervals.end() && it->first <= hi;
   }
 
