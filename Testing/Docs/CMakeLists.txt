@@ -30,9 +30,7 @@ foreach (_figure IN ITEMS bleeding rho dmax directions lowhigh)
     set_tests_properties("${_name}" PROPERTIES
       LABELS "docs;rendering" TIMEOUT 240 FAIL_REGULAR_EXPRESSION "FAIL: ")
   else ()
-    # Reported as skipped, with the reason, rather than left out.
-    add_test(NAME "${_name}" COMMAND "${CMAKE_COMMAND}" -E echo
-      "skipped: numpy, scipy or PIL missing for ${Python3_EXECUTABLE} (python3-numpy, python3-scipy, python3-pil)")
-    set_tests_properties("${_name}" PROPERTIES LABELS "docs;rendering" DISABLED TRUE)
+    obscurance_add_skipped_test(NAME "${_name}" LABELS docs rendering
+      REASON "numpy, scipy or PIL missing for ${Python3_EXECUTABLE} (python3-numpy, python3-scipy, python3-pil)")
   endif ()
 endforeach ()
