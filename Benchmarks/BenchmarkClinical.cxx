@@ -34,6 +34,7 @@
 #include "vtkPiecewiseFunction.h"
 
 #include <cstdlib>
+#include <map>
 #include <iostream>
 
 #ifndef OBSCURANCE_DATA_DIR
@@ -384,11 +385,12 @@ int main(int argc, char* argv[])
     for (const std::string& grid : o.Grids)
     {
       vtkSmartPointer<vtkImageData> image = MakeGrid(volume.Image, grid);
+      std::map<std::string, double> visibleOfPreset; // 0 until measured
       for (const auto& choice : densityChoices)
       {
         const std::string& density = choice.first;
         const std::string& voxels = choice.second;
-        double visible = 1.0;
+        double& visible = visibleOfPreset[density]; // one pass per grid and preset
         vtkSmartPointer<vtkImageData> exact162, exact12; // for the preview's image error
         for (int directions : o.Directions)
         {
@@ -405,7 +407,7 @@ int main(int argc, char* argv[])
             vtkNew<vtkPiecewiseFunction> opacity;
             vtkNew<vtkImageObscurance> filter;
             Configure(filter, image, density, voxels, directions, o.MaxDistance, opacity);
-            if (run == 0 && directions == o.Directions.front())
+            if (visible == 0.0)
             {
               visible = VisibleFraction(image, opacity);
             }
