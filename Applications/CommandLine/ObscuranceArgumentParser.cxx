@@ -428,28 +428,21 @@ std::string ProgramName(const char* argv0)
 } // namespace
 
 bool ObscuranceArgumentParser::ParseProgramArguments(
-  int argc, char* argv[], const Usage& usage, int& status, const std::string& version)
+  int argc, char* argv[], const Usage& usage, int& status, bool report)
 {
   std::string error;
   const std::vector<std::string> arguments(argv + (argc > 0 ? 1 : 0), argv + argc);
-  switch (this->Parse(arguments, error))
-  {
-    case Result::Help:
-      usage(std::cout);
-      status = EXIT_SUCCESS;
-      return false;
-    case Result::Version:
-      std::cout << ProgramName(argc > 0 ? argv[0] : nullptr) << " " << version << "\n";
-      status = EXIT_SUCCESS;
-      return false;
-    case Result::Error:
-      status = UsageError(argc > 0 ? argv[0] : nullptr, error);
-      return false;
-    case Result::Run:
-      break;
-  }
+  const Result result = this->Parse(arguments, error);
   status = EXIT_SUCCESS;
-  return true;
+  if (result == Result::Error)
+  {
+    status = report ? UsageError(argc > 0 ? argv[0] : nullptr, error) : EXIT_FAILURE;
+  }
+  else if (result != Result::Run && report)
+  {
+    usage(std::cout); // help (or a --version this function's programs do not register)
+  }
+  return result == Result::Run;
 }
 
 int ObscuranceArgumentParser::UsageError(const char* argv0, const std::string& message)

@@ -60,13 +60,14 @@ public:
 
   /**
    * What every program of the project does with its arguments, so that they all behave
-   * alike: parses argv; a help flag writes `usage` to stdout and --version writes
-   * "PROGRAM VERSION", both ending the program with status 0; a problem is reported as by
-   * UsageError() and ends it with status 1.  Returns true when the program should go on;
-   * otherwise `status` is what main() returns.
+   * alike: parses argv; a help flag writes `usage` to stdout and ends the program with
+   * status 0; a problem is reported as by UsageError() and ends it with status 1.  With
+   * `report` false nothing is written (the MPI ranks other than 0), the statuses are the
+   * same.  Returns true when the program should go on; otherwise `status` is what main()
+   * returns.  (`obscurance`, the one program with --version, reads Parse() itself.)
    */
-  bool ParseProgramArguments(int argc, char* argv[], const Usage& usage, int& status,
-    const std::string& version = std::string());
+  bool ParseProgramArguments(
+    int argc, char* argv[], const Usage& usage, int& status, bool report = true);
 
   /// Writes "PROGRAM: error: MESSAGE" and "Run 'PROGRAM --help' for the options." to stderr,
   /// as the `obscurance` program does, and returns 1, its status for a bad option.  For the

@@ -114,15 +114,8 @@ bool Parse(int argc, char* argv[], Options& o, bool print, int& status)
   p.AddSwitch("--check", [&] { o.Check = true; });
   p.AddHelp("-h,--help");
   // --size and --max-distance are range-checked by the parser.
-  if (print)
-  {
-    return p.ParseProgramArguments(
-      argc, argv, [&](std::ostream& os) { Usage(os, argv[0]); }, status);
-  }
-  std::string error;
-  const auto result = p.Parse(std::vector<std::string>(argv + 1, argv + argc), error);
-  status = result == ObscuranceArgumentParser::Result::Error ? EXIT_FAILURE : EXIT_SUCCESS;
-  return result == ObscuranceArgumentParser::Result::Run;
+  return p.ParseProgramArguments(
+    argc, argv, [&](std::ostream& os) { Usage(os, argv[0]); }, status, print);
 }
 
 double Now()
