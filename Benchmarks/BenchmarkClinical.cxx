@@ -32,6 +32,7 @@
 
 #include "vtkImageResample.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkXMLImageDataWriter.h"
 
 #include <cstdlib>
 #include <map>
@@ -60,6 +61,7 @@ struct Options
   bool ImageError = false;
   int ImageSize = 512;
   std::string Json;
+  std::string WriteVolume; // --write-volume: the first volume on the first grid, then exit
   // --single (child) mode: one configuration, its peak memory
   bool Single = false;
 };
@@ -87,6 +89,8 @@ void Usage(std::ostream& os)
         "  --image-size N      rendered image size for --image-error (default 512)\n"
         "  --quick             12 directions, native and linear grids, one run, no memory\n"
         "  --json FILE         also write the results as JSON\n"
+        "  --write-volume FILE write the first volume on the first grid as .vti and exit\n"
+        "                      (the clinical-size input for ObscuranceViewer --test)\n"
         "  --help              this text\n";
 }
 
@@ -141,6 +145,7 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
   p.AddSwitch("--quick", [&] { quick = true; });
   p.AddSwitch("--single", [&] { o.Single = true; });
   p.AddText("--json", o.Json);
+  p.AddText("--write-volume", o.WriteVolume);
   p.AddHelp("-h,--help");
   if (!p.ParseProgramArguments(argc, argv, Usage, status))
   {
@@ -227,6 +232,27 @@ std::string GridText(vtkImageData* image)
   int d[3];
   image->GetDimensions(d);
   return std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]);
+}
+
+int WriteVolume(const Options& o)
+{
+  std::string error;
+  Bench::Volume volume =
+    Bench::ReadVolume(o.DataDir + "/" + o.Volumes.at(0) + ".vti", o.Volumes.at(0), error);
+  if (!volume.Image)
+  {
+    std::cerr << "BenchmarkClinical --write-volume: " << error << "\n";
+    return EXIT_FAILURE;
+  }
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputData(MakeGrid(volume.Image, o.Grids.at(0)));
+  writer->SetFileName(o.WriteVolume.c_str());
+  if (writer->Write() != 1 || writer->GetErrorCode() != 0)
+  {
+    std::cerr << "BenchmarkClinical --write-volume: cannot write " << o.WriteVolume << "\n";
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
 }
 
 int RunSingle(const Options& o)
@@ -352,6 +378,10 @@ int main(int argc, char* argv[])
   if (!Parse(argc, argv, o, status))
   {
     return status;
+  }
+  if (!o.WriteVolume.empty())
+  {
+    return WriteVolume(o);
   }
   if (o.Single)
   {

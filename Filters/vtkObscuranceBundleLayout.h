@@ -74,7 +74,9 @@ struct BundleBuffers
 {
   std::size_t Rows = 0;
   std::vector<D> Density;           // [row][line]
-  std::vector<std::uint32_t> Deficit; // [row][line]: fixed-point sum of (1 - rho), both ways
+  // [line][row]: fixed-point sum of (1 - rho), both ways; a line's deficits are contiguous,
+  // so that a run occluded by one voxel adds a matrix row in one vectorised loop.
+  std::vector<std::uint32_t> Deficit;
   std::vector<float> ColourDeficit; // [row][line][rgb] ([line][row][rgb] along x): sum of
                                     // (ambient - rho C)
   std::vector<vtkIdType> Colour;    // [row][line]: where the voxel's colour is
@@ -89,7 +91,7 @@ struct BundleBuffers
       this->Rows = rows;
       const std::size_t n = rows * BundleSize;
       this->Density.resize(n);
-      this->Deficit.resize(n);
+      this->Deficit.assign(n, 0u); // the layout depends on Rows: start from zeros
       this->Colour.resize(colourIndices ? n : 0);
       this->ColourDeficit.resize(colour ? 3 * n : 0);
       this->Stack.Reserve(rows);

@@ -80,7 +80,7 @@ struct LineBuffers
   const Sweep* Owner;
   const BundleBuffers<D>* Buffers;
   std::size_t Base;       // slot of window position 0
-  std::uint32_t* Deficit; // at Base, stride BundleSize
+  std::uint32_t* Deficit; // of window position 0, contiguous along the line
   float* ColourDeficit;   // of window position 0, stride ColourStride; null without colour
   std::size_t ColourStride;
 
@@ -88,7 +88,7 @@ struct LineBuffers
     : Owner(sweep)
     , Buffers(&buf)
     , Base(Sweep::Slot(span, lo, j, 0))
-    , Deficit(buf.Deficit.data() + Base)
+    , Deficit(buf.Deficit.data() + Sweep::DeficitSlot(buf, j, span.W0 - lo))
     , ColourDeficit(
         WithColour ? buf.ColourDeficit.data() + sweep->ColourSlot(j, span.W0 - lo) : nullptr)
     , ColourStride(sweep->ColourRowStride)
@@ -150,7 +150,7 @@ struct TabledOcclusion : LineBuffers<Sweep>
       const RhoTable::Entry e = this->Owner->Pair->Rho.Lookup(std::abs(by - i),
         std::abs(this->OffsetA[by] - this->OffsetA[i]),
         std::abs(this->OffsetB[by] - this->OffsetB[i]));
-      this->Deficit[static_cast<std::size_t>(i) * BundleSize] += e.Deficit;
+      this->Deficit[i] += e.Deficit;
       if (WithColour)
       {
         this->Colour(i, by, e.Rho, e.Occluded);
@@ -167,11 +167,16 @@ struct MatrixOcclusion : LineBuffers<Sweep>
 
   std::size_t Size;   // of the matrix
   std::size_t Origin; // cell of window positions (0, 0)
+  // Copies of what every Run reads, so that it does not follow pointers each time.
+  const std::uint32_t* Table; // the matrix's deficits
+  int Reach;
 
   MatrixOcclusion(const Sweep* sweep, BundleBuffers<typename Sweep::D>& buf, const LineSpan& span,
     int lo, int j)
     : LineBuffers<Sweep>(sweep, buf, span, lo, j)
     , Size(static_cast<std::size_t>(sweep->Pair->Matrix.GetSize()))
+    , Table(sweep->Pair->Matrix.GetDeficit())
+    , Reach(sweep->Pair->Rho.GetMaxSteps())
   {
     const std::size_t w =
       static_cast<std::size_t>(span.W0 - sweep->Pair->In.Lo(sweep->Pair->Line.Major));
@@ -187,11 +192,11 @@ struct MatrixOcclusion : LineBuffers<Sweep>
   /// Voxel `at` occluded by voxel `by`.
   void Voxel(int at, int by) const
   {
-    const OcclusionMatrix& matrix = this->Owner->Pair->Matrix;
     const std::size_t cell = this->Row(by) + static_cast<std::size_t>(at);
-    this->Deficit[static_cast<std::size_t>(at) * BundleSize] += matrix.GetDeficit()[cell];
+    this->Deficit[at] += this->Table[cell];
     if (WithColour)
     {
+      const OcclusionMatrix& matrix = this->Owner->Pair->Matrix;
       this->Colour(at, by, matrix.GetRho()[cell], matrix.GetOccluded()[cell]);
     }
   }
@@ -201,17 +206,17 @@ struct MatrixOcclusion : LineBuffers<Sweep>
   void Run(int first, int last, int behind, int ahead) const
   {
     // Only voxels within reach of an occluder get a deficit (the table is zero beyond).
-    const ReachedParts parts(first, last, behind, ahead, this->Owner->Pair->Rho.GetMaxSteps());
+    const ReachedParts parts(first, last, behind, ahead, this->Reach);
     const int behindTo = parts.BehindTo, aheadFrom = parts.AheadFrom;
     if (behind >= 0 && ahead >= 0 && aheadFrom <= behindTo + 1) // together, all of the run
     {
-      const std::uint32_t* table = this->Owner->Pair->Matrix.GetDeficit();
+      const std::uint32_t* table = this->Table;
       const std::uint32_t* OBSCURANCE_RESTRICT fromBehind = table + this->Row(behind);
       const std::uint32_t* OBSCURANCE_RESTRICT fromAhead = table + this->Row(ahead);
       std::uint32_t* OBSCURANCE_RESTRICT deficit = this->Deficit;
       for (int i = first; i <= last; ++i)
       {
-        deficit[static_cast<std::size_t>(i) * BundleSize] += fromBehind[i] + fromAhead[i];
+        deficit[i] += fromBehind[i] + fromAhead[i]; // contiguous: vectorised
       }
     }
     else
@@ -241,12 +246,11 @@ struct MatrixOcclusion : LineBuffers<Sweep>
   /// Deficits of voxels [first, last] occluded by `by` alone.
   void AddRow(int first, int last, int by) const
   {
-    const std::uint32_t* OBSCURANCE_RESTRICT from =
-      this->Owner->Pair->Matrix.GetDeficit() + this->Row(by);
+    const std::uint32_t* OBSCURANCE_RESTRICT from = this->Table + this->Row(by);
     std::uint32_t* OBSCURANCE_RESTRICT deficit = this->Deficit;
     for (int i = first; i <= last; ++i)
     {
-      deficit[static_cast<std::size_t>(i) * BundleSize] += from[i];
+      deficit[i] += from[i];
     }
   }
 

@@ -107,6 +107,12 @@ public:
       static_cast<std::size_t>(row) * this->ColourRowStride;
   }
 
+  /// Where line j's deficit at bundle row `row` is (line by line, vtkObscuranceBundleLayout.h).
+  static std::size_t DeficitSlot(const BundleBuffers<D>& buf, int j, int row)
+  {
+    return static_cast<std::size_t>(j) * buf.Rows + static_cast<std::size_t>(row);
+  }
+
   /// Where line j's voxel at window position k is, in the bundle buffers.
   static std::size_t Slot(const LineSpan& span, int lo, int j, int k)
   {
@@ -389,6 +395,7 @@ private:
   OBSCURANCE_NOINLINE void SweepLines(BundleBuffers<D>& buf, LineSpan* spans,
     std::uint32_t candidates, int count, int lo, int& touchedLo, int& touchedHi) const
   {
+    using vtkObscuranceLineSweep::NoRange;
     using vtkObscuranceLineSweep::StridedLine;
     using vtkObscuranceLineSweep::SweepRuns;
     using vtkObscuranceLineSweep::SweepVoxels;
@@ -404,7 +411,7 @@ private:
       {
         continue;
       }
-      OccludedRange range{ maxSteps };
+      NoRange range;
       const StridedLine<D, BundleSize> density{ buf.Density.data() + Slot(span, lo, j, 0) };
       if (p.Matrix.GetSize() == 0)
       {
@@ -423,21 +430,26 @@ private:
         {
           ++k;
         }
-        if (k < n)
+        if (k == n)
         {
-          SweepVoxels(density, n, buf.Stack, MatrixOcclusion<PairSweep>(this, buf, span, lo, j),
-            range);
+          continue; // one value: nothing occluded
         }
+        SweepVoxels(
+          density, n, buf.Stack, MatrixOcclusion<PairSweep>(this, buf, span, lo, j), range);
       }
-      if (range.Lo <= range.Hi)
       {
-        // Only voxels with an occluder within reach can have a deficit.
-        span.D0 = span.W0 + range.Lo;
-        span.D1 = span.W0 + range.Hi;
+        // Only voxels within reach of one of another value than the common one can have a
+        // deficit: those lie in [R0, R1], and voxels of one value never occlude each other.
+        // (A bound, not the exact span: keeping the exact one cost more than it saved.)
+        span.D0 = std::max(span.W0, span.R0 - maxSteps);
+        span.D1 = std::min(span.W1, span.R1 + maxSteps);
         span.S0 = std::max(span.O0, span.D0);
         span.S1 = std::min(span.O1, span.D1);
-        touchedLo = std::min(touchedLo, span.S0);
-        touchedHi = std::max(touchedHi, span.S1);
+        if (span.S0 <= span.S1)
+        {
+          touchedLo = std::min(touchedLo, span.S0);
+          touchedHi = std::max(touchedHi, span.S1);
+        }
       }
     }
   }
@@ -475,8 +487,8 @@ private:
               vtkObscurancePlatform::PrefetchWrite(this->Spectral + 3 * (first + delta[t + 16]));
             }
           }
-          this->Scatter(buf, static_cast<std::size_t>(t - lo) * BundleSize + j,
-            this->ColourSlot(j, t - lo), first + delta[t]);
+          this->Scatter(buf, DeficitSlot(buf, j, t - lo), this->ColourSlot(j, t - lo),
+            first + delta[t]);
         }
       }
       return;
@@ -505,14 +517,15 @@ private:
         }
       }
       const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
-      const std::uint32_t* deficit = buf.Deficit.data() + slot;
+      const std::uint32_t* deficit = buf.Deficit.data() + (t - lo);
+      const std::size_t lineStride = buf.Rows;
       const bool full = t >= fullOutLo && t <= fullOutHi;
       if (full && outStep == 1)
       {
         std::uint32_t* out = this->Obscurance + row;
-        for (int j = 0; j < count; ++j) // contiguous: vectorised
+        for (int j = 0; j < count; ++j)
         {
-          out[j] += deficit[j];
+          out[j] += deficit[j * lineStride];
         }
         if (WithColour)
         {
@@ -530,7 +543,8 @@ private:
       {
         if (t >= spans[j].S0 && t <= spans[j].S1)
         {
-          this->Scatter(buf, slot + j, this->ColourSlot(j, t - lo), row + j * outStep);
+          this->Scatter(
+            buf, DeficitSlot(buf, j, t - lo), this->ColourSlot(j, t - lo), row + j * outStep);
         }
       }
     }
@@ -542,12 +556,12 @@ private:
     return static_cast<std::int32_t>(q + (q < 0 ? -0.5f : 0.5f));
   }
 
-  /// Adds the deficits of bundle slot `slot` (colour at `colourSlot`) to the accumulators
-  /// of output voxel `voxel`.
+  /// Adds the deficits at `deficitSlot` and `colourSlot` to the accumulators of output
+  /// voxel `voxel`.
   void Scatter(
-    const BundleBuffers<D>& buf, std::size_t slot, std::size_t colourSlot, vtkIdType voxel)
+    const BundleBuffers<D>& buf, std::size_t deficitSlot, std::size_t colourSlot, vtkIdType voxel)
   {
-    this->Obscurance[voxel] += buf.Deficit[slot];
+    this->Obscurance[voxel] += buf.Deficit[deficitSlot];
     if (WithColour)
     {
       const float colourScale = static_cast<float>(this->SpectralScale);
@@ -576,21 +590,18 @@ private:
       }
       from = std::min(from, span.D0);
       to = std::max(to, span.D1);
+      std::uint32_t* deficit = buf.Deficit.data() + DeficitSlot(buf, j, span.D0 - lo);
+      std::fill(deficit, deficit + (span.D1 - span.D0 + 1), 0u);
       if (WithColour && alongX) // line by line
       {
         float* colour = buf.ColourDeficit.data() + this->ColourSlot(j, span.D0 - lo);
         std::fill(colour, colour + 3 * static_cast<std::size_t>(span.D1 - span.D0 + 1), 0.0f);
       }
     }
-    if (from > to)
+    if (WithColour && !alongX && from <= to)
     {
-      return;
-    }
-    const std::size_t first = static_cast<std::size_t>(from - lo) * BundleSize;
-    const std::size_t last = static_cast<std::size_t>(to - lo + 1) * BundleSize;
-    std::fill(buf.Deficit.begin() + first, buf.Deficit.begin() + last, 0u);
-    if (WithColour && !alongX)
-    {
+      const std::size_t first = static_cast<std::size_t>(from - lo) * BundleSize;
+      const std::size_t last = static_cast<std::size_t>(to - lo + 1) * BundleSize;
       std::fill(buf.ColourDeficit.begin() + 3 * first, buf.ColourDeficit.begin() + 3 * last, 0.0f);
     }
   }

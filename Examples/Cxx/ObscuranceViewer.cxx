@@ -60,6 +60,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -96,6 +97,7 @@ struct Options
   bool Preview = true;
   bool Test = false;
   std::string Screenshot;
+  std::string Timings; // --timings: JSON of the test's computation times
   double Timeout = 300.0;
 };
 
@@ -132,6 +134,7 @@ void Usage(std::ostream& os, const char* program)
     << "                      APPROXIMATE obscurance of the 2x-downsampled density)\n"
     << "  --test              scripted interaction: drive the sliders, check, exit (0: passed)\n"
     << "  --screenshot FILE   with --test: PNG of the final frame\n"
+    << "  --timings FILE      with --test: the time of every preview and refinement, as JSON\n"
     << "  --timeout S         with --test: fail after S seconds (default 300)\n"
     << "  --help              this text\n";
 }
@@ -171,6 +174,7 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
       p.Fail(f + ": the up vector must not be zero, got '" + v + "'");
   });
   p.AddSwitch("--test", [&] { o.Test = true; });
+  p.AddText("--timings", o.Timings);
   p.AddSwitch("--no-preview", [&] { o.Preview = false; });
   p.AddSwitch("--print-geometry", [&] { o.PrintGeometry = true; });
   p.AddHelp("-h,--help");
@@ -798,6 +802,8 @@ private:
       this->RenderWindow->Render();
       if (this->Opt.Test)
       {
+        (r.Preview ? this->PreviewSeconds : this->ExactSeconds).push_back(r.Seconds);
+        (r.Preview ? this->PreviewDirections : this->ExactDirections).push_back(r.Directions);
         this->TestResult(r);
       }
     }
@@ -929,8 +935,51 @@ private:
     FillOpacity(this->Sc, this->Threshold, this->Window, this->Opacity);
   }
 
+  /// The times of the previews and exact obscurances the test computed: printed, and written
+  /// to --timings.  Reported, not checked: the targets live in docs/benchmarks/clinical.md.
+  void ReportTimings()
+  {
+    std::vector<double> sorted = this->PreviewSeconds;
+    std::sort(sorted.begin(), sorted.end());
+    if (!sorted.empty())
+    {
+      std::printf("previews: %zu, median %.3f s, max %.3f s (worker time of each Update)\n",
+        sorted.size(), sorted[sorted.size() / 2], sorted.back());
+    }
+    if (this->Opt.Timings.empty())
+    {
+      return;
+    }
+    int d[3];
+    this->Image->GetDimensions(d);
+    std::ofstream out(this->Opt.Timings);
+    auto list = [&out](const std::vector<double>& seconds, const std::vector<int>& directions) {
+      out << "[";
+      for (size_t i = 0; i < seconds.size(); ++i)
+      {
+        out << (i ? ", " : "") << "{\"directions\": " << directions[i]
+            << ", \"seconds\": " << seconds[i] << "}";
+      }
+      out << "]";
+    };
+    out << "{\n  \"dimensions\": [" << d[0] << ", " << d[1] << ", " << d[2] << "],\n"
+        << "  \"preview\": " << (this->Opt.Preview ? "true" : "false") << ",\n"
+        << "  \"hardware_concurrency\": " << std::thread::hardware_concurrency() << ",\n"
+        << "  \"preview_median_seconds\": "
+        << (sorted.empty() ? 0.0 : sorted[sorted.size() / 2]) << ",\n  \"previews\": ";
+    list(this->PreviewSeconds, this->PreviewDirections);
+    out << ",\n  \"exact\": ";
+    list(this->ExactSeconds, this->ExactDirections);
+    out << "\n}\n";
+    this->Check(out.good(), "timings written to " + this->Opt.Timings);
+  }
+
   void Finish()
   {
+    this->ReportTimings();
+    // Back to the first low, so that the layout check sees the volume at its brightest.
+    this->Shading->SetLow(this->InitialLow);
+    SetValue(this->LowSlider, this->Shading->GetLow());
     this->CheckLayout();
     if (!this->Opt.Screenshot.empty())
     {
@@ -1034,6 +1083,7 @@ private:
       case 4: // low/high: uniforms, no job
       {
         const int before = this->Submissions;
+        this->InitialLow = this->Shading->GetLow();
         SetValue(this->LowSlider, 0.9);
         this->LowSlider->InvokeEvent(vtkCommand::InteractionEvent);
         this->LowSlider->InvokeEvent(vtkCommand::EndInteractionEvent);
@@ -1137,6 +1187,9 @@ private:
   unsigned long CancelledGeneration = 0;
   bool SawCancelled = false;
   bool Failed = false;
+  double InitialLow = 0.0;
+  std::vector<double> PreviewSeconds, ExactSeconds;
+  std::vector<int> PreviewDirections, ExactDirections;
   vtkSmartPointer<vtkImageData> InitialImage, CoarseImage, RefinedImage;
 };
 
