@@ -37,6 +37,7 @@
 #include "vtkObscurancePlatform.h"
 
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace vtkObscuranceLineSweep
@@ -65,7 +66,8 @@ struct NoRange
 /**
  * The stack of a sweep: entries of one density each, densities non-increasing from bottom
  * to top.  Owned by the caller so that one allocation serves many lines; a line of n
- * positions needs n + 2 entries.
+ * positions needs n + 2 entries.  Entry 0 is a sentinel denser than any voxel, with no
+ * position and no occluder: the pop loops need no test for an empty stack.
  */
 template <typename D>
 struct Stack
@@ -74,6 +76,20 @@ struct Stack
   std::vector<int> Start;  // first position of the entry's run
   std::vector<int> End;    // last position (SweepVoxels: the voxel's position)
   std::vector<int> Behind; // nearest occluder behind the entry, -1 for none
+
+  /// Puts the sentinel at the bottom; the sweep's first entry is at index 1.
+  void Clear()
+  {
+    this->Value[0] = Highest();
+    this->Start[0] = this->End[0] = this->Behind[0] = -1;
+  }
+
+  /// No density is above it (NaN is never pushed; +infinity and the largest integer tie).
+  static D Highest()
+  {
+    return std::numeric_limits<D>::has_infinity ? std::numeric_limits<D>::infinity()
+                                                 : std::numeric_limits<D>::max();
+  }
 
   void Reserve(std::size_t positions)
   {
@@ -96,10 +112,11 @@ struct Stack
 template <typename D, typename Line, typename Occlusion, typename Range>
 void SweepVoxels(Line density, int n, Stack<D>& stack, const Occlusion& occlusion, Range& range)
 {
+  stack.Clear();
   D* stackValue = stack.Value.data();
   int* stackPosition = stack.End.data();
   int* stackBehind = stack.Behind.data();
-  int top = 0;
+  int top = 1; // above the sentinel
   for (int k = 0; k < n; ++k)
   {
     const D value = density[k];
@@ -108,18 +125,16 @@ void SweepVoxels(Line density, int n, Stack<D>& stack, const Occlusion& occlusio
       continue;
     }
     // The paper's step: k occludes the lighter voxels on top of the stack, nearest first.
-    while (top > 0 && stackValue[top - 1] < value)
+    while (stackValue[top - 1] < value)
     {
       --top;
       occlusion.Voxel(stackPosition[top], k);
       range.Add(stackPosition[top], stackPosition[top], -1, k);
     }
-    // What is left below is denser (the nearest occluder behind k) or equal (k shares its).
-    int behind = -1;
-    if (top > 0)
-    {
-      behind = stackValue[top - 1] > value ? stackPosition[top - 1] : stackBehind[top - 1];
-    }
+    // What is left below is denser (the nearest occluder behind k) or equal (k shares its);
+    // the sentinel gives -1 either way.
+    const int behind =
+      stackValue[top - 1] > value ? stackPosition[top - 1] : stackBehind[top - 1];
     if (behind >= 0)
     {
       occlusion.Voxel(k, behind);
@@ -146,25 +161,22 @@ template <typename D, typename Line, typename Occlusion, typename Range>
 void SweepRuns(Line density, int n, int gathered0, int gathered1, D common, Stack<D>& stack,
   const Occlusion& occlusion, Range& range)
 {
+  stack.Clear();
   D* stackValue = stack.Value.data();
   int* stackStart = stack.Start.data();
   int* stackEnd = stack.End.data();
   int* stackBehind = stack.Behind.data();
-  int top = 0;
+  int top = 1; // above the sentinel
   // Run [start, end] of `value`: pops the lighter entries (it is their nearest occluder
   // ahead), then waits on the stack with its nearest occluder behind.
   auto push = [&](D value, int start, int end) OBSCURANCE_ALWAYS_INLINE {
-    while (top > 0 && stackValue[top - 1] < value)
+    while (stackValue[top - 1] < value)
     {
       --top;
       occlusion.Run(stackStart[top], stackEnd[top], stackBehind[top], start);
       range.Add(stackStart[top], stackEnd[top], stackBehind[top], start);
     }
-    int behind = -1;
-    if (top > 0)
-    {
-      behind = stackValue[top - 1] > value ? stackEnd[top - 1] : stackBehind[top - 1];
-    }
+    const int behind = stackValue[top - 1] > value ? stackEnd[top - 1] : stackBehind[top - 1];
     stackValue[top] = value;
     stackStart[top] = start;
     stackEnd[top] = end;
@@ -196,7 +208,7 @@ void SweepRuns(Line density, int n, int gathered0, int gathered1, D common, Stac
     push(common, end, n - 1);
   }
   // What is left is open ahead.
-  while (top > 0)
+  while (top > 1)
   {
     --top;
     if (stackBehind[top] >= 0)
