@@ -106,7 +106,8 @@ struct LineSpan
 {
   int W0, W1; // swept window (global major-axis indices); empty when W0 > W1
   int O0, O1; // output positions within the window
-  int R0, R1; // from the first to the last voxel of another value than the common one
+  int V0, V1; // the first and the last voxel of another value than the common one
+  int R0, R1; // read and swept: V0 .. V1 where swept run by run, else the whole window
   int G0, G1; // gathered positions: those and their two neighbours (occluders' colours)
   int S0, S1; // scattered output positions: those that can have an occluder within reach
   int D0, D1; // positions whose deficits the sweep wrote (zeroed after the scatter)

@@ -7,8 +7,7 @@
  * MatrixOcclusion the OcclusionMatrix (a run occluded by one voxel reads a contiguous row).
  * Both add the fixed-point deficit 1 - rho and, with colour, ambient - rho C, behind first,
  * then ahead, so that the float colour sums round alike.  Only the part of a run within
- * reach of its occluders gets anything (ReachedParts); OccludedRange keeps the span of
- * positions that did, the only ones scattered.
+ * reach of its occluders gets anything (ReachedParts).
  *
  * `Sweep` is the PairSweep of vtkObscuranceBundleSweep.h: its direction pair, colour table
  * and ambient colour, and where its buffers keep a line's voxels and colours.
@@ -24,7 +23,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
-#include <limits>
 
 // Internal linkage, like the rest of the kernel: these headers are included into one
 // translation unit each, and the inliner then treats the kernel as that unit's own code.
@@ -43,31 +41,6 @@ struct ReachedParts
     : BehindTo(behind >= 0 ? std::min(last, behind + reach) : first - 1)
     , AheadFrom(ahead >= 0 ? std::max(first, ahead - reach) : last + 1)
   {
-  }
-};
-
-/// Window positions that can have a deficit: voxels with an occluder within `Reach` steps.
-struct OccludedRange
-{
-  int Reach;
-  int Lo = std::numeric_limits<int>::max();
-  int Hi = std::numeric_limits<int>::min();
-
-  /// Voxels [first, last] occluded by `behind` and `ahead` (-1: none): the ReachedParts,
-  /// spelled out with the missing occluder tested first, because voxel-by-voxel sweeps call
-  /// this twice a voxel with one occluder missing (docs/benchmarks/obscurance.md).
-  void Add(int first, int last, int behind, int ahead)
-  {
-    if (behind >= 0 && behind + this->Reach >= first)
-    {
-      this->Lo = std::min(this->Lo, first);
-      this->Hi = std::max(this->Hi, std::min(last, behind + this->Reach));
-    }
-    if (ahead >= 0 && ahead - this->Reach <= last)
-    {
-      this->Lo = std::min(this->Lo, std::max(first, ahead - this->Reach));
-      this->Hi = std::max(this->Hi, last);
-    }
   }
 };
 

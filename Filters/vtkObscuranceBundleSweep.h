@@ -262,8 +262,7 @@ private:
     int fullGatherLo = std::numeric_limits<int>::min();
     int fullGatherHi = std::numeric_limits<int>::max();
     {
-      int first[BundleSize] = {}, last[BundleSize] = {}; // of another value, where run by run
-      if (this->ByRuns)
+      int first[BundleSize] = {}, last[BundleSize] = {}; // of another value
       {
         std::uint32_t pending = candidates;
         for (int t = lo; pending != 0; ++t)
@@ -288,18 +287,15 @@ private:
       {
         const int j = vtkObscurancePlatform::LowestBit(lines);
         LineSpan& span = spans[j];
-        span.R0 = span.W0;
-        span.R1 = span.W1;
-        if (this->ByRuns)
-        {
-          span.R0 = std::max(span.R0, first[j]);
-          span.R1 = std::min(span.R1, last[j]);
-        }
-        if (span.R0 > span.R1)
+        span.V0 = std::max(span.W0, first[j]);
+        span.V1 = std::min(span.W1, last[j]);
+        if (span.V0 > span.V1)
         {
           candidates &= ~(std::uint32_t(1) << j); // only the common value in its window
           continue;
         }
+        span.R0 = this->ByRuns ? span.V0 : span.W0;
+        span.R1 = this->ByRuns ? span.V1 : span.W1;
         span.G0 = std::max(span.W0, span.R0 - 1);
         span.G1 = std::min(span.W1, span.R1 + 1);
         gatherLo = std::min(gatherLo, span.G0);
@@ -439,10 +435,10 @@ private:
       }
       {
         // Only voxels within reach of one of another value than the common one can have a
-        // deficit: those lie in [R0, R1], and voxels of one value never occlude each other.
+        // deficit: those lie in [V0, V1], and voxels of one value never occlude each other.
         // (A bound, not the exact span: keeping the exact one cost more than it saved.)
-        span.D0 = std::max(span.W0, span.R0 - maxSteps);
-        span.D1 = std::min(span.W1, span.R1 + maxSteps);
+        span.D0 = std::max(span.W0, span.V0 - maxSteps);
+        span.D1 = std::min(span.W1, span.V1 + maxSteps);
         span.S0 = std::max(span.O0, span.D0);
         span.S1 = std::min(span.O1, span.D1);
         if (span.S0 <= span.S1)
