@@ -980,6 +980,7 @@ private:
     // Back to the first low, so that the layout check sees the volume at its brightest.
     this->Shading->SetLow(this->InitialLow);
     SetValue(this->LowSlider, this->Shading->GetLow());
+    this->UpdateStatus();
     this->CheckLayout();
     if (!this->Opt.Screenshot.empty())
     {
