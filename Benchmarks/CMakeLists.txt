@@ -39,6 +39,23 @@ target_compile_definitions(BenchmarkClinical PRIVATE
 set_target_properties(BenchmarkClinical PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 vtk_module_autoinit(TARGETS BenchmarkClinical
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+if (BUILD_TESTING)
+  # --write-volume (the viewer's clinical-size input): a volume that cannot be read, and a
+  # file that cannot be written, end with an error and status 1.
+  obscurance_add_status_test(NAME "benchmark: BenchmarkClinical --write-volume of a missing volume fails"
+    STATUS 1 EXPECTED "BenchmarkClinical --write-volume: "
+    COMMAND BenchmarkClinical --data "${CMAKE_BINARY_DIR}/no-such-folder" --volumes stanford_cthead
+      --grids native --write-volume "${CMAKE_BINARY_DIR}/Testing/Temporary/clinical.vti")
+  if (EXISTS "${OBSCURANCE_DATA_DIR}/stanford_cthead.vti")
+    obscurance_add_status_test(NAME "benchmark: BenchmarkClinical --write-volume to a missing folder fails"
+      STATUS 1 EXPECTED "BenchmarkClinical --write-volume: cannot write "
+      COMMAND BenchmarkClinical --volumes stanford_cthead --grids native
+        --write-volume "${CMAKE_BINARY_DIR}/no-such-folder/clinical.vti")
+  else ()
+    obscurance_add_skipped_test(NAME "benchmark: BenchmarkClinical --write-volume to a missing folder fails"
+      REASON "no ${OBSCURANCE_DATA_DIR}/stanford_cthead.vti")
+  endif ()
+endif ()
 
 # --- BenchmarkObscuranceRendering (Rendering/: vtkObscuranceVolumeShading) ------------------
 # Frame time with obscurance shading vs. without, same run; prints a table, --json FILE.

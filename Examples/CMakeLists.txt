@@ -130,10 +130,11 @@ if (BUILD_TESTING)
     COMMAND ObscuranceViewer --coarse 13)
   # Scripted interaction under the suite's X display: drags the threshold slider, waits for
   # the coarse and the refined obscurance, moves low, presses keys, checks and writes a
-  # screenshot.
+  # screenshot and the timings (it fails when either cannot be written).
   add_test(NAME "example: ObscuranceViewer --test"
     COMMAND ObscuranceViewer --test --volume 48 --width 200 --timeout 150
-      --screenshot "${CMAKE_BINARY_DIR}/Testing/Temporary/ObscuranceViewer.png")
+      --screenshot "${CMAKE_BINARY_DIR}/Testing/Temporary/ObscuranceViewer.png"
+      --timings "${CMAKE_BINARY_DIR}/Testing/Temporary/ObscuranceViewer-timings.json")
   set_tests_properties("example: ObscuranceViewer --test" PROPERTIES
     LABELS "rendering;interactive" TIMEOUT 180
     FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;FAILED;texels")
