@@ -234,18 +234,30 @@ std::string GridText(vtkImageData* image)
   return std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]);
 }
 
-int WriteVolume(const Options& o)
+/// The first volume on the first grid (--write-volume, --single); null, with the error
+/// printed after `what`, when the volume cannot be read.
+vtkSmartPointer<vtkImageData> ReadFirstGrid(const Options& o, const char* what)
 {
   std::string error;
   Bench::Volume volume =
     Bench::ReadVolume(o.DataDir + "/" + o.Volumes.at(0) + ".vti", o.Volumes.at(0), error);
   if (!volume.Image)
   {
-    std::cerr << "BenchmarkClinical --write-volume: " << error << "\n";
+    std::cerr << "BenchmarkClinical " << what << ": " << error << "\n";
+    return nullptr;
+  }
+  return MakeGrid(volume.Image, o.Grids.at(0)); // only the grid stays resident
+}
+
+int WriteVolume(const Options& o)
+{
+  vtkSmartPointer<vtkImageData> image = ReadFirstGrid(o, "--write-volume");
+  if (!image)
+  {
     return EXIT_FAILURE;
   }
   vtkNew<vtkXMLImageDataWriter> writer;
-  writer->SetInputData(MakeGrid(volume.Image, o.Grids.at(0)));
+  writer->SetInputData(image);
   writer->SetFileName(o.WriteVolume.c_str());
   if (writer->Write() != 1 || writer->GetErrorCode() != 0)
   {
@@ -257,16 +269,11 @@ int WriteVolume(const Options& o)
 
 int RunSingle(const Options& o)
 {
-  std::string error;
-  Bench::Volume volume =
-    Bench::ReadVolume(o.DataDir + "/" + o.Volumes.at(0) + ".vti", o.Volumes.at(0), error);
-  if (!volume.Image)
+  vtkSmartPointer<vtkImageData> image = ReadFirstGrid(o, "--single");
+  if (!image)
   {
-    std::cerr << "BenchmarkClinical --single: " << error << "\n";
     return EXIT_FAILURE;
   }
-  vtkSmartPointer<vtkImageData> image = MakeGrid(volume.Image, o.Grids.at(0));
-  volume.Image = nullptr; // only the grid stays resident
   vtkNew<vtkPiecewiseFunction> opacity;
   vtkNew<vtkImageObscurance> filter;
   Configure(filter, image, o.Densities.at(0), o.Visibility.at(0), o.Directions.at(0),
