@@ -34,9 +34,10 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkXMLImageDataWriter.h"
 
+#include <cstdint>
 #include <cstdlib>
-#include <map>
 #include <iostream>
+#include <map>
 
 #ifndef OBSCURANCE_DATA_DIR
 #define OBSCURANCE_DATA_DIR "../shared/data"
@@ -58,6 +59,7 @@ struct Options
   double MaxDistance = 64.0;
   bool Memory = true;
   bool Preview = true;
+  bool Streaming = false;
   bool ImageError = false;
   int ImageSize = 512;
   std::string Json;
@@ -84,6 +86,9 @@ void Usage(std::ostream& os)
         "  --dmax D            world units (default 64)\n"
         "  --no-memory         skip the peak-memory child processes\n"
         "  --no-preview        skip the preview rows (vtkImageObscurancePreview)\n"
+        "  --streaming         also time the memory traffic alone: per direction pair,\n"
+        "                      every input scalar read and one 32-bit sum per voxel updated,\n"
+        "                      in memory order (no sweep)\n"
         "  --image-error       render exact (162 directions) and preview obscurance and\n"
         "                      report their pixel difference (needs an X display)\n"
         "  --image-size N      rendered image size for --image-error (default 512)\n"
@@ -138,6 +143,7 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
   });
   p.AddSwitch("--no-memory", [&] { o.Memory = false; });
   p.AddSwitch("--no-preview", [&] { o.Preview = false; });
+  p.AddSwitch("--streaming", [&] { o.Streaming = true; });
   p.AddSwitch("--image-error", [&] { o.ImageError = true; });
   p.AddOption("--image-size", [&](const std::string& f, const std::string& v) {
     return p.Int(f, v, 16, 4096, o.ImageSize);
@@ -355,6 +361,69 @@ Row RunPreview(const Options& o, const std::string& name, const std::string& gri
   return row;
 }
 
+/// Adds scalars[i] > 0 to sums[i] over [begin, end): one read of the input and one update of
+/// a sum per voxel, the filter's least memory traffic per direction pair.
+template <typename T>
+void AddStreaming(const T* scalars, int components, std::uint32_t* sums, vtkIdType begin,
+  vtkIdType end)
+{
+  if (components == 1) // contiguous: vectorised
+  {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      sums[i] += scalars[i] > 0 ? 1u : 0u;
+    }
+    return;
+  }
+  for (vtkIdType i = begin; i < end; ++i)
+  {
+    sums[i] += scalars[i * components] > 0 ? 1u : 0u;
+  }
+}
+
+/// The streaming row: what the memory traffic of `directions` / 2 direction pairs costs
+/// without any sweep (every pair's pass in memory order, with the filter's threads; the sums
+/// are allocated and zeroed before the clock starts).  The sweep moves the same bytes along
+/// lines, not in order.
+Row RunStreaming(const Options& o, const std::string& name, const std::string& grid,
+  vtkImageData* image, int directions)
+{
+  Row row;
+  row.Volume = name;
+  row.Grid = grid;
+  row.GridSize = GridText(image);
+  row.Density = "none";
+  row.Kind = "streaming";
+  row.Directions = directions;
+  row.Voxels = static_cast<double>(image->GetNumberOfPoints());
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  const vtkIdType voxels = image->GetNumberOfPoints();
+  const int components = scalars->GetNumberOfComponents();
+  for (int run = 0; run < o.Repeat; ++run)
+  {
+    std::vector<std::uint32_t> sums(static_cast<std::size_t>(voxels), 0u);
+    const double wall0 = Bench::Now(), cpu0 = Bench::CpuSeconds();
+    for (int pair = 0; pair < directions / 2; ++pair)
+    {
+      vtkSMPTools::For(0, voxels, [&](vtkIdType begin, vtkIdType end) {
+        switch (scalars->GetDataType())
+        {
+          vtkTemplateMacro(AddStreaming(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
+            components, sums.data(), begin, end));
+        }
+      });
+    }
+    row.Walls.push_back(Bench::Now() - wall0);
+    row.Cpus.push_back(Bench::CpuSeconds() - cpu0);
+    volatile std::uint32_t kept = sums.empty() ? 0u : sums[sums.size() / 2]; // the sums are used
+    (void)kept;
+  }
+  row.Wall = Bench::Median(row.Walls);
+  row.Cpu = Bench::Median(row.Cpus);
+  row.Output = row.Voxels * sizeof(float) / MiB;
+  return row;
+}
+
 /// Peak memory of one configuration, from a child process; -1 when it fails.
 void MeasureMemory(const char* argv0, const Options& o, Row& row)
 {
@@ -422,6 +491,18 @@ int main(int argc, char* argv[])
     for (const std::string& grid : o.Grids)
     {
       vtkSmartPointer<vtkImageData> image = MakeGrid(volume.Image, grid);
+      for (int directions : o.Streaming ? o.Directions : std::vector<int>())
+      {
+        Row row = RunStreaming(o, name, grid, image, directions);
+        std::cout << std::left << std::setw(16) << name << std::setw(9) << grid
+                  << std::setw(13) << row.GridSize << std::setw(23) << "streaming" << std::right
+                  << std::setw(5) << directions << std::fixed << std::setprecision(3)
+                  << std::setw(9) << row.Wall << " s wall" << std::setw(9) << row.Cpu
+                  << " s CPU  (memory traffic alone: " << directions / 2
+                  << " passes over input and sums)" << std::defaultfloat << std::setprecision(6)
+                  << "\n";
+        rows.push_back(row);
+      }
       std::map<std::string, double> visibleOfPreset; // 0 until measured
       for (const auto& choice : densityChoices)
       {

@@ -55,6 +55,17 @@ if (BUILD_TESTING)
     obscurance_add_skipped_test(NAME "benchmark: BenchmarkClinical --write-volume to a missing folder fails"
       REASON "no ${OBSCURANCE_DATA_DIR}/stanford_cthead.vti")
   endif ()
+  # --streaming: the memory-traffic row beside the exact one.
+  if (EXISTS "${OBSCURANCE_DATA_DIR}/stanford_cthead.vti")
+    obscurance_add_status_test(NAME "benchmark: BenchmarkClinical --streaming times the memory traffic alone"
+      STATUS 0 EXPECTED "streaming +12 +[0-9.]+ s wall +[0-9.]+ s CPU  .memory traffic alone: 6 passes.*ct-bone +all +12 +[0-9.]+ s wall.*wrote "
+      COMMAND BenchmarkClinical --volumes stanford_cthead --grids native --densities ct-bone
+        --directions 12 --repeat 1 --no-memory --no-preview --streaming
+        --json "${CMAKE_BINARY_DIR}/Testing/Temporary/clinical-streaming.json")
+  else ()
+    obscurance_add_skipped_test(NAME "benchmark: BenchmarkClinical --streaming times the memory traffic alone"
+      REASON "no ${OBSCURANCE_DATA_DIR}/stanford_cthead.vti")
+  endif ()
 endif ()
 
 # --- BenchmarkObscuranceRendering (Rendering/: vtkObscuranceVolumeShading) ------------------
