@@ -9,6 +9,14 @@ add_test(NAME "docs: measured figures match their JSON"
 set_tests_properties("docs: measured figures match their JSON" PROPERTIES
   LABELS docs TIMEOUT 60)
 
+# docs/benchmarks/ holds measurement history, outside the default set; the clinical-size page
+# is issue 21's report, kept current, so it is checked too.
+add_test(NAME "docs: the clinical-size report's figures match their JSON"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/scripts/check_docs_numbers.py"
+    "${CMAKE_SOURCE_DIR}/docs/benchmarks/clinical.md")
+set_tests_properties("docs: the clinical-size report's figures match their JSON" PROPERTIES
+  LABELS docs TIMEOUT 60)
+
 # The checker must fail on a wrong figure: a copy of a page with one number changed.
 add_test(NAME "docs: the figure checker catches a wrong number"
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_checker.py"
