@@ -10,6 +10,8 @@ the steps of the filter, and writes each step's share of the filter's samples wi
 benchmark's own rows.  The samples outside the filter (reading and resampling the volume, the
 benchmark's visible-voxel count) are counted apart.  From the shares, the time the rest of the
 filter would take if the line sweeps cost nothing: the bound on what any faster sweep gives.
+Give it one configuration (one grid, density and direction count): the shares are those of
+everything the run computed, and they are applied to each of its exact rows.
 """
 import argparse
 import json
