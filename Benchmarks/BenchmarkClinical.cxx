@@ -15,8 +15,9 @@
 // it.  The resampled volumes are made by this program, so nothing large is stored.
 //
 // Preview rows (opacity densities): vtkImageObscurancePreview, the APPROXIMATE obscurance the
-// viewer shows while a slider moves (2x-downsampled density, 12 directions), timed from the
-// edit (the opacity function modified) to the new obscurance.  With --image-error (needs an X
+// viewer shows while a slider moves (2x-downsampled density, 12 directions; --shrink adds
+// coarser ones, which the viewer falls back to when a preview exceeds its time budget), timed
+// from the edit (the opacity function modified) to the new obscurance.  With --image-error (needs an X
 // display: xvfb-run) and 162 among the directions, the volume is rendered with the exact
 // 162-direction obscurance and with the preview (same view, GPU ray casting, the preview
 // sampled on its coarse grid), and the per-pixel difference over the visible pixels is
@@ -59,6 +60,7 @@ struct Options
   double MaxDistance = 64.0;
   bool Memory = true;
   bool Preview = true;
+  std::vector<int> Shrink = { 2 }; // the previews' block sizes
   bool Streaming = false;
   bool ImageError = false;
   int ImageSize = 512;
@@ -86,6 +88,7 @@ void Usage(std::ostream& os)
         "  --dmax D            world units (default 64)\n"
         "  --no-memory         skip the peak-memory child processes\n"
         "  --no-preview        skip the preview rows (vtkImageObscurancePreview)\n"
+        "  --shrink LIST       the previews' block sizes, 2 to 8 (default 2)\n"
         "  --streaming         also time the memory traffic alone: per direction pair,\n"
         "                      every input scalar read and one 32-bit sum per voxel updated,\n"
         "                      in memory order (no sweep)\n"
@@ -143,6 +146,19 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
   });
   p.AddSwitch("--no-memory", [&] { o.Memory = false; });
   p.AddSwitch("--no-preview", [&] { o.Preview = false; });
+  p.AddOption("--shrink", [&](const std::string& f, const std::string& v) {
+    o.Shrink.clear();
+    for (const std::string& item : ObscuranceArgumentParser::Split(v, ','))
+    {
+      int factor = 0;
+      if (!p.Int(f, item, 2, 8, factor))
+      {
+        return false;
+      }
+      o.Shrink.push_back(factor);
+    }
+    return !o.Shrink.empty() || p.Fail(f + ": empty list");
+  });
   p.AddSwitch("--streaming", [&] { o.Streaming = true; });
   p.AddSwitch("--image-error", [&] { o.ImageError = true; });
   p.AddOption("--image-size", [&](const std::string& f, const std::string& v) {
@@ -304,14 +320,17 @@ struct Row
   double Voxels = 0, Visible = 1, Wall = 0, Cpu = 0, PeakAboveInput = -1, Output = 0;
   std::vector<double> Walls, Cpus;
   std::string PreviewGrid;
+  int ShrinkFactor = 0; // preview rows
   Bench::ImageError Error;     // preview rows with --image-error
   Bench::ImageError Reference; // the same for the exact 12-direction obscurance
 };
 
-/// The preview's row: time from an edit of the opacity function to the new preview, and
-/// (when `exact` is given) its image-space error against the exact obscurance.
+/// The preview's row for blocks of `shrink`^3 voxels: time from an edit of the opacity
+/// function to the new preview, and (when `exact` is given) its image-space error against the
+/// exact obscurance (and, when `exact12` is, that of the exact 12-direction obscurance).
 Row RunPreview(const Options& o, const std::string& name, const std::string& grid,
-  vtkImageData* image, const std::string& density, vtkImageData* exact, vtkImageData* exact12)
+  vtkImageData* image, const std::string& density, int shrink, vtkImageData* exact,
+  vtkImageData* exact12)
 {
   Row row;
   row.Volume = name;
@@ -319,6 +338,7 @@ Row RunPreview(const Options& o, const std::string& name, const std::string& gri
   row.GridSize = GridText(image);
   row.Density = density;
   row.Kind = "preview";
+  row.ShrinkFactor = shrink;
   row.Directions = 12;
   row.Voxels = static_cast<double>(image->GetNumberOfPoints());
   vtkNew<vtkPiecewiseFunction> opacity;
@@ -334,6 +354,7 @@ Row RunPreview(const Options& o, const std::string& name, const std::string& gri
   preview->SetDistanceFunction(vtkImageObscurance::SquareRoot);
   preview->SetDensityModeToOpacity();
   preview->SetOpacityTransferFunction(opacity);
+  preview->SetShrinkFactor(shrink);
   preview->Update(); // a first run outside the timings: the rows time edits after it
   for (int run = 0; run < o.Repeat; ++run)
   {
@@ -562,9 +583,13 @@ int main(int argc, char* argv[])
           std::cout << std::defaultfloat << std::setprecision(6) << "\n";
           rows.push_back(row);
         }
-        if (o.Preview && density != "intensity" && voxels == "all")
+        for (int shrink : o.Preview && density != "intensity" && voxels == "all"
+               ? o.Shrink
+               : std::vector<int>())
         {
-          Row row = RunPreview(o, name, grid, image, density, exact162, exact12);
+          // The exact 12-direction reference error is the same for every block size.
+          Row row = RunPreview(o, name, grid, image, density, shrink, exact162,
+            shrink == o.Shrink.front() ? exact12.GetPointer() : nullptr);
           std::cout << std::left << std::setw(16) << name << std::setw(9) << grid
                     << std::setw(13) << row.GridSize << std::setw(15) << density << std::right
                     << std::setw(5) << row.Directions << std::fixed << std::setprecision(3)
@@ -617,7 +642,7 @@ int main(int argc, char* argv[])
           row.PeakAboveInput >= 0 ? row.PeakAboveInput - row.Output : -1.0);
       if (row.Kind == "preview")
       {
-        item.String("preview_grid", row.PreviewGrid).Number("shrink_factor", 2);
+        item.String("preview_grid", row.PreviewGrid).Number("shrink_factor", row.ShrinkFactor);
         if (row.Error.Valid)
         {
           item.Number("image_error_mean", row.Error.Mean)

@@ -138,6 +138,17 @@ if (BUILD_TESTING)
   set_tests_properties("example: ObscuranceViewer --test" PROPERTIES
     LABELS "rendering;interactive" TIMEOUT 180
     FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;FAILED;texels")
+  # A budget no preview can meet: after the first (2x2x2 blocks), the previews average 4x4x4
+  # blocks, and the test's checks still pass on them.
+  add_test(NAME "example: ObscuranceViewer --test coarsens previews beyond --preview-budget"
+    COMMAND ObscuranceViewer --test --volume 48 --width 200 --timeout 150
+      --preview-budget 1e-9)
+  set_tests_properties("example: ObscuranceViewer --test coarsens previews beyond --preview-budget"
+    PROPERTIES LABELS "rendering;interactive" TIMEOUT 180
+    PASS_REGULAR_EXPRESSION "preview .approximate: 2x-downsampled.*preview .approximate: 4x-downsampled.*viewer test passed"
+    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;FAILED;texels")
+  obscurance_add_status_test(NAME "example: ObscuranceViewer --preview-budget below 0"
+    STATUS 1 EXPECTED "--preview-budget" COMMAND ObscuranceViewer --preview-budget -1)
 endif ()
 
 # --- ObscuranceApiTour: the snippets of docs/api-cxx.md, compiled and run --------------------

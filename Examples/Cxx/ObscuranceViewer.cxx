@@ -8,7 +8,8 @@
 // a background thread, so the window never blocks: while a slider moves the obscurance is
 // recomputed as a PREVIEW, an approximation (vtkImageObscurancePreview: the exact
 // obscurance, with the coarse number of directions (12), of the density averaged over 2x2x2
-// blocks, on the coarse grid, which the shading upsamples on the GPU), and when it stops it
+// blocks, on the coarse grid, which the shading upsamples on the GPU; 3x3x3 or 4x4x4 when
+// previews take longer than --preview-budget), and when it stops it
 // is computed exactly at full resolution with the fine number (162).  --no-preview makes
 // the coarse stage full-resolution too (exact, 12 directions).  A newer request cancels a
 // running computation (AbortExecute), and the main thread swaps each result in from a
@@ -95,6 +96,7 @@ struct Options
   int Coarse = 12;
   int Fine = 162;
   bool Preview = true;
+  double PreviewBudget = 0.25; // seconds; 0: always 2x2x2 blocks
   bool Test = false;
   std::string Screenshot;
   std::string Timings; // --timings: JSON of the test's computation times
@@ -132,6 +134,8 @@ void Usage(std::ostream& os, const char* program)
     << "  --fine N            directions of the refinement (default 162)\n"
     << "  --no-preview        the coarse stage at full resolution (default: a preview, the\n"
     << "                      APPROXIMATE obscurance of the 2x-downsampled density)\n"
+    << "  --preview-budget S  seconds a preview may take (default 0.25): when one takes\n"
+    << "                      longer, the next averages 3x3x3 or 4x4x4 blocks; 0: always 2\n"
     << "  --test              scripted interaction: drive the sliders, check, exit (0: passed)\n"
     << "  --screenshot FILE   with --test: PNG of the final frame\n"
     << "  --timings FILE      with --test: the time of every preview and refinement, as JSON\n"
@@ -176,6 +180,9 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
   p.AddSwitch("--test", [&] { o.Test = true; });
   p.AddText("--timings", o.Timings);
   p.AddSwitch("--no-preview", [&] { o.Preview = false; });
+  p.AddOption("--preview-budget", [&](const std::string& f, const std::string& v) {
+    return p.Number(f, v, 0.0, 1e9, o.PreviewBudget);
+  });
   p.AddSwitch("--print-geometry", [&] { o.PrintGeometry = true; });
   p.AddHelp("-h,--help");
   if (!p.ParseProgramArguments(argc, argv, [&](std::ostream& os) { Usage(os, argv[0]); }, status))
@@ -492,6 +499,7 @@ public:
     this->RenderWindow->AddObserver(vtkCommand::EndEvent, frame);
 
     this->Worker.reset(new ObscuranceWorker(volume));
+    this->Worker->PreviewBudget = options.PreviewBudget;
     if (options.Test)
     {
       const int fine = this->Fine; // fixed during the test
@@ -790,7 +798,8 @@ private:
       {
         int d[3];
         r.Obscurance->GetDimensions(d);
-        std::cout << "obscurance: preview (approximate: 2x-downsampled density, " << d[0] << " x "
+        std::cout << "obscurance: preview (approximate: " << r.ShrinkFactor
+                  << "x-downsampled density, " << d[0] << " x "
                   << d[1] << " x " << d[2] << "), " << r.Directions << " directions in "
                   << r.Seconds << " s\n";
       }
@@ -804,6 +813,10 @@ private:
       {
         (r.Preview ? this->PreviewSeconds : this->ExactSeconds).push_back(r.Seconds);
         (r.Preview ? this->PreviewDirections : this->ExactDirections).push_back(r.Directions);
+        if (r.Preview)
+        {
+          this->PreviewShrinks.push_back(r.ShrinkFactor);
+        }
         this->TestResult(r);
       }
     }
@@ -953,23 +966,30 @@ private:
     int d[3];
     this->Image->GetDimensions(d);
     std::ofstream out(this->Opt.Timings);
-    auto list = [&out](const std::vector<double>& seconds, const std::vector<int>& directions) {
+    // Previews also give their block size (shrinks); exact results have none.
+    auto list = [&out](const std::vector<double>& seconds, const std::vector<int>& directions,
+                  const std::vector<int>& shrinks) {
       out << "[";
       for (size_t i = 0; i < seconds.size(); ++i)
       {
-        out << (i ? ", " : "") << "{\"directions\": " << directions[i]
-            << ", \"seconds\": " << seconds[i] << "}";
+        out << (i ? ", " : "") << "{\"directions\": " << directions[i];
+        if (i < shrinks.size())
+        {
+          out << ", \"shrink_factor\": " << shrinks[i];
+        }
+        out << ", \"seconds\": " << seconds[i] << "}";
       }
       out << "]";
     };
     out << "{\n  \"dimensions\": [" << d[0] << ", " << d[1] << ", " << d[2] << "],\n"
         << "  \"preview\": " << (this->Opt.Preview ? "true" : "false") << ",\n"
+        << "  \"preview_budget_seconds\": " << this->Opt.PreviewBudget << ",\n"
         << "  \"hardware_concurrency\": " << std::thread::hardware_concurrency() << ",\n"
         << "  \"preview_median_seconds\": "
         << (sorted.empty() ? 0.0 : sorted[sorted.size() / 2]) << ",\n  \"previews\": ";
-    list(this->PreviewSeconds, this->PreviewDirections);
+    list(this->PreviewSeconds, this->PreviewDirections, this->PreviewShrinks);
     out << ",\n  \"exact\": ";
-    list(this->ExactSeconds, this->ExactDirections);
+    list(this->ExactSeconds, this->ExactDirections, {});
     out << "\n}\n";
     this->Check(out.good(), "timings written to " + this->Opt.Timings);
   }
@@ -1191,6 +1211,7 @@ private:
   double InitialLow = 0.0;
   std::vector<double> PreviewSeconds, ExactSeconds;
   std::vector<int> PreviewDirections, ExactDirections;
+  std::vector<int> PreviewShrinks;
   vtkSmartPointer<vtkImageData> InitialImage, CoarseImage, RefinedImage;
 };
 

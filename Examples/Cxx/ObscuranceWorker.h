@@ -30,9 +30,10 @@ struct ObscuranceRequest
   double MaxDistance = 64.0;
   std::vector<int> Stages; // direction counts, computed and published in order
   // The first PreviewStages stages are APPROXIMATE previews (vtkImageObscurancePreview: the
-  // exact obscurance of the 2x-downsampled density, on the coarse grid, which the shading
-  // upsamples on the GPU); the others are exact at full resolution.  No spectral preview: a
-  // request with a colour function computes every stage exactly.
+  // exact obscurance of the density averaged over f x f x f blocks, on the coarse grid, which
+  // the shading upsamples on the GPU; f as ObscuranceWorker::PreviewBudget picks it); the
+  // others are exact at full resolution.  No spectral preview: a request with a colour
+  // function computes every stage exactly.
   int PreviewStages = 0;
   unsigned long Generation = 0;
 };
@@ -43,6 +44,7 @@ struct ObscuranceResult
   vtkSmartPointer<vtkImageData> Obscurance;
   int Directions = 0;
   bool Preview = false; // approximate (vtkImageObscurancePreview), on the coarse grid
+  int ShrinkFactor = 1;  // of a preview: its density is averaged over f x f x f blocks
   double Seconds = 0.0;
   unsigned long Generation = 0;
 };
@@ -121,6 +123,34 @@ public:
    */
   std::function<void(int, double)> ProgressHook;
 
+  /**
+   * Seconds a preview may take; set it before the first Submit.  0 (default): every preview
+   * averages 2 x 2 x 2 blocks.  Otherwise each preview's time sets the next one's block size
+   * (NextShrinkFactor): the smallest from 2 to 4 whose predicted time fits, so that a large
+   * volume on a slow machine still follows the slider, more coarsely.
+   */
+  double PreviewBudget = 0.0;
+
+  /// The block size of the preview after one of block size `f` that took `seconds`: the
+  /// smallest g in [2, 4] with seconds * (f / g)^3 <= budget (the voxels scale as 1 / g^3),
+  /// else 4; always 2 without a budget.
+  static int NextShrinkFactor(int f, double seconds, double budget)
+  {
+    if (!(budget > 0.0))
+    {
+      return 2;
+    }
+    for (int g = 2; g < 4; ++g)
+    {
+      const double scale = static_cast<double>(f) / g;
+      if (seconds * scale * scale * scale <= budget)
+      {
+        return g;
+      }
+    }
+    return 4;
+  }
+
 private:
   void Run()
   {
@@ -174,6 +204,7 @@ private:
       p->SetDistanceFunction(request.Rho);
       p->SetDensityModeToOpacity();
       p->SetOpacityTransferFunction(request.Opacity);
+      p->SetShrinkFactor(this->PreviewShrink);
       p->SetAbortExecute(0); // it may have been aborted for an earlier request
       filter = p;
     }
@@ -227,11 +258,18 @@ private:
     result.Generation = request.Generation;
     const auto elapsed = std::chrono::steady_clock::now() - start;
     result.Seconds = std::chrono::duration<double>(elapsed).count();
+    if (preview)
+    {
+      result.ShrinkFactor = this->PreviewShrink;
+      this->PreviewShrink =
+        NextShrinkFactor(this->PreviewShrink, result.Seconds, this->PreviewBudget);
+    }
     return true;
   }
 
   vtkNew<vtkImageData> Volume;
   vtkNew<vtkImageObscurancePreview> Preview;
+  int PreviewShrink = 2; // of the next preview (worker thread only)
   std::thread Thread;
   std::mutex Mutex;
   std::condition_variable Wake;
