@@ -83,7 +83,7 @@ void Usage(std::ostream& os)
         "  --voxels LIST       all (every voxel exact), visible (VisibleVoxelsOnly: the\n"
         "                      voxels the preset shows; intensity rows use ct-bone's)\n"
         "                      (default all)\n"
-        "  --directions LIST   default 12,162\n"
+        "  --directions LIST   each 12, 42, 162, 642 or 2562 (default 12,162)\n"
         "  --repeat N          runs per timing, the median is reported (default 3)\n"
         "  --dmax D            world units (default 64)\n"
         "  --no-memory         skip the peak-memory child processes\n"
@@ -119,6 +119,22 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
       return !target.empty() || p.Fail(f + ": empty list");
     };
   };
+  // A comma-separated list of integers in [low, high].
+  auto integers = [&p](std::vector<int>& target, int low, int high) {
+    return [&p, &target, low, high](const std::string& f, const std::string& v) {
+      target.clear();
+      for (const std::string& item : ObscuranceArgumentParser::Split(v, ','))
+      {
+        int value = 0;
+        if (!p.Int(f, item, low, high, value))
+        {
+          return false;
+        }
+        target.push_back(value);
+      }
+      return !target.empty() || p.Fail(f + ": empty list");
+    };
+  };
   bool quick = false;
   p.AddText("--data", o.DataDir);
   p.AddOption("--volumes", list(o.Volumes, {}));
@@ -126,16 +142,18 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
   p.AddOption(
     "--densities", list(o.Densities, { "ct-bone", "ct-soft-tissue", "intensity" }));
   p.AddOption("--voxels", list(o.Visibility, { "all", "visible" }));
-  p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
-    o.Directions.clear();
-    for (const std::string& item : ObscuranceArgumentParser::Split(v, ','))
+  p.AddOption("--directions", [&, parse = integers(o.Directions, 12, 2562)](
+                                const std::string& f, const std::string& v) {
+    if (!parse(f, v))
     {
-      int count = 0;
-      if (!p.Int(f, item, 12, 2562, count))
+      return false;
+    }
+    for (int count : o.Directions)
+    {
+      if (count != 12 && count != 42 && count != 162 && count != 642 && count != 2562)
       {
-        return false;
+        return p.Fail(f + ": 12, 42, 162, 642 or 2562, got " + std::to_string(count));
       }
-      o.Directions.push_back(count);
     }
     return true;
   });
@@ -146,19 +164,7 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
   });
   p.AddSwitch("--no-memory", [&] { o.Memory = false; });
   p.AddSwitch("--no-preview", [&] { o.Preview = false; });
-  p.AddOption("--shrink", [&](const std::string& f, const std::string& v) {
-    o.Shrink.clear();
-    for (const std::string& item : ObscuranceArgumentParser::Split(v, ','))
-    {
-      int factor = 0;
-      if (!p.Int(f, item, 2, 8, factor))
-      {
-        return false;
-      }
-      o.Shrink.push_back(factor);
-    }
-    return !o.Shrink.empty() || p.Fail(f + ": empty list");
-  });
+  p.AddOption("--shrink", integers(o.Shrink, 2, 8));
   p.AddSwitch("--streaming", [&] { o.Streaming = true; });
   p.AddSwitch("--image-error", [&] { o.ImageError = true; });
   p.AddOption("--image-size", [&](const std::string& f, const std::string& v) {
@@ -304,8 +310,13 @@ int RunSingle(const Options& o)
   const long before = Bench::ProcStatusKiB("VmRSS");
   filter->Update();
   const long peak = Bench::ProcStatusKiB("VmHWM");
-  const double outputMiB =
-    filter->GetOutput()->GetPointData()->GetArray("Obscurance")->GetActualMemorySize() / 1024.0;
+  vtkDataArray* obscurance = filter->GetOutput()->GetPointData()->GetArray("Obscurance");
+  if (!obscurance)
+  {
+    std::cerr << "BenchmarkClinical --single: the obscurance failed (its error is above)\n";
+    return 3;
+  }
+  const double outputMiB = obscurance->GetActualMemorySize() / 1024.0;
   std::cout << "peak_above_input_mib " << (reset ? (peak - before) / 1024.0 : -1.0)
             << " output_mib " << outputMiB << "\n";
   return EXIT_SUCCESS;
@@ -552,6 +563,13 @@ int main(int argc, char* argv[])
             }
             const double wall0 = Bench::Now(), cpu0 = Bench::CpuSeconds();
             filter->Update();
+            if (!filter->GetOutput()->GetPointData()->GetArray("Obscurance"))
+            {
+              std::cerr << "BenchmarkClinical: the obscurance of " << name << " (" << grid
+                        << ", " << density << ", " << directions
+                        << " directions) failed (its error is above)\n";
+              return 3;
+            }
             row.Walls.push_back(Bench::Now() - wall0);
             row.Cpus.push_back(Bench::CpuSeconds() - cpu0);
             row.Output = row.Voxels * sizeof(float) / MiB;

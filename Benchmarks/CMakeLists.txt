@@ -55,6 +55,10 @@ if (BUILD_TESTING)
     obscurance_add_skipped_test(NAME "benchmark: BenchmarkClinical --write-volume to a missing folder fails"
       REASON "no ${OBSCURANCE_DATA_DIR}/stanford_cthead.vti")
   endif ()
+  # A direction count the filter refuses is refused with the options, before any work.
+  obscurance_add_status_test(NAME "benchmark: BenchmarkClinical --directions 13 is refused"
+    STATUS 1 EXPECTED "--directions: 12, 42, 162, 642 or 2562, got 13"
+    COMMAND BenchmarkClinical --directions 13)
   # --streaming: the memory-traffic row beside the exact one.
   if (EXISTS "${OBSCURANCE_DATA_DIR}/stanford_cthead.vti")
     obscurance_add_status_test(NAME "benchmark: BenchmarkClinical --streaming times the memory traffic alone"
