@@ -6,7 +6,7 @@
 //
 //   BenchmarkClinical [--data DIR] [--volumes a,b] [--grids LIST] [--densities LIST]
 //                     [--directions LIST] [--repeat N] [--dmax D] [--quick] [--json FILE]
-//                     [--no-preview] [--image-error]
+//                     [--no-preview] [--shrink LIST] [--image-error] [--streaming]
 //
 // Timings are medians of --repeat runs of Update() (wall and CPU time; on a shared machine
 // the CPU time is the steadier of the two).  Peak memory is measured in a child process per
