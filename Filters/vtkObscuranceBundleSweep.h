@@ -391,7 +391,6 @@ private:
   OBSCURANCE_NOINLINE void SweepLines(BundleBuffers<D>& buf, LineSpan* spans,
     std::uint32_t candidates, int count, int lo, int& touchedLo, int& touchedHi) const
   {
-    using vtkObscuranceLineSweep::NoRange;
     using vtkObscuranceLineSweep::StridedLine;
     using vtkObscuranceLineSweep::SweepRuns;
     using vtkObscuranceLineSweep::SweepVoxels;
@@ -407,17 +406,16 @@ private:
       {
         continue;
       }
-      NoRange range;
       const StridedLine<D, BundleSize> density{ buf.Density.data() + Slot(span, lo, j, 0) };
       if (p.Matrix.GetSize() == 0)
       {
         SweepRuns(density, n, span.R0 - span.W0, span.R1 - span.W0, this->Common, buf.Stack,
-          TabledOcclusion<PairSweep>(this, buf, span, lo, j), range);
+          TabledOcclusion<PairSweep>(this, buf, span, lo, j));
       }
       else if (this->ByRuns)
       {
         SweepRuns(density, n, span.R0 - span.W0, span.R1 - span.W0, this->Common, buf.Stack,
-          MatrixOcclusion<PairSweep>(this, buf, span, lo, j), range);
+          MatrixOcclusion<PairSweep>(this, buf, span, lo, j));
       }
       else
       {
@@ -430,8 +428,7 @@ private:
         {
           continue; // one value: nothing occluded
         }
-        SweepVoxels(
-          density, n, buf.Stack, MatrixOcclusion<PairSweep>(this, buf, span, lo, j), range);
+        SweepVoxels(density, n, buf.Stack, MatrixOcclusion<PairSweep>(this, buf, span, lo, j));
       }
       {
         // Only voxels within reach of one of another value than the common one can have a

@@ -21,9 +21,7 @@
  * The sweeps report what they find to an `Occlusion`, in window positions 0 .. n-1:
  * - `Voxel(at, by)`: `by` is the nearest occluder of `at` in one direction (SweepVoxels);
  * - `Run(first, last, behind, ahead)`: the voxels [first, last], all of one density, share
- *   their nearest occluders `behind` and `ahead` (-1: none) (SweepRuns);
- * and to a `Range`, `Add(first, last, behind, ahead)` for the same facts (the callers keep
- * the span of voxels that got a contribution; NoRange ignores them).
+ *   their nearest occluders `behind` and `ahead` (-1: none) (SweepRuns).
  *
  * NaN densities never occlude and are never occluded: they are skipped, and they end runs.
  * The densities are read through a `Line`, passed by value (a pointer-sized view: a copy
@@ -55,12 +53,6 @@ struct StridedLine
 {
   const D* Data;
   D operator[](int k) const { return this->Data[static_cast<std::size_t>(k) * Stride]; }
-};
-
-/// Ignores what the sweeps report (for callers that scatter every voxel).
-struct NoRange
-{
-  void Add(int, int, int, int) {}
 };
 
 /**
@@ -109,8 +101,8 @@ struct Stack
  * `occlusion.Voxel(at, by)`: the nearest occluder behind when `at` is pushed, the nearest
  * occluder ahead when it is popped.
  */
-template <typename D, typename Line, typename Occlusion, typename Range>
-void SweepVoxels(Line density, int n, Stack<D>& stack, const Occlusion& occlusion, Range& range)
+template <typename D, typename Line, typename Occlusion>
+void SweepVoxels(Line density, int n, Stack<D>& stack, const Occlusion& occlusion)
 {
   stack.Clear();
   D* stackValue = stack.Value.data();
@@ -129,7 +121,6 @@ void SweepVoxels(Line density, int n, Stack<D>& stack, const Occlusion& occlusio
     {
       --top;
       occlusion.Voxel(stackPosition[top], k);
-      range.Add(stackPosition[top], stackPosition[top], -1, k);
     }
     // What is left below is denser (the nearest occluder behind k) or equal (k shares its);
     // the sentinel gives -1 either way.
@@ -138,7 +129,6 @@ void SweepVoxels(Line density, int n, Stack<D>& stack, const Occlusion& occlusio
     if (behind >= 0)
     {
       occlusion.Voxel(k, behind);
-      range.Add(k, k, behind, -1);
     }
     stackValue[top] = value;
     stackPosition[top] = k;
@@ -157,9 +147,9 @@ void SweepVoxels(Line density, int n, Stack<D>& stack, const Occlusion& occlusio
  * pushed as one run without reading it (only the first and last positions, the possible
  * occluders of the voxels within, need to be readable through `density`).
  */
-template <typename D, typename Line, typename Occlusion, typename Range>
+template <typename D, typename Line, typename Occlusion>
 void SweepRuns(Line density, int n, int gathered0, int gathered1, D common, Stack<D>& stack,
-  const Occlusion& occlusion, Range& range)
+  const Occlusion& occlusion)
 {
   stack.Clear();
   D* stackValue = stack.Value.data();
@@ -174,7 +164,6 @@ void SweepRuns(Line density, int n, int gathered0, int gathered1, D common, Stac
     {
       --top;
       occlusion.Run(stackStart[top], stackEnd[top], stackBehind[top], start);
-      range.Add(stackStart[top], stackEnd[top], stackBehind[top], start);
     }
     const int behind = stackValue[top - 1] > value ? stackEnd[top - 1] : stackBehind[top - 1];
     stackValue[top] = value;
@@ -214,7 +203,6 @@ void SweepRuns(Line density, int n, int gathered0, int gathered1, D common, Stac
     if (stackBehind[top] >= 0)
     {
       occlusion.Run(stackStart[top], stackEnd[top], stackBehind[top], -1);
-      range.Add(stackStart[top], stackEnd[top], stackBehind[top], -1);
     }
   }
 }

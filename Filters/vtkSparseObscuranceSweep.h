@@ -245,9 +245,7 @@ private:
     const vtkObscuranceLineGeometry& line = *this->Line;
     const Occlusion occlusion{ position, line.Offset[0].data() - line.Lo,
       line.Offset[1].data() - line.Lo, this->Rho, deficit };
-    vtkObscuranceLineSweep::NoRange range;
-    vtkObscuranceLineSweep::SweepVoxels(
-      static_cast<const D*>(value), n, buffers.Stack, occlusion, range);
+    vtkObscuranceLineSweep::SweepVoxels(static_cast<const D*>(value), n, buffers.Stack, occlusion);
     std::uint32_t* sums = this->Set->Sums;
     for (int k = 0; k < n; ++k)
     {

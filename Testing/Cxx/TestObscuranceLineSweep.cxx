@@ -21,6 +21,7 @@ struct RecordingOcclusion
   mutable std::vector<int> Behind, Ahead;     // -1 until reported
   mutable std::vector<int> Reports;           // Run reports per position
   mutable std::vector<int> BehindReports, AheadReports; // Voxel reports per position
+  mutable std::vector<int> Marked;            // 1 where a report named an occluder
   mutable int BadReports = 0;                 // an occluder on the wrong side, or itself
 
   explicit RecordingOcclusion(std::size_t n)
@@ -29,11 +30,13 @@ struct RecordingOcclusion
     , Reports(n, 0)
     , BehindReports(n, 0)
     , AheadReports(n, 0)
+    , Marked(n, 0)
   {
   }
 
   void Voxel(int at, int by) const
   {
+    this->Marked[at] = 1;
     if (by < at)
     {
       this->Behind[at] = by;
@@ -57,29 +60,10 @@ struct RecordingOcclusion
       this->Behind[i] = behind;
       this->Ahead[i] = ahead;
       ++this->Reports[i];
+      this->Marked[i] |= behind >= 0 || ahead >= 0;
       if ((behind >= 0 && behind >= i) || (ahead >= 0 && ahead <= i))
       {
         ++this->BadReports;
-      }
-    }
-  }
-};
-
-/// Marks the positions a sweep says have an occluder.
-struct RecordingRange
-{
-  std::vector<int> Marked;
-  explicit RecordingRange(std::size_t n)
-    : Marked(n, 0)
-  {
-  }
-  void Add(int first, int last, int behind, int ahead)
-  {
-    if (behind >= 0 || ahead >= 0)
-    {
-      for (int i = first; i <= last; ++i)
-      {
-        this->Marked[i] = 1;
       }
     }
   }
@@ -141,8 +125,7 @@ void CheckSweeps(const std::vector<D>& line)
   stack.Reserve(line.size());
   {
     RecordingOcclusion occlusion(line.size());
-    RecordingRange range(line.size());
-    vtkObscuranceLineSweep::SweepVoxels(line.data(), n, stack, occlusion, range);
+    vtkObscuranceLineSweep::SweepVoxels(line.data(), n, stack, occlusion);
     CHECK(occlusion.Behind == expected.Behind);
     CHECK(occlusion.Ahead == expected.Ahead);
     CHECK(occlusion.BadReports == 0);
@@ -151,12 +134,11 @@ void CheckSweeps(const std::vector<D>& line)
       CHECK(occlusion.BehindReports[k] == (expected.Behind[k] >= 0 ? 1 : 0));
       CHECK(occlusion.AheadReports[k] == (expected.Ahead[k] >= 0 ? 1 : 0));
     }
-    CHECK(range.Marked == occluded);
+    CHECK(occlusion.Marked == occluded); // every occluded voxel reported, no other
   }
   {
     RecordingOcclusion occlusion(line.size());
-    RecordingRange range(line.size());
-    vtkObscuranceLineSweep::SweepRuns(line.data(), n, 0, n - 1, D(), stack, occlusion, range);
+    vtkObscuranceLineSweep::SweepRuns(line.data(), n, 0, n - 1, D(), stack, occlusion);
     CHECK(occlusion.Behind == expected.Behind);
     CHECK(occlusion.Ahead == expected.Ahead);
     CHECK(occlusion.BadReports == 0);
@@ -164,7 +146,7 @@ void CheckSweeps(const std::vector<D>& line)
     {
       CHECK(occlusion.Reports[k] == (occluded[k] ? 1 : 0)); // once a run, and only if occluded
     }
-    CHECK(range.Marked == occluded);
+    CHECK(occlusion.Marked == occluded); // every occluded voxel reported, no other
   }
 }
 }
@@ -229,9 +211,7 @@ TEST_CASE("line sweep by runs: the common ends are never read")
     vtkObscuranceLineSweep::Stack<std::uint8_t> stack;
     stack.Reserve(line.size());
     RecordingOcclusion occlusion(line.size());
-    vtkObscuranceLineSweep::NoRange range;
-    vtkObscuranceLineSweep::SweepRuns(
-      checked, n, gathered0, gathered1, common, stack, occlusion, range);
+    vtkObscuranceLineSweep::SweepRuns(checked, n, gathered0, gathered1, common, stack, occlusion);
     CHECK(outsideReads == 0);
     CHECK(occlusion.Behind == expected.Behind);
     CHECK(occlusion.Ahead == expected.Ahead);
@@ -256,8 +236,7 @@ TEST_CASE("line sweep: a strided column reads the same line")
   vtkObscuranceLineSweep::Stack<float> stack;
   stack.Reserve(b.size());
   RecordingOcclusion occlusion(b.size());
-  vtkObscuranceLineSweep::NoRange range;
-  vtkObscuranceLineSweep::SweepVoxels(column, 50, stack, occlusion, range);
+  vtkObscuranceLineSweep::SweepVoxels(column, 50, stack, occlusion);
   CHECK(occlusion.Behind == expected.Behind);
   CHECK(occlusion.Ahead == expected.Ahead);
 }
