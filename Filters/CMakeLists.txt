@@ -11,29 +11,16 @@ set(classes
   vtkViewpointSaliency)
 
 set(private_classes
-  vtkObscuranceDirections
   vtkSparseObscuranceVDB)
 
-# The filters' kernels and shared pieces (private, included by the filters' sources):
-# vtkImageObscurance's is vtkObscuranceDenseSweep.h and what it includes, from the paper's
-# line sweep (vtkObscuranceLineSweep.h) and its rho tables to the cache-level bundle sweep;
-# vtkSparseImageObscurance's reuses the line sweep and the tables.
+# The filters' shared pieces (private, included by the filters' sources).  The dense
+# obscurance is the core's (Core/, no VTK: vtkObscuranceCoreAdapters.h hands it the input);
+# vtkSparseImageObscurance reuses the core kernel's line sweep and tables (Core/Kernel/).
 set(private_headers
-  vtkObscuranceAccumulators.h
-  vtkObscuranceBundleLayout.h
-  vtkObscuranceBundleOcclusion.h
-  vtkObscuranceBundleSweep.h
-  vtkObscuranceConstantLines.h
-  vtkObscuranceDenseSweep.h
-  vtkObscuranceDensitySources.h
-  vtkObscuranceDistanceFunction.h
-  vtkObscuranceLineGeometry.h
-  vtkObscuranceLineSweep.h
-  vtkObscuranceOcclusionTables.h
+  vtkObscuranceCoreAdapters.h
   vtkObscuranceParameters.h
   vtkObscurancePassPointData.h
   vtkObscurancePieceRequest.h
-  vtkObscurancePlatform.h
   vtkImageSaliencyKernel.h
   vtkPhantomSourceHelpers.h
   vtkSaliencyInputs.h
@@ -58,6 +45,14 @@ vtk_module_set_properties(Obscurance::Filters CXX_STANDARD 17 CXX_STANDARD_REQUI
 # Nothing beyond VTK (and the header-only glm): vtkSparseImageObscurance::WriteVDB's OpenVDB
 # side is in Obscurance::IO, which registers it when loaded (vtkSparseObscuranceVDB.h).
 vtk_module_link(Obscurance::Filters PRIVATE glm::glm)
+
+# The core, built with every build of this module (the library, the ParaView plugin, VTK's
+# Remote/ tree), linked in statically: nothing more to install.
+if (NOT TARGET ObscuranceCore)
+  add_subdirectory("${CMAKE_CURRENT_SOURCE_DIR}/../Core" "${CMAKE_CURRENT_BINARY_DIR}/Core")
+endif ()
+vtk_module_link(Obscurance::Filters PRIVATE ObscuranceCore)
+vtk_module_include(Obscurance::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Core/Kernel")
 
 # The saliency kernels vectorise their square roots only when sqrt need not set errno (we
 # never read errno).

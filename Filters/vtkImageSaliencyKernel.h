@@ -10,7 +10,7 @@
 #define vtkImageSaliencyKernel_h
 
 #include "vtkImageSaliency.h"
-#include "vtkObscurancePlatform.h"
+#include "ObscurancePlatform.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"

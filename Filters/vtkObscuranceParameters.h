@@ -11,7 +11,8 @@
 #ifndef vtkObscuranceParameters_h
 #define vtkObscuranceParameters_h
 
-#include "vtkObscuranceDirections.h"
+#include "obscurance/Directions.h"
+#include "obscurance/Settings.h"
 
 #include "vtkDataArray.h"
 #include "vtkIndent.h"
@@ -27,23 +28,13 @@ namespace vtkObscuranceParameters
 /// The rho function's name, for GetDistanceFunctionAsString and PrintSelf.
 inline const char* DistanceFunctionName(int function)
 {
-  switch (function)
-  {
-    case 0:
-      return "AllOrNothing";
-    case 1:
-      return "Linear";
-    case 2:
-      return "Exponential";
-    default:
-      return "SquareRoot";
-  }
+  return obscurance::DistanceFunctionName(function);
 }
 
-/// The automatic MaxDistance: 64 times the smallest spacing.
+/// The automatic MaxDistance (obscurance::AutomaticMaxDistance).
 inline double AutomaticMaxDistance(const double spacing[3])
 {
-  return 64.0 * std::min({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
+  return obscurance::AutomaticMaxDistance(spacing);
 }
 
 /// MaxDistance for `spacing`, resolving the automatic default.
@@ -88,10 +79,10 @@ inline bool ValidateSpacing(vtkObject* self, const double spacing[3], const char
 template <typename Filter>
 bool Validate(Filter* self, const double spacing[3])
 {
-  if (!vtkObscuranceDirections::IsValidCount(self->GetNumberOfDirections()))
+  if (!obscurance::IsValidDirectionCount(self->GetNumberOfDirections()))
   {
-    vtkErrorWithObjectMacro(self, "NumberOfDirections must be 12, 42, 162, 642 or 2562, not "
-        << self->GetNumberOfDirections());
+    vtkErrorWithObjectMacro(self, "NumberOfDirections must be "
+        << obscurance::DirectionCountsText() << ", not " << self->GetNumberOfDirections());
     return false;
   }
   if (!ValidateSpacing(self, spacing, "Input"))

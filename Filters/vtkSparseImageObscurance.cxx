@@ -1,6 +1,6 @@
 #include "vtkSparseImageObscurance.h"
 
-#include "vtkObscuranceDirections.h"
+#include "obscurance/Directions.h"
 #include "vtkObscuranceParameters.h"
 #include "vtkSparseObscuranceInternals.h"
 #include "vtkSparseObscuranceVDB.h"
@@ -247,8 +247,8 @@ int vtkSparseImageObscurance::RequestData(
   }
   internals.Account(static_cast<vtkTypeInt64>(entries.Size()));
 
-  const std::vector<glm::dvec3> directions =
-    vtkObscuranceDirections::Generate(this->NumberOfDirections);
+  const std::vector<obscurance::Vector3> directions =
+    obscurance::GenerateDirections(this->NumberOfDirections);
   bool completed = false;
   switch (internals.DensityType)
   {

@@ -10,18 +10,18 @@
 
 #include "vtkSparseImageObscurance.h"
 
-#include "vtkObscuranceAccumulators.h" // ObscuranceScaleFor
-#include "vtkObscuranceDensitySources.h" // UsesLookupTable
-#include "vtkObscuranceLineGeometry.h"
-#include "vtkObscuranceLineSweep.h" // IsNaN
-#include "vtkObscuranceOcclusionTables.h"
+#include "ObscuranceAccumulators.h" // ObscuranceScaleFor
+#include "ObscuranceDensitySources.h" // UsesLookupTable
+#include "ObscuranceLineGeometry.h"
+#include "ObscuranceLineSweep.h" // IsNaN
+#include "ObscuranceOcclusionTables.h"
 #include "vtkSparseObscuranceSweep.h"
 
 #include "vtkPiecewiseFunction.h"
 #include "vtkSMPTools.h"
 #include "vtkType.h"
 
-#include <glm/vec3.hpp>
+#include "obscurance/Vector3.h"
 
 #include <algorithm>
 #include <cmath>
@@ -274,21 +274,21 @@ public:
    * Returns false when aborted.
    */
   template <typename D>
-  bool Sweep(vtkSparseImageObscurance* filter, const std::vector<glm::dvec3>& directions,
+  bool Sweep(vtkSparseImageObscurance* filter, const std::vector<obscurance::Vector3>& directions,
     double dmax, int function, std::uint32_t* sums, LineEntry* entries)
   {
     ActiveSet<D> set{ this->Count, this->Index.As<int>(), this->Density.As<D>(), sums };
-    const glm::dvec3 spacing(this->Spacing[0], this->Spacing[1], this->Spacing[2]);
+    const obscurance::Vector3 spacing(this->Spacing[0], this->Spacing[1], this->Spacing[2]);
     const int* whole = this->WholeExtent;
-    vtkObscuranceLineGeometry line;
+    ObscuranceLineGeometry line;
     RhoTable rho;
     const std::size_t pairs = directions.size() / 2;
     const float scale = static_cast<float>(ObscuranceScaleFor(directions.size()));
     vtkTypeInt64 pairBytes = 0;
     for (std::size_t d = 0; d < pairs; ++d)
     {
-      const glm::dvec3 u = directions[2 * d];
-      const int m = vtkObscuranceLineGeometry::MajorAxis(u / spacing);
+      const obscurance::Vector3 u = directions[2 * d];
+      const int m = ObscuranceLineGeometry::MajorAxis(u / spacing);
       line.Build(u, spacing, whole[2 * m], whole[2 * m + 1]);
       const int a = line.Minor[0], b = line.Minor[1];
       const double stepsLimit = std::floor(dmax / this->Spacing[m]);

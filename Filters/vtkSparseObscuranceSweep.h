@@ -3,16 +3,16 @@
  * @brief  vtkSparseImageObscurance's kernel: the active voxels bucketed by line and swept.
  *
  * Private to Obscurance::Filters.  The line sweep is the paper's, shared with the dense
- * filter (vtkObscuranceLineSweep.h), and rho comes from the same RhoTable
- * (vtkObscuranceOcclusionTables.h) in double precision, so that both filters evaluate the
+ * filter (ObscuranceLineSweep.h), and rho comes from the same RhoTable
+ * (ObscuranceOcclusionTables.h) in double precision, so that both filters evaluate the
  * definition with the same operations.
  */
 #ifndef vtkSparseObscuranceSweep_h
 #define vtkSparseObscuranceSweep_h
 
-#include "vtkObscuranceLineGeometry.h"
-#include "vtkObscuranceLineSweep.h"
-#include "vtkObscuranceOcclusionTables.h"
+#include "ObscuranceLineGeometry.h"
+#include "ObscuranceLineSweep.h"
+#include "ObscuranceOcclusionTables.h"
 
 #include "vtkSMPThreadLocal.h"
 #include "vtkType.h"
@@ -73,7 +73,7 @@ struct SweepBuffers
   std::vector<D> Value;
   std::vector<int> Position;
   std::vector<float> Deficit;
-  vtkObscuranceLineSweep::Stack<D> Stack;
+  ObscuranceLineSweep::Stack<D> Stack;
   void Reserve(std::size_t n)
   {
     if (this->Value.size() < n)
@@ -110,7 +110,7 @@ class PairSweep
 {
 public:
   const ActiveSet<D>* Set = nullptr;
-  const vtkObscuranceLineGeometry* Line = nullptr;
+  const ObscuranceLineGeometry* Line = nullptr;
   const RhoTable* Rho = nullptr;
   int Lo[3] = { 0, 0, 0 }; // lowest global index per axis
   int KeyALo = 0, KeyBLo = 0;
@@ -129,7 +129,7 @@ public:
    */
   void Bucket()
   {
-    const vtkObscuranceLineGeometry& line = *this->Line;
+    const ObscuranceLineGeometry& line = *this->Line;
     const int m = line.Major, a = line.Minor[0], b = line.Minor[1];
     const int* index = this->Set->Index;
     const int* offsetB = line.Offset[1].data() - line.Lo;
@@ -242,10 +242,10 @@ private:
     {
       return; // nothing occludes anything on a constant line
     }
-    const vtkObscuranceLineGeometry& line = *this->Line;
+    const ObscuranceLineGeometry& line = *this->Line;
     const Occlusion occlusion{ position, line.Offset[0].data() - line.Lo,
       line.Offset[1].data() - line.Lo, this->Rho, deficit };
-    vtkObscuranceLineSweep::SweepVoxels(static_cast<const D*>(value), n, buffers.Stack, occlusion);
+    ObscuranceLineSweep::SweepVoxels(static_cast<const D*>(value), n, buffers.Stack, occlusion);
     std::uint32_t* sums = this->Set->Sums;
     for (int k = 0; k < n; ++k)
     {

@@ -2,8 +2,8 @@
 
 #include "vtkSaliencyInputs.h"
 
-#include "vtkObscuranceDirections.h"
-#include "vtkObscuranceLineGeometry.h"
+#include "obscurance/Directions.h"
+#include "ObscuranceLineGeometry.h"
 #include "vtkObscuranceParameters.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -80,7 +80,7 @@ int vtkViewpointSaliency::RequestData(
     return 0;
   }
 
-  if (!vtkObscuranceDirections::IsValidCount(this->NumberOfViewpoints))
+  if (!obscurance::IsValidDirectionCount(this->NumberOfViewpoints))
   {
     vtkErrorMacro(
       "NumberOfViewpoints must be 12, 42, 162, 642 or 2562, not " << this->NumberOfViewpoints);
@@ -148,13 +148,13 @@ int vtkViewpointSaliency::RequestData(
   {
     saliencyWorker(saliency, layoutX.Alpha, layoutX.Weighted);
   }
-  const std::vector<glm::dvec3> directions =
-    vtkObscuranceDirections::Generate(this->NumberOfViewpoints);
-  const glm::dvec3 s(spacing[0], spacing[1], spacing[2]);
+  const std::vector<obscurance::Vector3> directions =
+    obscurance::GenerateDirections(this->NumberOfViewpoints);
+  const obscurance::Vector3 s(spacing[0], spacing[1], spacing[2]);
   bool majorX = false;
   for (const auto& u : directions)
   {
-    majorX = majorX || vtkObscuranceLineGeometry::MajorAxis(u / s) == 0;
+    majorX = majorX || ObscuranceLineGeometry::MajorAxis(u / s) == 0;
   }
   if (majorX)
   {

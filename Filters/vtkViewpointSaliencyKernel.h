@@ -9,8 +9,8 @@
 #ifndef vtkViewpointSaliencyKernel_h
 #define vtkViewpointSaliencyKernel_h
 
-#include "vtkObscuranceLineGeometry.h"
-#include "vtkObscurancePlatform.h"
+#include "ObscuranceLineGeometry.h"
+#include "ObscurancePlatform.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
@@ -18,7 +18,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkSMPTools.h"
 
-#include <glm/vec3.hpp>
+#include "obscurance/Vector3.h"
 
 #include <algorithm>
 #include <atomic>
@@ -283,12 +283,12 @@ void Transpose(const Layout& in, Layout& out)
 }
 
 /// Rays, key tables and sweep order of one view.
-void SetUpView(const glm::dvec3& u, const int extent[6], const double spacing[3],
+void SetUpView(const obscurance::Vector3& u, const int extent[6], const double spacing[3],
   const Layout* layouts[3], View& view)
 {
-  const glm::dvec3 s(spacing[0], spacing[1], spacing[2]);
-  vtkObscuranceLineGeometry line;
-  const int m = vtkObscuranceLineGeometry::MajorAxis(u / s);
+  const obscurance::Vector3 s(spacing[0], spacing[1], spacing[2]);
+  ObscuranceLineGeometry line;
+  const int m = ObscuranceLineGeometry::MajorAxis(u / s);
   line.Build(u, s, extent[2 * m], extent[2 * m + 1]);
   const int a = line.Minor[0];
   const int b = line.Minor[1];
@@ -325,7 +325,7 @@ void SetUpView(const glm::dvec3& u, const int extent[6], const double spacing[3]
     }
   }
   // Towards the viewer, coordinate j moves with the sign of v_j: sweep from that side.
-  const glm::dvec3 v = u / s;
+  const obscurance::Vector3 v = u / s;
   for (int l = 0; l < 3; ++l)
   {
     view.Descending[l] = v[layout.Axes[l]] > 0.0;

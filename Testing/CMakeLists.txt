@@ -19,7 +19,9 @@ set(unit_tests
   Cxx/TestPassInputArrays.cxx
   Cxx/TestViewpointCameras.cxx
   Cxx/TestTransferFunctionEdits.cxx
-  Cxx/TestVisibleVoxelsOnly.cxx)
+  Cxx/TestVisibleVoxelsOnly.cxx
+  Cxx/TestCoreParallel.cxx
+  Cxx/TestCorePiecewiseFunction.cxx)
 if (OBSCURANCE_USE_OPENVDB)
   list(APPEND unit_tests Cxx/TestObscuranceVDBIO.cxx)
   # Reads vtkSparseImageObscurance's .vdb back with OpenVDB itself.
@@ -36,6 +38,9 @@ if (OBSCURANCE_USE_OPENVDB)
 endif ()
 target_compile_definitions(ObscuranceUnitTests PRIVATE
   "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
+# The core's own tests (Cxx/TestCore*.cxx) and the line-sweep test read the core directly.
+target_link_libraries(ObscuranceUnitTests PRIVATE ObscuranceCore glm::glm)
+target_include_directories(ObscuranceUnitTests PRIVATE "${PROJECT_SOURCE_DIR}/Core/Kernel")
 set_target_properties(ObscuranceUnitTests PROPERTIES CXX_STANDARD 17)
 if (OBSCURANCE_USE_OPENVDB)
   # The VDB tests also write foreign files and inspect files with OpenVDB itself.
@@ -116,13 +121,13 @@ foreach (name IN LISTS rendering_tests)
 endforeach ()
 
 # --- Other compilers --------------------------------------------------------------------------
-# Filters must build with Clang as well as GCC, with the portable fallbacks of
-# vtkObscurancePlatform.h, and without OpenVDB: its sources compiled syntax only (about a
+# Filters and the core must build with Clang as well as GCC, with the portable fallbacks of
+# Core/Kernel/ObscurancePlatform.h, and without OpenVDB: its sources compiled syntax only (about a
 # minute on the 2-core machine), skipped where no clang++ is installed (Debian: clang-14).
 find_program(OBSCURANCE_CLANGXX NAMES clang++ clang++-16 clang++-15 clang++-14
   DOC "Clang compiler for the 'build: Filters with clang' test")
 if (OBSCURANCE_CLANGXX)
-  file(GLOB _filters_sources "${PROJECT_SOURCE_DIR}/Filters/*.cxx")
+  file(GLOB _filters_sources "${PROJECT_SOURCE_DIR}/Filters/*.cxx" "${PROJECT_SOURCE_DIR}/Core/*.cxx")
   get_target_property(_vtk_includes VTK::CommonCore INTERFACE_INCLUDE_DIRECTORIES)
   # Lists travel to the script with '|' for ';' (add_test would split them into arguments).
   string(REPLACE ";" "|" _filters_sources "${_filters_sources}")
@@ -130,8 +135,8 @@ if (OBSCURANCE_CLANGXX)
   add_test(NAME "build: Filters with clang"
     COMMAND "${CMAKE_COMMAND}" "-DCOMPILER=${OBSCURANCE_CLANGXX}"
       "-DSOURCES=${_filters_sources}"
-      "-DFALLBACK_SOURCES=${PROJECT_SOURCE_DIR}/Filters/vtkImageObscurance.cxx"
-      "-DINCLUDES=${PROJECT_SOURCE_DIR}/Filters|${CMAKE_BINARY_DIR}/Filters"
+      "-DFALLBACK_SOURCES=${PROJECT_SOURCE_DIR}/Core/Obscurance.cxx"
+      "-DINCLUDES=${PROJECT_SOURCE_DIR}/Filters|${CMAKE_BINARY_DIR}/Filters|${PROJECT_SOURCE_DIR}/Core|${PROJECT_SOURCE_DIR}/Core/Kernel"
       "-DSYSTEM_INCLUDES=${_vtk_includes}"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckClang.cmake")
   set_tests_properties("build: Filters with clang" PROPERTIES LABELS clang TIMEOUT 600)

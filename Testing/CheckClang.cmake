@@ -1,6 +1,6 @@
 # Compiles the given sources with another compiler, syntax only (no code generation: a few
 # seconds a file), so that the module keeps building with Clang as well as GCC, and also
-# with the portable fallbacks of vtkObscurancePlatform.h (what a compiler without GCC's
+# with the portable fallbacks of ObscurancePlatform.h (what a compiler without GCC's
 # builtins gets).  Run by ctest ("build: Filters with clang"), with
 #   -DCOMPILER=clang++ -DSOURCES=a.cxx|b.cxx -DINCLUDES=dir|dir -DSYSTEM_INCLUDES=dir|dir
 #   -DFALLBACK_SOURCES=a.cxx

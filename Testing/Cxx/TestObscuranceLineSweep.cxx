@@ -1,9 +1,9 @@
-// The nearest-occluder stack sweep of one line (vtkObscuranceLineSweep.h, the paper's
+// The nearest-occluder stack sweep of one line (ObscuranceLineSweep.h, the paper's
 // section 3.1) against the brute-force search of ObscuranceReference::NearestOccluders, on
 // plain std::vector lines: random lines with ties and NaN, both sweeps, both directions.
 #include "ObscuranceReference.h"
 
-#include "vtkObscuranceLineSweep.h"
+#include "ObscuranceLineSweep.h"
 
 #include <catch2/catch.hpp>
 
@@ -121,11 +121,11 @@ void CheckSweeps(const std::vector<D>& line)
   {
     occluded[k] = expected.Behind[k] >= 0 || expected.Ahead[k] >= 0;
   }
-  vtkObscuranceLineSweep::Stack<D> stack;
+  ObscuranceLineSweep::Stack<D> stack;
   stack.Reserve(line.size());
   {
     RecordingOcclusion occlusion(line.size());
-    vtkObscuranceLineSweep::SweepVoxels(line.data(), n, stack, occlusion);
+    ObscuranceLineSweep::SweepVoxels(line.data(), n, stack, occlusion);
     CHECK(occlusion.Behind == expected.Behind);
     CHECK(occlusion.Ahead == expected.Ahead);
     CHECK(occlusion.BadReports == 0);
@@ -138,7 +138,7 @@ void CheckSweeps(const std::vector<D>& line)
   }
   {
     RecordingOcclusion occlusion(line.size());
-    vtkObscuranceLineSweep::SweepRuns(line.data(), n, 0, n - 1, D(), stack, occlusion);
+    ObscuranceLineSweep::SweepRuns(line.data(), n, 0, n - 1, D(), stack, occlusion);
     CHECK(occlusion.Behind == expected.Behind);
     CHECK(occlusion.Ahead == expected.Ahead);
     CHECK(occlusion.BadReports == 0);
@@ -208,10 +208,10 @@ TEST_CASE("line sweep by runs: the common ends are never read")
       ObscuranceReference::NearestOccluders(AsDoubles(line));
     int outsideReads = 0;
     const CheckedLine<std::uint8_t> checked{ &line, gathered0, gathered1, &outsideReads };
-    vtkObscuranceLineSweep::Stack<std::uint8_t> stack;
+    ObscuranceLineSweep::Stack<std::uint8_t> stack;
     stack.Reserve(line.size());
     RecordingOcclusion occlusion(line.size());
-    vtkObscuranceLineSweep::SweepRuns(checked, n, gathered0, gathered1, common, stack, occlusion);
+    ObscuranceLineSweep::SweepRuns(checked, n, gathered0, gathered1, common, stack, occlusion);
     CHECK(outsideReads == 0);
     CHECK(occlusion.Behind == expected.Behind);
     CHECK(occlusion.Ahead == expected.Ahead);
@@ -230,13 +230,13 @@ TEST_CASE("line sweep: a strided column reads the same line")
   {
     rows.insert(rows.end(), { a[k], b[k], c[k] });
   }
-  const vtkObscuranceLineSweep::StridedLine<float, 3> column{ rows.data() + 1 };
+  const ObscuranceLineSweep::StridedLine<float, 3> column{ rows.data() + 1 };
   const ObscuranceReference::LineOccluders expected =
     ObscuranceReference::NearestOccluders(AsDoubles(b));
-  vtkObscuranceLineSweep::Stack<float> stack;
+  ObscuranceLineSweep::Stack<float> stack;
   stack.Reserve(b.size());
   RecordingOcclusion occlusion(b.size());
-  vtkObscuranceLineSweep::SweepVoxels(column, 50, stack, occlusion);
+  ObscuranceLineSweep::SweepVoxels(column, 50, stack, occlusion);
   CHECK(occlusion.Behind == expected.Behind);
   CHECK(occlusion.Ahead == expected.Ahead);
 }

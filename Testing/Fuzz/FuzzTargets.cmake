@@ -4,7 +4,8 @@
 # instantiations (use scripts/fuzz.sh ObscuranceFilter SECONDS).
 obscurance_fuzz_target(ObscuranceFilter NO_SHORT_RUN
   MODULE Obscurance::Filters ObscuranceReference
-  SOURCES Filters/vtkImageObscurance.cxx Filters/vtkObscuranceDirections.cxx
+  SOURCES Filters/vtkImageObscurance.cxx Core/Directions.cxx Core/Obscurance.cxx
+    Core/Parallel.cxx Core/PiecewiseFunction.cxx
     Testing/Reference/ObscuranceReference.cxx
   EXPORT_HEADERS vtkObscuranceFiltersModule
   VTK CommonCore CommonDataModel CommonExecutionModel RenderingCore)

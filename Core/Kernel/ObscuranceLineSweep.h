@@ -1,5 +1,5 @@
 /**
- * @file   vtkObscuranceLineSweep.h
+ * @file   ObscuranceLineSweep.h
  * @brief  The paper's algorithm on one line: every voxel's nearest occluder in both directions.
  *
  * Private to Obscurance::Filters.  Ruiz et al. 2008, section 3.1: "voxel v_i occludes
@@ -29,16 +29,16 @@
  * cannot prove unrelated): `line[k]` is the density at position k (StridedLine for a column
  * of a buffer, a plain pointer for a line alone).
  */
-#ifndef vtkObscuranceLineSweep_h
-#define vtkObscuranceLineSweep_h
+#ifndef ObscuranceLineSweep_h
+#define ObscuranceLineSweep_h
 
-#include "vtkObscurancePlatform.h"
+#include "ObscurancePlatform.h"
 
 #include <cstddef>
 #include <limits>
 #include <vector>
 
-namespace vtkObscuranceLineSweep
+namespace ObscuranceLineSweep
 {
 /// False for integers (folded away by the compiler).
 template <typename T>

@@ -1,18 +1,17 @@
 /**
- * @file   vtkObscuranceBundleLayout.h
+ * @file   ObscuranceBundleLayout.h
  * @brief  How vtkImageObscurance lays out the lines of a direction pair in memory.
  *
  * Private to Obscurance::Filters: the extents and strides of a sweep, what one direction
  * pair shares between the threads, the bundle size and the per-thread bundle buffers.
  */
-#ifndef vtkObscuranceBundleLayout_h
-#define vtkObscuranceBundleLayout_h
+#ifndef ObscuranceBundleLayout_h
+#define ObscuranceBundleLayout_h
 
-#include "vtkObscuranceLineGeometry.h"
-#include "vtkObscuranceLineSweep.h"
-#include "vtkObscuranceOcclusionTables.h"
+#include "ObscuranceLineGeometry.h"
+#include "ObscuranceLineSweep.h"
+#include "ObscuranceOcclusionTables.h"
 
-#include "vtkType.h"
 
 #include <algorithm>
 #include <cstddef>
@@ -27,7 +26,7 @@ namespace
 struct SweepBox
 {
   int Extent[6];
-  vtkIdType Stride[3];
+  std::int64_t Stride[3];
 
   void Set(const int extent[6])
   {
@@ -43,11 +42,11 @@ struct SweepBox
 /// Everything one direction pair needs, shared read-only by the threads.
 struct DirectionPair
 {
-  vtkObscuranceLineGeometry Line;
+  ObscuranceLineGeometry Line;
   RhoTable Rho;
   OcclusionMatrix Matrix;
   SweepBox In, Out;
-  std::vector<vtkIdType> InDelta, OutDelta; // per major-axis position (from In.Lo(m))
+  std::vector<std::int64_t> InDelta, OutDelta; // per major-axis position (from In.Lo(m))
 };
 
 /**
@@ -79,8 +78,8 @@ struct BundleBuffers
   std::vector<std::uint32_t> Deficit;
   std::vector<float> ColourDeficit; // [row][line][rgb] ([line][row][rgb] along x): sum of
                                     // (ambient - rho C)
-  std::vector<vtkIdType> Colour;    // [row][line]: where the voxel's colour is
-  vtkObscuranceLineSweep::Stack<D> Stack; // of the line being swept
+  std::vector<std::int64_t> Colour;    // [row][line]: where the voxel's colour is
+  ObscuranceLineSweep::Stack<D> Stack; // of the line being swept
   std::vector<std::uint32_t> RowLines; // [row]: lines with a voxel of another value there
   std::vector<std::uint32_t> VisibleRowLines; // [row]: lines with a visible voxel there
   /// `colour`: spectral output; `colourIndices`: colours looked up by voxel, not by density.

@@ -1,5 +1,5 @@
 /**
- * @file   vtkObscurancePlatform.h
+ * @file   ObscurancePlatform.h
  * @brief  The compiler and operating-system specifics of the obscurance kernels, in one place.
  *
  * Private to Obscurance::Filters.  Every helper has a portable fallback, so that the module
@@ -8,8 +8,8 @@
  * OBSCURANCE_PORTABLE_FALLBACKS selects the fallbacks everywhere (the clang check of
  * Testing/CheckCompilers.cmake compiles the module both ways).
  */
-#ifndef vtkObscurancePlatform_h
-#define vtkObscurancePlatform_h
+#ifndef ObscurancePlatform_h
+#define ObscurancePlatform_h
 
 #include <cstddef>
 #include <cstdint>
@@ -61,7 +61,7 @@
 #endif
 
 /// True where the bytes of an integer are stored lowest first (the byte-flag packing of
-/// vtkObscuranceConstantLines.h relies on it, and uses a plain loop elsewhere).
+/// ObscuranceConstantLines.h relies on it, and uses a plain loop elsewhere).
 #if defined(OBSCURANCE_PORTABLE_FALLBACKS)
 #define OBSCURANCE_LITTLE_ENDIAN 0
 #elif defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__)
@@ -72,7 +72,7 @@
 #define OBSCURANCE_LITTLE_ENDIAN 0
 #endif
 
-namespace vtkObscurancePlatform
+namespace ObscurancePlatform
 {
 /// Index of the lowest set bit of a non-zero word.
 inline int LowestBit(std::uint32_t word)

@@ -1,5 +1,5 @@
 /**
- * @file   vtkObscuranceOcclusionTables.h
+ * @file   ObscuranceOcclusionTables.h
  * @brief  rho tabulated per step of a direction pair, and the occlusion matrix built from it.
  *
  * Private to Obscurance::Filters.  Along the lines of one direction pair the distance of an
@@ -8,14 +8,14 @@
  * once per pair of positions (OcclusionMatrix).  Both hold the fixed-point deficit
  * round((1 - rho) scale) that the accumulators sum exactly.
  */
-#ifndef vtkObscuranceOcclusionTables_h
-#define vtkObscuranceOcclusionTables_h
+#ifndef ObscuranceOcclusionTables_h
+#define ObscuranceOcclusionTables_h
 
-#include "vtkObscuranceDistanceFunction.h"
-#include "vtkObscuranceLineGeometry.h"
-#include "vtkObscurancePlatform.h"
+#include "ObscuranceDistanceFunction.h"
+#include "ObscuranceLineGeometry.h"
+#include "ObscurancePlatform.h"
 
-#include "vtkSMPTools.h"
+#include "obscurance/Parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -46,7 +46,7 @@ public:
     float Occluded;        // 1 within dmax, 0 beyond
   };
 
-  void Build(const vtkObscuranceLineGeometry& line, const double spacing[3], double dmax,
+  void Build(const ObscuranceLineGeometry& line, const double spacing[3], double dmax,
     int function, int maxSteps, double scale)
   {
     this->Line = &line;
@@ -133,9 +133,9 @@ private:
   /// The definition: rho of the occluder's distance, -1 beyond dmax.
   double EvaluateRho(int steps, int da, int db) const
   {
-    const double d = vtkObscuranceOccluderDistance(this->Spacing[this->Line->Major],
+    const double d = ObscuranceOccluderDistance(this->Spacing[this->Line->Major],
       this->Spacing[this->Line->Minor[0]], this->Spacing[this->Line->Minor[1]], steps, da, db);
-    return d <= this->DMax ? vtkObscuranceRho(this->Function, d, this->DMax) : -1.0;
+    return d <= this->DMax ? ObscuranceRho(this->Function, d, this->DMax) : -1.0;
   }
 
   /// The entry of a rho (-1: beyond dmax, open).
@@ -149,7 +149,7 @@ private:
       static_cast<float>(rho), 1.0f };
   }
 
-  const vtkObscuranceLineGeometry* Line = nullptr;
+  const ObscuranceLineGeometry* Line = nullptr;
   double Spacing[3] = { 1, 1, 1 };
   double DMax = 1;
   double Scale = 1;
@@ -173,7 +173,7 @@ public:
   static constexpr std::size_t MaxBytes = std::size_t(16) << 20;
 
   /// Tabulates positions [line.Lo, line.Lo + n); leaves the table empty when too large.
-  void Build(const RhoTable& rho, const vtkObscuranceLineGeometry& line, int n, bool colour)
+  void Build(const RhoTable& rho, const ObscuranceLineGeometry& line, int n, bool colour)
   {
     const std::size_t cells = static_cast<std::size_t>(n) * static_cast<std::size_t>(n);
     const std::size_t bytes = cells * (sizeof(std::uint32_t) + (colour ? 2 * sizeof(float) : 0));
@@ -188,8 +188,8 @@ public:
     this->Occluded.resize(colour ? cells : 0);
     const int* offsetA = line.Offset[0].data();
     const int* offsetB = line.Offset[1].data();
-    vtkSMPTools::For(0, n, [&](vtkIdType p0, vtkIdType p1) {
-      for (vtkIdType p = p0; p < p1; ++p)
+    obscurance::ParallelFor(0, n, [&](std::int64_t p0, std::int64_t p1) {
+      for (std::int64_t p = p0; p < p1; ++p)
       {
         const std::size_t row = static_cast<std::size_t>(p) * n;
         for (int q = 0; q < n; ++q)

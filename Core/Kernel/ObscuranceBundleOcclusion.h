@@ -1,23 +1,23 @@
 /**
- * @file   vtkObscuranceBundleOcclusion.h
+ * @file   ObscuranceBundleOcclusion.h
  * @brief  What a line sweep's occlusions add to a bundle's deficit buffers.
  *
- * Private to Obscurance::Filters.  The Occlusion types of vtkObscuranceLineSweep.h for the
+ * Private to Obscurance::Filters.  The Occlusion types of ObscuranceLineSweep.h for the
  * dense filter: TabledOcclusion reads the RhoTable (lines too long for a matrix),
  * MatrixOcclusion the OcclusionMatrix (a run occluded by one voxel reads a contiguous row).
  * Both add the fixed-point deficit 1 - rho and, with colour, ambient - rho C, behind first,
  * then ahead, so that the float colour sums round alike.  Only the part of a run within
  * reach of its occluders gets anything (ReachedParts).
  *
- * `Sweep` is the PairSweep of vtkObscuranceBundleSweep.h: its direction pair, colour table
+ * `Sweep` is the PairSweep of ObscuranceBundleSweep.h: its direction pair, colour table
  * and ambient colour, and where its buffers keep a line's voxels and colours.
  */
-#ifndef vtkObscuranceBundleOcclusion_h
-#define vtkObscuranceBundleOcclusion_h
+#ifndef ObscuranceBundleOcclusion_h
+#define ObscuranceBundleOcclusion_h
 
-#include "vtkObscuranceBundleLayout.h"
-#include "vtkObscuranceOcclusionTables.h"
-#include "vtkObscurancePlatform.h"
+#include "ObscuranceBundleLayout.h"
+#include "ObscuranceOcclusionTables.h"
+#include "ObscurancePlatform.h"
 
 #include <algorithm>
 #include <cstddef>

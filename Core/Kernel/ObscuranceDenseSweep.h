@@ -1,5 +1,5 @@
 /**
- * @file   vtkObscuranceDenseSweep.h
+ * @file   ObscuranceDenseSweep.h
  * @brief  vtkImageObscurance's sweep of every direction pair, for the input's type and mode.
  *
  * Private to Obscurance::Filters.  Dispatcher picks the density and colour sources for the
@@ -7,30 +7,28 @@
  * SweepAll runs the PairSweep of every direction pair over the lines that meet the output
  * extent, adding to the accumulators.
  */
-#ifndef vtkObscuranceDenseSweep_h
-#define vtkObscuranceDenseSweep_h
+#ifndef ObscuranceDenseSweep_h
+#define ObscuranceDenseSweep_h
 
-#include "vtkImageObscurance.h" // DensityModes
-#include "vtkObscuranceAccumulators.h"
-#include "vtkObscuranceBundleLayout.h"
-#include "vtkObscuranceBundleSweep.h"
-#include "vtkObscuranceConstantLines.h"
-#include "vtkObscuranceDensitySources.h"
-#include "vtkObscuranceLineGeometry.h"
-#include "vtkObscuranceLineSweep.h"
-#include "vtkObscuranceVisibleVoxels.h"
+#include "ObscuranceAccumulators.h"
+#include "ObscuranceBundleLayout.h"
+#include "ObscuranceBundleSweep.h"
+#include "ObscuranceConstantLines.h"
+#include "ObscuranceDensitySources.h"
+#include "ObscuranceLineGeometry.h"
+#include "ObscuranceLineSweep.h"
+#include "ObscuranceVisibleVoxels.h"
 
-#include "vtkAlgorithm.h"
-#include "vtkColorTransferFunction.h"
-#include "vtkPiecewiseFunction.h"
-#include "vtkSMPTools.h"
-
-#include <glm/vec3.hpp>
+#include "obscurance/Parallel.h"
+#include "obscurance/PiecewiseFunction.h"
+#include "obscurance/Settings.h"
+#include "obscurance/Vector3.h"
 
 #include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <type_traits>
 #include <vector>
@@ -42,7 +40,7 @@ namespace
 /// Runs all direction pairs for one density/colour source.
 struct SweepSettings
 {
-  const std::vector<glm::dvec3>* Directions;
+  const std::vector<obscurance::Vector3>* Directions;
   double Spacing[3];
   double MaxDistance;
   int Function;
@@ -55,7 +53,8 @@ struct SweepSettings
   double ObscuranceScale;
   double SpectralScale;
   const ConstantLines<std::uint8_t>* Visible = nullptr; // null: every voxel is computed
-  vtkAlgorithm* Filter; // progress and abort
+  /// Told the fraction done after each direction pair; returning false aborts.
+  const std::function<bool(double)>* Progress = nullptr;
 };
 
 template <bool SpectralOn, bool ColourByDensity, typename Density, typename Colours>
@@ -63,7 +62,7 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
 {
   const auto& directions = *s.Directions;
   const std::size_t pairs = directions.size() / 2;
-  const glm::dvec3 spacing(s.Spacing[0], s.Spacing[1], s.Spacing[2]);
+  const obscurance::Vector3 spacing(s.Spacing[0], s.Spacing[1], s.Spacing[2]);
   DirectionPair pair;
   pair.In.Set(s.InExtent);
   pair.Out.Set(s.OutExtent);
@@ -71,10 +70,10 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
   constant.Build(pair.In, density);
   for (std::size_t d = 0; d < pairs; ++d)
   {
-    const glm::dvec3 u = directions[2 * d];
-    const int m = vtkObscuranceLineGeometry::MajorAxis(u / spacing);
+    const obscurance::Vector3 u = directions[2 * d];
+    const int m = ObscuranceLineGeometry::MajorAxis(u / spacing);
     pair.Line.Build(u, spacing, pair.In.Lo(m), pair.In.Hi(m));
-    const vtkObscuranceLineGeometry& line = pair.Line;
+    const ObscuranceLineGeometry& line = pair.Line;
     const int a = line.Minor[0];
     const int b = line.Minor[1];
 
@@ -88,15 +87,15 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
     for (int t = pair.In.Lo(m); t <= pair.In.Hi(m); ++t)
     {
       pair.InDelta[t - pair.In.Lo(m)] = (t - pair.In.Lo(m)) * pair.In.Stride[m] +
-        static_cast<vtkIdType>(line.OffsetAt(0, t)) * pair.In.Stride[a] +
-        static_cast<vtkIdType>(line.OffsetAt(1, t)) * pair.In.Stride[b];
+        static_cast<std::int64_t>(line.OffsetAt(0, t)) * pair.In.Stride[a] +
+        static_cast<std::int64_t>(line.OffsetAt(1, t)) * pair.In.Stride[b];
     }
     pair.OutDelta.resize(pair.Out.Hi(m) - pair.Out.Lo(m) + 1);
     for (int t = pair.Out.Lo(m); t <= pair.Out.Hi(m); ++t)
     {
       pair.OutDelta[t - pair.Out.Lo(m)] = (t - pair.Out.Lo(m)) * pair.Out.Stride[m] +
-        static_cast<vtkIdType>(line.OffsetAt(0, t)) * pair.Out.Stride[a] +
-        static_cast<vtkIdType>(line.OffsetAt(1, t)) * pair.Out.Stride[b];
+        static_cast<std::int64_t>(line.OffsetAt(0, t)) * pair.Out.Stride[a] +
+        static_cast<std::int64_t>(line.OffsetAt(1, t)) * pair.Out.Stride[b];
     }
 
     // Keys of the lines that meet the output extent.
@@ -129,10 +128,9 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
     sweep.Common = constant.GetCommonValue();
     // Runs of equal voxels as stack entries pay where they are long: 4 voxels on average.
     sweep.ByRuns = constant.GetEqualNeighbours() >= 0.75;
-    vtkSMPTools::For(pair.Out.Lo(b) - maxB, pair.Out.Hi(b) - minB + 1, sweep);
+    obscurance::ParallelFor(pair.Out.Lo(b) - maxB, pair.Out.Hi(b) - minB + 1, sweep);
 
-    s.Filter->UpdateProgress(static_cast<double>(d + 1) / pairs);
-    if (s.Filter->GetAbortExecute())
+    if (s.Progress && *s.Progress && !(*s.Progress)(static_cast<double>(d + 1) / pairs))
     {
       return false;
     }
@@ -145,19 +143,20 @@ struct Dispatcher
 {
   SweepSettings Settings;
   int Mode;
-  vtkPiecewiseFunction* Opacity;
-  vtkColorTransferFunction* Colour;
+  const obscurance::PiecewiseFunction* Opacity;
+  /// The colour of a scalar (RGB); null: no spectral obscurance.
+  const std::function<void(double, double*)>* Colour;
   int Stride;
   std::vector<float> OpacityValues; // per voxel or per value
   std::vector<float> ColourValues;  // RGB per voxel or per value
-  vtkIdType NaNCount = 0;
+  std::int64_t NaNCount = 0;
 
   bool VisibleOnly = false;
   double DataRange[2] = { 0.0, 0.0 }; // of the input scalars, for the visible voxels' margin
   ConstantLines<std::uint8_t> Visible;
 
   template <typename T>
-  bool Run(const T* scalars, vtkIdType voxels)
+  bool Run(const T* scalars, std::int64_t voxels)
   {
     this->CountNaN(scalars, voxels);
     this->Settings.Visible = nullptr;
@@ -199,12 +198,12 @@ private:
     std::uint32_t* sums = this->Settings.Obscurance;
     std::int32_t* colours = this->Settings.Spectral;
     const ConstantLines<std::uint8_t>& visible = this->Visible;
-    vtkSMPTools::For(0, out[5] - out[4] + 1, [&](vtkIdType z0, vtkIdType z1) {
-      for (vtkIdType z = z0; z < z1; ++z)
+    obscurance::ParallelFor(0, out[5] - out[4] + 1, [&](std::int64_t z0, std::int64_t z1) {
+      for (std::int64_t z = z0; z < z1; ++z)
       {
         for (int y = 0; y < ny; ++y)
         {
-          const vtkIdType row = (z * ny + y) * static_cast<vtkIdType>(nx);
+          const std::int64_t row = (z * ny + y) * static_cast<std::int64_t>(nx);
           for (int x = 0; x < nx; ++x)
           {
             if (!visible.IsSet(x + out[0] - in[0], y + out[2] - in[2],
@@ -223,10 +222,10 @@ private:
   }
 
   template <bool SpectralOn, typename T>
-  bool RunWithColours(const T* scalars, vtkIdType voxels)
+  bool RunWithColours(const T* scalars, std::int64_t voxels)
   {
     const ColourIndex<T> colours{ scalars, this->Stride };
-    if (this->Mode == vtkImageObscurance::Intensity)
+    if (this->Mode == obscurance::Intensity)
     {
       // An 8/16-bit intensity is its own colour-table index: no colour gather.
       return SweepAll<SpectralOn, UsesLookupTable<T>()>(
@@ -246,17 +245,17 @@ private:
   }
 
   template <typename T>
-  void CountNaN(const T* scalars, vtkIdType voxels)
+  void CountNaN(const T* scalars, std::int64_t voxels)
   {
     if constexpr (std::is_integral<T>::value)
     {
       return;
     }
-    std::atomic<vtkIdType> count(0);
+    std::atomic<std::int64_t> count(0);
     const int stride = this->Stride;
-    vtkSMPTools::For(0, voxels, [&](vtkIdType begin, vtkIdType end) {
-      vtkIdType local = 0;
-      for (vtkIdType i = begin; i < end; ++i)
+    obscurance::ParallelFor(0, voxels, [&](std::int64_t begin, std::int64_t end) {
+      std::int64_t local = 0;
+      for (std::int64_t i = begin; i < end; ++i)
       {
         local += IsNaN(scalars[i * stride]) ? 1 : 0;
       }
@@ -267,7 +266,7 @@ private:
 
   /// Evaluates `value -> out[0..width)` for every value (8/16-bit) or every voxel.
   template <typename T, typename Evaluate>
-  void Tabulate(const T* scalars, vtkIdType voxels, int width, std::vector<float>& out,
+  void Tabulate(const T* scalars, std::int64_t voxels, int width, std::vector<float>& out,
     Evaluate evaluate)
   {
     if constexpr (UsesLookupTable<T>())
@@ -283,8 +282,8 @@ private:
     }
     out.resize(static_cast<std::size_t>(voxels) * width);
     const int stride = this->Stride;
-    vtkSMPTools::For(0, voxels, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
+    obscurance::ParallelFor(0, voxels, [&](std::int64_t begin, std::int64_t end) {
+      for (std::int64_t i = begin; i < end; ++i)
       {
         evaluate(static_cast<double>(scalars[i * stride]), out.data() + i * width);
       }
@@ -292,10 +291,10 @@ private:
   }
 
   template <typename T>
-  void BuildOpacities(const T* scalars, vtkIdType voxels)
+  void BuildOpacities(const T* scalars, std::int64_t voxels)
   {
-    // In VTK 9.1 GetValue and GetColor only read the nodes, so the threads may share them.
-    vtkPiecewiseFunction* opacity = this->Opacity;
+    // Evaluation only reads the nodes: the threads share the function.
+    const obscurance::PiecewiseFunction* opacity = this->Opacity;
     this->Tabulate(scalars, voxels, 1, this->OpacityValues, [opacity](double value, float* out) {
       *out = std::isnan(value) ? std::numeric_limits<float>::quiet_NaN()
                                : static_cast<float>(opacity->GetValue(value));
@@ -303,14 +302,15 @@ private:
   }
 
   template <typename T>
-  void BuildColours(const T* scalars, vtkIdType voxels)
+  void BuildColours(const T* scalars, std::int64_t voxels)
   {
-    vtkColorTransferFunction* colour = this->Colour;
-    this->Tabulate(scalars, voxels, 3, this->ColourValues, [colour](double value, float* out) {
+    // The colour function must be safe to call from several threads at once.
+    const std::function<void(double, double*)>& colour = *this->Colour;
+    this->Tabulate(scalars, voxels, 3, this->ColourValues, [&colour](double value, float* out) {
       double c[3] = { 0, 0, 0 };
       if (!std::isnan(value))
       {
-        colour->GetColor(value, c);
+        colour(value, c);
       }
       for (int j = 0; j < 3; ++j)
       {

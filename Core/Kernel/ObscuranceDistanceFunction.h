@@ -1,11 +1,11 @@
 /**
- * @file vtkObscuranceDistanceFunction.h
+ * @file ObscuranceDistanceFunction.h
  * @brief Private: the distance of an occluder and its rho, shared by vtkImageObscurance and
  * vtkSparseImageObscurance so that both evaluate the definition with the same operations
  * (their results are compared bit for bit).
  */
-#ifndef vtkObscuranceDistanceFunction_h
-#define vtkObscuranceDistanceFunction_h
+#ifndef ObscuranceDistanceFunction_h
+#define ObscuranceDistanceFunction_h
 
 #include <cmath>
 
@@ -13,7 +13,7 @@
  * World distance of an occluder `steps` voxels along the major axis and (da, db) along the
  * two minor ones, given the spacings of those three axes.
  */
-inline double vtkObscuranceOccluderDistance(
+inline double ObscuranceOccluderDistance(
   double spacingMajor, double spacingMinorA, double spacingMinorB, int steps, int da, int db)
 {
   const double dm = steps * spacingMajor;
@@ -26,7 +26,7 @@ inline double vtkObscuranceOccluderDistance(
  * rho(d) for d <= dmax, by the filters' DistanceFunction values (0 AllOrNothing, 1 Linear,
  * 2 Exponential, 3 SquareRoot).  Callers handle d > dmax (no occluder within reach).
  */
-inline double vtkObscuranceRho(int function, double d, double dmax)
+inline double ObscuranceRho(int function, double d, double dmax)
 {
   const double x = d / dmax;
   switch (function)

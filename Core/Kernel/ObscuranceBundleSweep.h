@@ -1,25 +1,24 @@
 /**
- * @file   vtkObscuranceBundleSweep.h
+ * @file   ObscuranceBundleSweep.h
  * @brief  The sweep of one direction pair, bundle by bundle: gather, sweep, scatter.
  *
  * Private to Obscurance::Filters.  This is the cache-level part of vtkImageObscurance: the
- * algorithm itself is the line sweep of vtkObscuranceLineSweep.h; here the lines are
+ * algorithm itself is the line sweep of ObscuranceLineSweep.h; here the lines are
  * processed BundleSize at a time so that the input and the accumulators move in whole
- * cache lines (vtkObscuranceBundleLayout.h), and only the lines and the stretches of lines
- * that can hold an occlusion are read (vtkObscuranceConstantLines.h).
+ * cache lines (ObscuranceBundleLayout.h), and only the lines and the stretches of lines
+ * that can hold an occlusion are read (ObscuranceConstantLines.h).
  */
-#ifndef vtkObscuranceBundleSweep_h
-#define vtkObscuranceBundleSweep_h
+#ifndef ObscuranceBundleSweep_h
+#define ObscuranceBundleSweep_h
 
-#include "vtkObscuranceBundleLayout.h"
-#include "vtkObscuranceBundleOcclusion.h"
-#include "vtkObscuranceConstantLines.h"
-#include "vtkObscuranceLineGeometry.h"
-#include "vtkObscuranceLineSweep.h"
-#include "vtkObscurancePlatform.h"
+#include "ObscuranceBundleLayout.h"
+#include "ObscuranceBundleOcclusion.h"
+#include "ObscuranceConstantLines.h"
+#include "ObscuranceLineGeometry.h"
+#include "ObscuranceLineSweep.h"
+#include "ObscurancePlatform.h"
 
-#include "vtkSMPThreadLocal.h"
-#include "vtkType.h"
+#include "obscurance/Parallel.h"
 
 #include <algorithm>
 #include <cstddef>
@@ -39,7 +38,7 @@ namespace
  * through five steps, SweepBundle: the lines' windows (FindWindows), the lines that can
  * hold an occlusion at all (FindCandidates), the copy of their voxels into the bundle
  * buffers (Gather), the paper's stack sweep of each line (SweepLines, through
- * vtkObscuranceLineSweep.h) and the addition of the deficits to the accumulators
+ * ObscuranceLineSweep.h) and the addition of the deficits to the accumulators
  * (ScatterBundle), after which the buffers are zeroed again (ResetDeficits).
  */
 template <typename Density, typename Colours, bool SpectralOn, bool ByDensity>
@@ -68,9 +67,9 @@ public:
   // Colour deficits of line j at bundle row r: ColourDeficit[j * LineStride + r * RowStride].
   // Row-major like the others, except along x where lines are scattered line by line.
   std::size_t ColourLineStride = 3, ColourRowStride = 3 * BundleSize;
-  vtkSMPThreadLocal<BundleBuffers<D>> Buffers;
+  obscurance::ThreadLocal<BundleBuffers<D>> Buffers;
 
-  void operator()(vtkIdType keyB0, vtkIdType keyB1)
+  void operator()(std::int64_t keyB0, std::int64_t keyB1)
   {
     const DirectionPair& p = *this->Pair;
     const int m = p.Line.Major;
@@ -107,7 +106,7 @@ public:
       static_cast<std::size_t>(row) * this->ColourRowStride;
   }
 
-  /// Where line j's deficit at bundle row `row` is (line by line, vtkObscuranceBundleLayout.h).
+  /// Where line j's deficit at bundle row `row` is (line by line, ObscuranceBundleLayout.h).
   static std::size_t DeficitSlot(const BundleBuffers<D>& buf, int j, int row)
   {
     return static_cast<std::size_t>(j) * buf.Rows + static_cast<std::size_t>(row);
@@ -120,12 +119,12 @@ public:
   }
 
   /// Index of the colour of the voxel at `slot` in the colour table.
-  vtkIdType ColourAt(const BundleBuffers<D>& buf, std::size_t slot) const
+  std::int64_t ColourAt(const BundleBuffers<D>& buf, std::size_t slot) const
   {
     if constexpr (ColourByDensity)
     {
-      return static_cast<vtkIdType>(buf.Density[slot]) -
-        static_cast<vtkIdType>(std::numeric_limits<D>::lowest());
+      return static_cast<std::int64_t>(buf.Density[slot]) -
+        static_cast<std::int64_t>(std::numeric_limits<D>::lowest());
     }
     else
     {
@@ -183,7 +182,7 @@ private:
     LineSpan* spans, int keyA0, int keyB, int count, Rows& rows) const
   {
     const DirectionPair& p = *this->Pair;
-    const vtkObscuranceLineGeometry& line = p.Line;
+    const ObscuranceLineGeometry& line = p.Line;
     const int m = line.Major;
     const int a = line.Minor[0];
     const int b = line.Minor[1];
@@ -232,7 +231,7 @@ private:
 
   /**
    * The lines of the bundle that can hold an occlusion: those with a voxel of another value
-   * than the most common one in their window (vtkObscuranceConstantLines.h).  Where lines
+   * than the most common one in their window (ObscuranceConstantLines.h).  Where lines
    * are swept run by run, only the stretch from each line's first to its last voxel of
    * another value is gathered: the ends are runs of the common value, known without reading
    * them.  Sets the gathered rows of each candidate line and of the bundle.
@@ -269,7 +268,7 @@ private:
         {
           for (std::uint32_t now = rowLines[t - lo] & pending; now != 0; now &= now - 1)
           {
-            first[vtkObscurancePlatform::LowestBit(now)] = t;
+            first[ObscurancePlatform::LowestBit(now)] = t;
           }
           pending &= ~rowLines[t - lo];
         }
@@ -278,14 +277,14 @@ private:
         {
           for (std::uint32_t now = rowLines[t - lo] & pending; now != 0; now &= now - 1)
           {
-            last[vtkObscurancePlatform::LowestBit(now)] = t;
+            last[ObscurancePlatform::LowestBit(now)] = t;
           }
           pending &= ~rowLines[t - lo];
         }
       }
       for (std::uint32_t lines = candidates; lines != 0; lines &= lines - 1)
       {
-        const int j = vtkObscurancePlatform::LowestBit(lines);
+        const int j = ObscurancePlatform::LowestBit(lines);
         LineSpan& span = spans[j];
         span.V0 = std::max(span.W0, first[j]);
         span.V1 = std::min(span.W1, last[j]);
@@ -324,21 +323,21 @@ private:
     const int gatherLo = rows.GatherLo, gatherHi = rows.GatherHi;
     const int fullLo = rows.FullLo, fullHi = rows.FullHi;
     const int fullGatherLo = rows.FullGatherLo, fullGatherHi = rows.FullGatherHi;
-    const int candidateLo = vtkObscurancePlatform::LowestBit(candidates);
-    const int candidateHi = vtkObscurancePlatform::HighestBit(candidates);
-    const vtkIdType inBase = static_cast<vtkIdType>(keyA0 - p.In.Lo(a)) * p.In.Stride[a] +
-      static_cast<vtkIdType>(keyB - p.In.Lo(b)) * p.In.Stride[b];
-    const vtkIdType inStep = p.In.Stride[a];
+    const int candidateLo = ObscurancePlatform::LowestBit(candidates);
+    const int candidateHi = ObscurancePlatform::HighestBit(candidates);
+    const std::int64_t inBase = static_cast<std::int64_t>(keyA0 - p.In.Lo(a)) * p.In.Stride[a] +
+      static_cast<std::int64_t>(keyB - p.In.Lo(b)) * p.In.Stride[b];
+    const std::int64_t inStep = p.In.Stride[a];
     if (m == 0)
     {
       // Along x a line is nearly contiguous in memory: copy line by line, a stream the
       // hardware prefetchers follow (row by row, the bundle's lines are 32 streams a row
       // apart, which they do not).
-      const vtkIdType* delta = p.InDelta.data() - p.In.Lo(m);
+      const std::int64_t* delta = p.InDelta.data() - p.In.Lo(m);
       for (std::uint32_t lines = candidates; lines != 0; lines &= lines - 1)
       {
-        const int j = vtkObscurancePlatform::LowestBit(lines);
-        const vtkIdType first = inBase + j * inStep;
+        const int j = ObscurancePlatform::LowestBit(lines);
+        const std::int64_t first = inBase + j * inStep;
         for (int t = spans[j].G0; t <= spans[j].G1; ++t)
         {
           const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize + j;
@@ -355,18 +354,18 @@ private:
       // Across x the lines of a row are adjacent voxels: copy row by row.
       for (int t = gatherLo; t <= gatherHi; ++t)
       {
-        const vtkIdType row = inBase + p.InDelta[t - p.In.Lo(m)];
+        const std::int64_t row = inBase + p.InDelta[t - p.In.Lo(m)];
         if (t + PrefetchDistance <= gatherHi)
         {
-          const vtkIdType ahead = inBase + p.InDelta[t + PrefetchDistance - p.In.Lo(m)];
-          vtkObscurancePlatform::PrefetchRead(
+          const std::int64_t ahead = inBase + p.InDelta[t + PrefetchDistance - p.In.Lo(m)];
+          ObscurancePlatform::PrefetchRead(
             this->GetDensity.Address(ahead + candidateLo * inStep));
-          vtkObscurancePlatform::PrefetchRead(
+          ObscurancePlatform::PrefetchRead(
             this->GetDensity.Address(ahead + candidateHi * inStep));
         }
         const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
         D* density = buf.Density.data() + slot;
-        vtkIdType* colour = WithColour && !ColourByDensity ? buf.Colour.data() + slot : nullptr;
+        std::int64_t* colour = WithColour && !ColourByDensity ? buf.Colour.data() + slot : nullptr;
         const bool full = t >= fullLo && t <= fullHi && t >= fullGatherLo && t <= fullGatherHi;
         for (int j = candidateLo; j <= candidateHi; ++j)
         {
@@ -384,16 +383,16 @@ private:
   }
 
   /**
-   * The paper's sweep of each candidate line (vtkObscuranceLineSweep.h): run by run where
+   * The paper's sweep of each candidate line (ObscuranceLineSweep.h): run by run where
    * most neighbours are equal, else voxel by voxel (a line of one value is skipped).  Sets
    * the rows each line wrote and the output rows [touchedLo, touchedHi] to scatter.
    */
   OBSCURANCE_NOINLINE void SweepLines(BundleBuffers<D>& buf, LineSpan* spans,
     std::uint32_t candidates, int count, int lo, int& touchedLo, int& touchedHi) const
   {
-    using vtkObscuranceLineSweep::StridedLine;
-    using vtkObscuranceLineSweep::SweepRuns;
-    using vtkObscuranceLineSweep::SweepVoxels;
+    using ObscuranceLineSweep::StridedLine;
+    using ObscuranceLineSweep::SweepRuns;
+    using ObscuranceLineSweep::SweepVoxels;
     const DirectionPair& p = *this->Pair;
     const int maxSteps = p.Rho.GetMaxSteps();
     touchedLo = std::numeric_limits<int>::max();
@@ -459,25 +458,25 @@ private:
     const int m = p.Line.Major;
     const int a = p.Line.Minor[0];
     const int b = p.Line.Minor[1];
-    const vtkIdType outBase = static_cast<vtkIdType>(keyA0 - p.Out.Lo(a)) * p.Out.Stride[a] +
-      static_cast<vtkIdType>(keyB - p.Out.Lo(b)) * p.Out.Stride[b];
-    const vtkIdType outStep = p.Out.Stride[a];
+    const std::int64_t outBase = static_cast<std::int64_t>(keyA0 - p.Out.Lo(a)) * p.Out.Stride[a] +
+      static_cast<std::int64_t>(keyB - p.Out.Lo(b)) * p.Out.Stride[b];
+    const std::int64_t outStep = p.Out.Stride[a];
     if (m == 0)
     {
       // Line by line, as gathered; lines never occluded add nothing.
-      const vtkIdType* delta = p.OutDelta.data() - p.Out.Lo(m);
+      const std::int64_t* delta = p.OutDelta.data() - p.Out.Lo(m);
       for (int j = 0; j < count; ++j)
       {
-        const vtkIdType first = outBase + j * outStep;
+        const std::int64_t first = outBase + j * outStep;
         const int o1 = spans[j].S1;
         for (int t = spans[j].S0; t <= o1; ++t)
         {
           if (t + 16 <= o1) // the line changes slice every few voxels: ask early
           {
-            vtkObscurancePlatform::PrefetchWrite(this->Obscurance + first + delta[t + 16]);
+            ObscurancePlatform::PrefetchWrite(this->Obscurance + first + delta[t + 16]);
             if (WithColour)
             {
-              vtkObscurancePlatform::PrefetchWrite(this->Spectral + 3 * (first + delta[t + 16]));
+              ObscurancePlatform::PrefetchWrite(this->Spectral + 3 * (first + delta[t + 16]));
             }
           }
           this->Scatter(buf, DeficitSlot(buf, j, t - lo), this->ColourSlot(j, t - lo),
@@ -490,22 +489,22 @@ private:
     const float colourScale = static_cast<float>(this->SpectralScale);
     for (int t = touchedLo; t <= touchedHi; ++t)
     {
-      const vtkIdType row = outBase + p.OutDelta[t - p.Out.Lo(m)];
+      const std::int64_t row = outBase + p.OutDelta[t - p.Out.Lo(m)];
       if (t + PrefetchDistance <= touchedHi)
       {
-        const vtkIdType ahead = outBase + p.OutDelta[t + PrefetchDistance - p.Out.Lo(m)];
+        const std::int64_t ahead = outBase + p.OutDelta[t + PrefetchDistance - p.Out.Lo(m)];
         for (int j = 0; j < count; j += 16)
         {
-          vtkObscurancePlatform::PrefetchWrite(this->Obscurance + ahead + j * outStep);
+          ObscurancePlatform::PrefetchWrite(this->Obscurance + ahead + j * outStep);
         }
-        vtkObscurancePlatform::PrefetchWrite(this->Obscurance + ahead + (count - 1) * outStep);
+        ObscurancePlatform::PrefetchWrite(this->Obscurance + ahead + (count - 1) * outStep);
         if (WithColour)
         {
           for (int j = 0; j < count; j += 5)
           {
-            vtkObscurancePlatform::PrefetchWrite(this->Spectral + 3 * (ahead + j * outStep));
+            ObscurancePlatform::PrefetchWrite(this->Spectral + 3 * (ahead + j * outStep));
           }
-          vtkObscurancePlatform::PrefetchWrite(
+          ObscurancePlatform::PrefetchWrite(
             this->Spectral + 3 * (ahead + (count - 1) * outStep) + 2);
         }
       }
@@ -552,7 +551,7 @@ private:
   /// Adds the deficits at `deficitSlot` and `colourSlot` to the accumulators of output
   /// voxel `voxel`.
   void Scatter(
-    const BundleBuffers<D>& buf, std::size_t deficitSlot, std::size_t colourSlot, vtkIdType voxel)
+    const BundleBuffers<D>& buf, std::size_t deficitSlot, std::size_t colourSlot, std::int64_t voxel)
   {
     this->Obscurance[voxel] += buf.Deficit[deficitSlot];
     if (WithColour)

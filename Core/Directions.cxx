@@ -1,23 +1,24 @@
-#include "vtkObscuranceDirections.h"
-
-#include <glm/geometric.hpp>
+#include "obscurance/Directions.h"
 
 #include <array>
 #include <cmath>
 #include <map>
+#include <string>
 #include <utility>
 
-bool vtkObscuranceDirections::IsValidCount(int count)
+namespace obscurance
 {
-  return LevelForCount(count) >= 0;
+
+bool IsValidDirectionCount(int count)
+{
+  return DirectionLevel(count) >= 0;
 }
 
-int vtkObscuranceDirections::LevelForCount(int count)
+int DirectionLevel(int count)
 {
-  int n = 12;
-  for (int level = 0; level <= 4; ++level, n = 4 * (n - 2) + 2)
+  for (int level = 0; level < NumberOfDirectionCounts; ++level)
   {
-    if (count == n)
+    if (count == DirectionCounts[level])
     {
       return level;
     }
@@ -25,29 +26,46 @@ int vtkObscuranceDirections::LevelForCount(int count)
   return -1;
 }
 
-std::vector<glm::dvec3> vtkObscuranceDirections::Generate(int count)
+const char* DirectionCountsText()
 {
-  const int levels = LevelForCount(count);
+  static const std::string text = [] {
+    std::string joined;
+    for (int i = 0; i < NumberOfDirectionCounts; ++i)
+    {
+      if (i > 0)
+      {
+        joined += i + 1 < NumberOfDirectionCounts ? ", " : " or ";
+      }
+      joined += std::to_string(DirectionCounts[i]);
+    }
+    return joined;
+  }();
+  return text.c_str();
+}
+
+std::vector<Vector3> GenerateDirections(int count)
+{
+  const int levels = DirectionLevel(count);
   if (levels < 0)
   {
     return {};
   }
 
   const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<glm::dvec3> vertices = {
+  std::vector<Vector3> vertices = {
     { 0, 1, phi }, { 0, -1, phi }, { 0, 1, -phi }, { 0, -1, -phi },
     { 1, phi, 0 }, { -1, phi, 0 }, { 1, -phi, 0 }, { -1, -phi, 0 },
     { phi, 0, 1 }, { -phi, 0, 1 }, { phi, 0, -1 }, { -phi, 0, -1 } };
   for (auto& v : vertices)
   {
-    v = glm::normalize(v);
+    v = Normalize(v);
   }
 
   // Faces: the 20 triangles are the vertex triples at mutual edge length 2 (unnormalised).
   std::vector<std::array<int, 3>> faces;
-  const double edge = glm::distance(vertices[0], vertices[1]);
+  const double edge = Distance(vertices[0], vertices[1]);
   auto isEdge = [&](int a, int b) {
-    return std::abs(glm::distance(vertices[a], vertices[b]) - edge) < 1e-9;
+    return std::abs(Distance(vertices[a], vertices[b]) - edge) < 1e-9;
   };
   for (int a = 0; a < 12; ++a)
   {
@@ -73,7 +91,7 @@ std::vector<glm::dvec3> vtkObscuranceDirections::Generate(int count)
       {
         return found->second;
       }
-      vertices.push_back(glm::normalize(vertices[a] + vertices[b]));
+      vertices.push_back(Normalize(vertices[a] + vertices[b]));
       const int index = static_cast<int>(vertices.size()) - 1;
       midpoints.emplace(key, index);
       return index;
@@ -95,7 +113,7 @@ std::vector<glm::dvec3> vtkObscuranceDirections::Generate(int count)
 
   // Order in antipodal pairs.  The subdivision is centrally symmetric, so every vertex has
   // its exact opposite (up to rounding) in the set.
-  std::vector<glm::dvec3> paired;
+  std::vector<Vector3> paired;
   paired.reserve(vertices.size());
   std::vector<bool> used(vertices.size(), false);
   for (std::size_t i = 0; i < vertices.size(); ++i)
@@ -108,7 +126,7 @@ std::vector<glm::dvec3> vtkObscuranceDirections::Generate(int count)
     double best = 1e300;
     for (std::size_t j = 0; j < vertices.size(); ++j)
     {
-      const double d = glm::distance(vertices[i], -vertices[j]);
+      const double d = Distance(vertices[i], -vertices[j]);
       if (!used[j] && j != i && d < best)
       {
         best = d;
@@ -121,3 +139,4 @@ std::vector<glm::dvec3> vtkObscuranceDirections::Generate(int count)
   }
   return paired;
 }
+} // namespace obscurance

@@ -1,5 +1,5 @@
 /**
- * @class   vtkObscuranceLineGeometry
+ * @class   ObscuranceLineGeometry
  * @brief   The Bresenham lines of one direction over one extent (private).
  *
  * For a world direction u and spacing s: v = u / s, the major axis m = argmax |v_j|
@@ -11,16 +11,16 @@
  * Offsets are tabulated for the global major-axis indices [Lo, Hi] of the extent, so that a
  * piece of a streamed volume uses exactly the lines of the whole volume.
  */
-#ifndef vtkObscuranceLineGeometry_h
-#define vtkObscuranceLineGeometry_h
+#ifndef ObscuranceLineGeometry_h
+#define ObscuranceLineGeometry_h
 
-#include <glm/vec3.hpp>
+#include "obscurance/Vector3.h"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-struct vtkObscuranceLineGeometry
+struct ObscuranceLineGeometry
 {
   int Major = 0;           ///< m
   int Minor[2] = { 1, 2 }; ///< a, b
@@ -33,7 +33,7 @@ struct vtkObscuranceLineGeometry
   int MinOffset[2] = { 0, 0 }, MaxOffset[2] = { 0, 0 };
 
   /// Major axis of a world direction for the given spacing (lowest index on ties).
-  static int MajorAxis(const glm::dvec3& v)
+  static int MajorAxis(const obscurance::Vector3& v)
   {
     int m = 0;
     for (int j = 1; j < 3; ++j)
@@ -46,9 +46,9 @@ struct vtkObscuranceLineGeometry
     return m;
   }
 
-  void Build(const glm::dvec3& direction, const glm::dvec3& spacing, int lo, int hi)
+  void Build(const obscurance::Vector3& direction, const obscurance::Vector3& spacing, int lo, int hi)
   {
-    const glm::dvec3 v = direction / spacing;
+    const obscurance::Vector3 v = direction / spacing;
     this->Major = MajorAxis(v);
     this->Minor[0] = this->Major == 0 ? 1 : 0;
     this->Minor[1] = this->Major == 2 ? 1 : 2;

@@ -1,5 +1,5 @@
 /**
- * @file   vtkObscuranceVisibleVoxels.h
+ * @file   ObscuranceVisibleVoxels.h
  * @brief  The voxels a volume rendering through an opacity function can see, as line bits.
  *
  * Private to Obscurance::Filters (vtkImageObscurance::VisibleVoxelsOnly).  A ray caster
@@ -11,14 +11,13 @@
  * Every sample that a rendering with the function can see then reads only such voxels; the
  * test is conservative (it may count a voxel that no sample sees), never the other way.
  */
-#ifndef vtkObscuranceVisibleVoxels_h
-#define vtkObscuranceVisibleVoxels_h
+#ifndef ObscuranceVisibleVoxels_h
+#define ObscuranceVisibleVoxels_h
 
-#include "vtkObscuranceConstantLines.h"
-#include "vtkObscuranceLineGeometry.h"
+#include "ObscuranceConstantLines.h"
+#include "ObscuranceLineGeometry.h"
 
-#include "vtkPiecewiseFunction.h"
-#include "vtkType.h"
+#include "obscurance/PiecewiseFunction.h"
 
 #include <algorithm>
 #include <cmath>
@@ -34,7 +33,7 @@ class OpacityIntervals
 {
 public:
   /// `margin`: how far each interval is widened on both sides.
-  void Build(vtkPiecewiseFunction* opacity, double margin)
+  void Build(const obscurance::PiecewiseFunction* opacity, double margin)
   {
     this->Intervals.clear();
     const int n = opacity ? opacity->GetSize() : 0;
@@ -115,7 +114,8 @@ private:
  */
 template <typename T>
 void FindVisibleVoxels(const SweepBox& box, const T* scalars, int stride,
-  vtkPiecewiseFunction* opacity, double dataRange[2], ConstantLines<std::uint8_t>& visible)
+  const obscurance::PiecewiseFunction* opacity, double dataRange[2],
+  ConstantLines<std::uint8_t>& visible)
 {
   OpacityIntervals intervals;
   const double span = dataRange[1] - dataRange[0];
@@ -125,7 +125,7 @@ void FindVisibleVoxels(const SweepBox& box, const T* scalars, int stride,
   {
     size[j] = box.Hi(j) - box.Lo(j) + 1;
   }
-  const vtkIdType strideY = box.Stride[1], strideZ = box.Stride[2];
+  const std::int64_t strideY = box.Stride[1], strideZ = box.Stride[2];
   // Rows come in y order within a slice on each thread: the ranges over z - 1 .. z + 1 of
   // rows y - 1, y and y + 1 are kept from one row to the next, one new row each time.
   struct Window

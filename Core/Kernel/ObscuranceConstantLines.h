@@ -1,21 +1,20 @@
 /**
- * @file   vtkObscuranceConstantLines.h
+ * @file   ObscuranceConstantLines.h
  * @brief  Finds the lines of a bundle that hold a single value, so that they are skipped.
  *
  * Private to Obscurance::Filters.  Nothing occludes anything on a line of one value; in a
  * sparse volume most lines are such lines of the most common value (empty space), and they
  * are neither gathered nor swept.
  */
-#ifndef vtkObscuranceConstantLines_h
-#define vtkObscuranceConstantLines_h
+#ifndef ObscuranceConstantLines_h
+#define ObscuranceConstantLines_h
 
-#include "vtkObscuranceBundleLayout.h"
-#include "vtkObscuranceLineGeometry.h"
-#include "vtkObscuranceLineSweep.h" // IsNaN
-#include "vtkObscurancePlatform.h"
+#include "ObscuranceBundleLayout.h"
+#include "ObscuranceLineGeometry.h"
+#include "ObscuranceLineSweep.h" // IsNaN
+#include "ObscurancePlatform.h"
 
-#include "vtkSMPTools.h"
-#include "vtkType.h"
+#include "obscurance/Parallel.h"
 
 #include <algorithm>
 #include <atomic>
@@ -28,7 +27,7 @@
 // translation unit each, and the inliner then treats the kernel as that unit's own code.
 namespace
 {
-using vtkObscuranceLineSweep::IsNaN;
+using ObscuranceLineSweep::IsNaN;
 
 /**
  * Which lines of a bundle can be skipped: a bit per voxel, set where the voxel differs from
@@ -50,7 +49,7 @@ public:
       this->Lo[j] = box.Lo(j);
       this->Size[j] = box.Hi(j) - box.Lo(j) + 1;
     }
-    const vtkIdType voxels = box.Stride[2] * this->Size[2];
+    const std::int64_t voxels = box.Stride[2] * this->Size[2];
     const D common = this->FindCommonValue(density, voxels);
     this->Common = common;
     const int nz = this->Size[2];
@@ -59,14 +58,14 @@ public:
     alongX.Allocate(this->Size[0], static_cast<std::size_t>(this->Size[1]) * nz);
     alongY.Allocate(this->Size[1], static_cast<std::size_t>(this->Size[0]) * nz);
     std::atomic<long long> equal(0);
-    vtkSMPTools::For(0, nz, [&](vtkIdType z0, vtkIdType z1) {
+    obscurance::ParallelFor(0, nz, [&](std::int64_t z0, std::int64_t z1) {
       // Row by row: the voxels, whether each differs (one byte each, vectorised), packed
       // into the x bits of the row, and into 64 rows' worth of y bits per x.
       // Locals: the byte stores below could otherwise alias every captured value.
       const Density at = density;
       const D value = common;
       const int nx = this->Size[0], ny = this->Size[1];
-      const vtkIdType strideY = box.Stride[1], strideZ = box.Stride[2];
+      const std::int64_t strideY = box.Stride[1], strideZ = box.Stride[2];
       const std::size_t perRowX = alongX.PerRow, perRowY = alongY.PerRow;
       std::uint64_t* const allX = alongX.Words.data();
       std::uint64_t* const allY = alongY.Words.data();
@@ -80,7 +79,7 @@ public:
         std::fill(bitsY.begin(), bitsY.end(), 0);
         for (int y = 0; y < ny; ++y)
         {
-          const vtkIdType row = z * strideZ + y * strideY;
+          const std::int64_t row = z * strideZ + y * strideY;
           D* v = voxelsOfRow.data();
           std::uint8_t* d = differs.data();
           for (int x = 0; x < nx; ++x)
@@ -125,7 +124,7 @@ public:
     Layout& alongY = this->Layouts[1];
     alongX.Allocate(nx, static_cast<std::size_t>(ny) * nz);
     alongY.Allocate(ny, static_cast<std::size_t>(nx) * nz);
-    vtkSMPTools::For(0, nz, [&](vtkIdType z0, vtkIdType z1) {
+    obscurance::ParallelFor(0, nz, [&](std::int64_t z0, std::int64_t z1) {
       std::vector<std::uint8_t> bytes(static_cast<std::size_t>(nx + 63) / 64 * 64, 0);
       std::vector<std::uint64_t> bitsY(static_cast<std::size_t>(nx), 0);
       for (int z = static_cast<int>(z0); z < z1; ++z)
@@ -161,7 +160,7 @@ public:
 
   /// Lines of the bundle of keys keyA0 + j (bit j), keyB, that hold a voxel of another value
   /// than the most common one in positions [t0, t1]: the only ones that can be occluded.
-  std::uint32_t CandidateLines(const vtkObscuranceLineGeometry& line, int keyA0, int keyB,
+  std::uint32_t CandidateLines(const ObscuranceLineGeometry& line, int keyA0, int keyB,
     int t0, int t1, std::uint32_t* rowLines) const
   {
     const int m = line.Major, a = line.Minor[0], b = line.Minor[1];
@@ -255,12 +254,12 @@ private:
 
   /// The most frequent value of a sample of voxels.
   template <typename Density>
-  static D FindCommonValue(const Density& density, vtkIdType voxels)
+  static D FindCommonValue(const Density& density, std::int64_t voxels)
   {
-    const vtkIdType samples = std::min<vtkIdType>(voxels, 1 << 16);
+    const std::int64_t samples = std::min<std::int64_t>(voxels, 1 << 16);
     std::vector<D> values;
     values.reserve(static_cast<std::size_t>(samples));
-    for (vtkIdType i = 0; i < samples; ++i)
+    for (std::int64_t i = 0; i < samples; ++i)
     {
       const D v = density(i * (voxels / samples));
       if (!IsNaN(v))

@@ -1,18 +1,17 @@
 /**
- * @file   vtkObscuranceAccumulators.h
+ * @file   ObscuranceAccumulators.h
  * @brief  The fixed-point sums of vtkImageObscurance: scales, allocation, conversion to float.
  *
  * Private to Obscurance::Filters.  Each direction adds an integer deficit to a voxel's sum,
  * so the sums are exact and independent of the order of the directions and of the threads;
  * they are converted to the float outputs in place at the end.
  */
-#ifndef vtkObscuranceAccumulators_h
-#define vtkObscuranceAccumulators_h
+#ifndef ObscuranceAccumulators_h
+#define ObscuranceAccumulators_h
 
-#include "vtkObscurancePlatform.h"
+#include "ObscurancePlatform.h"
 
-#include "vtkSMPTools.h"
-#include "vtkType.h"
+#include "obscurance/Parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -57,9 +56,9 @@ inline double SpectralScaleFor(
 
 /// A zero-filled buffer of `values` accumulators that becomes a vtkFloatArray's storage
 /// once the sums are converted (4 bytes a value either way); null when out of memory.
-inline void* AllocateAccumulators(vtkIdType values)
+inline void* AllocateAccumulators(std::int64_t values)
 {
-  return vtkObscurancePlatform::AllocateZeroed(static_cast<std::size_t>(values) * sizeof(float));
+  return ObscurancePlatform::AllocateZeroed(static_cast<std::size_t>(values) * sizeof(float));
 }
 
 /**
@@ -68,7 +67,7 @@ inline void* AllocateAccumulators(vtkIdType values)
  * voxel, may be null) holds sum(ambient - rho C) in units of 1 / spectralScale and becomes
  * ambient - mean.  Through memcpy, to stay within the aliasing rules.
  */
-inline void ConvertAccumulators(void* sums, void* colourSums, vtkIdType voxels,
+inline void ConvertAccumulators(void* sums, void* colourSums, std::int64_t voxels,
   std::size_t directions, double obscuranceScale, double spectralScale, const double ambient[3])
 {
   const double nd = static_cast<double>(directions);
@@ -76,19 +75,19 @@ inline void ConvertAccumulators(void* sums, void* colourSums, vtkIdType voxels,
   const double colourUnit = 1.0 / (spectralScale * nd);
   char* o = static_cast<char*>(sums);
   char* w = static_cast<char*>(colourSums);
-  vtkSMPTools::For(0, voxels, [&](vtkIdType begin, vtkIdType end) {
+  obscurance::ParallelFor(0, voxels, [&](std::int64_t begin, std::int64_t end) {
     // Locals: the byte stores below could otherwise alias every captured value.
     char* const out = o + 4 * begin;
     char* const colourOut = w ? w + 12 * begin : nullptr;
     const double unit = obscuranceUnit, cUnit = colourUnit;
     const double base[3] = { ambient[0], ambient[1], ambient[2] };
-    const vtkIdType n = end - begin;
+    const std::int64_t n = end - begin;
     // Vectorised: in chunks through local arrays, the sums converted in two signed halves,
     // and negative results (rounding) cleared by their sign bit, without a branch.
-    constexpr vtkIdType Chunk = 256;
+    constexpr std::int64_t Chunk = 256;
     std::uint32_t chunkSums[Chunk];
     std::int32_t values[Chunk];
-    for (vtkIdType i0 = 0; i0 < n; i0 += Chunk)
+    for (std::int64_t i0 = 0; i0 < n; i0 += Chunk)
     {
       const int count = static_cast<int>(std::min(Chunk, n - i0));
       std::memcpy(chunkSums, out + 4 * i0, 4 * count);
@@ -103,7 +102,7 @@ inline void ConvertAccumulators(void* sums, void* colourSums, vtkIdType voxels,
       }
       std::memcpy(out + 4 * i0, values, 4 * count);
     }
-    for (vtkIdType i = 0; colourOut && i < n; ++i)
+    for (std::int64_t i = 0; colourOut && i < n; ++i)
     {
       for (int c = 0; c < 3; ++c)
       {

@@ -1,5 +1,5 @@
 /**
- * @file   vtkObscuranceDensitySources.h
+ * @file   ObscuranceDensitySources.h
  * @brief  Where vtkImageObscurance reads a voxel's density and finds its colour.
  *
  * Private to Obscurance::Filters.  A density source is a small value type with `Type` (the
@@ -9,12 +9,11 @@
  * array (wider types).  A colour index names the voxel's entry of the colour table the same
  * two ways.
  */
-#ifndef vtkObscuranceDensitySources_h
-#define vtkObscuranceDensitySources_h
+#ifndef ObscuranceDensitySources_h
+#define ObscuranceDensitySources_h
 
-#include "vtkObscuranceLineSweep.h" // IsNaN
+#include "ObscuranceLineSweep.h" // IsNaN
 
-#include "vtkType.h"
 
 #include <limits>
 #include <type_traits>
@@ -30,7 +29,7 @@ constexpr bool UsesLookupTable()
   return std::is_integral<T>::value && sizeof(T) <= 2;
 }
 
-using vtkObscuranceLineSweep::IsNaN;
+using ObscuranceLineSweep::IsNaN;
 
 /// Density of a voxel: the input scalar itself.
 template <typename T>
@@ -39,8 +38,8 @@ struct IntensityDensity
   using Type = T;
   const T* Scalars;
   int Stride;
-  T operator()(vtkIdType voxel) const { return this->Scalars[voxel * this->Stride]; }
-  const void* Address(vtkIdType voxel) const { return this->Scalars + voxel * this->Stride; }
+  T operator()(std::int64_t voxel) const { return this->Scalars[voxel * this->Stride]; }
+  const void* Address(std::int64_t voxel) const { return this->Scalars + voxel * this->Stride; }
 };
 
 /// Density of a voxel: a per-value opacity table (8/16-bit inputs).
@@ -51,12 +50,12 @@ struct TableDensity
   const T* Scalars;
   int Stride;
   const float* Table; // indexed by value - lowest value of T
-  float operator()(vtkIdType voxel) const
+  float operator()(std::int64_t voxel) const
   {
     return this->Table[static_cast<long>(this->Scalars[voxel * this->Stride]) -
       static_cast<long>(std::numeric_limits<T>::lowest())];
   }
-  const void* Address(vtkIdType voxel) const { return this->Scalars + voxel * this->Stride; }
+  const void* Address(std::int64_t voxel) const { return this->Scalars + voxel * this->Stride; }
 };
 
 /// Density of a voxel: a precomputed per-voxel float (opacity of wide types).
@@ -64,8 +63,8 @@ struct ArrayDensity
 {
   using Type = float;
   const float* Values;
-  float operator()(vtkIdType voxel) const { return this->Values[voxel]; }
-  const void* Address(vtkIdType voxel) const { return this->Values + voxel; }
+  float operator()(std::int64_t voxel) const { return this->Values[voxel]; }
+  const void* Address(std::int64_t voxel) const { return this->Values + voxel; }
 };
 
 /// Where a voxel's colour is found: a per-value table (8/16-bit) or a per-voxel array.
@@ -74,10 +73,10 @@ struct ColourIndex
 {
   const T* Scalars;
   int Stride;
-  vtkIdType operator()(vtkIdType voxel) const
+  std::int64_t operator()(std::int64_t voxel) const
   {
-    return static_cast<vtkIdType>(this->Scalars[voxel * this->Stride]) -
-      static_cast<vtkIdType>(std::numeric_limits<T>::lowest());
+    return static_cast<std::int64_t>(this->Scalars[voxel * this->Stride]) -
+      static_cast<std::int64_t>(std::numeric_limits<T>::lowest());
   }
 };
 template <typename T>
@@ -85,7 +84,7 @@ struct ColourIndex<T, false>
 {
   const T* Scalars;
   int Stride;
-  vtkIdType operator()(vtkIdType voxel) const { return voxel; }
+  std::int64_t operator()(std::int64_t voxel) const { return voxel; }
 };
 } // namespace
 

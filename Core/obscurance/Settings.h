@@ -1,0 +1,87 @@
+/**
+ * @file   Settings.h
+ * @brief  The settings every front end shares, defined once: defaults, names, enumerations.
+ *
+ * The VTK filters, the programs, the ParaView plugin and the pip package take these from
+ * here (docs/obscurance.md explains each).
+ */
+#ifndef obscurance_Settings_h
+#define obscurance_Settings_h
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace obscurance
+{
+/// rho(d), the weight of an occluder at distance d (d / dmax = x): 0, x, 1 - e^-x, sqrt(x).
+enum DistanceFunction
+{
+  AllOrNothing = 0,
+  Linear = 1,
+  Exponential = 2,
+  SquareRoot = 3
+};
+constexpr int NumberOfDistanceFunctions = 4;
+
+/// What a voxel's density is: its scalar, or the opacity transfer function of it.
+enum DensityMode
+{
+  Intensity = 0,
+  Opacity = 1
+};
+
+constexpr int DefaultNumberOfDirections = 42;
+constexpr DistanceFunction DefaultDistanceFunction = SquareRoot;
+/// The automatic dmax is this many times the smallest spacing.
+constexpr double AutomaticMaxDistanceFactor = 64.0;
+
+/// The output arrays' names.
+constexpr const char* ObscuranceArrayName = "Obscurance";
+constexpr const char* SpectralObscuranceArrayName = "SpectralObscurance";
+
+/// The distance function's name ("AllOrNothing", "Linear", "Exponential", "SquareRoot").
+inline const char* DistanceFunctionName(int function)
+{
+  switch (function)
+  {
+    case AllOrNothing:
+      return "AllOrNothing";
+    case Linear:
+      return "Linear";
+    case Exponential:
+      return "Exponential";
+    default:
+      return "SquareRoot";
+  }
+}
+
+/// The function named `name` (as DistanceFunctionName writes it, any case), or -1.
+inline int DistanceFunctionFromName(const char* name)
+{
+  for (int f = 0; name && f < NumberOfDistanceFunctions; ++f)
+  {
+    const char* known = DistanceFunctionName(f);
+    std::size_t i = 0;
+    while (known[i] && name[i] &&
+      (known[i] | 0x20) == (name[i] | 0x20)) // ASCII letters only: case-insensitive
+    {
+      ++i;
+    }
+    if (!known[i] && !name[i])
+    {
+      return f;
+    }
+  }
+  return -1;
+}
+
+/// The automatic MaxDistance: AutomaticMaxDistanceFactor times the smallest spacing.
+inline double AutomaticMaxDistance(const double spacing[3])
+{
+  return AutomaticMaxDistanceFactor *
+    std::min({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
+}
+} // namespace obscurance
+
+#endif

@@ -1,0 +1,287 @@
+// vtkobscurance._core: the core (Core/, no VTK) for numpy arrays.  The Python package
+// (vtkobscurance/__init__.py) checks and converts the arguments; this module only moves
+// arrays in and out, releases the GIL while the core works, and turns the core's messages
+// into ValueError.
+#include "obscurance/Directions.h"
+#include "obscurance/Obscurance.h"
+#include "obscurance/Parallel.h"
+#include "obscurance/PiecewiseFunction.h"
+#include "obscurance/Settings.h"
+
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/array.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstdlib>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+namespace nb = nanobind;
+
+namespace
+{
+using ReadOnlyArray = nb::ndarray<nb::ro, nb::c_contig, nb::device::cpu>;
+using Nodes = nb::ndarray<const double, nb::shape<-1, 4>, nb::c_contig, nb::device::cpu>;
+using Values = nb::ndarray<const double, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
+using Colours = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
+
+obscurance::ScalarType TypeOf(const nb::dlpack::dtype& dtype)
+{
+  using T = obscurance::ScalarType;
+  const auto code = static_cast<nb::dlpack::dtype_code>(dtype.code);
+  if (dtype.lanes == 1 && code == nb::dlpack::dtype_code::Int)
+  {
+    switch (dtype.bits)
+    {
+      case 8:
+        return T::Int8;
+      case 16:
+        return T::Int16;
+      case 32:
+        return T::Int32;
+      case 64:
+        return T::Int64;
+    }
+  }
+  if (dtype.lanes == 1 && code == nb::dlpack::dtype_code::UInt)
+  {
+    switch (dtype.bits)
+    {
+      case 8:
+        return T::UInt8;
+      case 16:
+        return T::UInt16;
+      case 32:
+        return T::UInt32;
+      case 64:
+        return T::UInt64;
+    }
+  }
+  if (dtype.lanes == 1 && code == nb::dlpack::dtype_code::Float)
+  {
+    if (dtype.bits == 32)
+    {
+      return T::Float32;
+    }
+    if (dtype.bits == 64)
+    {
+      return T::Float64;
+    }
+  }
+  throw nb::type_error("unsupported dtype: the scalars must be int8, uint8, int16, uint16, "
+                       "int32, uint32, int64, uint64, float32 or float64");
+}
+
+/// A colour function given as a table: ascending scalar values and their RGB.  The core only
+/// asks for values of the input (and, for 8/16-bit inputs, every value of the type, which
+/// the table then holds).
+struct ColourTable
+{
+  std::vector<double> Values;
+  std::vector<double> Rgb;
+
+  void operator()(double value, double* rgb) const
+  {
+    const auto at = std::lower_bound(this->Values.begin(), this->Values.end(), value);
+    if (at == this->Values.end() || *at != value)
+    {
+      rgb[0] = rgb[1] = rgb[2] = 0.0; // not asked for by the core
+      return;
+    }
+    const std::size_t i = static_cast<std::size_t>(at - this->Values.begin());
+    std::copy(this->Rgb.begin() + 3 * i, this->Rgb.begin() + 3 * i + 3, rgb);
+  }
+};
+
+nb::object AdoptFloats(obscurance::FloatBuffer buffer, std::size_t rows, std::size_t columns)
+{
+  float* data = buffer.release();
+  nb::capsule owner(data, [](void* p) noexcept { std::free(p); });
+  if (columns == 1)
+  {
+    return nb::cast(nb::ndarray<nb::numpy, float, nb::ndim<1>>(data, { rows }, owner));
+  }
+  return nb::cast(nb::ndarray<nb::numpy, float, nb::ndim<2>>(data, { rows, columns }, owner));
+}
+
+nb::tuple Obscurance(ReadOnlyArray scalars, int offset, int stride, std::array<int, 6> extent,
+  std::array<double, 3> spacing, std::array<int, 6> outExtent, int directions,
+  bool automaticMaxDistance, double maxDistance, int distanceFunction, int densityMode,
+  std::optional<Nodes> opacityNodes, bool clamping, bool logScale,
+  std::optional<Values> colourValues, std::optional<Colours> colourRgb,
+  std::array<double, 3> ambient, bool visibleVoxelsOnly,
+  std::optional<std::array<double, 2>> dataRange, int threads, nb::object progress)
+{
+  obscurance::ImageView view;
+  view.Type = TypeOf(scalars.dtype());
+  const obscurance::Index voxels = obscurance::NumberOfVoxels(extent.data());
+  const std::size_t itemSize = scalars.dtype().bits / 8;
+  if (stride < 1 || offset < 0 || offset >= stride ||
+    static_cast<std::size_t>(voxels) * static_cast<std::size_t>(stride) != scalars.size())
+  {
+    throw nb::value_error("the scalars do not hold one tuple per voxel of the extent");
+  }
+  view.Scalars = static_cast<const char*>(scalars.data()) + itemSize * offset;
+  view.Stride = stride;
+  std::copy(extent.begin(), extent.end(), view.Extent);
+  std::copy(spacing.begin(), spacing.end(), view.Spacing);
+
+  obscurance::PiecewiseFunction opacity;
+  obscurance::ObscuranceOptions options;
+  options.NumberOfDirections = directions;
+  options.AutomaticMaxDistance = automaticMaxDistance;
+  options.MaxDistance = maxDistance;
+  options.DistanceFunction = distanceFunction;
+  options.DensityMode = densityMode;
+  if (opacityNodes)
+  {
+    std::vector<obscurance::PiecewiseFunction::Node> nodes(opacityNodes->shape(0));
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      nodes[i] = { (*opacityNodes)(i, 0), (*opacityNodes)(i, 1), (*opacityNodes)(i, 2),
+        (*opacityNodes)(i, 3) };
+    }
+    opacity.SetNodes(std::move(nodes));
+    opacity.Clamping = clamping;
+    opacity.UseLogScale = logScale;
+    options.Opacity = &opacity;
+  }
+  if (colourValues && colourRgb)
+  {
+    if (colourValues->shape(0) != colourRgb->shape(0))
+    {
+      throw nb::value_error("the colour table's values and colours differ in length");
+    }
+    ColourTable table;
+    table.Values.assign(colourValues->data(), colourValues->data() + colourValues->shape(0));
+    table.Rgb.assign(colourRgb->data(), colourRgb->data() + 3 * colourRgb->shape(0));
+    if (!std::is_sorted(table.Values.begin(), table.Values.end()))
+    {
+      throw nb::value_error("the colour table's values must be ascending");
+    }
+    options.Colour = std::move(table);
+  }
+  std::copy(ambient.begin(), ambient.end(), options.Ambient);
+  options.VisibleVoxelsOnly = visibleVoxelsOnly;
+  if (dataRange)
+  {
+    options.DataRange = dataRange->data();
+  }
+  // Called between direction pairs, on this thread: Ctrl-C and the caller's progress.
+  bool interrupted = false;
+  options.Progress = [&](double fraction) {
+    nb::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0)
+    {
+      interrupted = true;
+      return false;
+    }
+    if (!progress.is_none())
+    {
+      try
+      {
+        nb::object keepGoing = progress(fraction);
+        return keepGoing.is_none() || nb::cast<bool>(keepGoing);
+      }
+      catch (nb::python_error& e)
+      {
+        e.restore();
+        interrupted = true;
+        return false;
+      }
+    }
+    return true;
+  };
+
+  obscurance::SetNumberOfThreads(threads);
+  obscurance::ObscuranceResult result;
+  {
+    nb::gil_scoped_release released;
+    result = obscurance::ComputeObscurance(view, outExtent.data(), options);
+  }
+  if (interrupted)
+  {
+    throw nb::python_error();
+  }
+  if (!result.Error.empty())
+  {
+    throw nb::value_error(result.Error.c_str());
+  }
+  const std::size_t outVoxels = static_cast<std::size_t>(obscurance::NumberOfVoxels(outExtent.data()));
+  nb::object obscuranceArray = nb::none(), spectralArray = nb::none();
+  if (!result.Aborted)
+  {
+    obscuranceArray = AdoptFloats(std::move(result.Obscurance), outVoxels, 1);
+    if (result.Spectral)
+    {
+      spectralArray = AdoptFloats(std::move(result.Spectral), outVoxels, 3);
+    }
+  }
+  return nb::make_tuple(obscuranceArray, spectralArray, result.NumberOfNaNVoxels,
+    result.MaxDistance, result.Aborted);
+}
+
+double PiecewiseValue(Nodes nodes, bool clamping, bool logScale, double x)
+{
+  obscurance::PiecewiseFunction f;
+  std::vector<obscurance::PiecewiseFunction::Node> list(nodes.shape(0));
+  for (std::size_t i = 0; i < list.size(); ++i)
+  {
+    list[i] = { nodes(i, 0), nodes(i, 1), nodes(i, 2), nodes(i, 3) };
+  }
+  f.SetNodes(std::move(list));
+  f.Clamping = clamping;
+  f.UseLogScale = logScale;
+  return f.GetValue(x);
+}
+
+std::vector<std::array<double, 3>> Directions(int count)
+{
+  std::vector<std::array<double, 3>> out;
+  for (const obscurance::Vector3& u : obscurance::GenerateDirections(count))
+  {
+    out.push_back({ u.x, u.y, u.z });
+  }
+  return out;
+}
+} // namespace
+
+NB_MODULE(_core, m)
+{
+  m.doc() = "The obscurance core (no VTK): use the functions of the vtkobscurance package.";
+  m.def("obscurance", &Obscurance, nb::arg("scalars"), nb::arg("offset"), nb::arg("stride"),
+    nb::arg("extent"), nb::arg("spacing"), nb::arg("out_extent"), nb::arg("directions"),
+    nb::arg("automatic_max_distance"), nb::arg("max_distance"), nb::arg("distance_function"),
+    nb::arg("density_mode"), nb::arg("opacity_nodes").none(), nb::arg("clamping"),
+    nb::arg("log_scale"), nb::arg("colour_values").none(), nb::arg("colour_rgb").none(),
+    nb::arg("ambient"), nb::arg("visible_voxels_only"), nb::arg("data_range").none(),
+    nb::arg("threads"), nb::arg("progress").none());
+  m.def("piecewise_value", &PiecewiseValue, nb::arg("nodes"), nb::arg("clamping"),
+    nb::arg("log_scale"), nb::arg("x"));
+  m.def("directions", &Directions, nb::arg("count"));
+  m.def("is_valid_direction_count", &obscurance::IsValidDirectionCount, nb::arg("count"));
+  m.def("direction_counts_text", &obscurance::DirectionCountsText);
+  m.def("automatic_max_distance", [](std::array<double, 3> spacing) {
+    return obscurance::AutomaticMaxDistance(spacing.data());
+  });
+  m.def("distance_function_name", &obscurance::DistanceFunctionName);
+  m.def("distance_function_from_name", &obscurance::DistanceFunctionFromName);
+  nb::list counts;
+  for (int count : obscurance::DirectionCounts)
+  {
+    counts.append(count);
+  }
+  m.attr("DIRECTION_COUNTS") = nb::tuple(counts);
+  m.attr("DEFAULT_NUMBER_OF_DIRECTIONS") = obscurance::DefaultNumberOfDirections;
+  m.attr("DEFAULT_DISTANCE_FUNCTION") = static_cast<int>(obscurance::DefaultDistanceFunction);
+  m.attr("AUTOMATIC_MAX_DISTANCE_FACTOR") = obscurance::AutomaticMaxDistanceFactor;
+  m.attr("OBSCURANCE_ARRAY_NAME") = obscurance::ObscuranceArrayName;
+  m.attr("SPECTRAL_OBSCURANCE_ARRAY_NAME") = obscurance::SpectralObscuranceArrayName;
+}
