@@ -16,7 +16,10 @@ if (DEFINED _vtk_build_module AND _vtk_build_module STREQUAL "Obscurance::Filter
   return ()
 endif ()
 
-project(VTKObscurance VERSION 0.1.0 LANGUAGES C CXX)
+# The version is written once, in pyproject.toml (the pip package's): every build reads it.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/pyproject.toml" _obscurance_version REGEX "^version = " LIMIT_COUNT 1)
+string(REGEX REPLACE "^version = \"([0-9.]+)\".*" "\\1" _obscurance_version "${_obscurance_version}")
+project(VTKObscurance VERSION ${_obscurance_version} LANGUAGES C CXX)
 
 include(GNUInstallDirs)
 include(CTest)

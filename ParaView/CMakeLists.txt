@@ -8,7 +8,10 @@
 # scripts/setup.sh makes the prefix (Debian's paraview-dev plus python3-paraview unpacked
 # beside VTK 9.1, see scripts/paraview-prefix.sh) and builds this from the main build.
 cmake_minimum_required(VERSION 3.16)
-project(ObscuranceParaViewPlugin VERSION 0.1.0 LANGUAGES C CXX)
+# The version is written once, in pyproject.toml (the pip package's): every build reads it.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/../pyproject.toml" _obscurance_version REGEX "^version = " LIMIT_COUNT 1)
+string(REGEX REPLACE "^version = \"([0-9.]+)\".*" "\\1" _obscurance_version "${_obscurance_version}")
+project(ObscuranceParaViewPlugin VERSION ${_obscurance_version} LANGUAGES C CXX)
 
 include(GNUInstallDirs)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")

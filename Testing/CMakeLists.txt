@@ -245,6 +245,36 @@ set_tests_properties("python: TestPythonPackage" PROPERTIES
   LABELS python TIMEOUT 120
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
 
+# --- The pip package (pyproject.toml) ------------------------------------------------------
+# As a user gets it: a wheel built from the checkout, venvs with PyPI's vtk 9.3.1 and the
+# newest 9.7.x (numpy, PyVista), the tests of both front ends there, and the pip package's
+# results against this build's C++ modules (Testing/Pip/run.sh).  Skipped, with the reason,
+# where the package registry cannot be reached.
+set(_pip_environment "PYTHONPATH_VTK=${CMAKE_BINARY_DIR}/${OBSCURANCE_PYTHON_DESTINATION}")
+if (IS_DIRECTORY "${OBSCURANCE_DATA_DIR}")
+  list(APPEND _pip_environment "OBSCURANCE_DATA_DIR=${OBSCURANCE_DATA_DIR}")
+endif ()
+add_test(NAME "pip: wheel"
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Pip/run.sh" wheel "${PROJECT_SOURCE_DIR}"
+    "${CMAKE_BINARY_DIR}")
+set_tests_properties("pip: wheel" PROPERTIES
+  LABELS pip TIMEOUT 900 FIXTURES_SETUP obscurance_pip_wheel
+  ENVIRONMENT "${_pip_environment}"
+  SKIP_REGULAR_EXPRESSION "${OBSCURANCE_SKIP_REGULAR_EXPRESSION}")
+foreach (_pip_vtk IN ITEMS "9.3.1|vtk==9.3.1" "9.7|vtk>=9.7,<9.8")
+  string(REPLACE "|" ";" _pip_vtk "${_pip_vtk}")
+  list(GET _pip_vtk 0 _pip_name)
+  list(GET _pip_vtk 1 _pip_spec)
+  add_test(NAME "pip: vtk ${_pip_name}"
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Pip/run.sh" test "${PROJECT_SOURCE_DIR}"
+      "${CMAKE_BINARY_DIR}" "vtk-${_pip_name}" "${_pip_spec}")
+  set_tests_properties("pip: vtk ${_pip_name}" PROPERTIES
+    LABELS pip TIMEOUT 900 FIXTURES_REQUIRED obscurance_pip_wheel
+    ENVIRONMENT "${_pip_environment}"
+    FAIL_REGULAR_EXPRESSION "FAILED"
+    SKIP_REGULAR_EXPRESSION "${OBSCURANCE_SKIP_REGULAR_EXPRESSION}")
+endforeach ()
+
 # The one reader by extent: .vti and .pvti pieces, as the MPI ranks read them.
 add_test(NAME "python: TestVolumeReaderExtents"
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestVolumeReaderExtents.py"

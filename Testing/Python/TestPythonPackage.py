@@ -4,6 +4,12 @@ Run by ctest with PYTHONPATH=<build>/<OBSCURANCE_PYTHON_DESTINATION>:
 
     python3 TestPythonPackage.py --version X.Y.Z --readme README.md
 
+and, unchanged, against the pip package (a venv with pip's vtk, Testing/Pip/run.sh):
+
+    python TestPythonPackage.py --front-end pip --version X.Y.Z --readme README.md
+
+where the tests of what the pip package does not have yet are skipped with the reason.
+
 Classes are discovered from the package's compiled modules (vtkObscurance*), so classes and
 modules added later are covered without editing this file: every class is instantiated and
 printed, every source with SetSize runs at a small size, every one-input image filter runs
@@ -32,7 +38,15 @@ NEEDS_SETUP = {
     "vtkImageSaliencyOpacity": "needs an OpacityTransferFunction (tested in C++)",
 }
 
-ARGS = None  # command line (--version, --readme), set in main
+ARGS = None  # command line (--version, --readme, --front-end), set in main
+
+# What the pip package has: its classes are Python (VTKPythonAlgorithmBase), not modules.
+PIP_CLASSES = ("vtkImageObscurance",)
+NOT_IN_PIP = "not in the pip package yet (docs/python.md)"
+
+
+def pip_front_end():
+    return ARGS.front_end == "pip"
 
 
 class ErrorCatcher:
@@ -56,7 +70,9 @@ def our_modules():
 
 
 def our_classes():
-    """name -> class, for every VTK class of every compiled module."""
+    """name -> class, for every VTK class of every compiled module (of the pip package)."""
+    if pip_front_end():
+        return {name: getattr(vtkobscurance, name) for name in PIP_CLASSES}
     classes = {}
     for module in our_modules():
         for name in dir(module):
@@ -196,6 +212,12 @@ class TestPackage(unittest.TestCase):
         self.assertEqual(vtkobscurance.__version__, ARGS.version)
 
     def test_imported_from_pythonpath(self):
+        if pip_front_end():
+            # Installed from the wheel into the venv, not read from the source tree.
+            where = os.path.realpath(vtkobscurance.__file__)
+            self.assertTrue(where.startswith(os.path.realpath(sys.prefix) + os.sep), where)
+            self.assertIn("site-packages", where)
+            return
         # Not some other installed copy (e.g. under /usr/local).
         entries = os.environ.get("PYTHONPATH", "").split(os.pathsep)
         paths = [os.path.realpath(p) for p in entries if p]
@@ -221,6 +243,8 @@ class TestPackage(unittest.TestCase):
                 self.assertIn(name, str(instance))  # PrintSelf
 
     def test_sources_run_at_a_small_size(self):
+        if pip_front_end():
+            self.skipTest("the phantom sources are " + NOT_IN_PIP)
         ran = []
         for name, cls in our_classes().items():
             if name in NEEDS_SETUP or not issubclass(cls, vtkAlgorithm):
@@ -251,7 +275,8 @@ class TestPackage(unittest.TestCase):
         image.GetPointData().AddArray(obscurance)
         ran = []
         for name, cls in our_classes().items():
-            if not issubclass(cls, vtkImageAlgorithm) or name in NEEDS_SETUP:
+            image_filter = issubclass(cls, vtkImageAlgorithm) or pip_front_end()
+            if not image_filter or name in NEEDS_SETUP:
                 continue
             with self.subTest(name):
                 f = cls()
@@ -268,10 +293,13 @@ class TestPackage(unittest.TestCase):
                 self.assertEqual(f.GetOutputDataObject(0).GetNumberOfPoints(), expected)
                 ran.append(name)
         print("filters run:", ", ".join(ran) or "none")
+        self.assertIn("vtkImageObscurance", ran)
 
 
 class TestSaliency(unittest.TestCase):
     def test_obscurance_saliency_and_views(self):
+        if pip_front_end():
+            self.skipTest("saliency and viewpoint saliency are " + NOT_IN_PIP)
         # The paper's chain: obscurance -> saliency (scaled to [0, 1]) -> salient views.
         from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
         cube = vtkobscurance.vtkImageCubePhantomSource()
@@ -370,6 +398,8 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--version", required=True, help="the expected __version__")
     parser.add_argument("--readme", required=True, help="README.md, for its Python example")
+    parser.add_argument("--front-end", choices=("vtk", "pip"), default="vtk",
+                        help="vtk: the C++ modules' package (default); pip: the pip package")
     ARGS, rest = parser.parse_known_args()
     unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
 

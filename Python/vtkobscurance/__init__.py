@@ -1,0 +1,43 @@
+"""vtkobscurance: obscurance-based volume rendering (Ruiz et al. 2008) for pip's vtk.
+
+The pip package of the project: the same computation as the C++ VTK modules (a core with
+no VTK inside, compiled), offered two ways:
+
+* numpy functions: ``obscurance(density, spacing=..., directions=42, ...)`` and
+  ``spectral_obscurance(...)`` on arrays indexed [z, y, x], their dtype kept;
+* VTK classes with the C++ classes' names and methods, on pip's ``vtk``:
+  ``vtkImageObscurance`` (a VTK algorithm: SetInputConnection from a reader, GetOutputPort
+  into a vtkGPUVolumeRayCastMapper) and ``vtkObscuranceVolumeShading`` (the GPU shading).
+
+docs/python.md has the guide; ``vtkobscurance.pyvista`` the PyVista helpers.
+"""
+from . import _core
+from .arrays import directions, obscurance, spectral_obscurance
+from .filters import vtkImageObscurance
+
+try:
+    from importlib.metadata import version as _version
+    __version__ = _version("vtkobscurance")  # pyproject.toml's, the one place it is written
+except Exception:  # not installed (a source tree on sys.path)
+    __version__ = "unknown"
+
+#: The valid numbers of directions (icosphere levels 0 to 4).
+DIRECTION_COUNTS = tuple(_core.DIRECTION_COUNTS)
+#: The default number of directions.
+DEFAULT_NUMBER_OF_DIRECTIONS = _core.DEFAULT_NUMBER_OF_DIRECTIONS
+#: The output arrays' names.
+OBSCURANCE_ARRAY_NAME = _core.OBSCURANCE_ARRAY_NAME
+SPECTRAL_OBSCURANCE_ARRAY_NAME = _core.SPECTRAL_OBSCURANCE_ARRAY_NAME
+
+
+def __getattr__(name):
+    # The shading imports vtk's OpenGL modules: only when asked for.
+    if name == "vtkObscuranceVolumeShading":
+        from .shading import vtkObscuranceVolumeShading
+        return vtkObscuranceVolumeShading
+    raise AttributeError(f"module 'vtkobscurance' has no attribute {name!r}")
+
+
+__all__ = ["obscurance", "spectral_obscurance", "directions", "vtkImageObscurance",
+           "vtkObscuranceVolumeShading", "DIRECTION_COUNTS", "DEFAULT_NUMBER_OF_DIRECTIONS",
+           "OBSCURANCE_ARRAY_NAME", "SPECTRAL_OBSCURANCE_ARRAY_NAME", "__version__"]

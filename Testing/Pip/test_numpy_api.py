@@ -1,0 +1,180 @@
+"""The pip package's numpy functions: results, dtypes, and what bad input gets.
+
+Run in a venv where the pip package is installed (Testing/Pip/run.sh):
+
+    python test_numpy_api.py
+
+The results are checked against the definition (Testing/Python/TestPythonPackage.py's brute
+force, imported from there so that there is one), against each other (dtypes, strided views,
+thread counts), and bad input must raise ValueError or TypeError with a message.
+"""
+import math
+import os
+import sys
+import unittest
+import warnings
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+import TestPythonPackage as reference  # noqa: E402 (the brute force of the definition)
+
+import vtkobscurance  # noqa: E402
+
+
+class TestResults(unittest.TestCase):
+    def test_equals_brute_force(self):
+        rng = np.random.default_rng(11)
+        for shape, spacing, count, dmax, rho in [
+                ((4, 5, 6), (1.0, 1.0, 1.0), 42, 4.0, "SquareRoot"),
+                ((3, 6, 5), (0.6, 1.0, 1.4), 12, 3.0, "Linear"),
+                ((5, 4, 4), (1.0, 1.0, 1.0), 42, 10.0, "Exponential")]:
+            with self.subTest(shape=shape, rho=rho):
+                density = rng.integers(0, 5, size=shape).astype(np.int16)
+                got = vtkobscurance.obscurance(density, spacing=spacing, directions=count,
+                                               max_distance=dmax, distance_function=rho)
+                self.assertEqual(got.shape, shape)
+                self.assertEqual(got.dtype, np.float32)
+                expected = reference.brute_force(density.astype(np.float64), spacing, count,
+                                                 dmax, reference.RHO[rho])
+                np.testing.assert_allclose(got, expected, rtol=0, atol=1e-5)
+                self.assertLess(got.min(), 1.0)
+
+    def test_every_dtype_compares_in_its_own_type(self):
+        rng = np.random.default_rng(3)
+        base = rng.integers(0, 100, size=(9, 10, 11))
+        expected = vtkobscurance.obscurance(base.astype(np.float64), directions=12)
+        for dtype in (np.int8, np.uint8, np.int16, np.uint16, np.int32, np.uint32, np.int64,
+                      np.uint64, np.float32, np.float64):
+            with self.subTest(dtype=np.dtype(dtype).name):
+                got = vtkobscurance.obscurance(base.astype(dtype), directions=12)
+                np.testing.assert_array_equal(got, expected)
+        # A comparison in the input's type: 0.25 and 0.75 differ as floats, not as ints.
+        fractions = np.full((6, 6, 6), 0.25)
+        fractions[3, 3, 3] = 0.75
+        as_float = vtkobscurance.obscurance(fractions, directions=12)
+        as_int = vtkobscurance.obscurance(fractions.astype(np.int32), directions=12)
+        self.assertLess(as_float.min(), 1.0)
+        self.assertEqual(as_int.min(), 1.0)
+
+    def test_views_and_read_only_arrays_read_the_right_voxels(self):
+        rng = np.random.default_rng(5)
+        volume = rng.integers(0, 9, size=(8, 10, 12)).astype(np.float32)
+        expected = vtkobscurance.obscurance(volume, directions=42)
+        strided = np.zeros((8, 10, 24), np.float32)
+        strided[:, :, ::2] = volume
+        np.testing.assert_array_equal(
+            vtkobscurance.obscurance(strided[:, :, ::2], directions=42), expected)
+        fortran = np.asfortranarray(volume)
+        np.testing.assert_array_equal(vtkobscurance.obscurance(fortran, directions=42), expected)
+        frozen = volume.copy()
+        frozen.flags.writeable = False
+        np.testing.assert_array_equal(vtkobscurance.obscurance(frozen, directions=42), expected)
+        components = np.stack([np.zeros_like(volume), volume], axis=-1)
+        np.testing.assert_array_equal(
+            vtkobscurance.obscurance(components, directions=42, component=1), expected)
+
+    def test_threads_give_the_same_bits(self):
+        volume = np.random.default_rng(8).integers(0, 30, size=(20, 21, 22)).astype(np.uint8)
+        one = vtkobscurance.obscurance(volume, threads=1)
+        for threads in (2, 3, 0):
+            np.testing.assert_array_equal(vtkobscurance.obscurance(volume, threads=threads), one)
+
+    def test_opacity_spectral_and_nan(self):
+        volume = np.random.default_rng(9).integers(0, 50, size=(10, 10, 10)).astype(np.float32)
+        nodes = [(0, 0.0), (20, 0.0), (40, 1.0)]
+        opaque = vtkobscurance.obscurance(volume, density_mode="Opacity", opacity=nodes)
+        self.assertLess(opaque.min(), 1.0)
+        visible = vtkobscurance.obscurance(volume, density_mode="opacity", opacity=nodes,
+                                           visible_voxels_only=True)
+        self.assertEqual(visible.shape, opaque.shape)
+        o, spectral = vtkobscurance.spectral_obscurance(
+            volume, colour=lambda v: (v / 50.0, 0.5, 1.0 - v / 50.0), ambient=(1, 1, 1))
+        self.assertEqual(spectral.shape, volume.shape + (3,))
+        self.assertEqual(spectral.dtype, np.float32)
+        np.testing.assert_array_equal(o, vtkobscurance.obscurance(volume))
+        volume[2, 3, 4] = np.nan
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            result = vtkobscurance.obscurance(volume)
+        self.assertTrue(any("1 NaN voxels" in str(w.message) for w in caught),
+                        [str(w.message) for w in caught])
+        self.assertEqual(result[2, 3, 4], 1.0)
+
+    def test_progress_and_abort(self):
+        volume = np.zeros((6, 6, 6), np.uint8)
+        seen = []
+        self.assertIsNotNone(vtkobscurance.obscurance(volume, directions=12,
+                                                      progress=seen.append))
+        self.assertEqual(len(seen), 6)  # one per direction pair
+        self.assertEqual(seen[-1], 1.0)
+        self.assertIsNone(vtkobscurance.obscurance(volume, directions=12,
+                                                   progress=lambda f: False))
+
+        def fails(fraction):
+            raise RuntimeError("stop here")
+
+        with self.assertRaisesRegex(RuntimeError, "stop here"):
+            vtkobscurance.obscurance(volume, directions=12, progress=fails)
+
+    def test_directions(self):
+        for count in vtkobscurance.DIRECTION_COUNTS:
+            u = vtkobscurance.directions(count)
+            self.assertEqual(u.shape, (count, 3))
+            np.testing.assert_allclose(np.linalg.norm(u, axis=1), 1.0, atol=1e-12)
+            np.testing.assert_array_equal(u[1::2], -u[0::2])
+
+
+class TestBadInput(unittest.TestCase):
+    def raises(self, error, pattern, *args, **kwargs):
+        with self.assertRaisesRegex(error, pattern):
+            vtkobscurance.obscurance(*args, **kwargs)
+
+    def test_bad_arrays(self):
+        self.raises(TypeError, "numpy array", [[[1.0]]])
+        self.raises(ValueError, "3D", np.zeros((4, 4)))
+        self.raises(ValueError, "3D", np.zeros((2, 2, 2, 2, 2)))
+        self.raises(ValueError, "no voxels", np.zeros((0, 4, 4)))
+        self.raises(TypeError, "unsupported dtype float16", np.zeros((3, 3, 3), np.float16))
+        self.raises(TypeError, "unsupported dtype complex128", np.zeros((3, 3, 3), complex))
+        self.raises(TypeError, "unsupported dtype bool", np.zeros((3, 3, 3), bool))
+        self.raises(TypeError, "unsupported dtype object", np.zeros((3, 3, 3), object))
+        self.raises(ValueError, "component 2 does not exist", np.zeros((3, 3, 3, 2)),
+                    component=2)
+
+    def test_bad_parameters(self):
+        volume = np.zeros((4, 4, 4), np.float32)
+        self.raises(ValueError, "NumberOfDirections must be 12, 42, 162, 642 or 2562, not 13",
+                    volume, directions=13)
+        self.raises(TypeError, "directions must be an integer", volume, directions=42.0)
+        for dmax in (0.0, -1.0, math.nan, math.inf):
+            self.raises(ValueError, "max_distance must be positive and finite", volume,
+                        max_distance=dmax)
+        for spacing in ((0, 1, 1), (1, -1, 1), (1, 1, math.nan), (1, math.inf, 1)):
+            self.raises(ValueError, "spacing must be positive and finite", volume,
+                        spacing=spacing)
+        self.raises(ValueError, "spacing must be one number or three", volume, spacing=(1, 1))
+        self.raises(ValueError, "distance_function must be", volume, distance_function="cubic")
+        self.raises(ValueError, "distance_function must be", volume, distance_function=7)
+        self.raises(ValueError, "density_mode must be", volume, density_mode="colour")
+        self.raises(ValueError, "DensityMode is Opacity but no OpacityTransferFunction",
+                    volume, density_mode="Opacity")
+        self.raises(ValueError, "VisibleVoxelsOnly needs an OpacityTransferFunction", volume,
+                    visible_voxels_only=True)
+        self.raises(ValueError, "midpoint and sharpness must be in", volume,
+                    density_mode="Opacity", opacity=[(0, 0, 1.5, 0)])
+        self.raises(ValueError, "not finite", volume, density_mode="Opacity",
+                    opacity=[(math.nan, 0)])
+        self.raises(TypeError, "opacity must be", volume, density_mode="Opacity", opacity=3)
+        self.raises(ValueError, "threads must be", volume, threads=-1)
+        with self.assertRaisesRegex(ValueError, "AmbientColor must be finite"):
+            vtkobscurance.spectral_obscurance(volume, colour=lambda v: (1, 1, 1),
+                                              ambient=(1, math.nan, 1))
+        with self.assertRaisesRegex(TypeError, "colour must be"):
+            vtkobscurance.spectral_obscurance(volume, colour=5)
+        with self.assertRaisesRegex(ValueError, "count must be"):
+            vtkobscurance.directions(13)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
