@@ -1,5 +1,7 @@
 #include "vtkObscuranceShaderReplacements.h"
 
+#include "vtkObscuranceVTKCompatibility.h"
+
 #include "vtkObscuranceVolumeShadingFS.h" // generated from vtkObscuranceVolumeShadingFS.glsl
 
 #include "vtkShaderProperty.h"
@@ -131,8 +133,10 @@ void ShaderReplacements::Install(vtkShaderProperty* property, const Features& fe
   }
   if (features.AmbientOnly)
   {
+    // The text of VTK's lighting code differs between releases (the compatibility header).
     replacements.emplace_back(
-      this->Section("MatchAmbientTerm"), false, this->Section("AmbientTerm"), true);
+      this->Section(std::string("MatchAmbientTerm") + OBSCURANCE_VTK_AMBIENT_TERM_SUFFIX), false,
+      this->Section(std::string("AmbientTerm") + OBSCURANCE_VTK_AMBIENT_TERM_SUFFIX), true);
     replacements.emplace_back(
       this->Section("MatchUnlitColor"), false, this->Section("UnlitColor"), true);
   }

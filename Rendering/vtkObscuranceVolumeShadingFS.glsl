@@ -37,6 +37,11 @@ finalColor.xyz = in_ambient[component] *
 //@@ AmbientTerm
 finalColor.xyz = g_obscAmbient * in_ambient[component] *
 
+//@@ MatchAmbientTerm94
+finalColor.xyz = in_ambient[lightingComponent] *
+//@@ AmbientTerm94
+finalColor.xyz = g_obscAmbient * in_ambient[lightingComponent] *
+
 //@@ MatchUnlitColor
 finalColor = vec4(color.rgb, 0.0);
 //@@ UnlitColor
