@@ -33,8 +33,7 @@ vtk_module_add_module(Obscurance::Rendering
   CLASSES ${classes}
   PRIVATE_CLASSES ${private_classes}
   SOURCES ${shader_sources}
-  # What differs between the VTK versions built against (the shader text matched).
-  PRIVATE_HEADERS ${shader_headers} vtkObscuranceVTKCompatibility.h)
+  PRIVATE_HEADERS ${shader_headers})
 
 # Our sources use C++17; VTK's public headers stay C++11-clean.
 vtk_module_set_properties(Obscurance::Rendering CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)

@@ -1,7 +1,5 @@
 #include "vtkObscuranceShaderReplacements.h"
 
-#include "vtkObscuranceVTKCompatibility.h"
-
 #include "vtkObscuranceVolumeShadingFS.h" // generated from vtkObscuranceVolumeShadingFS.glsl
 
 #include "vtkShaderProperty.h"
@@ -133,10 +131,12 @@ void ShaderReplacements::Install(vtkShaderProperty* property, const Features& fe
   }
   if (features.AmbientOnly)
   {
-    // The text of VTK's lighting code differs between releases (the compatibility header).
+    // VTK renamed in_ambient[component] to in_ambient[lightingComponent] (master 2023-10-10,
+    // released in 9.4): both are installed, and only the one this VTK generates matches.
     replacements.emplace_back(
-      this->Section(std::string("MatchAmbientTerm") + OBSCURANCE_VTK_AMBIENT_TERM_SUFFIX), false,
-      this->Section(std::string("AmbientTerm") + OBSCURANCE_VTK_AMBIENT_TERM_SUFFIX), true);
+      this->Section("MatchAmbientTerm"), false, this->Section("AmbientTerm"), true);
+    replacements.emplace_back(
+      this->Section("MatchAmbientTerm94"), false, this->Section("AmbientTerm94"), true);
     replacements.emplace_back(
       this->Section("MatchUnlitColor"), false, this->Section("UnlitColor"), true);
   }

@@ -32,12 +32,12 @@ SPECTRAL_OBSCURANCE_ARRAY_NAME = _core.SPECTRAL_OBSCURANCE_ARRAY_NAME
 
 def __getattr__(name):
     # The shading imports vtk's OpenGL modules: only when asked for.
-    if name == "vtkObscuranceVolumeShading":
-        from .shading import vtkObscuranceVolumeShading
-        return vtkObscuranceVolumeShading
+    if name in ("vtkObscuranceVolumeShading", "ObscuranceShadingWarning"):
+        from . import shading
+        return getattr(shading, name)
     raise AttributeError(f"module 'vtkobscurance' has no attribute {name!r}")
 
 
 __all__ = ["obscurance", "spectral_obscurance", "directions", "vtkImageObscurance",
-           "vtkObscuranceVolumeShading", "DIRECTION_COUNTS", "DEFAULT_NUMBER_OF_DIRECTIONS",
+           "vtkObscuranceVolumeShading", "ObscuranceShadingWarning", "DIRECTION_COUNTS", "DEFAULT_NUMBER_OF_DIRECTIONS",
            "OBSCURANCE_ARRAY_NAME", "SPECTRAL_OBSCURANCE_ARRAY_NAME", "__version__"]

@@ -142,6 +142,26 @@ def scalars_view(algorithm, array, component):
     return np.ascontiguousarray(values).reshape(-1), component, components
 
 
+def number_of_threads(requested):
+    """The threads the core uses: ``requested`` when positive; else vtkSMPTools' count,
+    where pip's vtk has a parallel backend; else (its Sequential backend, the wheels'
+    default) one per core, as the C++ filter gets from Debian's TBB backend."""
+    if requested > 0:
+        return requested
+    if vtkSMPTools.GetBackend() != "Sequential":
+        return vtkSMPTools.GetEstimatedNumberOfThreads()
+    return 0
+
+
+def adopt(values, name, components=1):
+    """A vtkFloatArray over a float32 numpy array without a copy: the VTK array keeps the
+    numpy array alive (numpy_to_vtk's reference, kept by VTK's Python wrapping)."""
+    array = numpy_to_vtk(values.reshape(-1, components) if components > 1 else values,
+                         deep=False, array_type=VTK_FLOAT)
+    array.SetName(name)
+    return array
+
+
 class vtkImageObscurance(_Reporting, VTKPythonAlgorithmBase):
     """The obscurance of a volume (Ruiz et al. 2008): C++ vtkImageObscurance's API.
 
@@ -167,6 +187,7 @@ class vtkImageObscurance(_Reporting, VTKPythonAlgorithmBase):
         self.PassInputArrays = False
         self.VisibleVoxelsOnly = False
         self.NumberOfNaNVoxels = 0
+        self.NumberOfThreads = 0
         self.OpacityTransferFunction = None
         self.ColorTransferFunction = None
         self.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS,
@@ -299,6 +320,14 @@ class vtkImageObscurance(_Reporting, VTKPythonAlgorithmBase):
     def GetNumberOfNaNVoxels(self):
         return self.NumberOfNaNVoxels
 
+    def SetNumberOfThreads(self, threads):
+        """Threads of the computation (pip package only): 0, the default, follows
+        vtkSMPTools, or uses one per core where pip's vtk computes sequentially."""
+        self._set("NumberOfThreads", max(0, int(threads)))
+
+    def GetNumberOfThreads(self):
+        return self.NumberOfThreads
+
     @staticmethod
     def GetDirections(count, directions):
         """Fills a vtkDoubleArray with the unit directions of a valid count; False (and an
@@ -367,7 +396,7 @@ class vtkImageObscurance(_Reporting, VTKPythonAlgorithmBase):
                 self.NumberOfDirections, self.AutomaticMaxDistance, self.MaxDistance,
                 self.DistanceFunction, self.DensityMode, nodes, clamping, log_scale, values,
                 rgb, self.AmbientColor, self.VisibleVoxelsOnly, data_range,
-                vtkSMPTools.GetEstimatedNumberOfThreads(), progress)
+                number_of_threads(self.NumberOfThreads), progress)
         except ValueError as error:
             self._error(str(error))
             return 0
@@ -383,16 +412,13 @@ class vtkImageObscurance(_Reporting, VTKPythonAlgorithmBase):
         output.SetOrigin(image.GetOrigin())
         output.SetSpacing(spacing)
         output.SetDirectionMatrix(image.GetDirectionMatrix())
-        array = numpy_to_vtk(obscurance_values, deep=True, array_type=VTK_FLOAT)
-        array.SetName(OBSCURANCE)
+        array = adopt(obscurance_values, OBSCURANCE)
         if self.PassInputArrays:
             pass_point_data(image, extent, output)
         output.GetPointData().AddArray(array)
         output.GetPointData().SetActiveScalars(OBSCURANCE)
         if spectral_values is not None:
-            spectral = numpy_to_vtk(spectral_values, deep=True, array_type=VTK_FLOAT)
-            spectral.SetName(SPECTRAL_OBSCURANCE)
-            output.GetPointData().AddArray(spectral)
+            output.GetPointData().AddArray(adopt(spectral_values, SPECTRAL_OBSCURANCE, 3))
         return 1
 
     def __str__(self):
@@ -411,5 +437,6 @@ class vtkImageObscurance(_Reporting, VTKPythonAlgorithmBase):
                  f"AmbientColor: {self.AmbientColor}",
                  f"PassInputArrays: {'On' if self.PassInputArrays else 'Off'}",
                  f"VisibleVoxelsOnly: {'On' if self.VisibleVoxelsOnly else 'Off'}",
-                 f"NumberOfNaNVoxels: {self.NumberOfNaNVoxels}"]
+                 f"NumberOfNaNVoxels: {self.NumberOfNaNVoxels}",
+                 f"NumberOfThreads: {self.NumberOfThreads}"]
         return "\n".join(lines)
