@@ -92,4 +92,11 @@ run "$source/Testing/Pip/compare_front_ends.py" --check "$pip_dir/reference" \
 for test in test_shading.py test_pyvista.py; do
   [ -f "$source/Testing/Pip/$test" ] && run "$source/Testing/Pip/$test"
 done
+# The PyVista example (docs/python.md's picture), on its small synthetic head.
+if "$venv/bin/python" -c "import pyvista" 2>/dev/null; then
+  rm -f "$pip_dir/example-$name.png"
+  run "$source/Examples/Python/pyvista_obscurance.py" --size 48 --directions 12 \
+    --window 400 200 --output "$pip_dir/example-$name.png"
+  [ -s "$pip_dir/example-$name.png" ] || { echo "FAILED: the example wrote no picture"; status=1; }
+fi
 exit $status
