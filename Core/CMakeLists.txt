@@ -7,7 +7,8 @@ set(obscurance_core_sources
   Directions.cxx
   Obscurance.cxx
   Parallel.cxx
-  PiecewiseFunction.cxx)
+  PiecewiseFunction.cxx
+  Preview.cxx)
 
 add_library(ObscuranceCore STATIC ${obscurance_core_sources})
 add_library(Obscurance::Core ALIAS ObscuranceCore)

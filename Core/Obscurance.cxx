@@ -5,6 +5,7 @@
 #include "Kernel/ObscuranceAccumulators.h"
 #include "Kernel/ObscuranceBundleLayout.h" // MaxIndex
 #include "Kernel/ObscuranceDenseSweep.h"
+#include "Kernel/ObscuranceScalarTypes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -135,35 +136,6 @@ void ScalarRange(const T* scalars, Index voxels, int stride, double range[2])
   range[1] = hi;
 }
 
-/// Runs the dispatcher for the input's scalar type.
-template <typename Run>
-bool ForScalarType(ScalarType type, const void* scalars, Run&& run)
-{
-  switch (type)
-  {
-    case ScalarType::Int8:
-      return run(static_cast<const std::int8_t*>(scalars));
-    case ScalarType::UInt8:
-      return run(static_cast<const std::uint8_t*>(scalars));
-    case ScalarType::Int16:
-      return run(static_cast<const std::int16_t*>(scalars));
-    case ScalarType::UInt16:
-      return run(static_cast<const std::uint16_t*>(scalars));
-    case ScalarType::Int32:
-      return run(static_cast<const std::int32_t*>(scalars));
-    case ScalarType::UInt32:
-      return run(static_cast<const std::uint32_t*>(scalars));
-    case ScalarType::Int64:
-      return run(static_cast<const std::int64_t*>(scalars));
-    case ScalarType::UInt64:
-      return run(static_cast<const std::uint64_t*>(scalars));
-    case ScalarType::Float32:
-      return run(static_cast<const float*>(scalars));
-    case ScalarType::Float64:
-      return run(static_cast<const double*>(scalars));
-  }
-  return false;
-}
 } // namespace
 
 Index NumberOfVoxels(const int extent[6])

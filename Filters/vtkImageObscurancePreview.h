@@ -41,7 +41,6 @@
 #include "vtkSmartPointer.h"            // for the coarse density
 
 class vtkImageData;
-class vtkImageObscurance;
 class vtkPiecewiseFunction;
 
 class VTKOBSCURANCEFILTERS_EXPORT vtkImageObscurancePreview : public vtkImageAlgorithm
@@ -136,7 +135,6 @@ private:
   void operator=(const vtkImageObscurancePreview&) = delete;
 
   vtkSmartPointer<vtkImageData> CoarseDensity;
-  vtkSmartPointer<vtkImageObscurance> Exact;
 };
 
 #endif

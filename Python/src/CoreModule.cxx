@@ -6,6 +6,7 @@
 #include "obscurance/Obscurance.h"
 #include "obscurance/Parallel.h"
 #include "obscurance/PiecewiseFunction.h"
+#include "obscurance/Preview.h"
 #include "obscurance/Settings.h"
 
 #include <nanobind/nanobind.h>
@@ -19,6 +20,7 @@
 #include <array>
 #include <cstdint>
 #include <cstdlib>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -111,13 +113,9 @@ nb::object AdoptFloats(obscurance::FloatBuffer buffer, std::size_t rows, std::si
   return nb::cast(nb::ndarray<nb::numpy, float, nb::ndim<2>>(data, { rows, columns }, owner));
 }
 
-nb::tuple Obscurance(ReadOnlyArray scalars, int offset, int stride, std::array<int, 6> extent,
-  std::array<double, 3> spacing, std::array<int, 6> outExtent, int directions,
-  bool automaticMaxDistance, double maxDistance, int distanceFunction, int densityMode,
-  std::optional<Nodes> opacityNodes, bool clamping, bool logScale,
-  std::optional<Values> colourValues, std::optional<Colours> colourRgb,
-  std::array<double, 3> ambient, bool visibleVoxelsOnly,
-  std::optional<std::array<double, 2>> dataRange, int threads, nb::object progress)
+/// The view of a flat array of `stride` components per voxel of `extent`, checked.
+obscurance::ImageView ViewOf(ReadOnlyArray& scalars, int offset, int stride,
+  const std::array<int, 6>& extent, const std::array<double, 3>& spacing)
 {
   obscurance::ImageView view;
   view.Type = TypeOf(scalars.dtype());
@@ -132,7 +130,59 @@ nb::tuple Obscurance(ReadOnlyArray scalars, int offset, int stride, std::array<i
   view.Stride = stride;
   std::copy(extent.begin(), extent.end(), view.Extent);
   std::copy(spacing.begin(), spacing.end(), view.Spacing);
+  return view;
+}
 
+void SetNodes(obscurance::PiecewiseFunction& f, const Nodes& nodes, bool clamping, bool logScale)
+{
+  std::vector<obscurance::PiecewiseFunction::Node> list(nodes.shape(0));
+  for (std::size_t i = 0; i < list.size(); ++i)
+  {
+    list[i] = { nodes(i, 0), nodes(i, 1), nodes(i, 2), nodes(i, 3) };
+  }
+  f.SetNodes(std::move(list));
+  f.Clamping = clamping;
+  f.UseLogScale = logScale;
+}
+
+/// Between direction pairs, on the calling thread: Ctrl-C and the caller's progress.
+/// `interrupted` is set when Python raised (the error is then pending).
+std::function<bool(double)> ProgressOf(nb::object progress, bool& interrupted)
+{
+  return [progress, &interrupted](double fraction) {
+    nb::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0)
+    {
+      interrupted = true;
+      return false;
+    }
+    if (!progress.is_none())
+    {
+      try
+      {
+        nb::object keepGoing = progress(fraction);
+        return keepGoing.is_none() || nb::cast<bool>(keepGoing);
+      }
+      catch (nb::python_error& e)
+      {
+        e.restore();
+        interrupted = true;
+        return false;
+      }
+    }
+    return true;
+  };
+}
+
+nb::tuple Obscurance(ReadOnlyArray scalars, int offset, int stride, std::array<int, 6> extent,
+  std::array<double, 3> spacing, std::array<int, 6> outExtent, int directions,
+  bool automaticMaxDistance, double maxDistance, int distanceFunction, int densityMode,
+  std::optional<Nodes> opacityNodes, bool clamping, bool logScale,
+  std::optional<Values> colourValues, std::optional<Colours> colourRgb,
+  std::array<double, 3> ambient, bool visibleVoxelsOnly,
+  std::optional<std::array<double, 2>> dataRange, int threads, nb::object progress)
+{
+  const obscurance::ImageView view = ViewOf(scalars, offset, stride, extent, spacing);
   obscurance::PiecewiseFunction opacity;
   obscurance::ObscuranceOptions options;
   options.NumberOfDirections = directions;
@@ -142,15 +192,7 @@ nb::tuple Obscurance(ReadOnlyArray scalars, int offset, int stride, std::array<i
   options.DensityMode = densityMode;
   if (opacityNodes)
   {
-    std::vector<obscurance::PiecewiseFunction::Node> nodes(opacityNodes->shape(0));
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-    {
-      nodes[i] = { (*opacityNodes)(i, 0), (*opacityNodes)(i, 1), (*opacityNodes)(i, 2),
-        (*opacityNodes)(i, 3) };
-    }
-    opacity.SetNodes(std::move(nodes));
-    opacity.Clamping = clamping;
-    opacity.UseLogScale = logScale;
+    SetNodes(opacity, *opacityNodes, clamping, logScale);
     options.Opacity = &opacity;
   }
   if (colourValues && colourRgb)
@@ -174,31 +216,8 @@ nb::tuple Obscurance(ReadOnlyArray scalars, int offset, int stride, std::array<i
   {
     options.DataRange = dataRange->data();
   }
-  // Called between direction pairs, on this thread: Ctrl-C and the caller's progress.
   bool interrupted = false;
-  options.Progress = [&](double fraction) {
-    nb::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0)
-    {
-      interrupted = true;
-      return false;
-    }
-    if (!progress.is_none())
-    {
-      try
-      {
-        nb::object keepGoing = progress(fraction);
-        return keepGoing.is_none() || nb::cast<bool>(keepGoing);
-      }
-      catch (nb::python_error& e)
-      {
-        e.restore();
-        interrupted = true;
-        return false;
-      }
-    }
-    return true;
-  };
+  options.Progress = ProgressOf(progress, interrupted);
 
   obscurance::SetNumberOfThreads(threads);
   obscurance::ObscuranceResult result;
@@ -228,17 +247,59 @@ nb::tuple Obscurance(ReadOnlyArray scalars, int offset, int stride, std::array<i
     result.MaxDistance, result.Aborted);
 }
 
+nb::tuple Preview(ReadOnlyArray scalars, int offset, int stride, std::array<int, 6> extent,
+  std::array<double, 3> spacing, int shrinkFactor, int directions, bool automaticMaxDistance,
+  double maxDistance, int distanceFunction, int densityMode, std::optional<Nodes> opacityNodes,
+  bool clamping, bool logScale, int threads, nb::object progress)
+{
+  const obscurance::ImageView view = ViewOf(scalars, offset, stride, extent, spacing);
+  obscurance::PiecewiseFunction opacity;
+  obscurance::PreviewOptions options;
+  options.ShrinkFactor = shrinkFactor;
+  options.NumberOfDirections = directions;
+  options.AutomaticMaxDistance = automaticMaxDistance;
+  options.MaxDistance = maxDistance;
+  options.DistanceFunction = distanceFunction;
+  options.DensityMode = densityMode;
+  if (opacityNodes)
+  {
+    SetNodes(opacity, *opacityNodes, clamping, logScale);
+    options.Opacity = &opacity;
+  }
+  bool interrupted = false;
+  options.Progress = ProgressOf(progress, interrupted);
+  obscurance::SetNumberOfThreads(threads);
+  obscurance::PreviewResult result;
+  {
+    nb::gil_scoped_release released;
+    result = obscurance::ComputePreview(view, options);
+  }
+  if (interrupted)
+  {
+    throw nb::python_error();
+  }
+  if (!result.Obscurance.Error.empty())
+  {
+    throw nb::value_error(result.Obscurance.Error.c_str());
+  }
+  const std::size_t voxels = static_cast<std::size_t>(result.CoarseDimensions[0]) *
+    result.CoarseDimensions[1] * result.CoarseDimensions[2];
+  nb::object obscuranceArray = nb::none(), density = nb::none();
+  if (!result.Obscurance.Aborted)
+  {
+    obscuranceArray = AdoptFloats(std::move(result.Obscurance.Obscurance), voxels, 1);
+    density = AdoptFloats(std::move(result.CoarseDensity), voxels, 1);
+  }
+  return nb::make_tuple(obscuranceArray, density,
+    nb::make_tuple(result.CoarseDimensions[0], result.CoarseDimensions[1],
+      result.CoarseDimensions[2]),
+    result.Obscurance.MaxDistance, result.Obscurance.Aborted);
+}
+
 double PiecewiseValue(Nodes nodes, bool clamping, bool logScale, double x)
 {
   obscurance::PiecewiseFunction f;
-  std::vector<obscurance::PiecewiseFunction::Node> list(nodes.shape(0));
-  for (std::size_t i = 0; i < list.size(); ++i)
-  {
-    list[i] = { nodes(i, 0), nodes(i, 1), nodes(i, 2), nodes(i, 3) };
-  }
-  f.SetNodes(std::move(list));
-  f.Clamping = clamping;
-  f.UseLogScale = logScale;
+  SetNodes(f, nodes, clamping, logScale);
   return f.GetValue(x);
 }
 
@@ -263,6 +324,25 @@ NB_MODULE(_core, m)
     nb::arg("log_scale"), nb::arg("colour_values").none(), nb::arg("colour_rgb").none(),
     nb::arg("ambient"), nb::arg("visible_voxels_only"), nb::arg("data_range").none(),
     nb::arg("threads"), nb::arg("progress").none());
+  m.def("preview", &Preview, nb::arg("scalars"), nb::arg("offset"), nb::arg("stride"),
+    nb::arg("extent"), nb::arg("spacing"), nb::arg("shrink_factor"), nb::arg("directions"),
+    nb::arg("automatic_max_distance"), nb::arg("max_distance"), nb::arg("distance_function"),
+    nb::arg("density_mode"), nb::arg("opacity_nodes").none(), nb::arg("clamping"),
+    nb::arg("log_scale"), nb::arg("threads"), nb::arg("progress").none());
+  m.def("coarse_grid", [](std::array<int, 6> extent, std::array<double, 3> spacing,
+                         std::array<double, 3> origin, std::array<double, 9> direction, int f) {
+    const obscurance::CoarseGrid g =
+      obscurance::CoarseGridOf(extent.data(), spacing.data(), origin.data(), direction.data(), f);
+    const std::array<int, 6> e = { g.Extent[0], g.Extent[1], g.Extent[2], g.Extent[3],
+      g.Extent[4], g.Extent[5] };
+    const std::array<double, 3> s = { g.Spacing[0], g.Spacing[1], g.Spacing[2] };
+    const std::array<double, 3> o = { g.Origin[0], g.Origin[1], g.Origin[2] };
+    return nb::make_tuple(e, s, o);
+  });
+  m.attr("DEFAULT_SHRINK_FACTOR") = obscurance::DefaultShrinkFactor;
+  m.attr("MINIMUM_SHRINK_FACTOR") = obscurance::MinimumShrinkFactor;
+  m.attr("MAXIMUM_SHRINK_FACTOR") = obscurance::MaximumShrinkFactor;
+  m.attr("DEFAULT_PREVIEW_DIRECTIONS") = obscurance::DefaultPreviewDirections;
   m.def("piecewise_value", &PiecewiseValue, nb::arg("nodes"), nb::arg("clamping"),
     nb::arg("log_scale"), nb::arg("x"));
   m.def("directions", &Directions, nb::arg("count"));

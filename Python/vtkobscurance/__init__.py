@@ -3,17 +3,20 @@
 The pip package of the project: the same computation as the C++ VTK modules (a core with
 no VTK inside, compiled), offered two ways:
 
-* numpy functions: ``obscurance(density, spacing=..., directions=42, ...)`` and
-  ``spectral_obscurance(...)`` on arrays indexed [z, y, x], their dtype kept;
+* numpy functions: ``obscurance(density, spacing=..., directions=42, ...)``,
+  ``spectral_obscurance(...)`` and ``obscurance_preview(...)`` on arrays indexed [z, y, x],
+  their dtype kept;
 * VTK classes with the C++ classes' names and methods, on pip's ``vtk``:
-  ``vtkImageObscurance`` (a VTK algorithm: SetInputConnection from a reader, GetOutputPort
-  into a vtkGPUVolumeRayCastMapper) and ``vtkObscuranceVolumeShading`` (the GPU shading).
+  ``vtkImageObscurance`` and ``vtkImageObscurancePreview`` (VTK algorithms: SetInputConnection
+  from a reader, GetOutputPort into a vtkGPUVolumeRayCastMapper) and
+  ``vtkObscuranceVolumeShading`` (the GPU shading).
 
 docs/python.md has the guide; ``vtkobscurance.pyvista`` the PyVista helpers.
 """
 from . import _core
-from .arrays import directions, obscurance, spectral_obscurance
+from .arrays import directions, obscurance, obscurance_preview, spectral_obscurance
 from .filters import vtkImageObscurance
+from .preview import vtkImageObscurancePreview
 
 try:
     from importlib.metadata import version as _version
@@ -38,6 +41,7 @@ def __getattr__(name):
     raise AttributeError(f"module 'vtkobscurance' has no attribute {name!r}")
 
 
-__all__ = ["obscurance", "spectral_obscurance", "directions", "vtkImageObscurance",
+__all__ = ["obscurance", "spectral_obscurance", "obscurance_preview", "directions",
+           "vtkImageObscurance", "vtkImageObscurancePreview",
            "vtkObscuranceVolumeShading", "ObscuranceShadingWarning", "DIRECTION_COUNTS", "DEFAULT_NUMBER_OF_DIRECTIONS",
            "OBSCURANCE_ARRAY_NAME", "SPECTRAL_OBSCURANCE_ARRAY_NAME", "__version__"]

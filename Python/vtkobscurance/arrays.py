@@ -260,3 +260,45 @@ def directions(count):
     if not _core.is_valid_direction_count(int(count)):
         raise ValueError(f"count must be {_core.direction_counts_text()}, not {count}")
     return np.array(_core.directions(int(count)), dtype=np.float64)
+
+
+def obscurance_preview(density, spacing=(1.0, 1.0, 1.0),
+                       shrink_factor=_core.DEFAULT_SHRINK_FACTOR,
+                       directions=_core.DEFAULT_PREVIEW_DIRECTIONS, max_distance=None,
+                       distance_function="SquareRoot", density_mode="Intensity", opacity=None,
+                       component=0, threads=None, progress=None, return_density=False):
+    """APPROXIMATE obscurance for interaction, as vtkImageObscurancePreview: the exact
+    obscurance of the volume averaged in blocks of ``shrink_factor``^3 (2 to 8).
+
+    The result is on the coarse grid, shape ceil(n / f) per axis [z, y, x], spacing f times
+    the volume's (its first point at the centre of the first block).  ``max_distance`` (None:
+    64 times the smallest spacing of the volume) and ``directions`` (default 12) are those of
+    obscurance(); in Opacity mode the blocks average the voxels' opacities.  With
+    ``return_density``, returns (obscurance, coarse density).
+    """
+    flat, offset, stride, extent = _volume(density, int(component))
+    automatic = max_distance is None
+    if not automatic:
+        max_distance = float(max_distance)
+        if not (max_distance > 0 and math.isfinite(max_distance)):
+            raise ValueError(f"max_distance must be positive and finite, got {max_distance}")
+    if isinstance(shrink_factor, bool) or not isinstance(shrink_factor, (int, np.integer)):
+        raise TypeError("shrink_factor must be an integer, 2 to 8")
+    nodes, clamping, log_scale = (None, True, False)
+    if opacity is not None:
+        nodes, clamping, log_scale = opacity_nodes(opacity)
+    if threads is None:
+        threads = 0
+    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 0:
+        raise ValueError(f"threads must be a non-negative integer (0: one per core), not {threads!r}")
+    values, coarse_density, dims, _, aborted = _core.preview(
+        flat, offset, stride, extent, _triple(spacing, "spacing"), int(shrink_factor),
+        int(directions), automatic, 0.0 if automatic else max_distance,
+        distance_function_index(distance_function), density_mode_index(density_mode), nodes,
+        clamping, log_scale, int(threads), progress)
+    if aborted:
+        return None
+    shape = (dims[2], dims[1], dims[0])
+    if return_density:
+        return values.reshape(shape), coarse_density.reshape(shape)
+    return values.reshape(shape)

@@ -7,8 +7,9 @@ Two runs of this script, one per front end:
     python compare_front_ends.py --check DIR    # a venv with pip's vtk and the pip package:
                                                 # the same cases, compared (max difference 0)
 
-Each case runs vtkImageObscurance (the class both packages have) on a volume saved as .npy;
---check also runs the numpy function vtkobscurance.obscurance where the case allows.  With
+Each case runs vtkImageObscurance or vtkImageObscurancePreview (classes both packages have)
+on a volume; --check also runs the numpy functions (obscurance, obscurance_preview) where the
+case allows.  With
 --data DIR (../shared/data), a real CT is among the cases.
 """
 import argparse
@@ -53,6 +54,13 @@ def cases(data_dir):
     found["float32 intensity spectral"] = (
         rng.integers(0, 50, size=(14, 12, 10)).astype(np.float32), (1.0, 1.0, 1.0),
         {"Colour": [(0, 0.2, 0.3, 0.9), (25, 1, 1, 1), (49, 0.8, 0.1, 0.1)]})
+    found["preview: uint8 opacity, blocks of 3"] = (
+        blobs.astype(np.uint8), (0.7, 1.0, 1.6),
+        {"Class": "vtkImageObscurancePreview", "ShrinkFactor": 3, "DensityMode": 1,
+         "Opacity": [(0, 0.0), (60, 0.0, 0.4, 0.3), (140, 0.9)]})
+    found["preview: float32 intensity, 42 directions"] = (
+        rng.random((13, 12, 11)).astype(np.float32), (1.0, 1.0, 1.0),
+        {"Class": "vtkImageObscurancePreview", "NumberOfDirections": 42, "MaxDistance": 6.0})
     ct = os.path.join(data_dir or "", "headsq_quarter_ct.vti")
     if data_dir and os.path.exists(ct):
         from vtkmodules.vtkIOXML import vtkXMLImageDataReader
@@ -65,6 +73,10 @@ def cases(data_dir):
         found["CT head, ct-bone-like opacity, visible only"] = (
             np.ascontiguousarray(values), image.GetSpacing(),
             {"DensityMode": 1, "VisibleVoxelsOnly": True,
+             "Opacity": [(0, 0.0), (1100, 0.0), (1400, 0.6), (4000, 0.9)]})
+        found["CT head, preview of the opacity"] = (
+            np.ascontiguousarray(values), image.GetSpacing(),
+            {"Class": "vtkImageObscurancePreview", "DensityMode": 1,
              "Opacity": [(0, 0.0), (1100, 0.0), (1400, 0.6), (4000, 0.9)]})
     return found
 
@@ -82,9 +94,11 @@ def make_image(volume, spacing):
 
 def run_filter(volume, spacing, parameters):
     """vtkImageObscurance of whichever package is imported: (obscurance, spectral)."""
-    f = vtkobscurance.vtkImageObscurance()
+    f = getattr(vtkobscurance, parameters.get("Class", "vtkImageObscurance"))()
     f.SetInputData(make_image(volume, spacing))
     for name, value in parameters.items():
+        if name == "Class":
+            continue
         if name == "Opacity":
             opacity = vtkPiecewiseFunction()
             for node in value:
@@ -138,7 +152,7 @@ def main():
         i = written[name]
         expected = np.load(os.path.join(args.check, f"{i}-obscurance.npy"))
         obscurance, spectral = run_filter(volume, spacing, parameters)
-        results = [("vtkImageObscurance", obscurance, expected)]
+        results = [(parameters.get("Class", "vtkImageObscurance"), obscurance, expected)]
         spectral_file = os.path.join(args.check, f"{i}-spectral.npy")
         if os.path.exists(spectral_file) or spectral is not None:
             if spectral is None or not os.path.exists(spectral_file):
@@ -146,7 +160,14 @@ def main():
                 failures += 1
                 continue
             results.append(("vtkImageObscurance spectral", spectral, np.load(spectral_file)))
-        if not any(k in parameters for k in ("Colour", "AmbientColor")):
+        if parameters.get("Class") == "vtkImageObscurancePreview":
+            array = vtkobscurance.obscurance_preview(
+                volume, spacing=spacing, shrink_factor=parameters.get("ShrinkFactor", 2),
+                directions=parameters.get("NumberOfDirections", 12),
+                max_distance=parameters.get("MaxDistance"),
+                density_mode=parameters.get("DensityMode", 0), opacity=parameters.get("Opacity"))
+            results.append(("obscurance_preview()", array.reshape(-1), expected))
+        elif not any(k in parameters for k in ("Colour", "AmbientColor")):
             numpy_parameters = {
                 "directions": parameters.get("NumberOfDirections", 42),
                 "max_distance": parameters.get("MaxDistance"),

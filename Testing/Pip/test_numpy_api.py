@@ -117,6 +117,24 @@ class TestResults(unittest.TestCase):
         with self.assertRaisesRegex(RuntimeError, "stop here"):
             vtkobscurance.obscurance(volume, directions=12, progress=fails)
 
+    def test_preview_is_the_obscurance_of_the_block_means(self):
+        volume = np.random.default_rng(4).integers(0, 9, size=(9, 10, 11)).astype(np.int16)
+        preview, density = vtkobscurance.obscurance_preview(
+            volume, spacing=(1.0, 1.0, 2.0), shrink_factor=2, return_density=True)
+        self.assertEqual(preview.shape, (5, 5, 6))  # ceil(n / 2) per axis
+        blocks = np.zeros((5, 5, 6))
+        for k, j, i in np.ndindex(5, 5, 6):
+            blocks[k, j, i] = volume[2 * k:2 * k + 2, 2 * j:2 * j + 2, 2 * i:2 * i + 2].mean()
+        np.testing.assert_allclose(density, blocks, rtol=1e-6)
+        # Exact for the coarse volume: its obscurance, with dmax from the fine spacing.
+        exact = vtkobscurance.obscurance(density, spacing=(2.0, 2.0, 4.0), directions=12,
+                                         max_distance=64.0)
+        np.testing.assert_array_equal(preview, exact)
+        with self.assertRaisesRegex(ValueError, "ShrinkFactor must be 2 to 8, not 9"):
+            vtkobscurance.obscurance_preview(volume, shrink_factor=9)
+        with self.assertRaisesRegex(ValueError, "needs an OpacityTransferFunction"):
+            vtkobscurance.obscurance_preview(volume, density_mode="Opacity")
+
     def test_directions(self):
         for count in vtkobscurance.DIRECTION_COUNTS:
             u = vtkobscurance.directions(count)

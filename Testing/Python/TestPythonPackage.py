@@ -41,7 +41,7 @@ NEEDS_SETUP = {
 ARGS = None  # command line (--version, --readme, --front-end), set in main
 
 # What the pip package has: its classes are Python (VTKPythonAlgorithmBase), not modules.
-PIP_CLASSES = ("vtkImageObscurance",)
+PIP_CLASSES = ("vtkImageObscurance", "vtkImageObscurancePreview")
 NOT_IN_PIP = "not in the pip package yet (docs/python.md)"
 
 
