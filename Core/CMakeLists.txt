@@ -8,6 +8,7 @@ set(obscurance_core_sources
   Obscurance.cxx
   Parallel.cxx
   PiecewiseFunction.cxx
+  Phantoms.cxx
   Preview.cxx)
 
 add_library(ObscuranceCore STATIC ${obscurance_core_sources})

@@ -82,8 +82,9 @@ void CoarseDensity(const T* scalars, int stride, const int fineDims[3], int f,
         static_cast<float>(opacity->GetValue(static_cast<double>(v)));
     }
     const float* t = table.data();
-    AverageBlocks(scalars, stride, fineDims, f, coarseDims, out, [t, lowest](T value) {
-      return static_cast<double>(t[static_cast<long>(value) - lowest]);
+    AverageBlocks(scalars, stride, fineDims, f, coarseDims, out, [t](T value) {
+      return static_cast<double>(
+        t[static_cast<long>(value) - static_cast<long>(std::numeric_limits<T>::lowest())]);
     });
   }
   else

@@ -8,8 +8,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkSMPTools.h"
 
-#include <algorithm>
-#include <cstring>
+#include "obscurance/Parallel.h"
+#include "obscurance/Phantoms.h"
 
 vtkStandardNewMacro(vtkImageCubePhantomSource);
 
@@ -22,8 +22,7 @@ vtkImageCubePhantomSource::vtkImageCubePhantomSource()
 //------------------------------------------------------------------------------
 int vtkImageCubePhantomSource::GetEffectiveWallThickness() const
 {
-  const int automatic = std::max(1, this->Size / 16);
-  return std::min(this->Size, this->WallThickness > 0 ? this->WallThickness : automatic);
+  return obscurance::CubeWallThickness(this->Size, this->WallThickness);
 }
 
 //------------------------------------------------------------------------------
@@ -52,29 +51,9 @@ int vtkImageCubePhantomSource::RequestData(
     return 1;
   }
 
-  const int t = this->GetEffectiveWallThickness();
-  const int* e = piece.Extent;
-  const int width = e[1] - e[0] + 1;
-  // Labels depend on the global index only, so every piece matches the whole volume.
-  vtkSMPTools::For(e[4], e[5] + 1, [&](int zBegin, int zEnd) {
-    for (int z = zBegin; z < zEnd; ++z)
-    {
-      for (int y = e[2]; y <= e[3]; ++y)
-      {
-        unsigned char* row = piece.Row(y, z);
-        if (z < t)
-        {
-          std::memset(row, FloorLabel, width);
-          continue;
-        }
-        // x < t is the left wall whatever y is; beyond it the row is right wall or empty.
-        const unsigned char rest = y < t ? RightWallLabel : EmptyLabel;
-        const int split = std::min(std::max(t, e[0]), e[1] + 1); // first x that is not wall
-        std::memset(row, LeftWallLabel, split - e[0]);
-        std::memset(row + (split - e[0]), rest, e[1] + 1 - split);
-      }
-    }
-  });
+  // The labels are the core's (Core/Phantoms.cxx).
+  obscurance::SetNumberOfThreads(vtkSMPTools::GetEstimatedNumberOfThreads());
+  obscurance::FillCubePhantom(this->Size, this->WallThickness, piece.Extent, piece.Data);
   return 1;
 }
 

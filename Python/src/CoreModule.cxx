@@ -2,6 +2,8 @@
 // (vtkobscurance/__init__.py) checks and converts the arguments; this module only moves
 // arrays in and out, releases the GIL while the core works, and turns the core's messages
 // into ValueError.
+#include "Bindings.h"
+
 #include "obscurance/Directions.h"
 #include "obscurance/Obscurance.h"
 #include "obscurance/Parallel.h"
@@ -343,6 +345,7 @@ NB_MODULE(_core, m)
   m.attr("MINIMUM_SHRINK_FACTOR") = obscurance::MinimumShrinkFactor;
   m.attr("MAXIMUM_SHRINK_FACTOR") = obscurance::MaximumShrinkFactor;
   m.attr("DEFAULT_PREVIEW_DIRECTIONS") = obscurance::DefaultPreviewDirections;
+  BindPhantoms(m);
   m.def("piecewise_value", &PiecewiseValue, nb::arg("nodes"), nb::arg("clamping"),
     nb::arg("log_scale"), nb::arg("x"));
   m.def("directions", &Directions, nb::arg("count"));

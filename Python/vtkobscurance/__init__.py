@@ -8,7 +8,7 @@ no VTK inside, compiled), offered two ways:
   their dtype kept;
 * VTK classes with the C++ classes' names and methods, on pip's ``vtk``:
   ``vtkImageObscurance`` and ``vtkImageObscurancePreview`` (VTK algorithms: SetInputConnection
-  from a reader, GetOutputPort into a vtkGPUVolumeRayCastMapper) and
+  from a reader, GetOutputPort into a vtkGPUVolumeRayCastMapper), the phantom sources, and
   ``vtkObscuranceVolumeShading`` (the GPU shading).
 
 docs/python.md has the guide; ``vtkobscurance.pyvista`` the PyVista helpers.
@@ -16,6 +16,9 @@ docs/python.md has the guide; ``vtkobscurance.pyvista`` the PyVista helpers.
 from . import _core
 from .arrays import directions, obscurance, obscurance_preview, spectral_obscurance
 from .filters import vtkImageObscurance
+from .phantoms import (concentric_spheres, cube_phantom, vessel_tree,
+                       vtkImageConcentricSpheresSource, vtkImageCubePhantomSource,
+                       vtkImageVesselTreeSource)
 from .preview import vtkImageObscurancePreview
 
 try:
@@ -42,6 +45,8 @@ def __getattr__(name):
 
 
 __all__ = ["obscurance", "spectral_obscurance", "obscurance_preview", "directions",
-           "vtkImageObscurance", "vtkImageObscurancePreview",
+           "cube_phantom", "concentric_spheres", "vessel_tree",
+           "vtkImageObscurance", "vtkImageObscurancePreview", "vtkImageCubePhantomSource",
+           "vtkImageConcentricSpheresSource", "vtkImageVesselTreeSource",
            "vtkObscuranceVolumeShading", "ObscuranceShadingWarning", "DIRECTION_COUNTS", "DEFAULT_NUMBER_OF_DIRECTIONS",
            "OBSCURANCE_ARRAY_NAME", "SPECTRAL_OBSCURANCE_ARRAY_NAME", "__version__"]

@@ -61,6 +61,18 @@ def cases(data_dir):
     found["preview: float32 intensity, 42 directions"] = (
         rng.random((13, 12, 11)).astype(np.float32), (1.0, 1.0, 1.0),
         {"Class": "vtkImageObscurancePreview", "NumberOfDirections": 42, "MaxDistance": 6.0})
+    found["phantom: cube, wall 3"] = (None, None,
+                                      {"Source": "vtkImageCubePhantomSource", "Size": 37,
+                                       "WallThickness": 3})
+    found["phantom: concentric spheres"] = (None, None,
+                                            {"Source": "vtkImageConcentricSpheresSource",
+                                             "Size": 45, "Radii": (0.95, 0.5, 0.2),
+                                             "Densities": (10, 90, 250)})
+    found["phantom: vessel tree, noise, seed 7"] = (None, None,
+                                                    {"Source": "vtkImageVesselTreeSource",
+                                                     "Size": 80, "Seed": 7,
+                                                     "BackgroundNoise": 9,
+                                                     "NumberOfGenerations": 4})
     ct = os.path.join(data_dir or "", "headsq_quarter_ct.vti")
     if data_dir and os.path.exists(ct):
         from vtkmodules.vtkIOXML import vtkXMLImageDataReader
@@ -90,6 +102,17 @@ def make_image(volume, spacing):
     scalars.SetName("density")
     image.GetPointData().SetScalars(scalars)
     return image
+
+
+def run_source(parameters):
+    """A phantom source of whichever package is imported: its uint8 scalars."""
+    source = getattr(vtkobscurance, parameters["Source"])()
+    for name, value in parameters.items():
+        if name != "Source":
+            setter = getattr(source, "Set" + name)
+            setter(*value) if isinstance(value, tuple) else setter(value)
+    source.Update()
+    return vtk_to_numpy(source.GetOutputDataObject(0).GetPointData().GetScalars()).copy()
 
 
 def run_filter(volume, spacing, parameters):
@@ -133,6 +156,11 @@ def main():
         os.makedirs(args.write, exist_ok=True)
         names = {}
         for i, (name, (volume, spacing, parameters)) in enumerate(found.items()):
+            if "Source" in parameters:
+                np.save(os.path.join(args.write, f"{i}-labels.npy"), run_source(parameters))
+                names[name] = i
+                print(f"wrote: {name}")
+                continue
             obscurance, spectral = run_filter(volume, spacing, parameters)
             np.save(os.path.join(args.write, f"{i}-obscurance.npy"), obscurance)
             if spectral is not None:
@@ -150,6 +178,24 @@ def main():
         return 1
     for name, (volume, spacing, parameters) in found.items():
         i = written[name]
+        if "Source" in parameters:
+            want = np.load(os.path.join(args.check, f"{i}-labels.npy"))
+            got = run_source(parameters)
+            same = got.dtype == want.dtype and np.array_equal(got, want)
+            function = {"vtkImageCubePhantomSource": "cube_phantom",
+                        "vtkImageConcentricSpheresSource": "concentric_spheres",
+                        "vtkImageVesselTreeSource": "vessel_tree"}[parameters["Source"]]
+            arguments = {"Size": "size", "WallThickness": "wall_thickness", "Radii": "radii",
+                         "Densities": "densities", "Seed": "seed", "BackgroundNoise": "noise",
+                         "NumberOfGenerations": "generations"}
+            array = getattr(vtkobscurance, function)(
+                **{arguments[k]: v for k, v in parameters.items() if k != "Source"})
+            same_array = np.array_equal(array.reshape(-1), want)
+            for what, ok in ((parameters["Source"], same), (function + "()", same_array)):
+                print(f"{'ok' if ok else 'FAILED'}: {name}, {what}: {want.size} labels"
+                      f"{'' if ok else ' differ'}")
+                failures += 0 if ok else 1
+            continue
         expected = np.load(os.path.join(args.check, f"{i}-obscurance.npy"))
         obscurance, spectral = run_filter(volume, spacing, parameters)
         results = [(parameters.get("Class", "vtkImageObscurance"), obscurance, expected)]

@@ -143,6 +143,53 @@ class TestResults(unittest.TestCase):
             np.testing.assert_array_equal(u[1::2], -u[0::2])
 
 
+class TestPhantoms(unittest.TestCase):
+    def test_cube_labels_and_pieces(self):
+        cube = vtkobscurance.cube_phantom(32, wall_thickness=4)
+        self.assertEqual((cube.shape, cube.dtype), ((32, 32, 32), np.uint8))
+        self.assertTrue(np.all(cube[:4] == 3))           # the floor, z < t
+        self.assertTrue(np.all(cube[4:, :, :4] == 1))    # the left wall, x < t
+        self.assertTrue(np.all(cube[4:, :4, 4:] == 2))   # the right wall, y < t
+        self.assertTrue(np.all(cube[4:, 4:, 4:] == 0))
+        source = vtkobscurance.vtkImageVesselTreeSource()
+        source.SetSize(40)
+        source.SetBackgroundNoise(5)
+        source.Update()
+        whole = vtkobscurance.vessel_tree(40, noise=5)
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        np.testing.assert_array_equal(
+            vtk_to_numpy(source.GetOutput().GetPointData().GetScalars()), whole.ravel())
+        self.assertGreater(source.GetNumberOfVessels(), 1)
+        pieces = vtkobscurance.vtkImageVesselTreeSource()  # a piece alone: the same voxels
+        pieces.SetSize(40)
+        pieces.SetBackgroundNoise(5)
+        pieces.UpdateExtent((3, 30, 0, 39, 10, 20))
+        piece = vtk_to_numpy(pieces.GetOutput().GetPointData().GetScalars())
+        np.testing.assert_array_equal(piece.reshape(11, 40, 28), whole[10:21, :, 3:31])
+
+    def test_bad_parameters(self):
+        with self.assertRaisesRegex(ValueError, "Radii must be strictly decreasing"):
+            vtkobscurance.concentric_spheres(16, radii=(0.5, 0.6, 0.1))
+        with self.assertRaisesRegex(ValueError, "Densities must be strictly increasing"):
+            vtkobscurance.concentric_spheres(16, densities=(9, 9, 9))
+        with self.assertRaisesRegex(ValueError, "size must be 16 to 2048"):
+            vtkobscurance.vessel_tree(8)
+        source = vtkobscurance.vtkImageConcentricSpheresSource()
+        source.SetRadii(0.3, 0.6, 0.9)
+        self.assertFalse(source.HasValidParameters())
+        errors = []
+        from vtkmodules.util.misc import calldata_type
+        from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
+
+        @calldata_type(VTK_STRING)
+        def on_error(caller, event, message):
+            errors.append(message)
+
+        source.AddObserver(vtkCommand.ErrorEvent, on_error)
+        source.Update()
+        self.assertTrue(any("Radii must be strictly decreasing" in m for m in errors), errors)
+
+
 class TestBadInput(unittest.TestCase):
     def raises(self, error, pattern, *args, **kwargs):
         with self.assertRaisesRegex(error, pattern):

@@ -41,7 +41,8 @@ NEEDS_SETUP = {
 ARGS = None  # command line (--version, --readme, --front-end), set in main
 
 # What the pip package has: its classes are Python (VTKPythonAlgorithmBase), not modules.
-PIP_CLASSES = ("vtkImageObscurance", "vtkImageObscurancePreview")
+PIP_CLASSES = ("vtkImageObscurance", "vtkImageObscurancePreview", "vtkImageCubePhantomSource",
+               "vtkImageConcentricSpheresSource", "vtkImageVesselTreeSource")
 NOT_IN_PIP = "not in the pip package yet (docs/python.md)"
 
 
@@ -243,8 +244,6 @@ class TestPackage(unittest.TestCase):
                 self.assertIn(name, str(instance))  # PrintSelf
 
     def test_sources_run_at_a_small_size(self):
-        if pip_front_end():
-            self.skipTest("the phantom sources are " + NOT_IN_PIP)
         ran = []
         for name, cls in our_classes().items():
             if name in NEEDS_SETUP or not issubclass(cls, vtkAlgorithm):
@@ -264,6 +263,7 @@ class TestPackage(unittest.TestCase):
                 self.assertIsNotNone(output.GetPointData().GetScalars())
                 ran.append(name)
         print("sources run:", ", ".join(ran) or "none")
+        self.assertIn("vtkImageCubePhantomSource", ran)
 
     def test_image_filters_run_on_a_small_image(self):
         rng = np.random.default_rng(1)
