@@ -42,9 +42,8 @@ vtk_module_add_module(Obscurance::Filters
 
 # Our sources use C++17; VTK's public headers stay C++11-clean.
 vtk_module_set_properties(Obscurance::Filters CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
-# Nothing beyond VTK (and the header-only glm): vtkSparseImageObscurance::WriteVDB's OpenVDB
+# Nothing beyond VTK and the core: vtkSparseImageObscurance::WriteVDB's OpenVDB
 # side is in Obscurance::IO, which registers it when loaded (vtkSparseObscuranceVDB.h).
-vtk_module_link(Obscurance::Filters PRIVATE glm::glm)
 
 # The core, built with every build of this module (the library, the ParaView plugin, VTK's
 # Remote/ tree), linked in statically: nothing more to install.

@@ -24,7 +24,6 @@ endif ()
 
 # Only the components the plugin needs: the full set would want Qt's development packages.
 find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager RemotingViews)
-find_package(glm CONFIG REQUIRED)
 
 # The library's modules know nothing of OpenVDB here (the plugin reads images through
 # ParaView's own readers).
