@@ -4,10 +4,14 @@
 #include <atomic>
 #include <condition_variable>
 #include <exception>
+#include <thread>
 #include <vector>
 
 #if defined(__unix__) || defined(__APPLE__)
 #include <unistd.h> // getpid: a forked child has none of its parent's workers
+#endif
+#if defined(__x86_64__) || defined(_M_X64) || defined(__i386__)
+#include <immintrin.h> // _mm_pause
 #endif
 
 namespace obscurance
@@ -17,10 +21,23 @@ namespace
 // What vtkSMPTools does with TBB when no grain is given: 200 chunks (40 threads x 5), or one
 // index per chunk below that.
 constexpr Index Chunks = 200;
+// How long a thread waits for the next loop (or for the others to finish) before it sleeps:
+// a kernel runs loops back to back, and waking a sleeping thread costs tens of microseconds
+// each time (TBB's workers spin too).  About 50 microseconds.
+constexpr int SpinIterations = 1 << 11;
 
 thread_local bool InsideLoop = false;
 
-/// Workers that sleep between loops; the thread that starts a loop works on it too.
+inline void Pause()
+{
+#if defined(__x86_64__) || defined(_M_X64) || defined(__i386__)
+  _mm_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
+/// Workers that wait between loops; the thread that starts a loop works on it too.
 class Pool
 {
 public:
@@ -41,22 +58,29 @@ public:
       this->Resize(threads - 1);
     }
     const Index range = last - first;
-    this->First = first;
     this->Last = last;
     this->Grain = range >= Chunks ? (range - 1) / Chunks + 1 : 1;
     this->Call = call;
     this->Functor = functor;
     this->Next.store(first);
     this->Failure = nullptr;
+    this->Pending.store(static_cast<int>(this->Workers.size()));
     {
+      // The job above is published by the generation (release; the workers acquire it).
       std::lock_guard<std::mutex> lock(this->Mutex);
-      this->Pending = static_cast<int>(this->Workers.size());
-      ++this->Generation;
+      this->Generation.fetch_add(1, std::memory_order_release);
     }
     this->Wake.notify_all();
     this->Work();
-    std::unique_lock<std::mutex> lock(this->Mutex);
-    this->Done.wait(lock, [this] { return this->Pending == 0; });
+    for (int spin = 0; spin < SpinIterations && this->Pending.load() != 0; ++spin)
+    {
+      Pause();
+    }
+    if (this->Pending.load() != 0)
+    {
+      std::unique_lock<std::mutex> lock(this->Mutex);
+      this->Done.wait(lock, [this] { return this->Pending.load() == 0; });
+    }
     if (this->Failure)
     {
       std::rethrow_exception(this->Failure); // as TBB does: the caller sees the first one
@@ -110,24 +134,35 @@ private:
 #endif
   }
 
-  void Serve()
+  /// A worker's loop; `seen` is the generation before the worker was started (a job
+  /// published since is one it must take part in).
+  void Serve(std::uint64_t seen)
   {
-    std::uint64_t seen = 0;
     for (;;)
     {
+      std::uint64_t now = this->Generation.load(std::memory_order_acquire);
+      for (int spin = 0; now == seen && spin < SpinIterations && !this->Stop.load(); ++spin)
+      {
+        Pause();
+        now = this->Generation.load(std::memory_order_acquire);
+      }
+      if (now == seen)
       {
         std::unique_lock<std::mutex> lock(this->Mutex);
-        this->Wake.wait(lock, [&] { return this->Stop || this->Generation != seen; });
-        if (this->Stop)
-        {
-          return;
-        }
-        seen = this->Generation;
+        this->Wake.wait(lock, [&] {
+          return this->Stop.load() || this->Generation.load(std::memory_order_acquire) != seen;
+        });
+        now = this->Generation.load(std::memory_order_acquire);
       }
-      this->Work();
-      std::lock_guard<std::mutex> lock(this->Mutex);
-      if (--this->Pending == 0)
+      if (this->Stop.load())
       {
+        return;
+      }
+      seen = now;
+      this->Work();
+      if (this->Pending.fetch_sub(1) == 1)
+      {
+        std::lock_guard<std::mutex> lock(this->Mutex); // the caller may be about to sleep
         this->Done.notify_one();
       }
     }
@@ -137,7 +172,7 @@ private:
   {
     {
       std::lock_guard<std::mutex> lock(this->Mutex);
-      this->Stop = true;
+      this->Stop.store(true);
     }
     this->Wake.notify_all();
     for (std::thread& worker : this->Workers)
@@ -145,10 +180,11 @@ private:
       worker.join();
     }
     this->Workers.clear();
-    this->Stop = false;
+    this->Stop.store(false);
+    const std::uint64_t generation = this->Generation.load();
     for (int i = 0; i < workers; ++i)
     {
-      this->Workers.emplace_back([this] { this->Serve(); });
+      this->Workers.emplace_back([this, generation] { this->Serve(generation); });
     }
   }
 
@@ -156,13 +192,13 @@ private:
   std::mutex Mutex;
   std::condition_variable Wake, Done;
   std::vector<std::thread> Workers;
-  std::uint64_t Generation = 0;
-  int Pending = 0;
-  bool Stop = false;
+  std::atomic<std::uint64_t> Generation{ 0 };
+  std::atomic<int> Pending{ 0 };
+  std::atomic<bool> Stop{ false };
   long Owner = -1; // the process whose workers these are
   std::exception_ptr Failure;
 
-  Index First = 0, Last = 0, Grain = 1;
+  Index Last = 0, Grain = 1;
   std::atomic<Index> Next{ 0 };
   detail::ChunkFunction Call = nullptr;
   void* Functor = nullptr;
