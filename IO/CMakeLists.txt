@@ -20,6 +20,8 @@ vtk_module_add_module(Obscurance::IO
   PRIVATE_HEADERS FileChecks/vtkObscuranceVDBByteCursor.h FileChecks/vtkObscuranceVDBFormatScope.h)
 
 vtk_module_set_properties(Obscurance::IO CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+# The shared names (Core/obscurance/Settings.h, header only).
+vtk_module_include(Obscurance::IO PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Core")
 vtk_module_link(Obscurance::IO PRIVATE OpenVDB::openvdb)
 # The tree walk inflates zip chunks and validates blosc chunks before OpenVDB reads them
 # (vtkObscuranceVDBTreeLayout); OpenVDB's own config finds both when it uses them.

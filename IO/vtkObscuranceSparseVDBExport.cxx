@@ -3,6 +3,8 @@
 // when this library loads.
 #include "vtkSparseObscuranceVDB.h"
 
+#include "obscurance/Settings.h" // ObscuranceArrayName
+
 #include <openvdb/io/File.h>
 #include <openvdb/openvdb.h>
 
@@ -11,7 +13,8 @@
 
 namespace
 {
-/// One FloatGrid "obscurance": the active voxels at their structured indices, the image's
+/// One FloatGrid named as the filters name their array ("Obscurance", so that the VDB reader
+/// gives the array the shading and the programs look for): the active voxels at their structured indices, the image's
 /// index-to-world transform, the filter's parameters as metadata.
 bool WriteSparseObscurance(
   const char* fileName, const vtkSparseObscuranceVDB::Grid& grid, std::string& error)
@@ -20,7 +23,7 @@ bool WriteSparseObscurance(
   {
     openvdb::initialize();
     openvdb::FloatGrid::Ptr out = openvdb::FloatGrid::create(grid.Background);
-    out->setName("obscurance");
+    out->setName(obscurance::ObscuranceArrayName);
     // Index to world: origin + direction * diag(spacing) * ijk.  OpenVDB multiplies row
     // vectors, so the matrix is the transpose with the translation in the last row.
     openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();

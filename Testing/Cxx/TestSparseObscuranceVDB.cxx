@@ -7,6 +7,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkObscuranceVDBReader.h"
 #include "vtkSparseImageObscurance.h"
 #include "vtksys/SystemTools.hxx"
 
@@ -43,7 +44,8 @@ TEST_CASE("sparse obscurance: WriteVDB writes a FloatGrid that OpenVDB reads bac
   openvdb::initialize();
   openvdb::io::File file(path);
   file.open();
-  openvdb::GridBase::Ptr base = file.readGrid("obscurance");
+  // The grid has the filters' array name, so that the reader gives the array the shading finds.
+  openvdb::GridBase::Ptr base = file.readGrid("Obscurance");
   file.close();
   auto grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
   REQUIRE(grid);
@@ -76,4 +78,29 @@ TEST_CASE("sparse obscurance: WriteVDB writes a FloatGrid that OpenVDB reads bac
   // An inactive voxel reads as the background.
   CHECK(accessor.getValue(openvdb::Coord(1000, 1000, 1000)) == 0.75f);
   vtksys::SystemTools::RemoveFile(path);
+}
+
+TEST_CASE("sparse obscurance: WriteVDB read back gives the array the shading looks for")
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(12, 10, 8);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  auto* v = static_cast<float*>(image->GetScalarPointer());
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    v[i] = static_cast<float>((i * 7) % 5);
+  }
+  vtkNew<vtkSparseImageObscurance> sparse;
+  sparse->SetInputData(image);
+  sparse->SetNumberOfDirections(12);
+  sparse->Update();
+  const std::string path =
+    vtksys::SystemTools::GetCurrentWorkingDirectory() + "/TestSparseObscuranceVDBName.vdb";
+  REQUIRE(sparse->WriteVDB(path.c_str()));
+  vtkNew<vtkObscuranceVDBReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  // vtkObscuranceVolumeShading's default ObscuranceArrayName, the CLI's input obscurance.
+  CHECK(reader->GetOutput()->GetPointData()->GetArray("Obscurance") != nullptr);
+  CHECK(reader->GetOutput()->GetPointData()->GetArray("obscurance") == nullptr);
 }
