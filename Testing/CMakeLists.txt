@@ -21,7 +21,8 @@ set(unit_tests
   Cxx/TestTransferFunctionEdits.cxx
   Cxx/TestVisibleVoxelsOnly.cxx
   Cxx/TestCoreParallel.cxx
-  Cxx/TestCorePiecewiseFunction.cxx)
+  Cxx/TestCorePiecewiseFunction.cxx
+  Cxx/TestParaViewSettings.cxx)
 if (OBSCURANCE_USE_OPENVDB)
   list(APPEND unit_tests Cxx/TestObscuranceVDBIO.cxx)
   # Reads vtkSparseImageObscurance's .vdb back with OpenVDB itself.
@@ -37,7 +38,8 @@ if (OBSCURANCE_USE_OPENVDB)
   target_link_libraries(ObscuranceUnitTests PRIVATE OpenVDB::openvdb)
 endif ()
 target_compile_definitions(ObscuranceUnitTests PRIVATE
-  "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
+  "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\""
+  "OBSCURANCE_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 # The core's own tests (Cxx/TestCore*.cxx) and the line-sweep test read the core directly.
 target_link_libraries(ObscuranceUnitTests PRIVATE ObscuranceCore glm::glm)
 target_include_directories(ObscuranceUnitTests PRIVATE "${PROJECT_SOURCE_DIR}/Core/Kernel")

@@ -263,7 +263,7 @@ def main():
     g.record["measures"]["lowhigh_contrast"] = values
     g.text("## Low and high thresholds (Fig. 1)",
            "%s, obscurance shading: obscurance below Low becomes 0 (black), above High 1 "
-           "(unshaded); between them it is stretched from 0 to 1. Raising Low and lowering "
+           "(unshaded); between them it keeps its value. Raising Low and lowering "
            "High raises the contrast; Low = High is a hard split into shadowed and lit. RMS "
            "contrast (standard deviation of the luminance over the visible pixels): %s grey "
            "levels." % (lh_title, ", ".join("%.1f" % v for v in values)))

@@ -41,7 +41,7 @@
       <IntVectorProperty name="AutomaticMaxDistance" label="Automatic Max Distance"
                          command="SetAutomaticMaxDistance" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>On: dmax is 1/4 of the volume's diagonal.</Documentation>
+        <Documentation>On: dmax is 64 times the smallest spacing.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MaxDistance" label="Max Distance" command="SetMaxDistance"
                             number_of_elements="1" default_values="64">

@@ -25,6 +25,13 @@ add_test(NAME "docs: the figure checker catches a wrong number"
 set_tests_properties("docs: the figure checker catches a wrong number" PROPERTIES
   LABELS docs TIMEOUT 60)
 
+# The Low/High mapping as the pages describe it: as the shader does it.
+add_test(NAME "docs: Low/High described as the shader maps it"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_low_high_text.py"
+    "${CMAKE_SOURCE_DIR}")
+set_tests_properties("docs: Low/High described as the shader maps it" PROPERTIES
+  LABELS docs TIMEOUT 60)
+
 # The gallery's effects on 64^3 phantoms at 128 x 128 pixels (a few seconds each on llvmpipe).
 execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import numpy, scipy, PIL"
   RESULT_VARIABLE _gallery_modules OUTPUT_QUIET ERROR_QUIET)
