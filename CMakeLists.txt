@@ -133,6 +133,7 @@ configure_package_config_file(cmake/VTKObscuranceConfig.cmake.in
   INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/VTKObscurance")
 write_basic_package_version_file("${CMAKE_BINARY_DIR}/VTKObscuranceConfigVersion.cmake"
   VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES LICENSE DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/vtkobscurance")
 install(FILES
   "${CMAKE_BINARY_DIR}/VTKObscuranceConfig.cmake"
   "${CMAKE_BINARY_DIR}/VTKObscuranceConfigVersion.cmake"
