@@ -9,7 +9,9 @@ set(obscurance_core_sources
   Parallel.cxx
   PiecewiseFunction.cxx
   Phantoms.cxx
-  Preview.cxx)
+  Preview.cxx
+  Saliency.cxx
+  ViewpointSaliency.cxx)
 
 add_library(ObscuranceCore STATIC ${obscurance_core_sources})
 add_library(Obscurance::Core ALIAS ObscuranceCore)
@@ -24,3 +26,8 @@ target_include_directories(ObscuranceCore
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Kernel")
 find_package(Threads REQUIRED)
 target_link_libraries(ObscuranceCore PUBLIC Threads::Threads)
+# The saliency kernel vectorises its square roots only when sqrt need not set errno (we
+# never read errno).
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(Saliency.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+endif ()

@@ -21,12 +21,10 @@ set(private_headers
   vtkObscuranceParameters.h
   vtkObscurancePassPointData.h
   vtkObscurancePieceRequest.h
-  vtkImageSaliencyKernel.h
   vtkPhantomSourceHelpers.h
   vtkSaliencyInputs.h
   vtkSparseObscuranceInternals.h
-  vtkSparseObscuranceSweep.h
-  vtkViewpointSaliencyKernel.h)
+  vtkSparseObscuranceSweep.h)
 
 # Installed with the public headers, not wrapped: the parameter and input declarations that
 # two filters each share (macros; the wrappers see them expanded in the filters' headers).
@@ -52,9 +50,3 @@ if (NOT TARGET ObscuranceCore)
 endif ()
 vtk_module_link(Obscurance::Filters PRIVATE ObscuranceCore)
 vtk_module_include(Obscurance::Filters PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Core/Kernel")
-
-# The saliency kernels vectorise their square roots only when sqrt need not set errno (we
-# never read errno).
-if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(vtkImageSaliency.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
-endif ()

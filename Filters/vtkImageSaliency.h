@@ -76,7 +76,7 @@
  * The gradient is computed slice by slice: for every input slice, 2D sums along x and y
  * (exploiting the kernel's symmetries) are kept in a ring of 2R + 1 slices, and each output
  * slice combines them along z.  The cost is about 150 floating-point operations per voxel
- * for R = 2; rows run in parallel with vtkSMPTools.
+ * for R = 2; rows run in parallel (the core's loop, on vtkSMPTools' thread count).
  *
  * @warning Memory: besides input and output, (2R + 1) (3R + 2) + 1 float slices and, when
  * ScaleToUnitRange is on with ScaleMaximum 0 and only a piece is requested, one float per

@@ -15,10 +15,13 @@
 #include "vtkAlgorithm.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkSMPTools.h"
 #include "vtkSetGet.h"
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <type_traits>
@@ -131,6 +134,40 @@ inline obscurance::ObscuranceResult Compute(const obscurance::ImageView& view,
 {
   obscurance::SetNumberOfThreads(vtkSMPTools::GetEstimatedNumberOfThreads());
   return obscurance::ComputeObscurance(view, outExtent, options);
+}
+
+/// The core's loops on as many threads as vtkSMPTools would use (set before each call).
+inline void UseSMPToolsThreads()
+{
+  obscurance::SetNumberOfThreads(vtkSMPTools::GetEstimatedNumberOfThreads());
+}
+
+/**
+ * `array` itself when the core has a view of its type; otherwise (vtkBitArray and the
+ * like, which the saliency filters always read through the vtkDataArray API) a double
+ * copy held by `keep`: every value converts exactly, so the results stay the same.
+ */
+inline vtkDataArray* Readable(vtkDataArray* array, vtkSmartPointer<vtkDataArray>& keep)
+{
+  obscurance::ScalarType type;
+  if (ScalarTypeOf(array->GetDataType(), type))
+  {
+    return array;
+  }
+  keep = vtkSmartPointer<vtkDoubleArray>::New();
+  keep->DeepCopy(array);
+  return keep;
+}
+
+/// A float buffer of the core as a named VTK array of `tuples` tuples, adopted (no copy).
+inline vtkSmartPointer<vtkFloatArray> AdoptFloats(
+  obscurance::FloatBuffer buffer, vtkIdType tuples, int components, const char* name)
+{
+  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetArray(buffer.release(), components * tuples, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  return array;
 }
 }
 

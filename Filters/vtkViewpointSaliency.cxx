@@ -1,43 +1,38 @@
 #include "vtkViewpointSaliency.h"
 
+#include "vtkObscuranceCoreAdapters.h"
 #include "vtkSaliencyInputs.h"
 
-#include "obscurance/Directions.h"
-#include "ObscuranceLineGeometry.h"
-#include "vtkObscuranceParameters.h"
+#include "obscurance/ViewpointSaliency.h"
 
 #include "vtkAlgorithmOutput.h"
-#include "vtkArrayDispatch.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
-#include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
-#include "vtkImageData.h"
 #include "vtkFieldData.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
-#include "vtkIntArray.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkMatrix3x3.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
-#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <limits>
-#include <map>
-#include <thread>
-#include <type_traits>
+#include <string>
+#include <utility>
 
 // New, the constructor, destructor, GetMTime and the saliency input plumbing.
 vtkSaliencyInputsCxxMacro(vtkViewpointSaliency);
 
-#include "vtkViewpointSaliencyKernel.h"
+// The computation is the core's (Core/ViewpointSaliency.cxx); this class is its VTK
+// pipeline, its table and its cameras.
 
 //------------------------------------------------------------------------------
 int vtkViewpointSaliency::RequestInformation(
@@ -71,6 +66,7 @@ int vtkViewpointSaliency::RequestUpdateExtent(
 int vtkViewpointSaliency::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // Validate: the core's checks of the request first, then the arrays'.
   this->MostSalientView = this->LeastSalientView = this->MostSalientPerUnitAreaView = -1;
   this->Directions.clear();
   vtkTable* output;
@@ -79,37 +75,24 @@ int vtkViewpointSaliency::RequestData(
   {
     return 0;
   }
-
-  if (!obscurance::IsValidDirectionCount(this->NumberOfViewpoints))
+  obscurance::PiecewiseFunction opacity;
+  obscurance::ViewpointSaliencyOptions options;
+  options.NumberOfViewpoints = this->NumberOfViewpoints;
+  options.AreaOpacityThreshold = this->AreaOpacityThreshold;
+  if (this->OpacityTransferFunction)
   {
-    vtkErrorMacro(
-      "NumberOfViewpoints must be 12, 42, 162, 642 or 2562, not " << this->NumberOfViewpoints);
-    return 0;
-  }
-  if (!this->OpacityTransferFunction)
-  {
-    vtkErrorMacro("No OpacityTransferFunction: visibility needs the rendering's opacity");
-    return 0;
+    vtkObscuranceCoreAdapters::CopyFunction(this->OpacityTransferFunction, opacity);
+    options.Opacity = &opacity;
   }
   int extent[6];
   volume->GetExtent(extent);
-  for (int j = 0; j < 3; ++j)
-  {
-    if (extent[2 * j] > extent[2 * j + 1])
-    {
-      vtkErrorMacro("The volume has no voxels (zero-length axis " << j << ")");
-      return 0;
-    }
-  }
-  if (!std::equal(extent, extent + 6, saliencyImage->GetExtent()))
-  {
-    vtkErrorMacro("The saliency image's extent differs from the volume's");
-    return 0;
-  }
   double spacing[3];
   volume->GetSpacing(spacing);
-  if (!vtkObscuranceParameters::ValidateSpacing(this, spacing, "Volume"))
+  const std::string problem = obscurance::CheckViewpointSaliencyRequest(
+    extent, saliencyImage->GetExtent(), spacing, options);
+  if (!problem.empty())
   {
+    vtkErrorMacro(<< problem);
     return 0;
   }
 
@@ -125,151 +108,56 @@ int vtkViewpointSaliency::RequestData(
     vtkErrorMacro("The scalars and the saliency must have one tuple per voxel");
     return 0;
   }
+  vtkSmartPointer<vtkDataArray> scalarsCopy, saliencyCopy;
+  obscurance::ImageView volumeView, saliencyView;
+  if (!vtkObscuranceCoreAdapters::ViewOf(this, volume,
+        vtkObscuranceCoreAdapters::Readable(scalars, scalarsCopy), this->InputComponent,
+        volumeView) ||
+    !vtkObscuranceCoreAdapters::ViewOf(this, saliencyImage,
+      vtkObscuranceCoreAdapters::Readable(saliency, saliencyCopy), 0, saliencyView))
+  {
+    return 0;
+  }
+  options.Progress = vtkObscuranceCoreAdapters::ProgressOf(this);
 
-  // Per voxel: opacity and opacity x saliency, x fastest; a y-fastest copy for the views
-  // whose first minor axis is y (major axis x).
-  const int dims[3] = { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
-    extent[5] - extent[4] + 1 };
-  Layout layoutX, layoutY;
-  const int xFirst[3] = { 0, 1, 2 };
-  std::copy(xFirst, xFirst + 3, layoutX.Axes);
-  std::copy(dims, dims + 3, layoutX.Size);
-  layoutX.Alpha.resize(static_cast<std::size_t>(n));
-  layoutX.Weighted.resize(static_cast<std::size_t>(n));
-  OpacityWorker opacityWorker;
-  if (!vtkArrayDispatch::Dispatch::Execute(
-        scalars, opacityWorker, this->OpacityTransferFunction, this->InputComponent, layoutX.Alpha))
+  // Compute.
+  vtkObscuranceCoreAdapters::UseSMPToolsThreads();
+  const obscurance::ViewpointSaliencyResult result =
+    obscurance::ComputeViewpointSaliency(volumeView, saliencyView, options);
+  if (!result.Error.empty())
   {
-    opacityWorker(scalars, this->OpacityTransferFunction, this->InputComponent, layoutX.Alpha);
+    vtkErrorMacro(<< result.Error);
+    return 0;
   }
-  SaliencyWorker saliencyWorker;
-  if (!vtkArrayDispatch::Dispatch::Execute(
-        saliency, saliencyWorker, layoutX.Alpha, layoutX.Weighted))
-  {
-    saliencyWorker(saliency, layoutX.Alpha, layoutX.Weighted);
-  }
-  const std::vector<obscurance::Vector3> directions =
-    obscurance::GenerateDirections(this->NumberOfViewpoints);
-  const obscurance::Vector3 s(spacing[0], spacing[1], spacing[2]);
-  bool majorX = false;
-  for (const auto& u : directions)
-  {
-    majorX = majorX || ObscuranceLineGeometry::MajorAxis(u / s) == 0;
-  }
-  if (majorX)
-  {
-    Transpose(layoutX, layoutY);
-    FindRowRanges(layoutY);
-  }
-  FindRowRanges(layoutX);
-  const Layout* layouts[3] = { &layoutX, &layoutY, nullptr };
-
-  std::vector<View> views(directions.size());
-  for (std::size_t i = 0; i < directions.size(); ++i)
-  {
-    SetUpView(directions[i], extent, spacing, layouts, views[i]);
-  }
-  std::map<int, std::vector<std::size_t>> groups;
-  for (std::size_t i = 0; i < views.size(); ++i)
-  {
-    groups[views[i].Group].push_back(i);
-  }
-  std::vector<std::vector<std::size_t>> batches;
-  for (const auto& group : groups)
-  {
-    for (std::size_t begin = 0; begin < group.second.size(); begin += ViewsPerBatch)
-    {
-      const std::size_t end = std::min(group.second.size(), begin + ViewsPerBatch);
-      batches.emplace_back(group.second.begin() + begin, group.second.begin() + end);
-    }
-  }
-  this->UpdateProgress(0.1);
-
-  std::vector<double> viewSaliency(views.size(), 0.0);
-  std::vector<double> viewArea(views.size(), 0.0);
-  std::atomic<int> done(0);
-  std::atomic<bool> abort(false);
-  const std::thread::id mainThread = std::this_thread::get_id();
-  const double threshold = this->AreaOpacityThreshold;
-  vtkSMPTools::For(
-    0, static_cast<vtkIdType>(batches.size()), 1, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType b = begin; b < end && !abort; ++b)
-      {
-        std::vector<View*> batch;
-        for (std::size_t i : batches[b])
-        {
-          batch.push_back(&views[i]);
-        }
-        SweepBatch(batch, threshold, viewSaliency, viewArea, batches[b], abort);
-        done += static_cast<int>(batch.size());
-        if (std::this_thread::get_id() == mainThread)
-        {
-          this->UpdateProgress(0.1 + 0.9 * done / static_cast<double>(views.size()));
-          if (this->GetAbortExecute())
-          {
-            abort = true;
-          }
-        }
-      }
-    });
-  if (abort || this->GetAbortExecute())
+  if (result.Aborted || this->GetAbortExecute())
   {
     output->Initialize();
     return 1; // aborted: no result, no error
   }
 
+  // The table: one row per view.
+  const vtkIdType views = static_cast<vtkIdType>(result.Saliency.size());
   vtkNew<vtkDoubleArray> directionColumn;
   directionColumn->SetName("ViewpointDirection");
   directionColumn->SetNumberOfComponents(3);
-  directionColumn->SetNumberOfTuples(static_cast<vtkIdType>(views.size()));
-  vtkNew<vtkDoubleArray> saliencyColumn;
-  saliencyColumn->SetName("Saliency");
-  saliencyColumn->SetNumberOfTuples(static_cast<vtkIdType>(views.size()));
-  vtkNew<vtkDoubleArray> voxelColumn;
-  voxelColumn->SetName("VoxelSaliency");
-  voxelColumn->SetNumberOfTuples(static_cast<vtkIdType>(views.size()));
-  vtkNew<vtkDoubleArray> areaColumn;
-  areaColumn->SetName("ProjectedArea");
-  areaColumn->SetNumberOfTuples(static_cast<vtkIdType>(views.size()));
-  vtkNew<vtkDoubleArray> densityColumn;
-  densityColumn->SetName("SaliencyPerUnitArea");
-  densityColumn->SetNumberOfTuples(static_cast<vtkIdType>(views.size()));
-  double best = -1.0, worst = 0.0, bestDensity = -1.0;
-  for (std::size_t i = 0; i < views.size(); ++i)
-  {
-    const auto id = static_cast<vtkIdType>(i);
-    const double image = viewSaliency[i] * views[i].PixelArea;
-    const double density = viewArea[i] > 0.0 ? image / viewArea[i] : 0.0;
-    directionColumn->SetTuple(id, views[i].U);
-    saliencyColumn->SetValue(id, image);
-    voxelColumn->SetValue(id, viewSaliency[i]);
-    areaColumn->SetValue(id, viewArea[i]);
-    densityColumn->SetValue(id, density);
-    for (int j = 0; j < 3; ++j)
-    {
-      this->Directions.push_back(views[i].U[j]);
-    }
-    if (image > best)
-    {
-      best = image;
-      this->MostSalientView = static_cast<int>(i);
-    }
-    if (i == 0 || image < worst)
-    {
-      worst = image;
-      this->LeastSalientView = static_cast<int>(i);
-    }
-    if (density > bestDensity)
-    {
-      bestDensity = density;
-      this->MostSalientPerUnitAreaView = static_cast<int>(i);
-    }
-  }
+  directionColumn->SetNumberOfTuples(views);
+  std::copy(result.Directions.begin(), result.Directions.end(), directionColumn->GetPointer(0));
   output->AddColumn(directionColumn);
-  output->AddColumn(saliencyColumn);
-  output->AddColumn(voxelColumn);
-  output->AddColumn(areaColumn);
-  output->AddColumn(densityColumn);
+  for (const auto& column : { std::make_pair("Saliency", &result.Saliency),
+         std::make_pair("VoxelSaliency", &result.VoxelSaliency),
+         std::make_pair("ProjectedArea", &result.ProjectedArea),
+         std::make_pair("SaliencyPerUnitArea", &result.SaliencyPerUnitArea) })
+  {
+    vtkNew<vtkDoubleArray> values;
+    values->SetName(column.first);
+    values->SetNumberOfTuples(views);
+    std::copy(column.second->begin(), column.second->end(), values->GetPointer(0));
+    output->AddColumn(values);
+  }
+  this->Directions = result.Directions;
+  this->MostSalientView = result.MostSalientView;
+  this->LeastSalientView = result.LeastSalientView;
+  this->MostSalientPerUnitAreaView = result.MostSalientPerUnitAreaView;
 
   // Camera placement: the centre and bounding radius in world space.
   const double centreIndex[3] = { 0.5 * (extent[0] + extent[1]), 0.5 * (extent[2] + extent[3]),

@@ -13,7 +13,8 @@ find_package(nanobind CONFIG REQUIRED)
 
 add_subdirectory("${CMAKE_CURRENT_SOURCE_DIR}/../Core" "${CMAKE_CURRENT_BINARY_DIR}/Core")
 
-nanobind_add_module(_core NB_STATIC src/CoreModule.cxx src/BindPhantoms.cxx)
+nanobind_add_module(_core NB_STATIC
+  src/CoreModule.cxx src/Conversions.cxx src/BindPhantoms.cxx src/BindSaliency.cxx)
 target_link_libraries(_core PRIVATE ObscuranceCore)
 set_target_properties(_core PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 

@@ -31,57 +31,8 @@ namespace nb = nanobind;
 
 namespace
 {
-using ReadOnlyArray = nb::ndarray<nb::ro, nb::c_contig, nb::device::cpu>;
-using Nodes = nb::ndarray<const double, nb::shape<-1, 4>, nb::c_contig, nb::device::cpu>;
 using Values = nb::ndarray<const double, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
 using Colours = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
-
-obscurance::ScalarType TypeOf(const nb::dlpack::dtype& dtype)
-{
-  using T = obscurance::ScalarType;
-  const auto code = static_cast<nb::dlpack::dtype_code>(dtype.code);
-  if (dtype.lanes == 1 && code == nb::dlpack::dtype_code::Int)
-  {
-    switch (dtype.bits)
-    {
-      case 8:
-        return T::Int8;
-      case 16:
-        return T::Int16;
-      case 32:
-        return T::Int32;
-      case 64:
-        return T::Int64;
-    }
-  }
-  if (dtype.lanes == 1 && code == nb::dlpack::dtype_code::UInt)
-  {
-    switch (dtype.bits)
-    {
-      case 8:
-        return T::UInt8;
-      case 16:
-        return T::UInt16;
-      case 32:
-        return T::UInt32;
-      case 64:
-        return T::UInt64;
-    }
-  }
-  if (dtype.lanes == 1 && code == nb::dlpack::dtype_code::Float)
-  {
-    if (dtype.bits == 32)
-    {
-      return T::Float32;
-    }
-    if (dtype.bits == 64)
-    {
-      return T::Float64;
-    }
-  }
-  throw nb::type_error("unsupported dtype: the scalars must be int8, uint8, int16, uint16, "
-                       "int32, uint32, int64, uint64, float32 or float64");
-}
 
 /// A colour function given as a table: ascending scalar values and their RGB.  The core only
 /// asks for values of the input (and, for 8/16-bit inputs, every value of the type, which
@@ -104,78 +55,6 @@ struct ColourTable
   }
 };
 
-nb::object AdoptFloats(obscurance::FloatBuffer buffer, std::size_t rows, std::size_t columns)
-{
-  float* data = buffer.release();
-  nb::capsule owner(data, [](void* p) noexcept { std::free(p); });
-  if (columns == 1)
-  {
-    return nb::cast(nb::ndarray<nb::numpy, float, nb::ndim<1>>(data, { rows }, owner));
-  }
-  return nb::cast(nb::ndarray<nb::numpy, float, nb::ndim<2>>(data, { rows, columns }, owner));
-}
-
-/// The view of a flat array of `stride` components per voxel of `extent`, checked.
-obscurance::ImageView ViewOf(ReadOnlyArray& scalars, int offset, int stride,
-  const std::array<int, 6>& extent, const std::array<double, 3>& spacing)
-{
-  obscurance::ImageView view;
-  view.Type = TypeOf(scalars.dtype());
-  const obscurance::Index voxels = obscurance::NumberOfVoxels(extent.data());
-  const std::size_t itemSize = scalars.dtype().bits / 8;
-  if (stride < 1 || offset < 0 || offset >= stride ||
-    static_cast<std::size_t>(voxels) * static_cast<std::size_t>(stride) != scalars.size())
-  {
-    throw nb::value_error("the scalars do not hold one tuple per voxel of the extent");
-  }
-  view.Scalars = static_cast<const char*>(scalars.data()) + itemSize * offset;
-  view.Stride = stride;
-  std::copy(extent.begin(), extent.end(), view.Extent);
-  std::copy(spacing.begin(), spacing.end(), view.Spacing);
-  return view;
-}
-
-void SetNodes(obscurance::PiecewiseFunction& f, const Nodes& nodes, bool clamping, bool logScale)
-{
-  std::vector<obscurance::PiecewiseFunction::Node> list(nodes.shape(0));
-  for (std::size_t i = 0; i < list.size(); ++i)
-  {
-    list[i] = { nodes(i, 0), nodes(i, 1), nodes(i, 2), nodes(i, 3) };
-  }
-  f.SetNodes(std::move(list));
-  f.Clamping = clamping;
-  f.UseLogScale = logScale;
-}
-
-/// Between direction pairs, on the calling thread: Ctrl-C and the caller's progress.
-/// `interrupted` is set when Python raised (the error is then pending).
-std::function<bool(double)> ProgressOf(nb::object progress, bool& interrupted)
-{
-  return [progress, &interrupted](double fraction) {
-    nb::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0)
-    {
-      interrupted = true;
-      return false;
-    }
-    if (!progress.is_none())
-    {
-      try
-      {
-        nb::object keepGoing = progress(fraction);
-        return keepGoing.is_none() || nb::cast<bool>(keepGoing);
-      }
-      catch (nb::python_error& e)
-      {
-        e.restore();
-        interrupted = true;
-        return false;
-      }
-    }
-    return true;
-  };
-}
-
 nb::tuple Obscurance(ReadOnlyArray scalars, int offset, int stride, std::array<int, 6> extent,
   std::array<double, 3> spacing, std::array<int, 6> outExtent, int directions,
   bool automaticMaxDistance, double maxDistance, int distanceFunction, int densityMode,
@@ -184,7 +63,7 @@ nb::tuple Obscurance(ReadOnlyArray scalars, int offset, int stride, std::array<i
   std::array<double, 3> ambient, bool visibleVoxelsOnly,
   std::optional<std::array<double, 2>> dataRange, int threads, nb::object progress)
 {
-  const obscurance::ImageView view = ViewOf(scalars, offset, stride, extent, spacing);
+  const obscurance::ImageView view = ViewOf(scalars, offset, stride, extent, spacing, "scalars");
   obscurance::PiecewiseFunction opacity;
   obscurance::ObscuranceOptions options;
   options.NumberOfDirections = directions;
@@ -194,7 +73,7 @@ nb::tuple Obscurance(ReadOnlyArray scalars, int offset, int stride, std::array<i
   options.DensityMode = densityMode;
   if (opacityNodes)
   {
-    SetNodes(opacity, *opacityNodes, clamping, logScale);
+    opacity = FunctionOf(*opacityNodes, clamping, logScale);
     options.Opacity = &opacity;
   }
   if (colourValues && colourRgb)
@@ -254,7 +133,7 @@ nb::tuple Preview(ReadOnlyArray scalars, int offset, int stride, std::array<int,
   double maxDistance, int distanceFunction, int densityMode, std::optional<Nodes> opacityNodes,
   bool clamping, bool logScale, int threads, nb::object progress)
 {
-  const obscurance::ImageView view = ViewOf(scalars, offset, stride, extent, spacing);
+  const obscurance::ImageView view = ViewOf(scalars, offset, stride, extent, spacing, "scalars");
   obscurance::PiecewiseFunction opacity;
   obscurance::PreviewOptions options;
   options.ShrinkFactor = shrinkFactor;
@@ -265,7 +144,7 @@ nb::tuple Preview(ReadOnlyArray scalars, int offset, int stride, std::array<int,
   options.DensityMode = densityMode;
   if (opacityNodes)
   {
-    SetNodes(opacity, *opacityNodes, clamping, logScale);
+    opacity = FunctionOf(*opacityNodes, clamping, logScale);
     options.Opacity = &opacity;
   }
   bool interrupted = false;
@@ -300,9 +179,7 @@ nb::tuple Preview(ReadOnlyArray scalars, int offset, int stride, std::array<int,
 
 double PiecewiseValue(Nodes nodes, bool clamping, bool logScale, double x)
 {
-  obscurance::PiecewiseFunction f;
-  SetNodes(f, nodes, clamping, logScale);
-  return f.GetValue(x);
+  return FunctionOf(nodes, clamping, logScale).GetValue(x);
 }
 
 std::vector<std::array<double, 3>> Directions(int count)
@@ -346,6 +223,7 @@ NB_MODULE(_core, m)
   m.attr("MAXIMUM_SHRINK_FACTOR") = obscurance::MaximumShrinkFactor;
   m.attr("DEFAULT_PREVIEW_DIRECTIONS") = obscurance::DefaultPreviewDirections;
   BindPhantoms(m);
+  BindSaliency(m);
   m.def("piecewise_value", &PiecewiseValue, nb::arg("nodes"), nb::arg("clamping"),
     nb::arg("log_scale"), nb::arg("x"));
   m.def("directions", &Directions, nb::arg("count"));

@@ -20,6 +20,8 @@ from .phantoms import (concentric_spheres, cube_phantom, vessel_tree,
                        vtkImageConcentricSpheresSource, vtkImageCubePhantomSource,
                        vtkImageVesselTreeSource)
 from .preview import vtkImageObscurancePreview
+from .saliency import (saliency, saliency_opacity, viewpoint_saliency, vtkImageSaliency,
+                       vtkImageSaliencyOpacity, vtkViewpointSaliency)
 
 try:
     from importlib.metadata import version as _version
@@ -48,5 +50,7 @@ __all__ = ["obscurance", "spectral_obscurance", "obscurance_preview", "direction
            "cube_phantom", "concentric_spheres", "vessel_tree",
            "vtkImageObscurance", "vtkImageObscurancePreview", "vtkImageCubePhantomSource",
            "vtkImageConcentricSpheresSource", "vtkImageVesselTreeSource",
+           "saliency", "saliency_opacity", "viewpoint_saliency", "vtkImageSaliency",
+           "vtkImageSaliencyOpacity", "vtkViewpointSaliency",
            "vtkObscuranceVolumeShading", "ObscuranceShadingWarning", "DIRECTION_COUNTS", "DEFAULT_NUMBER_OF_DIRECTIONS",
            "OBSCURANCE_ARRAY_NAME", "SPECTRAL_OBSCURANCE_ARRAY_NAME", "__version__"]

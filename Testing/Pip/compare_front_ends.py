@@ -8,8 +8,9 @@ Two runs of this script, one per front end:
                                                 # the same cases, compared (max difference 0)
 
 Each case runs vtkImageObscurance or vtkImageObscurancePreview (classes both packages have)
-on a volume; --check also runs the numpy functions (obscurance, obscurance_preview) where the
-case allows.  With
+on a volume, or a phantom source; --check also runs the numpy functions where the case
+allows.  The saliency pipelines of compare_saliency_cases.py (obscurance -> saliency ->
+saliency opacity and viewpoint saliency) are compared the same way.  With
 --data DIR (../shared/data), a real CT is among the cases.
 """
 import argparse
@@ -144,6 +145,51 @@ def run_filter(volume, spacing, parameters):
             None if spectral is None else vtk_to_numpy(spectral).copy())
 
 
+def write_pipelines(folder, data_dir):
+    """The saliency pipelines (compare_saliency_cases.py): every array they give, saved."""
+    import compare_saliency_cases
+    folder = os.path.join(folder, "pipelines")
+    os.makedirs(folder, exist_ok=True)
+    index = {}
+    for i, (name, run) in enumerate(compare_saliency_cases.cases(data_dir).items()):
+        for j, (key, value) in enumerate(run(vtkobscurance).items()):
+            np.save(os.path.join(folder, f"{i}-{j}.npy"), value)
+            index[f"{name} | {key}"] = f"{i}-{j}.npy"
+        print(f"wrote: {name}")
+    with open(os.path.join(folder, "index.json"), "w", encoding="utf-8") as out:
+        json.dump(index, out, indent=1)
+
+
+def check_pipelines(folder, data_dir):
+    """The saliency pipelines against the written arrays: the failures."""
+    import compare_saliency_cases
+    folder = os.path.join(folder, "pipelines")
+    with open(os.path.join(folder, "index.json"), encoding="utf-8") as index_file:
+        index = json.load(index_file)
+    failures = 0
+    compared = set()
+    for name, run in compare_saliency_cases.cases(data_dir).items():
+        for key, got in run(vtkobscurance).items():
+            entry = f"{name} | {key}"
+            if entry not in index:
+                print(f"FAILED: {entry}: not written by the C++ modules' run")
+                failures += 1
+                continue
+            compared.add(entry)
+            want = np.load(os.path.join(folder, index[entry]))
+            same = got.shape == want.shape and got.dtype == want.dtype and \
+                got.tobytes() == want.tobytes()
+            difference = float(np.max(np.abs(got.astype(np.float64) - want))) \
+                if got.shape == want.shape and got.size else float("inf") if not same else 0.0
+            failures += 0 if same else 1
+            print(f"{'ok' if same else 'FAILED'}: {entry}: {got.size} values, "
+                  f"max difference {difference:g}")
+    for entry in sorted(set(index) - compared):
+        print(f"FAILED: {entry}: not computed here")
+        failures += 1
+    return failures
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     mode = parser.add_mutually_exclusive_group(required=True)
@@ -169,6 +215,7 @@ def main():
             print(f"wrote: {name}")
         with open(os.path.join(args.write, "cases.json"), "w", encoding="utf-8") as out:
             json.dump(names, out, indent=1)
+        write_pipelines(args.write, args.data)
         return 0
     with open(os.path.join(args.check, "cases.json"), encoding="utf-8") as cases_file:
         written = json.load(cases_file)
@@ -236,8 +283,9 @@ def main():
             failures += 0 if same else 1
             print(f"{status}: {name}, {what}: {got.size} values, max difference {difference:g}"
                   f"{'' if same else ' (not the same bits)'}")
-    print(f"{len(found)} cases, {failures} failures")
-    return 1 if failures else 0
+    pipeline_failures = check_pipelines(args.check, args.data)
+    print(f"{len(found)} cases, {failures + pipeline_failures} failures")
+    return 1 if failures or pipeline_failures else 0
 
 
 if __name__ == "__main__":

@@ -89,7 +89,7 @@ run "$source/Testing/Python/TestPythonPackage.py" --front-end pip --version "$ve
 run "$source/Testing/Pip/test_numpy_api.py"
 run "$source/Testing/Pip/compare_front_ends.py" --check "$pip_dir/reference" \
   ${OBSCURANCE_DATA_DIR:+--data "$OBSCURANCE_DATA_DIR"}
-for test in test_shading.py test_pyvista.py; do
+for test in test_saliency.py test_shading.py test_pyvista.py; do
   [ -f "$source/Testing/Pip/$test" ] && run "$source/Testing/Pip/$test"
 done
 # The PyVista example (docs/python.md's picture), on its small synthetic head.

@@ -42,8 +42,8 @@ ARGS = None  # command line (--version, --readme, --front-end), set in main
 
 # What the pip package has: its classes are Python (VTKPythonAlgorithmBase), not modules.
 PIP_CLASSES = ("vtkImageObscurance", "vtkImageObscurancePreview", "vtkImageCubePhantomSource",
-               "vtkImageConcentricSpheresSource", "vtkImageVesselTreeSource")
-NOT_IN_PIP = "not in the pip package yet (docs/python.md)"
+               "vtkImageConcentricSpheresSource", "vtkImageVesselTreeSource", "vtkImageSaliency",
+               "vtkImageSaliencyOpacity", "vtkViewpointSaliency")
 
 
 def pip_front_end():
@@ -298,8 +298,6 @@ class TestPackage(unittest.TestCase):
 
 class TestSaliency(unittest.TestCase):
     def test_obscurance_saliency_and_views(self):
-        if pip_front_end():
-            self.skipTest("saliency and viewpoint saliency are " + NOT_IN_PIP)
         # The paper's chain: obscurance -> saliency (scaled to [0, 1]) -> salient views.
         from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
         cube = vtkobscurance.vtkImageCubePhantomSource()

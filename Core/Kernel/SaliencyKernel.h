@@ -1,44 +1,39 @@
 /**
- * @file   vtkImageSaliencyKernel.h
- * @brief  vtkImageSaliency's kernel: the weighted neighbourhood sums, row by row.
+ * @file   SaliencyKernel.h
+ * @brief  The saliency's kernel: the weighted neighbourhood sums, slice by slice and row by row.
  *
- * Private to Obscurance::Filters, included by vtkImageSaliency.cxx only (whose
- * -fno-math-errno lets the square roots vectorise).  Internal linkage: the inliner treats
- * the kernel as that translation unit's own code.
+ * Private to the core, included by Saliency.cxx only (whose -fno-math-errno lets the square
+ * roots vectorise).  Internal linkage: the inliner treats the kernel as that translation
+ * unit's own code.
  */
-#ifndef vtkImageSaliencyKernel_h
-#define vtkImageSaliencyKernel_h
+#ifndef SaliencyKernel_h
+#define SaliencyKernel_h
 
-#include "vtkImageSaliency.h"
 #include "ObscurancePlatform.h"
 
-#include "vtkArrayDispatch.h"
-#include "vtkDataArray.h"
-#include "vtkDataArrayRange.h"
-#include "vtkImageData.h"
-#include "vtkSMPThreadLocal.h"
-#include "vtkSMPTools.h"
+#include "obscurance/Parallel.h"
+#include "obscurance/Saliency.h"
 
 #include <algorithm>
-#include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <limits>
-#include <new>
 #include <vector>
 
 namespace
 {
-constexpr int MaxRadius = 2;
+constexpr int MaxRadius = obscurance::MaxSaliencyRadius;
 
 double Weight(int function, double distance)
 {
   switch (function)
   {
-    case vtkImageSaliency::Distance:
+    case obscurance::DistanceWeight:
       return distance;
-    case vtkImageSaliency::InverseDistance:
+    case obscurance::InverseDistanceWeight:
       return distance > 0.0 ? 1.0 / distance : 0.0;
     default:
       return 1.0;
@@ -82,7 +77,7 @@ struct Kernel
     double m[3] = { 1, 1, 1 };
     if (normalize)
     {
-      vtkImageSaliency::ComputeNormalization(radius, function, spacing, m);
+      obscurance::ComputeSaliencyNormalization(radius, function, spacing, m);
     }
     for (int j = 0; j < 3; ++j)
     {
@@ -261,7 +256,18 @@ OBSCURANCE_AVX2_CLONES std::uint32_t CombineRow(const float* const* rx, const fl
   return top;
 }
 
-/// Loads one slice of the input array, converted to float, into a padded buffer.
+/// The value of a tuple: the component itself, or the luminance of it and the next two.
+template <typename T>
+inline double TupleValue(const T* values, obscurance::Index tuple, int stride, bool luminance)
+{
+  const T* v = values + tuple * stride;
+  return luminance ? 0.2126 * static_cast<double>(v[0]) + 0.7152 * static_cast<double>(v[1]) +
+      0.0722 * static_cast<double>(v[2])
+                   : static_cast<double>(v[0]);
+}
+
+/// Loads one slice of the input, converted to float, into a padded buffer.
+template <typename T>
 struct SliceLoader
 {
   // Region: rows Y0..Y1 of slice Z; padded columns i = 0..Width-1 hold x = clamp(X0 - R + i).
@@ -269,22 +275,23 @@ struct SliceLoader
   int Y0, Y1, Z;
   int InExtent[6];
   float* Buffer; // (Y1 - Y0 + 1) rows of Width
+  const T* Values;
+  int Stride;
   bool Luminance;
   // Subtracted from every value (in double, before the conversion to float): the gradient
   // does not change, and a nearly constant field keeps its small variations in float.
   double Offset = 0.0;
 
-  template <typename ArrayT>
-  void operator()(ArrayT* array) const
+  void Load() const
   {
-    const auto values = vtk::DataArrayValueRange(array);
-    const vtkIdType nx = this->InExtent[1] - this->InExtent[0] + 1;
-    const vtkIdType ny = this->InExtent[3] - this->InExtent[2] + 1;
-    vtkSMPTools::For(this->Y0, this->Y1 + 1, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType y = begin; y < end; ++y)
+    using obscurance::Index;
+    const Index nx = this->InExtent[1] - this->InExtent[0] + 1;
+    const Index ny = this->InExtent[3] - this->InExtent[2] + 1;
+    obscurance::ParallelFor(this->Y0, this->Y1 + 1, [&](Index begin, Index end) {
+      for (Index y = begin; y < end; ++y)
       {
         float* out = this->Buffer + (y - this->Y0) * this->Width;
-        const vtkIdType base =
+        const Index base =
           ((this->Z - this->InExtent[4]) * ny + (y - this->InExtent[2])) * nx - this->InExtent[0];
         // Columns beyond the whole extent replicate the border voxel.
         const int first = this->X0 - this->Radius;
@@ -294,17 +301,24 @@ struct SliceLoader
         {
           for (int i = lo; i <= hi; ++i)
           {
-            const vtkIdType id = 3 * (base + first + i);
-            out[i] = static_cast<float>(0.2126 * static_cast<double>(values[id]) +
-              0.7152 * static_cast<double>(values[id + 1]) +
-              0.0722 * static_cast<double>(values[id + 2]) - this->Offset);
+            out[i] = static_cast<float>(
+              TupleValue(this->Values, base + first + i, this->Stride, true) - this->Offset);
+          }
+        }
+        else if (this->Stride == 1) // contiguous: the loop vectorises
+        {
+          const T* row = this->Values + base + first;
+          for (int i = lo; i <= hi; ++i)
+          {
+            out[i] = static_cast<float>(static_cast<double>(row[i]) - this->Offset);
           }
         }
         else
         {
           for (int i = lo; i <= hi; ++i)
           {
-            out[i] = static_cast<float>(static_cast<double>(values[base + first + i]) - this->Offset);
+            out[i] = static_cast<float>(
+              TupleValue(this->Values, base + first + i, this->Stride, false) - this->Offset);
           }
         }
         std::fill(out, out + lo, out[lo]);
@@ -320,10 +334,11 @@ int Clamp(int value, int lo, int hi)
 }
 
 /// Everything the slice loop needs.
+template <typename T>
 struct GradientJob
 {
-  vtkImageSaliency* Filter;
-  vtkDataArray* Input;
+  const T* Values;
+  int Stride;
   bool Luminance;
   int InExtent[6];
   int Whole[6];
@@ -332,11 +347,14 @@ struct GradientJob
   Kernel K;
   float* Saliency; // Target-sized
   float* Gradient; // Out-sized, 3 components, or null
+  const std::function<bool(double)>* Progress = nullptr;
   float Maximum = 0.0f;
-  vtkIdType NonFinite = 0;
+  obscurance::Index NonFinite = 0;
 
+  /// False when the progress callback stopped it.
   bool Run()
   {
+    using obscurance::Index;
     const int R = this->K.Radius;
     const int nx = this->Target[1] - this->Target[0] + 1;
     const int ny = this->Target[3] - this->Target[2] + 1;
@@ -355,7 +373,7 @@ struct GradientJob
       return ring.data() + ((z - zFirst) % ringSize * fieldCount + f) * plane;
     };
 
-    SliceLoader loader;
+    SliceLoader<T> loader;
     loader.X0 = this->Target[0];
     loader.Width = width;
     loader.Radius = R;
@@ -365,13 +383,14 @@ struct GradientJob
     loader.Y1 = loadY1;
     std::copy(this->InExtent, this->InExtent + 6, loader.InExtent);
     loader.Buffer = slice.data();
+    loader.Values = this->Values;
+    loader.Stride = this->Stride;
     loader.Luminance = this->Luminance;
     // The first finite value: any value of the field does (the kernel's weights sum to 0).
-    for (vtkIdType t = 0; t < this->Input->GetNumberOfTuples(); ++t)
+    const Index tuples = obscurance::NumberOfVoxels(this->InExtent);
+    for (Index t = 0; t < tuples; ++t)
     {
-      const double v = this->Luminance ? 0.2126 * this->Input->GetComponent(t, 0) +
-          0.7152 * this->Input->GetComponent(t, 1) + 0.0722 * this->Input->GetComponent(t, 2)
-                                       : this->Input->GetComponent(t, 0);
+      const double v = TupleValue(this->Values, t, this->Stride, this->Luminance);
       if (std::isfinite(v))
       {
         loader.Offset = v;
@@ -379,51 +398,45 @@ struct GradientJob
       }
     }
 
-    vtkSMPThreadLocal<float> maximum(0.0f);
-    vtkSMPThreadLocal<vtkIdType> nonFinite(0);
+    // Merged once per chunk of rows, without a lock: non-negative floats order like their
+    // bit patterns, and both the maximum and the count do not depend on the order.
+    std::atomic<std::uint32_t> maximum(0);
+    std::atomic<Index> nonFinite(0);
     int next = this->Target[4]; // next output slice
     for (int z = zFirst; z <= zLast; ++z)
     {
       loader.Z = z;
-      if (!vtkArrayDispatch::Dispatch::Execute(this->Input, loader))
-      {
-        loader(this->Input); // unusual array types: through the vtkDataArray API
-      }
+      loader.Load();
       this->SliceFields(z, slice.data(), loadY0, width, fieldAt);
       while (next <= this->Target[5] && std::min(this->Whole[5], next + R) <= z)
       {
         this->Combine(next, fieldAt, maximum, nonFinite);
         ++next;
       }
-      this->Filter->UpdateProgress(static_cast<double>(z - zFirst + 1) / (zLast - zFirst + 1));
-      if (this->Filter->GetAbortExecute())
+      if (this->Progress &&
+        !(*this->Progress)(static_cast<double>(z - zFirst + 1) / (zLast - zFirst + 1)))
       {
         return false;
       }
     }
-    for (float m : maximum)
-    {
-      this->Maximum = std::max(this->Maximum, m);
-    }
-    for (vtkIdType n : nonFinite)
-    {
-      this->NonFinite += n;
-    }
+    const std::uint32_t top = maximum.load();
+    std::memcpy(&this->Maximum, &top, sizeof(top));
+    this->NonFinite = nonFinite.load();
     return true;
   }
 
   template <typename FieldAt>
   void SliceFields(int z, const float* slice, int loadY0, int width, FieldAt& fieldAt)
   {
+    using obscurance::Index;
     const int R = this->K.Radius;
     const int nx = this->Target[1] - this->Target[0] + 1;
     const int fieldCount = Fields::Count(R);
-    vtkSMPTools::For(this->Target[2], this->Target[3] + 1, [&](vtkIdType begin, vtkIdType end) {
+    obscurance::ParallelFor(this->Target[2], this->Target[3] + 1, [&](Index begin, Index end) {
       const float* rows[2 * MaxRadius + 1];
       float* out[3 * MaxRadius + 2];
-      std::vector<float>& scratch = this->Scratch.Local();
-      scratch.resize(2 * static_cast<std::size_t>(R) * (nx + 2 * R));
-      for (vtkIdType y = begin; y < end; ++y)
+      std::vector<float> scratch(2 * static_cast<std::size_t>(R) * (nx + 2 * R));
+      for (Index y = begin; y < end; ++y)
       {
         for (int dy = -R; dy <= R; ++dy)
         {
@@ -448,9 +461,10 @@ struct GradientJob
   }
 
   template <typename FieldAt>
-  void Combine(int z, FieldAt& fieldAt, vtkSMPThreadLocal<float>& maximum,
-    vtkSMPThreadLocal<vtkIdType>& nonFinite)
+  void Combine(int z, FieldAt& fieldAt, std::atomic<std::uint32_t>& maximum,
+    std::atomic<obscurance::Index>& nonFinite)
   {
+    using obscurance::Index;
     const int R = this->K.Radius;
     const int nx = this->Target[1] - this->Target[0] + 1;
     const int ny = this->Target[3] - this->Target[2] + 1;
@@ -472,11 +486,11 @@ struct GradientJob
     const int outNx = this->Out[1] - this->Out[0] + 1;
     const int outNy = this->Out[3] - this->Out[2] + 1;
 
-    vtkSMPTools::For(this->Target[2], this->Target[3] + 1, [&](vtkIdType begin, vtkIdType end) {
-      float& localMaximum = maximum.Local();
-      vtkIdType& localNonFinite = nonFinite.Local();
-      std::vector<float>& g = this->RowGradient.Local();
-      for (vtkIdType y = begin; y < end; ++y)
+    obscurance::ParallelFor(this->Target[2], this->Target[3] + 1, [&](Index begin, Index end) {
+      float localMaximum = 0.0f;
+      Index localNonFinite = 0;
+      std::vector<float> g;
+      for (Index y = begin; y < end; ++y)
       {
         const std::size_t offset = static_cast<std::size_t>(y - this->Target[2]) * nx;
         const bool gradientRow = gradientSlice && y >= this->Out[2] && y <= this->Out[3];
@@ -513,17 +527,16 @@ struct GradientJob
           std::copy(first, first + 3 * outNx, this->Gradient + 3 * id);
         }
       }
+      std::uint32_t bits;
+      std::memcpy(&bits, &localMaximum, sizeof(bits));
+      std::uint32_t seen = maximum.load();
+      while (bits > seen && !maximum.compare_exchange_weak(seen, bits))
+      {
+      }
+      nonFinite += localNonFinite;
     });
   }
-
-  vtkSMPThreadLocal<std::vector<float>> RowGradient;
-  vtkSMPThreadLocal<std::vector<float>> Scratch;
 };
-
-bool SameExtent(const int a[6], const int b[6])
-{
-  return std::equal(a, a + 6, b);
-}
 } // namespace
 
 #endif

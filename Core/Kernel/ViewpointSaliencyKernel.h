@@ -1,23 +1,19 @@
 /**
- * @file   vtkViewpointSaliencyKernel.h
- * @brief  vtkViewpointSaliency's kernel: opacities, and the rays of a batch of views swept
+ * @file   ViewpointSaliencyKernel.h
+ * @brief  The viewpoint saliency's kernel: opacities, and the rays of a batch of views swept
  *         row by row.
  *
- * Private to Obscurance::Filters, included by vtkViewpointSaliency.cxx only.  Internal
- * linkage: the inliner treats the kernel as that translation unit's own code.
+ * Private to the core, included by ViewpointSaliency.cxx only.  Internal linkage: the
+ * inliner treats the kernel as that translation unit's own code.
  */
-#ifndef vtkViewpointSaliencyKernel_h
-#define vtkViewpointSaliencyKernel_h
+#ifndef ViewpointSaliencyKernel_h
+#define ViewpointSaliencyKernel_h
 
 #include "ObscuranceLineGeometry.h"
 #include "ObscurancePlatform.h"
 
-#include "vtkArrayDispatch.h"
-#include "vtkDataArray.h"
-#include "vtkDataArrayRange.h"
-#include "vtkPiecewiseFunction.h"
-#include "vtkSMPTools.h"
-
+#include "obscurance/Parallel.h"
+#include "obscurance/PiecewiseFunction.h"
 #include "obscurance/Vector3.h"
 
 #include <algorithm>
@@ -25,8 +21,8 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <thread>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace
@@ -35,68 +31,60 @@ namespace
 constexpr std::size_t ViewsPerBatch = 8;
 
 /// Fills the opacities from the volume's scalars (a table for 8/16-bit types).
-struct OpacityWorker
+template <typename T>
+void FillOpacity(const T* values, int stride, const obscurance::PiecewiseFunction& function,
+  std::vector<float>& alpha)
 {
-  template <typename ArrayT>
-  void operator()(
-    ArrayT* array, vtkPiecewiseFunction* function, int component, std::vector<float>& alpha) const
-  {
-    using T = vtk::GetAPIType<ArrayT>;
-    const auto tuples = vtk::DataArrayTupleRange(array);
-    const vtkIdType n = static_cast<vtkIdType>(alpha.size());
-    auto opacity = [function](double value) {
-      if (std::isnan(value))
-      {
-        return 0.0f;
-      }
-      return static_cast<float>(std::min(1.0, std::max(0.0, function->GetValue(value))));
-    };
-    function->GetValue(0.0); // builds the function's internal state before the threads read it
-    if constexpr (std::is_integral<T>::value && sizeof(T) <= 2)
+  using obscurance::Index;
+  const Index n = static_cast<Index>(alpha.size());
+  auto opacity = [&function](double value) {
+    if (std::isnan(value))
     {
-      const long lowest = static_cast<long>(std::numeric_limits<T>::lowest());
-      const long count = static_cast<long>(std::numeric_limits<T>::max()) - lowest + 1;
-      std::vector<float> table(static_cast<std::size_t>(count));
-      for (long v = 0; v < count; ++v)
-      {
-        table[v] = opacity(static_cast<double>(v + lowest));
-      }
-      vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType i = begin; i < end; ++i)
-        {
-          alpha[i] = table[static_cast<long>(tuples[i][component]) - lowest];
-        }
-      });
+      return 0.0f;
     }
-    else
-    {
-      vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType i = begin; i < end; ++i)
-        {
-          alpha[i] = opacity(static_cast<double>(tuples[i][component]));
-        }
-      });
-    }
-  }
-};
-
-/// Fills alpha S from the saliency array (NaN and negative saliencies count as 0).
-struct SaliencyWorker
-{
-  template <typename ArrayT>
-  void operator()(
-    ArrayT* array, const std::vector<float>& alpha, std::vector<float>& weighted) const
+    return static_cast<float>(std::min(1.0, std::max(0.0, function.GetValue(value))));
+  };
+  if constexpr (std::is_integral<T>::value && sizeof(T) <= 2)
   {
-    const auto values = vtk::DataArrayValueRange<1>(array);
-    vtkSMPTools::For(0, static_cast<vtkIdType>(alpha.size()), [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
+    const long lowest = static_cast<long>(std::numeric_limits<T>::lowest());
+    const long count = static_cast<long>(std::numeric_limits<T>::max()) - lowest + 1;
+    std::vector<float> table(static_cast<std::size_t>(count));
+    for (long v = 0; v < count; ++v)
+    {
+      table[v] = opacity(static_cast<double>(v + lowest));
+    }
+    obscurance::ParallelFor(0, n, [&](Index begin, Index end) {
+      for (Index i = begin; i < end; ++i)
       {
-        const double s = static_cast<double>(values[i]);
-        weighted[i] = s > 0.0 ? alpha[i] * static_cast<float>(s) : 0.0f;
+        alpha[i] = table[static_cast<long>(values[i * stride]) - lowest];
       }
     });
   }
-};
+  else
+  {
+    obscurance::ParallelFor(0, n, [&](Index begin, Index end) {
+      for (Index i = begin; i < end; ++i)
+      {
+        alpha[i] = opacity(static_cast<double>(values[i * stride]));
+      }
+    });
+  }
+}
+
+/// Fills alpha S from the saliency (NaN and negative saliencies count as 0).
+template <typename T>
+void FillWeighted(
+  const T* values, int stride, const std::vector<float>& alpha, std::vector<float>& weighted)
+{
+  using obscurance::Index;
+  obscurance::ParallelFor(0, static_cast<Index>(alpha.size()), [&](Index begin, Index end) {
+    for (Index i = begin; i < end; ++i)
+    {
+      const double s = static_cast<double>(values[i * stride]);
+      weighted[i] = s > 0.0 ? alpha[i] * static_cast<float>(s) : 0.0f;
+    }
+  });
+}
 
 /**
  * The volume in one memory layout, with axis Axes[0] fastest.  Every view sweeps a layout
@@ -119,8 +107,8 @@ struct View
   const Layout* Data = nullptr;
   int Width[2] = { 0, 0 };                      // keys along the minor axes a, b
   bool Descending[3] = { false, false, false }; // per layout axis: start from the high end
-  std::vector<vtkIdType> Key[3];                // per layout axis 1, 2: key contributions
-  vtkIdType Base = 0;
+  std::vector<obscurance::Index> Key[3];                // per layout axis 1, 2: key contributions
+  obscurance::Index Base = 0;
   double PixelArea = 0.0;
   int Group = 0; // layout and sweep directions: views of a group share a pass
 };
@@ -211,7 +199,7 @@ void SweepBatch(const std::vector<View*>& batch, double threshold, std::vector<d
   }
   for (std::size_t v = 0; v < batch.size(); ++v)
   {
-    vtkIdType covered = 0;
+    obscurance::Index covered = 0;
     for (float t : transmittance[v])
     {
       covered += (1.0 - static_cast<double>(t) > threshold) ? 1 : 0;
@@ -227,8 +215,9 @@ void FindRowRanges(Layout& layout)
   const std::size_t rows = static_cast<std::size_t>(layout.Size[1]) * layout.Size[2];
   layout.First.resize(rows);
   layout.Last.resize(rows);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(rows), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType row = begin; row < end; ++row)
+  using obscurance::Index;
+  obscurance::ParallelFor(0, static_cast<Index>(rows), [&](Index begin, Index end) {
+    for (obscurance::Index row = begin; row < end; ++row)
     {
       const float* alpha = layout.Alpha.data() + row * layout.Size[0];
       int lo = 0;
@@ -261,8 +250,9 @@ void Transpose(const Layout& in, Layout& out)
   out.Alpha.resize(in.Alpha.size());
   out.Weighted.resize(in.Weighted.size());
   const std::size_t plane = static_cast<std::size_t>(nx) * ny;
-  vtkSMPTools::For(0, nz, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType z = begin; z < end; ++z)
+  using obscurance::Index;
+  obscurance::ParallelFor(0, nz, [&](Index begin, Index end) {
+    for (obscurance::Index z = begin; z < end; ++z)
     {
       for (const auto& arrays :
         { std::make_pair(&in.Alpha, &out.Alpha), std::make_pair(&in.Weighted, &out.Weighted) })
@@ -308,7 +298,7 @@ void SetUpView(const obscurance::Vector3& u, const int extent[6], const double s
     lo[c] = extent[2 * axis] - maxOff[c];
     view.Width[c] = extent[2 * axis + 1] - minOff[c] - lo[c] + 1;
   }
-  const vtkIdType wa = view.Width[0];
+  const obscurance::Index wa = view.Width[0];
   // Layout axis 0 is a: its local index i adds i to the key.
   view.Base = extent[2 * a] - lo[0] - wa * lo[1];
   for (int l = 1; l < 3; ++l)
@@ -320,7 +310,7 @@ void SetUpView(const obscurance::Vector3& u, const int extent[6], const double s
     {
       const int g = extent[2 * axis] + i;
       view.Key[l][i] = axis == m
-        ? -static_cast<vtkIdType>(line.OffsetAt(0, g)) - wa * line.OffsetAt(1, g)
+        ? -static_cast<obscurance::Index>(line.OffsetAt(0, g)) - wa * line.OffsetAt(1, g)
         : wa * g;
     }
   }
