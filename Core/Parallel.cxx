@@ -64,22 +64,25 @@ public:
     this->Functor = functor;
     this->Next.store(first);
     this->Failure = nullptr;
-    this->Pending.store(static_cast<int>(this->Workers.size()));
+    std::uint64_t generation;
     {
       // The job above is published by the generation (release; the workers acquire it).
       std::lock_guard<std::mutex> lock(this->Mutex);
-      this->Generation.fetch_add(1, std::memory_order_release);
+      generation = this->Generation.fetch_add(1, std::memory_order_release) + 1;
     }
     this->Wake.notify_all();
     this->Work();
-    for (int spin = 0; spin < SpinIterations && this->Pending.load() != 0; ++spin)
+    // Every chunk is taken: the loop is closed to workers that have not joined yet (a busy
+    // machine may not have run them), and only those working on a chunk are waited for.
+    this->Closed.store(generation);
+    for (int spin = 0; spin < SpinIterations && this->Active.load() != 0; ++spin)
     {
       Pause();
     }
-    if (this->Pending.load() != 0)
+    if (this->Active.load() != 0)
     {
       std::unique_lock<std::mutex> lock(this->Mutex);
-      this->Done.wait(lock, [this] { return this->Pending.load() == 0; });
+      this->Done.wait(lock, [this] { return this->Active.load() == 0; });
     }
     if (this->Failure)
     {
@@ -159,8 +162,13 @@ private:
         return;
       }
       seen = now;
-      this->Work();
-      if (this->Pending.fetch_sub(1) == 1)
+      // Joins the loop unless its caller closed it already (then its job may be gone).
+      this->Active.fetch_add(1);
+      if (this->Closed.load() < seen)
+      {
+        this->Work();
+      }
+      if (this->Active.fetch_sub(1) == 1)
       {
         std::lock_guard<std::mutex> lock(this->Mutex); // the caller may be about to sleep
         this->Done.notify_one();
@@ -193,7 +201,8 @@ private:
   std::condition_variable Wake, Done;
   std::vector<std::thread> Workers;
   std::atomic<std::uint64_t> Generation{ 0 };
-  std::atomic<int> Pending{ 0 };
+  std::atomic<std::uint64_t> Closed{ 0 }; // the last generation whose chunks are all taken
+  std::atomic<int> Active{ 0 };           // workers inside a loop's Work()
   std::atomic<bool> Stop{ false };
   long Owner = -1; // the process whose workers these are
   std::exception_ptr Failure;
