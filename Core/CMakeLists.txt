@@ -20,7 +20,7 @@ set_target_properties(ObscuranceCore PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   CXX_STANDARD 17
   CXX_STANDARD_REQUIRED ON
-  CXX_EXTENSIONS OFF)
+  CXX_EXTENSIONS ON) # gnu++17, as the VTK modules compile (the same code as before the core)
 target_include_directories(ObscuranceCore
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Kernel")

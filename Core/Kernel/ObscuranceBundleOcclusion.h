@@ -176,7 +176,8 @@ struct MatrixOcclusion : LineBuffers<Sweep>
 
   /// Voxels [first, last] occluded by `behind` and `ahead` (-1: none).  The colour sums
   /// add behind first, then ahead, like the TabledOcclusion, so that floats round alike.
-  void Run(int first, int last, int behind, int ahead) const
+  /// Inlined into the run sweep (GCC leaves it out of line in the core's translation unit).
+  OBSCURANCE_ALWAYS_INLINE void Run(int first, int last, int behind, int ahead) const
   {
     // Only voxels within reach of an occluder get a deficit (the table is zero beyond).
     const ReachedParts parts(first, last, behind, ahead, this->Reach);
