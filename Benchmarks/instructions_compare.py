@@ -16,6 +16,7 @@ import re
 import subprocess
 import sys
 import tempfile
+import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_DATA = os.path.join(HERE, "..", "..", "shared", "data")
@@ -61,6 +62,8 @@ def main():
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"program": "Benchmarks/instructions_compare.py", "threads": 1,
+                       "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+                       "base": args.base, "new": args.new,
                        "collected": "vtkImageObscurance::RequestData", "rows": rows}, f,
                       indent=1)
     return 0
