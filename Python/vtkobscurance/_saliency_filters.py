@@ -16,7 +16,7 @@ from vtkmodules.vtkCommonExecutionModel import (vtkAlgorithm,
 
 from . import _core
 from .arrays import SUPPORTED_DTYPES, opacity_nodes
-from .filters import _Reporting, _watch, adopt, number_of_threads, output_extent, \
+from .filters import _Algorithm, _watch, adopt, number_of_threads, output_extent, progress_of, \
     pass_point_data
 
 WEIGHT_FUNCTIONS = ("Distance", "InverseDistance", "Uniform")
@@ -57,13 +57,6 @@ def _values(array):
     return np.ascontiguousarray(values).reshape(-1)
 
 
-def _progress(algorithm):
-    def progress(fraction):
-        algorithm.UpdateProgress(fraction)
-        return not algorithm.GetAbortExecute()
-    return progress
-
-
 def _request_input_extent(in_info, extent):
     in_info.Set(SDDP.UPDATE_EXTENT(), list(extent), 6)
     in_info.Set(SDDP.UPDATE_PIECE_NUMBER(), 0)
@@ -71,33 +64,7 @@ def _request_input_extent(in_info, extent):
     in_info.Set(SDDP.UPDATE_NUMBER_OF_GHOST_LEVELS(), 0)
 
 
-class _Filter(_Reporting, VTKPythonAlgorithmBase):
-    """What the three classes share: Set/Get with Modified, the thread count."""
-
-    def _set(self, name, value):
-        if getattr(self, name) != value:
-            setattr(self, name, value)
-            self.Modified()
-
-    def SetInputData(self, data):
-        self.SetInputDataObject(0, data)
-
-    def GetOutput(self):
-        return self.GetOutputDataObject(0)
-
-    def SetNumberOfThreads(self, threads):
-        """Threads of the computation (pip package only): 0, the default, follows
-        vtkSMPTools, or uses one per core where pip's vtk computes sequentially."""
-        self._set("NumberOfThreads", max(0, int(threads)))
-
-    def GetNumberOfThreads(self):
-        return self.NumberOfThreads
-
-    def __str__(self):
-        return f"{type(self).__name__} (vtkobscurance, pip package)\n{self.PrintSelf()}\n"
-
-
-class vtkImageSaliency(_Filter):
+class vtkImageSaliency(_Algorithm):
     """Voxel saliency, the magnitude of the obscurance gradient: C++ vtkImageSaliency's API.
 
     Input: vtkImageData with the point array "Obscurance" (or SetInputArrayToProcess; 3
@@ -233,7 +200,7 @@ class vtkImageSaliency(_Filter):
                 _values(array), 0, components, image.GetExtent(), spacing, extent, whole,
                 self.NeighborhoodRadius, self.WeightFunction, self.NormalizeGradient,
                 self.ScaleToUnitRange, self.ScaleMaximum, self.OutputGradient,
-                components == 3, number_of_threads(self.NumberOfThreads), _progress(self))
+                components == 3, number_of_threads(self.NumberOfThreads), progress_of(self))
         except ValueError as error:
             self._error(str(error))
             return 0
@@ -291,7 +258,7 @@ for _name in ("NormalizeGradient", "ScaleToUnitRange", "OutputGradient", "PassIn
     _boolean(vtkImageSaliency, _name)
 
 
-class _SaliencyInputs(_Filter):
+class _SaliencyInputs(_Algorithm):
     """The inputs vtkImageSaliencyOpacity and vtkViewpointSaliency share
     (vtkSaliencyInputMacros.h): the volume on port 0 (its point scalars, InputComponent,
     through OpacityTransferFunction) and the saliency on port 1, optional (the point array
@@ -453,7 +420,7 @@ class vtkImageSaliencyOpacity(_SaliencyInputs):
                 _values(scalars), self.InputComponent, scalars.GetNumberOfComponents(),
                 volume.GetExtent(), _values(saliency), 0, 1, saliency_image.GetExtent(), extent,
                 nodes, clamping, log_scale, self.Mode, self.Threshold, self.Gain,
-                number_of_threads(self.NumberOfThreads), _progress(self))
+                number_of_threads(self.NumberOfThreads), progress_of(self))
         except ValueError as error:
             self._error(str(error))
             return 0

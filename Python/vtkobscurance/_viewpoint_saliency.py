@@ -14,9 +14,9 @@ from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline 
 from vtkmodules.vtkRenderingCore import vtkCamera
 
 from . import _core
-from ._saliency_filters import _progress, _SaliencyInputs, _values
+from ._saliency_filters import _SaliencyInputs, _values
 from .arrays import opacity_nodes
-from .filters import number_of_threads
+from .filters import number_of_threads, progress_of
 
 VIEW_COLUMNS = ("Saliency", "VoxelSaliency", "ProjectedArea", "SaliencyPerUnitArea")
 BEST_VIEWS = ("MostSalientView", "LeastSalientView", "MostSalientPerUnitAreaView")
@@ -148,7 +148,7 @@ class vtkViewpointSaliency(_SaliencyInputs):
                 _values(scalars), self.InputComponent, scalars.GetNumberOfComponents(), extent,
                 spacing, _values(saliency), 0, 1, nodes, clamping, log_scale,
                 self.NumberOfViewpoints, self.AreaOpacityThreshold,
-                number_of_threads(self.NumberOfThreads), _progress(self))
+                number_of_threads(self.NumberOfThreads), progress_of(self))
         except ValueError as error:
             self._error(str(error))
             return 0

@@ -162,38 +162,21 @@ def adopt(values, name, components=1):
     return array
 
 
-class vtkImageObscurance(_Reporting, VTKPythonAlgorithmBase):
-    """The obscurance of a volume (Ruiz et al. 2008): C++ vtkImageObscurance's API.
+def progress_of(algorithm):
+    """The core's progress callback for a VTK algorithm: UpdateProgress, and AbortExecute as
+    the stop."""
+    def progress(fraction):
+        algorithm.UpdateProgress(fraction)
+        return not algorithm.GetAbortExecute()
+    return progress
 
-    Input: vtkImageData with point scalars (or SetInputArrayToProcess).  Output: the same
-    grid with the float arrays "Obscurance" (active scalars) and, with a
-    ColorTransferFunction, "SpectralObscurance" (3 components).  Streams with the dmax
-    halo as the C++ filter does.  docs/obscurance.md has the definition.
-    """
 
-    AllOrNothing, Linear, Exponential, SquareRoot = 0, 1, 2, 3
-    Intensity, Opacity = 0, 1
+class _Algorithm(_Reporting, VTKPythonAlgorithmBase):
+    """What every class of the pip package shares: Set/Get with Modified, SetInputData and
+    GetOutput (which VTKPythonAlgorithmBase lacks), the thread count, the printout."""
 
-    def __init__(self):
-        VTKPythonAlgorithmBase.__init__(self, nInputPorts=1, inputType="vtkImageData",
-                                        nOutputPorts=1, outputType="vtkImageData")
-        self.NumberOfDirections = _core.DEFAULT_NUMBER_OF_DIRECTIONS
-        self.MaxDistance = 1.0
-        self.AutomaticMaxDistance = True
-        self.DistanceFunction = _core.DEFAULT_DISTANCE_FUNCTION
-        self.DensityMode = self.Intensity
-        self.InputComponent = 0
-        self.AmbientColor = (1.0, 1.0, 1.0)
-        self.PassInputArrays = False
-        self.VisibleVoxelsOnly = False
-        self.NumberOfNaNVoxels = 0
-        self.NumberOfThreads = 0
-        self.OpacityTransferFunction = None
-        self.ColorTransferFunction = None
-        self.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS,
-                                    vtkDataSetAttributes.SCALARS)
+    NumberOfThreads = 0
 
-    # --- the C++ class's API -------------------------------------------------------------
     def _set(self, name, value):
         if getattr(self, name) != value:
             setattr(self, name, value)
@@ -204,6 +187,25 @@ class vtkImageObscurance(_Reporting, VTKPythonAlgorithmBase):
 
     def GetOutput(self):
         return self.GetOutputDataObject(0)
+
+    def SetNumberOfThreads(self, threads):
+        """Threads of the computation (pip package only): 0, the default, follows
+        vtkSMPTools, or uses one per core where pip's vtk computes sequentially."""
+        self._set("NumberOfThreads", max(0, int(threads)))
+
+    def GetNumberOfThreads(self):
+        return self.NumberOfThreads
+
+    def __str__(self):
+        return f"{type(self).__name__} (vtkobscurance, pip package)\n{self.PrintSelf()}\n"
+
+
+class _ObscuranceParameters:
+    """The parameters vtkImageObscurance and vtkImageObscurancePreview share (the C++
+    classes' vtkObscuranceParametersMacro, and the preview's copies of them)."""
+
+    AllOrNothing, Linear, Exponential, SquareRoot = 0, 1, 2, 3
+    Intensity, Opacity = 0, 1
 
     def SetNumberOfDirections(self, count):
         self._set("NumberOfDirections", int(count))
@@ -273,18 +275,48 @@ class vtkImageObscurance(_Reporting, VTKPythonAlgorithmBase):
     def GetOpacityTransferFunction(self):
         return self.OpacityTransferFunction
 
+    def SetInputComponent(self, component):
+        self._set("InputComponent", int(component))
+
+    def GetInputComponent(self):
+        return self.InputComponent
+
+
+class vtkImageObscurance(_ObscuranceParameters, _Algorithm):
+    """The obscurance of a volume (Ruiz et al. 2008): C++ vtkImageObscurance's API.
+
+    Input: vtkImageData with point scalars (or SetInputArrayToProcess).  Output: the same
+    grid with the float arrays "Obscurance" (active scalars) and, with a
+    ColorTransferFunction, "SpectralObscurance" (3 components).  Streams with the dmax
+    halo as the C++ filter does.  docs/obscurance.md has the definition.
+    """
+
+    def __init__(self):
+        VTKPythonAlgorithmBase.__init__(self, nInputPorts=1, inputType="vtkImageData",
+                                        nOutputPorts=1, outputType="vtkImageData")
+        self.NumberOfDirections = _core.DEFAULT_NUMBER_OF_DIRECTIONS
+        self.MaxDistance = 1.0
+        self.AutomaticMaxDistance = True
+        self.DistanceFunction = _core.DEFAULT_DISTANCE_FUNCTION
+        self.DensityMode = self.Intensity
+        self.InputComponent = 0
+        self.AmbientColor = (1.0, 1.0, 1.0)
+        self.PassInputArrays = False
+        self.VisibleVoxelsOnly = False
+        self.NumberOfNaNVoxels = 0
+        self.NumberOfThreads = 0
+        self.OpacityTransferFunction = None
+        self.ColorTransferFunction = None
+        self.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS,
+                                    vtkDataSetAttributes.SCALARS)
+
+    # --- the C++ class's own API (the shared parameters are _ObscuranceParameters') ------
     def SetColorTransferFunction(self, function):
         if function is not self.ColorTransferFunction:
             _watch(self, function, "ColorTransferFunction")
 
     def GetColorTransferFunction(self):
         return self.ColorTransferFunction
-
-    def SetInputComponent(self, component):
-        self._set("InputComponent", int(component))
-
-    def GetInputComponent(self):
-        return self.InputComponent
 
     def SetAmbientColor(self, r, g=None, b=None):
         color = tuple(float(c) for c in (r if g is None else (r, g, b)))
@@ -319,14 +351,6 @@ class vtkImageObscurance(_Reporting, VTKPythonAlgorithmBase):
 
     def GetNumberOfNaNVoxels(self):
         return self.NumberOfNaNVoxels
-
-    def SetNumberOfThreads(self, threads):
-        """Threads of the computation (pip package only): 0, the default, follows
-        vtkSMPTools, or uses one per core where pip's vtk computes sequentially."""
-        self._set("NumberOfThreads", max(0, int(threads)))
-
-    def GetNumberOfThreads(self):
-        return self.NumberOfThreads
 
     @staticmethod
     def GetDirections(count, directions):
@@ -386,17 +410,13 @@ class vtkImageObscurance(_Reporting, VTKPythonAlgorithmBase):
         if self.VisibleVoxelsOnly and self.OpacityTransferFunction is not None:
             data_range = input_array(self, image).GetRange(self.InputComponent)
 
-        def progress(fraction):
-            self.UpdateProgress(fraction)
-            return not self.GetAbortExecute()
-
         try:
             result = _core.obscurance(
                 scalars, offset, stride, image.GetExtent(), spacing, extent,
                 self.NumberOfDirections, self.AutomaticMaxDistance, self.MaxDistance,
                 self.DistanceFunction, self.DensityMode, nodes, clamping, log_scale, values,
                 rgb, self.AmbientColor, self.VisibleVoxelsOnly, data_range,
-                number_of_threads(self.NumberOfThreads), progress)
+                number_of_threads(self.NumberOfThreads), progress_of(self))
         except ValueError as error:
             self._error(str(error))
             return 0
@@ -420,9 +440,6 @@ class vtkImageObscurance(_Reporting, VTKPythonAlgorithmBase):
         if spectral_values is not None:
             output.GetPointData().AddArray(adopt(spectral_values, SPECTRAL_OBSCURANCE, 3))
         return 1
-
-    def __str__(self):
-        return f"{type(self).__name__} (vtkobscurance, pip package)\n{self.PrintSelf()}\n"
 
     def PrintSelf(self, stream=None, indent=None):
         """The parameters, one per line, as the C++ PrintSelf lists them."""

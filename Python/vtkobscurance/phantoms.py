@@ -15,7 +15,7 @@ from vtkmodules.vtkCommonExecutionModel import (vtkAlgorithm,
                                                 vtkStreamingDemandDrivenPipeline as SDDP)
 
 from . import _core
-from .filters import _Reporting, number_of_threads
+from .filters import _Algorithm, number_of_threads
 
 
 def _whole(size):
@@ -59,7 +59,7 @@ def vessel_tree(size=256, seed=1, generations=5, intensity=220, noise=0, aneurys
                    size)
 
 
-class _PhantomSource(_Reporting, VTKPythonAlgorithmBase):
+class _PhantomSource(_Algorithm):
     """A source of uint8 point scalars "scalars" on [0, Size - 1]^3, unit spacing."""
 
     SizeRange = (2, 4096)
@@ -68,14 +68,6 @@ class _PhantomSource(_Reporting, VTKPythonAlgorithmBase):
         VTKPythonAlgorithmBase.__init__(self, nInputPorts=0, nOutputPorts=1,
                                         outputType="vtkImageData")
         self.Size = size
-
-    def _set(self, name, value):
-        if getattr(self, name) != value:
-            setattr(self, name, value)
-            self.Modified()
-
-    def GetOutput(self):
-        return self.GetOutputDataObject(0)
 
     def SetSize(self, size):
         self._set("Size", min(max(int(size), self.SizeRange[0]), self.SizeRange[1]))
@@ -118,9 +110,6 @@ class _PhantomSource(_Reporting, VTKPythonAlgorithmBase):
         scalars.SetName("scalars")
         output.GetPointData().SetScalars(scalars)
         return 1
-
-    def __str__(self):
-        return f"{type(self).__name__} (vtkobscurance, pip package)\n{self.PrintSelf()}\n"
 
 
 class vtkImageCubePhantomSource(_PhantomSource):

@@ -11,15 +11,15 @@ from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline 
 
 from . import _core
 from .arrays import opacity_nodes
-from .filters import (OBSCURANCE, _Reporting, _watch, adopt, input_array, number_of_threads,
-                      scalars_view)
+from .filters import (OBSCURANCE, _Algorithm, _ObscuranceParameters, adopt, input_array,
+                      number_of_threads, progress_of, scalars_view)
 
 
 def _coarse_grid(extent, spacing, origin, direction, f):
     return _core.coarse_grid(tuple(extent), tuple(spacing), tuple(origin), tuple(direction), f)
 
 
-class vtkImageObscurancePreview(_Reporting, VTKPythonAlgorithmBase):
+class vtkImageObscurancePreview(_ObscuranceParameters, _Algorithm):
     """APPROXIMATE obscurance: the exact obscurance of a coarser density (C++ class's API).
 
     Output: the coarse grid (extent 0 .. ceil(n / f) - 1, spacing f times the input's,
@@ -43,88 +43,12 @@ class vtkImageObscurancePreview(_Reporting, VTKPythonAlgorithmBase):
         self.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS,
                                     vtkDataSetAttributes.SCALARS)
 
-    def _set(self, name, value):
-        if getattr(self, name) != value:
-            setattr(self, name, value)
-            self.Modified()
-
-    def SetInputData(self, data):
-        self.SetInputDataObject(0, data)
-
-    def GetOutput(self):
-        return self.GetOutputDataObject(0)
-
     def SetShrinkFactor(self, f):
         self._set("ShrinkFactor", min(max(int(f), _core.MINIMUM_SHRINK_FACTOR),
                                       _core.MAXIMUM_SHRINK_FACTOR))
 
     def GetShrinkFactor(self):
         return self.ShrinkFactor
-
-    def SetNumberOfDirections(self, count):
-        self._set("NumberOfDirections", int(count))
-
-    def GetNumberOfDirections(self):
-        return self.NumberOfDirections
-
-    def SetMaxDistance(self, distance):
-        if self.MaxDistance != distance or self.AutomaticMaxDistance:
-            self.MaxDistance = float(distance)
-            self.AutomaticMaxDistance = False
-            self.Modified()
-
-    def GetMaxDistance(self):
-        return self.MaxDistance
-
-    def SetAutomaticMaxDistance(self, on):
-        self._set("AutomaticMaxDistance", bool(on))
-
-    def GetAutomaticMaxDistance(self):
-        return self.AutomaticMaxDistance
-
-    def AutomaticMaxDistanceOn(self):
-        self.SetAutomaticMaxDistance(True)
-
-    def AutomaticMaxDistanceOff(self):
-        self.SetAutomaticMaxDistance(False)
-
-    def SetDistanceFunction(self, function):
-        self._set("DistanceFunction", min(max(int(function), 0), 3))
-
-    def GetDistanceFunction(self):
-        return self.DistanceFunction
-
-    def SetDensityMode(self, mode):
-        self._set("DensityMode", min(max(int(mode), 0), 1))
-
-    def GetDensityMode(self):
-        return self.DensityMode
-
-    def SetDensityModeToIntensity(self):
-        self.SetDensityMode(0)
-
-    def SetDensityModeToOpacity(self):
-        self.SetDensityMode(1)
-
-    def SetOpacityTransferFunction(self, function):
-        if function is not self.OpacityTransferFunction:
-            _watch(self, function, "OpacityTransferFunction")
-
-    def GetOpacityTransferFunction(self):
-        return self.OpacityTransferFunction
-
-    def SetInputComponent(self, component):
-        self._set("InputComponent", int(component))
-
-    def GetInputComponent(self):
-        return self.InputComponent
-
-    def SetNumberOfThreads(self, threads):
-        """Threads (pip package only): 0, the default, as vtkImageObscurance's."""
-        self._set("NumberOfThreads", max(0, int(threads)))
-
-    def GetNumberOfThreads(self):
-        return self.NumberOfThreads
 
     def GetCoarseDensity(self):
         """The coarse density of the last execution ("CoarseDensity" point scalars on the
@@ -176,16 +100,12 @@ class vtkImageObscurancePreview(_Reporting, VTKPythonAlgorithmBase):
         if self.OpacityTransferFunction is not None:
             nodes, clamping, log_scale = opacity_nodes(self.OpacityTransferFunction)
 
-        def progress(fraction):
-            self.UpdateProgress(fraction)
-            return not self.GetAbortExecute()
-
         try:
             values, density, _, dmax, aborted = _core.preview(
                 scalars, offset, stride, image.GetExtent(), image.GetSpacing(),
                 self.ShrinkFactor, self.NumberOfDirections, self.AutomaticMaxDistance,
                 self.MaxDistance, self.DistanceFunction, self.DensityMode, nodes, clamping,
-                log_scale, number_of_threads(self.NumberOfThreads), progress)
+                log_scale, number_of_threads(self.NumberOfThreads), progress_of(self))
         except ValueError as error:
             self._error(str(error))
             return 0
@@ -207,9 +127,6 @@ class vtkImageObscurancePreview(_Reporting, VTKPythonAlgorithmBase):
         output.GetPointData().SetScalars(adopt(values, OBSCURANCE))
         self.CoarseDensity = coarse
         return 1
-
-    def __str__(self):
-        return f"{type(self).__name__} (vtkobscurance, pip package)\n{self.PrintSelf()}\n"
 
     def PrintSelf(self, stream=None, indent=None):
         return "\n".join([f"ShrinkFactor: {self.ShrinkFactor}",
