@@ -157,7 +157,7 @@ int vtkImageObscurancePreview::RequestData(
     options.Opacity = &opacity;
   }
   options.Progress = vtkObscuranceCoreAdapters::ProgressOf(this);
-  obscurance::SetNumberOfThreads(vtkSMPTools::GetEstimatedNumberOfThreads());
+  vtkObscuranceCoreAdapters::UseSMPToolsThreads();
   obscurance::PreviewResult result = obscurance::ComputePreview(view, options);
   if (!result.Obscurance.Error.empty())
   {

@@ -128,18 +128,18 @@ inline std::function<bool(double)> ProgressOf(vtkAlgorithm* self)
   };
 }
 
-/// The core's obscurance on as many threads as vtkSMPTools would use.
-inline obscurance::ObscuranceResult Compute(const obscurance::ImageView& view,
-  const int outExtent[6], const obscurance::ObscuranceOptions& options)
-{
-  obscurance::SetNumberOfThreads(vtkSMPTools::GetEstimatedNumberOfThreads());
-  return obscurance::ComputeObscurance(view, outExtent, options);
-}
-
 /// The core's loops on as many threads as vtkSMPTools would use (set before each call).
 inline void UseSMPToolsThreads()
 {
   obscurance::SetNumberOfThreads(vtkSMPTools::GetEstimatedNumberOfThreads());
+}
+
+/// The core's obscurance on as many threads as vtkSMPTools would use.
+inline obscurance::ObscuranceResult Compute(const obscurance::ImageView& view,
+  const int outExtent[6], const obscurance::ObscuranceOptions& options)
+{
+  UseSMPToolsThreads();
+  return obscurance::ComputeObscurance(view, outExtent, options);
 }
 
 /**
