@@ -35,7 +35,8 @@ void AverageBlocks(const T* scalars, int stride, const int fineDims[3], int f,
         {
           for (int y = y0; y < y1; ++y)
           {
-            const T* line = scalars + (z * fineSlice + static_cast<Index>(y) * fineDims[0]) * stride;
+            const T* line =
+              scalars + (z * fineSlice + static_cast<Index>(y) * fineDims[0]) * stride;
             for (int I = 0, x = 0; I < coarseDims[0]; ++I)
             {
               const int xEnd = std::min(fineDims[0], x + f);

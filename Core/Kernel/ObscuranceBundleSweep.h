@@ -551,7 +551,8 @@ private:
   /// Adds the deficits at `deficitSlot` and `colourSlot` to the accumulators of output
   /// voxel `voxel`.
   void Scatter(
-    const BundleBuffers<D>& buf, std::size_t deficitSlot, std::size_t colourSlot, std::int64_t voxel)
+    const BundleBuffers<D>& buf, std::size_t deficitSlot, std::size_t colourSlot,
+    std::int64_t voxel)
   {
     this->Obscurance[voxel] += buf.Deficit[deficitSlot];
     if (WithColour)

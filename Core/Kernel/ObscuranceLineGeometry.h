@@ -46,7 +46,8 @@ struct ObscuranceLineGeometry
     return m;
   }
 
-  void Build(const obscurance::Vector3& direction, const obscurance::Vector3& spacing, int lo, int hi)
+  void Build(
+    const obscurance::Vector3& direction, const obscurance::Vector3& spacing, int lo, int hi)
   {
     const obscurance::Vector3 v = direction / spacing;
     this->Major = MajorAxis(v);

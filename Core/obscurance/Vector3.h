@@ -36,10 +36,19 @@ struct Vector3
   double& operator[](int i) { return i == 0 ? this->x : (i == 1 ? this->y : this->z); }
 
   Vector3 operator-() const { return { -this->x, -this->y, -this->z }; }
-  Vector3 operator+(const Vector3& o) const { return { this->x + o.x, this->y + o.y, this->z + o.z }; }
-  Vector3 operator-(const Vector3& o) const { return { this->x - o.x, this->y - o.y, this->z - o.z }; }
+  Vector3 operator+(const Vector3& o) const
+  {
+    return { this->x + o.x, this->y + o.y, this->z + o.z };
+  }
+  Vector3 operator-(const Vector3& o) const
+  {
+    return { this->x - o.x, this->y - o.y, this->z - o.z };
+  }
   /// Component by component (a direction in voxel units: direction / spacing).
-  Vector3 operator/(const Vector3& o) const { return { this->x / o.x, this->y / o.y, this->z / o.z }; }
+  Vector3 operator/(const Vector3& o) const
+  {
+    return { this->x / o.x, this->y / o.y, this->z / o.z };
+  }
   Vector3 operator*(double s) const { return { this->x * s, this->y * s, this->z * s }; }
 };
 

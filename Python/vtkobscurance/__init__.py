@@ -52,5 +52,6 @@ __all__ = ["obscurance", "spectral_obscurance", "obscurance_preview", "direction
            "vtkImageConcentricSpheresSource", "vtkImageVesselTreeSource",
            "saliency", "saliency_opacity", "viewpoint_saliency", "vtkImageSaliency",
            "vtkImageSaliencyOpacity", "vtkViewpointSaliency",
-           "vtkObscuranceVolumeShading", "ObscuranceShadingWarning", "DIRECTION_COUNTS", "DEFAULT_NUMBER_OF_DIRECTIONS",
-           "OBSCURANCE_ARRAY_NAME", "SPECTRAL_OBSCURANCE_ARRAY_NAME", "__version__"]
+           "vtkObscuranceVolumeShading", "ObscuranceShadingWarning", "DIRECTION_COUNTS",
+           "DEFAULT_NUMBER_OF_DIRECTIONS", "OBSCURANCE_ARRAY_NAME",
+           "SPECTRAL_OBSCURANCE_ARRAY_NAME", "__version__"]

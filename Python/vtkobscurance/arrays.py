@@ -175,7 +175,8 @@ def compute(density, spacing=(1.0, 1.0, 1.0), directions=_core.DEFAULT_NUMBER_OF
     if threads is None:
         threads = 0
     if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 0:
-        raise ValueError(f"threads must be a non-negative integer (0: one per core), not {threads!r}")
+        raise ValueError("threads must be a non-negative integer (0: one per core), "
+                         f"not {threads!r}")
     result = _core.obscurance(
         flat, offset, stride, extent, _triple(spacing, "spacing"), out_extent, int(directions),
         automatic, 0.0 if automatic else max_distance, distance_function_index(distance_function),
@@ -290,7 +291,8 @@ def obscurance_preview(density, spacing=(1.0, 1.0, 1.0),
     if threads is None:
         threads = 0
     if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 0:
-        raise ValueError(f"threads must be a non-negative integer (0: one per core), not {threads!r}")
+        raise ValueError("threads must be a non-negative integer (0: one per core), "
+                         f"not {threads!r}")
     values, coarse_density, dims, _, aborted = _core.preview(
         flat, offset, stride, extent, _triple(spacing, "spacing"), int(shrink_factor),
         int(directions), automatic, 0.0 if automatic else max_distance,
