@@ -10,23 +10,14 @@ packages' VTK versions do not promise to share.
 import os
 
 import numpy as np
-from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+
+from compare_front_ends import make_image  # one image maker for the cases of both files
 
 VIEW_COLUMNS = ("ViewpointDirection", "Saliency", "VoxelSaliency", "ProjectedArea",
                 "SaliencyPerUnitArea")
 BEST_VIEWS = ("MostSalientView", "LeastSalientView", "MostSalientPerUnitAreaView")
-
-
-def _image(volume, spacing):
-    image = vtkImageData()
-    image.SetDimensions(volume.shape[2], volume.shape[1], volume.shape[0])
-    image.SetSpacing(*spacing)
-    components = volume.shape[3] if volume.ndim == 4 else 1
-    scalars = numpy_to_vtk(np.ascontiguousarray(volume).reshape(-1, components), deep=True)
-    scalars.SetName("density")
-    image.GetPointData().SetScalars(scalars)
-    return image
 
 
 def _function(nodes):
@@ -45,7 +36,7 @@ def pipeline(volume, spacing, obscurance=None, saliency=None, opacity=None, mode
     """A callable(module) running the chain with these classes' parameters (dicts of
     Set<Name> -> value)."""
     def run(module):
-        source = _image(volume, spacing)
+        source = make_image(volume, spacing)
         results = {}
         o = module.vtkImageObscurance()
         o.SetInputData(source)
