@@ -20,6 +20,7 @@ set(unit_tests
   Cxx/TestViewpointCameras.cxx
   Cxx/TestTransferFunctionEdits.cxx
   Cxx/TestVisibleVoxelsOnly.cxx
+  Cxx/TestVisibleSweep.cxx
   Cxx/TestCoreParallel.cxx
   Cxx/TestCorePiecewiseFunction.cxx
   Cxx/TestParaViewSettings.cxx)

@@ -17,6 +17,7 @@
 #include "ObscuranceDensitySources.h"
 #include "ObscuranceLineGeometry.h"
 #include "ObscuranceLineSweep.h"
+#include "ObscuranceVisibleSweep.h"
 #include "ObscuranceVisibleVoxels.h"
 
 #include "obscurance/Parallel.h"
@@ -57,12 +58,44 @@ struct SweepSettings
   const std::function<bool(double)>* Progress = nullptr;
 };
 
+/// The lines, tables and index offsets of the direction pair of u.
+inline void PreparePair(
+  DirectionPair& pair, const SweepSettings& s, const obscurance::Vector3& u, bool spectral)
+{
+  const obscurance::Vector3 spacing(s.Spacing[0], s.Spacing[1], s.Spacing[2]);
+  const int m = ObscuranceLineGeometry::MajorAxis(u / spacing);
+  pair.Line.Build(u, spacing, pair.In.Lo(m), pair.In.Hi(m));
+  const ObscuranceLineGeometry& line = pair.Line;
+  const int a = line.Minor[0];
+  const int b = line.Minor[1];
+
+  const double stepsLimit = std::floor(s.MaxDistance / s.Spacing[m]);
+  const int maxSteps =
+    static_cast<int>(std::min<double>(stepsLimit, pair.In.Hi(m) - pair.In.Lo(m)));
+  pair.Rho.Build(line, s.Spacing, s.MaxDistance, s.Function, maxSteps, s.ObscuranceScale);
+  pair.Matrix.Build(pair.Rho, line, pair.In.Hi(m) - pair.In.Lo(m) + 1, spectral);
+
+  pair.InDelta.resize(pair.In.Hi(m) - pair.In.Lo(m) + 1);
+  for (int t = pair.In.Lo(m); t <= pair.In.Hi(m); ++t)
+  {
+    pair.InDelta[t - pair.In.Lo(m)] = (t - pair.In.Lo(m)) * pair.In.Stride[m] +
+      static_cast<std::int64_t>(line.OffsetAt(0, t)) * pair.In.Stride[a] +
+      static_cast<std::int64_t>(line.OffsetAt(1, t)) * pair.In.Stride[b];
+  }
+  pair.OutDelta.resize(pair.Out.Hi(m) - pair.Out.Lo(m) + 1);
+  for (int t = pair.Out.Lo(m); t <= pair.Out.Hi(m); ++t)
+  {
+    pair.OutDelta[t - pair.Out.Lo(m)] = (t - pair.Out.Lo(m)) * pair.Out.Stride[m] +
+      static_cast<std::int64_t>(line.OffsetAt(0, t)) * pair.Out.Stride[a] +
+      static_cast<std::int64_t>(line.OffsetAt(1, t)) * pair.Out.Stride[b];
+  }
+}
+
 template <bool SpectralOn, bool ColourByDensity, typename Density, typename Colours>
 bool SweepAll(const SweepSettings& s, Density density, Colours colours)
 {
   const auto& directions = *s.Directions;
   const std::size_t pairs = directions.size() / 2;
-  const obscurance::Vector3 spacing(s.Spacing[0], s.Spacing[1], s.Spacing[2]);
   DirectionPair pair;
   pair.In.Set(s.InExtent);
   pair.Out.Set(s.OutExtent);
@@ -70,33 +103,11 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
   constant.Build(pair.In, density);
   for (std::size_t d = 0; d < pairs; ++d)
   {
-    const obscurance::Vector3 u = directions[2 * d];
-    const int m = ObscuranceLineGeometry::MajorAxis(u / spacing);
-    pair.Line.Build(u, spacing, pair.In.Lo(m), pair.In.Hi(m));
+    PreparePair(pair, s, directions[2 * d], SpectralOn);
     const ObscuranceLineGeometry& line = pair.Line;
+    const int m = line.Major;
     const int a = line.Minor[0];
     const int b = line.Minor[1];
-
-    const double stepsLimit = std::floor(s.MaxDistance / s.Spacing[m]);
-    const int maxSteps = static_cast<int>(
-      std::min<double>(stepsLimit, pair.In.Hi(m) - pair.In.Lo(m)));
-    pair.Rho.Build(line, s.Spacing, s.MaxDistance, s.Function, maxSteps, s.ObscuranceScale);
-    pair.Matrix.Build(pair.Rho, line, pair.In.Hi(m) - pair.In.Lo(m) + 1, SpectralOn);
-
-    pair.InDelta.resize(pair.In.Hi(m) - pair.In.Lo(m) + 1);
-    for (int t = pair.In.Lo(m); t <= pair.In.Hi(m); ++t)
-    {
-      pair.InDelta[t - pair.In.Lo(m)] = (t - pair.In.Lo(m)) * pair.In.Stride[m] +
-        static_cast<std::int64_t>(line.OffsetAt(0, t)) * pair.In.Stride[a] +
-        static_cast<std::int64_t>(line.OffsetAt(1, t)) * pair.In.Stride[b];
-    }
-    pair.OutDelta.resize(pair.Out.Hi(m) - pair.Out.Lo(m) + 1);
-    for (int t = pair.Out.Lo(m); t <= pair.Out.Hi(m); ++t)
-    {
-      pair.OutDelta[t - pair.Out.Lo(m)] = (t - pair.Out.Lo(m)) * pair.Out.Stride[m] +
-        static_cast<std::int64_t>(line.OffsetAt(0, t)) * pair.Out.Stride[a] +
-        static_cast<std::int64_t>(line.OffsetAt(1, t)) * pair.Out.Stride[b];
-    }
 
     // Keys of the lines that meet the output extent.
     int minA, maxA, minB, maxB;
@@ -130,6 +141,74 @@ bool SweepAll(const SweepSettings& s, Density density, Colours colours)
     sweep.ByRuns = constant.GetEqualNeighbours() >= 0.75;
     obscurance::ParallelFor(pair.Out.Lo(b) - maxB, pair.Out.Hi(b) - minB + 1, sweep);
 
+    if (s.Progress && *s.Progress && !(*s.Progress)(static_cast<double>(d + 1) / pairs))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/**
+ * Runs every direction pair over the active voxels only (VisibleVoxelsOnly without colour,
+ * ObscuranceVisibleSweep.h): `visible` marks the seen voxels, `active` those and the ones
+ * that can occlude them.
+ */
+template <typename Density>
+bool SweepVisibleAll(const SweepSettings& s, Density density,
+  const ConstantLines<std::uint8_t>& visible, const ConstantLines<std::uint8_t>& active)
+{
+  const auto& directions = *s.Directions;
+  const std::size_t pairs = directions.size() / 2;
+  DirectionPair pair;
+  pair.In.Set(s.InExtent);
+  pair.Out.Set(s.OutExtent);
+  for (std::size_t d = 0; d < pairs; ++d)
+  {
+    PreparePair(pair, s, directions[2 * d], false);
+    const ObscuranceLineGeometry& line = pair.Line;
+    const int a = line.Minor[0], b = line.Minor[1];
+    const int reach = pair.Rho.GetMaxSteps();
+    std::size_t capacity = 1;
+    while (capacity < static_cast<std::size_t>(reach) + 1)
+    {
+      capacity *= 2;
+    }
+    const int keyA0 = pair.In.Lo(a) - line.MaxOffset[0];
+    const int keyA1 = pair.In.Hi(a) - line.MinOffset[0];
+    const int keyB0 = pair.In.Lo(b) - line.MaxOffset[1];
+    const int keyB1 = pair.In.Hi(b) - line.MinOffset[1];
+    // Sheets of at most 4 MiB of stacks per thread (whole rows unless dmax is very long).
+    using Entry = WaitingVoxel<typename Density::Type>;
+    const int chunkLines = static_cast<int>(std::max<std::size_t>(
+      64, (std::size_t(4) << 20) / (capacity * sizeof(Entry))));
+    const int chunks = (keyA1 - keyA0 + chunkLines) / chunkLines;
+    const std::int64_t items = static_cast<std::int64_t>(keyB1 - keyB0 + 1) * chunks;
+    auto run = [&](auto deficits) {
+      VisibleSweep<Density, decltype(deficits)> sweep;
+      sweep.Pair = &pair;
+      sweep.GetDensity = density;
+      sweep.Deficit = deficits;
+      sweep.Active = &active;
+      sweep.Visible = &visible;
+      sweep.Obscurance = s.Obscurance;
+      sweep.Reach = reach;
+      sweep.Capacity = capacity;
+      sweep.KeyA0 = keyA0;
+      sweep.KeyA1 = keyA1;
+      sweep.ChunkLines = chunkLines;
+      sweep.Chunks = chunks;
+      sweep.KeyB0 = keyB0;
+      obscurance::ParallelFor(0, items, sweep);
+    };
+    if (pair.Matrix.GetSize() > 0)
+    {
+      run(MatrixDeficits{ pair.Matrix.GetDeficit(), static_cast<std::size_t>(pair.Matrix.GetSize()) });
+    }
+    else
+    {
+      run(TableDeficits{ &pair.Rho, line.Offset[0].data(), line.Offset[1].data() });
+    }
     if (s.Progress && *s.Progress && !(*s.Progress)(static_cast<double>(d + 1) / pairs))
     {
       return false;
@@ -180,9 +259,9 @@ struct Dispatcher
     {
       completed = this->RunWithColours<false>(scalars, voxels);
     }
-    if (completed && this->VisibleOnly)
+    if (completed && this->VisibleOnly && this->Colour)
     {
-      this->ClearInvisible();
+      this->ClearInvisible(); // the sweep without colour writes only the seen voxels
     }
     return completed;
   }
@@ -221,6 +300,98 @@ private:
     });
   }
 
+  /// Every voxel's sweep, or with VisibleVoxelsOnly and no colour only the active voxels'.
+  template <bool SpectralOn, bool ColourByDensity, typename Density, typename Colours>
+  bool Sweep(Density density, Colours colours)
+  {
+    if constexpr (!SpectralOn)
+    {
+      if (this->VisibleOnly)
+      {
+        return this->SweepVisible(density);
+      }
+    }
+    return SweepAll<SpectralOn, ColourByDensity>(this->Settings, density, colours);
+  }
+
+  /**
+   * The queries are the seen voxels of the output extent that are not NaN; a voxel can
+   * occlude one only if it is denser than the least dense query.  Marks both (`active`) and
+   * sweeps them alone.
+   */
+  template <typename Density>
+  bool SweepVisible(Density density)
+  {
+    using D = typename Density::Type;
+    SweepBox box;
+    box.Set(this->Settings.InExtent);
+    const int* in = this->Settings.InExtent;
+    const int* out = this->Settings.OutExtent;
+    const int nx = in[1] - in[0] + 1, ny = in[3] - in[2] + 1;
+    const ConstantLines<std::uint8_t>& visible = this->Visible;
+    auto isQuery = [&](const std::uint64_t* visibleRow, int x, D value) {
+      return ((visibleRow[x >> 6] >> (x & 63)) & 1) && x + in[0] >= out[0] && x + in[0] <= out[1] &&
+        !IsNaN(value);
+    };
+    // The least dense query.
+    struct Lowest
+    {
+      bool Any = false;
+      D Value = D();
+    };
+    obscurance::ThreadLocal<Lowest> lowest;
+    obscurance::ParallelFor(out[4], out[5] + 1, [&](std::int64_t z0, std::int64_t z1) {
+      Lowest& local = lowest.Local();
+      for (int z = static_cast<int>(z0); z < z1; ++z)
+      {
+        for (int y = out[2]; y <= out[3]; ++y)
+        {
+          const std::uint64_t* row = visible.RowAlongX(y - in[2], z - in[4]);
+          const std::int64_t first = (static_cast<std::int64_t>(z - in[4]) * ny + (y - in[2])) * nx;
+          for (int x = out[0] - in[0]; x <= out[1] - in[0]; ++x)
+          {
+            if ((row[x >> 6] >> (x & 63)) & 1)
+            {
+              const D value = density(first + x);
+              if (!IsNaN(value) && (!local.Any || value < local.Value))
+              {
+                local.Any = true;
+                local.Value = value;
+              }
+            }
+          }
+        }
+      }
+    });
+    Lowest least;
+    lowest.ForEach([&](const Lowest& local) {
+      if (local.Any && (!least.Any || local.Value < least.Value))
+      {
+        least = local;
+      }
+    });
+    if (!least.Any)
+    {
+      // Nothing is seen: every output stays at 1.
+      return !(this->Settings.Progress && *this->Settings.Progress &&
+        !(*this->Settings.Progress)(1.0));
+    }
+    ConstantLines<std::uint8_t> active;
+    const D floor = least.Value;
+    active.BuildFromRows(box, [&](int y, int z, std::uint8_t* bytes) {
+      const std::uint64_t* row = visible.RowAlongX(y, z);
+      const bool outputRow =
+        y + in[2] >= out[2] && y + in[2] <= out[3] && z + in[4] >= out[4] && z + in[4] <= out[5];
+      const std::int64_t first = (static_cast<std::int64_t>(z) * ny + y) * nx;
+      for (int x = 0; x < nx; ++x)
+      {
+        const D value = density(first + x);
+        bytes[x] = value > floor || (outputRow && isQuery(row, x, value)) ? 1 : 0;
+      }
+    });
+    return SweepVisibleAll(this->Settings, density, visible, active);
+  }
+
   template <bool SpectralOn, typename T>
   bool RunWithColours(const T* scalars, std::int64_t voxels)
   {
@@ -228,19 +399,18 @@ private:
     if (this->Mode == obscurance::Intensity)
     {
       // An 8/16-bit intensity is its own colour-table index: no colour gather.
-      return SweepAll<SpectralOn, UsesLookupTable<T>()>(
-        this->Settings, IntensityDensity<T>{ scalars, this->Stride }, colours);
+      return this->Sweep<SpectralOn, UsesLookupTable<T>()>(
+        IntensityDensity<T>{ scalars, this->Stride }, colours);
     }
     this->BuildOpacities(scalars, voxels);
     if constexpr (UsesLookupTable<T>())
     {
-      return SweepAll<SpectralOn, false>(this->Settings,
+      return this->Sweep<SpectralOn, false>(
         TableDensity<T>{ scalars, this->Stride, this->OpacityValues.data() }, colours);
     }
     else
     {
-      return SweepAll<SpectralOn, false>(
-        this->Settings, ArrayDensity{ this->OpacityValues.data() }, colours);
+      return this->Sweep<SpectralOn, false>(ArrayDensity{ this->OpacityValues.data() }, colours);
     }
   }
 

@@ -94,6 +94,21 @@ inline int LowestBit(std::uint32_t word)
 #endif
 }
 
+/// Index of the lowest set bit of a non-zero 64-bit word.
+inline int LowestBit64(std::uint64_t word)
+{
+#if defined(OBSCURANCE_GNU_BUILTINS)
+  return __builtin_ctzll(word);
+#elif defined(OBSCURANCE_MSVC_INTRINSICS) && defined(_M_X64)
+  unsigned long index;
+  _BitScanForward64(&index, word);
+  return static_cast<int>(index);
+#else
+  const std::uint32_t low = static_cast<std::uint32_t>(word);
+  return low ? LowestBit(low) : 32 + LowestBit(static_cast<std::uint32_t>(word >> 32));
+#endif
+}
+
 /// Index of the highest set bit of a non-zero word.
 inline int HighestBit(std::uint32_t word)
 {
