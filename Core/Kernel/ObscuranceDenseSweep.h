@@ -239,7 +239,7 @@ struct Dispatcher
   {
     this->CountNaN(scalars, voxels);
     this->Settings.Visible = nullptr;
-    if (this->VisibleOnly)
+    if (this->VisibleOnly && this->Colour)
     {
       SweepBox box;
       box.Set(this->Settings.InExtent);
@@ -301,14 +301,15 @@ private:
   }
 
   /// Every voxel's sweep, or with VisibleVoxelsOnly and no colour only the active voxels'.
-  template <bool SpectralOn, bool ColourByDensity, typename Density, typename Colours>
-  bool Sweep(Density density, Colours colours)
+  template <bool SpectralOn, bool ColourByDensity, typename T, typename Density,
+    typename Colours>
+  bool Sweep(const T* scalars, Density density, Colours colours)
   {
     if constexpr (!SpectralOn)
     {
       if (this->VisibleOnly)
       {
-        return this->SweepVisible(density);
+        return this->SweepVisible(scalars, density);
       }
     }
     return SweepAll<SpectralOn, ColourByDensity>(this->Settings, density, colours);
@@ -319,8 +320,8 @@ private:
    * occlude one only if it is denser than the least dense query.  Marks both (`active`) and
    * sweeps them alone.
    */
-  template <typename Density>
-  bool SweepVisible(Density density)
+  template <typename T, typename Density>
+  bool SweepVisible(const T* scalars, Density density)
   {
     using D = typename Density::Type;
     SweepBox box;
@@ -328,41 +329,36 @@ private:
     const int* in = this->Settings.InExtent;
     const int* out = this->Settings.OutExtent;
     const int nx = in[1] - in[0] + 1, ny = in[3] - in[2] + 1;
-    const ConstantLines<std::uint8_t>& visible = this->Visible;
-    auto isQuery = [&](const std::uint64_t* visibleRow, int x, D value) {
-      return ((visibleRow[x >> 6] >> (x & 63)) & 1) && x + in[0] >= out[0] && x + in[0] <= out[1] &&
-        !IsNaN(value);
-    };
-    // The least dense query.
+    // The mask of seen voxels, and the least dense query on the way.
     struct Lowest
     {
       bool Any = false;
       D Value = D();
     };
     obscurance::ThreadLocal<Lowest> lowest;
-    obscurance::ParallelFor(out[4], out[5] + 1, [&](std::int64_t z0, std::int64_t z1) {
-      Lowest& local = lowest.Local();
-      for (int z = static_cast<int>(z0); z < z1; ++z)
-      {
-        for (int y = out[2]; y <= out[3]; ++y)
+    const int outX0 = out[0] - in[0], outX1 = out[1] - in[0];
+    FindVisibleVoxels(box, scalars, this->Stride, this->Opacity, this->DataRange, this->Visible,
+      [&](int y, int z, const std::uint8_t* bytes) {
+        if (y + in[2] < out[2] || y + in[2] > out[3] || z + in[4] < out[4] || z + in[4] > out[5])
         {
-          const std::uint64_t* row = visible.RowAlongX(y - in[2], z - in[4]);
-          const std::int64_t first = (static_cast<std::int64_t>(z - in[4]) * ny + (y - in[2])) * nx;
-          for (int x = out[0] - in[0]; x <= out[1] - in[0]; ++x)
+          return;
+        }
+        Lowest& local = lowest.Local();
+        const std::int64_t first = (static_cast<std::int64_t>(z) * ny + y) * nx;
+        for (int x = outX0; x <= outX1; ++x)
+        {
+          if (bytes[x])
           {
-            if ((row[x >> 6] >> (x & 63)) & 1)
+            const D value = density(first + x);
+            if (!IsNaN(value) && (!local.Any || value < local.Value))
             {
-              const D value = density(first + x);
-              if (!IsNaN(value) && (!local.Any || value < local.Value))
-              {
-                local.Any = true;
-                local.Value = value;
-              }
+              local.Any = true;
+              local.Value = value;
             }
           }
         }
-      }
-    });
+      });
+    const ConstantLines<std::uint8_t>& visible = this->Visible;
     Lowest least;
     lowest.ForEach([&](const Lowest& local) {
       if (local.Any && (!least.Any || local.Value < least.Value))
@@ -380,13 +376,21 @@ private:
     const D floor = least.Value;
     active.BuildFromRows(box, [&](int y, int z, std::uint8_t* bytes) {
       const std::uint64_t* row = visible.RowAlongX(y, z);
-      const bool outputRow =
-        y + in[2] >= out[2] && y + in[2] <= out[3] && z + in[4] >= out[4] && z + in[4] <= out[5];
       const std::int64_t first = (static_cast<std::int64_t>(z) * ny + y) * nx;
       for (int x = 0; x < nx; ++x)
       {
-        const D value = density(first + x);
-        bytes[x] = value > floor || (outputRow && isQuery(row, x, value)) ? 1 : 0;
+        bytes[x] = density(first + x) > floor ? 1 : 0;
+      }
+      if (y + in[2] >= out[2] && y + in[2] <= out[3] && z + in[4] >= out[4] && z + in[4] <= out[5])
+      {
+        // The queries; a NaN voxel occludes nothing and keeps obscurance 1.
+        for (int x = outX0; x <= outX1; ++x)
+        {
+          if ((row[x >> 6] >> (x & 63)) & 1)
+          {
+            bytes[x] |= IsNaN(density(first + x)) ? 0 : 1;
+          }
+        }
       }
     });
     return SweepVisibleAll(this->Settings, density, visible, active);
@@ -399,18 +403,19 @@ private:
     if (this->Mode == obscurance::Intensity)
     {
       // An 8/16-bit intensity is its own colour-table index: no colour gather.
-      return this->Sweep<SpectralOn, UsesLookupTable<T>()>(
+      return this->Sweep<SpectralOn, UsesLookupTable<T>()>(scalars,
         IntensityDensity<T>{ scalars, this->Stride }, colours);
     }
     this->BuildOpacities(scalars, voxels);
     if constexpr (UsesLookupTable<T>())
     {
-      return this->Sweep<SpectralOn, false>(
+      return this->Sweep<SpectralOn, false>(scalars,
         TableDensity<T>{ scalars, this->Stride, this->OpacityValues.data() }, colours);
     }
     else
     {
-      return this->Sweep<SpectralOn, false>(ArrayDensity{ this->OpacityValues.data() }, colours);
+      return this->Sweep<SpectralOn, false>(
+        scalars, ArrayDensity{ this->OpacityValues.data() }, colours);
     }
   }
 

@@ -50,23 +50,35 @@ struct WaitingVoxel
 constexpr std::uint32_t QueryBit = 0x80000000u;
 constexpr std::uint32_t NoVoxel = 0x7fffffffu; // above every position (MaxIndex)
 
-/// One thread's stacks for the lines of a sheet: rings of Capacity (a power of two) entries.
+/**
+ * One thread's stacks for the lines of a sheet: a ring of Capacity (a power of two) entries
+ * per line, padded by a cache line so that the rings do not share cache sets.  A stack that
+ * empties starts again at slot 0.  The ends of every line are kept together, in the order a
+ * row visits the lines, with the oldest entry's position and the top's density, so that a
+ * voxel that pops nothing and waits for nothing reads no entry of the ring.
+ */
 template <typename D>
 struct SheetStacks
 {
-  std::unique_ptr<WaitingVoxel<D>[]> Entries; // [line][Capacity]
+  struct Ends
+  {
+    std::uint32_t Bottom, Top; // counted modulo 2^32; the slot is the count & (Capacity - 1)
+    std::uint32_t Oldest;      // position of the bottom entry (when not empty)
+    D TopDensity;              // density of the top entry (when not empty)
+  };
+  std::unique_ptr<WaitingVoxel<D>[]> Entries;
   std::size_t Allocated = 0;
-  std::vector<std::uint32_t> Bottom, Top; // per line, counted modulo 2^32
-  std::int64_t Base = 0; // accumulator of the sheet's line 0 at OutDelta's position 0
+  std::size_t Stride = 0;  // entries from one line's ring to the next
+  std::vector<Ends> Stack; // per line
   void Reset(std::size_t lines, std::size_t capacity)
   {
-    if (lines * capacity > this->Allocated)
+    this->Stride = capacity + 64 / sizeof(WaitingVoxel<D>) + 1;
+    if (lines * this->Stride > this->Allocated)
     {
-      this->Allocated = lines * capacity;
+      this->Allocated = lines * this->Stride;
       this->Entries.reset(new WaitingVoxel<D>[this->Allocated]); // untouched until used
     }
-    this->Bottom.assign(lines, 0u);
-    this->Top.assign(lines, 0u);
+    this->Stack.assign(lines, Ends{ 0u, 0u, 0u, D() });
   }
 };
 
@@ -136,6 +148,20 @@ public:
   }
 
 private:
+  /// What the innermost loop uses, as locals (nothing it reads can alias its stores).
+  struct Sheet
+  {
+    WaitingVoxel<D>* Ring;
+    std::size_t RingStride;
+    std::uint32_t Mask;
+    std::uint32_t Reach;
+    typename SheetStacks<D>::Ends* Ends;
+    std::uint32_t* Out;            // accumulator of line 0 at OutDelta's position 0
+    const std::int64_t* OutDelta;  // by input position
+    std::int64_t OutStrideA;
+    Deficits Deficit;
+  };
+
   void SweepSheet(SheetStacks<D>& stacks, int keyB, int keyA0, int keyA1)
   {
     const DirectionPair& pair = *this->Pair;
@@ -157,10 +183,23 @@ private:
     t1 = std::min(t1, u1 + this->Reach);
     const int lines = keyA1 - keyA0 + 1;
     stacks.Reset(static_cast<std::size_t>(lines), this->Capacity);
-    stacks.Base = static_cast<std::int64_t>(keyB - out.Lo(b)) * out.Stride[b] +
+    Sheet sheet;
+    sheet.Ring = stacks.Entries.get();
+    sheet.RingStride = stacks.Stride;
+    sheet.Mask = static_cast<std::uint32_t>(this->Capacity - 1);
+    sheet.Reach = static_cast<std::uint32_t>(this->Reach);
+    sheet.Ends = stacks.Stack.data();
+    sheet.Out = this->Obscurance + static_cast<std::int64_t>(keyB - out.Lo(b)) * out.Stride[b] +
       static_cast<std::int64_t>(keyA0 - out.Lo(a)) * out.Stride[a];
+    // OutDelta is indexed from the output's first position; a query's position is in it.
+    sheet.OutDelta = pair.OutDelta.data() - (out.Lo(m) - in.Lo(m));
+    sheet.OutStrideA = out.Stride[a];
+    sheet.Deficit = this->Deficit;
+
     const int lastA = in.Hi(a) - in.Lo(a);
     const int outA0 = out.Lo(a) - in.Lo(a), outA1 = out.Hi(a) - in.Lo(a);
+    const std::int64_t strideA = in.Stride[a];
+    const Density density = this->GetDensity;
     for (int t = t0; t <= t1; ++t)
     {
       const int offsetA = line.OffsetAt(0, t);
@@ -175,14 +214,18 @@ private:
       {
         continue;
       }
-      const std::uint64_t* active = this->RowBits(*this->Active, m, rowT, rowB);
-      const std::uint64_t* visible = this->RowBits(*this->Visible, m, rowT, rowB);
+      const std::uint64_t* active = RowBits(*this->Active, m, rowT, rowB);
+      const std::uint64_t* visible = RowBits(*this->Visible, m, rowT, rowB);
       const std::int64_t rowVoxel =
         static_cast<std::int64_t>(rowT) * in.Stride[m] + static_cast<std::int64_t>(rowB) * in.Stride[b];
-      const std::int64_t strideA = in.Stride[a];
+      if (m != 0 && t + PrefetchRows <= t1)
+      {
+        this->PrefetchRow(line, keyB, keyA0, keyA1, t + PrefetchRows);
+      }
       // Line of the row's voxel r: r + in.Lo(a) - offsetA - keyA0.
       const int lineOfZero = in.Lo(a) - offsetA - keyA0;
       const int q0 = outputRow ? std::max(r0, outA0) : 1, q1 = outputRow ? std::min(r1, outA1) : 0;
+      const std::uint32_t position = static_cast<std::uint32_t>(rowT);
       for (int w = r0 >> 6; w <= r1 >> 6; ++w)
       {
         std::uint64_t bits = active[w] & RangeMask(w, r0, r1);
@@ -192,69 +235,120 @@ private:
           const int j = ObscurancePlatform::LowestBit64(bits);
           bits &= bits - 1;
           const int r = (w << 6) + j;
-          const D density = this->GetDensity(rowVoxel + r * strideA);
-          const bool query = ((queries >> j) & 1) && !IsNaN(density);
-          this->Push(stacks, r + lineOfZero, static_cast<std::uint32_t>(rowT), density, query);
+          const D value = density(rowVoxel + r * strideA);
+          const bool query = ((queries >> j) & 1) && !IsNaN(value);
+          Push(sheet, r + lineOfZero, position, value, query);
         }
       }
     }
     // What is still waiting has no denser voxel ahead.
     for (int k = 0; k < lines; ++k)
     {
-      WaitingVoxel<D>* ring = stacks.Entries.get() + static_cast<std::size_t>(k) * this->Capacity;
-      for (std::uint32_t e = stacks.Bottom[k]; e != stacks.Top[k]; ++e)
+      const WaitingVoxel<D>* ring = sheet.Ring + k * sheet.RingStride;
+      for (std::uint32_t e = sheet.Ends[k].Bottom; e != sheet.Ends[k].Top; ++e)
       {
-        const WaitingVoxel<D>& waiting = ring[e & (this->Capacity - 1)];
-        this->Finish(stacks, k, waiting, waiting.Position);
+        const WaitingVoxel<D>& waiting = ring[e & sheet.Mask];
+        Finish(sheet, k, waiting, waiting.Position);
       }
     }
   }
 
-  /// Section 3.1's step for one voxel at position `t` of line k of the sheet.
-  OBSCURANCE_ALWAYS_INLINE void Push(
-    SheetStacks<D>& stacks, int k, std::uint32_t t, D density, bool query)
+  /// Rows ahead whose input voxels are prefetched (rows of a sheet are a slice apart).
+  static constexpr int PrefetchRows = 2;
+
+  /// Prefetches the input voxels of the sheet's row at position t (major axis y or z).
+  void PrefetchRow(const ObscuranceLineGeometry& line, int keyB, int keyA0, int keyA1, int t) const
   {
-    const std::size_t mask = this->Capacity - 1;
-    WaitingVoxel<D>* ring = stacks.Entries.get() + static_cast<std::size_t>(k) * this->Capacity;
-    std::uint32_t bottom = stacks.Bottom[k];
-    std::uint32_t top = stacks.Top[k];
-    // Beyond the reach nothing ahead can occlude the oldest ones any more.
-    while (bottom != top && ring[bottom & mask].Position + this->Reach < t)
+    const SweepBox& in = this->Pair->In;
+    const int m = line.Major, b = line.Minor[1];
+    const int rowB = keyB + line.OffsetAt(1, t) - in.Lo(b);
+    const int r0 = std::max(0, keyA0 + line.OffsetAt(0, t) - in.Lo(0));
+    const int r1 = std::min(in.Hi(0) - in.Lo(0), keyA1 + line.OffsetAt(0, t) - in.Lo(0));
+    const std::int64_t rowVoxel = static_cast<std::int64_t>(t - in.Lo(m)) * in.Stride[m] +
+      static_cast<std::int64_t>(rowB) * in.Stride[b];
+    for (int r = r0; r <= r1; r += 16)
     {
-      this->Finish(stacks, k, ring[bottom & mask], ring[bottom & mask].Position);
-      ++bottom;
+      ObscurancePlatform::PrefetchRead(this->GetDensity.Address(rowVoxel + r));
     }
-    // This voxel is the nearest occluder ahead of the lighter ones on top.
-    while (bottom != top && ring[(top - 1) & mask].Density < density)
-    {
-      --top;
-      this->Finish(stacks, k, ring[top & mask], t);
-    }
+    ObscurancePlatform::PrefetchRead(this->GetDensity.Address(rowVoxel + r1));
+  }
+
+  /// Section 3.1's step for one voxel at position `t` of line k of the sheet.
+  static OBSCURANCE_ALWAYS_INLINE void Push(
+    Sheet& sheet, int k, std::uint32_t t, D density, bool query)
+  {
+    WaitingVoxel<D>* ring = sheet.Ring + k * sheet.RingStride;
+    typename SheetStacks<D>::Ends ends = sheet.Ends[k];
     std::uint32_t behind = NoVoxel;
-    if (bottom != top)
+    if (ends.Bottom != ends.Top)
     {
-      const WaitingVoxel<D>& below = ring[(top - 1) & mask];
-      behind = below.Density > density ? below.Position : below.Behind & ~QueryBit;
+      // Beyond the reach nothing ahead can occlude the oldest ones any more.
+      if (ends.Oldest + sheet.Reach < t)
+      {
+        do
+        {
+          const WaitingVoxel<D>& oldest = ring[ends.Bottom & sheet.Mask];
+          Finish(sheet, k, oldest, oldest.Position);
+          ++ends.Bottom;
+        } while (ends.Bottom != ends.Top && ring[ends.Bottom & sheet.Mask].Position + sheet.Reach < t);
+        if (ends.Bottom != ends.Top)
+        {
+          ends.Oldest = ring[ends.Bottom & sheet.Mask].Position;
+        }
+      }
+      // This voxel is the nearest occluder ahead of the lighter ones on top.
+      if (ends.Bottom != ends.Top && ends.TopDensity < density)
+      {
+        do
+        {
+          --ends.Top;
+          Finish(sheet, k, ring[ends.Top & sheet.Mask], t);
+        } while (ends.Bottom != ends.Top && ring[(ends.Top - 1) & sheet.Mask].Density < density);
+      }
+      if (ends.Bottom != ends.Top)
+      {
+        // Both read, one chosen without a branch (which way it goes follows the data).
+        const WaitingVoxel<D>& below = ring[(ends.Top - 1) & sheet.Mask];
+        const std::uint32_t inherited = below.Behind & ~QueryBit;
+        const std::uint32_t denser = below.Position;
+        behind = below.Density > density ? denser : inherited;
+      }
     }
-    ring[top & mask] = WaitingVoxel<D>{ density, t, behind | (query ? QueryBit : 0u) };
-    stacks.Bottom[k] = bottom;
-    stacks.Top[k] = top + 1;
+    if (ends.Bottom == ends.Top)
+    {
+      ends.Bottom = ends.Top = 0;
+      ends.Oldest = t;
+    }
+    if (query)
+    {
+      // Its accumulator is written when it leaves the stack, mostly a few rows later.
+      ObscurancePlatform::PrefetchWrite(sheet.Out + OutputVoxel(sheet, k, t));
+    }
+    ring[ends.Top & sheet.Mask] = WaitingVoxel<D>{ density, t, behind | (query ? QueryBit : 0u) };
+    ++ends.Top;
+    ends.TopDensity = density;
+    sheet.Ends[k] = ends;
   }
 
   /// Adds a query's deficits of this pair, both ways, to its accumulator.
-  OBSCURANCE_ALWAYS_INLINE void Finish(
-    const SheetStacks<D>& stacks, int k, const WaitingVoxel<D>& waiting, std::uint32_t ahead)
+  static OBSCURANCE_ALWAYS_INLINE void Finish(
+    const Sheet& sheet, int k, const WaitingVoxel<D>& waiting, std::uint32_t ahead)
   {
     if (!(waiting.Behind & QueryBit))
     {
       return;
     }
-    const DirectionPair& pair = *this->Pair;
     const std::uint32_t p = waiting.Position;
-    const std::int64_t voxel = stacks.Base + k * pair.Out.Stride[pair.Line.Minor[0]] +
-      pair.OutDelta[p + pair.In.Lo(pair.Line.Major) - pair.Out.Lo(pair.Line.Major)];
     const std::uint32_t behind = waiting.Behind & ~QueryBit;
-    this->Obscurance[voxel] += this->Deficit(p, ahead) + (behind != NoVoxel ? this->Deficit(p, behind) : 0u);
+    // The deficit of a voxel with itself is 0: "no occluder behind" reads that one.
+    sheet.Out[OutputVoxel(sheet, k, p)] +=
+      sheet.Deficit(p, ahead) + sheet.Deficit(p, behind != NoVoxel ? behind : p);
+  }
+
+  /// The accumulator of line k's voxel at input position p (an output voxel), from Out.
+  static std::int64_t OutputVoxel(const Sheet& sheet, int k, std::uint32_t p)
+  {
+    return k * sheet.OutStrideA + sheet.OutDelta[p];
   }
 
   /// Bits of word w that are within [r0, r1].

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -102,24 +103,73 @@ public:
   }
 
   bool Empty() const { return this->Intervals.empty(); }
+  std::size_t Size() const { return this->Intervals.size(); }
+  /// The first interval's start and the last one's end.
+  double First() const { return this->Intervals.front().first; }
+  double Last() const { return this->Intervals.back().second; }
 
 private:
   std::vector<std::pair<double, double>> Intervals;
 };
 
+/// The type ranges are taken in: the scalars' own for integers up to 32 bits (exact, and
+/// narrow enough to vectorise), double otherwise (as the opacity function is evaluated).
+template <typename T>
+using RangeType =
+  typename std::conditional<std::is_integral<T>::value && sizeof(T) <= 4, T, double>::type;
+
+/// Nothing to do with a row of the mask (FindVisibleVoxels' default).
+struct IgnoreRows
+{
+  void operator()(int, int, const std::uint8_t*) const {}
+};
+
 /**
  * Sets `visible` (a ConstantLines mask over `box`) to the voxels a rendering through
  * `opacity` can see.  `scalars` holds the box's voxels, `stride` values apart.  NaN voxels
- * do not widen a neighbourhood's range (a renderer shows nothing where they are).
+ * do not widen a neighbourhood's range (a renderer shows nothing where they are).  Each row
+ * is also shown to `rowDone(y, z, bytes)` (box coordinates, one 0/1 byte per voxel).
  */
-template <typename T>
+template <typename T, typename RowDone = IgnoreRows>
 void FindVisibleVoxels(const SweepBox& box, const T* scalars, int stride,
   const obscurance::PiecewiseFunction* opacity, double dataRange[2],
-  ConstantLines<std::uint8_t>& visible)
+  ConstantLines<std::uint8_t>& visible, RowDone rowDone = RowDone())
 {
+  using W = RangeType<T>;
   OpacityIntervals intervals;
   const double span = dataRange[1] - dataRange[0];
   intervals.Build(opacity, std::isfinite(span) && span > 0 ? span / 256.0 : 0.0);
+  // One interval (a band or a ramp, the usual case) in W: lo <= B and hi >= A.
+  const bool single = intervals.Size() == 1;
+  // Beyond every value (infinities for double: an infinite scalar is a value too).
+  const W highest = std::numeric_limits<W>::has_infinity ? std::numeric_limits<W>::infinity()
+                                                         : std::numeric_limits<W>::max();
+  const W lowest = std::numeric_limits<W>::has_infinity ? -std::numeric_limits<W>::infinity()
+                                                        : std::numeric_limits<W>::lowest();
+  W atLeast = lowest, atMost = highest; // hi >= atLeast and lo <= atMost
+  bool never = intervals.Empty();
+  if (single)
+  {
+    const double first = intervals.First(), last = intervals.Last();
+    if constexpr (std::is_integral<W>::value)
+    {
+      // Integers: hi >= A where hi >= ceil(A), lo <= B where lo <= floor(B); all exact in
+      // double for values of 32 bits.
+      const double tLow = static_cast<double>(std::numeric_limits<T>::lowest());
+      const double tHigh = static_cast<double>(std::numeric_limits<T>::max());
+      never = never || std::ceil(first) > tHigh || std::floor(last) < tLow;
+      if (!never)
+      {
+        atLeast = first <= tLow ? lowest : static_cast<W>(std::ceil(first));
+        atMost = last >= tHigh ? highest : static_cast<W>(std::floor(last));
+      }
+    }
+    else
+    {
+      atLeast = first;
+      atMost = last;
+    }
+  }
   int size[3];
   for (int j = 0; j < 3; ++j)
   {
@@ -131,12 +181,17 @@ void FindVisibleVoxels(const SweepBox& box, const T* scalars, int stride,
   struct Window
   {
     int Y = -2, Z = -1;
-    std::vector<double> Lows[3], Highs[3]; // rows y - 1, y, y + 1 (over z - 1 .. z + 1)
+    std::vector<W> Lows[3], Highs[3]; // rows y - 1, y, y + 1 (over z - 1 .. z + 1)
+    std::vector<W> Low, High;         // over the three rows
   };
   const int nx = size[0];
-  auto rangeOverZ = [&](int y, int z, std::vector<double>& lows, std::vector<double>& highs) {
-    lows.assign(static_cast<std::size_t>(nx), std::numeric_limits<double>::infinity());
-    highs.assign(static_cast<std::size_t>(nx), -std::numeric_limits<double>::infinity());
+  auto rangeOverZ = [&](int y, int z, std::vector<W>& lows, std::vector<W>& highs) {
+    lows.resize(static_cast<std::size_t>(nx));
+    highs.resize(static_cast<std::size_t>(nx));
+    W* lo = lows.data();
+    W* hi = highs.data();
+    std::fill(lo, lo + nx, highest);
+    std::fill(hi, hi + nx, lowest);
     if (y < 0 || y >= size[1])
     {
       return;
@@ -144,21 +199,32 @@ void FindVisibleVoxels(const SweepBox& box, const T* scalars, int stride,
     for (int zz = std::max(0, z - 1); zz <= std::min(size[2] - 1, z + 1); ++zz)
     {
       const T* row = scalars + (zz * strideZ + y * strideY) * stride;
+      if (std::is_integral<T>::value && stride == 1)
+      {
+        for (int x = 0; x < nx; ++x) // vectorised
+        {
+          lo[x] = std::min(lo[x], static_cast<W>(row[x]));
+          hi[x] = std::max(hi[x], static_cast<W>(row[x]));
+        }
+        continue;
+      }
       for (int x = 0; x < nx; ++x)
       {
-        const double v = static_cast<double>(row[x * stride]);
-        if (v == v) // not NaN
+        const T value = row[x * stride];
+        if (value == value) // not NaN
         {
-          lows[x] = std::min(lows[x], v);
-          highs[x] = std::max(highs[x], v);
+          const W v = static_cast<W>(value);
+          lo[x] = std::min(lo[x], v);
+          hi[x] = std::max(hi[x], v);
         }
       }
     }
   };
   visible.BuildFromRows(box, [&](int y, int z, std::uint8_t* bytes) {
-    if (intervals.Empty())
+    if (never)
     {
       std::fill(bytes, bytes + nx, 0);
+      rowDone(y, z, bytes);
       return;
     }
     thread_local Window window;
@@ -179,32 +245,43 @@ void FindVisibleVoxels(const SweepBox& box, const T* scalars, int stride,
     }
     window.Y = y;
     window.Z = z;
-    const double* l0 = window.Lows[0].data();
-    const double* l1 = window.Lows[1].data();
-    const double* l2 = window.Lows[2].data();
-    const double* h0 = window.Highs[0].data();
-    const double* h1 = window.Highs[1].data();
-    const double* h2 = window.Highs[2].data();
-    double loPrevious = std::numeric_limits<double>::infinity();
-    double hiPrevious = -loPrevious;
-    double loHere = std::min(l0[0], std::min(l1[0], l2[0]));
-    double hiHere = std::max(h0[0], std::max(h1[0], h2[0]));
+    // Over the three rows, then over x - 1 .. x + 1.
+    window.Low.resize(static_cast<std::size_t>(nx) + 2);
+    window.High.resize(static_cast<std::size_t>(nx) + 2);
+    W* low = window.Low.data() + 1;
+    W* high = window.High.data() + 1;
+    {
+      const W* l0 = window.Lows[0].data();
+      const W* l1 = window.Lows[1].data();
+      const W* l2 = window.Lows[2].data();
+      const W* h0 = window.Highs[0].data();
+      const W* h1 = window.Highs[1].data();
+      const W* h2 = window.Highs[2].data();
+      for (int x = 0; x < nx; ++x)
+      {
+        low[x] = std::min(l0[x], std::min(l1[x], l2[x]));
+        high[x] = std::max(h0[x], std::max(h1[x], h2[x]));
+      }
+    }
+    low[-1] = low[nx] = highest;
+    high[-1] = high[nx] = lowest;
     for (int x = 0; x < nx; ++x)
     {
-      double loNext = std::numeric_limits<double>::infinity(), hiNext = -loNext;
-      if (x + 1 < nx)
+      const W lo = std::min(low[x - 1], std::min(low[x], low[x + 1]));
+      const W hi = std::max(high[x - 1], std::max(high[x], high[x + 1]));
+      if (single)
       {
-        loNext = std::min(l0[x + 1], std::min(l1[x + 1], l2[x + 1]));
-        hiNext = std::max(h0[x + 1], std::max(h1[x + 1], h2[x + 1]));
+        bytes[x] = lo <= hi && lo <= atMost && hi >= atLeast ? 1 : 0;
       }
-      const double lo = std::min(loPrevious, std::min(loHere, loNext));
-      const double hi = std::max(hiPrevious, std::max(hiHere, hiNext));
-      bytes[x] = lo <= hi && intervals.Meets(lo, hi) ? 1 : 0;
-      loPrevious = loHere;
-      hiPrevious = hiHere;
-      loHere = loNext;
-      hiHere = hiNext;
+      else
+      {
+        bytes[x] = lo <= hi &&
+            intervals.Meets(static_cast<double>(lo), static_cast<double>(hi))
+          ? 1
+          : 0;
+      }
     }
+    rowDone(y, z, bytes);
   });
 }
 } // namespace

@@ -1,7 +1,8 @@
-# ParaView macro (Macros > Import new macro...): the active Obscurance (or Sparse Obscurance,
-# Saliency Opacity, Viewpoint Saliency) filter takes the opacity function, and the colours,
-# of its density array's colour map, the ones the colour-map editor edits.  Editing them
-# afterwards recomputes the filter on the next update.
+# ParaView macro (Macros > Import new macro...): the active Obscurance (or Obscurance Preview,
+# Sparse Obscurance, Saliency Opacity, Viewpoint Saliency) filter takes the opacity function
+# (and, where it has a Color Function, the colours) of its density array's colour map, the
+# ones the colour-map editor edits.  Editing them afterwards recomputes the filter on the
+# next update.
 from paraview import simple
 import obscurance_paraview  # loaded with the Obscurance plugin
 

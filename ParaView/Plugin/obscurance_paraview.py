@@ -32,10 +32,11 @@ def _density_array(source):
 
 
 def use_color_map(source, array=None, spectral=False):
-    """Make `source` (Obscurance, Sparse Obscurance, Saliency Opacity, Viewpoint Saliency)
-    use the opacity function of `array`'s colour map, the one ParaView's colour-map editor
-    edits; with spectral=True also its colours (spectral obscurance). Editing the function
-    recomputes the filter on the next update. Returns the opacity function proxy."""
+    """Make `source` (Obscurance, Obscurance Preview, Sparse Obscurance, Saliency Opacity,
+    Viewpoint Saliency) use the opacity function of `array`'s colour map, the one
+    ParaView's colour-map editor edits; with spectral=True also its colours (spectral
+    obscurance). Editing the function recomputes the filter on the next update. Returns the
+    opacity function proxy."""
     array = array or _density_array(source)
     opacity = simple.GetOpacityTransferFunction(array)
     source.OpacityFunction = opacity

@@ -16,8 +16,9 @@ import unittest
 
 import numpy as np
 from paraview import servermanager, simple
-from paraview.vtk.util.numpy_support import vtk_to_numpy
+from paraview.vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
+from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkIOImage import vtkPNGReader
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -99,6 +100,83 @@ def obscurance_of(source, scene):
     return obscurance
 
 
+def volume(data, name):
+    """A point array of an image as a [z, y, x] numpy array."""
+    nx, ny, nz = data.GetDimensions()
+    return point_array(data, name).reshape(nz, ny, nx)
+
+
+def visible_voxels(scalars, points):
+    """vtkImageObscurance::VisibleVoxelsOnly's seen voxels, from its definition: the scalar
+    range of the 3 x 3 x 3 neighbourhood meets a stretch of the (clamped) opacity function
+    that is not zero everywhere, widened by 1/256 of the data range."""
+    raw = [(x, x) for x, y in points if y > 0]
+    raw += [(x0, x1) for (x0, y0), (x1, y1) in zip(points, points[1:]) if y0 > 0 or y1 > 0]
+    if points[0][1] > 0:
+        raw.append((-np.inf, points[0][0]))
+    if points[-1][1] > 0:
+        raw.append((points[-1][0], np.inf))
+    margin = (scalars.max() - scalars.min()) / 256.0
+    padded = np.pad(scalars, 1, mode="edge")  # a border repeats: the same min and max
+    n = scalars.shape
+    shifted = [padded[z:z + n[0], y:y + n[1], x:x + n[2]]
+               for z in range(3) for y in range(3) for x in range(3)]
+    low, high = np.min(shifted, axis=0), np.max(shifted, axis=0)
+    seen = np.zeros(n, dtype=bool)
+    for first, last in raw:
+        seen |= (low <= last + margin) & (high >= first - margin)
+    return seen
+
+
+def coarse_density(density, f):
+    """vtkImageObscurancePreview's coarse density, from its definition: the mean of each
+    block's voxel densities, summed in double in memory order, rounded to float."""
+    n = np.array(density.shape)
+    blocks = -(-n // f)
+    padded = np.zeros(blocks * f)  # adding 0.0 to a double sum changes nothing
+    padded[:n[0], :n[1], :n[2]] = density
+    counted = np.zeros(blocks * f)
+    counted[:n[0], :n[1], :n[2]] = 1.0
+    total = np.zeros(blocks)
+    count = np.zeros(blocks)
+    for z in range(f):  # x fastest within a block, as memory runs
+        for y in range(f):
+            for x in range(f):
+                total += padded[z::f, y::f, x::f]
+                count += counted[z::f, y::f, x::f]
+    return (total / count).astype(np.float32)
+
+
+def image_source(values, spacing, origin, name):
+    """A TrivialProducer of an image made from a [z, y, x] array (pvbatch: one process)."""
+    image = vtkImageData()
+    image.SetDimensions(values.shape[2], values.shape[1], values.shape[0])
+    image.SetSpacing(spacing)
+    image.SetOrigin(origin)
+    array = numpy_to_vtk(np.ascontiguousarray(values).reshape(-1), deep=1)
+    array.SetName(name)
+    image.GetPointData().SetScalars(array)
+    producer = simple.TrivialProducer()
+    producer.GetClientSideObject().SetOutput(image)
+    producer.UpdatePipeline()
+    return producer
+
+
+def preview_of(source, parameters):
+    parameters = dict(parameters)
+    preview = simple.ObscurancePreviewapproximate(Input=source)  # the label's Python name
+    preview.DensityArray = ["POINTS", "scalars"]
+    opacity_points = parameters.pop("opacity", None)
+    if opacity_points:
+        opacity = simple.GetOpacityTransferFunction("scalars")
+        set_points(opacity, opacity_points)
+        preview.OpacityFunction = opacity
+    for name, value in parameters.items():
+        preview.GetProperty(name).SetData(value)
+    preview.UpdatePipeline()
+    return preview
+
+
 class Filters(unittest.TestCase):
     """Each filter's output, fetched from ParaView, equals the library's outside it."""
 
@@ -138,6 +216,80 @@ class Filters(unittest.TestCase):
         self.assertGreater(np.abs(after - before).max(), 0.01, "stale obscurance after the edit")
         want = point_array(reference("obscurance-opacity-edited.vti"), "Obscurance")
         self.assertEqual(np.abs(after - want).max(), 0.0)
+
+    def test_visible_voxels_only(self):
+        scalars = volume(reference("vessels.vti"), "scalars")
+        seen = visible_voxels(scalars, ref.OPACITY_POINTS)
+        self.assertTrue(0 < seen.sum() < seen.size, "every voxel or none is visible")
+        for scene in ("opacity-visible", "intensity-visible"):
+            obscurance = obscurance_of(self.source, scene)
+            self.assertEqual(obscurance.VisibleVoxelsOnly, 1)
+            on = volume(servermanager.Fetch(obscurance), "Obscurance")
+            want = volume(reference("obscurance-%s.vti" % scene), "Obscurance")
+            self.assertEqual(np.abs(on - want).max(), 0.0, "%s differs from the library" % scene)
+            obscurance.VisibleVoxelsOnly = 0
+            obscurance.UpdatePipeline()
+            off = volume(servermanager.Fetch(obscurance), "Obscurance")
+            self.assertEqual(np.abs(on[seen] - off[seen]).max(), 0.0,
+                             "%s: a visible voxel changed" % scene)
+            self.assertTrue(np.all(on[~seen] == 1.0), "%s: an invisible voxel is not 1" % scene)
+            self.assertGreater((on != off).sum(), 100, "%s: nothing was skipped" % scene)
+            delete_everything()
+            self.source = vessels()
+
+    def test_preview_is_the_obscurance_of_the_block_means(self):
+        f = ref.PREVIEW["ShrinkFactor"]
+        preview = preview_of(self.source, dict(ref.PREVIEW, AutomaticMaxDistance=0))
+        got = servermanager.Fetch(preview)
+        # The coarse grid: ceil(n / f) points per axis, f times the spacing, the first point
+        # at the centre of the first block.
+        fine = reference("vessels.vti")
+        n = np.array(fine.GetDimensions())
+        self.assertEqual(got.GetExtent(), tuple(v for m in -(-n // f) for v in (0, m - 1)))
+        np.testing.assert_allclose(got.GetSpacing(), f * np.array(fine.GetSpacing()), rtol=1e-15)
+        np.testing.assert_allclose(
+            got.GetOrigin(),
+            np.array(fine.GetOrigin()) + 0.5 * (f - 1) * np.array(fine.GetSpacing()), rtol=1e-15)
+        self.assertEqual(got.GetPointData().GetScalars().GetName(), "Obscurance")
+        # The library's C++ vtkImageObscurancePreview (VTK 9.1 build, outside ParaView).
+        library = reference("preview-opacity.vti")
+        self.assertEqual(got.GetExtent(), library.GetExtent())
+        np.testing.assert_allclose(got.GetOrigin(), library.GetOrigin(), rtol=1e-15)
+        self.assertEqual(np.abs(volume(got, "Obscurance") - volume(library, "Obscurance")).max(),
+                         0.0, "the preview differs from the library's")
+        # Its definition, in this process: the plugin's exact Obscurance (Intensity mode) of
+        # the block means of the voxels' opacities, on the coarse grid.
+        function = preview.OpacityFunction.GetClientSideObject()
+        scalars = volume(fine, "scalars")
+        opacity = {v: np.float32(function.GetValue(v)) for v in np.unique(scalars)}
+        density = np.vectorize(opacity.get, otypes=[np.float64])(scalars)
+        coarse = image_source(coarse_density(density, f), got.GetSpacing(), got.GetOrigin(),
+                              "CoarseDensity")
+        exact = simple.Obscurance(Input=coarse, AutomaticMaxDistance=0, DensityMode="Intensity")
+        exact.DensityArray = ["POINTS", "CoarseDensity"]
+        for name in ("NumberOfDirections", "MaxDistance", "DistanceFunction"):
+            exact.GetProperty(name).SetData(ref.PREVIEW[name])
+        want = volume(servermanager.Fetch(exact), "Obscurance")
+        self.assertEqual(np.abs(volume(got, "Obscurance") - want).max(), 0.0,
+                         "the preview is not the obscurance of the block means")
+        self.assertGreater(np.abs(want - 1.0).max(), 0.05, "a trivial case: nothing occluded")
+
+    def test_preview_follows_the_opacity_function(self):
+        parameters = dict(ref.PREVIEW, AutomaticMaxDistance=0, DensityMode=0)
+        parameters.pop("opacity")
+        preview = preview_of(self.source, parameters)
+        opacity = self.op.use_color_map(preview)  # the colour-map editor's function
+        self.assertEqual(preview.DensityMode, "Opacity")
+        self.assertEqual(preview.OpacityFunction, opacity)
+        set_points(opacity, ref.OPACITY_POINTS)
+        preview.UpdatePipeline()
+        before = volume(servermanager.Fetch(preview), "Obscurance")
+        want = volume(reference("preview-opacity.vti"), "Obscurance")
+        self.assertEqual(np.abs(before - want).max(), 0.0)
+        set_points(opacity, ref.EDITED_OPACITY_POINTS)
+        preview.UpdatePipeline()
+        after = volume(servermanager.Fetch(preview), "Obscurance")
+        self.assertGreater(np.abs(after - before).max(), 0.01, "stale preview after the edit")
 
     def test_use_color_map_helper(self):
         obscurance = simple.Obscurance(Input=self.source)
@@ -235,6 +387,32 @@ class Errors(unittest.TestCase):
         obscurance.UpdatePipeline()
         self.assertIn("13", self.messages.GetOutput())
         self.assertIn("directions", self.messages.GetOutput().lower())
+
+    def test_visible_voxels_only_needs_an_opacity_function(self):
+        obscurance = simple.Obscurance(Input=vessels(), VisibleVoxelsOnly=1)
+        obscurance.DensityArray = ["POINTS", "scalars"]
+        obscurance.UpdatePipeline()
+        self.assertIn("VisibleVoxelsOnly", self.messages.GetOutput())
+        self.assertIn("OpacityTransferFunction", self.messages.GetOutput())
+
+    def test_preview_of_non_image_input(self):
+        preview = simple.ObscurancePreviewapproximate(Input=simple.Sphere())
+        preview.UpdatePipeline()
+        self.assertIn("vtkImageData", self.messages.GetOutput())
+
+    def test_preview_bad_parameters(self):
+        source = vessels()
+        preview = simple.ObscurancePreviewapproximate(Input=source, DensityMode="Opacity")
+        preview.DensityArray = ["POINTS", "scalars"]
+        preview.UpdatePipeline()  # no opacity function
+        self.assertIn("OpacityTransferFunction", self.messages.GetOutput())
+        self.assertEqual(servermanager.Fetch(preview).GetNumberOfPoints(), 0)
+        start = len(self.messages.GetOutput())
+        preview.DensityMode = "Intensity"
+        preview.GetProperty("NumberOfDirections").SetData(13)  # outside the enumeration
+        preview.UpdatePipeline()
+        self.assertIn("13", self.messages.GetOutput()[start:])
+        self.assertIn("directions", self.messages.GetOutput()[start:].lower())
 
     def test_missing_obscurance_array_renders_plain(self):
         source = vessels()

@@ -4,8 +4,9 @@ Run with Debian's python3 and the VTK 9.1 build of the vtkobscurance package:
 
     PYTHONPATH=<build>/lib/python3.11/dist-packages python3 make_references.py OUTDIR
 
-Writes OUTDIR/vessels.vti (the input), obscurance-*.vti and saliency.vti (the filters'
-outputs for the parameters in SCENES, which the pvbatch test sets on the plugin's filters)
+Writes OUTDIR/vessels.vti (the input), obscurance-*.vti, preview-opacity.vti and
+saliency.vti (the filters' outputs for the parameters in SCENES and PREVIEW, which the
+pvbatch test sets on the plugin's filters)
 and views.json (the viewpoint saliency's best views and PlaceCamera's cameras).  The test
 then requires ParaView's results to equal these exactly.
 """
@@ -27,7 +28,15 @@ SCENES = {
                        "DensityMode": 1, "opacity": EDITED_OPACITY_POINTS},
     "spectral": {"NumberOfDirections": 12, "MaxDistance": 6.0, "DistanceFunction": 2,
                  "DensityMode": 0, "color": COLOR_POINTS, "AmbientColor": (0.9, 0.8, 0.7)},
+    # VisibleVoxelsOnly: the opacity function says what is visible, in both density modes.
+    "opacity-visible": {"NumberOfDirections": 12, "MaxDistance": 10.0, "DistanceFunction": 1,
+                        "DensityMode": 1, "opacity": OPACITY_POINTS, "VisibleVoxelsOnly": 1},
+    "intensity-visible": {"NumberOfDirections": 12, "MaxDistance": 8.0, "DistanceFunction": 3,
+                          "DensityMode": 0, "opacity": OPACITY_POINTS, "VisibleVoxelsOnly": 1},
 }
+# vtkImageObscurancePreview's parameters (blocks of 3: 40 voxels make 13 blocks and a thin one).
+PREVIEW = {"ShrinkFactor": 3, "NumberOfDirections": 12, "MaxDistance": 10.0,
+           "DistanceFunction": 1, "DensityMode": 1, "opacity": OPACITY_POINTS}
 SALIENCY = {"NeighborhoodRadius": 2}
 VIEWPOINTS = 42
 
@@ -87,6 +96,16 @@ def main(outdir):
         obscurance.Update()
         outputs[scene] = obscurance
         write(obscurance.GetOutput(), os.path.join(outdir, "obscurance-%s.vti" % scene))
+
+    preview = vo.vtkImageObscurancePreview()
+    preview.SetInputConnection(phantom.GetOutputPort())
+    for name, value in PREVIEW.items():
+        if name == "opacity":
+            preview.SetOpacityTransferFunction(opacity_function(value))
+        else:
+            getattr(preview, "Set" + name)(value)
+    preview.Update()
+    write(preview.GetOutput(), os.path.join(outdir, "preview-opacity.vti"))
 
     saliency = vo.vtkImageSaliency()
     saliency.SetInputConnection(outputs["intensity"].GetOutputPort())

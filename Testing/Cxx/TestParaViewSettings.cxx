@@ -2,7 +2,8 @@
 // setting (Core/obscurance/Settings.h, Directions.h): the direction counts offered, the
 // defaults, the distance functions' order, and what the documentation says of them.
 #include "obscurance/Directions.h"
-#include "obscurance/Preview.h" // DefaultPreviewDirections
+#include "obscurance/Obscurance.h" // ObscuranceOptions: the exact filter's defaults
+#include "obscurance/Preview.h"    // PreviewOptions and the shrink factor's range
 #include "obscurance/Settings.h"
 
 #include <catch2/catch.hpp>
@@ -34,6 +35,21 @@ std::vector<std::string> Properties(const std::string& xml, const std::string& n
     found.push_back(it->str());
   }
   return found;
+}
+
+/// The <SourceProxy name="NAME" ...>...</SourceProxy> of the XML, empty when there is none.
+std::string Proxy(const std::string& xml, const std::string& name)
+{
+  std::smatch match;
+  const std::regex proxy("<SourceProxy name=\"" + name + "\"[\\s\\S]*?</SourceProxy>");
+  return std::regex_search(xml, match, proxy) ? match.str() : std::string();
+}
+
+/// The one property NAME of a proxy's XML (empty when there is not exactly one).
+std::string Property(const std::string& proxy, const std::string& name)
+{
+  const std::vector<std::string> found = Properties(proxy, name);
+  return found.size() == 1 ? found[0] : std::string();
 }
 
 std::string Attribute(const std::string& element, const std::string& attribute)
@@ -71,10 +87,16 @@ TEST_CASE("ParaView XML: the settings' enumerations and defaults are the library
   {
     CHECK(EntryValues(p, "value") == counts);
     CHECK(EntryValues(p, "text") == counts);
-    const std::string defaults = Attribute(p, "default_values");
-    CHECK((defaults == std::to_string(obscurance::DefaultNumberOfDirections) ||
-      defaults == std::to_string(obscurance::DefaultPreviewDirections)));
   }
+  // Each filter's default is its own class's: the preview's is for moving sliders.
+  for (const char* exact : { "Obscurance", "SparseObscurance" })
+  {
+    INFO(exact);
+    CHECK(Attribute(Property(Proxy(xml, exact), "NumberOfDirections"), "default_values") ==
+      std::to_string(obscurance::DefaultNumberOfDirections));
+  }
+  CHECK(Attribute(Property(Proxy(xml, "ObscurancePreview"), "NumberOfDirections"),
+          "default_values") == std::to_string(obscurance::DefaultPreviewDirections));
 
   const std::vector<std::string> functions = Properties(xml, "DistanceFunction");
   REQUIRE(!functions.empty());
@@ -109,6 +131,62 @@ TEST_CASE("ParaView XML: the settings' enumerations and defaults are the library
     }
   }
   CHECK(documented >= 1);
+}
+
+TEST_CASE("ParaView XML: Visible Voxels Only and the preview's settings are the library's")
+{
+  const std::string xml = ReadFile(OBSCURANCE_SOURCE_DIR "/ParaView/Plugin/ObscuranceFilters.xml");
+  REQUIRE(!xml.empty());
+  const obscurance::ObscuranceOptions exact;
+  const obscurance::PreviewOptions preview;
+  auto defaultOf = [](const std::string& property) {
+    return Attribute(property, "default_values");
+  };
+  auto flag = [](bool on) { return std::string(on ? "1" : "0"); };
+
+  // Visible Voxels Only: the exact filter's, a boolean, shown only with an opacity function
+  // (ParaView 5.11's decorator tests a proxy property against "null" only).
+  const std::string obscuranceProxy = Proxy(xml, "Obscurance");
+  REQUIRE(!obscuranceProxy.empty());
+  const std::string visible = Property(obscuranceProxy, "VisibleVoxelsOnly");
+  REQUIRE(!visible.empty());
+  CHECK(Attribute(visible, "command") == "SetVisibleVoxelsOnly");
+  CHECK(defaultOf(visible) == flag(exact.VisibleVoxelsOnly));
+  CHECK(visible.find("<BooleanDomain") != std::string::npos);
+  CHECK(std::regex_search(visible,
+    std::regex("<PropertyWidgetDecorator[^>]*property=\"OpacityFunction\"[^>]*value=\"null\""
+               "[^>]*inverse=\"1\"")));
+  // No decorator compares a proxy property with "" (it hides the widget once one is set).
+  CHECK(!std::regex_search(xml, std::regex("property=\"(Opacity|Color)Function\" value=\"\"")));
+  CHECK(defaultOf(Property(obscuranceProxy, "DensityMode")) == std::to_string(exact.DensityMode));
+
+  // The preview: vtkImageObscurancePreview, labelled as approximate, with its defaults.
+  const std::string previewProxy = Proxy(xml, "ObscurancePreview");
+  REQUIRE(!previewProxy.empty());
+  CHECK(Attribute(previewProxy, "class") == "vtkImageObscurancePreview");
+  CHECK(Attribute(previewProxy, "label").find("approximate") != std::string::npos);
+  const std::string shrink = Property(previewProxy, "ShrinkFactor");
+  REQUIRE(!shrink.empty());
+  CHECK(defaultOf(shrink) == std::to_string(preview.ShrinkFactor));
+  CHECK(defaultOf(shrink) == std::to_string(obscurance::DefaultShrinkFactor));
+  std::smatch range;
+  REQUIRE(std::regex_search(shrink, range,
+    std::regex("<IntRangeDomain name=\"range\" min=\"([0-9]+)\" max=\"([0-9]+)\"/>")));
+  CHECK(range[1].str() == std::to_string(obscurance::MinimumShrinkFactor));
+  CHECK(range[2].str() == std::to_string(obscurance::MaximumShrinkFactor));
+  CHECK(defaultOf(Property(previewProxy, "NumberOfDirections")) ==
+    std::to_string(preview.NumberOfDirections));
+  CHECK(defaultOf(Property(previewProxy, "AutomaticMaxDistance")) ==
+    flag(preview.AutomaticMaxDistance));
+  CHECK(defaultOf(Property(previewProxy, "DistanceFunction")) ==
+    std::to_string(preview.DistanceFunction));
+  CHECK(defaultOf(Property(previewProxy, "DensityMode")) == std::to_string(preview.DensityMode));
+  // What the preview lacks is not offered.
+  for (const char* absent : { "VisibleVoxelsOnly", "ColorFunction", "PassInputArrays" })
+  {
+    INFO(absent);
+    CHECK(previewProxy.find("name=\"" + std::string(absent) + "\"") == std::string::npos);
+  }
 }
 
 TEST_CASE("docs/paraview.md says what Automatic Max Distance does")
