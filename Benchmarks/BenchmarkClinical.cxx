@@ -62,6 +62,7 @@ struct Options
   bool Preview = true;
   std::vector<int> Shrink = { 2 }; // the previews' block sizes
   bool Streaming = false;
+  int Threads = 0; // 0: vtkSMPTools' default
   bool ImageError = false;
   int ImageSize = 512;
   std::string Json;
@@ -96,6 +97,7 @@ void Usage(std::ostream& os)
         "                      report their pixel difference (needs an X display)\n"
         "  --image-size N      rendered image size for --image-error (default 512)\n"
         "  --quick             12 directions, native and linear grids, one run, no memory\n"
+        "  --threads N         vtkSMPTools threads (default: its own choice, every core)\n"
         "  --json FILE         also write the results as JSON\n"
         "  --write-volume FILE write the first volume on the first grid as .vti and exit\n"
         "                      (the clinical-size input for ObscuranceViewer --test)\n"
@@ -166,6 +168,8 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
   p.AddSwitch("--no-preview", [&] { o.Preview = false; });
   p.AddOption("--shrink", integers(o.Shrink, 2, 8));
   p.AddSwitch("--streaming", [&] { o.Streaming = true; });
+  p.AddOption("--threads",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 1, 1024, o.Threads); });
   p.AddSwitch("--image-error", [&] { o.ImageError = true; });
   p.AddOption("--image-size", [&](const std::string& f, const std::string& v) {
     return p.Int(f, v, 16, 4096, o.ImageSize);
@@ -490,6 +494,10 @@ int main(int argc, char* argv[])
   if (!o.WriteVolume.empty())
   {
     return WriteVolume(o);
+  }
+  if (o.Threads > 0)
+  {
+    vtkSMPTools::Initialize(o.Threads);
   }
   if (o.Single)
   {

@@ -309,10 +309,39 @@ private:
     {
       if (this->VisibleOnly)
       {
-        return this->SweepVisible(scalars, density);
+        return this->SweepVisible<ColourByDensity>(scalars, density, colours);
       }
     }
     return SweepAll<SpectralOn, ColourByDensity>(this->Settings, density, colours);
+  }
+
+  /// Above this fraction of active voxels the sweep of every line costs less (a voxel of
+  /// a line costs it less than a stack step of the active voxels' sweep costs).
+  static constexpr double MaxActiveFraction = 0.4;
+
+  /// The fraction of a sample of the voxels that are active (queries or denser than `floor`).
+  template <typename Density, typename D>
+  double ActiveFraction(const Density& density, D floor) const
+  {
+    const int* in = this->Settings.InExtent;
+    const int* out = this->Settings.OutExtent;
+    SweepBox box;
+    box.Set(in);
+    const std::int64_t voxels = box.Stride[2] * (in[5] - in[4] + 1);
+    const std::int64_t samples = std::min<std::int64_t>(voxels, 1 << 16);
+    std::int64_t active = 0;
+    for (std::int64_t s = 0; s < samples; ++s)
+    {
+      const std::int64_t i = s * (voxels / samples);
+      const int x = static_cast<int>(i % box.Stride[1]);
+      const int y = static_cast<int>((i / box.Stride[1]) % (in[3] - in[2] + 1));
+      const int z = static_cast<int>(i / box.Stride[2]);
+      const bool inOut = x + in[0] >= out[0] && x + in[0] <= out[1] && y + in[2] >= out[2] &&
+        y + in[2] <= out[3] && z + in[4] >= out[4] && z + in[4] <= out[5];
+      const D value = density(i);
+      active += value > floor || (inOut && this->Visible.IsSet(x, y, z) && !IsNaN(value));
+    }
+    return samples > 0 ? static_cast<double>(active) / static_cast<double>(samples) : 0.0;
   }
 
   /**
@@ -320,8 +349,8 @@ private:
    * occlude one only if it is denser than the least dense query.  Marks both (`active`) and
    * sweeps them alone.
    */
-  template <typename T, typename Density>
-  bool SweepVisible(const T* scalars, Density density)
+  template <bool ColourByDensity, typename T, typename Density, typename Colours>
+  bool SweepVisible(const T* scalars, Density density, Colours colours)
   {
     using D = typename Density::Type;
     SweepBox box;
@@ -372,8 +401,18 @@ private:
       return !(this->Settings.Progress && *this->Settings.Progress &&
         !(*this->Settings.Progress)(1.0));
     }
-    ConstantLines<std::uint8_t> active;
     const D floor = least.Value;
+    if (this->ActiveFraction(density, floor) > MaxActiveFraction)
+    {
+      this->Settings.Visible = &visible;
+      const bool completed = SweepAll<false, ColourByDensity>(this->Settings, density, colours);
+      if (completed)
+      {
+        this->ClearInvisible();
+      }
+      return completed;
+    }
+    ConstantLines<std::uint8_t> active;
     active.BuildFromRows(box, [&](int y, int z, std::uint8_t* bytes) {
       const std::uint64_t* row = visible.RowAlongX(y, z);
       const std::int64_t first = (static_cast<std::int64_t>(z) * ny + y) * nx;

@@ -115,12 +115,20 @@ obscurance::PiecewiseFunction Band()
   return opacity;
 }
 
-/// Blobs, plateaus (ties) and noise, in [0, 80].
-double Value(std::mt19937& random, int x, int y, int z)
+/// Blobs, plateaus (ties) and noise, in [0, 80]; `sparse`: small blobs in an empty (0)
+/// background, a few percent of the voxels (the core sweeps only the voxels that are seen or
+/// can occlude one there; in the dense volumes it sweeps every line).
+double Value(std::mt19937& random, int x, int y, int z, bool sparse)
 {
   std::uniform_real_distribution<double> noise(-4.0, 4.0);
-  const double smooth = 40.0 + 25.0 * std::sin(0.37 * x) * std::cos(0.29 * y + 0.4 * z);
-  const double v = std::round(smooth + noise(random));
+  const double wave = std::sin(0.37 * x) * std::cos(0.29 * y + 0.4 * z);
+  if (sparse)
+  {
+    return wave > 0.8 ? std::max(0.0, std::min(80.0, std::round(35.0 + 40.0 * (wave - 0.8) / 0.2 +
+                                                       noise(random))))
+                      : 0.0;
+  }
+  const double v = std::round(40.0 + 25.0 * wave + noise(random));
   return std::max(0.0, std::min(80.0, v > 58 ? 62.0 : v)); // a plateau of equal values
 }
 } // namespace
@@ -137,33 +145,36 @@ TEST_CASE("visible sweep: the seen voxels equal the full computation, bit for bi
     { { 0, 30, 0, 12, 0, 9 }, { 0, 30, 0, 12, 0, 9 }, { 2, 1, 1 }, 162, 1000, obscurance::Intensity, 3 },
     { { 0, 2099, 0, 3, 0, 2 }, { 0, 2099, 0, 3, 0, 2 }, { 1, 1, 1 }, 42, 400, obscurance::Opacity, 2 },
   };
-  for (const Case& c : cases)
+  for (const bool sparse : { true, false })
   {
-    INFO("extent " << c.Extent[1] << " x " << c.Extent[3] << " x " << c.Extent[5] << ", "
-                   << c.Directions << " directions, dmax " << c.MaxDistance << ", mode "
-                   << c.DensityMode << ", " << c.Threads << " threads");
-    const obscurance::Index voxels = obscurance::NumberOfVoxels(c.Extent);
-    std::mt19937 random(static_cast<unsigned>(voxels));
-    std::vector<std::int16_t> shorts(static_cast<std::size_t>(voxels));
-    std::vector<float> floats(static_cast<std::size_t>(voxels));
-    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(voxels));
-    obscurance::Index i = 0;
-    for (int z = c.Extent[4]; z <= c.Extent[5]; ++z)
+    for (const Case& c : cases)
     {
-      for (int y = c.Extent[2]; y <= c.Extent[3]; ++y)
+      INFO((sparse ? "sparse" : "dense") << ", extent " << c.Extent[1] << " x " << c.Extent[3] << " x " << c.Extent[5] << ", "
+                     << c.Directions << " directions, dmax " << c.MaxDistance << ", mode "
+                     << c.DensityMode << ", " << c.Threads << " threads");
+      const obscurance::Index voxels = obscurance::NumberOfVoxels(c.Extent);
+      std::mt19937 random(static_cast<unsigned>(voxels));
+      std::vector<std::int16_t> shorts(static_cast<std::size_t>(voxels));
+      std::vector<float> floats(static_cast<std::size_t>(voxels));
+      std::vector<std::uint8_t> bytes(static_cast<std::size_t>(voxels));
+      obscurance::Index i = 0;
+      for (int z = c.Extent[4]; z <= c.Extent[5]; ++z)
       {
-        for (int x = c.Extent[0]; x <= c.Extent[1]; ++x, ++i)
+        for (int y = c.Extent[2]; y <= c.Extent[3]; ++y)
         {
-          const double v = Value(random, x, y, z);
-          shorts[i] = static_cast<std::int16_t>(v);
-          bytes[i] = static_cast<std::uint8_t>(v);
-          floats[i] = random() % 97 == 0 ? std::numeric_limits<float>::quiet_NaN()
-                                        : static_cast<float>(v + 0.25 * (random() % 3));
+          for (int x = c.Extent[0]; x <= c.Extent[1]; ++x, ++i)
+          {
+            const double v = Value(random, x, y, z, sparse);
+            shorts[i] = static_cast<std::int16_t>(v);
+            bytes[i] = static_cast<std::uint8_t>(v);
+            floats[i] = random() % 97 == 0 ? std::numeric_limits<float>::quiet_NaN()
+                                          : static_cast<float>(v + 0.25 * (random() % 3));
+          }
         }
       }
+      CHECK(Check(shorts, obscurance::ScalarType::Int16, c, opacity) > 0);
+      CHECK(Check(bytes, obscurance::ScalarType::UInt8, c, opacity) > 0);
+      CHECK(Check(floats, obscurance::ScalarType::Float32, c, opacity) > 0);
     }
-    CHECK(Check(shorts, obscurance::ScalarType::Int16, c, opacity) > 0);
-    CHECK(Check(bytes, obscurance::ScalarType::UInt8, c, opacity) > 0);
-    CHECK(Check(floats, obscurance::ScalarType::Float32, c, opacity) > 0);
   }
 }
