@@ -58,17 +58,7 @@ inline double SpectralScaleFor(
 /// once the sums are converted (4 bytes a value either way); null when out of memory.
 inline void* AllocateAccumulators(std::int64_t values)
 {
-  // Zeroed by every thread: the first touch of each page is the expensive part.
-  return ObscurancePlatform::AllocateZeroed(
-    static_cast<std::size_t>(values) * sizeof(float), [](void* buffer, std::size_t bytes) {
-      constexpr std::size_t Chunk = std::size_t(2) << 20;
-      obscurance::ParallelFor(0, static_cast<obscurance::Index>((bytes + Chunk - 1) / Chunk),
-        [&](obscurance::Index c0, obscurance::Index c1) {
-          const std::size_t begin = static_cast<std::size_t>(c0) * Chunk;
-          const std::size_t end = std::min(bytes, static_cast<std::size_t>(c1) * Chunk);
-          std::memset(static_cast<char*>(buffer) + begin, 0, end - begin);
-        });
-    });
+  return ObscurancePlatform::AllocateZeroed(static_cast<std::size_t>(values) * sizeof(float));
 }
 
 /**

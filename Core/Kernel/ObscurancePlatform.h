@@ -150,13 +150,12 @@ inline void PrefetchWrite(const void* address)
 }
 
 /**
- * A buffer of `bytes`, to be released with std::free (it can become a VTK array's storage),
- * zero-filled by `zero(buffer, bytes)`.  Large buffers are aligned to and advised for 2 MiB
- * pages where the system has them: sweeps along z touch a new 4 KiB page every voxel, which
- * overflows the TLB.  Returns null when the memory is not available.
+ * A zero-filled buffer of `bytes`, to be released with std::free (it can become a VTK
+ * array's storage).  Large buffers are aligned to and advised for 2 MiB pages where the
+ * system has them: sweeps along z touch a new 4 KiB page every voxel, which overflows the
+ * TLB.  Returns null when the memory is not available.
  */
-template <typename Zero>
-void* AllocateZeroed(std::size_t bytes, Zero zero)
+inline void* AllocateZeroed(std::size_t bytes)
 {
 #if defined(MADV_HUGEPAGE) && !defined(OBSCURANCE_PORTABLE_FALLBACKS)
   constexpr std::size_t HugePage = std::size_t(2) << 20;
@@ -166,12 +165,11 @@ void* AllocateZeroed(std::size_t bytes, Zero zero)
     if (void* buffer = std::aligned_alloc(HugePage, rounded))
     {
       madvise(buffer, rounded, MADV_HUGEPAGE); // only advice: failure leaves small pages
-      zero(buffer, bytes);
+      std::memset(buffer, 0, bytes);
       return buffer;
     }
   }
 #endif
-  (void)zero;
   return std::calloc(bytes == 0 ? 1 : bytes, 1);
 }
 }

@@ -84,7 +84,8 @@
           Function can see are computed, exactly (the same values as with it off); every
           other voxel gets obscurance 1 (and Ambient Color). Needs the Opacity Function, in
           both density modes (without one the filter fails with an error); editing the
-          function recomputes. Saves most in Intensity mode.
+          function recomputes. Where few voxels are seen (a bone preset on a CT), only
+          those and the voxels that can occlude them are swept.
         </Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                         property="OpacityFunction" value="null" inverse="1"/></Hints>
