@@ -66,7 +66,8 @@ def main():
     print("| row | " + " | ".join(f"{t} threads wall" for t in counts) + " | speed-up |")
     print("|---|" + "---:|" * (len(counts) + 1))
     for row in rows:
-        print(f"| {row['dimensions']} {row['density']} {row['computed_voxels']} {row['directions']} | "
+        label = f"{row['dimensions']} {row['density']} {row['computed_voxels']} {row['directions']}"
+        print(f"| {label} | "
               + " | ".join(f"{row[f'median_wall_seconds_{t}']:.3f}" for t in counts)
               + f" | {row[f'median_speedup_{counts[-1]}']:.2f} |")
 

@@ -155,14 +155,16 @@ public:
   const std::uint64_t* RowAlongX(int y, int z) const
   {
     const Layout& alongX = this->Layouts[0];
-    return alongX.Words.data() + (y + static_cast<std::size_t>(this->Size[1]) * z) * alongX.PerRow + 1;
+    const std::size_t row = y + static_cast<std::size_t>(this->Size[1]) * z;
+    return alongX.Words.data() + row * alongX.PerRow + 1;
   }
 
   /// The bits of the row (x, z) along y, box coordinates: bit y & 63 of word y >> 6.
   const std::uint64_t* RowAlongY(int x, int z) const
   {
     const Layout& alongY = this->Layouts[1];
-    return alongY.Words.data() + (x + static_cast<std::size_t>(this->Size[0]) * z) * alongY.PerRow + 1;
+    const std::size_t row = x + static_cast<std::size_t>(this->Size[0]) * z;
+    return alongY.Words.data() + row * alongY.PerRow + 1;
   }
 
   /// Fraction of voxels equal to their neighbour along x: long runs of equal voxels where

@@ -5,7 +5,8 @@
  * Private to Obscurance::Filters.  Dispatcher picks the density and colour sources for the
  * scalar type and the density mode (tabulating opacities and colours where needed) and
  * SweepAll runs the PairSweep of every direction pair over the lines that meet the output
- * extent, adding to the accumulators.
+ * extent, adding to the accumulators; with VisibleVoxelsOnly and no colour, SweepVisibleAll
+ * runs the VisibleSweep of the active voxels instead, where they are few enough.
  */
 #ifndef ObscuranceDenseSweep_h
 #define ObscuranceDenseSweep_h
@@ -203,7 +204,8 @@ bool SweepVisibleAll(const SweepSettings& s, Density density,
     };
     if (pair.Matrix.GetSize() > 0)
     {
-      run(MatrixDeficits{ pair.Matrix.GetDeficit(), static_cast<std::size_t>(pair.Matrix.GetSize()) });
+      run(MatrixDeficits{
+        pair.Matrix.GetDeficit(), static_cast<std::size_t>(pair.Matrix.GetSize()) });
     }
     else
     {

@@ -206,7 +206,8 @@ private:
       const int rowB = keyB + line.OffsetAt(1, t) - in.Lo(b);
       const int rowT = t - in.Lo(m);
       const bool outputRow =
-        t >= out.Lo(m) && t <= out.Hi(m) && rowB + in.Lo(b) >= out.Lo(b) && rowB + in.Lo(b) <= out.Hi(b);
+        t >= out.Lo(m) && t <= out.Hi(m) && rowB + in.Lo(b) >= out.Lo(b) &&
+        rowB + in.Lo(b) <= out.Hi(b);
       // The row's voxels (box coordinate along a) that belong to the chunk's lines.
       const int r0 = std::max(0, keyA0 + offsetA - in.Lo(a));
       const int r1 = std::min(lastA, keyA1 + offsetA - in.Lo(a));
@@ -217,7 +218,8 @@ private:
       const std::uint64_t* active = RowBits(*this->Active, m, rowT, rowB);
       const std::uint64_t* visible = RowBits(*this->Visible, m, rowT, rowB);
       const std::int64_t rowVoxel =
-        static_cast<std::int64_t>(rowT) * in.Stride[m] + static_cast<std::int64_t>(rowB) * in.Stride[b];
+        static_cast<std::int64_t>(rowT) * in.Stride[m] +
+        static_cast<std::int64_t>(rowB) * in.Stride[b];
       if (m != 0 && t + PrefetchRows <= t1)
       {
         this->PrefetchRow(line, keyB, keyA0, keyA1, t + PrefetchRows);
@@ -290,7 +292,8 @@ private:
           const WaitingVoxel<D>& oldest = ring[ends.Bottom & sheet.Mask];
           Finish(sheet, k, oldest, oldest.Position);
           ++ends.Bottom;
-        } while (ends.Bottom != ends.Top && ring[ends.Bottom & sheet.Mask].Position + sheet.Reach < t);
+        } while (ends.Bottom != ends.Top &&
+          ring[ends.Bottom & sheet.Mask].Position + sheet.Reach < t);
         if (ends.Bottom != ends.Top)
         {
           ends.Oldest = ring[ends.Bottom & sheet.Mask].Position;

@@ -136,22 +136,25 @@ double Value(std::mt19937& random, int x, int y, int z, bool sparse)
 TEST_CASE("visible sweep: the seen voxels equal the full computation, bit for bit")
 {
   const obscurance::PiecewiseFunction opacity = Band();
+  using obscurance::Intensity;
+  using obscurance::Opacity;
   const Case cases[] = {
-    { { 0, 22, 0, 18, 0, 16 }, { 0, 22, 0, 18, 0, 16 }, { 1, 1, 1 }, 42, 6, obscurance::Opacity, 1 },
-    { { 0, 22, 0, 18, 0, 16 }, { 0, 22, 0, 18, 0, 16 }, { 1, 1, 1 }, 42, 6, obscurance::Intensity, 2 },
-    { { -3, 20, 4, 25, 1, 15 }, { 2, 14, 6, 21, 3, 12 }, { 1, 1.5, 3.2 }, 162, 9, obscurance::Opacity, 3 },
-    { { -3, 20, 4, 25, 1, 15 }, { 2, 14, 6, 21, 3, 12 }, { 0.7, 1.1, 0.9 }, 42, 9, obscurance::Intensity, 1 },
-    { { 0, 30, 0, 12, 0, 9 }, { 0, 30, 0, 12, 0, 9 }, { 1, 1, 1 }, 12, 1000, obscurance::Opacity, 2 },
-    { { 0, 30, 0, 12, 0, 9 }, { 0, 30, 0, 12, 0, 9 }, { 2, 1, 1 }, 162, 1000, obscurance::Intensity, 3 },
-    { { 0, 2099, 0, 3, 0, 2 }, { 0, 2099, 0, 3, 0, 2 }, { 1, 1, 1 }, 42, 400, obscurance::Opacity, 2 },
+    { { 0, 22, 0, 18, 0, 16 }, { 0, 22, 0, 18, 0, 16 }, { 1, 1, 1 }, 42, 6, Opacity, 1 },
+    { { 0, 22, 0, 18, 0, 16 }, { 0, 22, 0, 18, 0, 16 }, { 1, 1, 1 }, 42, 6, Intensity, 2 },
+    { { -3, 20, 4, 25, 1, 15 }, { 2, 14, 6, 21, 3, 12 }, { 1, 1.5, 3.2 }, 162, 9, Opacity, 3 },
+    { { -3, 20, 4, 25, 1, 15 }, { 2, 14, 6, 21, 3, 12 }, { 0.7, 1.1, 0.9 }, 42, 9, Intensity, 1 },
+    { { 0, 30, 0, 12, 0, 9 }, { 0, 30, 0, 12, 0, 9 }, { 1, 1, 1 }, 12, 1000, Opacity, 2 },
+    { { 0, 30, 0, 12, 0, 9 }, { 0, 30, 0, 12, 0, 9 }, { 2, 1, 1 }, 162, 1000, Intensity, 3 },
+    { { 0, 2099, 0, 3, 0, 2 }, { 0, 2099, 0, 3, 0, 2 }, { 1, 1, 1 }, 42, 400, Opacity, 2 },
   };
   for (const bool sparse : { true, false })
   {
     for (const Case& c : cases)
     {
-      INFO((sparse ? "sparse" : "dense") << ", extent " << c.Extent[1] << " x " << c.Extent[3] << " x " << c.Extent[5] << ", "
-                     << c.Directions << " directions, dmax " << c.MaxDistance << ", mode "
-                     << c.DensityMode << ", " << c.Threads << " threads");
+      INFO((sparse ? "sparse" : "dense")
+        << ", extent " << c.Extent[1] << " x " << c.Extent[3] << " x " << c.Extent[5] << ", "
+        << c.Directions << " directions, dmax " << c.MaxDistance << ", mode " << c.DensityMode
+        << ", " << c.Threads << " threads");
       const obscurance::Index voxels = obscurance::NumberOfVoxels(c.Extent);
       std::mt19937 random(static_cast<unsigned>(voxels));
       std::vector<std::int16_t> shorts(static_cast<std::size_t>(voxels));
