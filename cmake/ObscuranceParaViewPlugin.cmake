@@ -82,3 +82,32 @@ add_test(NAME "paraview: example obscurance_volume.py"
     --output "${_screenshots}/example.png")
 set_tests_properties("paraview: example obscurance_volume.py" PROPERTIES
   LABELS "paraview;rendering" TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${_paraview_python}")
+# pvbatch under MPI (ParaView/Testing/TestObscuranceParallel.py): 2 ranks against a serial
+# run, the written .pvti and the rendering.  A real CT when the data folder is there, else
+# the plugin's Vessel Tree Phantom: the test runs either way.
+if (NOT MPIEXEC_EXECUTABLE)
+  find_program(MPIEXEC_EXECUTABLE NAMES mpiexec mpirun)
+endif ()
+if (MPIEXEC_EXECUTABLE)
+  if (NOT MPIEXEC_NUMPROC_FLAG)
+    set(MPIEXEC_NUMPROC_FLAG "-n")
+  endif ()
+  set(_parallel_input "")
+  if (EXISTS "${OBSCURANCE_DATA_DIR}/lidc2_ct_chest.vti")
+    set(_parallel_input --input "${OBSCURANCE_DATA_DIR}/lidc2_ct_chest.vti")
+  endif ()
+  add_test(NAME "paraview: in parallel (mpirun -np 2 pvbatch)"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/ParaView/Testing/TestObscuranceParallel.py"
+      --pvbatch "${OBSCURANCE_PVBATCH}" --mpiexec "${MPIEXEC_EXECUTABLE}"
+      "--numproc-flag=${MPIEXEC_NUMPROC_FLAG}" --ranks 2
+      --plugin "${_plugin}" --output "${_screenshots}/parallel" --max-distance 16
+      ${_parallel_input})
+  set_tests_properties("paraview: in parallel (mpirun -np 2 pvbatch)" PROPERTIES
+    LABELS "paraview;rendering;mpi" TIMEOUT 300
+    # Open MPI refuses root without these; oversubscribing lets 2 ranks share 1 core.
+    ENVIRONMENT "PYTHONPATH=${_paraview_python};OMPI_ALLOW_RUN_AS_ROOT=1;\
+OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+else ()
+  obscurance_add_skipped_test(NAME "paraview: in parallel (mpirun -np 2 pvbatch)"
+    REASON "no mpiexec or mpirun found (Debian package openmpi-bin)" LABELS "paraview;mpi")
+endif ()

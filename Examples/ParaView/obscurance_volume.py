@@ -90,4 +90,6 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    status = main()
+    if status:  # not sys.exit(0): under mpirun it ends rank 0 before MPI_Finalize (rc 1)
+        sys.exit(status)
