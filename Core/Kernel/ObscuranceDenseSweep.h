@@ -317,9 +317,9 @@ private:
     return SweepAll<SpectralOn, ColourByDensity>(this->Settings, density, colours);
   }
 
-  /// Above this fraction of active voxels the sweep of every line costs less (a voxel of
-  /// a line costs it less than a stack step of the active voxels' sweep costs).
-  static constexpr double MaxActiveFraction = 0.4;
+  /// Above this fraction of active voxels the sweep of every line costs less: a step of the
+  /// active voxels' sweep costs about three times what a voxel of a line costs it.
+  static constexpr double MaxActiveFraction = 1.0 / 3.0;
 
   /// The fraction of a sample of the voxels that are active (queries or denser than `floor`).
   template <typename Density, typename D>
