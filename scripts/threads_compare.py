@@ -13,19 +13,13 @@ import argparse
 import json
 import os
 import statistics
-import subprocess
 import tempfile
 
-KEY = ("volume", "dimensions", "density", "computed_voxels", "kind", "directions")
+from clinical_compare import KEY, run as run_benchmark
 
 
 def run(build, threads, args, path):
-    program = os.path.join(build, "bin", "BenchmarkClinical")
-    subprocess.run([program, "--threads", str(threads), *args, "--json", path], check=True,
-                   stdout=subprocess.DEVNULL)
-    with open(path) as f:
-        data = json.load(f)
-    return {tuple(row[k] for k in KEY): row for row in data["rows"]}
+    return run_benchmark(build, ["--threads", str(threads), *args], path)[1]
 
 
 def main():
@@ -58,7 +52,7 @@ def main():
             row[f"median_speedup_{t}"] = statistics.median(
                 f["median_wall_seconds"] / m["median_wall_seconds"] for f, m in zip(first, mine))
         rows.append(row)
-    report = {"program": "Benchmarks/threads_compare.py", "build": options.build,
+    report = {"program": "scripts/threads_compare.py", "build": options.build,
               "threads": counts, "rounds": options.rounds,
               "benchmark_arguments": benchmark_args, "loads": loads, "rows": rows}
     with open(options.json, "w") as f:
