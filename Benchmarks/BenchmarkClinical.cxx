@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // BenchmarkClinical: vtkImageObscurance at hospital CT sizes, the way a user edits a transfer
 // function: the shared CTs as they are (256 x 256 x N) and resampled to 512 x 512 x 2N, with
 // linear interpolation (smooth) and nearest neighbour (the noise kept), density from the
@@ -17,8 +19,8 @@
 // Preview rows (opacity densities): vtkImageObscurancePreview, the APPROXIMATE obscurance the
 // viewer shows while a slider moves (2x-downsampled density, 12 directions; --shrink adds
 // coarser ones, which the viewer falls back to when a preview exceeds its time budget), timed
-// from the edit (the opacity function modified) to the new obscurance.  With --image-error (needs an X
-// display: xvfb-run) and 162 among the directions, the volume is rendered with the exact
+// from the edit (the opacity function modified) to the new obscurance.  With --image-error (needs
+// an X display: xvfb-run) and 162 among the directions, the volume is rendered with the exact
 // 162-direction obscurance and with the preview (same view, GPU ray casting, the preview
 // sampled on its coarse grid), and the per-pixel difference over the visible pixels is
 // reported (mean and 99th percentile, 8-bit levels), with, for comparison, that of the exact
@@ -107,8 +109,10 @@ void Usage(std::ostream& os)
 bool Parse(int argc, char* argv[], Options& o, int& status)
 {
   ObscuranceArgumentParser p;
-  auto list = [&p](std::vector<std::string>& target, const std::vector<std::string>& allowed) {
-    return [&p, &target, allowed](const std::string& f, const std::string& v) {
+  auto list = [&p](std::vector<std::string>& target, const std::vector<std::string>& allowed)
+  {
+    return [&p, &target, allowed](const std::string& f, const std::string& v)
+    {
       target = ObscuranceArgumentParser::Split(v, ',');
       for (const std::string& item : target)
       {
@@ -122,8 +126,10 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
     };
   };
   // A comma-separated list of integers in [low, high].
-  auto integers = [&p](std::vector<int>& target, int low, int high) {
-    return [&p, &target, low, high](const std::string& f, const std::string& v) {
+  auto integers = [&p](std::vector<int>& target, int low, int high)
+  {
+    return [&p, &target, low, high](const std::string& f, const std::string& v)
+    {
       target.clear();
       for (const std::string& item : ObscuranceArgumentParser::Split(v, ','))
       {
@@ -141,29 +147,29 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
   p.AddText("--data", o.DataDir);
   p.AddOption("--volumes", list(o.Volumes, {}));
   p.AddOption("--grids", list(o.Grids, { "native", "linear", "nearest" }));
-  p.AddOption(
-    "--densities", list(o.Densities, { "ct-bone", "ct-soft-tissue", "intensity" }));
+  p.AddOption("--densities", list(o.Densities, { "ct-bone", "ct-soft-tissue", "intensity" }));
   p.AddOption("--voxels", list(o.Visibility, { "all", "visible" }));
-  p.AddOption("--directions", [&, parse = integers(o.Directions, 12, 2562)](
-                                const std::string& f, const std::string& v) {
-    if (!parse(f, v))
+  p.AddOption("--directions",
+    [&, parse = integers(o.Directions, 12, 2562)](const std::string& f, const std::string& v)
     {
-      return false;
-    }
-    for (int count : o.Directions)
-    {
-      if (count != 12 && count != 42 && count != 162 && count != 642 && count != 2562)
+      if (!parse(f, v))
       {
-        return p.Fail(f + ": 12, 42, 162, 642 or 2562, got " + std::to_string(count));
+        return false;
       }
-    }
-    return true;
-  });
+      for (int count : o.Directions)
+      {
+        if (count != 12 && count != 42 && count != 162 && count != 642 && count != 2562)
+        {
+          return p.Fail(f + ": 12, 42, 162, 642 or 2562, got " + std::to_string(count));
+        }
+      }
+      return true;
+    });
   p.AddOption("--repeat",
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 1, 1000, o.Repeat); });
-  p.AddOption("--dmax", [&](const std::string& f, const std::string& v) {
-    return p.Number(f, v, 0.0, 1e30, o.MaxDistance, true);
-  });
+  p.AddOption("--dmax",
+    [&](const std::string& f, const std::string& v)
+    { return p.Number(f, v, 0.0, 1e30, o.MaxDistance, true); });
   p.AddSwitch("--no-memory", [&] { o.Memory = false; });
   p.AddSwitch("--no-preview", [&] { o.Preview = false; });
   p.AddOption("--shrink", integers(o.Shrink, 2, 8));
@@ -171,9 +177,8 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
   p.AddOption("--threads",
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 1, 1024, o.Threads); });
   p.AddSwitch("--image-error", [&] { o.ImageError = true; });
-  p.AddOption("--image-size", [&](const std::string& f, const std::string& v) {
-    return p.Int(f, v, 16, 4096, o.ImageSize);
-  });
+  p.AddOption("--image-size",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, 16, 4096, o.ImageSize); });
   p.AddSwitch("--quick", [&] { quick = true; });
   p.AddSwitch("--single", [&] { o.Single = true; });
   p.AddText("--json", o.Json);
@@ -308,8 +313,8 @@ int RunSingle(const Options& o)
   }
   vtkNew<vtkPiecewiseFunction> opacity;
   vtkNew<vtkImageObscurance> filter;
-  Configure(filter, image, o.Densities.at(0), o.Visibility.at(0), o.Directions.at(0),
-    o.MaxDistance, opacity);
+  Configure(filter, image, o.Densities.at(0), o.Visibility.at(0), o.Directions.at(0), o.MaxDistance,
+    opacity);
   const bool reset = Bench::ResetPeakMemory();
   const long before = Bench::ProcStatusKiB("VmRSS");
   filter->Update();
@@ -335,7 +340,7 @@ struct Row
   double Voxels = 0, Visible = 1, Wall = 0, Cpu = 0, PeakAboveInput = -1, Output = 0;
   std::vector<double> Walls, Cpus;
   std::string PreviewGrid;
-  int ShrinkFactor = 0; // preview rows
+  int ShrinkFactor = 0;        // preview rows
   Bench::ImageError Error;     // preview rows with --image-error
   Bench::ImageError Reference; // the same for the exact 12-direction obscurance
 };
@@ -400,8 +405,8 @@ Row RunPreview(const Options& o, const std::string& name, const std::string& gri
 /// Adds scalars[i] > 0 to sums[i] over [begin, end): one read of the input and one update of
 /// a sum per voxel, the filter's least memory traffic per direction pair.
 template <typename T>
-void AddStreaming(const T* scalars, int components, std::uint32_t* sums, vtkIdType begin,
-  vtkIdType end)
+void AddStreaming(
+  const T* scalars, int components, std::uint32_t* sums, vtkIdType begin, vtkIdType end)
 {
   if (components == 1) // contiguous: vectorised
   {
@@ -441,13 +446,15 @@ Row RunStreaming(const Options& o, const std::string& name, const std::string& g
     const double wall0 = Bench::Now(), cpu0 = Bench::CpuSeconds();
     for (int pair = 0; pair < directions / 2; ++pair)
     {
-      vtkSMPTools::For(0, voxels, [&](vtkIdType begin, vtkIdType end) {
-        switch (scalars->GetDataType())
+      vtkSMPTools::For(0, voxels,
+        [&](vtkIdType begin, vtkIdType end)
         {
-          vtkTemplateMacro(AddStreaming(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
-            components, sums.data(), begin, end));
-        }
-      });
+          switch (scalars->GetDataType())
+          {
+            vtkTemplateMacro(AddStreaming(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
+              components, sums.data(), begin, end));
+          }
+        });
     }
     row.Walls.push_back(Bench::Now() - wall0);
     row.Cpus.push_back(Bench::CpuSeconds() - cpu0);
@@ -465,10 +472,9 @@ void MeasureMemory(const char* argv0, const Options& o, Row& row)
 {
   std::ostringstream command;
   command << Bench::ShellQuote(Bench::SelfPath(argv0)) << " --single --data "
-          << Bench::ShellQuote(o.DataDir) << " --volumes " << row.Volume << " --grids "
-          << row.Grid << " --densities " << row.Density << " --voxels " << row.Computed
-          << " --directions " << row.Directions
-          << " --dmax " << o.MaxDistance;
+          << Bench::ShellQuote(o.DataDir) << " --volumes " << row.Volume << " --grids " << row.Grid
+          << " --densities " << row.Density << " --voxels " << row.Computed << " --directions "
+          << row.Directions << " --dmax " << o.MaxDistance;
   int status = 0;
   std::istringstream out(Bench::Capture(command.str(), status));
   std::string key;
@@ -534,10 +540,10 @@ int main(int argc, char* argv[])
       for (int directions : o.Streaming ? o.Directions : std::vector<int>())
       {
         Row row = RunStreaming(o, name, grid, image, directions);
-        std::cout << std::left << std::setw(16) << name << std::setw(9) << grid
-                  << std::setw(13) << row.GridSize << std::setw(23) << "streaming" << std::right
-                  << std::setw(5) << directions << std::fixed << std::setprecision(3)
-                  << std::setw(9) << row.Wall << " s wall" << std::setw(9) << row.Cpu
+        std::cout << std::left << std::setw(16) << name << std::setw(9) << grid << std::setw(13)
+                  << row.GridSize << std::setw(23) << "streaming" << std::right << std::setw(5)
+                  << directions << std::fixed << std::setprecision(3) << std::setw(9) << row.Wall
+                  << " s wall" << std::setw(9) << row.Cpu
                   << " s CPU  (memory traffic alone: " << directions / 2
                   << " passes over input and sums)" << std::defaultfloat << std::setprecision(6)
                   << "\n";
@@ -548,7 +554,7 @@ int main(int argc, char* argv[])
       {
         const std::string& density = choice.first;
         const std::string& voxels = choice.second;
-        double& visible = visibleOfPreset[density]; // one pass per grid and preset
+        double& visible = visibleOfPreset[density];      // one pass per grid and preset
         vtkSmartPointer<vtkImageData> exact162, exact12; // for the preview's image error
         for (int directions : o.Directions)
         {
@@ -573,8 +579,8 @@ int main(int argc, char* argv[])
             filter->Update();
             if (!filter->GetOutput()->GetPointData()->GetArray("Obscurance"))
             {
-              std::cerr << "BenchmarkClinical: the obscurance of " << name << " (" << grid
-                        << ", " << density << ", " << directions
+              std::cerr << "BenchmarkClinical: the obscurance of " << name << " (" << grid << ", "
+                        << density << ", " << directions
                         << " directions) failed (its error is above)\n";
               return 3;
             }
@@ -593,12 +599,11 @@ int main(int argc, char* argv[])
           {
             MeasureMemory(argv[0], o, row);
           }
-          std::cout << std::left << std::setw(16) << name << std::setw(9) << grid
-                    << std::setw(13) << row.GridSize << std::setw(15) << density
-                    << std::setw(8) << voxels << std::right
-                    << std::setw(5) << directions << std::fixed << std::setprecision(3)
-                    << std::setw(9) << row.Wall << " s wall" << std::setw(9) << row.Cpu
-                    << " s CPU  visible " << std::setprecision(2) << 100.0 * row.Visible
+          std::cout << std::left << std::setw(16) << name << std::setw(9) << grid << std::setw(13)
+                    << row.GridSize << std::setw(15) << density << std::setw(8) << voxels
+                    << std::right << std::setw(5) << directions << std::fixed
+                    << std::setprecision(3) << std::setw(9) << row.Wall << " s wall" << std::setw(9)
+                    << row.Cpu << " s CPU  visible " << std::setprecision(2) << 100.0 * row.Visible
                     << "%";
           if (row.PeakAboveInput >= 0)
           {
@@ -609,24 +614,22 @@ int main(int argc, char* argv[])
           std::cout << std::defaultfloat << std::setprecision(6) << "\n";
           rows.push_back(row);
         }
-        for (int shrink : o.Preview && density != "intensity" && voxels == "all"
-               ? o.Shrink
-               : std::vector<int>())
+        for (int shrink :
+          o.Preview&& density != "intensity" && voxels == "all" ? o.Shrink : std::vector<int>())
         {
           // The exact 12-direction reference error is the same for every block size.
           Row row = RunPreview(o, name, grid, image, density, shrink, exact162,
             shrink == o.Shrink.front() ? exact12.GetPointer() : nullptr);
-          std::cout << std::left << std::setw(16) << name << std::setw(9) << grid
-                    << std::setw(13) << row.GridSize << std::setw(15) << density << std::right
-                    << std::setw(5) << row.Directions << std::fixed << std::setprecision(3)
-                    << std::setw(9) << row.Wall << " s wall" << std::setw(9) << row.Cpu
+          std::cout << std::left << std::setw(16) << name << std::setw(9) << grid << std::setw(13)
+                    << row.GridSize << std::setw(15) << density << std::right << std::setw(5)
+                    << row.Directions << std::fixed << std::setprecision(3) << std::setw(9)
+                    << row.Wall << " s wall" << std::setw(9) << row.Cpu
                     << " s CPU  PREVIEW (approximate: " << row.PreviewGrid << " density)";
           if (row.Error.Valid)
           {
             std::cout << "  image error vs 162 exact: mean " << std::setprecision(2)
-                      << row.Error.Mean << ", p99 " << row.Error.P99 << ", max "
-                      << row.Error.Max << " levels over " << row.Error.VisiblePixels
-                      << " visible pixels";
+                      << row.Error.Mean << ", p99 " << row.Error.P99 << ", max " << row.Error.Max
+                      << " levels over " << row.Error.VisiblePixels << " visible pixels";
             if (row.Reference.Valid)
             {
               std::cout << " (exact 12 directions: mean " << row.Reference.Mean << ", p99 "

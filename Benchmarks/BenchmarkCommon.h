@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Helpers shared by the benchmark programs: volumes (real files or synthetic stand-ins),
 // timing, statistics, process memory and a small JSON writer.  Header-only on purpose: the
 // programs are standalone tools, not a library.
@@ -35,7 +37,6 @@
 
 #include <sys/resource.h> // getrusage
 #include <unistd.h>       // readlink
-
 
 namespace Bench
 {
@@ -119,8 +120,8 @@ inline Volume VesselPhantom(int size, int seed)
   source->Update();
   volume.Image = vtkSmartPointer<vtkImageData>::New();
   volume.Image->ShallowCopy(source->GetOutput());
-  volume.Source = "vtkImageVesselTreeSource Size " + std::to_string(size) + " Seed " +
-    std::to_string(seed);
+  volume.Source =
+    "vtkImageVesselTreeSource Size " + std::to_string(size) + " Seed " + std::to_string(seed);
   return volume;
 }
 
@@ -144,8 +145,7 @@ inline Volume CubePhantom(int size)
 
 inline double Now()
 {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-    .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 /// CPU seconds (user + system, all threads) used by this process so far.

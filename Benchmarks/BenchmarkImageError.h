@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Image-space error of an approximate obscurance: the same volume rendered (GPU ray casting,
 // vtkObscuranceVolumeShading, Modulate) with an exact obscurance and with an approximate one
 // (the approximation may be on a coarser grid: the shading samples it through its texture
@@ -31,7 +33,7 @@ namespace Bench
 struct ImageError
 {
   bool Valid = false;
-  std::string Why;            // when not valid
+  std::string Why;                   // when not valid
   double Mean = 0, P99 = 0, Max = 0; // 8-bit levels, per pixel: mean |difference| of R, G, B
   long VisiblePixels = 0;            // pixels not background in either image
   long Pixels = 0;
@@ -81,7 +83,8 @@ inline ImageError RenderedObscuranceError(vtkImageData* volume, vtkPiecewiseFunc
 
   vtkNew<vtkObscuranceVolumeShading> shading;
   shading->SetVolume(prop);
-  auto capture = [&](vtkImageData* obscurance, std::vector<unsigned char>& rgb) {
+  auto capture = [&](vtkImageData* obscurance, std::vector<unsigned char>& rgb)
+  {
     shading->SetObscuranceImage(obscurance);
     window->Render();
     if (!shading->IsActive())

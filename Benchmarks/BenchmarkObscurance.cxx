@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // BenchmarkObscurance: run time, scaling and memory of vtkImageObscurance on real volumes,
 // checked against the project's performance targets, and the fast filter compared with the
 // brute-force reference (speed and agreement).
@@ -96,8 +98,10 @@ bool ParseOptions(int argc, char* argv[], Options& o, int& status)
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
   // strict numbers, the same help and error output as every program of the project.
   ObscuranceArgumentParser p;
-  auto list = [](std::vector<std::string>& target) {
-    return [&target](const std::string&, const std::string& value) {
+  auto list = [](std::vector<std::string>& target)
+  {
+    return [&target](const std::string&, const std::string& value)
+    {
       target = Split(value);
       return true;
     };
@@ -111,12 +115,12 @@ bool ParseOptions(int argc, char* argv[], Options& o, int& status)
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 1, 1000000, o.Repeat); });
   p.AddOption("--block",
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 2, 4096, o.Block); });
-  p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
-    return p.Int(f, v, 1, 1 << 20, o.Directions);
-  });
-  p.AddOption("--dmax", [&](const std::string& f, const std::string& v) {
-    return p.Number(f, v, 0.0, 1e30, o.MaxDistance, true);
-  });
+  p.AddOption("--directions",
+    [&](const std::string& f, const std::string& v)
+    { return p.Int(f, v, 1, 1 << 20, o.Directions); });
+  p.AddOption("--dmax",
+    [&](const std::string& f, const std::string& v)
+    { return p.Number(f, v, 0.0, 1e30, o.MaxDistance, true); });
   p.AddSwitch("--quick", [&] { o.Quick = true; });
   p.AddSwitch("--single", [&] { o.Single = true; });
   p.AddSwitch("--spectral", [&] { o.Spectral = true; });
@@ -193,9 +197,8 @@ public:
     this->Filter->SetMaxDistance(dmax);
     this->Filter->SetNumberOfDirections(directions);
     this->Filter->SetColorTransferFunction(colours);
-    this->Errors->SetCallback([](vtkObject*, unsigned long, void* failed, void*) {
-      *static_cast<bool*>(failed) = true;
-    });
+    this->Errors->SetCallback(
+      [](vtkObject*, unsigned long, void* failed, void*) { *static_cast<bool*>(failed) = true; });
     this->Errors->SetClientData(&this->Failed);
     this->Filter->AddObserver(vtkCommand::ErrorEvent, this->Errors);
   }
@@ -329,9 +332,9 @@ void PrintTable(const std::string& title, const std::vector<Row>& rows)
   for (const Row& r : rows)
   {
     std::cout << std::left << std::setw(44) << r.Label << std::right << std::setw(16) << r.Shown
-              << std::setw(6) << (r.Runs > 0 ? std::to_string(r.Runs) : "") << "   "
-              << std::left << std::setw(34) << r.Target
-              << (r.Pass < 0 ? "" : (r.Pass ? "PASS" : "MISS")) << "\n";
+              << std::setw(6) << (r.Runs > 0 ? std::to_string(r.Runs) : "") << "   " << std::left
+              << std::setw(34) << r.Target << (r.Pass < 0 ? "" : (r.Pass ? "PASS" : "MISS"))
+              << "\n";
   }
   std::cout << std::flush;
 }
@@ -350,7 +353,8 @@ std::string RowsJson(const std::vector<Row>& rows, int indent)
       .Add("samples", Bench::JsonArray(rows[i].Samples))
       .String("target", rows[i].Target)
       .Add("pass", rows[i].Pass < 0 ? "null" : (rows[i].Pass ? "true" : "false"));
-    text += std::string(indent + 2, ' ') + o.Text(indent + 2) + (i + 1 < rows.size() ? ",\n" : "\n");
+    text +=
+      std::string(indent + 2, ' ') + o.Text(indent + 2) + (i + 1 < rows.size() ? ",\n" : "\n");
   }
   return text + std::string(indent, ' ') + "]";
 }
@@ -464,7 +468,8 @@ struct VolumeBenchmark
     r.Unit = "x";
     r.Runs = this->Opt.Repeat;
     r.Samples = ratios;
-    r.Extra.Number("median_time_a_s", Bench::Median(ta)).Number("median_time_b_s", Bench::Median(tb));
+    r.Extra.Number("median_time_a_s", Bench::Median(ta))
+      .Number("median_time_b_s", Bench::Median(tb));
     r.Extra.Add("times_a_s", Bench::JsonArray(ta)).Add("times_b_s", Bench::JsonArray(tb));
     std::ostringstream shown;
     shown << std::fixed << std::setprecision(2) << r.Value << "x";
@@ -478,8 +483,8 @@ struct VolumeBenchmark
     Runner scalar(this->Volume.Image, 42, 64.0, nullptr);
     Runner spectral(this->Volume.Image, 42, 64.0, colours);
     spectral.Run(); // warm-up (tables, first touch of the colour output)
-    Row s = this->Ratio("spectral_ratio_42", "spectral / scalar time, 42 directions", scalar,
-      spectral);
+    Row s =
+      this->Ratio("spectral_ratio_42", "spectral / scalar time, 42 directions", scalar, spectral);
     s.Target = "<= 1.50x";
     s.Pass = s.Value <= 1.5;
     this->Rows.push_back(s);
@@ -509,13 +514,15 @@ struct VolumeBenchmark
     Runner runner1(this->Volume.Image, 42, 64.0, nullptr);
     Runner runner2(this->Volume.Image, 42, 64.0, nullptr);
     int seen1 = 0, seen2 = 0;
-    Row r = this->Ratio("thread_speedup_42", "speed-up 2 threads vs 1, 42 directions", runner2,
-      runner1,
-      [&] {
+    Row r = this->Ratio(
+      "thread_speedup_42", "speed-up 2 threads vs 1, 42 directions", runner2, runner1,
+      [&]
+      {
         vtkSMPTools::Initialize(2);
         seen2 = vtkSMPTools::GetEstimatedNumberOfThreads();
       },
-      [&] {
+      [&]
+      {
         vtkSMPTools::Initialize(1);
         seen1 = vtkSMPTools::GetEstimatedNumberOfThreads();
       });
@@ -549,7 +556,8 @@ struct VolumeBenchmark
       std::ostringstream command;
       command << Bench::ShellQuote(this->Self) << " --single --data "
               << Bench::ShellQuote(this->Opt.DataDir) << " --volume "
-              << Bench::ShellQuote(this->Volume.Name == "vessels256" ? "aneurism" : this->Volume.Name)
+              << Bench::ShellQuote(
+                   this->Volume.Name == "vessels256" ? "aneurism" : this->Volume.Name)
               << " --directions " << p.Directions << " --dmax " << p.MaxDistance
               << (p.Spectral ? " --spectral" : "") << " 2>&1";
       int status = 0;
@@ -557,7 +565,8 @@ struct VolumeBenchmark
       const auto v = ParseSingle(output);
       std::ostringstream label;
       label << "peak memory, " << p.Directions << " dirs"
-            << (p.MaxDistance != 64 ? ", dmax " + std::to_string(static_cast<int>(p.MaxDistance)) : "")
+            << (p.MaxDistance != 64 ? ", dmax " + std::to_string(static_cast<int>(p.MaxDistance))
+                                    : "")
             << (p.Spectral ? ", spectral" : "");
       Row r;
       r.Name = "peak_memory_" + std::to_string(p.Directions) + "_dmax" +
@@ -593,8 +602,8 @@ struct VolumeBenchmark
       if (v.at("reset") > 0)
       {
         // High-water mark of the execution alone, above the loaded input.
-        r.Extra.Number("filter_peak_above_load_mib",
-          (v.at("peak_kib") - v.at("before_filter_kib")) / 1024.0);
+        r.Extra.Number(
+          "filter_peak_above_load_mib", (v.at("peak_kib") - v.at("before_filter_kib")) / 1024.0);
       }
       this->Rows.push_back(r);
     }
@@ -653,8 +662,8 @@ struct VolumeBenchmark
         }
 
     std::ostringstream blockText;
-    blockText << "[" << block[0] << "," << block[1] << "]x[" << block[2] << "," << block[3]
-              << "]x[" << block[4] << "," << block[5] << "]";
+    blockText << "[" << block[0] << "," << block[1] << "]x[" << block[2] << "," << block[3] << "]x["
+              << block[4] << "," << block[5] << "]";
     const double perVoxel = refTime / blockVoxels;
     const double extrapolated = perVoxel * this->Volume.Voxels();
 
@@ -716,8 +725,8 @@ std::string VolumeJson(const VolumeBenchmark& b, Bench::JsonObject& extra, int p
   extra.String("name", b.Volume.Name)
     .String("source", b.Volume.Source)
     .Bool("synthetic", b.Volume.Synthetic)
-    .Add("dimensions",
-      Bench::JsonArray({ e[1] - e[0] + 1.0, e[3] - e[2] + 1.0, e[5] - e[4] + 1.0 }))
+    .Add(
+      "dimensions", Bench::JsonArray({ e[1] - e[0] + 1.0, e[3] - e[2] + 1.0, e[5] - e[4] + 1.0 }))
     .Add("spacing", Bench::JsonArray({ sp[0], sp[1], sp[2] }))
     .String("scalar_type", b.Volume.Scalars()->GetDataTypeAsString())
     .Number("input_mib", b.Volume.Bytes() / MiB)
@@ -752,12 +761,11 @@ int main(int argc, char* argv[])
 
   Bench::JsonObject machine = Bench::MachineJson();
   std::cout << "vtkImageObscurance benchmark: Intensity, SquareRoot, dmax 64 unless noted\n"
-            << "machine: " << Bench::CpuModel() << ", "
-            << std::thread::hardware_concurrency() << " logical cores, " << std::fixed
-            << std::setprecision(1) << Bench::TotalMemoryGiB() << " GiB; VTK "
-            << vtkVersion::GetVTKVersion() << ", SMP " << vtkSMPTools::GetBackend() << " with "
-            << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads; " << Bench::Today()
-            << "\nmedians of " << o.Repeat
+            << "machine: " << Bench::CpuModel() << ", " << std::thread::hardware_concurrency()
+            << " logical cores, " << std::fixed << std::setprecision(1) << Bench::TotalMemoryGiB()
+            << " GiB; VTK " << vtkVersion::GetVTKVersion() << ", SMP " << vtkSMPTools::GetBackend()
+            << " with " << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads; "
+            << Bench::Today() << "\nmedians of " << o.Repeat
             << " runs (162 directions: fewer); ratios: medians of interleaved per-round ratios\n"
             << "time targets are for 256^3 voxels and scale with the voxel count\n";
 
@@ -784,9 +792,8 @@ int main(int argc, char* argv[])
     Bench::JsonObject extra;
     try
     {
-      auto wanted = [&](const char* test) {
-        return std::find(o.Tests.begin(), o.Tests.end(), test) != o.Tests.end();
-      };
+      auto wanted = [&](const char* test)
+      { return std::find(o.Tests.begin(), o.Tests.end(), test) != o.Tests.end(); };
       if (wanted("directions"))
         b.Directions();
       if (wanted("spectral"))
@@ -816,8 +823,8 @@ int main(int argc, char* argv[])
     }
     totalMisses += misses;
     std::ostringstream title;
-    title << volume.Name << " (" << volume.Describe() << ", " << std::fixed
-          << std::setprecision(1) << volume.Bytes() / MiB << " MiB"
+    title << volume.Name << " (" << volume.Describe() << ", " << std::fixed << std::setprecision(1)
+          << volume.Bytes() / MiB << " MiB"
           << (volume.Synthetic ? ", synthetic: " + volume.Source : "") << "): " << passes
           << " PASS, " << misses << " MISS";
     PrintTable(title.str(), b.Rows);
@@ -858,6 +865,8 @@ int main(int argc, char* argv[])
     return 1;
   }
   // A missed target is a finding, not a failure of the program.
-  std::cout << "\n" << (totalMisses ? std::to_string(totalMisses) + " target(s) missed" : "all targets met") << "\n";
+  std::cout << "\n"
+            << (totalMisses ? std::to_string(totalMisses) + " target(s) missed" : "all targets met")
+            << "\n";
   return 0;
 }

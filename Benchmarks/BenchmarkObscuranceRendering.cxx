@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Frame time of obscurance shading (vtkObscuranceVolumeShading) against the same GPU ray
 // cast without it, measured in the same run: two windows with identical scenes, rendered in
 // turn (so that load on the machine hits both alike), the camera turning between frames.
@@ -47,20 +49,19 @@ struct Options
 
 void Usage(std::ostream& os, const char* program)
 {
-  os
-    << "Usage: " << program << " [options]\n\n"
-    << "Median frame time of a vtkGPUVolumeRayCastMapper rendering with obscurance shading\n"
-    << "(vtkObscuranceVolumeShading, Modulate) and without, in the same run, and their ratio.\n"
-    << "Needs an X display (under Xvfb: xvfb-run -a -s \"-screen 0 1280x1024x24\").\n\n"
-    << "  --sizes N[,N...]     volume sizes N^3 (default 128,256)\n"
-    << "  --phantoms P[,P...]  vessels (sparse, aneurism-like) and/or spheres (dense nested\n"
-    << "                       shells, most samples non-transparent; default both)\n"
-    << "  --window WxH         window size (default 512x512)\n"
-    << "  --frames N           timed frames per case and variant (default 7)\n"
-    << "  --directions N       obscurance directions, 12/42/162 (default 12; the values do not\n"
-    << "                       change the rendering cost)\n"
-    << "  --json FILE          also write the results as JSON\n"
-    << "  --help               this text\n";
+  os << "Usage: " << program << " [options]\n\n"
+     << "Median frame time of a vtkGPUVolumeRayCastMapper rendering with obscurance shading\n"
+     << "(vtkObscuranceVolumeShading, Modulate) and without, in the same run, and their ratio.\n"
+     << "Needs an X display (under Xvfb: xvfb-run -a -s \"-screen 0 1280x1024x24\").\n\n"
+     << "  --sizes N[,N...]     volume sizes N^3 (default 128,256)\n"
+     << "  --phantoms P[,P...]  vessels (sparse, aneurism-like) and/or spheres (dense nested\n"
+     << "                       shells, most samples non-transparent; default both)\n"
+     << "  --window WxH         window size (default 512x512)\n"
+     << "  --frames N           timed frames per case and variant (default 7)\n"
+     << "  --directions N       obscurance directions, 12/42/162 (default 12; the values do not\n"
+     << "                       change the rendering cost)\n"
+     << "  --json FILE          also write the results as JSON\n"
+     << "  --help               this text\n";
 }
 
 std::vector<std::string> Split(const std::string& text)
@@ -83,41 +84,50 @@ bool Parse(int argc, char* argv[], Options& options, int& status)
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
   // strict numbers.
   ObscuranceArgumentParser p;
-  p.AddOption("--sizes", [&](const std::string& f, const std::string& v) {
-    options.Sizes.clear();
-    for (const auto& size : Split(v))
+  p.AddOption("--sizes",
+    [&](const std::string& f, const std::string& v)
     {
-      int n = 0;
-      if (!p.Int(f, size, 1, 1 << 20, n))
+      options.Sizes.clear();
+      for (const auto& size : Split(v))
       {
-        return false;
+        int n = 0;
+        if (!p.Int(f, size, 1, 1 << 20, n))
+        {
+          return false;
+        }
+        options.Sizes.push_back(n);
       }
-      options.Sizes.push_back(n);
-    }
-    return true;
-  });
-  p.AddOption("--phantoms", [&](const std::string&, const std::string& v) {
-    options.Phantoms = Split(v);
-    return true;
-  });
-  p.AddOption("--window", [&](const std::string& f, const std::string& v) {
-    const auto parts = ObscuranceArgumentParser::Split(v, 'x');
-    return (parts.size() == 2 && p.Int(f, parts[0], 16, 8192, options.Width) &&
-             p.Int(f, parts[1], 16, 8192, options.Height)) ||
-      p.Fail(f + ": expected WxH with sizes in 16..8192, got '" + v + "'");
-  });
-  p.AddOption("--frames", [&](const std::string& f, const std::string& v) {
-    return p.Int(f, v, 1, 1000000, options.Frames);
-  });
-  p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
-    return p.Int(f, v, 1, 1 << 20, options.Directions);
-  });
-  p.AddOption("--json", [&](const std::string&, const std::string& v) {
-    options.Json = v;
-    return true;
-  });
+      return true;
+    });
+  p.AddOption("--phantoms",
+    [&](const std::string&, const std::string& v)
+    {
+      options.Phantoms = Split(v);
+      return true;
+    });
+  p.AddOption("--window",
+    [&](const std::string& f, const std::string& v)
+    {
+      const auto parts = ObscuranceArgumentParser::Split(v, 'x');
+      return (parts.size() == 2 && p.Int(f, parts[0], 16, 8192, options.Width) &&
+               p.Int(f, parts[1], 16, 8192, options.Height)) ||
+        p.Fail(f + ": expected WxH with sizes in 16..8192, got '" + v + "'");
+    });
+  p.AddOption("--frames",
+    [&](const std::string& f, const std::string& v)
+    { return p.Int(f, v, 1, 1000000, options.Frames); });
+  p.AddOption("--directions",
+    [&](const std::string& f, const std::string& v)
+    { return p.Int(f, v, 1, 1 << 20, options.Directions); });
+  p.AddOption("--json",
+    [&](const std::string&, const std::string& v)
+    {
+      options.Json = v;
+      return true;
+    });
   p.AddHelp("-h,--help");
-  if (!p.ParseProgramArguments(argc, argv, [&](std::ostream& os) { Usage(os, argv[0]); }, status))
+  if (!p.ParseProgramArguments(
+        argc, argv, [&](std::ostream& os) { Usage(os, argv[0]); }, status))
   {
     return false;
   }
@@ -133,7 +143,8 @@ bool Parse(int argc, char* argv[], Options& options, int& status)
   {
     if (phantom != "vessels" && phantom != "spheres")
     {
-      status = ObscuranceArgumentParser::UsageError(argv[0], std::string("Unknown phantom: ") + phantom);
+      status =
+        ObscuranceArgumentParser::UsageError(argv[0], std::string("Unknown phantom: ") + phantom);
       return false;
     }
   }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // BenchmarkObscuranceUpdate: the CPU time of one vtkImageObscurance::Update(), for
 // compare_libraries.py, which runs it against two builds of the library in turn
 // (LD_LIBRARY_PATH), so that they are measured interleaved in one run.
@@ -34,25 +36,29 @@ int main(int argc, char* argv[])
   double dmax = 64.0;
   int threads = 1;
   ObscuranceArgumentParser p;
-  p.SetPositional("input", [&](const std::string&, const std::string& v) {
-    if (volume.empty())
+  p.SetPositional("input",
+    [&](const std::string&, const std::string& v)
     {
-      volume = v;
-      return true;
-    }
-    return directions == 0 ? p.Int("DIRECTIONS", v, 1, 1 << 20, directions)
-                           : p.Fail("unexpected argument '" + v + "' (see --help)");
-  });
+      if (volume.empty())
+      {
+        volume = v;
+        return true;
+      }
+      return directions == 0 ? p.Int("DIRECTIONS", v, 1, 1 << 20, directions)
+                             : p.Fail("unexpected argument '" + v + "' (see --help)");
+    });
   p.AddSwitch("--spectral", [&] { spectral = true; });
-  p.AddOption("--dmax", [&](const std::string& f, const std::string& v) {
-    return p.Number(f, v, 0.0, 1e30, dmax, true);
-  });
+  p.AddOption("--dmax",
+    [&](const std::string& f, const std::string& v)
+    { return p.Number(f, v, 0.0, 1e30, dmax, true); });
   p.AddOption("--threads",
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 0, 4096, threads); });
   p.AddHelp("-h,--help");
   int status = EXIT_SUCCESS;
-  if (!p.ParseProgramArguments(argc, argv,
-        [](std::ostream& os) {
+  if (!p.ParseProgramArguments(
+        argc, argv,
+        [](std::ostream& os)
+        {
           os << "Usage: BenchmarkObscuranceUpdate VOLUME.vti DIRECTIONS [--spectral] "
                 "[--dmax D] [--threads N]\nPrints the CPU seconds of one Update().\n";
         },

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // BenchmarkSaliency: run time of vtkImageSaliency and vtkViewpointSaliency on a 256^3
 // volume, checked against the project's targets (saliency of a 256^3 obscurance volume in
 // at most 0.4 s; ranking 162 viewpoints of a 256^3 volume in at most 4 s, on two cores).
@@ -80,12 +82,12 @@ bool Parse(int argc, char* argv[], Options& options, int& status)
   p.AddText("--data", options.DataDir);
   p.AddText("--volume", options.Volume);
   p.AddText("--json", options.Json);
-  p.AddOption("--repeat", [&](const std::string& f, const std::string& v) {
-    return p.Int(f, v, 1, 1000000, options.Repeat);
-  });
-  p.AddOption("--threads", [&](const std::string& f, const std::string& v) {
-    return p.Int(f, v, 0, 4096, options.Threads);
-  });
+  p.AddOption("--repeat",
+    [&](const std::string& f, const std::string& v)
+    { return p.Int(f, v, 1, 1000000, options.Repeat); });
+  p.AddOption("--threads",
+    [&](const std::string& f, const std::string& v)
+    { return p.Int(f, v, 0, 4096, options.Threads); });
   p.AddHelp("-h,--help");
   return p.ParseProgramArguments(argc, argv, Usage, status);
 }
@@ -221,7 +223,9 @@ int main(int argc, char* argv[])
     saliency->SetNeighborhoodRadius(radius);
     results.push_back(Time(
       "saliency, radius " + std::to_string(radius) + (radius == 2 ? " (5^3, default)" : " (3^3)"),
-      radius == 2 ? 0.4 : 0.0, options.Repeat, [&]() {
+      radius == 2 ? 0.4 : 0.0, options.Repeat,
+      [&]()
+      {
         saliency->Modified();
         saliency->Update();
       }));
@@ -251,7 +255,9 @@ int main(int argc, char* argv[])
       views->SetNumberOfViewpoints(count);
       Result r = Time(std::to_string(count) + " viewpoints, " +
           (opacity == sparse.Get() ? "sparse opacity" : "dense opacity"),
-        count == 162 ? 4.0 : 0.0, options.Repeat, [&]() {
+        count == 162 ? 4.0 : 0.0, options.Repeat,
+        [&]()
+        {
           views->Modified();
           views->Update();
         });

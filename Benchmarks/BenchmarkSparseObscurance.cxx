@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // BenchmarkSparseObscurance: vtkSparseImageObscurance on a large sparse vessel phantom
 // against the targets (1024^3, 42 directions, dmax 64 voxels: at most 60 s and
 // 2.5 GiB of peak memory), and on a 256^3 phantom against the dense vtkImageObscurance
@@ -76,10 +78,10 @@ bool ParseOptions(int argc, char* argv[], Options& o, int& status)
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
   // strict numbers, the same help and error output as every program of the project.
   ObscuranceArgumentParser p;
-  auto integer = [&](int low, int high, int& target) {
-    return [&p, low, high, &target](const std::string& f, const std::string& v) {
-      return p.Int(f, v, low, high, target);
-    };
+  auto integer = [&](int low, int high, int& target)
+  {
+    return [&p, low, high, &target](const std::string& f, const std::string& v)
+    { return p.Int(f, v, low, high, target); };
   };
   p.AddOption("--size", integer(2, 1 << 14, o.Size));
   p.AddOption("--check-size", integer(2, 1 << 14, o.CheckSize));
@@ -87,12 +89,12 @@ bool ParseOptions(int argc, char* argv[], Options& o, int& status)
   p.AddOption("--slab", integer(0, 1 << 20, o.Slab));
   p.AddOption("--repeat", integer(1, 1000000, o.Repeat));
   p.AddOption("--seed", integer(-(1 << 30), 1 << 30, o.Seed));
-  p.AddOption("--threshold", [&](const std::string& f, const std::string& v) {
-    return p.Number(f, v, -1e30, 1e30, o.Threshold);
-  });
-  p.AddOption("--dmax", [&](const std::string& f, const std::string& v) {
-    return p.Number(f, v, 0.0, 1e30, o.MaxDistance, true);
-  });
+  p.AddOption("--threshold",
+    [&](const std::string& f, const std::string& v)
+    { return p.Number(f, v, -1e30, 1e30, o.Threshold); });
+  p.AddOption("--dmax",
+    [&](const std::string& f, const std::string& v)
+    { return p.Number(f, v, 0.0, 1e30, o.MaxDistance, true); });
   p.AddText("--data", o.DataDir);
   p.AddText("--json", o.Json);
   p.AddSwitch("--skip-large", [&] { o.SkipLarge = true; });
@@ -158,17 +160,16 @@ Bench::JsonObject Large(const Options& o, bool& pass)
   pass = peakGiB <= 2.5 && t.first <= 60.0 && active / voxels <= 0.03;
 
   std::cout << std::fixed << std::setprecision(3);
-  std::cout << "  voxels " << voxels << ", active " << active << " ("
-            << 100.0 * active / voxels << "%)\n"
+  std::cout << "  voxels " << voxels << ", active " << active << " (" << 100.0 * active / voxels
+            << "%)\n"
             << "  wall " << t.first << " s (source alone " << sourceWall
-            << " s, so the filter about " << filterWall << " s), CPU " << t.second
-            << " s (source " << sourceCpu << " s)\n"
+            << " s, so the filter about " << filterWall << " s), CPU " << t.second << " s (source "
+            << sourceCpu << " s)\n"
             << "  peak RSS (VmHWM) " << peakGiB << " GiB" << (reset ? "" : " (not reset)")
             << ", RSS before " << baseKiB / 1024.0 << " MiB; filter's own peak "
             << sparse->GetPeakMemoryBytes() / MiB << " MiB, output "
             << sparse->GetOutputMemoryBytes() / MiB << " MiB\n"
-            << "  targets: <= 60 s, <= 2.5 GiB, <= 3% active: " << (pass ? "PASS" : "FAIL")
-            << "\n";
+            << "  targets: <= 60 s, <= 2.5 GiB, <= 3% active: " << (pass ? "PASS" : "FAIL") << "\n";
 
   Bench::JsonObject json;
   json.Number("size", o.Size)
@@ -245,10 +246,9 @@ Bench::JsonObject Check(
   const bool sameSet = counted == out->GetNumberOfPoints();
   pass = sameSet && worst <= 1e-6;
   const double active = static_cast<double>(out->GetNumberOfPoints());
-  std::cout << std::setprecision(4) << "  active " << active << " of "
-            << image->GetNumberOfPoints() << " ("
-            << 100.0 * active / image->GetNumberOfPoints() << "%), same set as the threshold: "
-            << (sameSet ? "yes" : "NO") << "\n"
+  std::cout << std::setprecision(4) << "  active " << active << " of " << image->GetNumberOfPoints()
+            << " (" << 100.0 * active / image->GetNumberOfPoints()
+            << "%), same set as the threshold: " << (sameSet ? "yes" : "NO") << "\n"
             << "  max |sparse - dense| on the active voxels: " << std::scientific << worst
             << std::fixed << "\n"
             << "  median wall: sparse " << Bench::Median(sparseWall) << " s, dense "
@@ -261,8 +261,8 @@ Bench::JsonObject Check(
   const int* e = image->GetExtent();
   Bench::JsonObject json;
   json.String("volume", name)
-    .Add("dimensions",
-      Bench::JsonArray({ e[1] - e[0] + 1.0, e[3] - e[2] + 1.0, e[5] - e[4] + 1.0 }))
+    .Add(
+      "dimensions", Bench::JsonArray({ e[1] - e[0] + 1.0, e[3] - e[2] + 1.0, e[5] - e[4] + 1.0 }))
     .Number("threshold", threshold)
     .Number("active_voxels", active)
     .Number("active_fraction", active / image->GetNumberOfPoints())
@@ -319,8 +319,7 @@ int main(int argc, char* argv[])
       for (double threshold : { 40.0, 120.0 })
       {
         bool pass = true;
-        checks.push_back(
-          Check(o, volume.Image, "aneurism (real, 256^3)", threshold, pass).Text(4));
+        checks.push_back(Check(o, volume.Image, "aneurism (real, 256^3)", threshold, pass).Text(4));
         checkPass = checkPass && pass;
       }
       root.Add("real", "[\n    " + checks[0] + ",\n    " + checks[1] + "\n  ]");

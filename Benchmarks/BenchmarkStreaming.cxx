@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Streaming benchmark: vtkImageObscurance (and obscurance -> vtkImageSaliency) of a dense
 // N^3 volume processed piece by piece, so that the whole float output never exists in memory.
 // The source (vtkImageVesselTreeSource with background noise: every voxel non-zero) generates
@@ -45,21 +47,21 @@ struct Options
 
 void Usage(std::ostream& os, const char* program)
 {
-  os
-    << "Usage: " << program << " [options]\n\n"
-    << "Obscurance (and obscurance -> saliency) of a dense N^3 phantom, streamed in pieces;\n"
-    << "wall time, CPU time and peak resident memory per number of pieces, each configuration\n"
-    << "in its own child process.\n\n"
-    << "  --size N            volume N^3 (default 512)\n"
-    << "  --pieces LIST       numbers of pieces, e.g. 1,8,16,32,64 (default); 1 = whole volume\n"
-    << "  --filters LIST      obscurance, saliency (obscurance -> unscaled saliency; default both)\n"
-    << "  --directions N      obscurance directions (default 12)\n"
-    << "  --max-distance D    dmax in voxels, which is also the halo (default 16)\n"
-    << "  --noise A           background noise of the phantom, 1..20 (default 10: dense)\n"
-    << "  --write DIR         also write each output as DIR/<filter>-<pieces>.raw (float32)\n"
-    << "  --json FILE         write the results as JSON\n"
-    << "  --markdown FILE     write the table as Markdown\n"
-    << "  --help              this text\n";
+  os << "Usage: " << program << " [options]\n\n"
+     << "Obscurance (and obscurance -> saliency) of a dense N^3 phantom, streamed in pieces;\n"
+     << "wall time, CPU time and peak resident memory per number of pieces, each configuration\n"
+     << "in its own child process.\n\n"
+     << "  --size N            volume N^3 (default 512)\n"
+     << "  --pieces LIST       numbers of pieces, e.g. 1,8,16,32,64 (default); 1 = whole volume\n"
+     << "  --filters LIST      obscurance, saliency (obscurance -> unscaled saliency; default "
+        "both)\n"
+     << "  --directions N      obscurance directions (default 12)\n"
+     << "  --max-distance D    dmax in voxels, which is also the halo (default 16)\n"
+     << "  --noise A           background noise of the phantom, 1..20 (default 10: dense)\n"
+     << "  --write DIR         also write each output as DIR/<filter>-<pieces>.raw (float32)\n"
+     << "  --json FILE         write the results as JSON\n"
+     << "  --markdown FILE     write the table as Markdown\n"
+     << "  --help              this text\n";
 }
 
 std::vector<std::string> Split(const std::string& text)
@@ -82,8 +84,10 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
   // The project's one parser (ObscuranceArgumentParser): --flag value or --flag=value,
   // strict numbers (main handles --help before).
   ObscuranceArgumentParser parser;
-  auto integers = [&](std::vector<int>& target) {
-    return [&parser, &target](const std::string& f, const std::string& v) {
+  auto integers = [&](std::vector<int>& target)
+  {
+    return [&parser, &target](const std::string& f, const std::string& v)
+    {
       target.clear();
       for (const std::string& item : Split(v))
       {
@@ -97,30 +101,33 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
       return true;
     };
   };
-  parser.AddOption("--size", [&](const std::string& f, const std::string& v) {
-    return parser.Int(f, v, 1, 1 << 20, o.Size);
-  });
+  parser.AddOption("--size",
+    [&](const std::string& f, const std::string& v)
+    { return parser.Int(f, v, 1, 1 << 20, o.Size); });
   parser.AddOption("--pieces", integers(o.Pieces));
-  parser.AddOption("--filters", [&](const std::string&, const std::string& v) {
-    o.Filters = Split(v);
-    return true;
-  });
-  parser.AddOption("--directions", [&](const std::string& f, const std::string& v) {
-    return parser.Int(f, v, 1, 1 << 20, o.Directions);
-  });
-  parser.AddOption("--max-distance", [&](const std::string& f, const std::string& v) {
-    return parser.Number(f, v, 0.0, 1e30, o.MaxDistance, true);
-  });
-  parser.AddOption("--noise", [&](const std::string& f, const std::string& v) {
-    return parser.Int(f, v, 0, 255, o.Noise);
-  });
+  parser.AddOption("--filters",
+    [&](const std::string&, const std::string& v)
+    {
+      o.Filters = Split(v);
+      return true;
+    });
+  parser.AddOption("--directions",
+    [&](const std::string& f, const std::string& v)
+    { return parser.Int(f, v, 1, 1 << 20, o.Directions); });
+  parser.AddOption("--max-distance",
+    [&](const std::string& f, const std::string& v)
+    { return parser.Number(f, v, 0.0, 1e30, o.MaxDistance, true); });
+  parser.AddOption("--noise",
+    [&](const std::string& f, const std::string& v) { return parser.Int(f, v, 0, 255, o.Noise); });
   parser.AddText("--write", o.WriteDir);
   parser.AddText("--json", o.Json);
   parser.AddText("--markdown", o.Markdown);
-  parser.AddOption("--child-pieces", [&](const std::string& f, const std::string& v) {
-    o.Child = true;
-    return parser.Int(f, v, 1, 1 << 20, o.ChildPieces);
-  });
+  parser.AddOption("--child-pieces",
+    [&](const std::string& f, const std::string& v)
+    {
+      o.Child = true;
+      return parser.Int(f, v, 1, 1 << 20, o.ChildPieces);
+    });
   parser.AddText("--child-filter", o.ChildFilter);
   parser.AddHelp("-h,--help");
   if (!parser.ParseProgramArguments(
@@ -146,7 +153,8 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
   }
   if (o.Size < 8 || !(o.MaxDistance > 0))
   {
-    status = ObscuranceArgumentParser::UsageError(argv[0], "--size must be >= 8 and --max-distance > 0");
+    status =
+      ObscuranceArgumentParser::UsageError(argv[0], "--size must be >= 8 and --max-distance > 0");
     return false;
   }
   return true;
@@ -243,8 +251,8 @@ int RunChild(const Options& o)
       return EXIT_FAILURE;
     }
     const int* in = source->GetOutput()->GetExtent();
-    inputVoxels += static_cast<long long>(in[1] - in[0] + 1) * (in[3] - in[2] + 1) *
-      (in[5] - in[4] + 1);
+    inputVoxels +=
+      static_cast<long long>(in[1] - in[0] + 1) * (in[3] - in[2] + 1) * (in[5] - in[4] + 1);
     const float* v = static_cast<const float*>(values->GetVoidPointer(0));
     const vtkIdType count = values->GetNumberOfTuples();
     outputVoxels += count;
@@ -278,8 +286,8 @@ int RunChild(const Options& o)
   const double wall = Bench::Now() - wall0;
   const double cpu = Bench::CpuSeconds() - cpu0;
   std::cout << std::setprecision(12) << "RESULT wall=" << wall << " cpu=" << cpu
-            << " peak_kib=" << Bench::ProcStatusKiB("VmHWM") << " sum=" << sum
-            << " min=" << minimum << " max=" << maximum << " input_voxels=" << inputVoxels
+            << " peak_kib=" << Bench::ProcStatusKiB("VmHWM") << " sum=" << sum << " min=" << minimum
+            << " max=" << maximum << " input_voxels=" << inputVoxels
             << " output_voxels=" << outputVoxels << "\n";
   return EXIT_SUCCESS;
 }
@@ -366,11 +374,10 @@ int main(int argc, char* argv[])
     auto v = r.Values;
     const double peakMiB = v["peak_kib"] / 1024.0;
     md << std::fixed << "| " << r.Filter << " | " << r.Pieces << " | " << std::setprecision(1)
-       << v["wall"] << " | " << v["cpu"] << " | " << std::setprecision(2)
-       << v["cpu"] / v["wall"] << " | " << std::setprecision(0) << peakMiB << " | "
-       << std::setprecision(2) << peakMiB / outputMiB << " | " << v["input_voxels"] / voxels
-       << " | " << std::setprecision(6) << std::defaultfloat << v["sum"] << " | " << v["max"]
-       << " |\n";
+       << v["wall"] << " | " << v["cpu"] << " | " << std::setprecision(2) << v["cpu"] / v["wall"]
+       << " | " << std::setprecision(0) << peakMiB << " | " << std::setprecision(2)
+       << peakMiB / outputMiB << " | " << v["input_voxels"] / voxels << " | "
+       << std::setprecision(6) << std::defaultfloat << v["sum"] << " | " << v["max"] << " |\n";
     Bench::JsonObject object;
     object.String("filter", r.Filter)
       .Number("pieces", r.Pieces)
@@ -408,8 +415,7 @@ int main(int argc, char* argv[])
   {
     std::ofstream(o.Markdown) << "Size " << o.Size << "^3 (input " << inputMiB
                               << " MiB uint8, full float output " << outputMiB << " MiB), "
-                              << o.Directions << " directions, dmax " << o.MaxDistance
-                              << ".\n\n"
+                              << o.Directions << " directions, dmax " << o.MaxDistance << ".\n\n"
                               << md.str();
   }
   bool ok = true;

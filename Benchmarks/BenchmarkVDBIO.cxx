@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // BenchmarkVDBIO: write and read times and file sizes of vtkObscuranceVDBWriter/Reader
 // against VTK's XML image format (.vti, zlib, appended raw: the format of the shared data).
 //
@@ -117,10 +119,12 @@ Result Run(const Case& c, const Options& options)
     writer->SetInputData(image);
     writer->SetFileName(vdb.c_str());
     writer->SetBackgroundValue(c.Background);
-    vdbWrite.push_back(Bench::Time([&] {
-      if (!writer->Write())
-        std::exit(EXIT_FAILURE);
-    }));
+    vdbWrite.push_back(Bench::Time(
+      [&]
+      {
+        if (!writer->Write())
+          std::exit(EXIT_FAILURE);
+      }));
     vtkNew<vtkObscuranceVDBReader> reader;
     reader->SetFileName(vdb.c_str());
     vdbRead.push_back(Bench::Time([&] { reader->Update(); }));
@@ -149,8 +153,8 @@ Result Run(const Case& c, const Options& options)
   result.VtiRead = Bench::Median(vtiRead);
   result.VdbBytes = FileBytes(vdb);
   result.VtiBytes = FileBytes(vti);
-  result.Exact = CheckExact(array, back->GetPointData()->GetScalars(), c.Background,
-    result.ActiveFraction);
+  result.Exact =
+    CheckExact(array, back->GetPointData()->GetScalars(), c.Background, result.ActiveFraction);
   vtksys::SystemTools::RemoveFile(vdb);
   vtksys::SystemTools::RemoveFile(vti);
   return result;
@@ -167,15 +171,15 @@ int main(int argc, char* argv[])
     p.AddText("--data", options.DataDir);
     p.AddText("--dir", options.Dir);
     p.AddText("--json", options.Json);
-    p.AddOption("--size", [&](const std::string& f, const std::string& v) {
-      return p.Int(f, v, 1, 1 << 14, options.Size);
-    });
-    p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
-      return p.Int(f, v, 1, 1 << 20, options.Directions);
-    });
-    p.AddOption("--repeat", [&](const std::string& f, const std::string& v) {
-      return p.Int(f, v, 1, 1000000, options.Repeat);
-    });
+    p.AddOption("--size",
+      [&](const std::string& f, const std::string& v)
+      { return p.Int(f, v, 1, 1 << 14, options.Size); });
+    p.AddOption("--directions",
+      [&](const std::string& f, const std::string& v)
+      { return p.Int(f, v, 1, 1 << 20, options.Directions); });
+    p.AddOption("--repeat",
+      [&](const std::string& f, const std::string& v)
+      { return p.Int(f, v, 1, 1000000, options.Repeat); });
     p.AddHelp("-h,--help");
     int status = EXIT_SUCCESS;
     if (!p.ParseProgramArguments(argc, argv, Usage, status))
@@ -190,14 +194,13 @@ int main(int argc, char* argv[])
   }
   if (options.Dir.empty())
   {
-    options.Dir = vtksys::SystemTools::GetEnv("TMPDIR") ? vtksys::SystemTools::GetEnv("TMPDIR")
-                                                         : "/tmp";
+    options.Dir =
+      vtksys::SystemTools::GetEnv("TMPDIR") ? vtksys::SystemTools::GetEnv("TMPDIR") : "/tmp";
   }
 
   std::vector<Case> cases;
   std::string error;
-  Bench::Volume aneurism =
-    Bench::ReadVolume(options.DataDir + "/aneurism.vti", "aneurism", error);
+  Bench::Volume aneurism = Bench::ReadVolume(options.DataDir + "/aneurism.vti", "aneurism", error);
   if (aneurism.Image)
   {
     std::cout << "obscurance of the aneurism (" << aneurism.Describe() << "), "
@@ -218,10 +221,8 @@ int main(int argc, char* argv[])
   }
   std::cout << "vessel phantom " << options.Size << "^3 (untimed)...\n";
   Bench::Volume vessels = Bench::VesselPhantom(options.Size, 1);
-  cases.push_back({ vessels.Name + "-density", vessels.Scalars()->GetName()
-                      ? vessels.Scalars()->GetName()
-                      : "",
-    0.0, vessels.Image });
+  cases.push_back({ vessels.Name + "-density",
+    vessels.Scalars()->GetName() ? vessels.Scalars()->GetName() : "", 0.0, vessels.Image });
   if (cases.back().Array.empty())
   {
     vessels.Scalars()->SetName("density");
@@ -238,11 +239,10 @@ int main(int argc, char* argv[])
   std::cout << "\nmedians of " << options.Repeat << " runs; load average " << load
             << " at start (shared machine: wall times grow with the load)\n\n";
   std::cout << std::left << std::setw(26) << "case" << std::right << std::setw(9) << "active"
-            << std::setw(11) << "raw MB" << std::setw(10) << "vdb MB" << std::setw(10)
-            << "vti MB" << std::setw(11) << "vdb wr s" << std::setw(11) << "vdb rd s"
-            << std::setw(13) << "rd no walk s" << std::setw(11) << "vti wr s" << std::setw(11)
-            << "vti rd s" << std::setw(7)
-            << "exact"
+            << std::setw(11) << "raw MB" << std::setw(10) << "vdb MB" << std::setw(10) << "vti MB"
+            << std::setw(11) << "vdb wr s" << std::setw(11) << "vdb rd s" << std::setw(13)
+            << "rd no walk s" << std::setw(11) << "vti wr s" << std::setw(11) << "vti rd s"
+            << std::setw(7) << "exact"
             << "\n";
   Bench::JsonObject json;
   json.Add("machine", Bench::MachineJson().Text(2));
@@ -255,8 +255,8 @@ int main(int argc, char* argv[])
               << std::setw(11) << r.RawBytes / 1e6 << std::setw(10) << r.VdbBytes / 1e6
               << std::setw(10) << r.VtiBytes / 1e6 << std::setprecision(3) << std::setw(11)
               << r.VdbWrite << std::setw(11) << r.VdbRead << std::setw(13) << r.VdbReadNoWalk
-              << std::setw(11) << r.VtiWrite
-              << std::setw(11) << r.VtiRead << std::setw(7) << (r.Exact ? "yes" : "NO") << "\n";
+              << std::setw(11) << r.VtiWrite << std::setw(11) << r.VtiRead << std::setw(7)
+              << (r.Exact ? "yes" : "NO") << "\n";
     allExact = allExact && r.Exact;
     Bench::JsonObject row;
     row.String("case", r.Name)

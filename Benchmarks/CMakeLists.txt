@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Benchmarks: standalone programs, not tests (they take minutes and their numbers depend on
 # the machine).  Run them by hand; see docs/benchmarks/ and docs/error-vs-runtime.md.
 # BenchmarkObscuranceUpdate is the child of compare_libraries.py (two builds of the library,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // ErrorVsRuntime: how the obscurance O converges with the number of directions, and what
 // each direction count costs.  For every volume, O at 12, 42, 162 and 642 directions is
 // compared with a 2562-direction result (RMSE, 99th percentile and maximum of |O - O_2562|
@@ -83,26 +85,30 @@ bool ParseOptions(int argc, char* argv[], Options& o, int& status)
   p.AddText("--data", o.DataDir);
   p.AddText("--csv", o.Csv);
   p.AddText("--json", o.Json);
-  p.AddOption("--volumes", [&](const std::string&, const std::string& v) {
-    o.Volumes = Split(v);
-    return true;
-  });
-  p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
-    o.Directions.clear();
-    for (const std::string& d : Split(v))
+  p.AddOption("--volumes",
+    [&](const std::string&, const std::string& v)
     {
-      int count = 0;
-      if (!p.Int(f, d, 1, 1 << 20, count))
+      o.Volumes = Split(v);
+      return true;
+    });
+  p.AddOption("--directions",
+    [&](const std::string& f, const std::string& v)
+    {
+      o.Directions.clear();
+      for (const std::string& d : Split(v))
       {
-        return false;
+        int count = 0;
+        if (!p.Int(f, d, 1, 1 << 20, count))
+        {
+          return false;
+        }
+        o.Directions.push_back(count);
       }
-      o.Directions.push_back(count);
-    }
-    return true;
-  });
-  p.AddOption("--reference", [&](const std::string& f, const std::string& v) {
-    return p.Int(f, v, 1, 1 << 20, o.Reference);
-  });
+      return true;
+    });
+  p.AddOption("--reference",
+    [&](const std::string& f, const std::string& v)
+    { return p.Int(f, v, 1, 1 << 20, o.Reference); });
   p.AddOption("--repeat",
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 1, 1000000, o.Repeat); });
   p.AddSwitch("--quick", [&] { quick = true; });
@@ -137,7 +143,8 @@ bool ParseOptions(int argc, char* argv[], Options& o, int& status)
 /// A real volume, a phantom (cubeN, vesselsN), or the aneurism's stand-in without data.
 Bench::Volume LoadVolume(const std::string& name, const Options& o, std::string& message)
 {
-  auto sizeAfter = [&](const std::string& prefix) {
+  auto sizeAfter = [&](const std::string& prefix)
+  {
     return name.compare(0, prefix.size(), prefix) == 0 && name.size() > prefix.size()
       ? std::atoi(name.c_str() + prefix.size())
       : 0;
@@ -154,8 +161,9 @@ Bench::Volume LoadVolume(const std::string& name, const Options& o, std::string&
   {
     if (name == "aneurism")
     {
-      message = "data folder " + o.DataDir + " not found: aneurism replaced by a synthetic "
-                                             "256^3 vessel tree";
+      message = "data folder " + o.DataDir +
+        " not found: aneurism replaced by a synthetic "
+        "256^3 vessel tree";
       return Bench::VesselPhantom(256, 1);
     }
     message = "data folder " + o.DataDir + " not found: " + name + " skipped";
@@ -185,11 +193,12 @@ double Run(vtkImageData* image, int directions, std::vector<float>& result)
   filter->SetMaxDistance(64.0);
   filter->SetNumberOfDirections(directions);
   const double seconds = Bench::Time([&] { filter->Update(); });
-  auto* o = vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("Obscurance"));
+  auto* o =
+    vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("Obscurance"));
   if (failed || !o)
   {
-    throw std::runtime_error("vtkImageObscurance failed at " + std::to_string(directions) +
-      " directions");
+    throw std::runtime_error(
+      "vtkImageObscurance failed at " + std::to_string(directions) + " directions");
   }
   result.assign(o->GetPointer(0), o->GetPointer(0) + o->GetNumberOfValues());
   return seconds;
@@ -230,13 +239,12 @@ int main(int argc, char* argv[])
   }
 
   Bench::JsonObject machine = Bench::MachineJson();
-  std::cout << "ErrorVsRuntime: Intensity, SquareRoot, dmax 64; error against "
-            << o.Reference << " directions; medians of " << o.Repeat << " runs\n"
+  std::cout << "ErrorVsRuntime: Intensity, SquareRoot, dmax 64; error against " << o.Reference
+            << " directions; medians of " << o.Repeat << " runs\n"
             << "machine: " << Bench::CpuModel() << ", " << std::thread::hardware_concurrency()
             << " logical cores; VTK " << vtkVersion::GetVTKVersion() << ", SMP "
-            << vtkSMPTools::GetBackend() << " with "
-            << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads; " << Bench::Today()
-            << "\n";
+            << vtkSMPTools::GetBackend() << " with " << vtkSMPTools::GetEstimatedNumberOfThreads()
+            << " threads; " << Bench::Today() << "\n";
 
   std::ostringstream csv;
   csv << "volume,synthetic,source,dimensions,directions,time_median_s,time_runs,rmse,p99_abs,"
@@ -287,7 +295,8 @@ int main(int argc, char* argv[])
               << std::setprecision(2) << referenceTime << " s\n";
     std::cout << "  " << std::setw(10) << "directions" << std::setw(12) << "time (s)"
               << std::setw(12) << "RMSE" << std::setw(12) << "p99 |err|" << std::setw(12)
-              << "max |err|" << "\n";
+              << "max |err|"
+              << "\n";
 
     std::string rows = "[\n";
     for (std::size_t j = 0; j < o.Directions.size(); ++j)

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Single-thread CPU time of vtkImageObscurance.Update(): two builds of the filter library,
 interleaved in one run.
 

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Instructions of vtkImageObscurance's RequestData: two builds of the filter library.
 
     instructions_compare.py --base DIR --new DIR [--configs LIST] [--data DIR] [--json FILE]

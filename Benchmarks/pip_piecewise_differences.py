@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Where pip's vtkPiecewiseFunction.GetValue differs from the core's (VTK 9.1's arithmetic).
 
     python pip_piecewise_differences.py [--functions N] [--json FILE]

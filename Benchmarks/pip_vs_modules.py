@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The pip package's vtkImageObscurance against the C++ module's, interleaved in one run.
 
     pip_vs_modules.py --pip-python VENV/bin/python --modules BUILD/lib/python3.11/dist-packages

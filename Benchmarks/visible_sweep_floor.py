@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """What one step of VisibleVoxelsOnly's sweep costs: voxels swept, instructions, branches.
 
     visible_sweep_floor.py --build BUILD --volume FILE.vti [--directions N] --json FILE

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # ObscuranceCore: the computation, in C++17 with no VTK (and no other dependency), so that
 # the VTK modules, the ParaView plugin and the pip package (pyproject.toml) build the same
 # kernel.  Public headers in obscurance/, the kernel's private headers in Kernel/.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "obscurance/Directions.h"
 
 #include <array>
@@ -28,7 +30,8 @@ int DirectionLevel(int count)
 
 const char* DirectionCountsText()
 {
-  static const std::string text = [] {
+  static const std::string text = []
+  {
     std::string joined;
     for (int i = 0; i < NumberOfDirectionCounts; ++i)
     {
@@ -52,10 +55,9 @@ std::vector<Vector3> GenerateDirections(int count)
   }
 
   const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Vector3> vertices = {
-    { 0, 1, phi }, { 0, -1, phi }, { 0, 1, -phi }, { 0, -1, -phi },
-    { 1, phi, 0 }, { -1, phi, 0 }, { 1, -phi, 0 }, { -1, -phi, 0 },
-    { phi, 0, 1 }, { -phi, 0, 1 }, { phi, 0, -1 }, { -phi, 0, -1 } };
+  std::vector<Vector3> vertices = { { 0, 1, phi }, { 0, -1, phi }, { 0, 1, -phi }, { 0, -1, -phi },
+    { 1, phi, 0 }, { -1, phi, 0 }, { 1, -phi, 0 }, { -1, -phi, 0 }, { phi, 0, 1 }, { -phi, 0, 1 },
+    { phi, 0, -1 }, { -phi, 0, -1 } };
   for (auto& v : vertices)
   {
     v = Normalize(v);
@@ -64,9 +66,8 @@ std::vector<Vector3> GenerateDirections(int count)
   // Faces: the 20 triangles are the vertex triples at mutual edge length 2 (unnormalised).
   std::vector<std::array<int, 3>> faces;
   const double edge = Distance(vertices[0], vertices[1]);
-  auto isEdge = [&](int a, int b) {
-    return std::abs(Distance(vertices[a], vertices[b]) - edge) < 1e-9;
-  };
+  auto isEdge = [&](int a, int b)
+  { return std::abs(Distance(vertices[a], vertices[b]) - edge) < 1e-9; };
   for (int a = 0; a < 12; ++a)
   {
     for (int b = a + 1; b < 12; ++b)
@@ -84,7 +85,8 @@ std::vector<Vector3> GenerateDirections(int count)
   for (int level = 0; level < levels; ++level)
   {
     std::map<std::pair<int, int>, int> midpoints;
-    auto midpoint = [&](int a, int b) {
+    auto midpoint = [&](int a, int b)
+    {
       const auto key = std::make_pair(std::min(a, b), std::max(a, b));
       const auto found = midpoints.find(key);
       if (found != midpoints.end())

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "obscurance/Obscurance.h"
 
 #include "obscurance/Directions.h"
@@ -41,8 +43,8 @@ std::string CheckExtents(const int inExtent[6], const int outExtent[6])
     // Line keys and windows are sums of up to three indices in int: keep them in range.
     if (inExtent[2 * j] < -MaxIndex || inExtent[2 * j + 1] > MaxIndex)
     {
-      message << "Input extent [" << inExtent[2 * j] << ", " << inExtent[2 * j + 1]
-              << "] on axis " << j << " exceeds the supported indices +-" << MaxIndex;
+      message << "Input extent [" << inExtent[2 * j] << ", " << inExtent[2 * j + 1] << "] on axis "
+              << j << " exceeds the supported indices +-" << MaxIndex;
       return message.str();
     }
   }
@@ -210,20 +212,22 @@ ObscuranceResult ComputeObscurance(
   bool completed = false;
   try
   {
-    completed = ForScalarType(input.Type, input.Scalars, [&](auto scalars) {
-      if (options.VisibleVoxelsOnly)
+    completed = ForScalarType(input.Type, input.Scalars,
+      [&](auto scalars)
       {
-        if (options.DataRange)
+        if (options.VisibleVoxelsOnly)
         {
-          std::copy(options.DataRange, options.DataRange + 2, dispatcher.DataRange);
+          if (options.DataRange)
+          {
+            std::copy(options.DataRange, options.DataRange + 2, dispatcher.DataRange);
+          }
+          else
+          {
+            ScalarRange(scalars, inVoxels, input.Stride, dispatcher.DataRange);
+          }
         }
-        else
-        {
-          ScalarRange(scalars, inVoxels, input.Stride, dispatcher.DataRange);
-        }
-      }
-      return dispatcher.Run(scalars, inVoxels);
-    });
+        return dispatcher.Run(scalars, inVoxels);
+      });
   }
   catch (const std::bad_alloc&)
   {
@@ -245,8 +249,8 @@ ObscuranceResult ComputeObscurance(
 
   // Convert: the sums hold sum(1 - rho) (and sum(ambient - rho C)); the results are one
   // (the ambient colour) minus their means.
-  ConvertAccumulators(result.Obscurance.get(), result.Spectral.get(), outVoxels,
-    directions.size(), settings.ObscuranceScale, settings.SpectralScale, options.Ambient);
+  ConvertAccumulators(result.Obscurance.get(), result.Spectral.get(), outVoxels, directions.size(),
+    settings.ObscuranceScale, settings.SpectralScale, options.Ambient);
   return result;
 }
 } // namespace obscurance

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "obscurance/Parallel.h"
 
 #include <algorithm>
@@ -152,9 +154,10 @@ private:
       if (now == seen)
       {
         std::unique_lock<std::mutex> lock(this->Mutex);
-        this->Wake.wait(lock, [&] {
-          return this->Stop.load() || this->Generation.load(std::memory_order_acquire) != seen;
-        });
+        this->Wake.wait(lock,
+          [&] {
+            return this->Stop.load() || this->Generation.load(std::memory_order_acquire) != seen;
+          });
         now = this->Generation.load(std::memory_order_acquire);
       }
       if (this->Stop.load())

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "obscurance/Phantoms.h"
 
 #include "obscurance/Parallel.h"
@@ -30,25 +32,27 @@ void FillCubePhantom(int size, int wallThickness, const int extent[6], std::uint
   const Index sliceStride = rowStride * (e[3] - e[2] + 1);
   const int width = e[1] - e[0] + 1;
   // Labels depend on the global index only, so every piece matches the whole volume.
-  ParallelFor(e[4], e[5] + 1, [&](Index zBegin, Index zEnd) {
-    for (int z = static_cast<int>(zBegin); z < zEnd; ++z)
+  ParallelFor(e[4], e[5] + 1,
+    [&](Index zBegin, Index zEnd)
     {
-      for (int y = e[2]; y <= e[3]; ++y)
+      for (int z = static_cast<int>(zBegin); z < zEnd; ++z)
       {
-        std::uint8_t* row = out + (z - e[4]) * sliceStride + (y - e[2]) * rowStride;
-        if (z < t)
+        for (int y = e[2]; y <= e[3]; ++y)
         {
-          std::memset(row, FloorLabel, width);
-          continue;
+          std::uint8_t* row = out + (z - e[4]) * sliceStride + (y - e[2]) * rowStride;
+          if (z < t)
+          {
+            std::memset(row, FloorLabel, width);
+            continue;
+          }
+          // x < t is the left wall whatever y is; beyond it the row is right wall or empty.
+          const std::uint8_t rest = y < t ? RightWallLabel : EmptyLabel;
+          const int split = std::min(std::max(t, e[0]), e[1] + 1); // first x that is not wall
+          std::memset(row, LeftWallLabel, split - e[0]);
+          std::memset(row + (split - e[0]), rest, e[1] + 1 - split);
         }
-        // x < t is the left wall whatever y is; beyond it the row is right wall or empty.
-        const std::uint8_t rest = y < t ? RightWallLabel : EmptyLabel;
-        const int split = std::min(std::max(t, e[0]), e[1] + 1); // first x that is not wall
-        std::memset(row, LeftWallLabel, split - e[0]);
-        std::memset(row + (split - e[0]), rest, e[1] + 1 - split);
       }
-    }
-  });
+    });
 }
 
 //------------------------------------------------------------------------------
@@ -87,36 +91,38 @@ void FillConcentricSpheres(
   const int* e = extent;
   const Index rowStride = e[1] - e[0] + 1;
   const Index sliceStride = rowStride * (e[3] - e[2] + 1);
-  ParallelFor(e[4], e[5] + 1, [&](Index zBegin, Index zEnd) {
-    for (int z = static_cast<int>(zBegin); z < zEnd; ++z)
+  ParallelFor(e[4], e[5] + 1,
+    [&](Index zBegin, Index zEnd)
     {
-      const double dz = z - centre;
-      for (int y = e[2]; y <= e[3]; ++y)
+      for (int z = static_cast<int>(zBegin); z < zEnd; ++z)
       {
-        const double dy = y - centre;
-        std::uint8_t* row = out + (z - e[4]) * sliceStride + (y - e[2]) * rowStride;
-        for (int x = e[0]; x <= e[1]; ++x)
+        const double dz = z - centre;
+        for (int y = e[2]; y <= e[3]; ++y)
         {
-          const double dx = x - centre;
-          const double r2 = dx * dx + dy * dy + dz * dz;
-          std::uint8_t v = 0;
-          if (r2 <= limit[2])
+          const double dy = y - centre;
+          std::uint8_t* row = out + (z - e[4]) * sliceStride + (y - e[2]) * rowStride;
+          for (int x = e[0]; x <= e[1]; ++x)
           {
-            v = value[2];
+            const double dx = x - centre;
+            const double r2 = dx * dx + dy * dy + dz * dz;
+            std::uint8_t v = 0;
+            if (r2 <= limit[2])
+            {
+              v = value[2];
+            }
+            else if (r2 <= limit[1])
+            {
+              v = value[1];
+            }
+            else if (r2 <= limit[0])
+            {
+              v = value[0];
+            }
+            row[x - e[0]] = v;
           }
-          else if (r2 <= limit[1])
-          {
-            v = value[1];
-          }
-          else if (r2 <= limit[0])
-          {
-            v = value[0];
-          }
-          row[x - e[0]] = v;
         }
       }
-    }
-  });
+    });
 }
 
 namespace
@@ -358,7 +364,6 @@ private:
 };
 } // namespace
 
-
 /// The tree cut into pieces, and the aneurysm, for one (Size, Seed, NumberOfGenerations).
 class VesselTree::Geometry
 {
@@ -387,8 +392,8 @@ public:
         const double t0 = static_cast<double>(k) / TubesPerVessel;
         const double t1 = static_cast<double>(k + 1) / TubesPerVessel;
         const double dr = vessel.RadiusEnd - vessel.RadiusStart;
-        this->Tubes.emplace_back(vessel.At(t0), vessel.At(t1), vessel.RadiusStart + t0 * dr,
-          vessel.RadiusStart + t1 * dr);
+        this->Tubes.emplace_back(
+          vessel.At(t0), vessel.At(t1), vessel.RadiusStart + t0 * dr, vessel.RadiusStart + t1 * dr);
       }
     }
     this->PlaceAneurysm(vessels, grower.GetRandom(), size, generations);
@@ -446,7 +451,6 @@ private:
   }
 };
 
-
 //------------------------------------------------------------------------------
 VesselTree::VesselTree()
   : Tree(new Geometry)
@@ -487,8 +491,8 @@ double VesselTree::GetAneurysmVesselRadius() const
   return this->Tree->AneurysmVesselRadius;
 }
 
-void VesselTree::Fill(int seed, int noise, int vesselIntensity, bool aneurysm,
-  const int extent[6], std::uint8_t* out) const
+void VesselTree::Fill(int seed, int noise, int vesselIntensity, bool aneurysm, const int extent[6],
+  std::uint8_t* out) const
 {
   const Geometry& in = *this->Tree;
   const int* e = extent;
@@ -496,10 +500,10 @@ void VesselTree::Fill(int seed, int noise, int vesselIntensity, bool aneurysm,
   const Index rowStride = width;
   const Index sliceStride = rowStride * (e[3] - e[2] + 1);
   const double intensity = vesselIntensity;
-  const auto rowOf = [&](int y, int z) {
-    return out + (z - e[4]) * sliceStride + (y - e[2]) * rowStride;
-  };
-  const auto brighten = [intensity](unsigned char& voxel, double distance) {
+  const auto rowOf = [&](int y, int z)
+  { return out + (z - e[4]) * sliceStride + (y - e[2]) * rowStride; };
+  const auto brighten = [intensity](unsigned char& voxel, double distance)
+  {
     if (distance < 0.5 * WallRamp)
     {
       const auto value = static_cast<unsigned char>(intensity * WallProfile(distance) + 0.5);
@@ -507,7 +511,8 @@ void VesselTree::Fill(int seed, int noise, int vesselIntensity, bool aneurysm,
     }
   };
   // Rasterises whatever of the box `box` lies in slice z of the piece.
-  const auto forEachVoxel = [&](const int box[6], int z, auto&& visit) {
+  const auto forEachVoxel = [&](const int box[6], int z, auto&& visit)
+  {
     if (z < box[4] || z > box[5])
     {
       return;
@@ -526,36 +531,37 @@ void VesselTree::Fill(int seed, int noise, int vesselIntensity, bool aneurysm,
     }
   };
 
-  ParallelFor(e[4], e[5] + 1, [&](Index zBegin, Index zEnd) {
-    for (int z = static_cast<int>(zBegin); z < zEnd; ++z)
+  ParallelFor(e[4], e[5] + 1,
+    [&](Index zBegin, Index zEnd)
     {
-      for (int y = e[2]; y <= e[3]; ++y)
+      for (int z = static_cast<int>(zBegin); z < zEnd; ++z)
       {
-        unsigned char* row = rowOf(y, z);
-        if (noise == 0)
+        for (int y = e[2]; y <= e[3]; ++y)
         {
-          std::memset(row, 0, width);
-          continue;
+          unsigned char* row = rowOf(y, z);
+          if (noise == 0)
+          {
+            std::memset(row, 0, width);
+            continue;
+          }
+          for (int x = e[0]; x <= e[1]; ++x)
+          {
+            row[x - e[0]] = Noise(x, y, z, seed, noise);
+          }
         }
-        for (int x = e[0]; x <= e[1]; ++x)
+        // The maximum over vessels does not depend on their order: threads cannot disagree.
+        for (const Tube& tube : in.Tubes)
         {
-          row[x - e[0]] = Noise(x, y, z, seed, noise);
+          forEachVoxel(tube.Box, z,
+            [&](unsigned char& voxel, const dvec3& p) { brighten(voxel, tube.Distance(p)); });
+        }
+        if (aneurysm)
+        {
+          forEachVoxel(in.AneurysmBox, z,
+            [&](unsigned char& voxel, const dvec3& p)
+            { brighten(voxel, Length(p - in.AneurysmCenter) - in.AneurysmRadius); });
         }
       }
-      // The maximum over vessels does not depend on their order: threads cannot disagree.
-      for (const Tube& tube : in.Tubes)
-      {
-        forEachVoxel(tube.Box, z, [&](unsigned char& voxel, const dvec3& p) {
-          brighten(voxel, tube.Distance(p));
-        });
-      }
-      if (aneurysm)
-      {
-        forEachVoxel(in.AneurysmBox, z, [&](unsigned char& voxel, const dvec3& p) {
-          brighten(voxel, Length(p - in.AneurysmCenter) - in.AneurysmRadius);
-        });
-      }
-    }
-  });
+    });
 }
 } // namespace obscurance

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "obscurance/Preview.h"
 
 #include "obscurance/Directions.h"
@@ -22,43 +24,45 @@ void AverageBlocks(const T* scalars, int stride, const int fineDims[3], int f,
   const int coarseDims[3], float* out, const Density& density)
 {
   const Index fineSlice = static_cast<Index>(fineDims[0]) * fineDims[1];
-  ParallelFor(0, coarseDims[2], [&](Index k0, Index k1) {
-    std::vector<double> sums(static_cast<std::size_t>(coarseDims[0]));
-    for (Index K = k0; K < k1; ++K)
+  ParallelFor(0, coarseDims[2],
+    [&](Index k0, Index k1)
     {
-      const int z0 = static_cast<int>(f * K), z1 = std::min(fineDims[2], z0 + f);
-      for (int J = 0; J < coarseDims[1]; ++J)
+      std::vector<double> sums(static_cast<std::size_t>(coarseDims[0]));
+      for (Index K = k0; K < k1; ++K)
       {
-        const int y0 = f * J, y1 = std::min(fineDims[1], y0 + f);
-        std::fill(sums.begin(), sums.end(), 0.0);
-        for (int z = z0; z < z1; ++z)
+        const int z0 = static_cast<int>(f * K), z1 = std::min(fineDims[2], z0 + f);
+        for (int J = 0; J < coarseDims[1]; ++J)
         {
-          for (int y = y0; y < y1; ++y)
+          const int y0 = f * J, y1 = std::min(fineDims[1], y0 + f);
+          std::fill(sums.begin(), sums.end(), 0.0);
+          for (int z = z0; z < z1; ++z)
           {
-            const T* line =
-              scalars + (z * fineSlice + static_cast<Index>(y) * fineDims[0]) * stride;
-            for (int I = 0, x = 0; I < coarseDims[0]; ++I)
+            for (int y = y0; y < y1; ++y)
             {
-              const int xEnd = std::min(fineDims[0], x + f);
-              double sum = sums[I];
-              for (; x < xEnd; ++x)
+              const T* line =
+                scalars + (z * fineSlice + static_cast<Index>(y) * fineDims[0]) * stride;
+              for (int I = 0, x = 0; I < coarseDims[0]; ++I)
               {
-                sum += density(line[x * stride]);
+                const int xEnd = std::min(fineDims[0], x + f);
+                double sum = sums[I];
+                for (; x < xEnd; ++x)
+                {
+                  sum += density(line[x * stride]);
+                }
+                sums[I] = sum;
               }
-              sums[I] = sum;
             }
           }
-        }
-        float* row = out + (K * coarseDims[1] + J) * static_cast<Index>(coarseDims[0]);
-        const int rows = (z1 - z0) * (y1 - y0);
-        for (int I = 0; I < coarseDims[0]; ++I)
-        {
-          const int count = rows * (std::min(fineDims[0], f * I + f) - f * I);
-          row[I] = static_cast<float>(sums[I] / count);
+          float* row = out + (K * coarseDims[1] + J) * static_cast<Index>(coarseDims[0]);
+          const int rows = (z1 - z0) * (y1 - y0);
+          for (int I = 0; I < coarseDims[0]; ++I)
+          {
+            const int count = rows * (std::min(fineDims[0], f * I + f) - f * I);
+            row[I] = static_cast<float>(sums[I] / count);
+          }
         }
       }
-    }
-  });
+    });
 }
 
 /// The coarse density: the block means of the scalars, or of their opacities (rounded to
@@ -83,16 +87,20 @@ void CoarseDensity(const T* scalars, int stride, const int fineDims[3], int f,
         static_cast<float>(opacity->GetValue(static_cast<double>(v)));
     }
     const float* t = table.data();
-    AverageBlocks(scalars, stride, fineDims, f, coarseDims, out, [t](T value) {
-      return static_cast<double>(
-        t[static_cast<long>(value) - static_cast<long>(std::numeric_limits<T>::lowest())]);
-    });
+    AverageBlocks(scalars, stride, fineDims, f, coarseDims, out,
+      [t](T value)
+      {
+        return static_cast<double>(
+          t[static_cast<long>(value) - static_cast<long>(std::numeric_limits<T>::lowest())]);
+      });
   }
   else
   {
-    AverageBlocks(scalars, stride, fineDims, f, coarseDims, out, [opacity](T value) {
-      return static_cast<double>(static_cast<float>(opacity->GetValue(static_cast<double>(value))));
-    });
+    AverageBlocks(scalars, stride, fineDims, f, coarseDims, out,
+      [opacity](T value) {
+        return static_cast<double>(
+          static_cast<float>(opacity->GetValue(static_cast<double>(value))));
+      });
   }
 }
 
@@ -204,11 +212,13 @@ PreviewResult ComputePreview(const ImageView& input, const PreviewOptions& optio
       return result;
     }
   }
-  const bool known = ForScalarType(input.Type, input.Scalars, [&](auto scalars) {
-    CoarseDensity(scalars, input.Stride, fineDims, f, result.CoarseDimensions,
-      result.CoarseDensity.get(), opacity);
-    return true;
-  });
+  const bool known = ForScalarType(input.Type, input.Scalars,
+    [&](auto scalars)
+    {
+      CoarseDensity(scalars, input.Stride, fineDims, f, result.CoarseDimensions,
+        result.CoarseDensity.get(), opacity);
+      return true;
+    });
   if (!known)
   {
     result.CoarseDensity.reset();

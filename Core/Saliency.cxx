@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "obscurance/Saliency.h"
 
 #include "Kernel/ObscuranceScalarTypes.h"
@@ -47,33 +49,35 @@ bool Covers(const int outer[6], const int inner[6])
 
 /// Divides the saliencies of the output voxels by the scale, clamped to 1 (see RequestData
 /// of vtkImageSaliency): `in` covers `target`, `out` covers `outExtent`.
-void ScaleToUnitRange(const float* in, const int target[6], float* out, const int outExtent[6],
-  double scaleMaximum)
+void ScaleToUnitRange(
+  const float* in, const int target[6], float* out, const int outExtent[6], double scaleMaximum)
 {
   // Dividing by the maximum itself (not multiplying by its inverse) makes it exactly 1.
   // A fixed ScaleMaximum may be below some values: those are clamped to 1.
   const float maximum = static_cast<float>(scaleMaximum);
   const bool zero = !(maximum > 0.0f);
-  const auto scaled = [zero, maximum](float value) {
-    return zero ? 0.0f : std::min(1.0f, value / maximum);
-  };
+  const auto scaled = [zero, maximum](float value)
+  { return zero ? 0.0f : std::min(1.0f, value / maximum); };
   const int nx = outExtent[1] - outExtent[0] + 1;
   const int ny = outExtent[3] - outExtent[2] + 1;
   const Index tx = target[1] - target[0] + 1;
   const Index ty = target[3] - target[2] + 1;
   if (std::equal(target, target + 6, outExtent))
   {
-    ParallelFor(0, NumberOfVoxels(outExtent), [&](Index begin, Index end) {
-      for (Index id = begin; id < end; ++id)
+    ParallelFor(0, NumberOfVoxels(outExtent),
+      [&](Index begin, Index end)
       {
-        out[id] = scaled(in[id]);
-      }
-    });
+        for (Index id = begin; id < end; ++id)
+        {
+          out[id] = scaled(in[id]);
+        }
+      });
     return;
   }
   // Rows of the piece inside the whole extent's buffer.
   ParallelFor(0, static_cast<Index>(ny) * (outExtent[5] - outExtent[4] + 1),
-    [&](Index begin, Index end) {
+    [&](Index begin, Index end)
+    {
       for (Index row = begin; row < end; ++row)
       {
         const Index y = row % ny + outExtent[2] - target[2];
@@ -113,27 +117,29 @@ void EvaluateOpacity(const T* values, const ImageView& volume, const PiecewiseFu
   const int nx = out[1] - out[0] + 1;
   const int ny = out[3] - out[2] + 1;
   const int nz = out[5] - out[4] + 1;
-  ParallelFor(0, static_cast<Index>(ny) * nz, [&](Index begin, Index end) {
-    for (Index row = begin; row < end; ++row)
+  ParallelFor(0, static_cast<Index>(ny) * nz,
+    [&](Index begin, Index end)
     {
-      const int y = out[2] + static_cast<int>(row % ny);
-      const int z = out[4] + static_cast<int>(row / ny);
-      const Index source = (out[0] - in[0]) + inNx * (y - in[2]) + inNxy * (z - in[4]);
-      float* o = opacity + row * nx;
-      for (int i = 0; i < nx; ++i)
+      for (Index row = begin; row < end; ++row)
       {
-        const double value = static_cast<double>(values[(source + i) * stride]);
-        if constexpr (tabulate)
+        const int y = out[2] + static_cast<int>(row % ny);
+        const int z = out[4] + static_cast<int>(row / ny);
+        const Index source = (out[0] - in[0]) + inNx * (y - in[2]) + inNxy * (z - in[4]);
+        float* o = opacity + row * nx;
+        for (int i = 0; i < nx; ++i)
         {
-          o[i] = table[static_cast<long>(value) - lowest];
-        }
-        else
-        {
-          o[i] = std::isnan(value) ? 0.0f : static_cast<float>(function.GetValue(value));
+          const double value = static_cast<double>(values[(source + i) * stride]);
+          if constexpr (tabulate)
+          {
+            o[i] = table[static_cast<long>(value) - lowest];
+          }
+          else
+          {
+            o[i] = std::isnan(value) ? 0.0f : static_cast<float>(function.GetValue(value));
+          }
         }
       }
-    }
-  });
+    });
 }
 
 /// Modulates the opacities in place by the saliency of the same voxels.
@@ -148,21 +154,23 @@ void Modulate(const T* values, const ImageView& saliency, const SaliencyOpacityO
   const int nx = out[1] - out[0] + 1;
   const int ny = out[3] - out[2] + 1;
   const int nz = out[5] - out[4] + 1;
-  ParallelFor(0, static_cast<Index>(ny) * nz, [&](Index begin, Index end) {
-    for (Index row = begin; row < end; ++row)
+  ParallelFor(0, static_cast<Index>(ny) * nz,
+    [&](Index begin, Index end)
     {
-      const int y = out[2] + static_cast<int>(row % ny);
-      const int z = out[4] + static_cast<int>(row / ny);
-      const Index source = (out[0] - in[0]) + inNx * (y - in[2]) + inNxy * (z - in[4]);
-      float* o = opacity + row * nx;
-      for (int i = 0; i < nx; ++i)
+      for (Index row = begin; row < end; ++row)
       {
-        o[i] = static_cast<float>(ModulateOpacity(o[i],
-          static_cast<double>(values[(source + i) * stride]), options.Mode, options.Threshold,
-          options.Gain));
+        const int y = out[2] + static_cast<int>(row % ny);
+        const int z = out[4] + static_cast<int>(row / ny);
+        const Index source = (out[0] - in[0]) + inNx * (y - in[2]) + inNxy * (z - in[4]);
+        float* o = opacity + row * nx;
+        for (int i = 0; i < nx; ++i)
+        {
+          o[i] = static_cast<float>(
+            ModulateOpacity(o[i], static_cast<double>(values[(source + i) * stride]), options.Mode,
+              options.Threshold, options.Gain));
+        }
       }
-    }
-  });
+    });
 }
 } // namespace
 
@@ -314,26 +322,28 @@ SaliencyResult ComputeSaliency(
   bool completed = false;
   try
   {
-    completed = ForScalarType(input.Type, input.Scalars, [&](auto values) {
-      using T = std::remove_cv_t<std::remove_pointer_t<decltype(values)>>;
-      GradientJob<T> job;
-      job.Values = values;
-      job.Stride = input.Stride;
-      job.Luminance = options.Luminance;
-      std::copy(input.Extent, input.Extent + 6, job.InExtent);
-      std::copy(whole, whole + 6, job.Whole);
-      std::copy(target, target + 6, job.Target);
-      std::copy(outExtent, outExtent + 6, job.Out);
-      job.K.Build(options.NeighborhoodRadius, options.WeightFunction, input.Spacing,
-        options.NormalizeGradient);
-      job.Saliency = saliency;
-      job.Gradient = result.Gradient.get();
-      job.Progress = options.Progress ? &options.Progress : nullptr;
-      const bool done = job.Run();
-      maximum = job.Maximum;
-      result.NumberOfNonFiniteVoxels = job.NonFinite;
-      return done;
-    });
+    completed = ForScalarType(input.Type, input.Scalars,
+      [&](auto values)
+      {
+        using T = std::remove_cv_t<std::remove_pointer_t<decltype(values)>>;
+        GradientJob<T> job;
+        job.Values = values;
+        job.Stride = input.Stride;
+        job.Luminance = options.Luminance;
+        std::copy(input.Extent, input.Extent + 6, job.InExtent);
+        std::copy(whole, whole + 6, job.Whole);
+        std::copy(target, target + 6, job.Target);
+        std::copy(outExtent, outExtent + 6, job.Out);
+        job.K.Build(options.NeighborhoodRadius, options.WeightFunction, input.Spacing,
+          options.NormalizeGradient);
+        job.Saliency = saliency;
+        job.Gradient = result.Gradient.get();
+        job.Progress = options.Progress ? &options.Progress : nullptr;
+        const bool done = job.Run();
+        maximum = job.Maximum;
+        result.NumberOfNonFiniteVoxels = job.NonFinite;
+        return done;
+      });
   }
   catch (const std::bad_alloc&)
   {
@@ -436,20 +446,24 @@ SaliencyOpacityResult ComputeSaliencyOpacity(const ImageView& volume, const Imag
     return result;
   }
   float* opacity = result.ModulatedOpacity.get();
-  ForScalarType(volume.Type, volume.Scalars, [&](auto values) {
-    EvaluateOpacity(values, volume, *options.Opacity, outExtent, opacity);
-    return true;
-  });
+  ForScalarType(volume.Type, volume.Scalars,
+    [&](auto values)
+    {
+      EvaluateOpacity(values, volume, *options.Opacity, outExtent, opacity);
+      return true;
+    });
   if (options.Progress && !options.Progress(0.5))
   {
     result.ModulatedOpacity.reset();
     result.Aborted = true;
     return result;
   }
-  ForScalarType(saliency.Type, saliency.Scalars, [&](auto values) {
-    Modulate(values, saliency, options, outExtent, opacity);
-    return true;
-  });
+  ForScalarType(saliency.Type, saliency.Scalars,
+    [&](auto values)
+    {
+      Modulate(values, saliency, options, outExtent, opacity);
+      return true;
+    });
   return result;
 }
 } // namespace obscurance

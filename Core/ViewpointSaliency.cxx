@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "obscurance/ViewpointSaliency.h"
 
 #include "obscurance/Directions.h"
@@ -35,14 +37,18 @@ void BuildLayouts(const ImageView& volume, const ImageView& saliency,
   std::copy(dims, dims + 3, layoutX.Size);
   layoutX.Alpha.resize(n);
   layoutX.Weighted.resize(n);
-  ForScalarType(volume.Type, volume.Scalars, [&](auto values) {
-    FillOpacity(values, volume.Stride, opacity, layoutX.Alpha);
-    return true;
-  });
-  ForScalarType(saliency.Type, saliency.Scalars, [&](auto values) {
-    FillWeighted(values, saliency.Stride, layoutX.Alpha, layoutX.Weighted);
-    return true;
-  });
+  ForScalarType(volume.Type, volume.Scalars,
+    [&](auto values)
+    {
+      FillOpacity(values, volume.Stride, opacity, layoutX.Alpha);
+      return true;
+    });
+  ForScalarType(saliency.Type, saliency.Scalars,
+    [&](auto values)
+    {
+      FillWeighted(values, saliency.Stride, layoutX.Alpha, layoutX.Weighted);
+      return true;
+    });
   if (majorX)
   {
     Transpose(layoutX, layoutY);
@@ -104,8 +110,8 @@ void Rank(const std::vector<View>& views, const std::vector<double>& viewSalienc
 }
 } // namespace
 
-std::string CheckViewpointSaliencyRequest(const int volumeExtent[6],
-  const int saliencyExtent[6], const double spacing[3], const ViewpointSaliencyOptions& options)
+std::string CheckViewpointSaliencyRequest(const int volumeExtent[6], const int saliencyExtent[6],
+  const double spacing[3], const ViewpointSaliencyOptions& options)
 {
   std::ostringstream message;
   if (!IsValidDirectionCount(options.NumberOfViewpoints))
@@ -211,23 +217,25 @@ ViewpointSaliencyResult ComputeViewpointSaliency(
   const double threshold = options.AreaOpacityThreshold;
   try
   {
-    ParallelFor(0, static_cast<Index>(batches.size()), [&](Index begin, Index end) {
-      for (Index b = begin; b < end && !abort; ++b)
+    ParallelFor(0, static_cast<Index>(batches.size()),
+      [&](Index begin, Index end)
       {
-        std::vector<View*> batch;
-        for (std::size_t i : batches[b])
+        for (Index b = begin; b < end && !abort; ++b)
         {
-          batch.push_back(&views[i]);
+          std::vector<View*> batch;
+          for (std::size_t i : batches[b])
+          {
+            batch.push_back(&views[i]);
+          }
+          SweepBatch(batch, threshold, viewSaliency, viewArea, batches[b], abort);
+          done += static_cast<int>(batch.size());
+          if (options.Progress && std::this_thread::get_id() == caller &&
+            !options.Progress(0.1 + 0.9 * done / static_cast<double>(views.size())))
+          {
+            abort = true;
+          }
         }
-        SweepBatch(batch, threshold, viewSaliency, viewArea, batches[b], abort);
-        done += static_cast<int>(batch.size());
-        if (options.Progress && std::this_thread::get_id() == caller &&
-          !options.Progress(0.1 + 0.9 * done / static_cast<double>(views.size())))
-        {
-          abort = true;
-        }
-      }
-    });
+      });
   }
   catch (const std::bad_alloc&)
   {

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Examples: small standalone programs, each with --help.  Examples/Consumer/ is a separate
 # project built against an installed tree by the install test (Testing/InstallTest.cmake).
 

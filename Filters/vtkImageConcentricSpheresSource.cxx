@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkImageConcentricSpheresSource.h"
 
 #include "vtkPhantomSourceHelpers.h"
@@ -15,7 +17,6 @@
 
 vtkStandardNewMacro(vtkImageConcentricSpheresSource);
 
-
 //------------------------------------------------------------------------------
 vtkImageConcentricSpheresSource::vtkImageConcentricSpheresSource()
 {
@@ -32,8 +33,7 @@ bool vtkImageConcentricSpheresSource::HasValidParameters() const
 int vtkImageConcentricSpheresSource::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkPhantomSourceHelpers::SetCubicInformation(
-    outputVector->GetInformationObject(0), this->Size);
+  vtkPhantomSourceHelpers::SetCubicInformation(outputVector->GetInformationObject(0), this->Size);
   return 1;
 }
 
@@ -63,8 +63,8 @@ int vtkImageConcentricSpheresSource::RequestData(
 
   // The shells are the core's (Core/Phantoms.cxx).
   obscurance::SetNumberOfThreads(vtkSMPTools::GetEstimatedNumberOfThreads());
-  obscurance::FillConcentricSpheres(this->Size, this->Radii, this->Densities, piece.Extent,
-    piece.Data);
+  obscurance::FillConcentricSpheres(
+    this->Size, this->Radii, this->Densities, piece.Extent, piece.Data);
   return 1;
 }
 
@@ -73,8 +73,8 @@ void vtkImageConcentricSpheresSource::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Size: " << this->Size << "\n";
-  os << indent << "Radii: (" << this->Radii[0] << ", " << this->Radii[1] << ", "
-     << this->Radii[2] << ")\n";
+  os << indent << "Radii: (" << this->Radii[0] << ", " << this->Radii[1] << ", " << this->Radii[2]
+     << ")\n";
   os << indent << "Densities: (" << this->Densities[0] << ", " << this->Densities[1] << ", "
      << this->Densities[2] << ")\n";
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkImageConcentricSpheresSource
  * @brief   Three nested spheres of increasing density: the phantom of Ruiz et al. 2008, Fig. 2.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkImageCubePhantomSource.h"
 
 #include "vtkPhantomSourceHelpers.h"
@@ -29,8 +31,7 @@ int vtkImageCubePhantomSource::GetEffectiveWallThickness() const
 int vtkImageCubePhantomSource::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkPhantomSourceHelpers::SetCubicInformation(
-    outputVector->GetInformationObject(0), this->Size);
+  vtkPhantomSourceHelpers::SetCubicInformation(outputVector->GetInformationObject(0), this->Size);
   return 1;
 }
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkImageCubePhantomSource
  * @brief   The cube phantom of Ruiz et al. 2008, Fig. 4 (first row): three opaque walls.

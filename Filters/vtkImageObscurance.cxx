@@ -1,8 +1,10 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkImageObscurance.h"
 
 #include "vtkObscuranceCoreAdapters.h"
-#include "vtkObscurancePassPointData.h"
 #include "vtkObscuranceParameters.h"
+#include "vtkObscurancePassPointData.h"
 #include "vtkObscurancePieceRequest.h"
 
 #include "vtkColorTransferFunction.h"
@@ -30,7 +32,6 @@
 vtkStandardNewMacro(vtkImageObscurance);
 vtkObscuranceParametersCxxMacro(vtkImageObscurance);
 vtkCxxSetObjectMacro(vtkImageObscurance, ColorTransferFunction, vtkColorTransferFunction);
-
 
 //------------------------------------------------------------------------------
 vtkImageObscurance::vtkImageObscurance()
@@ -70,7 +71,8 @@ bool vtkImageObscurance::GetDirections(int count, vtkDoubleArray* directions)
   directions->SetNumberOfTuples(static_cast<vtkIdType>(generated.size()));
   for (std::size_t i = 0; i < generated.size(); ++i)
   {
-    directions->SetTuple3(static_cast<vtkIdType>(i), generated[i].x, generated[i].y, generated[i].z);
+    directions->SetTuple3(
+      static_cast<vtkIdType>(i), generated[i].x, generated[i].y, generated[i].z);
   }
   return true;
 }
@@ -112,7 +114,8 @@ int vtkImageObscurance::RequestUpdateExtent(
 {
   // Occluders farther than dmax do not count, so a halo of dmax gives exact pieces.
   return vtkObscurancePieceRequest::RequestHaloExtent(inputVector, outputVector,
-    [this](vtkInformation* inInfo, const int whole[6], long long halo[3]) {
+    [this](vtkInformation* inInfo, const int whole[6], long long halo[3])
+    {
       double spacing[3] = { 1, 1, 1 };
       if (inInfo->Has(vtkDataObject::SPACING()))
       {
@@ -184,7 +187,8 @@ int vtkImageObscurance::RequestData(
   }
   options.Progress = vtkObscuranceCoreAdapters::ProgressOf(this);
 
-  obscurance::ObscuranceResult result = vtkObscuranceCoreAdapters::Compute(view, outExtent, options);
+  obscurance::ObscuranceResult result =
+    vtkObscuranceCoreAdapters::Compute(view, outExtent, options);
   this->NumberOfNaNVoxels = result.NumberOfNaNVoxels;
   if (!result.Error.empty())
   {

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkImageObscurance
  * @brief   Per-voxel obscurance (and spectral obscurance) of a volume.
@@ -54,7 +56,7 @@
 #define vtkImageObscurance_h
 
 #include "vtkImageAlgorithm.h"
-#include "vtkObscuranceFiltersModule.h"    // for export macro
+#include "vtkObscuranceFiltersModule.h"   // for export macro
 #include "vtkObscuranceParameterMacros.h" // for the shared parameters
 
 class vtkColorTransferFunction;

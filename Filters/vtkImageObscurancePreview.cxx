@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkImageObscurancePreview.h"
 
 #include "vtkObscuranceCoreAdapters.h"
@@ -23,7 +25,6 @@
 
 vtkStandardNewMacro(vtkImageObscurancePreview);
 vtkCxxSetObjectMacro(vtkImageObscurancePreview, OpacityTransferFunction, vtkPiecewiseFunction);
-
 
 //------------------------------------------------------------------------------
 vtkImageObscurancePreview::vtkImageObscurancePreview()
@@ -133,9 +134,8 @@ int vtkImageObscurancePreview::RequestData(
   if (this->InputComponent < 0 || this->InputComponent >= scalars->GetNumberOfComponents())
   {
     vtkErrorMacro("InputComponent " << this->InputComponent << " does not exist in '"
-                                    << (scalars->GetName() ? scalars->GetName() : "")
-                                    << "' (" << scalars->GetNumberOfComponents()
-                                    << " components)");
+                                    << (scalars->GetName() ? scalars->GetName() : "") << "' ("
+                                    << scalars->GetNumberOfComponents() << " components)");
     return 0;
   }
   obscurance::ImageView view;
@@ -196,8 +196,8 @@ int vtkImageObscurancePreview::RequestData(
   output->SetDirectionMatrix(input->GetDirectionMatrix());
   vtkNew<vtkFloatArray> obscuranceArray;
   obscuranceArray->SetName(obscurance::ObscuranceArrayName);
-  obscuranceArray->SetArray(result.Obscurance.Obscurance.release(), coarseVoxels, 0,
-    vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  obscuranceArray->SetArray(
+    result.Obscurance.Obscurance.release(), coarseVoxels, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   output->GetPointData()->SetScalars(obscuranceArray);
   this->CoarseDensity = coarse;
   return 1;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkImageObscurancePreview
  * @brief   APPROXIMATE obscurance for interaction: the exact obscurance of a coarser density.

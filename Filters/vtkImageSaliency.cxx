@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkImageSaliency.h"
 
 #include "vtkObscuranceCoreAdapters.h"
@@ -62,7 +64,8 @@ int vtkImageSaliency::RequestUpdateExtent(
   // The [0, 1] scale is the maximum over the whole volume; otherwise the neighbourhood
   // (an invalid radius fails later in RequestData; any halo will do until then).
   return vtkObscurancePieceRequest::RequestHaloExtent(inputVector, outputVector,
-    [this](vtkInformation*, const int*, long long halo[3]) {
+    [this](vtkInformation*, const int*, long long halo[3])
+    {
       const long long radius =
         std::min(obscurance::MaxSaliencyRadius, std::max(0, this->NeighborhoodRadius));
       halo[0] = halo[1] = halo[2] =

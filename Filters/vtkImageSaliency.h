@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkImageSaliency
  * @brief   Voxel saliency: the magnitude of the obscurance gradient (Ruiz et al. 2008, sec. 4).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkImageSaliencyOpacity
  * @brief   Saliency-driven opacity (Ruiz et al. 2008, sec. 5.2, Figs. 6 and 7), on the CPU.

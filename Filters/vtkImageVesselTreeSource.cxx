@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkImageVesselTreeSource.h"
 
 #include "vtkPhantomSourceHelpers.h"
@@ -71,8 +73,7 @@ int vtkImageVesselTreeSource::GetNumberOfVessels()
 int vtkImageVesselTreeSource::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkPhantomSourceHelpers::SetCubicInformation(
-    outputVector->GetInformationObject(0), this->Size);
+  vtkPhantomSourceHelpers::SetCubicInformation(outputVector->GetInformationObject(0), this->Size);
   this->UpdateGeometry();
   return 1;
 }

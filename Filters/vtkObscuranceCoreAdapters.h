@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkObscuranceCoreAdapters.h
  * @brief  Private: what the VTK filters hand to the core (Core/), and how.
@@ -81,8 +83,8 @@ inline bool ScalarTypeOf(int vtkType, obscurance::ScalarType& type)
 }
 
 /// The view of component `component` of `scalars` (one tuple per voxel of `input`).
-inline bool ViewOf(vtkAlgorithm* self, vtkImageData* input, vtkDataArray* scalars,
-  int component, obscurance::ImageView& view)
+inline bool ViewOf(vtkAlgorithm* self, vtkImageData* input, vtkDataArray* scalars, int component,
+  obscurance::ImageView& view)
 {
   if (!ScalarTypeOf(scalars->GetDataType(), view.Type))
   {
@@ -122,7 +124,8 @@ inline std::function<void(double, double*)> ColourOf(vtkColorTransferFunction* c
 /// The filter's progress, and its AbortExecute as the core's stop.
 inline std::function<bool(double)> ProgressOf(vtkAlgorithm* self)
 {
-  return [self](double fraction) {
+  return [self](double fraction)
+  {
     self->UpdateProgress(fraction);
     return !self->GetAbortExecute();
   };

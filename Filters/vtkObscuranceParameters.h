@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkObscuranceParameters.h
  * @brief  The parameters vtkImageObscurance and vtkSparseImageObscurance share, handled once.
@@ -45,8 +47,7 @@ inline double ResolveMaxDistance(bool automatic, double maxDistance, const doubl
 
 /// SetMaxDistance of a filter's `maxDistance` and `automatic` members: an explicit distance
 /// turns AutomaticMaxDistance off.
-inline void SetMaxDistance(
-  vtkObject* self, double& maxDistance, bool& automatic, double dmax)
+inline void SetMaxDistance(vtkObject* self, double& maxDistance, bool& automatic, double dmax)
 {
   if (maxDistance != dmax || automatic)
   {
@@ -65,7 +66,8 @@ inline bool ValidateSpacing(vtkObject* self, const double spacing[3], const char
     if (!(spacing[j] > 0.0) || !std::isfinite(spacing[j]))
     {
       vtkErrorWithObjectMacro(self, << what << " spacing must be positive and finite, got ("
-          << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << ")");
+                                    << spacing[0] << ", " << spacing[1] << ", " << spacing[2]
+                                    << ")");
       return false;
     }
   }
@@ -81,8 +83,9 @@ bool Validate(Filter* self, const double spacing[3])
 {
   if (!obscurance::IsValidDirectionCount(self->GetNumberOfDirections()))
   {
-    vtkErrorWithObjectMacro(self, "NumberOfDirections must be "
-        << obscurance::DirectionCountsText() << ", not " << self->GetNumberOfDirections());
+    vtkErrorWithObjectMacro(self,
+      "NumberOfDirections must be " << obscurance::DirectionCountsText() << ", not "
+                                    << self->GetNumberOfDirections());
     return false;
   }
   if (!ValidateSpacing(self, spacing, "Input"))
@@ -122,10 +125,10 @@ bool ValidateInputArray(Filter* self, vtkDataArray* scalars, vtkIdType voxels)
   }
   if (self->GetInputComponent() >= scalars->GetNumberOfComponents())
   {
-    vtkErrorWithObjectMacro(self, "InputComponent "
-        << self->GetInputComponent() << " does not exist: the array '"
-        << (scalars->GetName() ? scalars->GetName() : "") << "' has "
-        << scalars->GetNumberOfComponents() << " components");
+    vtkErrorWithObjectMacro(self,
+      "InputComponent " << self->GetInputComponent() << " does not exist: the array '"
+                        << (scalars->GetName() ? scalars->GetName() : "") << "' has "
+                        << scalars->GetNumberOfComponents() << " components");
     return false;
   }
   if (scalars->GetNumberOfTuples() != voxels)
@@ -145,8 +148,9 @@ void Print(Filter* self, ostream& os, vtkIndent indent)
   os << indent << "AutomaticMaxDistance: " << (self->GetAutomaticMaxDistance() ? "On" : "Off")
      << "\n";
   os << indent << "DistanceFunction: " << self->GetDistanceFunctionAsString() << "\n";
-  os << indent << "DensityMode: "
-     << (self->GetDensityMode() == Filter::Opacity ? "Opacity" : "Intensity") << "\n";
+  os << indent
+     << "DensityMode: " << (self->GetDensityMode() == Filter::Opacity ? "Opacity" : "Intensity")
+     << "\n";
   os << indent << "OpacityTransferFunction: " << self->GetOpacityTransferFunction() << "\n";
   os << indent << "InputComponent: " << self->GetInputComponent() << "\n";
 }
@@ -171,21 +175,21 @@ vtkMTimeType WithFunctions(vtkMTimeType time, Functions*... functions)
  * SetOpacityTransferFunction, SetMaxDistance (an explicit distance turns
  * AutomaticMaxDistance off), GetDistanceFunctionAsString and ResolveMaxDistance.
  */
-#define vtkObscuranceParametersCxxMacro(thisClass)                                             \
-  vtkCxxSetObjectMacro(thisClass, OpacityTransferFunction, vtkPiecewiseFunction);              \
-  void thisClass::SetMaxDistance(double dmax)                                                  \
-  {                                                                                            \
-    vtkObscuranceParameters::SetMaxDistance(                                                   \
-      this, this->MaxDistance, this->AutomaticMaxDistance, dmax);                              \
-  }                                                                                            \
-  const char* thisClass::GetDistanceFunctionAsString()                                         \
-  {                                                                                            \
-    return vtkObscuranceParameters::DistanceFunctionName(this->DistanceFunction);              \
-  }                                                                                            \
-  double thisClass::ResolveMaxDistance(const double spacing[3]) const                          \
-  {                                                                                            \
-    return vtkObscuranceParameters::ResolveMaxDistance(                                        \
-      this->AutomaticMaxDistance, this->MaxDistance, spacing);                                 \
+#define vtkObscuranceParametersCxxMacro(thisClass)                                                 \
+  vtkCxxSetObjectMacro(thisClass, OpacityTransferFunction, vtkPiecewiseFunction);                  \
+  void thisClass::SetMaxDistance(double dmax)                                                      \
+  {                                                                                                \
+    vtkObscuranceParameters::SetMaxDistance(                                                       \
+      this, this->MaxDistance, this->AutomaticMaxDistance, dmax);                                  \
+  }                                                                                                \
+  const char* thisClass::GetDistanceFunctionAsString()                                             \
+  {                                                                                                \
+    return vtkObscuranceParameters::DistanceFunctionName(this->DistanceFunction);                  \
+  }                                                                                                \
+  double thisClass::ResolveMaxDistance(const double spacing[3]) const                              \
+  {                                                                                                \
+    return vtkObscuranceParameters::ResolveMaxDistance(                                            \
+      this->AutomaticMaxDistance, this->MaxDistance, spacing);                                     \
   }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkObscurancePassPointData.h
  * @brief  Private: the input's point arrays carried to an output of a sub-extent.
@@ -27,8 +29,7 @@ inline void vtkObscurancePassPointData(
   const vtkIdType outVoxels = static_cast<vtkIdType>(outExtent[1] - outExtent[0] + 1) *
     (outExtent[3] - outExtent[2] + 1) * (outExtent[5] - outExtent[4] + 1);
   output->GetPointData()->CopyAllocate(input->GetPointData(), outVoxels);
-  output->GetPointData()->CopyStructuredData(
-    input->GetPointData(), input->GetExtent(), outExtent);
+  output->GetPointData()->CopyStructuredData(input->GetPointData(), input->GetExtent(), outExtent);
 }
 
 #endif

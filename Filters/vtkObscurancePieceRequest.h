@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file    vtkObscurancePieceRequest.h
  * @brief   Piece requests for the halo filters (private header).
@@ -99,8 +101,7 @@ inline void RequestGrownExtent(
   ResolveOutputExtent(outInfo, whole, extent);
   for (int j = 0; j < 3; ++j)
   {
-    extent[2 * j] =
-      static_cast<int>(std::max<long long>(whole[2 * j], extent[2 * j] - halo[j]));
+    extent[2 * j] = static_cast<int>(std::max<long long>(whole[2 * j], extent[2 * j] - halo[j]));
     extent[2 * j + 1] =
       static_cast<int>(std::min<long long>(whole[2 * j + 1], extent[2 * j + 1] + halo[j]));
   }

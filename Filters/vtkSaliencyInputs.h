@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkSaliencyInputs.h
  * @brief  The two inputs of vtkImageSaliencyOpacity and vtkViewpointSaliency, handled once.
@@ -63,16 +65,16 @@ inline bool ValidateArrays(
   }
   if (component >= scalars->GetNumberOfComponents())
   {
-    vtkErrorWithObjectMacro(self, "InputComponent " << component
-                                                    << " does not exist: the array has "
-                                                    << scalars->GetNumberOfComponents()
-                                                    << " components");
+    vtkErrorWithObjectMacro(self,
+      "InputComponent " << component << " does not exist: the array has "
+                        << scalars->GetNumberOfComponents() << " components");
     return false;
   }
   if (!saliency)
   {
     const char* name = self->GetInputArrayInformation(1)->Get(vtkDataObject::FIELD_NAME());
-    vtkErrorWithObjectMacro(self, "No saliency array '"
+    vtkErrorWithObjectMacro(self,
+      "No saliency array '"
         << (name ? name : "")
         << "' (connect vtkImageSaliency's output with SetSaliencyInputConnection)");
     return false;
@@ -92,9 +94,8 @@ inline bool ValidateArrays(
  * returns false when one is missing.
  */
 template <typename Output>
-bool Get(vtkAlgorithm* self, vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector, Output*& output, vtkImageData*& volume,
-  vtkImageData*& saliency)
+bool Get(vtkAlgorithm* self, vtkInformationVector** inputVector, vtkInformationVector* outputVector,
+  Output*& output, vtkImageData*& volume, vtkImageData*& saliency)
 {
   output = Output::GetData(outputVector);
   volume = vtkImageData::GetData(inputVector[0]);
@@ -118,33 +119,36 @@ bool Get(vtkAlgorithm* self, vtkInformationVector** inputVector,
  * (two ports, the default arrays), the destructor, GetMTime (the opacity function's counts),
  * SetSaliencyInputConnection / SetSaliencyInputData and FillInputPortInformation.
  */
-#define vtkSaliencyInputsCxxMacro(thisClass)                                                   \
-  vtkStandardNewMacro(thisClass);                                                              \
-  vtkCxxSetObjectMacro(thisClass, OpacityTransferFunction, vtkPiecewiseFunction);              \
-  thisClass::thisClass()                                                                       \
-  {                                                                                            \
-    this->SetNumberOfInputPorts(2);                                                            \
-    vtkSaliencyInputs::SelectDefaultArrays(this);                                              \
-  }                                                                                            \
-  thisClass::~thisClass() { this->SetOpacityTransferFunction(nullptr); }                       \
-  vtkMTimeType thisClass::GetMTime()                                                           \
-  {                                                                                            \
-    vtkMTimeType time = this->Superclass::GetMTime();                                          \
-    return this->OpacityTransferFunction                                                       \
-      ? std::max(time, this->OpacityTransferFunction->GetMTime())                              \
-      : time;                                                                                  \
-  }                                                                                            \
-  void thisClass::SetSaliencyInputConnection(vtkAlgorithmOutput* output)                       \
-  {                                                                                            \
-    this->SetInputConnection(vtkSaliencyInputs::SaliencyPort, output);                         \
-  }                                                                                            \
-  void thisClass::SetSaliencyInputData(vtkDataObject* data)                                    \
-  {                                                                                            \
-    this->SetInputData(vtkSaliencyInputs::SaliencyPort, data);                                 \
-  }                                                                                            \
-  int thisClass::FillInputPortInformation(int port, vtkInformation* info)                      \
-  {                                                                                            \
-    return vtkSaliencyInputs::FillInputPortInformation(port, info);                            \
+#define vtkSaliencyInputsCxxMacro(thisClass)                                                       \
+  vtkStandardNewMacro(thisClass);                                                                  \
+  vtkCxxSetObjectMacro(thisClass, OpacityTransferFunction, vtkPiecewiseFunction);                  \
+  thisClass::thisClass()                                                                           \
+  {                                                                                                \
+    this->SetNumberOfInputPorts(2);                                                                \
+    vtkSaliencyInputs::SelectDefaultArrays(this);                                                  \
+  }                                                                                                \
+  thisClass::~thisClass()                                                                          \
+  {                                                                                                \
+    this->SetOpacityTransferFunction(nullptr);                                                     \
+  }                                                                                                \
+  vtkMTimeType thisClass::GetMTime()                                                               \
+  {                                                                                                \
+    vtkMTimeType time = this->Superclass::GetMTime();                                              \
+    return this->OpacityTransferFunction                                                           \
+      ? std::max(time, this->OpacityTransferFunction->GetMTime())                                  \
+      : time;                                                                                      \
+  }                                                                                                \
+  void thisClass::SetSaliencyInputConnection(vtkAlgorithmOutput* output)                           \
+  {                                                                                                \
+    this->SetInputConnection(vtkSaliencyInputs::SaliencyPort, output);                             \
+  }                                                                                                \
+  void thisClass::SetSaliencyInputData(vtkDataObject* data)                                        \
+  {                                                                                                \
+    this->SetInputData(vtkSaliencyInputs::SaliencyPort, data);                                     \
+  }                                                                                                \
+  int thisClass::FillInputPortInformation(int port, vtkInformation* info)                          \
+  {                                                                                                \
+    return vtkSaliencyInputs::FillInputPortInformation(port, info);                                \
   }
 
 #endif

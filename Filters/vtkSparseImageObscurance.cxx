@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSparseImageObscurance.h"
 
 #include "obscurance/Directions.h"
@@ -202,9 +204,10 @@ int vtkSparseImageObscurance::RequestData(
   bool collected = false;
   switch (scalars->GetDataType())
   {
-    vtkTemplateMacro(collected = internals.Collect(
-                       static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)) + this->InputComponent,
-                       scalars->GetNumberOfComponents(), extent, slab, this->Threshold, opacity));
+    vtkTemplateMacro(
+      collected = internals.Collect(
+        static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)) + this->InputComponent,
+        scalars->GetNumberOfComponents(), extent, slab, this->Threshold, opacity));
     default:
       vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString());
       return this->StopStreaming(request, 0);
@@ -252,9 +255,8 @@ int vtkSparseImageObscurance::RequestData(
   bool completed = false;
   switch (internals.DensityType)
   {
-    vtkTemplateMacro(completed = internals.Sweep<VTK_TT>(
-                       this, directions, dmax, this->DistanceFunction, sums.As<std::uint32_t>(),
-                       entries.As<LineEntry>()));
+    vtkTemplateMacro(completed = internals.Sweep<VTK_TT>(this, directions, dmax,
+                       this->DistanceFunction, sums.As<std::uint32_t>(), entries.As<LineEntry>()));
   }
   internals.Account(-static_cast<vtkTypeInt64>(entries.Size()));
   entries.Reset();
@@ -268,15 +270,17 @@ int vtkSparseImageObscurance::RequestData(
   // Fixed-point sums of (1 - rho) become obscurances in place, as in the dense filter.
   const double unit = 1.0 / (ObscuranceScaleFor(directions.size()) * directions.size());
   unsigned char* bytes = sums.As<unsigned char>();
-  vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, count,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      std::uint32_t sum;
-      std::memcpy(&sum, bytes + 4 * i, 4);
-      const float value = static_cast<float>(std::max(0.0, 1.0 - sum * unit));
-      std::memcpy(bytes + 4 * i, &value, 4);
-    }
-  });
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        std::uint32_t sum;
+        std::memcpy(&sum, bytes + 4 * i, 4);
+        const float value = static_cast<float>(std::max(0.0, 1.0 - sum * unit));
+        std::memcpy(bytes + 4 * i, &value, 4);
+      }
+    });
   internals.Account(-static_cast<vtkTypeInt64>(internals.Density.Size()));
   internals.Density.Reset();
 
@@ -290,25 +294,28 @@ int vtkSparseImageObscurance::RequestData(
   const double* s = internals.Spacing;
   const double* m = internals.Direction; // row major
   float* xyz = coordinates->GetPointer(0);
-  vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, count,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const double p[3] = { index[3 * i] * s[0], index[3 * i + 1] * s[1], index[3 * i + 2] * s[2] };
-      for (int r = 0; r < 3; ++r)
+      for (vtkIdType i = begin; i < end; ++i)
       {
-        xyz[3 * i + r] =
-          static_cast<float>(o[r] + m[3 * r] * p[0] + m[3 * r + 1] * p[1] + m[3 * r + 2] * p[2]);
+        const double p[3] = { index[3 * i] * s[0], index[3 * i + 1] * s[1],
+          index[3 * i + 2] * s[2] };
+        for (int r = 0; r < 3; ++r)
+        {
+          xyz[3 * i + r] =
+            static_cast<float>(o[r] + m[3 * r] * p[0] + m[3 * r + 1] * p[1] + m[3 * r + 2] * p[2]);
+        }
       }
-    }
-  });
+    });
   vtkNew<vtkPoints> points;
   points->SetData(coordinates);
   output->SetPoints(points);
 
   vtkNew<vtkFloatArray> obscurance;
   obscurance->SetName("Obscurance");
-  obscurance->SetArray(static_cast<float*>(sums.Release()), count, 0,
-    vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  obscurance->SetArray(
+    static_cast<float*>(sums.Release()), count, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   output->GetPointData()->SetScalars(obscurance);
   vtkNew<vtkIntArray> voxelIndex;
   voxelIndex->SetName("VoxelIndex");
@@ -384,17 +391,19 @@ bool vtkSparseImageObscurance::CopyToImage(vtkImageData* image)
   const vtkIdType sliceStride = rowStride * (e[3] - e[2] + 1);
   const int* ijk = index->GetPointer(0);
   const float* v = vtkFloatArray::SafeDownCast(values)->GetPointer(0);
-  vtkSMPTools::For(0, index->GetNumberOfTuples(), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, index->GetNumberOfTuples(),
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const int* p = ijk + 3 * i;
-      if (p[0] >= e[0] && p[0] <= e[1] && p[1] >= e[2] && p[1] <= e[3] && p[2] >= e[4] &&
-        p[2] <= e[5])
+      for (vtkIdType i = begin; i < end; ++i)
       {
-        out[(p[0] - e[0]) + (p[1] - e[2]) * rowStride + (p[2] - e[4]) * sliceStride] = v[i];
+        const int* p = ijk + 3 * i;
+        if (p[0] >= e[0] && p[0] <= e[1] && p[1] >= e[2] && p[1] <= e[3] && p[2] >= e[4] &&
+          p[2] <= e[5])
+        {
+          out[(p[0] - e[0]) + (p[1] - e[2]) * rowStride + (p[2] - e[4]) * sliceStride] = v[i];
+        }
       }
-    }
-  });
+    });
   return true;
 }
 
@@ -402,9 +411,8 @@ bool vtkSparseImageObscurance::CopyToImage(vtkImageData* image)
 bool vtkSparseImageObscurance::WriteVDB(const char* fileName)
 {
   vtkPolyData* output = this->GetOutput();
-  vtkFloatArray* values = output
-    ? vtkFloatArray::SafeDownCast(output->GetPointData()->GetArray("Obscurance"))
-    : nullptr;
+  vtkFloatArray* values =
+    output ? vtkFloatArray::SafeDownCast(output->GetPointData()->GetArray("Obscurance")) : nullptr;
   vtkIntArray* index =
     output ? vtkIntArray::SafeDownCast(output->GetPointData()->GetArray("VoxelIndex")) : nullptr;
   if (!fileName || !*fileName)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSparseImageObscurance
  * @brief   Obscurance of the visible voxels only, with storage proportional to them.
@@ -45,7 +47,7 @@
 #ifndef vtkSparseImageObscurance_h
 #define vtkSparseImageObscurance_h
 
-#include "vtkObscuranceFiltersModule.h"    // for export macro
+#include "vtkObscuranceFiltersModule.h"   // for export macro
 #include "vtkObscuranceParameterMacros.h" // for the shared parameters
 #include "vtkPolyDataAlgorithm.h"
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkSparseObscuranceInternals.h
  * @brief  vtkSparseImageObscurance's state: the active voxels collected slab by slab, and
@@ -10,7 +12,7 @@
 
 #include "vtkSparseImageObscurance.h"
 
-#include "ObscuranceAccumulators.h" // ObscuranceScaleFor
+#include "ObscuranceAccumulators.h"   // ObscuranceScaleFor
 #include "ObscuranceDensitySources.h" // UsesLookupTable
 #include "ObscuranceLineGeometry.h"
 #include "ObscuranceLineSweep.h" // IsNaN
@@ -143,7 +145,8 @@ public:
     }
     const float* opacities = table.data();
     // Only called in Opacity mode; GetValue only reads the nodes (VTK 9.1), threads may share.
-    auto densityOf = [&](T value) -> float {
+    auto densityOf = [&](T value) -> float
+    {
       if constexpr (UsesLookupTable<T>())
       {
         return opacities[static_cast<long>(value) - tableLowest];
@@ -155,42 +158,44 @@ public:
     const vtkIdType rowStride = extent[1] - extent[0] + 1;
     const vtkIdType sliceStride = rowStride * (extent[3] - extent[2] + 1);
     const int slices = slab[5] - slab[4] + 1;
-    auto voxelOf = [&](int x, int y, int z) {
-      return (x - extent[0]) + (y - extent[2]) * rowStride + (z - extent[4]) * sliceStride;
-    };
+    auto voxelOf = [&](int x, int y, int z)
+    { return (x - extent[0]) + (y - extent[2]) * rowStride + (z - extent[4]) * sliceStride; };
 
     // Count per row, then fill the rows that have active voxels (few, in a sparse volume),
     // each at its place: the order is the voxel order.
     const int width = slab[1] - slab[0] + 1;
     const int rows = slab[3] - slab[2] + 1;
     std::vector<std::uint32_t> perRow(static_cast<std::size_t>(slices) * rows, 0);
-    auto countRows = [&](auto isActive) {
-      vtkSMPTools::For(0, slices, [&](vtkIdType s0, vtkIdType s1) {
-        for (vtkIdType s = s0; s < s1; ++s)
+    auto countRows = [&](auto isActive)
+    {
+      vtkSMPTools::For(0, slices,
+        [&](vtkIdType s0, vtkIdType s1)
         {
-          for (int y = 0; y < rows; ++y)
+          for (vtkIdType s = s0; s < s1; ++s)
           {
-            const int z = slab[4] + static_cast<int>(s);
-            const T* row = scalars + voxelOf(slab[0], slab[2] + y, z) * stride;
-            std::uint32_t count = 0;
-            if (stride == 1)
+            for (int y = 0; y < rows; ++y)
             {
-              for (int x = 0; x < width; ++x)
+              const int z = slab[4] + static_cast<int>(s);
+              const T* row = scalars + voxelOf(slab[0], slab[2] + y, z) * stride;
+              std::uint32_t count = 0;
+              if (stride == 1)
               {
-                count += isActive(row[x]) ? 1 : 0;
+                for (int x = 0; x < width; ++x)
+                {
+                  count += isActive(row[x]) ? 1 : 0;
+                }
               }
-            }
-            else
-            {
-              for (int x = 0; x < width; ++x)
+              else
               {
-                count += isActive(row[x * stride]) ? 1 : 0;
+                for (int x = 0; x < width; ++x)
+                {
+                  count += isActive(row[x * stride]) ? 1 : 0;
+                }
               }
+              perRow[s * rows + y] = count;
             }
-            perRow[s * rows + y] = count;
           }
-        }
-      });
+        });
     };
     const IntensityTest<T> intensity(threshold);
     if (opacity)
@@ -221,50 +226,51 @@ public:
     {
       return false;
     }
-    this->Account(
-      static_cast<vtkTypeInt64>(this->Index.Size() + this->Density.Size()) - before);
+    this->Account(static_cast<vtkTypeInt64>(this->Index.Size() + this->Density.Size()) - before);
     int* index = this->Index.As<int>() + 3 * this->Count;
     unsigned char* density = this->Density.As<unsigned char>() + this->Count * densitySize;
-    vtkSMPTools::For(0, slices, [&](vtkIdType s0, vtkIdType s1) {
-      for (vtkIdType s = s0; s < s1; ++s)
+    vtkSMPTools::For(0, slices,
+      [&](vtkIdType s0, vtkIdType s1)
       {
-        const int z = slab[4] + static_cast<int>(s);
-        for (int y = 0; y < rows; ++y)
+        for (vtkIdType s = s0; s < s1; ++s)
         {
-          if (perRow[s * rows + y] == 0)
+          const int z = slab[4] + static_cast<int>(s);
+          for (int y = 0; y < rows; ++y)
           {
-            continue;
-          }
-          vtkIdType at = rowStart[s * rows + y];
-          const T* row = scalars + voxelOf(slab[0], slab[2] + y, z) * stride;
-          for (int x = 0; x < width; ++x)
-          {
-            const T value = row[x * stride];
-            if (opacity)
+            if (perRow[s * rows + y] == 0)
             {
-              const float d = densityOf(value);
-              if (!(d > threshold))
-              {
-                continue;
-              }
-              std::memcpy(density + at * sizeof(float), &d, sizeof(float));
+              continue;
             }
-            else
+            vtkIdType at = rowStart[s * rows + y];
+            const T* row = scalars + voxelOf(slab[0], slab[2] + y, z) * stride;
+            for (int x = 0; x < width; ++x)
             {
-              if (!intensity(value))
+              const T value = row[x * stride];
+              if (opacity)
               {
-                continue;
+                const float d = densityOf(value);
+                if (!(d > threshold))
+                {
+                  continue;
+                }
+                std::memcpy(density + at * sizeof(float), &d, sizeof(float));
               }
-              std::memcpy(density + at * sizeof(T), &value, sizeof(T));
+              else
+              {
+                if (!intensity(value))
+                {
+                  continue;
+                }
+                std::memcpy(density + at * sizeof(T), &value, sizeof(T));
+              }
+              index[3 * at] = slab[0] + x;
+              index[3 * at + 1] = slab[2] + y;
+              index[3 * at + 2] = z;
+              ++at;
             }
-            index[3 * at] = slab[0] + x;
-            index[3 * at + 1] = slab[2] + y;
-            index[3 * at + 2] = z;
-            ++at;
           }
         }
-      }
-    });
+      });
     this->Count = total;
     return true;
   }
@@ -323,10 +329,10 @@ public:
       sweep.Scale = scale;
       sweep.Entries = entries;
       // Per-pair tables: a few entries per volume side.
-      const vtkTypeInt64 bytes = static_cast<vtkTypeInt64>(
-        (2 * sweep.BucketCount + 1) * sizeof(std::uint32_t) +
-        line.Offset[0].size() * 4 * sizeof(int) +
-        (maxSteps + 2) * (2 * sizeof(int) + 4 * (sizeof(RhoTable::Entry) + sizeof(double))));
+      const vtkTypeInt64 bytes =
+        static_cast<vtkTypeInt64>((2 * sweep.BucketCount + 1) * sizeof(std::uint32_t) +
+          line.Offset[0].size() * 4 * sizeof(int) +
+          (maxSteps + 2) * (2 * sizeof(int) + 4 * (sizeof(RhoTable::Entry) + sizeof(double))));
       this->Account(bytes - pairBytes);
       pairBytes = bytes;
       if (this->Count > 0)

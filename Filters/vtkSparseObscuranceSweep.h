@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkSparseObscuranceSweep.h
  * @brief  vtkSparseImageObscurance's kernel: the active voxels bucketed by line and swept.
@@ -114,7 +116,7 @@ public:
   const RhoTable* Rho = nullptr;
   int Lo[3] = { 0, 0, 0 }; // lowest global index per axis
   int KeyALo = 0, KeyBLo = 0;
-  int KeyAShift = 0;       // a bucket spans 2^KeyAShift keys along the first minor axis
+  int KeyAShift = 0;        // a bucket spans 2^KeyAShift keys along the first minor axis
   vtkIdType KeyABlocks = 1; // buckets per key_b
   vtkIdType BucketCount = 0;
   float Scale = 1.0f; // fixed-point units per unit of deficit
@@ -137,9 +139,8 @@ public:
     const int keyALo = this->KeyALo, keyBLo = this->KeyBLo, shift = this->KeyAShift;
     const vtkIdType blocks = this->KeyABlocks;
     auto keyAOf = [&](const int* v) { return v[a] - offsetA[v[m]] - keyALo; };
-    auto bucketOf = [&](const int* v, int keyA) {
-      return static_cast<vtkIdType>(v[b] - offsetB[v[m]] - keyBLo) * blocks + (keyA >> shift);
-    };
+    auto bucketOf = [&](const int* v, int keyA)
+    { return static_cast<vtkIdType>(v[b] - offsetB[v[m]] - keyBLo) * blocks + (keyA >> shift); };
     std::vector<std::uint32_t>& start = this->BucketStart;
     start.assign(static_cast<std::size_t>(this->BucketCount) + 1, 0);
     const vtkIdType count = this->Set->Count;
@@ -211,9 +212,9 @@ private:
     void Voxel(int at, int by) const
     {
       const int ta = this->Position[at], tb = this->Position[by];
-      const double r = this->Rho->LookupRho(std::abs(tb - ta),
-        std::abs(this->OffsetA[tb] - this->OffsetA[ta]),
-        std::abs(this->OffsetB[tb] - this->OffsetB[ta]));
+      const double r =
+        this->Rho->LookupRho(std::abs(tb - ta), std::abs(this->OffsetA[tb] - this->OffsetA[ta]),
+          std::abs(this->OffsetB[tb] - this->OffsetB[ta]));
       if (r >= 0.0)
       {
         this->Deficit[at] += static_cast<float>(1.0 - r);

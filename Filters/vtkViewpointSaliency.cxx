@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkViewpointSaliency.h"
 
 #include "vtkObscuranceCoreAdapters.h"
@@ -88,8 +90,8 @@ int vtkViewpointSaliency::RequestData(
   volume->GetExtent(extent);
   double spacing[3];
   volume->GetSpacing(spacing);
-  const std::string problem = obscurance::CheckViewpointSaliencyRequest(
-    extent, saliencyImage->GetExtent(), spacing, options);
+  const std::string problem =
+    obscurance::CheckViewpointSaliencyRequest(extent, saliencyImage->GetExtent(), spacing, options);
   if (!problem.empty())
   {
     vtkErrorMacro(<< problem);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkViewpointSaliency
  * @brief   Saliency of viewpoints (Ruiz et al. 2008, eq. 6) and the most salient views.
@@ -55,9 +57,9 @@
  * (all double), then PlaceCamera's camera for the view: "CameraPosition", "CameraFocalPoint",
  * "CameraViewUp" (3 components) and "CameraParallelScale".  The table's field data holds
  * the rows of the best views: "MostSalientView", "LeastSalientView" and
- * "MostSalientPerUnitAreaView" (one int each).  Errors (no opacity function, missing or multi-component saliency array,
- * mismatched extents, K not an icosphere count) make RequestData fail with a message and
- * leave the table empty.
+ * "MostSalientPerUnitAreaView" (one int each).  Errors (no opacity function, missing or
+ * multi-component saliency array, mismatched extents, K not an icosphere count) make RequestData
+ * fail with a message and leave the table empty.
  *
  * Usage:
  * @code

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Obscurance::IO: OpenVDB files <-> vtkImageData.  Built only with OBSCURANCE_USE_OPENVDB;
 # OpenVDB stays a private dependency (no OpenVDB type in a public header).
 set(classes

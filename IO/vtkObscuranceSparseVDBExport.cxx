@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSparseImageObscurance::WriteVDB's OpenVDB side.  Obscurance::Filters needs nothing beyond
 // VTK, so the writing lives here and is registered with the filter (vtkSparseObscuranceVDB.h)
 // when this library loads.
@@ -14,8 +16,8 @@
 namespace
 {
 /// One FloatGrid named as the filters name their array ("Obscurance", so that the VDB reader
-/// gives the array the shading and the programs look for): the active voxels at their structured indices, the image's
-/// index-to-world transform, the filter's parameters as metadata.
+/// gives the array the shading and the programs look for): the active voxels at their structured
+/// indices, the image's index-to-world transform, the filter's parameters as metadata.
 bool WriteSparseObscurance(
   const char* fileName, const vtkSparseObscuranceVDB::Grid& grid, std::string& error)
 {

@@ -1,8 +1,10 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkObscuranceVDBReader.h"
 
 #include "FileChecks/vtkObscuranceVDBFileChecksum.h"
-#include "FileChecks/vtkObscuranceVDBFormatScope.h"
 #include "FileChecks/vtkObscuranceVDBFileLayout.h"
+#include "FileChecks/vtkObscuranceVDBFormatScope.h"
 #include "FileChecks/vtkObscuranceVDBTreeLayout.h"
 
 #include "vtkDataObject.h"
@@ -42,7 +44,7 @@ struct FileGrid
   int Components = 0; // 0: a type this reader does not read
   bool ActiveScalars = false;
   int Order = std::numeric_limits<int>::max(); // vtk_grid_index: the write order
-  bool HasExtent = false; // from vtk_extent_min/max
+  bool HasExtent = false;                      // from vtk_extent_min/max
   openvdb::CoordBBox Extent;
   openvdb::math::Transform::ConstPtr Transform;
 };
@@ -77,12 +79,14 @@ void ResetInactiveValues(GridT& grid)
   using TreeT = typename GridT::TreeType;
   const auto background = grid.background();
   openvdb::tree::LeafManager<TreeT> leaves(grid.tree());
-  leaves.foreach([&](typename TreeT::LeafNodeType& leaf, std::size_t) {
-    for (auto it = leaf.beginValueOff(); it; ++it)
+  leaves.foreach (
+    [&](typename TreeT::LeafNodeType& leaf, std::size_t)
     {
-      it.setValue(background);
-    }
-  });
+      for (auto it = leaf.beginValueOff(); it; ++it)
+      {
+        it.setValue(background);
+      }
+    });
   auto tiles = grid.tree().beginValueOff();
   tiles.setMaxDepth(TreeT::ValueOffIter::LEAF_DEPTH - 1); // tiles only, voxels done above
   for (; tiles; ++tiles)
@@ -315,8 +319,8 @@ int vtkObscuranceVDBReader::RequestInformation(
         info.Extent = openvdb::CoordBBox(openvdb::Coord(lo->value()), openvdb::Coord(hi->value()));
         if (info.Extent.empty())
         {
-          vtkErrorMacro("Cannot read " << fileName << ": grid '" << info.Name
-                                       << "' records an empty extent");
+          vtkErrorMacro(
+            "Cannot read " << fileName << ": grid '" << info.Name << "' records an empty extent");
           return 0;
         }
       }
@@ -329,20 +333,23 @@ int vtkObscuranceVDBReader::RequestInformation(
       [](const FileGrid& a, const FileGrid& b) { return a.Order < b.Order; });
 
     // The grids to read.
-    auto find = [&](const std::string& name) {
+    auto find = [&](const std::string& name)
+    {
       for (std::size_t i = 0; i < internal.Grids.size(); ++i)
         if (internal.Grids[i].Name == name)
           return static_cast<int>(i);
       return -1;
     };
-    auto listing = [&]() {
+    auto listing = [&]()
+    {
       std::ostringstream os;
       for (const auto& g : internal.Grids)
         os << (&g == &internal.Grids.front() ? "" : ", ") << "'" << g.Name << "' (" << g.Type
            << ")";
       return internal.Grids.empty() ? std::string("none") : os.str();
     };
-    auto choose = [&](const std::string& name, const char* what) {
+    auto choose = [&](const std::string& name, const char* what)
+    {
       const int index = find(name);
       if (index < 0)
       {
@@ -357,8 +364,7 @@ int vtkObscuranceVDBReader::RequestInformation(
                                            << " grid; only float and vec3s grids can be read");
         return false;
       }
-      if (std::find(internal.ToRead.begin(), internal.ToRead.end(), index) ==
-        internal.ToRead.end())
+      if (std::find(internal.ToRead.begin(), internal.ToRead.end(), index) == internal.ToRead.end())
       {
         internal.ToRead.push_back(index);
       }
@@ -404,8 +410,8 @@ int vtkObscuranceVDBReader::RequestInformation(
     }
     if (internal.ToRead.empty())
     {
-      vtkErrorMacro("Cannot read " << fileName << ": it has no float or vec3s grid (grids: "
-                                   << listing() << ")");
+      vtkErrorMacro("Cannot read "
+        << fileName << ": it has no float or vec3s grid (grids: " << listing() << ")");
       return 0;
     }
     for (int index : internal.ToRead)
@@ -430,8 +436,8 @@ int vtkObscuranceVDBReader::RequestInformation(
     {
       if (*internal.Grids[index].Transform != *first.Transform)
       {
-        vtkErrorMacro("Cannot read grids '" << first.Name << "' and '"
-                                            << internal.Grids[index].Name << "' of " << fileName
+        vtkErrorMacro("Cannot read grids '" << first.Name << "' and '" << internal.Grids[index].Name
+                                            << "' of " << fileName
                                             << " into one image: their transforms differ; "
                                                "read them separately");
         return 0;
@@ -439,8 +445,8 @@ int vtkObscuranceVDBReader::RequestInformation(
     }
     if (!first.Transform->isLinear())
     {
-      vtkErrorMacro("Cannot read " << fileName << ": the transform of grid '" << first.Name
-                                   << "' (" << first.Transform->mapType()
+      vtkErrorMacro("Cannot read " << fileName << ": the transform of grid '" << first.Name << "' ("
+                                   << first.Transform->mapType()
                                    << ") is not linear; vtkImageData needs a regular lattice");
       return 0;
     }
@@ -468,9 +474,10 @@ int vtkObscuranceVDBReader::RequestInformation(
           dot += direction->GetElement(r, a) * direction->GetElement(r, b);
         if (std::abs(dot - (a == b ? 1.0 : 0.0)) > 1e-6)
         {
-          vtkErrorMacro("Cannot read " << fileName << ": the grid transform shears (its axes "
-                                                      "are not orthogonal), which vtkImageData "
-                                                      "cannot represent");
+          vtkErrorMacro("Cannot read " << fileName
+                                       << ": the grid transform shears (its axes "
+                                          "are not orthogonal), which vtkImageData "
+                                          "cannot represent");
           return 0;
         }
       }
@@ -509,12 +516,11 @@ int vtkObscuranceVDBReader::RequestInformation(
       const int limit = 1 << 30;
       if (internal.WholeExtent.min()[k] < -limit || internal.WholeExtent.max()[k] > limit - 1)
       {
-        vtkErrorMacro("Cannot read " << fileName << ": the grids reach index "
-                                     << (internal.WholeExtent.min()[k] < -limit
-                                            ? internal.WholeExtent.min()[k]
-                                            : internal.WholeExtent.max()[k])
-                                     << " on axis " << k
-                                     << ", beyond the +-2^30 that OpenVDB's dense copy supports");
+        vtkErrorMacro("Cannot read "
+          << fileName << ": the grids reach index "
+          << (internal.WholeExtent.min()[k] < -limit ? internal.WholeExtent.min()[k]
+                                                     : internal.WholeExtent.max()[k])
+          << " on axis " << k << ", beyond the +-2^30 that OpenVDB's dense copy supports");
         internal.Clear();
         return 0;
       }

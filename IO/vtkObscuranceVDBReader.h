@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkObscuranceVDBReader
  * @brief Reads named grids of an OpenVDB file into point arrays of one vtkImageData.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkObscuranceVDBWriter.h"
 
 #include "FileChecks/vtkObscuranceVDBFileChecksum.h"
@@ -38,23 +40,25 @@ struct ConvertWorker
   {
     const auto tuples = vtk::DataArrayTupleRange(array);
     const int components = array->GetNumberOfComponents();
-    vtkSMPTools::For(0, tuples.size(), [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType t = begin; t < end; ++t)
+    vtkSMPTools::For(0, tuples.size(),
+      [&](vtkIdType begin, vtkIdType end)
       {
-        float* o = out + t * components;
-        bool nearBackground = clip;
-        for (int c = 0; c < components; ++c)
+        for (vtkIdType t = begin; t < end; ++t)
         {
-          o[c] = static_cast<float>(tuples[t][c]);
-          nearBackground = nearBackground &&
-            std::abs(static_cast<double>(o[c]) - static_cast<double>(background)) <= tolerance;
+          float* o = out + t * components;
+          bool nearBackground = clip;
+          for (int c = 0; c < components; ++c)
+          {
+            o[c] = static_cast<float>(tuples[t][c]);
+            nearBackground = nearBackground &&
+              std::abs(static_cast<double>(o[c]) - static_cast<double>(background)) <= tolerance;
+          }
+          if (nearBackground)
+          {
+            std::fill(o, o + components, background);
+          }
         }
-        if (nearBackground)
-        {
-          std::fill(o, o + components, background);
-        }
-      }
-    });
+      });
   }
 };
 
@@ -65,23 +69,25 @@ std::vector<openvdb::Coord> FindNaNs(const float* data, const int extent[6], int
   const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
   const vtkIdType nz = extent[5] - extent[4] + 1;
   vtkSMPThreadLocal<std::vector<openvdb::Coord>> found;
-  vtkSMPTools::For(0, nz, [&](vtkIdType z0, vtkIdType z1) {
-    auto& local = found.Local();
-    for (vtkIdType z = z0; z < z1; ++z)
+  vtkSMPTools::For(0, nz,
+    [&](vtkIdType z0, vtkIdType z1)
     {
-      const float* slice = data + z * nx * ny * components;
-      for (vtkIdType i = 0; i < nx * ny * components; ++i)
+      auto& local = found.Local();
+      for (vtkIdType z = z0; z < z1; ++z)
       {
-        if (std::isnan(slice[i]))
+        const float* slice = data + z * nx * ny * components;
+        for (vtkIdType i = 0; i < nx * ny * components; ++i)
         {
-          const vtkIdType t = i / components;
-          local.emplace_back(static_cast<int>(extent[0] + t % nx),
-            static_cast<int>(extent[2] + t / nx), static_cast<int>(extent[4] + z));
-          i = (t + 1) * components - 1; // next tuple
+          if (std::isnan(slice[i]))
+          {
+            const vtkIdType t = i / components;
+            local.emplace_back(static_cast<int>(extent[0] + t % nx),
+              static_cast<int>(extent[2] + t / nx), static_cast<int>(extent[4] + z));
+            i = (t + 1) * components - 1; // next tuple
+          }
         }
       }
-    }
-  });
+    });
   std::vector<openvdb::Coord> all;
   for (auto& local : found)
   {
@@ -186,8 +192,8 @@ openvdb::math::Transform::Ptr MakeTransform(vtkImageData* image)
   vtkMatrix3x3* d = image->GetDirectionMatrix();
   if (IsIdentity(d))
   {
-    return openvdb::math::Transform::Ptr(new openvdb::math::Transform(
-      openvdb::math::MapBase::Ptr(new openvdb::math::ScaleTranslateMap(
+    return openvdb::math::Transform::Ptr(
+      new openvdb::math::Transform(openvdb::math::MapBase::Ptr(new openvdb::math::ScaleTranslateMap(
         openvdb::Vec3d(s[0], s[1], s[2]), openvdb::Vec3d(o[0], o[1], o[2])))));
   }
   openvdb::Mat4d m = openvdb::Mat4d::identity();
@@ -273,7 +279,8 @@ int vtkObscuranceVDBWriter::Write()
 void vtkObscuranceVDBWriter::WriteData()
 {
   this->WriteSucceeded = false;
-  auto fail = [this](unsigned long code, const std::string& message) {
+  auto fail = [this](unsigned long code, const std::string& message)
+  {
     vtkErrorMacro(<< message);
     this->SetErrorCode(code);
   };
@@ -303,8 +310,9 @@ void vtkObscuranceVDBWriter::WriteData()
   {
     if (!std::isfinite(spacing[k]) || spacing[k] == 0.0 || !std::isfinite(image->GetOrigin()[k]))
     {
-      fail(vtkErrorCode::UnknownError, "The image's spacing must be finite and non-zero and "
-                                       "its origin finite");
+      fail(vtkErrorCode::UnknownError,
+        "The image's spacing must be finite and non-zero and "
+        "its origin finite");
       return;
     }
   }
@@ -330,7 +338,8 @@ void vtkObscuranceVDBWriter::WriteData()
         : "array" + std::to_string(i);
       if (!array || (array->GetNumberOfComponents() != 1 && array->GetNumberOfComponents() != 3))
       {
-        vtkWarningMacro("Point array '" << name << "' skipped: only numeric arrays with 1 or 3 "
+        vtkWarningMacro("Point array '" << name
+                                        << "' skipped: only numeric arrays with 1 or 3 "
                                            "components become grids");
         continue;
       }
@@ -345,9 +354,8 @@ void vtkObscuranceVDBWriter::WriteData()
       if (!array)
       {
         fail(vtkErrorCode::UnknownError,
-          pd->GetAbstractArray(name.c_str())
-            ? "Point array '" + name + "' is not numeric"
-            : "The input has no point array named '" + name + "'");
+          pd->GetAbstractArray(name.c_str()) ? "Point array '" + name + "' is not numeric"
+                                             : "The input has no point array named '" + name + "'");
         return;
       }
       if (array->GetNumberOfComponents() != 1 && array->GetNumberOfComponents() != 3)
@@ -362,8 +370,9 @@ void vtkObscuranceVDBWriter::WriteData()
   }
   if (arrays.empty())
   {
-    fail(vtkErrorCode::UnknownError, "Nothing to write: the input has no point array with 1 or "
-                                     "3 components");
+    fail(vtkErrorCode::UnknownError,
+      "Nothing to write: the input has no point array with 1 or "
+      "3 components");
     return;
   }
   std::set<std::string> names;

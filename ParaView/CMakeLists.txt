@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The ParaView 5.11 plugin: the obscurance filters, sources and an "Obscurance Volume"
 # representation, built from the same module sources as the VTK 9.1 library but against
 # ParaView's own VTK (9.2).  A project of its own: binaries of one VTK must never be loaded

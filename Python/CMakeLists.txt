@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The pip package (pyproject.toml at the repository root, scikit-build-core): the core and
 # its nanobind bindings, vtkobscurance._core, with the Python package around them.  No VTK
 # is needed to build it: the package's VTK side is Python, on the user's pip `vtk`.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Obscurance::Rendering: obscurance shading for vtkGPUVolumeRayCastMapper through
 # vtkShaderProperty replacements (no forked mapper).
 set(classes

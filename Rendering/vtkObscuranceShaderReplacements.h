@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkObscuranceShaderReplacements.h
  * @brief  Private: the shader replacements and custom uniforms of obscurance shading.

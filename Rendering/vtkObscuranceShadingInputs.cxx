@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkObscuranceShadingInputs.h"
 
 #include "vtkDataArray.h"
@@ -133,9 +135,7 @@ ShadingInputs CheckShadingInputs(vtkObject* caller, const ShadingRequest& reques
       ", not a vtkOpenGLGPUVolumeRayCastMapper (is vtk_module_autoinit missing for "
       "VTK::RenderingVolumeOpenGL2?)");
   }
-  vtkRenderer* ren = request.Renderer
-    ? request.Renderer
-    : FindRenderer(request.Volume);
+  vtkRenderer* ren = request.Renderer ? request.Renderer : FindRenderer(request.Volume);
   if (!ren || !vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()))
   {
     // Not in a renderer we can see (e.g. inside an assembly): nothing to bind to.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkObscuranceShadingInputs.h
  * @brief  Private: the checks obscurance shading makes before a frame, and what they find.
@@ -44,9 +46,9 @@ struct ShadingInputs
 {
   enum Verdict
   {
-    Ready,  ///< every requirement holds
-    Skip,   ///< render without obscurance this frame, silently (the mapper reports its own)
-    Refuse  ///< render without obscurance, and report Reason
+    Ready, ///< every requirement holds
+    Skip,  ///< render without obscurance this frame, silently (the mapper reports its own)
+    Refuse ///< render without obscurance, and report Reason
   };
   Verdict Status = Skip;
   std::string Reason;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkObscuranceTransferFunctionPresets.h"
 
 #include "vtkColorTransferFunction.h"
@@ -49,8 +51,8 @@ const ColorPoint CTSoftTissueColor[] = { { -1024, 0.0, 0.0, 0.0 }, { -500, 0.55,
   { 3071, 1.0, 1.0, 1.0 } };
 
 // Angiography (8-bit): background transparent, contrast-filled vessels red to white.
-const OpacityPoint AngiographyOpacity[] = { { 0, 0.0 }, { 60, 0.0 }, { 110, 0.35 },
-  { 180, 0.85 }, { 255, 0.95 } };
+const OpacityPoint AngiographyOpacity[] = { { 0, 0.0 }, { 60, 0.0 }, { 110, 0.35 }, { 180, 0.85 },
+  { 255, 0.95 } };
 const ColorPoint AngiographyColor[] = { { 0, 0.2, 0.0, 0.0 }, { 60, 0.55, 0.05, 0.05 },
   { 140, 0.85, 0.2, 0.15 }, { 220, 1.0, 0.85, 0.75 }, { 255, 1.0, 1.0, 1.0 } };
 
@@ -62,8 +64,8 @@ const ColorPoint MRIColor[] = { { 0, 0.0, 0.0, 0.0 }, { 35, 0.35, 0.2, 0.15 },
 
 #define OBSCURANCE_COUNT(a) static_cast<int>(sizeof(a) / sizeof((a)[0]))
 const PresetTable Tables[] = {
-  { "ct-bone", { -1024, 3071 }, true, CTBoneOpacity, OBSCURANCE_COUNT(CTBoneOpacity),
-    CTBoneColor, OBSCURANCE_COUNT(CTBoneColor), 0.2, 0.8, 0.3, 20.0 },
+  { "ct-bone", { -1024, 3071 }, true, CTBoneOpacity, OBSCURANCE_COUNT(CTBoneOpacity), CTBoneColor,
+    OBSCURANCE_COUNT(CTBoneColor), 0.2, 0.8, 0.3, 20.0 },
   { "ct-soft-tissue", { -1024, 3071 }, true, CTSoftTissueOpacity,
     OBSCURANCE_COUNT(CTSoftTissueOpacity), CTSoftTissueColor, OBSCURANCE_COUNT(CTSoftTissueColor),
     0.25, 0.75, 0.15, 10.0 },

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkObscuranceTransferFunctionReader.h"
 
 #include "vtkColorTransferFunction.h"
@@ -33,8 +35,8 @@ struct Failure
 };
 
 /// Splits a line at spaces and tabs, stopping at '#'.  Other control characters are errors.
-bool Tokenize(const char* begin, const char* end, int line, std::vector<Token>& tokens,
-  Failure& failure)
+bool Tokenize(
+  const char* begin, const char* end, int line, std::vector<Token>& tokens, Failure& failure)
 {
   tokens.clear();
   for (const char* p = begin; p < end;)
@@ -170,7 +172,8 @@ vtkObscuranceTransferFunctionReader::ParseResult vtkObscuranceTransferFunctionRe
   Failure failure{ "", 0, 0 };
   std::vector<Token> tokens;
 
-  auto parseLine = [&](const char* begin, const char* end) -> bool {
+  auto parseLine = [&](const char* begin, const char* end) -> bool
+  {
     if (!Tokenize(begin, end, line, tokens, failure))
     {
       return false;
@@ -180,13 +183,14 @@ vtkObscuranceTransferFunctionReader::ParseResult vtkObscuranceTransferFunctionRe
       return true;
     }
     const Token& keyword = tokens[0];
-    auto arity = [&](std::size_t fields, const char* form) {
+    auto arity = [&](std::size_t fields, const char* form)
+    {
       if (tokens.size() == fields)
       {
         return true;
       }
-      const int column = tokens.size() > fields ? tokens[fields].Column
-                                                : static_cast<int>(end - begin) + 1;
+      const int column =
+        tokens.size() > fields ? tokens[fields].Column : static_cast<int>(end - begin) + 1;
       failure = { std::string(tokens.size() > fields ? "too many fields" : "missing field") +
           ": expected '" + form + "'",
         line, column };
@@ -247,12 +251,13 @@ vtkObscuranceTransferFunctionReader::ParseResult vtkObscuranceTransferFunctionRe
     }
     if (++total > MaximumPoints)
     {
-      failure = { "more than " + std::to_string(MaximumPoints) + " points", line,
-        keyword.Column };
+      failure = { "more than " + std::to_string(MaximumPoints) + " points", line, keyword.Column };
       return false;
     }
-    if (!arity(isColor ? 5 : 3, isColor ? "color X R G B" : isOpacity ? "opacity X A"
-                                                                       : "gradient-opacity G A"))
+    if (!arity(isColor ? 5 : 3,
+          isColor       ? "color X R G B"
+            : isOpacity ? "opacity X A"
+                        : "gradient-opacity G A"))
     {
       return false;
     }
@@ -282,8 +287,7 @@ vtkObscuranceTransferFunctionReader::ParseResult vtkObscuranceTransferFunctionRe
     for (std::size_t i = 2; i < tokens.size(); ++i)
     {
       double value = 0.0;
-      if (!ParseUnit(tokens[i], line, value, isColor ? "colour components" : "opacities",
-            failure))
+      if (!ParseUnit(tokens[i], line, value, isColor ? "colour components" : "opacities", failure))
       {
         return false;
       }
@@ -372,7 +376,8 @@ bool vtkObscuranceTransferFunctionReader::Read()
   this->ErrorMessage.clear();
   this->ErrorLine = this->ErrorColumn = 0;
   const std::string source = this->ReadFromInputString ? "(input string)" : this->FileName;
-  auto fail = [&](const std::string& message, int line, int column) {
+  auto fail = [&](const std::string& message, int line, int column)
+  {
     this->ErrorMessage = message;
     this->ErrorLine = line;
     this->ErrorColumn = column;
@@ -415,8 +420,8 @@ bool vtkObscuranceTransferFunctionReader::Read()
     text = contents.str();
   }
 
-  const ParseResult result = Parse(
-    text.data(), text.size(), this->ScalarOpacity, this->Color, this->GradientOpacity);
+  const ParseResult result =
+    Parse(text.data(), text.size(), this->ScalarOpacity, this->Color, this->GradientOpacity);
   if (!result.Success)
   {
     return fail(result.Message, result.Line, result.Column);

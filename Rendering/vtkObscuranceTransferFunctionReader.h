@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkObscuranceTransferFunctionReader
  * @brief   Reads a transfer-function file (opacity, colour, gradient-opacity points).
@@ -96,11 +98,11 @@ public:
   struct ParseResult
   {
     bool Success = false;
-    bool Relative = false;         ///< the file said `units relative`
+    bool Relative = false; ///< the file said `units relative`
     bool HasGradientOpacity = false;
-    std::string Message;           ///< the error, empty on success
-    int Line = 0;                  ///< 1-based line of the error, 0 on success
-    int Column = 0;                ///< 1-based column of the error, 0 on success
+    std::string Message; ///< the error, empty on success
+    int Line = 0;        ///< 1-based line of the error, 0 on success
+    int Column = 0;      ///< 1-based column of the error, 0 on success
   };
 
   /**

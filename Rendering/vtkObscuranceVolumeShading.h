@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkObscuranceVolumeShading
  * @brief   Obscurance shading for a vtkVolume drawn by vtkGPUVolumeRayCastMapper.
@@ -25,8 +27,9 @@
  * of its renders, checks the set-up, uploads what changed, installs or updates the shader
  * replacements and binds its textures (three private pieces, vtkObscuranceShadingInputs,
  * vtkObscuranceShadingTextures and vtkObscuranceShaderReplacements, which ParaView's
- * Obscurance Volume representation drives through this class).  Turning Enabled off, or clearing Volume or ObscuranceImage, removes every
- * replacement and uniform it added: the volume renders exactly as before.
+ * Obscurance Volume representation drives through this class).  Turning Enabled off, or clearing
+ * Volume or ObscuranceImage, removes every replacement and uniform it added: the volume renders
+ * exactly as before.
  *
  * Shading, for a sample x with VTK's Blinn-Phong colour C(x) (ambient + kd N.L +
  * ks (N.H)^n, or the unlit colour when the volume property's Shade is off) and the
@@ -147,9 +150,10 @@ public:
   /**
    * The obscurance image, e.g. vtkImageObscurance's output: a point array
    * ObscuranceArrayName (one component, in [0, 1]) with the dimensions of the mapper's input
-   * (or on a grid that covers it, see the requirements above), and optionally SpectralObscuranceArrayName (three components) and SaliencyArrayName.
-   * The image is read when it (or its arrays) changed, at the start of the next frame: update
-   * the filter that produces it first.  Default none.
+   * (or on a grid that covers it, see the requirements above), and optionally
+   * SpectralObscuranceArrayName (three components) and SaliencyArrayName. The image is read when it
+   * (or its arrays) changed, at the start of the next frame: update the filter that produces it
+   * first.  Default none.
    */
   virtual void SetObscuranceImage(vtkImageData* image);
   vtkGetObjectMacro(ObscuranceImage, vtkImageData);

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests: Catch2 unit tests (numerics against brute-force references), VTK regression-image
 # tests (rendered under Xvfb), Python tests, and an install/consumer test.
 find_package(Catch2 2 REQUIRED)

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Compiles the given sources with another compiler, syntax only (no code generation: a few
 # seconds a file), so that the module keeps building with Clang as well as GCC, and also
 # with the portable fallbacks of ObscurancePlatform.h (what a compiler without GCC's

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Every program of the project answers its arguments alike (ObscuranceArgumentParser::
 # ParseProgramArguments): --help prints "Usage" to stdout with status 0; an unknown option
 # prints "PROGRAM: error: unknown option ..." and "Run 'PROGRAM --help' ..." to stderr with

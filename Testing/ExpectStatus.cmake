@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs a command and passes only when it exits with exactly the status STATUS and its output
 # (stdout and stderr together) matches the regular expression EXPECTED: the documented
 # status and a clear message, not a crash, a silent success or a failure of another kind.

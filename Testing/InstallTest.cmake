@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Install test (cmake -P): installs BUILD_DIR into a fresh prefix under WORK_DIR, builds the
 # consumer project CONSUMER_DIR against it with find_package(VTKObscurance), runs it, and
 # imports the installed Python package with PYTHON.  Also checks that README shows the

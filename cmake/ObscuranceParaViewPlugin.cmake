@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The ParaView 5.11 plugin (ParaView/): built as a project of its own against ParaView's VTK
 # 9.2, from the same module sources, and tested with pvbatch.  Binaries of the two VTKs never
 # meet in one process: the plugin's build tree is separate, and its tests run pvbatch only.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Test helpers shared by every folder's tests (included by the top-level CMakeLists.txt).
 #
 # obscurance_add_status_test(NAME <name> STATUS <n> EXPECTED <regex> [TIMEOUT <s>]

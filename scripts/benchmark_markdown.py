@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Markdown tables from the JSON that BenchmarkObscurance --json writes.
 
     /usr/bin/python3 scripts/benchmark_markdown.py docs/benchmarks/obscurance.json \\

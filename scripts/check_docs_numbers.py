@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Checks that every measured figure in the Markdown docs comes from a committed JSON file.
 
 A measured figure is a number with a unit of time (s, ms, us, min), a ratio written 2.07x or

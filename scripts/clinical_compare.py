@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Two builds' BenchmarkClinical on the same rows, interleaved in one run.
 
     clinical_compare.py --base BUILD --new BUILD --rounds N --json FILE [BENCHMARK ARGS...]

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds (scripts/setup.sh), then renders the gallery of the paper's figures with the
 # `obscurance` program (scripts/gallery.py): docs/gallery.md and its images in docs/gallery/.
 # The scenes are the cube and vessel phantoms plus, when ../shared/data has them, the

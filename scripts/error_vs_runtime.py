@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Error-against-run-time report for vtkImageObscurance.
 
 Runs Benchmarks/ErrorVsRuntime (or reads a JSON file it wrote) and writes

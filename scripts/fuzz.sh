@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzzes one parser with libFuzzer (clang, AddressSanitizer, UndefinedBehaviorSanitizer).
 #
 #   scripts/fuzz.sh TARGET SECONDS [libFuzzer options...]   # e.g. scripts/fuzz.sh TransferFunction 600

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Adds libFuzzer runs to a JSON record (docs/fuzzing.json), from the logs scripts/fuzz.sh
 writes (build-fuzz/fuzz-TARGET.log, run with -print_final_stats=1).
 

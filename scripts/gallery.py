@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Renders the gallery of the paper's figures with the `obscurance` program.
 
 Writes OUTPUT/gallery.md and its images in OUTPUT/gallery/ (default OUTPUT: the repository's

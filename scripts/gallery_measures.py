@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Numbers that say whether a gallery picture shows what its caption claims.
 
 Used by scripts/gallery.py (the numbers printed under the gallery's figures) and by

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # valgrind memcheck on small runs of every part of the project (scripts/test.sh --valgrind):
 #   - the stability cases tagged [valgrind] (ObscuranceStabilityTests);
 #   - the unit cases tagged [valgrind] (ObscuranceUnitTests): sparse obscurance (and its

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Makes a private ParaView 5.11 prefix next to Debian's VTK 9.1, for building and testing the
 # ParaView plugin (ParaView/).
 #

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Where vtkImageObscurance spends its time, by step of the bundle sweep (perf samples).
 
     profile_shares.py --build BUILD --json FILE [BENCHMARK ARGS...]

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the Debian packages the project needs (only those missing), configures the build
 # directory (only if not configured yet) and builds it with -j2.
 #
@@ -17,6 +19,7 @@ packages=(
   libopenvdb-dev libboost-iostreams-dev python3-imath
   libglm-dev catch2
   clang-14 # the test 'build: Filters with clang' (Testing/CheckClang.cmake)
+  clang-format-14 # the test 'style: C++ formatted as .clang-format says' (scripts/check_format.py)
   openmpi-bin libopenmpi-dev python3-mpi4py
   xvfb xauth libgl1-mesa-dri
   python3-numpy python3-matplotlib python3-scipy python3-pil # the gallery: tests

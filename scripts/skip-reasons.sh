@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Prints the reason of every skipped test in a ctest log (build/Testing/Temporary/LastTest.log),
 # which ctest's own summary lists without it: the "SKIPPED: <reason>" line of the project's
 # skips (OBSCURANCE_SKIP in Testing/Cxx/ObscuranceTestSkip.h, obscurance_add_skipped_test in

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Instructions and simulated branch mispredictions of vtkImageObscurance's bundle sweep.
 
     sweep_instructions.py --build BUILD [--build BUILD2 ...] --json FILE [--densities LIST]

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds (scripts/setup.sh) and runs the whole test suite; the exit status is ctest's.
 # Without an X display the tests run under Xvfb (the rendering tests need one).
 #

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """One build's BenchmarkClinical at several thread counts, interleaved in one run.
 
     threads_compare.py --build BUILD --threads 1,2 --rounds N --json FILE [BENCHMARK ARGS...]

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # obscurance: the command-line renderer (read a volume, compute obscurance, spectral
 # obscurance and saliency, write .vti, render PNGs).  The option parser is a library of its
 # own so that the unit tests (and fuzzers) can call it without the program.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "ObscuranceArgumentParser.h"
 
 #include <CLI/CLI.hpp>
@@ -69,7 +71,7 @@ std::string OptionName(const std::string& text)
 {
   const auto equals = text.find('=');
   return text.compare(0, 2, "--") == 0 && equals != std::string::npos ? text.substr(0, equals)
-                                                                       : text;
+                                                                      : text;
 }
 } // namespace
 
@@ -100,18 +102,19 @@ void ObscuranceArgumentParser::AddSwitch(const std::string& names, Switch action
   this->In->Switches.push_back({ names, std::move(action), nullptr, true });
 }
 
-void ObscuranceArgumentParser::AddOption(
-  const std::string& names, Handler handler, bool repeatable)
+void ObscuranceArgumentParser::AddOption(const std::string& names, Handler handler, bool repeatable)
 {
   this->In->Options.push_back({ names, nullptr, std::move(handler), repeatable });
 }
 
 void ObscuranceArgumentParser::AddText(const std::string& names, std::string& target)
 {
-  this->AddOption(names, [&target](const std::string&, const std::string& value) {
-    target = value;
-    return true;
-  });
+  this->AddOption(names,
+    [&target](const std::string&, const std::string& value)
+    {
+      target = value;
+      return true;
+    });
 }
 
 void ObscuranceArgumentParser::SetPositional(const std::string& name, Handler handler)
@@ -153,7 +156,8 @@ ObscuranceArgumentParser::Result ObscuranceArgumentParser::Parse(
   // know for the end: each callback first takes over what was left before it, so that the
   // first problem on the command line is the one reported.
   std::size_t drained = 0;
-  auto drain = [&]() {
+  auto drain = [&]()
+  {
     const std::vector<std::string> left = app.remaining();
     for (; drained < left.size(); ++drained)
     {
@@ -187,30 +191,38 @@ ObscuranceArgumentParser::Result ObscuranceArgumentParser::Parse(
 
   if (!in.HelpNames.empty())
   {
-    app.add_flag_callback(in.HelpNames, [&] {
-         drain();
-         result = Result::Help;
-         throw Stop{};
-       })
+    app
+      .add_flag_callback(in.HelpNames,
+        [&]
+        {
+          drain();
+          result = Result::Help;
+          throw Stop{};
+        })
       ->trigger_on_parse();
   }
   if (!in.VersionNames.empty())
   {
-    app.add_flag_callback(in.VersionNames, [&] {
-         drain();
-         result = Result::Version;
-         throw Stop{};
-       })
+    app
+      .add_flag_callback(in.VersionNames,
+        [&]
+        {
+          drain();
+          result = Result::Version;
+          throw Stop{};
+        })
       ->trigger_on_parse();
   }
   std::vector<std::string> switchNames;
   for (const auto& entry : in.Switches)
   {
     const Switch action = entry.Action;
-    CLI::Option* option = app.add_flag_callback(entry.Names, [&, action] {
-      drain();
-      action();
-    });
+    CLI::Option* option = app.add_flag_callback(entry.Names,
+      [&, action]
+      {
+        drain();
+        action();
+      });
     option->trigger_on_parse()->disable_flag_override();
     switchNames.push_back(option->get_name(false, true));
   }
@@ -223,7 +235,8 @@ ObscuranceArgumentParser::Result ObscuranceArgumentParser::Parse(
     const std::string flag = entry.Names.substr(entry.Names.rfind(',') + 1);
     app
       .add_option_function<std::string>(entry.Names,
-        [&, handle, repeatable, flag](const std::string& marked) {
+        [&, handle, repeatable, flag](const std::string& marked)
+        {
           drain();
           const std::string value = Unmark(marked);
           if (!repeatable && !seen.insert(flag).second)
@@ -328,8 +341,8 @@ ObscuranceArgumentParser::Result ObscuranceArgumentParser::Parse(
 }
 
 //------------------------------------------------------------------------------
-bool ObscuranceArgumentParser::Integer(const std::string& flag, const std::string& text,
-  long long low, long long high, long long& value)
+bool ObscuranceArgumentParser::Integer(
+  const std::string& flag, const std::string& text, long long low, long long high, long long& value)
 {
   if (!ToInteger(text, low, high, value))
   {
@@ -351,8 +364,8 @@ bool ObscuranceArgumentParser::Int(
   return true;
 }
 
-bool ObscuranceArgumentParser::Number(const std::string& flag, const std::string& text,
-  double low, double high, double& value, bool openLow)
+bool ObscuranceArgumentParser::Number(const std::string& flag, const std::string& text, double low,
+  double high, double& value, bool openLow)
 {
   if (!ToNumber(text, value) || value < low || value > high || (openLow && value == low))
   {
@@ -364,14 +377,13 @@ bool ObscuranceArgumentParser::Number(const std::string& flag, const std::string
   return true;
 }
 
-bool ObscuranceArgumentParser::Triple(const std::string& flag, const std::string& text,
-  double low, double high, double value[3], bool openLow)
+bool ObscuranceArgumentParser::Triple(const std::string& flag, const std::string& text, double low,
+  double high, double value[3], bool openLow)
 {
   const auto parts = Split(text, ',');
   if (parts.size() != 3)
   {
-    return this->Fail(
-      flag + ": expected three comma-separated numbers X,Y,Z, got '" + text + "'");
+    return this->Fail(flag + ": expected three comma-separated numbers X,Y,Z, got '" + text + "'");
   }
   for (int i = 0; i < 3; ++i)
   {
@@ -448,7 +460,6 @@ bool ObscuranceArgumentParser::ParseProgramArguments(
 int ObscuranceArgumentParser::UsageError(const char* argv0, const std::string& message)
 {
   const std::string name = ProgramName(argv0);
-  std::cerr << name << ": error: " << message << "\nRun '" << name
-            << " --help' for the options.\n";
+  std::cerr << name << ": error: " << message << "\nRun '" << name << " --help' for the options.\n";
   return EXIT_FAILURE;
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The project's one argument parser, for the `obscurance` program and the example and
 // benchmark programs: CLI11 (Debian libcli11-dev) underneath, with the project's rules and
 // messages on top.  Parse(), like ParseObscuranceCommandLine(), never exits, prints or

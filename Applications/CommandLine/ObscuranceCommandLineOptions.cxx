@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "ObscuranceCommandLineOptions.h"
 
 #include "ObscuranceArgumentParser.h"
@@ -38,7 +40,8 @@ bool EndsWith(const std::string& text, const std::string& tail)
     return false;
   }
   std::string end = text.substr(text.size() - tail.size());
-  std::transform(end.begin(), end.end(), end.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(
+    end.begin(), end.end(), end.begin(), [](unsigned char c) { return std::tolower(c); });
   return end == tail;
 }
 
@@ -47,12 +50,10 @@ bool IsIcosphereCount(long long n)
   return n == 12 || n == 42 || n == 162 || n == 642 || n == 2562;
 }
 
-const std::vector<std::pair<RenderMode, const char*>> ModeNames = {
-  { RenderMode::Plain, "plain" }, { RenderMode::Obscurance, "obscurance" },
-  { RenderMode::ObscuranceOnly, "obscurance-only" }, { RenderMode::LowHigh, "low-high" },
-  { RenderMode::Spectral, "spectral" }, { RenderMode::Saliency, "saliency" },
-  { RenderMode::SaliencyMap, "saliency-map" }
-};
+const std::vector<std::pair<RenderMode, const char*>> ModeNames = { { RenderMode::Plain, "plain" },
+  { RenderMode::Obscurance, "obscurance" }, { RenderMode::ObscuranceOnly, "obscurance-only" },
+  { RenderMode::LowHigh, "low-high" }, { RenderMode::Spectral, "spectral" },
+  { RenderMode::Saliency, "saliency" }, { RenderMode::SaliencyMap, "saliency-map" } };
 
 } // namespace
 
@@ -95,8 +96,18 @@ ParseOutcome ParseObscuranceCommandLine(const std::vector<std::string>& argument
   std::map<std::string, std::function<void()>> switches = {
     { "--spectral", [&] { o.SpectralObscurance = true; } },
     { "--saliency", [&] { o.ComputeSaliency = true; } },
-    { "--best-view", [&] { o.View = ViewChoice::Best; ++viewFlags; } },
-    { "--worst-view", [&] { o.View = ViewChoice::Worst; ++viewFlags; } },
+    { "--best-view",
+      [&]
+      {
+        o.View = ViewChoice::Best;
+        ++viewFlags;
+      } },
+    { "--worst-view",
+      [&]
+      {
+        o.View = ViewChoice::Worst;
+        ++viewFlags;
+      } },
     { "--ambient-only", [&] { o.AmbientOnly = true; } },
     { "--no-jittering", [&] { o.Jittering = false; } },
     { "--no-shading", [&] { o.Shading = false; } },
@@ -109,295 +120,339 @@ ParseOutcome ParseObscuranceCommandLine(const std::vector<std::string>& argument
   // Flags with a value: each returns false after setting the error.
   using Handler = std::function<bool(const std::string& flag, const std::string& value)>;
   std::map<std::string, Handler> valued = {
-    { "--input", [&](const std::string& f, const std::string& v) {
-       if (!o.Input.empty())
-       {
-         return parse.Fail(f + ": only one input (already '" + o.Input + "')");
-       }
-       if (v.empty())
-       {
-         return parse.Fail(f + ": empty file name");
-       }
-       o.Input = v;
-       return true;
-     } },
-    { "--phantom", [&](const std::string& f, const std::string& v) {
-       int index = 0;
-       if (!parse.Choice(f, v, { "cube", "vessels", "spheres" }, index))
-       {
-         return false;
-       }
-       o.Phantom = v;
-       return true;
-     } },
+    { "--input",
+      [&](const std::string& f, const std::string& v)
+      {
+        if (!o.Input.empty())
+        {
+          return parse.Fail(f + ": only one input (already '" + o.Input + "')");
+        }
+        if (v.empty())
+        {
+          return parse.Fail(f + ": empty file name");
+        }
+        o.Input = v;
+        return true;
+      } },
+    { "--phantom",
+      [&](const std::string& f, const std::string& v)
+      {
+        int index = 0;
+        if (!parse.Choice(f, v, { "cube", "vessels", "spheres" }, index))
+        {
+          return false;
+        }
+        o.Phantom = v;
+        return true;
+      } },
     { "--phantom-size",
-      [&](const std::string& f, const std::string& v) {
-        return parse.Int(f, v, 8, 1024, o.PhantomSize);
+      [&](const std::string& f, const std::string& v)
+      { return parse.Int(f, v, 8, 1024, o.PhantomSize); } },
+    { "--array",
+      [&](const std::string& f, const std::string& v)
+      {
+        if (v.empty())
+        {
+          return parse.Fail(f + ": empty array name");
+        }
+        o.ArrayName = v;
+        return true;
       } },
-    { "--array", [&](const std::string& f, const std::string& v) {
-       if (v.empty())
-       {
-         return parse.Fail(f + ": empty array name");
-       }
-       o.ArrayName = v;
-       return true;
-     } },
-    { "--dicom-series", [&](const std::string& f, const std::string& v) {
-       if (v.empty())
-       {
-         return parse.Fail(f + ": empty series (give its number or its SeriesInstanceUID)");
-       }
-       o.DICOMSeries = v;
-       return true;
-     } },
+    { "--dicom-series",
+      [&](const std::string& f, const std::string& v)
+      {
+        if (v.empty())
+        {
+          return parse.Fail(f + ": empty series (give its number or its SeriesInstanceUID)");
+        }
+        o.DICOMSeries = v;
+        return true;
+      } },
     { "--component",
-      [&](const std::string& f, const std::string& v) {
-        return parse.Int(f, v, 0, 255, o.Component);
+      [&](const std::string& f, const std::string& v)
+      { return parse.Int(f, v, 0, 255, o.Component); } },
+    { "--raw-dims",
+      [&](const std::string& f, const std::string& v)
+      {
+        const auto parts = Split(v, ',');
+        if (parts.size() != 3)
+        {
+          return parse.Fail(f + ": expected X,Y,Z (three positive integers), got '" + v + "'");
+        }
+        for (int i = 0; i < 3; ++i)
+        {
+          if (!parse.Int(f, parts[i], 1, 1 << 20, o.RawDimensions[i]))
+          {
+            return false;
+          }
+        }
+        o.Raw = true;
+        return true;
       } },
-    { "--raw-dims", [&](const std::string& f, const std::string& v) {
-       const auto parts = Split(v, ',');
-       if (parts.size() != 3)
-       {
-         return parse.Fail(f + ": expected X,Y,Z (three positive integers), got '" + v + "'");
-       }
-       for (int i = 0; i < 3; ++i)
-       {
-         if (!parse.Int(f, parts[i], 1, 1 << 20, o.RawDimensions[i]))
-         {
-           return false;
-         }
-       }
-       o.Raw = true;
-       return true;
-     } },
-    { "--raw-type", [&](const std::string& f, const std::string& v) {
-       int index = 0;
-       rawDetailGiven = true;
-       rawDetailFlag = f;
-       if (!parse.Choice(f, v,
-             { "uint8", "int8", "uint16", "int16", "uint32", "int32", "float32", "float64" },
-             index))
-       {
-         return false;
-       }
-       o.RawType = v;
-       return true;
-     } },
-    { "--raw-spacing", [&](const std::string& f, const std::string& v) {
-       rawDetailGiven = true;
-       rawDetailFlag = f;
-       return parse.Triple(f, v, 0.0, 1e30, o.RawSpacing, true);
-     } },
-    { "--raw-origin", [&](const std::string& f, const std::string& v) {
-       rawDetailGiven = true;
-       rawDetailFlag = f;
-       return parse.Triple(f, v, -1e30, 1e30, o.RawOrigin);
-     } },
-    { "--raw-endian", [&](const std::string& f, const std::string& v) {
-       int index = 0;
-       rawDetailGiven = true;
-       rawDetailFlag = f;
-       if (!parse.Choice(f, v, { "little", "big" }, index))
-       {
-         return false;
-       }
-       o.RawBigEndian = index == 1;
-       return true;
-     } },
-    { "--raw-header-bytes", [&](const std::string& f, const std::string& v) {
-       rawDetailGiven = true;
-       rawDetailFlag = f;
-       return parse.Integer(f, v, 0, (1LL << 40), o.RawHeaderBytes);
-     } },
-    { "--preset", [&](const std::string& f, const std::string& v) {
-       int index = 0;
-       if (!parse.Choice(f, v, { "ct-bone", "ct-soft-tissue", "angiography", "mri" }, index))
-       {
-         return false;
-       }
-       o.Preset = v;
-       return true;
-     } },
-    { "--tf", [&](const std::string& f, const std::string& v) {
-       if (v.empty())
-       {
-         return parse.Fail(f + ": empty file name");
-       }
-       o.TransferFunctionFile = v;
-       return true;
-     } },
-    { "--tf-units", [&](const std::string& f, const std::string& v) {
-       int index = 0;
-       if (!parse.Choice(f, v, { "auto", "data", "relative" }, index))
-       {
-         return false;
-       }
-       o.TransferFunctionUnits = v;
-       return true;
-     } },
-    { "--directions", [&](const std::string& f, const std::string& v) {
-       long long n = 0;
-       if (!ToInteger(v, 1, 1 << 30, n) || !IsIcosphereCount(n))
-       {
-         return parse.Fail(f + ": expected 12, 42, 162, 642 or 2562, got '" + v + "'");
-       }
-       o.Directions = static_cast<int>(n);
-       return true;
-     } },
+    { "--raw-type",
+      [&](const std::string& f, const std::string& v)
+      {
+        int index = 0;
+        rawDetailGiven = true;
+        rawDetailFlag = f;
+        if (!parse.Choice(f, v,
+              { "uint8", "int8", "uint16", "int16", "uint32", "int32", "float32", "float64" },
+              index))
+        {
+          return false;
+        }
+        o.RawType = v;
+        return true;
+      } },
+    { "--raw-spacing",
+      [&](const std::string& f, const std::string& v)
+      {
+        rawDetailGiven = true;
+        rawDetailFlag = f;
+        return parse.Triple(f, v, 0.0, 1e30, o.RawSpacing, true);
+      } },
+    { "--raw-origin",
+      [&](const std::string& f, const std::string& v)
+      {
+        rawDetailGiven = true;
+        rawDetailFlag = f;
+        return parse.Triple(f, v, -1e30, 1e30, o.RawOrigin);
+      } },
+    { "--raw-endian",
+      [&](const std::string& f, const std::string& v)
+      {
+        int index = 0;
+        rawDetailGiven = true;
+        rawDetailFlag = f;
+        if (!parse.Choice(f, v, { "little", "big" }, index))
+        {
+          return false;
+        }
+        o.RawBigEndian = index == 1;
+        return true;
+      } },
+    { "--raw-header-bytes",
+      [&](const std::string& f, const std::string& v)
+      {
+        rawDetailGiven = true;
+        rawDetailFlag = f;
+        return parse.Integer(f, v, 0, (1LL << 40), o.RawHeaderBytes);
+      } },
+    { "--preset",
+      [&](const std::string& f, const std::string& v)
+      {
+        int index = 0;
+        if (!parse.Choice(f, v, { "ct-bone", "ct-soft-tissue", "angiography", "mri" }, index))
+        {
+          return false;
+        }
+        o.Preset = v;
+        return true;
+      } },
+    { "--tf",
+      [&](const std::string& f, const std::string& v)
+      {
+        if (v.empty())
+        {
+          return parse.Fail(f + ": empty file name");
+        }
+        o.TransferFunctionFile = v;
+        return true;
+      } },
+    { "--tf-units",
+      [&](const std::string& f, const std::string& v)
+      {
+        int index = 0;
+        if (!parse.Choice(f, v, { "auto", "data", "relative" }, index))
+        {
+          return false;
+        }
+        o.TransferFunctionUnits = v;
+        return true;
+      } },
+    { "--directions",
+      [&](const std::string& f, const std::string& v)
+      {
+        long long n = 0;
+        if (!ToInteger(v, 1, 1 << 30, n) || !IsIcosphereCount(n))
+        {
+          return parse.Fail(f + ": expected 12, 42, 162, 642 or 2562, got '" + v + "'");
+        }
+        o.Directions = static_cast<int>(n);
+        return true;
+      } },
     { "--dmax",
-      [&](const std::string& f, const std::string& v) {
-        return parse.Number(f, v, 0.0, 1e30, o.MaxDistance, true);
+      [&](const std::string& f, const std::string& v)
+      { return parse.Number(f, v, 0.0, 1e30, o.MaxDistance, true); } },
+    { "--rho",
+      [&](const std::string& f, const std::string& v)
+      {
+        return parse.Choice(
+          f, v, { "all-or-nothing", "linear", "exponential", "sqrt" }, o.DistanceFunction);
       } },
-    { "--rho", [&](const std::string& f, const std::string& v) {
-       return parse.Choice(f, v, { "all-or-nothing", "linear", "exponential", "sqrt" },
-         o.DistanceFunction);
-     } },
     { "--density",
       [&](const std::string& f, const std::string& v) {
         return parse.Choice(f, v, { "intensity", "opacity" }, o.DensityMode);
       } },
     { "--ambient",
+      [&](const std::string& f, const std::string& v)
+      { return parse.Triple(f, v, 0.0, 1.0, o.AmbientColor); } },
+    { "--saliency-radius",
+      [&](const std::string& f, const std::string& v)
+      { return parse.Int(f, v, 1, 2, o.SaliencyRadius); } },
+    { "--saliency-weight",
       [&](const std::string& f, const std::string& v) {
-        return parse.Triple(f, v, 0.0, 1.0, o.AmbientColor);
+        return parse.Choice(f, v, { "distance", "inverse-distance", "uniform" }, o.SaliencyWeight);
       } },
-    { "--saliency-radius", [&](const std::string& f, const std::string& v) {
-       return parse.Int(f, v, 1, 2, o.SaliencyRadius);
-     } },
-    { "--saliency-weight", [&](const std::string& f, const std::string& v) {
-       return parse.Choice(
-         f, v, { "distance", "inverse-distance", "uniform" }, o.SaliencyWeight);
-     } },
-    { "--viewpoints", [&](const std::string& f, const std::string& v) {
-       long long n = 0;
-       if (!ToInteger(v, 1, 1 << 30, n) || !IsIcosphereCount(n))
-       {
-         return parse.Fail(f + ": expected 12, 42, 162, 642 or 2562, got '" + v + "'");
-       }
-       o.Viewpoints = static_cast<int>(n);
-       return true;
-     } },
-    { "--output", [&](const std::string& f, const std::string& v) {
-       if (!EndsWith(v, ".vti") && !EndsWith(v, ".vdb"))
-       {
-         return parse.Fail(f + ": the output must end in .vti or .vdb, got '" + v + "'");
-       }
-       o.Output = v;
-       return true;
-     } },
-    { "--png", [&](const std::string& f, const std::string& v) {
-       if (!EndsWith(v, ".png") || v.size() <= 4)
-       {
-         return parse.Fail(f + ": the image file must end in .png, got '" + v + "'");
-       }
-       o.Png = v;
-       return true;
-     } },
-    { "--mode", [&](const std::string& f, const std::string& v) {
-       for (const auto& name : Split(v, ','))
-       {
-         auto it = std::find_if(ModeNames.begin(), ModeNames.end(),
-           [&](const std::pair<RenderMode, const char*>& m) { return name == m.second; });
-         if (it == ModeNames.end())
-         {
-           return parse.Fail(f + ": unknown mode '" + name +
-             "' (expected plain, obscurance, obscurance-only, low-high, spectral, saliency or "
-             "saliency-map, comma-separated)");
-         }
-         if (std::find(o.Modes.begin(), o.Modes.end(), it->first) != o.Modes.end())
-         {
-           return parse.Fail(f + ": mode '" + name + "' given twice");
-         }
-         o.Modes.push_back(it->first);
-       }
-       return true;
-     } },
-    { "--size", [&](const std::string& f, const std::string& v) {
-       auto parts = Split(v, 'x');
-       if (parts.size() == 1)
-       {
-         parts.push_back(parts[0]);
-       }
-       long long w = 0, h = 0;
-       if (parts.size() != 2 || !ToInteger(parts[0], 16, 8192, w) ||
-         !ToInteger(parts[1], 16, 8192, h))
-       {
-         return parse.Fail(f + ": expected N or WxH with sizes in 16..8192, got '" + v + "'");
-       }
-       o.Width = static_cast<int>(w);
-       o.Height = static_cast<int>(h);
-       return true;
-     } },
-    { "--azimuth", [&](const std::string& f, const std::string& v) {
-       anglesGiven = true;
-       return parse.Number(f, v, -360.0, 360.0, o.Azimuth);
-     } },
-    { "--elevation", [&](const std::string& f, const std::string& v) {
-       anglesGiven = true;
-       return parse.Number(f, v, -90.0, 90.0, o.Elevation);
-     } },
+    { "--viewpoints",
+      [&](const std::string& f, const std::string& v)
+      {
+        long long n = 0;
+        if (!ToInteger(v, 1, 1 << 30, n) || !IsIcosphereCount(n))
+        {
+          return parse.Fail(f + ": expected 12, 42, 162, 642 or 2562, got '" + v + "'");
+        }
+        o.Viewpoints = static_cast<int>(n);
+        return true;
+      } },
+    { "--output",
+      [&](const std::string& f, const std::string& v)
+      {
+        if (!EndsWith(v, ".vti") && !EndsWith(v, ".vdb"))
+        {
+          return parse.Fail(f + ": the output must end in .vti or .vdb, got '" + v + "'");
+        }
+        o.Output = v;
+        return true;
+      } },
+    { "--png",
+      [&](const std::string& f, const std::string& v)
+      {
+        if (!EndsWith(v, ".png") || v.size() <= 4)
+        {
+          return parse.Fail(f + ": the image file must end in .png, got '" + v + "'");
+        }
+        o.Png = v;
+        return true;
+      } },
+    { "--mode",
+      [&](const std::string& f, const std::string& v)
+      {
+        for (const auto& name : Split(v, ','))
+        {
+          auto it = std::find_if(ModeNames.begin(), ModeNames.end(),
+            [&](const std::pair<RenderMode, const char*>& m) { return name == m.second; });
+          if (it == ModeNames.end())
+          {
+            return parse.Fail(f + ": unknown mode '" + name +
+              "' (expected plain, obscurance, obscurance-only, low-high, spectral, saliency or "
+              "saliency-map, comma-separated)");
+          }
+          if (std::find(o.Modes.begin(), o.Modes.end(), it->first) != o.Modes.end())
+          {
+            return parse.Fail(f + ": mode '" + name + "' given twice");
+          }
+          o.Modes.push_back(it->first);
+        }
+        return true;
+      } },
+    { "--size",
+      [&](const std::string& f, const std::string& v)
+      {
+        auto parts = Split(v, 'x');
+        if (parts.size() == 1)
+        {
+          parts.push_back(parts[0]);
+        }
+        long long w = 0, h = 0;
+        if (parts.size() != 2 || !ToInteger(parts[0], 16, 8192, w) ||
+          !ToInteger(parts[1], 16, 8192, h))
+        {
+          return parse.Fail(f + ": expected N or WxH with sizes in 16..8192, got '" + v + "'");
+        }
+        o.Width = static_cast<int>(w);
+        o.Height = static_cast<int>(h);
+        return true;
+      } },
+    { "--azimuth",
+      [&](const std::string& f, const std::string& v)
+      {
+        anglesGiven = true;
+        return parse.Number(f, v, -360.0, 360.0, o.Azimuth);
+      } },
+    { "--elevation",
+      [&](const std::string& f, const std::string& v)
+      {
+        anglesGiven = true;
+        return parse.Number(f, v, -90.0, 90.0, o.Elevation);
+      } },
     { "--roll",
-      [&](const std::string& f, const std::string& v) {
-        return parse.Number(f, v, -360.0, 360.0, o.Roll);
+      [&](const std::string& f, const std::string& v)
+      { return parse.Number(f, v, -360.0, 360.0, o.Roll); } },
+    { "--view-up",
+      [&](const std::string& f, const std::string& v)
+      {
+        if (!parse.Triple(f, v, -1e30, 1e30, o.ViewUp))
+        {
+          return false;
+        }
+        const double length = std::sqrt(
+          o.ViewUp[0] * o.ViewUp[0] + o.ViewUp[1] * o.ViewUp[1] + o.ViewUp[2] * o.ViewUp[2]);
+        if (!(length > 1e-12) || !std::isfinite(length))
+        {
+          return parse.Fail(f + ": the up vector must not be zero, got '" + v + "'");
+        }
+        o.ViewUpGiven = true;
+        return true;
       } },
-    { "--view-up", [&](const std::string& f, const std::string& v) {
-       if (!parse.Triple(f, v, -1e30, 1e30, o.ViewUp))
-       {
-         return false;
-       }
-       const double length = std::sqrt(o.ViewUp[0] * o.ViewUp[0] +
-         o.ViewUp[1] * o.ViewUp[1] + o.ViewUp[2] * o.ViewUp[2]);
-       if (!(length > 1e-12) || !std::isfinite(length))
-       {
-         return parse.Fail(f + ": the up vector must not be zero, got '" + v + "'");
-       }
-       o.ViewUpGiven = true;
-       return true;
-     } },
     { "--zoom",
-      [&](const std::string& f, const std::string& v) {
-        return parse.Number(f, v, 0.01, 100.0, o.Zoom);
-      } },
+      [&](const std::string& f, const std::string& v)
+      { return parse.Number(f, v, 0.01, 100.0, o.Zoom); } },
     { "--background",
-      [&](const std::string& f, const std::string& v) {
-        return parse.Triple(f, v, 0.0, 1.0, o.Background);
+      [&](const std::string& f, const std::string& v)
+      { return parse.Triple(f, v, 0.0, 1.0, o.Background); } },
+    { "--low",
+      [&](const std::string& f, const std::string& v)
+      {
+        o.LowHighGiven = true;
+        return parse.Number(f, v, 0.0, 1.0, o.Low);
       } },
-    { "--low", [&](const std::string& f, const std::string& v) {
-       o.LowHighGiven = true;
-       return parse.Number(f, v, 0.0, 1.0, o.Low);
-     } },
-    { "--high", [&](const std::string& f, const std::string& v) {
-       o.LowHighGiven = true;
-       return parse.Number(f, v, 0.0, 1.0, o.High);
-     } },
-    { "--saliency-opacity", [&](const std::string& f, const std::string& v) {
-       int index = 0;
-       if (!parse.Choice(f, v, { "multiply", "threshold-gain" }, index))
-       {
-         return false;
-       }
-       o.SaliencyOpacityMode = index + 1;
-       return true;
-     } },
+    { "--high",
+      [&](const std::string& f, const std::string& v)
+      {
+        o.LowHighGiven = true;
+        return parse.Number(f, v, 0.0, 1.0, o.High);
+      } },
+    { "--saliency-opacity",
+      [&](const std::string& f, const std::string& v)
+      {
+        int index = 0;
+        if (!parse.Choice(f, v, { "multiply", "threshold-gain" }, index))
+        {
+          return false;
+        }
+        o.SaliencyOpacityMode = index + 1;
+        return true;
+      } },
     { "--saliency-threshold",
-      [&](const std::string& f, const std::string& v) {
-        return parse.Number(f, v, 0.0, 1.0, o.SaliencyThreshold);
-      } },
+      [&](const std::string& f, const std::string& v)
+      { return parse.Number(f, v, 0.0, 1.0, o.SaliencyThreshold); } },
     { "--saliency-gain",
-      [&](const std::string& f, const std::string& v) {
-        return parse.Number(f, v, 0.0, 1000.0, o.SaliencyGain);
-      } },
+      [&](const std::string& f, const std::string& v)
+      { return parse.Number(f, v, 0.0, 1000.0, o.SaliencyGain); } },
     { "--sample-distance",
-      [&](const std::string& f, const std::string& v) {
-        return parse.Number(f, v, 0.0, 1e30, o.SampleDistance, true);
+      [&](const std::string& f, const std::string& v)
+      { return parse.Number(f, v, 0.0, 1e30, o.SampleDistance, true); } },
+    { "--report-json",
+      [&](const std::string& f, const std::string& v)
+      {
+        if (v.empty())
+        {
+          return parse.Fail(f + ": empty file name");
+        }
+        o.ReportJson = v;
+        return true;
       } },
-    { "--report-json", [&](const std::string& f, const std::string& v) {
-       if (v.empty())
-       {
-         return parse.Fail(f + ": empty file name");
-       }
-       o.ReportJson = v;
-       return true;
-     } },
   };
 
   // One parser for every program (ObscuranceArgumentParser, CLI11 underneath): arguments in
@@ -497,7 +552,8 @@ ParseOutcome ParseObscuranceCommandLine(const std::vector<std::string>& argument
 std::string ObscuranceCommandLineHelp(const std::string& program)
 {
   return "Usage: " + program + R"( [options] INPUT
-       )" + program + R"( [options] --phantom cube|vessels|spheres
+       )" +
+    program + R"( [options] --phantom cube|vessels|spheres
 
 Computes the obscurance of a volume (Ruiz et al. 2008) and, on request, its spectral
 obscurance and saliency; writes them (.vti, .vdb) and renders the volume offscreen to PNG.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The `obscurance` program's options: one struct, filled by ParseObscuranceCommandLine(),
 // which never exits, never prints and never throws, so that tests (and the fuzzer) can call
 // it on any argument list.
@@ -75,7 +77,7 @@ struct ObscuranceCommandLineOptions
   ViewChoice View = ViewChoice::Angles;
   double Azimuth = 30.0;
   double Elevation = 20.0;
-  double Roll = 0.0; ///< degrees about the view direction (180: upside down)
+  double Roll = 0.0;                    ///< degrees about the view direction (180: upside down)
   double ViewUp[3] = { 0.0, 0.0, 1.0 }; ///< the world axis shown upwards (not normalised)
   bool ViewUpGiven = false; ///< --view-up given: it also orients the --best/--worst-view camera
   double Zoom = 1.0;
@@ -110,9 +112,8 @@ enum class ParseOutcome
  * value and what is wrong; `options` is then unspecified.  Checks ranges and combinations
  * (e.g. an input is required, --best-view needs no angles) but not files.
  */
-ParseOutcome ParseObscuranceCommandLine(
-  const std::vector<std::string>& arguments, ObscuranceCommandLineOptions& options,
-  std::string& error);
+ParseOutcome ParseObscuranceCommandLine(const std::vector<std::string>& arguments,
+  ObscuranceCommandLineOptions& options, std::string& error);
 
 /// The --help text.
 std::string ObscuranceCommandLineHelp(const std::string& program);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "ObscuranceCommandLineRun.h"
 
 #include "vtkCallbackCommand.h"
@@ -14,9 +16,9 @@
 #include "vtkImageCubePhantomSource.h"
 #include "vtkImageData.h"
 #include "vtkImageObscurance.h"
-#include "vtkMatrix3x3.h"
 #include "vtkImageSaliency.h"
 #include "vtkImageVesselTreeSource.h"
+#include "vtkMatrix3x3.h"
 #include "vtkNew.h"
 #include "vtkObscuranceTransferFunctionPresets.h"
 #include "vtkObscuranceTransferFunctionReader.h"
@@ -76,31 +78,33 @@ public:
   MessageCollector()
   {
     this->Callback->SetClientData(this);
-    this->Callback->SetCallback([](vtkObject*, unsigned long event, void* self, void* data) {
-      auto collector = static_cast<MessageCollector*>(self);
-      std::string text = data ? static_cast<const char*>(data) : "";
-      // "ERROR: In file, line N\nvtkClass (0x...): message": keep the message.
-      const auto at = text.find("): ");
-      if (at != std::string::npos)
+    this->Callback->SetCallback(
+      [](vtkObject*, unsigned long event, void* self, void* data)
       {
-        text = text.substr(at + 3);
-      }
-      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-      {
-        text.pop_back();
-      }
-      if (event == vtkCommand::ErrorEvent)
-      {
-        if (collector->Errors.empty())
+        auto collector = static_cast<MessageCollector*>(self);
+        std::string text = data ? static_cast<const char*>(data) : "";
+        // "ERROR: In file, line N\nvtkClass (0x...): message": keep the message.
+        const auto at = text.find("): ");
+        if (at != std::string::npos)
         {
-          collector->Errors = text;
+          text = text.substr(at + 3);
         }
-      }
-      else
-      {
-        std::cerr << "warning: " << text << "\n";
-      }
-    });
+        while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+        {
+          text.pop_back();
+        }
+        if (event == vtkCommand::ErrorEvent)
+        {
+          if (collector->Errors.empty())
+          {
+            collector->Errors = text;
+          }
+        }
+        else
+        {
+          std::cerr << "warning: " << text << "\n";
+        }
+      });
   }
   void Watch(vtkObject* object)
   {
@@ -128,17 +132,19 @@ public:
     : Enabled(enabled)
   {
     this->Callback->SetClientData(this);
-    this->Callback->SetCallback([](vtkObject* caller, unsigned long event, void* self, void* data) {
-      auto bar = static_cast<ProgressBar*>(self);
-      if (event == vtkCommand::ProgressEvent && data)
+    this->Callback->SetCallback(
+      [](vtkObject* caller, unsigned long event, void* self, void* data)
       {
-        bar->Show(caller, *static_cast<double*>(data));
-      }
-      else if (event == vtkCommand::EndEvent)
-      {
-        bar->Finish();
-      }
-    });
+        auto bar = static_cast<ProgressBar*>(self);
+        if (event == vtkCommand::ProgressEvent && data)
+        {
+          bar->Show(caller, *static_cast<double*>(data));
+        }
+        else if (event == vtkCommand::EndEvent)
+        {
+          bar->Finish();
+        }
+      });
   }
   void Watch(vtkAlgorithm* algorithm, const std::string& label)
   {
@@ -192,8 +198,8 @@ private:
     const int width = 30;
     const int filled = percent * width / 100;
     std::cerr << "\r" << std::left << std::setw(24) << this->Current.substr(0, 24) << " ["
-              << std::string(filled, '#') << std::string(width - filled, '.') << "] "
-              << std::right << std::setw(3) << percent << "%" << std::flush;
+              << std::string(filled, '#') << std::string(width - filled, '.') << "] " << std::right
+              << std::setw(3) << percent << "%" << std::flush;
   }
 
   bool Enabled;
@@ -479,9 +485,10 @@ void Command::SelectArray()
     for (int i = 0; !array && i < points->GetNumberOfArrays(); ++i)
     {
       const char* name = points->GetArrayName(i);
-      if (points->GetArray(i) && (!name ||
-            (std::string(name) != "Obscurance" && std::string(name) != "SpectralObscurance" &&
-              std::string(name) != "Saliency")))
+      if (points->GetArray(i) &&
+        (!name ||
+          (std::string(name) != "Obscurance" && std::string(name) != "SpectralObscurance" &&
+            std::string(name) != "Saliency")))
       {
         array = points->GetArray(i);
       }
@@ -578,7 +585,8 @@ void Command::BuildTransferFunction()
     this->Property->SetAmbient(0.2);
     this->Property->SetDiffuse(0.8);
     this->Property->SetSpecular(0.2);
-    this->TransferFunctionName = "file " + vtksys::SystemTools::GetFilenameName(o.TransferFunctionFile);
+    this->TransferFunctionName =
+      "file " + vtksys::SystemTools::GetFilenameName(o.TransferFunctionFile);
     return;
   }
   if (o.Preset.empty() && (phantom == "cube" || phantom == "vessels" || phantom == "spheres"))
@@ -664,8 +672,8 @@ void Command::ComputeObscurance()
   }
   filter->SetAmbientColor(o.AmbientColor[0], o.AmbientColor[1], o.AmbientColor[2]);
   std::ostringstream step;
-  step << "obscurance (" << o.Directions << " directions" << (this->NeedSpectral ? ", spectral" : "")
-       << ")";
+  step << "obscurance (" << o.Directions << " directions"
+       << (this->NeedSpectral ? ", spectral" : "") << ")";
   Timed(this->Steps, step.str(), [&] { filter->Update(); });
   const std::string error = this->Messages.Take();
   if (!error.empty() || !filter->GetOutput()->GetPointData()->GetArray("Obscurance"))
@@ -687,8 +695,7 @@ void Command::ComputeSaliency()
   this->Messages.Watch(filter);
   this->Progress.Watch(filter, "saliency");
   filter->SetInputData(this->Obscurance);
-  filter->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Obscurance");
+  filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Obscurance");
   filter->SetNeighborhoodRadius(o.SaliencyRadius);
   filter->SetWeightFunction(o.SaliencyWeight);
   Timed(this->Steps, "saliency", [&] { filter->Update(); });
@@ -861,8 +868,8 @@ void Command::Render()
         up[i] -= along * w[i];
         norm += up[i] * up[i];
       }
-      if (norm > 1e-6 * (o.ViewUp[0] * o.ViewUp[0] + o.ViewUp[1] * o.ViewUp[1] +
-                          o.ViewUp[2] * o.ViewUp[2]))
+      if (norm >
+        1e-6 * (o.ViewUp[0] * o.ViewUp[0] + o.ViewUp[1] * o.ViewUp[1] + o.ViewUp[2] * o.ViewUp[2]))
       {
         camera->SetViewUp(up);
       }
@@ -979,8 +986,9 @@ void Command::Render()
     {
       shading->SetLowHigh(o.Low, o.High);
     }
-    shading->SetSaliencyOpacityMode(
-      mode == RenderMode::Saliency ? o.SaliencyOpacityMode : vtkObscuranceVolumeShading::NoSaliency);
+    shading->SetSaliencyOpacityMode(mode == RenderMode::Saliency
+        ? o.SaliencyOpacityMode
+        : vtkObscuranceVolumeShading::NoSaliency);
     shading->SetSaliencyThreshold(o.SaliencyThreshold);
     shading->SetSaliencyGain(o.SaliencyGain);
 
@@ -1002,7 +1010,8 @@ void Command::Render()
     }
     if (!error.empty())
     {
-      throw Failure{ ObscuranceExitFailure, std::string("render ") + RenderModeName(mode) + ": " + error };
+      throw Failure{ ObscuranceExitFailure,
+        std::string("render ") + RenderModeName(mode) + ": " + error };
     }
     vtkNew<vtkWindowToImageFilter> grab;
     grab->SetInput(window);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Runs the `obscurance` program for parsed options: read, compute, write, render.
 #ifndef ObscuranceCommandLineRun_h
 #define ObscuranceCommandLineRun_h

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // obscurance: the command-line renderer of VTK Obscurance.  `obscurance --help` lists the
 // options; ObscuranceCommandLineOptions.cxx parses them, ObscuranceCommandLineRun.cxx runs.
 #include "ObscuranceArgumentParser.h"

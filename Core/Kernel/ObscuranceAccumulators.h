@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   ObscuranceAccumulators.h
  * @brief  The fixed-point sums of vtkImageObscurance: scales, allocation, conversion to float.
@@ -75,44 +77,46 @@ inline void ConvertAccumulators(void* sums, void* colourSums, std::int64_t voxel
   const double colourUnit = 1.0 / (spectralScale * nd);
   char* o = static_cast<char*>(sums);
   char* w = static_cast<char*>(colourSums);
-  obscurance::ParallelFor(0, voxels, [&](std::int64_t begin, std::int64_t end) {
-    // Locals: the byte stores below could otherwise alias every captured value.
-    char* const out = o + 4 * begin;
-    char* const colourOut = w ? w + 12 * begin : nullptr;
-    const double unit = obscuranceUnit, cUnit = colourUnit;
-    const double base[3] = { ambient[0], ambient[1], ambient[2] };
-    const std::int64_t n = end - begin;
-    // Vectorised: in chunks through local arrays, the sums converted in two signed halves,
-    // and negative results (rounding) cleared by their sign bit, without a branch.
-    constexpr std::int64_t Chunk = 256;
-    std::uint32_t chunkSums[Chunk];
-    std::int32_t values[Chunk];
-    for (std::int64_t i0 = 0; i0 < n; i0 += Chunk)
+  obscurance::ParallelFor(0, voxels,
+    [&](std::int64_t begin, std::int64_t end)
     {
-      const int count = static_cast<int>(std::min(Chunk, n - i0));
-      std::memcpy(chunkSums, out + 4 * i0, 4 * count);
-      for (int i = 0; i < count; ++i)
+      // Locals: the byte stores below could otherwise alias every captured value.
+      char* const out = o + 4 * begin;
+      char* const colourOut = w ? w + 12 * begin : nullptr;
+      const double unit = obscuranceUnit, cUnit = colourUnit;
+      const double base[3] = { ambient[0], ambient[1], ambient[2] };
+      const std::int64_t n = end - begin;
+      // Vectorised: in chunks through local arrays, the sums converted in two signed halves,
+      // and negative results (rounding) cleared by their sign bit, without a branch.
+      constexpr std::int64_t Chunk = 256;
+      std::uint32_t chunkSums[Chunk];
+      std::int32_t values[Chunk];
+      for (std::int64_t i0 = 0; i0 < n; i0 += Chunk)
       {
-        const double mean = static_cast<std::int32_t>(chunkSums[i] >> 1) * (2 * unit) +
-          static_cast<std::int32_t>(chunkSums[i] & 1) * unit;
-        const float open = static_cast<float>(1.0 - mean);
-        std::int32_t bits;
-        std::memcpy(&bits, &open, 4);
-        values[i] = bits & ~(bits >> 31);
+        const int count = static_cast<int>(std::min(Chunk, n - i0));
+        std::memcpy(chunkSums, out + 4 * i0, 4 * count);
+        for (int i = 0; i < count; ++i)
+        {
+          const double mean = static_cast<std::int32_t>(chunkSums[i] >> 1) * (2 * unit) +
+            static_cast<std::int32_t>(chunkSums[i] & 1) * unit;
+          const float open = static_cast<float>(1.0 - mean);
+          std::int32_t bits;
+          std::memcpy(&bits, &open, 4);
+          values[i] = bits & ~(bits >> 31);
+        }
+        std::memcpy(out + 4 * i0, values, 4 * count);
       }
-      std::memcpy(out + 4 * i0, values, 4 * count);
-    }
-    for (std::int64_t i = 0; colourOut && i < n; ++i)
-    {
-      for (int c = 0; c < 3; ++c)
+      for (std::int64_t i = 0; colourOut && i < n; ++i)
       {
-        std::int32_t colourSum;
-        std::memcpy(&colourSum, colourOut + 4 * (3 * i + c), 4);
-        const float colour = static_cast<float>(base[c] - colourSum * cUnit);
-        std::memcpy(colourOut + 4 * (3 * i + c), &colour, 4);
+        for (int c = 0; c < 3; ++c)
+        {
+          std::int32_t colourSum;
+          std::memcpy(&colourSum, colourOut + 4 * (3 * i + c), 4);
+          const float colour = static_cast<float>(base[c] - colourSum * cUnit);
+          std::memcpy(colourOut + 4 * (3 * i + c), &colour, 4);
+        }
       }
-    }
-  });
+    });
 }
 } // namespace
 

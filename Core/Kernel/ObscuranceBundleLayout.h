@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   ObscuranceBundleLayout.h
  * @brief  How vtkImageObscurance lays out the lines of a direction pair in memory.
@@ -11,7 +13,6 @@
 #include "ObscuranceLineGeometry.h"
 #include "ObscuranceLineSweep.h"
 #include "ObscuranceOcclusionTables.h"
-
 
 #include <algorithm>
 #include <cstddef>
@@ -72,15 +73,15 @@ template <typename D>
 struct BundleBuffers
 {
   std::size_t Rows = 0;
-  std::vector<D> Density;           // [row][line]
+  std::vector<D> Density; // [row][line]
   // [line][row]: fixed-point sum of (1 - rho), both ways; a line's deficits are contiguous,
   // so that a run occluded by one voxel adds a matrix row in one vectorised loop.
   std::vector<std::uint32_t> Deficit;
-  std::vector<float> ColourDeficit; // [row][line][rgb] ([line][row][rgb] along x): sum of
-                                    // (ambient - rho C)
-  std::vector<std::int64_t> Colour;    // [row][line]: where the voxel's colour is
-  ObscuranceLineSweep::Stack<D> Stack; // of the line being swept
-  std::vector<std::uint32_t> RowLines; // [row]: lines with a voxel of another value there
+  std::vector<float> ColourDeficit;           // [row][line][rgb] ([line][row][rgb] along x): sum of
+                                              // (ambient - rho C)
+  std::vector<std::int64_t> Colour;           // [row][line]: where the voxel's colour is
+  ObscuranceLineSweep::Stack<D> Stack;        // of the line being swept
+  std::vector<std::uint32_t> RowLines;        // [row]: lines with a voxel of another value there
   std::vector<std::uint32_t> VisibleRowLines; // [row]: lines with a visible voxel there
   /// `colour`: spectral output; `colourIndices`: colours looked up by voxel, not by density.
   void Reserve(std::size_t rows, bool colour, bool colourIndices)

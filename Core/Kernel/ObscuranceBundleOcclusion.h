@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   ObscuranceBundleOcclusion.h
  * @brief  What a line sweep's occlusions add to a bundle's deficit buffers.
@@ -73,15 +75,13 @@ struct LineBuffers
   {
     return this->Owner->ColourTable +
       3 *
-        this->Owner->ColourAt(
-          *this->Buffers, this->Base + static_cast<std::size_t>(k) * BundleSize);
+      this->Owner->ColourAt(*this->Buffers, this->Base + static_cast<std::size_t>(k) * BundleSize);
   }
 
   void Colour(int at, int by, float rho, float occluded) const
   {
     const float* rgb = this->ColourOf(by);
-    float* colourDeficit =
-      this->ColourDeficit + static_cast<std::size_t>(at) * this->ColourStride;
+    float* colourDeficit = this->ColourDeficit + static_cast<std::size_t>(at) * this->ColourStride;
     for (int c = 0; c < 3; ++c)
     {
       colourDeficit[c] += this->Owner->AmbientF[c] * occluded - rho * rgb[c];
@@ -98,8 +98,8 @@ struct TabledOcclusion : LineBuffers<Sweep>
   const int* OffsetA; // by window position
   const int* OffsetB;
 
-  TabledOcclusion(const Sweep* sweep, BundleBuffers<typename Sweep::D>& buf, const LineSpan& span,
-    int lo, int j)
+  TabledOcclusion(
+    const Sweep* sweep, BundleBuffers<typename Sweep::D>& buf, const LineSpan& span, int lo, int j)
     : LineBuffers<Sweep>(sweep, buf, span, lo, j)
     , OffsetA(sweep->Pair->Line.Offset[0].data() + (span.W0 - sweep->Pair->Line.Lo))
     , OffsetB(sweep->Pair->Line.Offset[1].data() + (span.W0 - sweep->Pair->Line.Lo))
@@ -144,8 +144,8 @@ struct MatrixOcclusion : LineBuffers<Sweep>
   const std::uint32_t* Table; // the matrix's deficits
   int Reach;
 
-  MatrixOcclusion(const Sweep* sweep, BundleBuffers<typename Sweep::D>& buf, const LineSpan& span,
-    int lo, int j)
+  MatrixOcclusion(
+    const Sweep* sweep, BundleBuffers<typename Sweep::D>& buf, const LineSpan& span, int lo, int j)
     : LineBuffers<Sweep>(sweep, buf, span, lo, j)
     , Size(static_cast<std::size_t>(sweep->Pair->Matrix.GetSize()))
     , Table(sweep->Pair->Matrix.GetDeficit())
@@ -157,10 +157,7 @@ struct MatrixOcclusion : LineBuffers<Sweep>
   }
 
   /// Row of occluder `by` (a window position), indexed by window position.
-  std::size_t Row(int by) const
-  {
-    return this->Origin + static_cast<std::size_t>(by) * this->Size;
-  }
+  std::size_t Row(int by) const { return this->Origin + static_cast<std::size_t>(by) * this->Size; }
 
   /// Voxel `at` occluded by voxel `by`.
   void Voxel(int at, int by) const

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   ObscuranceBundleSweep.h
  * @brief  The sweep of one direction pair, bundle by bundle: gather, sweep, scatter.
@@ -62,7 +64,7 @@ public:
   int KeyRange[2]; // first minor axis keys
   const ConstantLines<D>* Constant;
   const ConstantLines<std::uint8_t>* Visible = nullptr; // VisibleVoxelsOnly: lines worth sweeping
-  D Common; // the most common value
+  D Common;                                             // the most common value
   bool ByRuns; // sweep run by run (most neighbours equal), else voxel by voxel
   // Colour deficits of line j at bundle row r: ColourDeficit[j * LineStride + r * RowStride].
   // Row-major like the others, except along x where lines are scattered line by line.
@@ -136,10 +138,10 @@ private:
   /// The bundle rows (major-axis positions) that the steps of SweepBundle work on.
   struct Rows
   {
-    int Lo, Hi;               // every window of the bundle
-    int FullLo, FullHi;       // where every line's window is (none: FullLo > FullHi)
-    int FullOutLo, FullOutHi; // where every line has an output voxel
-    int GatherLo, GatherHi;   // what the candidate lines gather
+    int Lo, Hi;                     // every window of the bundle
+    int FullLo, FullHi;             // where every line's window is (none: FullLo > FullHi)
+    int FullOutLo, FullOutHi;       // where every line has an output voxel
+    int GatherLo, GatherHi;         // what the candidate lines gather
     int FullGatherLo, FullGatherHi; // where every candidate line gathers
   };
 
@@ -358,10 +360,8 @@ private:
         if (t + PrefetchDistance <= gatherHi)
         {
           const std::int64_t ahead = inBase + p.InDelta[t + PrefetchDistance - p.In.Lo(m)];
-          ObscurancePlatform::PrefetchRead(
-            this->GetDensity.Address(ahead + candidateLo * inStep));
-          ObscurancePlatform::PrefetchRead(
-            this->GetDensity.Address(ahead + candidateHi * inStep));
+          ObscurancePlatform::PrefetchRead(this->GetDensity.Address(ahead + candidateLo * inStep));
+          ObscurancePlatform::PrefetchRead(this->GetDensity.Address(ahead + candidateHi * inStep));
         }
         const std::size_t slot = static_cast<std::size_t>(t - lo) * BundleSize;
         D* density = buf.Density.data() + slot;
@@ -479,8 +479,8 @@ private:
               ObscurancePlatform::PrefetchWrite(this->Spectral + 3 * (first + delta[t + 16]));
             }
           }
-          this->Scatter(buf, DeficitSlot(buf, j, t - lo), this->ColourSlot(j, t - lo),
-            first + delta[t]);
+          this->Scatter(
+            buf, DeficitSlot(buf, j, t - lo), this->ColourSlot(j, t - lo), first + delta[t]);
         }
       }
       return;
@@ -550,8 +550,7 @@ private:
 
   /// Adds the deficits at `deficitSlot` and `colourSlot` to the accumulators of output
   /// voxel `voxel`.
-  void Scatter(
-    const BundleBuffers<D>& buf, std::size_t deficitSlot, std::size_t colourSlot,
+  void Scatter(const BundleBuffers<D>& buf, std::size_t deficitSlot, std::size_t colourSlot,
     std::int64_t voxel)
   {
     this->Obscurance[voxel] += buf.Deficit[deficitSlot];

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   ObscuranceConstantLines.h
  * @brief  Finds the lines of a bundle that hold a single value, so that they are skipped.
@@ -58,50 +60,52 @@ public:
     alongX.Allocate(this->Size[0], static_cast<std::size_t>(this->Size[1]) * nz);
     alongY.Allocate(this->Size[1], static_cast<std::size_t>(this->Size[0]) * nz);
     std::atomic<long long> equal(0);
-    obscurance::ParallelFor(0, nz, [&](std::int64_t z0, std::int64_t z1) {
-      // Row by row: the voxels, whether each differs (one byte each, vectorised), packed
-      // into the x bits of the row, and into 64 rows' worth of y bits per x.
-      // Locals: the byte stores below could otherwise alias every captured value.
-      const Density at = density;
-      const D value = common;
-      const int nx = this->Size[0], ny = this->Size[1];
-      const std::int64_t strideY = box.Stride[1], strideZ = box.Stride[2];
-      const std::size_t perRowX = alongX.PerRow, perRowY = alongY.PerRow;
-      std::uint64_t* const allX = alongX.Words.data();
-      std::uint64_t* const allY = alongY.Words.data();
-      std::vector<D> voxelsOfRow(static_cast<std::size_t>(nx));
-      std::vector<std::uint8_t> differs(static_cast<std::size_t>(nx + 63) / 64 * 64, 0);
-      std::vector<std::uint64_t> bitsY(static_cast<std::size_t>(nx));
-      long long localEqual = 0;
-      for (int z = static_cast<int>(z0); z < z1; ++z)
+    obscurance::ParallelFor(0, nz,
+      [&](std::int64_t z0, std::int64_t z1)
       {
-        std::uint64_t* wordsY = allY + static_cast<std::size_t>(nx) * z * perRowY;
-        std::fill(bitsY.begin(), bitsY.end(), 0);
-        for (int y = 0; y < ny; ++y)
+        // Row by row: the voxels, whether each differs (one byte each, vectorised), packed
+        // into the x bits of the row, and into 64 rows' worth of y bits per x.
+        // Locals: the byte stores below could otherwise alias every captured value.
+        const Density at = density;
+        const D value = common;
+        const int nx = this->Size[0], ny = this->Size[1];
+        const std::int64_t strideY = box.Stride[1], strideZ = box.Stride[2];
+        const std::size_t perRowX = alongX.PerRow, perRowY = alongY.PerRow;
+        std::uint64_t* const allX = alongX.Words.data();
+        std::uint64_t* const allY = alongY.Words.data();
+        std::vector<D> voxelsOfRow(static_cast<std::size_t>(nx));
+        std::vector<std::uint8_t> differs(static_cast<std::size_t>(nx + 63) / 64 * 64, 0);
+        std::vector<std::uint64_t> bitsY(static_cast<std::size_t>(nx));
+        long long localEqual = 0;
+        for (int z = static_cast<int>(z0); z < z1; ++z)
         {
-          const std::int64_t row = z * strideZ + y * strideY;
-          D* v = voxelsOfRow.data();
-          std::uint8_t* d = differs.data();
-          for (int x = 0; x < nx; ++x)
+          std::uint64_t* wordsY = allY + static_cast<std::size_t>(nx) * z * perRowY;
+          std::fill(bitsY.begin(), bitsY.end(), 0);
+          for (int y = 0; y < ny; ++y)
           {
-            v[x] = at(row + x);
+            const std::int64_t row = z * strideZ + y * strideY;
+            D* v = voxelsOfRow.data();
+            std::uint8_t* d = differs.data();
+            for (int x = 0; x < nx; ++x)
+            {
+              v[x] = at(row + x);
+            }
+            int rowEqual = 0;
+            for (int x = 1; x < nx; ++x)
+            {
+              rowEqual += v[x] == v[x - 1];
+            }
+            localEqual += rowEqual;
+            for (int x = 0; x < nx; ++x)
+            {
+              d[x] = !(v[x] == value); // NaN differs
+            }
+            PackRow(d, nx, y, allX + (y + static_cast<std::size_t>(ny) * z) * perRowX + 1,
+              bitsY.data(), wordsY, perRowY, ny);
           }
-          int rowEqual = 0;
-          for (int x = 1; x < nx; ++x)
-          {
-            rowEqual += v[x] == v[x - 1];
-          }
-          localEqual += rowEqual;
-          for (int x = 0; x < nx; ++x)
-          {
-            d[x] = !(v[x] == value); // NaN differs
-          }
-          PackRow(d, nx, y, allX + (y + static_cast<std::size_t>(ny) * z) * perRowX + 1,
-            bitsY.data(), wordsY, perRowY, ny);
         }
-      }
-      equal += localEqual;
-    });
+        equal += localEqual;
+      });
     this->EqualNeighbours = static_cast<double>(equal.load()) / static_cast<double>(voxels);
   }
 
@@ -124,30 +128,32 @@ public:
     Layout& alongY = this->Layouts[1];
     alongX.Allocate(nx, static_cast<std::size_t>(ny) * nz);
     alongY.Allocate(ny, static_cast<std::size_t>(nx) * nz);
-    obscurance::ParallelFor(0, nz, [&](std::int64_t z0, std::int64_t z1) {
-      std::vector<std::uint8_t> bytes(static_cast<std::size_t>(nx + 63) / 64 * 64, 0);
-      std::vector<std::uint64_t> bitsY(static_cast<std::size_t>(nx), 0);
-      for (int z = static_cast<int>(z0); z < z1; ++z)
+    obscurance::ParallelFor(0, nz,
+      [&](std::int64_t z0, std::int64_t z1)
       {
-        std::uint64_t* wordsY =
-          alongY.Words.data() + static_cast<std::size_t>(nx) * z * alongY.PerRow;
-        for (int y = 0; y < ny; ++y)
+        std::vector<std::uint8_t> bytes(static_cast<std::size_t>(nx + 63) / 64 * 64, 0);
+        std::vector<std::uint64_t> bitsY(static_cast<std::size_t>(nx), 0);
+        for (int z = static_cast<int>(z0); z < z1; ++z)
         {
-          rowBits(y, z, bytes.data());
-          PackRow(bytes.data(), nx, y,
-            alongX.Words.data() + (y + static_cast<std::size_t>(ny) * z) * alongX.PerRow + 1,
-            bitsY.data(), wordsY, alongY.PerRow, ny);
+          std::uint64_t* wordsY =
+            alongY.Words.data() + static_cast<std::size_t>(nx) * z * alongY.PerRow;
+          for (int y = 0; y < ny; ++y)
+          {
+            rowBits(y, z, bytes.data());
+            PackRow(bytes.data(), nx, y,
+              alongX.Words.data() + (y + static_cast<std::size_t>(ny) * z) * alongX.PerRow + 1,
+              bitsY.data(), wordsY, alongY.PerRow, ny);
+          }
         }
-      }
-    });
+      });
   }
 
   /// The bit of the voxel at box coordinates (x, y, z).
   bool IsSet(int x, int y, int z) const
   {
     const Layout& alongX = this->Layouts[0];
-    const std::uint64_t* words = alongX.Words.data() +
-      (y + static_cast<std::size_t>(this->Size[1]) * z) * alongX.PerRow + 1;
+    const std::uint64_t* words =
+      alongX.Words.data() + (y + static_cast<std::size_t>(this->Size[1]) * z) * alongX.PerRow + 1;
     return (words[x >> 6] >> (x & 63)) & 1;
   }
 
@@ -176,8 +182,8 @@ public:
 
   /// Lines of the bundle of keys keyA0 + j (bit j), keyB, that hold a voxel of another value
   /// than the most common one in positions [t0, t1]: the only ones that can be occluded.
-  std::uint32_t CandidateLines(const ObscuranceLineGeometry& line, int keyA0, int keyB,
-    int t0, int t1, std::uint32_t* rowLines) const
+  std::uint32_t CandidateLines(const ObscuranceLineGeometry& line, int keyA0, int keyB, int t0,
+    int t1, std::uint32_t* rowLines) const
   {
     const int m = line.Major, a = line.Minor[0], b = line.Minor[1];
     const Layout& layout = this->Layouts[m == 0 ? 1 : 0];
@@ -195,8 +201,8 @@ public:
         rowLines[t - t0] = 0;
         continue;
       }
-      const std::size_t row =
-        static_cast<std::size_t>(t - this->Lo[m]) * strideT + static_cast<std::size_t>(vb) * strideB;
+      const std::size_t row = static_cast<std::size_t>(t - this->Lo[m]) * strideT +
+        static_cast<std::size_t>(vb) * strideB;
       const std::uint64_t* words = layout.Words.data() + row * layout.PerRow;
       const int q = va + 64;
       const int w = q >> 6, s = q & 63;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   ObscuranceDenseSweep.h
  * @brief  vtkImageObscurance's sweep of every direction pair, for the input's type and mode.
@@ -181,11 +183,12 @@ bool SweepVisibleAll(const SweepSettings& s, Density density,
     const int keyB1 = pair.In.Hi(b) - line.MinOffset[1];
     // Sheets of at most 4 MiB of stacks per thread (whole rows unless dmax is very long).
     using Entry = WaitingVoxel<typename Density::Type>;
-    const int chunkLines = static_cast<int>(std::max<std::size_t>(
-      64, (std::size_t(4) << 20) / (capacity * sizeof(Entry))));
+    const int chunkLines = static_cast<int>(
+      std::max<std::size_t>(64, (std::size_t(4) << 20) / (capacity * sizeof(Entry))));
     const int chunks = (keyA1 - keyA0 + chunkLines) / chunkLines;
     const std::int64_t items = static_cast<std::int64_t>(keyB1 - keyB0 + 1) * chunks;
-    auto run = [&](auto deficits) {
+    auto run = [&](auto deficits)
+    {
       VisibleSweep<Density, decltype(deficits)> sweep;
       sweep.Pair = &pair;
       sweep.GetDensity = density;
@@ -253,8 +256,8 @@ struct Dispatcher
     {
       this->BuildColours(scalars, voxels);
       this->Settings.ColourTable = this->ColourValues.data();
-      this->Settings.SpectralScale = SpectralScaleFor(this->ColourValues,
-        this->Settings.Ambient, this->Settings.Directions->size());
+      this->Settings.SpectralScale = SpectralScaleFor(
+        this->ColourValues, this->Settings.Ambient, this->Settings.Directions->size());
       completed = this->RunWithColours<true>(scalars, voxels);
     }
     else
@@ -279,32 +282,33 @@ private:
     std::uint32_t* sums = this->Settings.Obscurance;
     std::int32_t* colours = this->Settings.Spectral;
     const ConstantLines<std::uint8_t>& visible = this->Visible;
-    obscurance::ParallelFor(0, out[5] - out[4] + 1, [&](std::int64_t z0, std::int64_t z1) {
-      for (std::int64_t z = z0; z < z1; ++z)
+    obscurance::ParallelFor(0, out[5] - out[4] + 1,
+      [&](std::int64_t z0, std::int64_t z1)
       {
-        for (int y = 0; y < ny; ++y)
+        for (std::int64_t z = z0; z < z1; ++z)
         {
-          const std::int64_t row = (z * ny + y) * static_cast<std::int64_t>(nx);
-          for (int x = 0; x < nx; ++x)
+          for (int y = 0; y < ny; ++y)
           {
-            if (!visible.IsSet(x + out[0] - in[0], y + out[2] - in[2],
-                  static_cast<int>(z) + out[4] - in[4]))
+            const std::int64_t row = (z * ny + y) * static_cast<std::int64_t>(nx);
+            for (int x = 0; x < nx; ++x)
             {
-              sums[row + x] = 0;
-              if (colours)
+              if (!visible.IsSet(
+                    x + out[0] - in[0], y + out[2] - in[2], static_cast<int>(z) + out[4] - in[4]))
               {
-                std::fill(colours + 3 * (row + x), colours + 3 * (row + x) + 3, 0);
+                sums[row + x] = 0;
+                if (colours)
+                {
+                  std::fill(colours + 3 * (row + x), colours + 3 * (row + x) + 3, 0);
+                }
               }
             }
           }
         }
-      }
-    });
+      });
   }
 
   /// Every voxel's sweep, or with VisibleVoxelsOnly and no colour only the active voxels'.
-  template <bool SpectralOn, bool ColourByDensity, typename T, typename Density,
-    typename Colours>
+  template <bool SpectralOn, bool ColourByDensity, typename T, typename Density, typename Colours>
   bool Sweep(const T* scalars, Density density, Colours colours)
   {
     if constexpr (!SpectralOn)
@@ -369,7 +373,8 @@ private:
     obscurance::ThreadLocal<Lowest> lowest;
     const int outX0 = out[0] - in[0], outX1 = out[1] - in[0];
     FindVisibleVoxels(box, scalars, this->Stride, this->Opacity, this->DataRange, this->Visible,
-      [&](int y, int z, const std::uint8_t* bytes) {
+      [&](int y, int z, const std::uint8_t* bytes)
+      {
         if (y + in[2] < out[2] || y + in[2] > out[3] || z + in[4] < out[4] || z + in[4] > out[5])
         {
           return;
@@ -391,17 +396,19 @@ private:
       });
     const ConstantLines<std::uint8_t>& visible = this->Visible;
     Lowest least;
-    lowest.ForEach([&](const Lowest& local) {
-      if (local.Any && (!least.Any || local.Value < least.Value))
+    lowest.ForEach(
+      [&](const Lowest& local)
       {
-        least = local;
-      }
-    });
+        if (local.Any && (!least.Any || local.Value < least.Value))
+        {
+          least = local;
+        }
+      });
     if (!least.Any)
     {
       // Nothing is seen: every output stays at 1.
-      return !(this->Settings.Progress && *this->Settings.Progress &&
-        !(*this->Settings.Progress)(1.0));
+      return !(
+        this->Settings.Progress && *this->Settings.Progress && !(*this->Settings.Progress)(1.0));
     }
     const D floor = least.Value;
     if (this->ActiveFraction(density, floor) > MaxActiveFraction)
@@ -415,25 +422,28 @@ private:
       return completed;
     }
     ConstantLines<std::uint8_t> active;
-    active.BuildFromRows(box, [&](int y, int z, std::uint8_t* bytes) {
-      const std::uint64_t* row = visible.RowAlongX(y, z);
-      const std::int64_t first = (static_cast<std::int64_t>(z) * ny + y) * nx;
-      for (int x = 0; x < nx; ++x)
+    active.BuildFromRows(box,
+      [&](int y, int z, std::uint8_t* bytes)
       {
-        bytes[x] = density(first + x) > floor ? 1 : 0;
-      }
-      if (y + in[2] >= out[2] && y + in[2] <= out[3] && z + in[4] >= out[4] && z + in[4] <= out[5])
-      {
-        // The queries; a NaN voxel occludes nothing and keeps obscurance 1.
-        for (int x = outX0; x <= outX1; ++x)
+        const std::uint64_t* row = visible.RowAlongX(y, z);
+        const std::int64_t first = (static_cast<std::int64_t>(z) * ny + y) * nx;
+        for (int x = 0; x < nx; ++x)
         {
-          if ((row[x >> 6] >> (x & 63)) & 1)
+          bytes[x] = density(first + x) > floor ? 1 : 0;
+        }
+        if (y + in[2] >= out[2] && y + in[2] <= out[3] && z + in[4] >= out[4] &&
+          z + in[4] <= out[5])
+        {
+          // The queries; a NaN voxel occludes nothing and keeps obscurance 1.
+          for (int x = outX0; x <= outX1; ++x)
           {
-            bytes[x] |= IsNaN(density(first + x)) ? 0 : 1;
+            if ((row[x >> 6] >> (x & 63)) & 1)
+            {
+              bytes[x] |= IsNaN(density(first + x)) ? 0 : 1;
+            }
           }
         }
-      }
-    });
+      });
     return SweepVisibleAll(this->Settings, density, visible, active);
   }
 
@@ -444,14 +454,14 @@ private:
     if (this->Mode == obscurance::Intensity)
     {
       // An 8/16-bit intensity is its own colour-table index: no colour gather.
-      return this->Sweep<SpectralOn, UsesLookupTable<T>()>(scalars,
-        IntensityDensity<T>{ scalars, this->Stride }, colours);
+      return this->Sweep<SpectralOn, UsesLookupTable<T>()>(
+        scalars, IntensityDensity<T>{ scalars, this->Stride }, colours);
     }
     this->BuildOpacities(scalars, voxels);
     if constexpr (UsesLookupTable<T>())
     {
-      return this->Sweep<SpectralOn, false>(scalars,
-        TableDensity<T>{ scalars, this->Stride, this->OpacityValues.data() }, colours);
+      return this->Sweep<SpectralOn, false>(
+        scalars, TableDensity<T>{ scalars, this->Stride, this->OpacityValues.data() }, colours);
     }
     else
     {
@@ -469,21 +479,23 @@ private:
     }
     std::atomic<std::int64_t> count(0);
     const int stride = this->Stride;
-    obscurance::ParallelFor(0, voxels, [&](std::int64_t begin, std::int64_t end) {
-      std::int64_t local = 0;
-      for (std::int64_t i = begin; i < end; ++i)
+    obscurance::ParallelFor(0, voxels,
+      [&](std::int64_t begin, std::int64_t end)
       {
-        local += IsNaN(scalars[i * stride]) ? 1 : 0;
-      }
-      count += local;
-    });
+        std::int64_t local = 0;
+        for (std::int64_t i = begin; i < end; ++i)
+        {
+          local += IsNaN(scalars[i * stride]) ? 1 : 0;
+        }
+        count += local;
+      });
     this->NaNCount = count;
   }
 
   /// Evaluates `value -> out[0..width)` for every value (8/16-bit) or every voxel.
   template <typename T, typename Evaluate>
-  void Tabulate(const T* scalars, std::int64_t voxels, int width, std::vector<float>& out,
-    Evaluate evaluate)
+  void Tabulate(
+    const T* scalars, std::int64_t voxels, int width, std::vector<float>& out, Evaluate evaluate)
   {
     if constexpr (UsesLookupTable<T>())
     {
@@ -498,12 +510,14 @@ private:
     }
     out.resize(static_cast<std::size_t>(voxels) * width);
     const int stride = this->Stride;
-    obscurance::ParallelFor(0, voxels, [&](std::int64_t begin, std::int64_t end) {
-      for (std::int64_t i = begin; i < end; ++i)
+    obscurance::ParallelFor(0, voxels,
+      [&](std::int64_t begin, std::int64_t end)
       {
-        evaluate(static_cast<double>(scalars[i * stride]), out.data() + i * width);
-      }
-    });
+        for (std::int64_t i = begin; i < end; ++i)
+        {
+          evaluate(static_cast<double>(scalars[i * stride]), out.data() + i * width);
+        }
+      });
   }
 
   template <typename T>
@@ -511,10 +525,12 @@ private:
   {
     // Evaluation only reads the nodes: the threads share the function.
     const obscurance::PiecewiseFunction* opacity = this->Opacity;
-    this->Tabulate(scalars, voxels, 1, this->OpacityValues, [opacity](double value, float* out) {
-      *out = std::isnan(value) ? std::numeric_limits<float>::quiet_NaN()
-                               : static_cast<float>(opacity->GetValue(value));
-    });
+    this->Tabulate(scalars, voxels, 1, this->OpacityValues,
+      [opacity](double value, float* out)
+      {
+        *out = std::isnan(value) ? std::numeric_limits<float>::quiet_NaN()
+                                 : static_cast<float>(opacity->GetValue(value));
+      });
   }
 
   template <typename T>
@@ -522,17 +538,19 @@ private:
   {
     // The colour function must be safe to call from several threads at once.
     const std::function<void(double, double*)>& colour = *this->Colour;
-    this->Tabulate(scalars, voxels, 3, this->ColourValues, [&colour](double value, float* out) {
-      double c[3] = { 0, 0, 0 };
-      if (!std::isnan(value))
+    this->Tabulate(scalars, voxels, 3, this->ColourValues,
+      [&colour](double value, float* out)
       {
-        colour(value, c);
-      }
-      for (int j = 0; j < 3; ++j)
-      {
-        out[j] = static_cast<float>(c[j]);
-      }
-    });
+        double c[3] = { 0, 0, 0 };
+        if (!std::isnan(value))
+        {
+          colour(value, c);
+        }
+        for (int j = 0; j < 3; ++j)
+        {
+          out[j] = static_cast<float>(c[j]);
+        }
+      });
   }
 };
 } // namespace

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   ObscuranceDensitySources.h
  * @brief  Where vtkImageObscurance reads a voxel's density and finds its colour.
@@ -13,7 +15,6 @@
 #define ObscuranceDensitySources_h
 
 #include "ObscuranceLineSweep.h" // IsNaN
-
 
 #include <limits>
 #include <type_traits>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   ObscuranceLineGeometry
  * @brief   The Bresenham lines of one direction over one extent (private).
@@ -25,8 +27,8 @@ struct ObscuranceLineGeometry
   int Major = 0;           ///< m
   int Minor[2] = { 1, 2 }; ///< a, b
   double Slope[2] = { 0, 0 };
-  int Lo = 0, Hi = -1;          ///< global major-axis range covered by Offset
-  std::vector<int> Offset[2];   ///< floor(t * slope + 0.5) for t in [Lo, Hi]
+  int Lo = 0, Hi = -1;        ///< global major-axis range covered by Offset
+  std::vector<int> Offset[2]; ///< floor(t * slope + 0.5) for t in [Lo, Hi]
   /// Offsets step by 0 or 1 (|slope| <= 1), so each value in [MinOffset, MaxOffset] holds
   /// for a run of positions: its first and last t, for constant-time clipping.
   std::vector<int> FirstT[2], LastT[2];
@@ -65,12 +67,14 @@ struct ObscuranceLineGeometry
       }
       this->MinOffset[c] = std::min(this->Offset[c].front(), this->Offset[c].back());
       this->MaxOffset[c] = std::max(this->Offset[c].front(), this->Offset[c].back());
-      const std::size_t values = static_cast<std::size_t>(this->MaxOffset[c] - this->MinOffset[c] + 1);
+      const std::size_t values =
+        static_cast<std::size_t>(this->MaxOffset[c] - this->MinOffset[c] + 1);
       this->FirstT[c].assign(values, hi + 1);
       this->LastT[c].assign(values, lo - 1);
       for (int t = lo; t <= hi; ++t)
       {
-        const std::size_t v = static_cast<std::size_t>(this->Offset[c][t - lo] - this->MinOffset[c]);
+        const std::size_t v =
+          static_cast<std::size_t>(this->Offset[c][t - lo] - this->MinOffset[c]);
         this->FirstT[c][v] = std::min(this->FirstT[c][v], t);
         this->LastT[c][v] = std::max(this->LastT[c][v], t);
       }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   ObscuranceLineSweep.h
  * @brief  The paper's algorithm on one line: every voxel's nearest occluder in both directions.
@@ -80,7 +82,7 @@ struct Stack
   static D Highest()
   {
     return std::numeric_limits<D>::has_infinity ? std::numeric_limits<D>::infinity()
-                                                 : std::numeric_limits<D>::max();
+                                                : std::numeric_limits<D>::max();
   }
 
   void Reserve(std::size_t positions)
@@ -124,8 +126,7 @@ void SweepVoxels(Line density, int n, Stack<D>& stack, const Occlusion& occlusio
     }
     // What is left below is denser (the nearest occluder behind k) or equal (k shares its);
     // the sentinel gives -1 either way.
-    const int behind =
-      stackValue[top - 1] > value ? stackPosition[top - 1] : stackBehind[top - 1];
+    const int behind = stackValue[top - 1] > value ? stackPosition[top - 1] : stackBehind[top - 1];
     if (behind >= 0)
     {
       occlusion.Voxel(k, behind);
@@ -159,7 +160,8 @@ void SweepRuns(Line density, int n, int gathered0, int gathered1, D common, Stac
   int top = 1; // above the sentinel
   // Run [start, end] of `value`: pops the lighter entries (it is their nearest occluder
   // ahead), then waits on the stack with its nearest occluder behind.
-  auto push = [&](D value, int start, int end) OBSCURANCE_ALWAYS_INLINE {
+  auto push = [&](D value, int start, int end) OBSCURANCE_ALWAYS_INLINE
+  {
     while (stackValue[top - 1] < value)
     {
       --top;

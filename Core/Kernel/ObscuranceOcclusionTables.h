@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   ObscuranceOcclusionTables.h
  * @brief  rho tabulated per step of a direction pair, and the occlusion matrix built from it.
@@ -46,8 +48,8 @@ public:
     float Occluded;        // 1 within dmax, 0 beyond
   };
 
-  void Build(const ObscuranceLineGeometry& line, const double spacing[3], double dmax,
-    int function, int maxSteps, double scale)
+  void Build(const ObscuranceLineGeometry& line, const double spacing[3], double dmax, int function,
+    int maxSteps, double scale)
   {
     this->Line = &line;
     this->DMax = dmax;
@@ -188,25 +190,28 @@ public:
     this->Occluded.resize(colour ? cells : 0);
     const int* offsetA = line.Offset[0].data();
     const int* offsetB = line.Offset[1].data();
-    obscurance::ParallelFor(0, n, [&](std::int64_t p0, std::int64_t p1) {
-      for (std::int64_t p = p0; p < p1; ++p)
+    obscurance::ParallelFor(0, n,
+      [&](std::int64_t p0, std::int64_t p1)
       {
-        const std::size_t row = static_cast<std::size_t>(p) * n;
-        for (int q = 0; q < n; ++q)
+        for (std::int64_t p = p0; p < p1; ++p)
         {
-          const int steps = std::abs(q - static_cast<int>(p));
-          const RhoTable::Entry e = steps == 0 ? RhoTable::Entry{ 0, 0.0f, 0.0f }
-                                               : rho.Lookup(steps, std::abs(offsetA[q] - offsetA[p]),
-                                                   std::abs(offsetB[q] - offsetB[p]));
-          this->Deficit[row + q] = e.Deficit;
-          if (colour)
+          const std::size_t row = static_cast<std::size_t>(p) * n;
+          for (int q = 0; q < n; ++q)
           {
-            this->Rho[row + q] = e.Rho;
-            this->Occluded[row + q] = e.Occluded;
+            const int steps = std::abs(q - static_cast<int>(p));
+            const RhoTable::Entry e = steps == 0
+              ? RhoTable::Entry{ 0, 0.0f, 0.0f }
+              : rho.Lookup(
+                  steps, std::abs(offsetA[q] - offsetA[p]), std::abs(offsetB[q] - offsetB[p]));
+            this->Deficit[row + q] = e.Deficit;
+            if (colour)
+            {
+              this->Rho[row + q] = e.Rho;
+              this->Occluded[row + q] = e.Occluded;
+            }
           }
         }
-      }
-    });
+      });
   }
 
   int GetSize() const { return this->Size; }

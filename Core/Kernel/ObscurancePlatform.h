@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   ObscurancePlatform.h
  * @brief  The compiler and operating-system specifics of the obscurance kernels, in one place.
@@ -53,7 +55,7 @@
 
 /// An AVX2 clone of a function besides the baseline one, picked at run time (GCC on x86-64
 /// Linux, where the saliency row kernels are most of the work).
-#if defined(OBSCURANCE_GNU_BUILTINS) && !defined(__clang__) && defined(__x86_64__) &&         \
+#if defined(OBSCURANCE_GNU_BUILTINS) && !defined(__clang__) && defined(__x86_64__) &&              \
   defined(__linux__)
 #define OBSCURANCE_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
 #else

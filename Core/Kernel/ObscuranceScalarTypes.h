@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   ObscuranceScalarTypes.h
  * @brief  Private to the core: a call for the C++ type of an ImageView's scalars.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   ObscuranceVisibleSweep.h
  * @brief  The sweep of VisibleVoxelsOnly: only the voxels that are seen or can occlude one.
@@ -156,8 +158,8 @@ private:
     std::uint32_t Mask;
     std::uint32_t Reach;
     typename SheetStacks<D>::Ends* Ends;
-    std::uint32_t* Out;            // accumulator of line 0 at OutDelta's position 0
-    const std::int64_t* OutDelta;  // by input position
+    std::uint32_t* Out;           // accumulator of line 0 at OutDelta's position 0
+    const std::int64_t* OutDelta; // by input position
     std::int64_t OutStrideA;
     Deficits Deficit;
   };
@@ -205,8 +207,7 @@ private:
       const int offsetA = line.OffsetAt(0, t);
       const int rowB = keyB + line.OffsetAt(1, t) - in.Lo(b);
       const int rowT = t - in.Lo(m);
-      const bool outputRow =
-        t >= out.Lo(m) && t <= out.Hi(m) && rowB + in.Lo(b) >= out.Lo(b) &&
+      const bool outputRow = t >= out.Lo(m) && t <= out.Hi(m) && rowB + in.Lo(b) >= out.Lo(b) &&
         rowB + in.Lo(b) <= out.Hi(b);
       // The row's voxels (box coordinate along a) that belong to the chunk's lines.
       const int r0 = std::max(0, keyA0 + offsetA - in.Lo(a));
@@ -217,8 +218,7 @@ private:
       }
       const std::uint64_t* active = RowBits(*this->Active, m, rowT, rowB);
       const std::uint64_t* visible = RowBits(*this->Visible, m, rowT, rowB);
-      const std::int64_t rowVoxel =
-        static_cast<std::int64_t>(rowT) * in.Stride[m] +
+      const std::int64_t rowVoxel = static_cast<std::int64_t>(rowT) * in.Stride[m] +
         static_cast<std::int64_t>(rowB) * in.Stride[b];
       if (m != 0 && t + PrefetchRows <= t1)
       {
@@ -292,8 +292,8 @@ private:
           const WaitingVoxel<D>& oldest = ring[ends.Bottom & sheet.Mask];
           Finish(sheet, k, oldest, oldest.Position);
           ++ends.Bottom;
-        } while (ends.Bottom != ends.Top &&
-          ring[ends.Bottom & sheet.Mask].Position + sheet.Reach < t);
+        } while (
+          ends.Bottom != ends.Top && ring[ends.Bottom & sheet.Mask].Position + sheet.Reach < t);
         if (ends.Bottom != ends.Top)
         {
           ends.Oldest = ring[ends.Bottom & sheet.Mask].Position;
@@ -373,7 +373,8 @@ private:
     // Major axis z: rows (y = rowB, z = rowT) along x; y: (y = rowT, z = rowB) along x;
     // x: (x = rowT, z = rowB) along y.
     return m == 2 ? bits.RowAlongX(rowB, rowT)
-                  : m == 1 ? bits.RowAlongX(rowT, rowB) : bits.RowAlongY(rowT, rowB);
+      : m == 1    ? bits.RowAlongX(rowT, rowB)
+                  : bits.RowAlongY(rowT, rowB);
   }
 };
 } // namespace

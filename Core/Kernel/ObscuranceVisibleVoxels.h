@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   ObscuranceVisibleVoxels.h
  * @brief  The voxels a volume rendering through an opacity function can see, as line bits.
@@ -96,9 +98,8 @@ public:
     }
     // The first interval that does not end before lo.
     auto it = std::lower_bound(this->Intervals.begin(), this->Intervals.end(), lo,
-      [](const std::pair<double, double>& interval, double value) {
-        return interval.second < value;
-      });
+      [](const std::pair<double, double>& interval, double value)
+      { return interval.second < value; });
     return it != this->Intervals.end() && it->first <= hi;
   }
 
@@ -185,7 +186,8 @@ void FindVisibleVoxels(const SweepBox& box, const T* scalars, int stride,
     std::vector<W> Low, High;         // over the three rows
   };
   const int nx = size[0];
-  auto rangeOverZ = [&](int y, int z, std::vector<W>& lows, std::vector<W>& highs) {
+  auto rangeOverZ = [&](int y, int z, std::vector<W>& lows, std::vector<W>& highs)
+  {
     lows.resize(static_cast<std::size_t>(nx));
     highs.resize(static_cast<std::size_t>(nx));
     W* lo = lows.data();
@@ -220,69 +222,70 @@ void FindVisibleVoxels(const SweepBox& box, const T* scalars, int stride,
       }
     }
   };
-  visible.BuildFromRows(box, [&](int y, int z, std::uint8_t* bytes) {
-    if (never)
+  visible.BuildFromRows(box,
+    [&](int y, int z, std::uint8_t* bytes)
     {
-      std::fill(bytes, bytes + nx, 0);
-      rowDone(y, z, bytes);
-      return;
-    }
-    thread_local Window window;
-    if (window.Z != z || window.Y != y - 1 || window.Lows[0].size() != static_cast<std::size_t>(nx))
-    {
-      for (int k = 0; k < 3; ++k)
+      if (never)
       {
-        rangeOverZ(y - 1 + k, z, window.Lows[k], window.Highs[k]);
+        std::fill(bytes, bytes + nx, 0);
+        rowDone(y, z, bytes);
+        return;
       }
-    }
-    else
-    {
-      std::swap(window.Lows[0], window.Lows[1]);
-      std::swap(window.Highs[0], window.Highs[1]);
-      std::swap(window.Lows[1], window.Lows[2]);
-      std::swap(window.Highs[1], window.Highs[2]);
-      rangeOverZ(y + 1, z, window.Lows[2], window.Highs[2]);
-    }
-    window.Y = y;
-    window.Z = z;
-    // Over the three rows, then over x - 1 .. x + 1.
-    window.Low.resize(static_cast<std::size_t>(nx) + 2);
-    window.High.resize(static_cast<std::size_t>(nx) + 2);
-    W* low = window.Low.data() + 1;
-    W* high = window.High.data() + 1;
-    {
-      const W* l0 = window.Lows[0].data();
-      const W* l1 = window.Lows[1].data();
-      const W* l2 = window.Lows[2].data();
-      const W* h0 = window.Highs[0].data();
-      const W* h1 = window.Highs[1].data();
-      const W* h2 = window.Highs[2].data();
-      for (int x = 0; x < nx; ++x)
+      thread_local Window window;
+      if (window.Z != z || window.Y != y - 1 ||
+        window.Lows[0].size() != static_cast<std::size_t>(nx))
       {
-        low[x] = std::min(l0[x], std::min(l1[x], l2[x]));
-        high[x] = std::max(h0[x], std::max(h1[x], h2[x]));
-      }
-    }
-    low[-1] = low[nx] = highest;
-    high[-1] = high[nx] = lowest;
-    for (int x = 0; x < nx; ++x)
-    {
-      const W lo = std::min(low[x - 1], std::min(low[x], low[x + 1]));
-      const W hi = std::max(high[x - 1], std::max(high[x], high[x + 1]));
-      if (single)
-      {
-        bytes[x] = lo <= hi && lo <= atMost && hi >= atLeast ? 1 : 0;
+        for (int k = 0; k < 3; ++k)
+        {
+          rangeOverZ(y - 1 + k, z, window.Lows[k], window.Highs[k]);
+        }
       }
       else
       {
-        bytes[x] = lo <= hi &&
-            intervals.Meets(static_cast<double>(lo), static_cast<double>(hi))
-          ? 1
-          : 0;
+        std::swap(window.Lows[0], window.Lows[1]);
+        std::swap(window.Highs[0], window.Highs[1]);
+        std::swap(window.Lows[1], window.Lows[2]);
+        std::swap(window.Highs[1], window.Highs[2]);
+        rangeOverZ(y + 1, z, window.Lows[2], window.Highs[2]);
       }
-    }
-    rowDone(y, z, bytes);
-  });
+      window.Y = y;
+      window.Z = z;
+      // Over the three rows, then over x - 1 .. x + 1.
+      window.Low.resize(static_cast<std::size_t>(nx) + 2);
+      window.High.resize(static_cast<std::size_t>(nx) + 2);
+      W* low = window.Low.data() + 1;
+      W* high = window.High.data() + 1;
+      {
+        const W* l0 = window.Lows[0].data();
+        const W* l1 = window.Lows[1].data();
+        const W* l2 = window.Lows[2].data();
+        const W* h0 = window.Highs[0].data();
+        const W* h1 = window.Highs[1].data();
+        const W* h2 = window.Highs[2].data();
+        for (int x = 0; x < nx; ++x)
+        {
+          low[x] = std::min(l0[x], std::min(l1[x], l2[x]));
+          high[x] = std::max(h0[x], std::max(h1[x], h2[x]));
+        }
+      }
+      low[-1] = low[nx] = highest;
+      high[-1] = high[nx] = lowest;
+      for (int x = 0; x < nx; ++x)
+      {
+        const W lo = std::min(low[x - 1], std::min(low[x], low[x + 1]));
+        const W hi = std::max(high[x - 1], std::max(high[x], high[x + 1]));
+        if (single)
+        {
+          bytes[x] = lo <= hi && lo <= atMost && hi >= atLeast ? 1 : 0;
+        }
+        else
+        {
+          bytes[x] =
+            lo <= hi && intervals.Meets(static_cast<double>(lo), static_cast<double>(hi)) ? 1 : 0;
+        }
+      }
+      rowDone(y, z, bytes);
+    });
 }
 } // namespace
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   SaliencyInputs.h
  * @brief  Private to the core: the checks of the views the saliency functions read.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   SaliencyKernel.h
  * @brief  The saliency's kernel: the weighted neighbourhood sums, slice by slice and row by row.
@@ -287,44 +289,46 @@ struct SliceLoader
     using obscurance::Index;
     const Index nx = this->InExtent[1] - this->InExtent[0] + 1;
     const Index ny = this->InExtent[3] - this->InExtent[2] + 1;
-    obscurance::ParallelFor(this->Y0, this->Y1 + 1, [&](Index begin, Index end) {
-      for (Index y = begin; y < end; ++y)
+    obscurance::ParallelFor(this->Y0, this->Y1 + 1,
+      [&](Index begin, Index end)
       {
-        float* out = this->Buffer + (y - this->Y0) * this->Width;
-        const Index base =
-          ((this->Z - this->InExtent[4]) * ny + (y - this->InExtent[2])) * nx - this->InExtent[0];
-        // Columns beyond the whole extent replicate the border voxel.
-        const int first = this->X0 - this->Radius;
-        const int lo = std::max(0, this->WholeX[0] - first);
-        const int hi = std::min(this->Width - 1, this->WholeX[1] - first);
-        if (this->Luminance)
+        for (Index y = begin; y < end; ++y)
         {
-          for (int i = lo; i <= hi; ++i)
+          float* out = this->Buffer + (y - this->Y0) * this->Width;
+          const Index base =
+            ((this->Z - this->InExtent[4]) * ny + (y - this->InExtent[2])) * nx - this->InExtent[0];
+          // Columns beyond the whole extent replicate the border voxel.
+          const int first = this->X0 - this->Radius;
+          const int lo = std::max(0, this->WholeX[0] - first);
+          const int hi = std::min(this->Width - 1, this->WholeX[1] - first);
+          if (this->Luminance)
           {
-            out[i] = static_cast<float>(
-              TupleValue(this->Values, base + first + i, this->Stride, true) - this->Offset);
+            for (int i = lo; i <= hi; ++i)
+            {
+              out[i] = static_cast<float>(
+                TupleValue(this->Values, base + first + i, this->Stride, true) - this->Offset);
+            }
           }
-        }
-        else if (this->Stride == 1) // contiguous: the loop vectorises
-        {
-          const T* row = this->Values + base + first;
-          for (int i = lo; i <= hi; ++i)
+          else if (this->Stride == 1) // contiguous: the loop vectorises
           {
-            out[i] = static_cast<float>(static_cast<double>(row[i]) - this->Offset);
+            const T* row = this->Values + base + first;
+            for (int i = lo; i <= hi; ++i)
+            {
+              out[i] = static_cast<float>(static_cast<double>(row[i]) - this->Offset);
+            }
           }
-        }
-        else
-        {
-          for (int i = lo; i <= hi; ++i)
+          else
           {
-            out[i] = static_cast<float>(
-              TupleValue(this->Values, base + first + i, this->Stride, false) - this->Offset);
+            for (int i = lo; i <= hi; ++i)
+            {
+              out[i] = static_cast<float>(
+                TupleValue(this->Values, base + first + i, this->Stride, false) - this->Offset);
+            }
           }
+          std::fill(out, out + lo, out[lo]);
+          std::fill(out + hi + 1, out + this->Width, out[hi]);
         }
-        std::fill(out, out + lo, out[lo]);
-        std::fill(out + hi + 1, out + this->Width, out[hi]);
-      }
-    });
+      });
   }
 };
 
@@ -369,9 +373,8 @@ struct GradientJob
 
     std::vector<float> slice(static_cast<std::size_t>(loadY1 - loadY0 + 1) * width);
     std::vector<float> ring(ringSize * fieldCount * plane);
-    auto fieldAt = [&](int z, int f) {
-      return ring.data() + ((z - zFirst) % ringSize * fieldCount + f) * plane;
-    };
+    auto fieldAt = [&](int z, int f)
+    { return ring.data() + ((z - zFirst) % ringSize * fieldCount + f) * plane; };
 
     SliceLoader<T> loader;
     loader.X0 = this->Target[0];
@@ -432,32 +435,34 @@ struct GradientJob
     const int R = this->K.Radius;
     const int nx = this->Target[1] - this->Target[0] + 1;
     const int fieldCount = Fields::Count(R);
-    obscurance::ParallelFor(this->Target[2], this->Target[3] + 1, [&](Index begin, Index end) {
-      const float* rows[2 * MaxRadius + 1];
-      float* out[3 * MaxRadius + 2];
-      std::vector<float> scratch(2 * static_cast<std::size_t>(R) * (nx + 2 * R));
-      for (Index y = begin; y < end; ++y)
+    obscurance::ParallelFor(this->Target[2], this->Target[3] + 1,
+      [&](Index begin, Index end)
       {
-        for (int dy = -R; dy <= R; ++dy)
+        const float* rows[2 * MaxRadius + 1];
+        float* out[3 * MaxRadius + 2];
+        std::vector<float> scratch(2 * static_cast<std::size_t>(R) * (nx + 2 * R));
+        for (Index y = begin; y < end; ++y)
         {
-          const int yy = Clamp(static_cast<int>(y) + dy, this->Whole[2], this->Whole[3]);
-          rows[dy + R] = slice + static_cast<std::size_t>(yy - loadY0) * width;
+          for (int dy = -R; dy <= R; ++dy)
+          {
+            const int yy = Clamp(static_cast<int>(y) + dy, this->Whole[2], this->Whole[3]);
+            rows[dy + R] = slice + static_cast<std::size_t>(yy - loadY0) * width;
+          }
+          const std::size_t offset = static_cast<std::size_t>(y - this->Target[2]) * nx;
+          for (int f = 0; f < fieldCount; ++f)
+          {
+            out[f] = fieldAt(z, f) + offset;
+          }
+          if (R == 2)
+          {
+            SliceRow<2>(rows, nx, this->K, out, scratch.data());
+          }
+          else
+          {
+            SliceRow<1>(rows, nx, this->K, out, scratch.data());
+          }
         }
-        const std::size_t offset = static_cast<std::size_t>(y - this->Target[2]) * nx;
-        for (int f = 0; f < fieldCount; ++f)
-        {
-          out[f] = fieldAt(z, f) + offset;
-        }
-        if (R == 2)
-        {
-          SliceRow<2>(rows, nx, this->K, out, scratch.data());
-        }
-        else
-        {
-          SliceRow<1>(rows, nx, this->K, out, scratch.data());
-        }
-      }
-    });
+      });
   }
 
   template <typename FieldAt>
@@ -486,55 +491,57 @@ struct GradientJob
     const int outNx = this->Out[1] - this->Out[0] + 1;
     const int outNy = this->Out[3] - this->Out[2] + 1;
 
-    obscurance::ParallelFor(this->Target[2], this->Target[3] + 1, [&](Index begin, Index end) {
-      float localMaximum = 0.0f;
-      Index localNonFinite = 0;
-      std::vector<float> g;
-      for (Index y = begin; y < end; ++y)
+    obscurance::ParallelFor(this->Target[2], this->Target[3] + 1,
+      [&](Index begin, Index end)
       {
-        const std::size_t offset = static_cast<std::size_t>(y - this->Target[2]) * nx;
-        const bool gradientRow = gradientSlice && y >= this->Out[2] && y <= this->Out[3];
-        g.resize(gradientRow ? 3 * static_cast<std::size_t>(nx) : 0);
-        float* row = saliency + offset;
-        const std::uint32_t top = R == 2
-          ? CombineRow<2>(rx, py, qz, offset, nx, scale, row, gradientRow ? g.data() : nullptr)
-          : CombineRow<1>(rx, py, qz, offset, nx, scale, row, gradientRow ? g.data() : nullptr);
-        float rowMaximum;
-        std::memcpy(&rowMaximum, &top, sizeof(rowMaximum));
-        if (top >= 0x7f800000u) // infinite or NaN voxels in the row
+        float localMaximum = 0.0f;
+        Index localNonFinite = 0;
+        std::vector<float> g;
+        for (Index y = begin; y < end; ++y)
         {
-          rowMaximum = 0.0f;
-          for (int i = 0; i < nx; ++i)
+          const std::size_t offset = static_cast<std::size_t>(y - this->Target[2]) * nx;
+          const bool gradientRow = gradientSlice && y >= this->Out[2] && y <= this->Out[3];
+          g.resize(gradientRow ? 3 * static_cast<std::size_t>(nx) : 0);
+          float* row = saliency + offset;
+          const std::uint32_t top = R == 2
+            ? CombineRow<2>(rx, py, qz, offset, nx, scale, row, gradientRow ? g.data() : nullptr)
+            : CombineRow<1>(rx, py, qz, offset, nx, scale, row, gradientRow ? g.data() : nullptr);
+          float rowMaximum;
+          std::memcpy(&rowMaximum, &top, sizeof(rowMaximum));
+          if (top >= 0x7f800000u) // infinite or NaN voxels in the row
           {
-            if (!(row[i] <= std::numeric_limits<float>::max()))
+            rowMaximum = 0.0f;
+            for (int i = 0; i < nx; ++i)
             {
-              ++localNonFinite;
-              row[i] = 0.0f;
-              if (gradientRow)
+              if (!(row[i] <= std::numeric_limits<float>::max()))
               {
-                g[3 * i] = g[3 * i + 1] = g[3 * i + 2] = 0.0f;
+                ++localNonFinite;
+                row[i] = 0.0f;
+                if (gradientRow)
+                {
+                  g[3 * i] = g[3 * i + 1] = g[3 * i + 2] = 0.0f;
+                }
               }
+              rowMaximum = std::max(rowMaximum, row[i]);
             }
-            rowMaximum = std::max(rowMaximum, row[i]);
+          }
+          localMaximum = std::max(localMaximum, rowMaximum);
+          if (gradientRow)
+          {
+            const std::size_t id = static_cast<std::size_t>(outNx) *
+              ((y - this->Out[2]) + static_cast<std::size_t>(outNy) * (z - this->Out[4]));
+            const float* first = g.data() + 3 * (this->Out[0] - this->Target[0]);
+            std::copy(first, first + 3 * outNx, this->Gradient + 3 * id);
           }
         }
-        localMaximum = std::max(localMaximum, rowMaximum);
-        if (gradientRow)
+        std::uint32_t bits;
+        std::memcpy(&bits, &localMaximum, sizeof(bits));
+        std::uint32_t seen = maximum.load();
+        while (bits > seen && !maximum.compare_exchange_weak(seen, bits))
         {
-          const std::size_t id = static_cast<std::size_t>(outNx) *
-            ((y - this->Out[2]) + static_cast<std::size_t>(outNy) * (z - this->Out[4]));
-          const float* first = g.data() + 3 * (this->Out[0] - this->Target[0]);
-          std::copy(first, first + 3 * outNx, this->Gradient + 3 * id);
         }
-      }
-      std::uint32_t bits;
-      std::memcpy(&bits, &localMaximum, sizeof(bits));
-      std::uint32_t seen = maximum.load();
-      while (bits > seen && !maximum.compare_exchange_weak(seen, bits))
-      {
-      }
-      nonFinite += localNonFinite;
-    });
+        nonFinite += localNonFinite;
+      });
   }
 };
 } // namespace

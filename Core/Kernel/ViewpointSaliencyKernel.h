@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   ViewpointSaliencyKernel.h
  * @brief  The viewpoint saliency's kernel: opacities, and the rays of a batch of views swept
@@ -37,7 +39,8 @@ void FillOpacity(const T* values, int stride, const obscurance::PiecewiseFunctio
 {
   using obscurance::Index;
   const Index n = static_cast<Index>(alpha.size());
-  auto opacity = [&function](double value) {
+  auto opacity = [&function](double value)
+  {
     if (std::isnan(value))
     {
       return 0.0f;
@@ -53,21 +56,25 @@ void FillOpacity(const T* values, int stride, const obscurance::PiecewiseFunctio
     {
       table[v] = opacity(static_cast<double>(v + lowest));
     }
-    obscurance::ParallelFor(0, n, [&](Index begin, Index end) {
-      for (Index i = begin; i < end; ++i)
+    obscurance::ParallelFor(0, n,
+      [&](Index begin, Index end)
       {
-        alpha[i] = table[static_cast<long>(values[i * stride]) - lowest];
-      }
-    });
+        for (Index i = begin; i < end; ++i)
+        {
+          alpha[i] = table[static_cast<long>(values[i * stride]) - lowest];
+        }
+      });
   }
   else
   {
-    obscurance::ParallelFor(0, n, [&](Index begin, Index end) {
-      for (Index i = begin; i < end; ++i)
+    obscurance::ParallelFor(0, n,
+      [&](Index begin, Index end)
       {
-        alpha[i] = opacity(static_cast<double>(values[i * stride]));
-      }
-    });
+        for (Index i = begin; i < end; ++i)
+        {
+          alpha[i] = opacity(static_cast<double>(values[i * stride]));
+        }
+      });
   }
 }
 
@@ -77,13 +84,15 @@ void FillWeighted(
   const T* values, int stride, const std::vector<float>& alpha, std::vector<float>& weighted)
 {
   using obscurance::Index;
-  obscurance::ParallelFor(0, static_cast<Index>(alpha.size()), [&](Index begin, Index end) {
-    for (Index i = begin; i < end; ++i)
+  obscurance::ParallelFor(0, static_cast<Index>(alpha.size()),
+    [&](Index begin, Index end)
     {
-      const double s = static_cast<double>(values[i * stride]);
-      weighted[i] = s > 0.0 ? alpha[i] * static_cast<float>(s) : 0.0f;
-    }
-  });
+      for (Index i = begin; i < end; ++i)
+      {
+        const double s = static_cast<double>(values[i * stride]);
+        weighted[i] = s > 0.0 ? alpha[i] * static_cast<float>(s) : 0.0f;
+      }
+    });
 }
 
 /**
@@ -107,7 +116,7 @@ struct View
   const Layout* Data = nullptr;
   int Width[2] = { 0, 0 };                      // keys along the minor axes a, b
   bool Descending[3] = { false, false, false }; // per layout axis: start from the high end
-  std::vector<obscurance::Index> Key[3];                // per layout axis 1, 2: key contributions
+  std::vector<obscurance::Index> Key[3];        // per layout axis 1, 2: key contributions
   obscurance::Index Base = 0;
   double PixelArea = 0.0;
   int Group = 0; // layout and sweep directions: views of a group share a pass
@@ -216,24 +225,26 @@ void FindRowRanges(Layout& layout)
   layout.First.resize(rows);
   layout.Last.resize(rows);
   using obscurance::Index;
-  obscurance::ParallelFor(0, static_cast<Index>(rows), [&](Index begin, Index end) {
-    for (obscurance::Index row = begin; row < end; ++row)
+  obscurance::ParallelFor(0, static_cast<Index>(rows),
+    [&](Index begin, Index end)
     {
-      const float* alpha = layout.Alpha.data() + row * layout.Size[0];
-      int lo = 0;
-      int hi = layout.Size[0] - 1;
-      while (lo <= hi && !(alpha[lo] > 0.0f))
+      for (obscurance::Index row = begin; row < end; ++row)
       {
-        ++lo;
+        const float* alpha = layout.Alpha.data() + row * layout.Size[0];
+        int lo = 0;
+        int hi = layout.Size[0] - 1;
+        while (lo <= hi && !(alpha[lo] > 0.0f))
+        {
+          ++lo;
+        }
+        while (hi >= lo && !(alpha[hi] > 0.0f))
+        {
+          --hi;
+        }
+        layout.First[row] = lo;
+        layout.Last[row] = hi;
       }
-      while (hi >= lo && !(alpha[hi] > 0.0f))
-      {
-        --hi;
-      }
-      layout.First[row] = lo;
-      layout.Last[row] = hi;
-    }
-  });
+    });
 }
 
 /// The y-fastest layout (y, x, z) from the x-fastest one, slice by slice.
@@ -251,25 +262,27 @@ void Transpose(const Layout& in, Layout& out)
   out.Weighted.resize(in.Weighted.size());
   const std::size_t plane = static_cast<std::size_t>(nx) * ny;
   using obscurance::Index;
-  obscurance::ParallelFor(0, nz, [&](Index begin, Index end) {
-    for (obscurance::Index z = begin; z < end; ++z)
+  obscurance::ParallelFor(0, nz,
+    [&](Index begin, Index end)
     {
-      for (const auto& arrays :
-        { std::make_pair(&in.Alpha, &out.Alpha), std::make_pair(&in.Weighted, &out.Weighted) })
+      for (obscurance::Index z = begin; z < end; ++z)
       {
-        const float* source = arrays.first->data() + z * plane;
-        float* destination = arrays.second->data() + z * plane;
-        for (int x = 0; x < nx; ++x)
+        for (const auto& arrays :
+          { std::make_pair(&in.Alpha, &out.Alpha), std::make_pair(&in.Weighted, &out.Weighted) })
         {
-          for (int y = 0; y < ny; ++y)
+          const float* source = arrays.first->data() + z * plane;
+          float* destination = arrays.second->data() + z * plane;
+          for (int x = 0; x < nx; ++x)
           {
-            destination[static_cast<std::size_t>(x) * ny + y] =
-              source[static_cast<std::size_t>(y) * nx + x];
+            for (int y = 0; y < ny; ++y)
+            {
+              destination[static_cast<std::size_t>(x) * ny + y] =
+                source[static_cast<std::size_t>(y) * nx + x];
+            }
           }
         }
       }
-    }
-  });
+    });
 }
 
 /// Rays, key tables and sweep order of one view.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   Directions.h
  * @brief  The obscurance directions: the vertices of a k-times subdivided icosahedron.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   Obscurance.h
  * @brief  The exact obscurance of a volume, on plain arrays: the core of every front end.

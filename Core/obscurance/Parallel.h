@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   Parallel.h
  * @brief  The core's parallel loop and per-thread storage (no VTK, no TBB).
@@ -49,8 +51,7 @@ void ParallelFor(Index first, Index last, Functor&& functor)
 {
   using F = std::remove_reference_t<Functor>;
   detail::RunParallel(
-    first, last,
-    [](void* f, Index begin, Index end) { (*static_cast<F*>(f))(begin, end); },
+    first, last, [](void* f, Index begin, Index end) { (*static_cast<F*>(f))(begin, end); },
     const_cast<void*>(static_cast<const void*>(&functor)));
 }
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   Phantoms.h
  * @brief  The synthetic test volumes (the phantom sources' generators), 8-bit labels.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   PiecewiseFunction.h
  * @brief  A transfer function by nodes, evaluated as vtkPiecewiseFunction::GetValue does.

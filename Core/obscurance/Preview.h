@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   Preview.h
  * @brief  APPROXIMATE obscurance for interaction: the exact obscurance of a coarser density.
@@ -30,8 +32,8 @@ struct CoarseGrid
   double Spacing[3];
   double Origin[3];
 };
-CoarseGrid CoarseGridOf(const int fineExtent[6], const double spacing[3],
-  const double origin[3], const double direction[9], int shrinkFactor);
+CoarseGrid CoarseGridOf(const int fineExtent[6], const double spacing[3], const double origin[3],
+  const double direction[9], int shrinkFactor);
 
 struct PreviewOptions
 {

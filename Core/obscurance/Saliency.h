@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   Saliency.h
  * @brief  Voxel saliency (Ruiz et al. 2008, sec. 4) and the saliency-driven opacity

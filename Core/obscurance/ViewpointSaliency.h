@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   ViewpointSaliency.h
  * @brief  The saliency of viewpoints (Ruiz et al. 2008, eq. 6) and the most salient views,
@@ -63,8 +65,8 @@ struct ViewpointSaliencyResult
  * Why the request cannot be computed (the count, no opacity, empty axes, different
  * extents, the spacing), in vtkViewpointSaliency's words; empty when it can.
  */
-std::string CheckViewpointSaliencyRequest(const int volumeExtent[6],
-  const int saliencyExtent[6], const double spacing[3], const ViewpointSaliencyOptions& options);
+std::string CheckViewpointSaliencyRequest(const int volumeExtent[6], const int saliencyExtent[6],
+  const double spacing[3], const ViewpointSaliencyOptions& options);
 
 /**
  * The saliency of every viewpoint of the volume `volume` (its opacity through

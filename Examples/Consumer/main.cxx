@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Obscurance of a 16^3 volume that holds a dense 8^3 cube.
 #include <vtkDataArray.h>
 #include <vtkImageData.h>

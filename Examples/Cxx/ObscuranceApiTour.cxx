@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The C++ API in use: every snippet of docs/api-cxx.md is a part of this program, between
 // "doc:begin" and "doc:end" comments, and a test checks that the document shows them word
 // for word.  The program runs each part on a phantom, checks what it gets and returns 0
@@ -58,8 +60,10 @@ int main(int argc, char* argv[])
   parser.AddSwitch("--no-render", [&] { render = false; });
   parser.AddHelp("-h,--help");
   int status = EXIT_SUCCESS;
-  if (!parser.ParseProgramArguments(argc, argv,
-        [&](std::ostream& os) {
+  if (!parser.ParseProgramArguments(
+        argc, argv,
+        [&](std::ostream& os)
+        {
           os << "Usage: " << argv[0] << " [--no-render]\n"
              << "Runs the snippets of docs/api-cxx.md on phantoms and checks their results.\n";
         },
@@ -111,8 +115,7 @@ int main(int argc, char* argv[])
   // doc:begin saliency
   vtkNew<vtkImageSaliency> saliency; // 2 |grad O|, scaled to [0, 1]
   saliency->SetInputConnection(spectral->GetOutputPort());
-  saliency->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Obscurance");
+  saliency->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Obscurance");
 
   vtkNew<vtkViewpointSaliency> views; // eq. 6 for 42 viewpoints on a sphere
   views->SetInputConnection(cube->GetOutputPort());
@@ -126,8 +129,8 @@ int main(int argc, char* argv[])
   views->PlaceCamera(camera, best); // looks at the volume's centre along -direction
   // doc:end
   Check(best >= 0 && bestSaliency > 0.0, "a most salient view");
-  Check(views->GetOutput()->GetValueByName(views->GetLeastSalientView(), "Saliency")
-        .ToDouble() <= bestSaliency,
+  Check(views->GetOutput()->GetValueByName(views->GetLeastSalientView(), "Saliency").ToDouble() <=
+      bestSaliency,
     "the least salient view is not more salient");
 
   // doc:begin saliency-opacity
@@ -186,7 +189,7 @@ int main(int argc, char* argv[])
     vtkNew<vtkObscuranceVolumeShading> shading;
     shading->SetVolume(volume);
     shading->SetObscuranceImage(vesselObscurance->GetOutput());
-    shading->SetModeToModulate(); // or Spectral, ObscuranceOnly
+    shading->SetModeToModulate();  // or Spectral, ObscuranceOnly
     shading->SetLowHigh(0.2, 0.9); // section 5.1; uniforms: no shader rebuild
 
     vtkNew<vtkRenderer> renderer;

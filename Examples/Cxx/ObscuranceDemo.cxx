@@ -1,7 +1,9 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // ObscuranceDemo: renders two phantoms offscreen with vtkGPUVolumeRayCastMapper, with plain
 // VTK shading and with obscurance shading (vtkImageObscurance + vtkObscuranceVolumeShading),
-// and writes PNG images plus a timing report.  Run `ObscuranceDemo --help` for the options; scripts/demo.sh runs it
-// (under Xvfb when there is no X display).
+// and writes PNG images plus a timing report.  Run `ObscuranceDemo --help` for the options;
+// scripts/demo.sh runs it (under Xvfb when there is no X display).
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
@@ -16,8 +18,8 @@
 #include "vtkImageShiftScale.h"
 #include "vtkImageVesselTreeSource.h"
 #include "vtkNew.h"
-#include "vtkObscuranceVolumeShading.h"
 #include "vtkObscuranceVolumeReader.h"
+#include "vtkObscuranceVolumeShading.h"
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -47,34 +49,34 @@ namespace
 struct Options
 {
   std::string Output = "out/demo";
-  int Size = 512;      // image width and height in pixels
-  int Volume = 128;    // voxels along each axis
-  int Directions = 42; // obscurance directions
+  int Size = 512;                         // image width and height in pixels
+  int Volume = 128;                       // voxels along each axis
+  int Directions = 42;                    // obscurance directions
   std::string Data = OBSCURANCE_DATA_DIR; // real volumes, optional
 };
 
 void PrintHelp(std::ostream& os, const char* program)
 {
   os << "Usage: " << program << " [options]\n"
-            << "Renders two phantoms offscreen (GPU ray casting, plain VTK shading and obscurance\n"
-            << "shading), computes their obscurance with vtkImageObscurance and writes into the\n"
-            << "output folder,\n"
-            << "for SCENE = cube (vtkImageCubePhantomSource), vessels (vtkImageVesselTreeSource)\n"
-            << "and, when the data folder has them, aneurism and cthead (aneurism.vti,\n"
-            << "stanford_cthead.vti):\n"
-            << "  SCENE-volume.png            the volume rendering with plain VTK shading\n"
-            << "  SCENE-volume-obscurance.png the same view with obscurance shading (eq. 5)\n"
-            << "  SCENE-density-slice.png     a y slice of the volume (x right, z up)\n"
-            << "  SCENE-obscurance-slice.png  the same slice of the obscurance (black 0, white 1)\n"
-            << "and report.md, the seconds each step took.\n"
-            << "Options:\n"
-            << "  --output DIR      output folder, created if needed (default out/demo)\n"
-            << "  --size N          image width and height in pixels, 16..4096 (default 512)\n"
-            << "  --volume N        voxels along each axis, 16..512 (default 128)\n"
-            << "  --directions N    obscurance directions: 12, 42, 162, 642 or 2562 (default 42)\n"
-            << "  --data DIR        folder with the real volumes (default " OBSCURANCE_DATA_DIR ")\n"
-            << "  --help            this text\n"
-            << "Needs an X display (run it under xvfb-run without one, as scripts/demo.sh does).\n";
+     << "Renders two phantoms offscreen (GPU ray casting, plain VTK shading and obscurance\n"
+     << "shading), computes their obscurance with vtkImageObscurance and writes into the\n"
+     << "output folder,\n"
+     << "for SCENE = cube (vtkImageCubePhantomSource), vessels (vtkImageVesselTreeSource)\n"
+     << "and, when the data folder has them, aneurism and cthead (aneurism.vti,\n"
+     << "stanford_cthead.vti):\n"
+     << "  SCENE-volume.png            the volume rendering with plain VTK shading\n"
+     << "  SCENE-volume-obscurance.png the same view with obscurance shading (eq. 5)\n"
+     << "  SCENE-density-slice.png     a y slice of the volume (x right, z up)\n"
+     << "  SCENE-obscurance-slice.png  the same slice of the obscurance (black 0, white 1)\n"
+     << "and report.md, the seconds each step took.\n"
+     << "Options:\n"
+     << "  --output DIR      output folder, created if needed (default out/demo)\n"
+     << "  --size N          image width and height in pixels, 16..4096 (default 512)\n"
+     << "  --volume N        voxels along each axis, 16..512 (default 128)\n"
+     << "  --directions N    obscurance directions: 12, 42, 162, 642 or 2562 (default 42)\n"
+     << "  --data DIR        folder with the real volumes (default " OBSCURANCE_DATA_DIR ")\n"
+     << "  --help            this text\n"
+     << "Needs an X display (run it under xvfb-run without one, as scripts/demo.sh does).\n";
 }
 
 /// Parses the command line; returns false (after a message) when the program should stop.
@@ -84,17 +86,18 @@ bool ParseOptions(int argc, char* argv[], Options& options, int& status)
   ObscuranceArgumentParser p;
   p.AddText("--output", options.Output);
   p.AddText("--data", options.Data);
-  p.AddOption("--size", [&](const std::string& f, const std::string& v) {
-    return p.Int(f, v, 16, 4096, options.Size);
-  });
-  p.AddOption("--volume", [&](const std::string& f, const std::string& v) {
-    return p.Int(f, v, 16, 512, options.Volume);
-  });
-  p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
-    return p.Int(f, v, 12, 2562, options.Directions);
-  });
+  p.AddOption("--size",
+    [&](const std::string& f, const std::string& v)
+    { return p.Int(f, v, 16, 4096, options.Size); });
+  p.AddOption("--volume",
+    [&](const std::string& f, const std::string& v)
+    { return p.Int(f, v, 16, 512, options.Volume); });
+  p.AddOption("--directions",
+    [&](const std::string& f, const std::string& v)
+    { return p.Int(f, v, 12, 2562, options.Directions); });
   p.AddHelp("-h,--help");
-  return p.ParseProgramArguments(argc, argv, [&](std::ostream& os) { PrintHelp(os, argv[0]); }, status);
+  return p.ParseProgramArguments(
+    argc, argv, [&](std::ostream& os) { PrintHelp(os, argv[0]); }, status);
 }
 
 /// One phantom with its look: what main() renders and computes.
@@ -173,7 +176,8 @@ bool DataScene(const std::string& folder, const std::string& file, const std::st
   source->SetInputConnection(reader->GetOutputPort());
   source->SetOutputScalarType(image->GetPointData()->GetScalars()->GetDataType());
   const int* dims = image->GetDimensions();
-  scene = { name, file + " (" + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
+  scene = { name,
+    file + " (" + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
       std::to_string(dims[2]) + ", " + image->GetPointData()->GetScalars()->GetDataTypeAsString() +
       ")",
     source, property, { view[0], view[1], view[2] }, 1.3, dims[1] / 2, range[1] };
@@ -205,8 +209,8 @@ Scene VesselScene(int n)
 
 /// Writes the y slice `y` (an x-z image, z up) of `image`'s active scalars as an 8-bit grey
 /// PNG of size x size pixels, mapping [low, high] to [0, 255].
-void WriteSlice(vtkImageData* image, int y, double low, double high, int size,
-  const std::string& file)
+void WriteSlice(
+  vtkImageData* image, int y, double low, double high, int size, const std::string& file)
 {
   int extent[6];
   image->GetExtent(extent);
@@ -316,16 +320,18 @@ bool RunScene(Scene& scene, const Options& options, const std::string& out, Timi
   }
   Timed(timings, name + ": second frame (ray casting only)", [&] { window->Render(); });
 
-  Timed(timings, name + ": write the PNG images", [&] {
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->ReadFrontBufferOff();
-    grab->ShouldRerenderOff(); // the second frame is still in the back buffer
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetInputConnection(grab->GetOutputPort());
-    writer->SetFileName((out + "/" + name + "-volume.png").c_str());
-    writer->Write();
-  });
+  Timed(timings, name + ": write the PNG images",
+    [&]
+    {
+      vtkNew<vtkWindowToImageFilter> grab;
+      grab->SetInput(window);
+      grab->ReadFrontBufferOff();
+      grab->ShouldRerenderOff(); // the second frame is still in the back buffer
+      vtkNew<vtkPNGWriter> writer;
+      writer->SetInputConnection(grab->GetOutputPort());
+      writer->SetFileName((out + "/" + name + "-volume.png").c_str());
+      writer->Write();
+    });
 
   // The same view with obscurance shading (eq. 5: the shaded colour times O).
   vtkNew<vtkObscuranceVolumeShading> shading;
@@ -334,26 +340,28 @@ bool RunScene(Scene& scene, const Options& options, const std::string& out, Timi
   Timed(timings, name + ": first frame with obscurance (uploads, shader rebuild)",
     [&] { window->Render(); });
   Timed(timings, name + ": second frame with obscurance", [&] { window->Render(); });
-  Timed(timings, name + ": write the PNG images", [&] {
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->ReadFrontBufferOff();
-    grab->ShouldRerenderOff();
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetInputConnection(grab->GetOutputPort());
-    writer->SetFileName((out + "/" + name + "-volume-obscurance.png").c_str());
-    writer->Write();
-    WriteSlice(image, scene.SliceY, 0.0, scene.MaxDensity, options.Size,
-      out + "/" + name + "-density-slice.png");
-    WriteSlice(obscurance->GetOutput(), scene.SliceY, 0.0, 1.0, options.Size,
-      out + "/" + name + "-obscurance-slice.png");
-  });
+  Timed(timings, name + ": write the PNG images",
+    [&]
+    {
+      vtkNew<vtkWindowToImageFilter> grab;
+      grab->SetInput(window);
+      grab->ReadFrontBufferOff();
+      grab->ShouldRerenderOff();
+      vtkNew<vtkPNGWriter> writer;
+      writer->SetInputConnection(grab->GetOutputPort());
+      writer->SetFileName((out + "/" + name + "-volume-obscurance.png").c_str());
+      writer->Write();
+      WriteSlice(image, scene.SliceY, 0.0, scene.MaxDensity, options.Size,
+        out + "/" + name + "-density-slice.png");
+      WriteSlice(obscurance->GetOutput(), scene.SliceY, 0.0, 1.0, options.Size,
+        out + "/" + name + "-obscurance-slice.png");
+    });
 
   double range[2];
   values->GetRange(range);
   report << "- " << name << ": " << scene.Description << ", " << options.Volume
-         << "^3; obscurance range " << range[0] << " .. " << range[1] << "; slices at y = "
-         << scene.SliceY << "\n";
+         << "^3; obscurance range " << range[0] << " .. " << range[1]
+         << "; slices at y = " << scene.SliceY << "\n";
   if (name == "cube") // the same for every scene
   {
     report << "- OpenGL renderer: " << RendererName(window) << "\n";

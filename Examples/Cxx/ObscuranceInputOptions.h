@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The input flags of the obscurance program, for the C++ examples: --input FILE and the
 // DICOM and raw options, read into vtkObscuranceVolumeReader, so that every example reads
 // what the program reads, with the same flags and the same messages.
@@ -37,7 +39,8 @@ struct ObscuranceInputOptions
    */
   void AddTo(ObscuranceArgumentParser& parser)
   {
-    auto input = [this, &parser](const std::string& flag, const std::string& value) {
+    auto input = [this, &parser](const std::string& flag, const std::string& value)
+    {
       if (!this->Input.empty())
       {
         return parser.Fail(flag + ": only one input (already '" + this->Input + "')");
@@ -51,59 +54,66 @@ struct ObscuranceInputOptions
     };
     parser.AddOption("--input", input, true);
     parser.SetPositional("input", input);
-    parser.AddOption("--dicom-series", [this, &parser](const std::string& f, const std::string& v) {
-      if (v.empty())
+    parser.AddOption("--dicom-series",
+      [this, &parser](const std::string& f, const std::string& v)
       {
-        return parser.Fail(f + ": empty series (give its number or its SeriesInstanceUID)");
-      }
-      this->DICOMSeries = v;
-      return true;
-    });
-    parser.AddOption("--raw-dims", [this, &parser](const std::string& f, const std::string& v) {
-      const auto parts = ObscuranceArgumentParser::Split(v, ',');
-      if (parts.size() != 3)
+        if (v.empty())
+        {
+          return parser.Fail(f + ": empty series (give its number or its SeriesInstanceUID)");
+        }
+        this->DICOMSeries = v;
+        return true;
+      });
+    parser.AddOption("--raw-dims",
+      [this, &parser](const std::string& f, const std::string& v)
       {
-        return parser.Fail(f + ": expected X,Y,Z (three positive integers), got '" + v + "'");
-      }
-      for (int i = 0; i < 3; ++i)
+        const auto parts = ObscuranceArgumentParser::Split(v, ',');
+        if (parts.size() != 3)
+        {
+          return parser.Fail(f + ": expected X,Y,Z (three positive integers), got '" + v + "'");
+        }
+        for (int i = 0; i < 3; ++i)
+        {
+          if (!parser.Int(f, parts[i], 1, 1 << 20, this->RawDimensions[i]))
+          {
+            return false;
+          }
+        }
+        return true;
+      });
+    parser.AddOption("--raw-type",
+      [this, &parser](const std::string& f, const std::string& v)
       {
-        if (!parser.Int(f, parts[i], 1, 1 << 20, this->RawDimensions[i]))
+        int index = 0;
+        if (!parser.Choice(f, v,
+              { "uint8", "int8", "uint16", "int16", "uint32", "int32", "float32", "float64" },
+              index))
         {
           return false;
         }
-      }
-      return true;
-    });
-    parser.AddOption("--raw-type", [this, &parser](const std::string& f, const std::string& v) {
-      int index = 0;
-      if (!parser.Choice(f, v,
-            { "uint8", "int8", "uint16", "int16", "uint32", "int32", "float32", "float64" },
-            index))
-      {
-        return false;
-      }
-      this->RawType = v;
-      return true;
-    });
-    parser.AddOption("--raw-spacing", [this, &parser](const std::string& f, const std::string& v) {
-      return parser.Triple(f, v, 0.0, 1e30, this->RawSpacing, true);
-    });
-    parser.AddOption("--raw-origin", [this, &parser](const std::string& f, const std::string& v) {
-      return parser.Triple(f, v, -1e30, 1e30, this->RawOrigin);
-    });
-    parser.AddOption("--raw-endian", [this, &parser](const std::string& f, const std::string& v) {
-      int index = 0;
-      if (!parser.Choice(f, v, { "little", "big" }, index))
-      {
-        return false;
-      }
-      this->RawBigEndian = index == 1;
-      return true;
-    });
-    parser.AddOption(
-      "--raw-header-bytes", [this, &parser](const std::string& f, const std::string& v) {
-        return parser.Integer(f, v, 0, 1LL << 40, this->RawHeaderBytes);
+        this->RawType = v;
+        return true;
       });
+    parser.AddOption("--raw-spacing",
+      [this, &parser](const std::string& f, const std::string& v)
+      { return parser.Triple(f, v, 0.0, 1e30, this->RawSpacing, true); });
+    parser.AddOption("--raw-origin",
+      [this, &parser](const std::string& f, const std::string& v)
+      { return parser.Triple(f, v, -1e30, 1e30, this->RawOrigin); });
+    parser.AddOption("--raw-endian",
+      [this, &parser](const std::string& f, const std::string& v)
+      {
+        int index = 0;
+        if (!parser.Choice(f, v, { "little", "big" }, index))
+        {
+          return false;
+        }
+        this->RawBigEndian = index == 1;
+        return true;
+      });
+    parser.AddOption("--raw-header-bytes",
+      [this, &parser](const std::string& f, const std::string& v)
+      { return parser.Integer(f, v, 0, 1LL << 40, this->RawHeaderBytes); });
   }
 
   /// The usage lines of these flags.
@@ -129,8 +139,8 @@ struct ObscuranceInputOptions
     reader->SetFileName(this->Input.c_str());
     if (this->RawDimensions[0] || this->RawDimensions[1] || this->RawDimensions[2])
     {
-      reader->SetRawDimensions(this->RawDimensions[0], this->RawDimensions[1],
-        this->RawDimensions[2]);
+      reader->SetRawDimensions(
+        this->RawDimensions[0], this->RawDimensions[1], this->RawDimensions[2]);
       reader->SetRawScalarTypeFromName(this->RawType.c_str());
       reader->SetRawSpacing(this->RawSpacing[0], this->RawSpacing[1], this->RawSpacing[2]);
       reader->SetRawOrigin(this->RawOrigin[0], this->RawOrigin[1], this->RawOrigin[2]);
@@ -170,7 +180,6 @@ private:
     static vtkCallbackCommandQuiet* New() { return new vtkCallbackCommandQuiet; }
     void Execute(vtkObject*, unsigned long, void*) override {}
   };
-
 };
 
 #endif

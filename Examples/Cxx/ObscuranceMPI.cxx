@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Obscurance (and saliency) of one volume on N MPI ranks with VTK's distributed pipeline, the
 // engine ParaView's pvbatch runs on: every rank asks the pipeline for piece `rank` of `N`
 // (UPDATE_PIECE_NUMBER / UPDATE_NUMBER_OF_PIECES), the filters grow that piece's extent by
@@ -50,8 +52,8 @@ namespace
 struct Options
 {
   ObscuranceInputOptions Input; // every format of the obscurance program; none: the phantom
-  int Size = 96;     // phantom size
-  int Noise = 0;     // phantom background noise
+  int Size = 96;                // phantom size
+  int Noise = 0;                // phantom background noise
   int Directions = 42;
   double MaxDistance = 0.0; // 0: the filter's automatic default
   bool Saliency = false;
@@ -63,27 +65,26 @@ struct Options
 
 void Usage(std::ostream& os, const char* program)
 {
-  os
-    << "Usage: mpirun -np N " << program << " [options]\n\n"
-    << "Computes the obscurance (and, with --saliency, the saliency) of a volume on N MPI\n"
-    << "ranks, one piece per rank, with VTK's distributed pipeline.  Without mpirun it runs\n"
-    << "as one rank.\n\n"
-    << ObscuranceInputOptions::Help()
-    << "                       (.vti: each rank reads only its extent and halo; .pvti: only\n"
-    << "                       the pieces it needs; other formats: each rank reads the file);\n"
-    << "                       default: the vessel phantom (vtkImageVesselTreeSource)\n"
-    << "  --size N             phantom size N^3 (default 96)\n"
-    << "  --noise A            phantom background noise amplitude 0..20 (default 0)\n"
-    << "  --directions N       obscurance directions: 12, 42 (default), 162\n"
-    << "  --max-distance D     dmax in world units (default: 64 x the smallest spacing)\n"
-    << "  --saliency           also compute the saliency, scaled to [0, 1] over the whole volume\n"
-    << "  --output FILE.pvti   write the point arrays Obscurance (and Saliency): FILE.pvti\n"
-    << "                       from rank 0, one FILE_<rank>.vti per rank next to it\n"
-    << "  --check              compare with a serial run on rank 0 (gathered pieces, and the\n"
-    << "                       written .pvti read back); exit status 1 when they differ\n"
-    << "  --tolerance T        largest accepted |parallel - serial| (default 1e-6)\n"
-    << "  --threads T          threads per rank (default: VTK's SMP default)\n"
-    << "  --help               this text\n";
+  os << "Usage: mpirun -np N " << program << " [options]\n\n"
+     << "Computes the obscurance (and, with --saliency, the saliency) of a volume on N MPI\n"
+     << "ranks, one piece per rank, with VTK's distributed pipeline.  Without mpirun it runs\n"
+     << "as one rank.\n\n"
+     << ObscuranceInputOptions::Help()
+     << "                       (.vti: each rank reads only its extent and halo; .pvti: only\n"
+     << "                       the pieces it needs; other formats: each rank reads the file);\n"
+     << "                       default: the vessel phantom (vtkImageVesselTreeSource)\n"
+     << "  --size N             phantom size N^3 (default 96)\n"
+     << "  --noise A            phantom background noise amplitude 0..20 (default 0)\n"
+     << "  --directions N       obscurance directions: 12, 42 (default), 162\n"
+     << "  --max-distance D     dmax in world units (default: 64 x the smallest spacing)\n"
+     << "  --saliency           also compute the saliency, scaled to [0, 1] over the whole volume\n"
+     << "  --output FILE.pvti   write the point arrays Obscurance (and Saliency): FILE.pvti\n"
+     << "                       from rank 0, one FILE_<rank>.vti per rank next to it\n"
+     << "  --check              compare with a serial run on rank 0 (gathered pieces, and the\n"
+     << "                       written .pvti read back); exit status 1 when they differ\n"
+     << "  --tolerance T        largest accepted |parallel - serial| (default 1e-6)\n"
+     << "  --threads T          threads per rank (default: VTK's SMP default)\n"
+     << "  --help               this text\n";
 }
 
 /// Every rank parses the same arguments, so every rank reaches the same verdict; only
@@ -99,15 +100,15 @@ bool Parse(int argc, char* argv[], Options& o, bool print, int& status)
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 2, 1 << 14, o.Size); });
   p.AddOption("--noise",
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 0, 255, o.Noise); });
-  p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
-    return p.Int(f, v, 1, 1 << 20, o.Directions);
-  });
-  p.AddOption("--max-distance", [&](const std::string& f, const std::string& v) {
-    return p.Number(f, v, 0.0, 1e30, o.MaxDistance);
-  });
-  p.AddOption("--tolerance", [&](const std::string& f, const std::string& v) {
-    return p.Number(f, v, 0.0, 1e30, o.Tolerance);
-  });
+  p.AddOption("--directions",
+    [&](const std::string& f, const std::string& v)
+    { return p.Int(f, v, 1, 1 << 20, o.Directions); });
+  p.AddOption("--max-distance",
+    [&](const std::string& f, const std::string& v)
+    { return p.Number(f, v, 0.0, 1e30, o.MaxDistance); });
+  p.AddOption("--tolerance",
+    [&](const std::string& f, const std::string& v)
+    { return p.Number(f, v, 0.0, 1e30, o.Tolerance); });
   p.AddOption("--threads",
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 0, 4096, o.Threads); });
   p.AddSwitch("--saliency", [&] { o.Saliency = true; });
@@ -120,8 +121,7 @@ bool Parse(int argc, char* argv[], Options& o, bool print, int& status)
 
 double Now()
 {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-    .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 /// VmHWM (peak resident memory) of this process in MiB, -1 when unknown.
@@ -383,8 +383,8 @@ int main(int argc, char* argv[])
     {
       const double* v = &all[10 * r];
       std::ostringstream extent;
-      extent << "[" << v[0] << "," << v[1] << "] [" << v[2] << "," << v[3] << "] [" << v[4]
-             << "," << v[5] << "]";
+      extent << "[" << v[0] << "," << v[1] << "] [" << v[2] << "," << v[3] << "] [" << v[4] << ","
+             << v[5] << "]";
       std::cout << std::setw(4) << r << "  " << std::left << std::setw(36) << extent.str()
                 << std::right << std::fixed << std::setprecision(2) << std::setw(9) << v[6]
                 << std::setw(9) << v[7] << std::setw(10) << std::setprecision(1) << v[8]
@@ -423,9 +423,8 @@ int main(int argc, char* argv[])
         controller->Receive(other.GetPointer(), r, PieceTag);
         worst = std::max(worst, CompareOver(other, whole, name, covered, problem));
       }
-      const bool complete = std::all_of(covered.begin(), covered.end(), [](unsigned char c) {
-        return c != 0;
-      });
+      const bool complete =
+        std::all_of(covered.begin(), covered.end(), [](unsigned char c) { return c != 0; });
       std::cout << "check: max |parallel - serial| of " << name << " over " << ranks
                 << " gathered pieces = " << std::scientific << worst << std::defaultfloat
                 << (complete ? "" : " (the pieces do not cover the volume)") << "\n";

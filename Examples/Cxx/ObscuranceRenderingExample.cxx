@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Obscurance-based volume rendering next to VTK's plain shading: computes the obscurance of
 // a volume (a phantom, or a .vti file such as the aneurism or a CT head), renders it with
 // vtkGPUVolumeRayCastMapper twice, without and with vtkObscuranceVolumeShading, and writes
@@ -52,25 +54,25 @@ struct Options
 
 void Usage(std::ostream& os, const char* program)
 {
-  os
-    << "Usage: " << program << " [options]\n\n"
-    << "Renders a volume with VTK's shading (left) and with obscurance shading (right) and\n"
-    << "writes PREFIX-plain.png, PREFIX-obscurance.png and PREFIX-side-by-side.png.\n"
-    << "Needs an X display (none: xvfb-run -a -s \"-screen 0 1280x1024x24\" " << program << ").\n\n"
-    << ObscuranceInputOptions::Help()
-    << "                       (e.g. ../shared/data/aneurism.vti; default: a phantom)\n"
-    << "  --phantom NAME       vessels (aneurism-like, default), cube (Fig. 4), spheres\n"
-    << "  --size N             phantom size N^3 (default 128)\n"
-    << "  --preset NAME        transfer functions: angio, ct, cube, spheres (default: from the\n"
-    << "                       phantom; angio for 8-bit files, ct otherwise)\n"
-    << "  --mode NAME          modulate (eq. 5, default), spectral (colour bleeding),\n"
-    << "                       obscurance (the obscurance volume itself)\n"
-    << "  --ambient-only       multiply only the ambient term by the obscurance\n"
-    << "  --low L --high H     low/high thresholds of section 5.1 (default 0 and 1)\n"
-    << "  --directions N       obscurance directions 12, 42 (default), 162\n"
-    << "  --width W            width of each image in pixels (default 512)\n"
-    << "  --output PREFIX      output file prefix (default obscurance-rendering)\n"
-    << "  --help               this text\n";
+  os << "Usage: " << program << " [options]\n\n"
+     << "Renders a volume with VTK's shading (left) and with obscurance shading (right) and\n"
+     << "writes PREFIX-plain.png, PREFIX-obscurance.png and PREFIX-side-by-side.png.\n"
+     << "Needs an X display (none: xvfb-run -a -s \"-screen 0 1280x1024x24\" " << program
+     << ").\n\n"
+     << ObscuranceInputOptions::Help()
+     << "                       (e.g. ../shared/data/aneurism.vti; default: a phantom)\n"
+     << "  --phantom NAME       vessels (aneurism-like, default), cube (Fig. 4), spheres\n"
+     << "  --size N             phantom size N^3 (default 128)\n"
+     << "  --preset NAME        transfer functions: angio, ct, cube, spheres (default: from the\n"
+     << "                       phantom; angio for 8-bit files, ct otherwise)\n"
+     << "  --mode NAME          modulate (eq. 5, default), spectral (colour bleeding),\n"
+     << "                       obscurance (the obscurance volume itself)\n"
+     << "  --ambient-only       multiply only the ambient term by the obscurance\n"
+     << "  --low L --high H     low/high thresholds of section 5.1 (default 0 and 1)\n"
+     << "  --directions N       obscurance directions 12, 42 (default), 162\n"
+     << "  --width W            width of each image in pixels (default 512)\n"
+     << "  --output PREFIX      output file prefix (default obscurance-rendering)\n"
+     << "  --help               this text\n";
 }
 
 bool Parse(int argc, char* argv[], Options& o, int& status)
@@ -86,22 +88,24 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 16, 512, o.Size); });
   p.AddOption("--width",
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 64, 8192, o.Width); });
-  p.AddOption("--directions", [&](const std::string& f, const std::string& v) {
-    return p.Int(f, v, 1, 1 << 20, o.Directions);
-  });
+  p.AddOption("--directions",
+    [&](const std::string& f, const std::string& v)
+    { return p.Int(f, v, 1, 1 << 20, o.Directions); });
   p.AddOption("--low",
     [&](const std::string& f, const std::string& v) { return p.Number(f, v, 0.0, 1.0, o.Low); });
   p.AddOption("--high",
     [&](const std::string& f, const std::string& v) { return p.Number(f, v, 0.0, 1.0, o.High); });
   p.AddSwitch("--ambient-only", [&] { o.AmbientOnly = true; });
   p.AddHelp("-h,--help");
-  if (!p.ParseProgramArguments(argc, argv, [&](std::ostream& os) { Usage(os, argv[0]); }, status))
+  if (!p.ParseProgramArguments(
+        argc, argv, [&](std::ostream& os) { Usage(os, argv[0]); }, status))
   {
     return false;
   }
   if (o.Phantom != "vessels" && o.Phantom != "cube" && o.Phantom != "spheres")
   {
-    status = ObscuranceArgumentParser::UsageError(argv[0], std::string("Unknown phantom: ") + o.Phantom);
+    status =
+      ObscuranceArgumentParser::UsageError(argv[0], std::string("Unknown phantom: ") + o.Phantom);
     return false;
   }
   if (o.Mode != "modulate" && o.Mode != "spectral" && o.Mode != "obscurance")

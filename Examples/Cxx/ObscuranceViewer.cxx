@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Interactive obscurance viewer: the paper's interactive editing (Ruiz et al. 2008, section
 // 5.1).  A render window with sliders for low, high and the opacity transfer function's
 // threshold and window, and keys for the shading mode, the rho function, the number of
@@ -32,10 +34,10 @@
 #include "vtkImageObscurance.h"
 #include "vtkImageVesselTreeSource.h"
 #include "vtkInteractorStyleTrackballCamera.h"
+#include "vtkMatrix3x3.h"
 #include "vtkNew.h"
 #include "vtkObscuranceTransferFunctionPresets.h"
 #include "vtkObscuranceVolumeShading.h"
-#include "vtkMatrix3x3.h"
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -105,42 +107,41 @@ struct Options
 
 void Usage(std::ostream& os, const char* program)
 {
-  os
-    << "Usage: " << program << " [options]\n\n"
-    << "Interactive obscurance-based volume rendering (Ruiz et al. 2008).  Sliders: low, high\n"
-    << "(shader uniforms, immediate), opacity threshold and window (recompute the obscurance:\n"
-    << "coarse while the slider moves, refined when it stops, in a background thread).\n"
-    << "Keys (press h in the window for this list):\n"
-    << "  m  shading mode: modulate, spectral (colour bleeding), obscurance only\n"
-    << "  r  rho function: all-or-nothing, linear, exponential, square root\n"
-    << "  d  refined number of directions: 42, 162, 642\n"
-    << "  + / -  dmax x2 / /2\n"
-    << "  o  obscurance on / off        a  ambient-only on / off\n"
-    << "  h  help overlay               q  quit\n"
-    << "Mouse: rotate (left), pan (middle), zoom (right / wheel).\n\n"
-    << "  INPUT (or --input)  a volume instead of a phantom; the input flags:\n"
-    << ObscuranceInputOptions::Help()
-    << "  --view-up X,Y,Z     the world direction shown upwards, seen from -y (default: z\n"
-    << "                      for DICOM series and phantoms, -z for other CT and MRI files)\n"
-    << "  --print-geometry    print the volume's dimensions, origin, spacing, direction\n"
-    << "                      and range as JSON and exit (no window)\n"
-    << "  --phantom NAME      vessels (default), cube, spheres\n"
-    << "  --preset NAME       colours and initial opacity: ct-bone, ct-soft-tissue,\n"
-    << "                      angiography, mri (default: the phantom's own; ct-bone for files)\n"
-    << "  --volume N          phantom size N^3 (default 128)\n"
-    << "  --width W           the picture's width and height (default 800; the control\n"
-    << "                      panel and the status bar come beside and below it)\n"
-    << "  --coarse N          directions while editing (default 12)\n"
-    << "  --fine N            directions of the refinement (default 162)\n"
-    << "  --no-preview        the coarse stage at full resolution (default: a preview, the\n"
-    << "                      APPROXIMATE obscurance of the 2x-downsampled density)\n"
-    << "  --preview-budget S  seconds a preview may take (default 0.25): when one takes\n"
-    << "                      longer, the next averages 3x3x3 or 4x4x4 blocks; 0: always 2\n"
-    << "  --test              scripted interaction: drive the sliders, check, exit (0: passed)\n"
-    << "  --screenshot FILE   with --test: PNG of the final frame\n"
-    << "  --timings FILE      with --test: the time of every preview and refinement, as JSON\n"
-    << "  --timeout S         with --test: fail after S seconds (default 300)\n"
-    << "  --help              this text\n";
+  os << "Usage: " << program << " [options]\n\n"
+     << "Interactive obscurance-based volume rendering (Ruiz et al. 2008).  Sliders: low, high\n"
+     << "(shader uniforms, immediate), opacity threshold and window (recompute the obscurance:\n"
+     << "coarse while the slider moves, refined when it stops, in a background thread).\n"
+     << "Keys (press h in the window for this list):\n"
+     << "  m  shading mode: modulate, spectral (colour bleeding), obscurance only\n"
+     << "  r  rho function: all-or-nothing, linear, exponential, square root\n"
+     << "  d  refined number of directions: 42, 162, 642\n"
+     << "  + / -  dmax x2 / /2\n"
+     << "  o  obscurance on / off        a  ambient-only on / off\n"
+     << "  h  help overlay               q  quit\n"
+     << "Mouse: rotate (left), pan (middle), zoom (right / wheel).\n\n"
+     << "  INPUT (or --input)  a volume instead of a phantom; the input flags:\n"
+     << ObscuranceInputOptions::Help()
+     << "  --view-up X,Y,Z     the world direction shown upwards, seen from -y (default: z\n"
+     << "                      for DICOM series and phantoms, -z for other CT and MRI files)\n"
+     << "  --print-geometry    print the volume's dimensions, origin, spacing, direction\n"
+     << "                      and range as JSON and exit (no window)\n"
+     << "  --phantom NAME      vessels (default), cube, spheres\n"
+     << "  --preset NAME       colours and initial opacity: ct-bone, ct-soft-tissue,\n"
+     << "                      angiography, mri (default: the phantom's own; ct-bone for files)\n"
+     << "  --volume N          phantom size N^3 (default 128)\n"
+     << "  --width W           the picture's width and height (default 800; the control\n"
+     << "                      panel and the status bar come beside and below it)\n"
+     << "  --coarse N          directions while editing (default 12)\n"
+     << "  --fine N            directions of the refinement (default 162)\n"
+     << "  --no-preview        the coarse stage at full resolution (default: a preview, the\n"
+     << "                      APPROXIMATE obscurance of the 2x-downsampled density)\n"
+     << "  --preview-budget S  seconds a preview may take (default 0.25): when one takes\n"
+     << "                      longer, the next averages 3x3x3 or 4x4x4 blocks; 0: always 2\n"
+     << "  --test              scripted interaction: drive the sliders, check, exit (0: passed)\n"
+     << "  --screenshot FILE   with --test: PNG of the final frame\n"
+     << "  --timings FILE      with --test: the time of every preview and refinement, as JSON\n"
+     << "  --timeout S         with --test: fail after S seconds (default 300)\n"
+     << "  --help              this text\n";
 }
 
 bool IsDirectionCount(int n)
@@ -165,49 +166,56 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 1, 1 << 20, o.Coarse); });
   p.AddOption("--fine",
     [&](const std::string& f, const std::string& v) { return p.Int(f, v, 1, 1 << 20, o.Fine); });
-  p.AddOption("--timeout", [&](const std::string& f, const std::string& v) {
-    return p.Number(f, v, 0.0, 1e9, o.Timeout, true);
-  });
-  p.AddOption("--view-up", [&](const std::string& f, const std::string& v) {
-    const double* u = o.ViewUp;
-    if (!p.Triple(f, v, -1e30, 1e30, o.ViewUp))
+  p.AddOption("--timeout",
+    [&](const std::string& f, const std::string& v)
+    { return p.Number(f, v, 0.0, 1e9, o.Timeout, true); });
+  p.AddOption("--view-up",
+    [&](const std::string& f, const std::string& v)
     {
-      return false;
-    }
-    return u[0] * u[0] + u[1] * u[1] + u[2] * u[2] > 0.0 ||
-      p.Fail(f + ": the up vector must not be zero, got '" + v + "'");
-  });
+      const double* u = o.ViewUp;
+      if (!p.Triple(f, v, -1e30, 1e30, o.ViewUp))
+      {
+        return false;
+      }
+      return u[0] * u[0] + u[1] * u[1] + u[2] * u[2] > 0.0 ||
+        p.Fail(f + ": the up vector must not be zero, got '" + v + "'");
+    });
   p.AddSwitch("--test", [&] { o.Test = true; });
   p.AddText("--timings", o.Timings);
   p.AddSwitch("--no-preview", [&] { o.Preview = false; });
-  p.AddOption("--preview-budget", [&](const std::string& f, const std::string& v) {
-    return p.Number(f, v, 0.0, 1e9, o.PreviewBudget);
-  });
+  p.AddOption("--preview-budget",
+    [&](const std::string& f, const std::string& v)
+    { return p.Number(f, v, 0.0, 1e9, o.PreviewBudget); });
   p.AddSwitch("--print-geometry", [&] { o.PrintGeometry = true; });
   p.AddHelp("-h,--help");
-  if (!p.ParseProgramArguments(argc, argv, [&](std::ostream& os) { Usage(os, argv[0]); }, status))
+  if (!p.ParseProgramArguments(
+        argc, argv, [&](std::ostream& os) { Usage(os, argv[0]); }, status))
   {
     return false;
   }
   if (o.Phantom != "vessels" && o.Phantom != "cube" && o.Phantom != "spheres")
   {
-    status = ObscuranceArgumentParser::UsageError(argv[0], std::string("Unknown phantom: ") + o.Phantom);
+    status =
+      ObscuranceArgumentParser::UsageError(argv[0], std::string("Unknown phantom: ") + o.Phantom);
     return false;
   }
   if (!o.Preset.empty() &&
     vtkObscuranceTransferFunctionPresets::GetPresetFromName(o.Preset.c_str()) < 0)
   {
-    status = ObscuranceArgumentParser::UsageError(argv[0], std::string("Unknown preset: ") + o.Preset);
+    status =
+      ObscuranceArgumentParser::UsageError(argv[0], std::string("Unknown preset: ") + o.Preset);
     return false;
   }
   if (!IsDirectionCount(o.Coarse) || !IsDirectionCount(o.Fine))
   {
-    status = ObscuranceArgumentParser::UsageError(argv[0], "--coarse and --fine must be 12, 42, 162, 642 or 2562");
+    status = ObscuranceArgumentParser::UsageError(
+      argv[0], "--coarse and --fine must be 12, 42, 162, 642 or 2562");
     return false;
   }
   if (o.Volume < 16 || o.Volume > 1024 || o.Width < 200 || o.Width > 4096 || !(o.Timeout > 0))
   {
-    status = ObscuranceArgumentParser::UsageError(argv[0], "--volume must be in [16, 1024], --width in [200, 4096], --timeout > 0");
+    status = ObscuranceArgumentParser::UsageError(
+      argv[0], "--volume must be in [16, 1024], --width in [200, 4096], --timeout > 0");
     return false;
   }
   return true;
@@ -325,8 +333,7 @@ void RampFromPreset(Scene& scene)
  * opacity lookup texture by the smallest node spacing, and a node at Range[1] + 1e-6 (a
  * threshold plus window beyond the data's maximum) asked for 268,435,456 texels.
  */
-void FillOpacity(
-  const Scene& scene, double threshold, double window, vtkPiecewiseFunction* opacity)
+void FillOpacity(const Scene& scene, double threshold, double window, vtkPiecewiseFunction* opacity)
 {
   opacity->RemoveAllPoints();
   const double low = scene.Range[0], high = scene.Range[1];
@@ -486,13 +493,15 @@ public:
     key->Function = [this](vtkObject*, unsigned long) { return this->OnKey(); };
     this->Interactor->AddObserver(vtkCommand::CharEvent, key, 1.0);
     vtkNew<FunctionCommand> timer;
-    timer->Function = [this](vtkObject*, unsigned long) {
+    timer->Function = [this](vtkObject*, unsigned long)
+    {
       this->OnTimer();
       return false;
     };
     this->Interactor->AddObserver(vtkCommand::TimerEvent, timer);
     vtkNew<FunctionCommand> frame;
-    frame->Function = [this](vtkObject*, unsigned long) {
+    frame->Function = [this](vtkObject*, unsigned long)
+    {
       ++this->Frames;
       return false;
     };
@@ -503,7 +512,8 @@ public:
     if (options.Test)
     {
       const int fine = this->Fine; // fixed during the test
-      this->Worker->ProgressHook = [this, fine](int directions, double) {
+      this->Worker->ProgressHook = [this, fine](int directions, double)
+      {
         if (directions == fine)
         {
           this->HoldRefinement();
@@ -564,7 +574,8 @@ private:
     widget->EnabledOn();
     vtkNew<FunctionCommand> moved;
     vtkSliderWidget* w = widget;
-    moved->Function = [this, w](vtkObject*, unsigned long event) {
+    moved->Function = [this, w](vtkObject*, unsigned long event)
+    {
       this->OnSlider(w, event == vtkCommand::EndInteractionEvent);
       return false;
     };
@@ -756,9 +767,9 @@ private:
     std::ostringstream s;
     s.precision(3);
     s << ModeNames[this->Shading->GetMode()] << (this->Shading->GetEnabled() ? "" : " (off)")
-      << (this->Shading->GetAmbientOnly() ? ", ambient only" : "") << ", "
-      << RhoNames[this->Rho] << ", dmax " << this->MaxDistance << ", low "
-      << this->Shading->GetLow() << ", high " << this->Shading->GetHigh() << "\n";
+      << (this->Shading->GetAmbientOnly() ? ", ambient only" : "") << ", " << RhoNames[this->Rho]
+      << ", dmax " << this->MaxDistance << ", low " << this->Shading->GetLow() << ", high "
+      << this->Shading->GetHigh() << "\n";
     if (this->Shown.Directions)
     {
       s << "obscurance: " << (this->Shown.Preview ? "preview (approximate), " : "")
@@ -799,9 +810,8 @@ private:
         int d[3];
         r.Obscurance->GetDimensions(d);
         std::cout << "obscurance: preview (approximate: " << r.ShrinkFactor
-                  << "x-downsampled density, " << d[0] << " x "
-                  << d[1] << " x " << d[2] << "), " << r.Directions << " directions in "
-                  << r.Seconds << " s\n";
+                  << "x-downsampled density, " << d[0] << " x " << d[1] << " x " << d[2] << "), "
+                  << r.Directions << " directions in " << r.Seconds << " s\n";
       }
       else
       {
@@ -844,9 +854,8 @@ private:
   vtkSmartPointer<vtkImageData> Capture(bool overlaysToo = false)
   {
     std::vector<vtkProp*> overlays = { this->Status, this->Help };
-    for (vtkSliderWidget* w :
-      { this->LowSlider.Get(), this->HighSlider.Get(), this->ThresholdSlider.Get(),
-        this->WindowSlider.Get() })
+    for (vtkSliderWidget* w : { this->LowSlider.Get(), this->HighSlider.Get(),
+           this->ThresholdSlider.Get(), this->WindowSlider.Get() })
     {
       overlays.push_back(w->GetRepresentation());
     }
@@ -894,8 +903,8 @@ private:
       auto rep = static_cast<vtkSliderRepresentation2D*>(w->GetRepresentation());
       const double* p1 = rep->GetPoint1Coordinate()->GetValue();
       const double* p2 = rep->GetPoint2Coordinate()->GetValue();
-      inPanel &= p1[0] >= this->PictureShare && p2[0] <= 1.0 && p1[1] > this->StatusShare &&
-        p1[1] < 1.0;
+      inPanel &=
+        p1[0] >= this->PictureShare && p2[0] <= 1.0 && p1[1] > this->StatusShare && p1[1] < 1.0;
     }
     this->Check(inPanel, "the sliders and the help lie in the control panel");
 
@@ -914,15 +923,16 @@ private:
         double difference = 0.0, light = 0.0;
         for (int c = 0; c < 3; ++c)
         {
-          difference = std::max(difference, std::abs(a->GetComponent(i, c) - b->GetComponent(i, c)));
+          difference =
+            std::max(difference, std::abs(a->GetComponent(i, c) - b->GetComponent(i, c)));
           light = std::max(light, a->GetComponent(i, c));
         }
         covered += difference > 2.0;
         drawn += light > 40.0;
       }
     }
-    std::printf("picture %dx%d: %lld pixels of the volume, %lld covered by controls\n", d[0],
-      d[1], static_cast<long long>(drawn), static_cast<long long>(covered));
+    std::printf("picture %dx%d: %lld pixels of the volume, %lld covered by controls\n", d[0], d[1],
+      static_cast<long long>(drawn), static_cast<long long>(covered));
     this->Check(drawn > d[0] * d[1] / 400, "the picture shows the volume");
     this->Check(covered == 0, "no control covers the picture");
 
@@ -968,7 +978,8 @@ private:
     std::ofstream out(this->Opt.Timings);
     // Previews also give their block size (shrinks); exact results have none.
     auto list = [&out](const std::vector<double>& seconds, const std::vector<int>& directions,
-                  const std::vector<int>& shrinks) {
+                  const std::vector<int>& shrinks)
+    {
       out << "[";
       for (size_t i = 0; i < seconds.size(); ++i)
       {
@@ -985,8 +996,8 @@ private:
         << "  \"preview\": " << (this->Opt.Preview ? "true" : "false") << ",\n"
         << "  \"preview_budget_seconds\": " << this->Opt.PreviewBudget << ",\n"
         << "  \"hardware_concurrency\": " << std::thread::hardware_concurrency() << ",\n"
-        << "  \"preview_median_seconds\": "
-        << (sorted.empty() ? 0.0 : sorted[sorted.size() / 2]) << ",\n  \"previews\": ";
+        << "  \"preview_median_seconds\": " << (sorted.empty() ? 0.0 : sorted[sorted.size() / 2])
+        << ",\n  \"previews\": ";
     list(this->PreviewSeconds, this->PreviewDirections, this->PreviewShrinks);
     out << ",\n  \"exact\": ";
     list(this->ExactSeconds, this->ExactDirections, {});
@@ -1042,8 +1053,7 @@ private:
   void TestResult(const ObscuranceResult& r)
   {
     this->SawCancelled |= this->CancelledGeneration && r.Generation == this->CancelledGeneration;
-    if (this->Step == 3 && r.Generation == this->DragGeneration &&
-      r.Directions == this->Fine)
+    if (this->Step == 3 && r.Generation == this->DragGeneration && r.Directions == this->Fine)
     {
       this->RefinedImage = this->Capture();
       this->FramesDuringRefinement = this->BusyFrames - this->BusyFramesAtSubmit;
@@ -1056,8 +1066,8 @@ private:
     const double elapsed = std::chrono::duration<double>(Clock::now() - this->Start).count();
     if (elapsed > this->Opt.Timeout)
     {
-      this->Check(false, "finished within --timeout (stuck at step " +
-          std::to_string(this->Step.load()) + ")");
+      this->Check(false,
+        "finished within --timeout (stuck at step " + std::to_string(this->Step.load()) + ")");
       this->Finish();
       return;
     }
@@ -1171,8 +1181,8 @@ private:
   vtkNew<vtkGPUVolumeRayCastMapper> Mapper;
   vtkNew<vtkVolumeProperty> Property;
   vtkNew<vtkVolume> Volume;
-  vtkNew<vtkRenderer> Renderer; // the picture
-  vtkNew<vtkRenderer> Panel;    // the sliders and the help
+  vtkNew<vtkRenderer> Renderer;  // the picture
+  vtkNew<vtkRenderer> Panel;     // the sliders and the help
   vtkNew<vtkRenderer> StatusBar; // the status line's background
   vtkNew<vtkRenderer> Overlay;   // the sliders and texts, over the panel and the bar
   double PictureShare = 1.0;     // of the window's width: the picture's

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // ObscuranceWorker: computes obscurances in a background thread for ObscuranceViewer.
 #ifndef ObscuranceWorker_h
 #define ObscuranceWorker_h
@@ -44,7 +46,7 @@ struct ObscuranceResult
   vtkSmartPointer<vtkImageData> Obscurance;
   int Directions = 0;
   bool Preview = false; // approximate (vtkImageObscurancePreview), on the coarse grid
-  int ShrinkFactor = 1;  // of a preview: its density is averaged over f x f x f blocks
+  int ShrinkFactor = 1; // of a preview: its density is averaged over f x f x f blocks
   double Seconds = 0.0;
   unsigned long Generation = 0;
 };
@@ -174,8 +176,7 @@ private:
         {
           break; // superseded
         }
-        const bool preview =
-          static_cast<int>(stage) < request.PreviewStages && !request.Colour;
+        const bool preview = static_cast<int>(stage) < request.PreviewStages && !request.Colour;
         ObscuranceResult result;
         if (this->Compute(request, request.Stages[stage], preview, result))
         {
@@ -229,18 +230,20 @@ private:
     } cancel{ this, request.Generation, directions };
     vtkNew<vtkCallbackCommand> progress;
     progress->SetClientData(&cancel);
-    progress->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
-      auto* c = static_cast<Cancel*>(data);
-      auto* f = static_cast<vtkAlgorithm*>(caller);
-      if (c->Self->ProgressHook)
+    progress->SetCallback(
+      [](vtkObject* caller, unsigned long, void* data, void*)
       {
-        c->Self->ProgressHook(c->Directions, f->GetProgress());
-      }
-      if (c->Self->Latest.load() != c->Generation)
-      {
-        f->SetAbortExecute(1);
-      }
-    });
+        auto* c = static_cast<Cancel*>(data);
+        auto* f = static_cast<vtkAlgorithm*>(caller);
+        if (c->Self->ProgressHook)
+        {
+          c->Self->ProgressHook(c->Directions, f->GetProgress());
+        }
+        if (c->Self->Latest.load() != c->Generation)
+        {
+          f->SetAbortExecute(1);
+        }
+      });
     filter->AddObserver(vtkCommand::ProgressEvent, progress);
     filter->Update();
     filter->RemoveObserver(progress);

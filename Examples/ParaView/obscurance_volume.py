@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Obscurance-shaded volume rendering in ParaView, in batch (pvbatch or pvpython).
 
     pvbatch --force-offscreen-rendering obscurance_volume.py --plugin Obscurance.so \\

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The four distance functions rho(d) of Ruiz et al. 2008 (Fig. 3 and Fig. 4), side by side.
 
 One panel per function, same view, same dmax and directions: all-or-nothing (rho = 0,

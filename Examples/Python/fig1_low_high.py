@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The low and high thresholds of obscurance shading (Ruiz et al. 2008, section 5.1, Fig. 1).
 
 The obscurance O is remapped before it shades a sample: O < low becomes 0 (black), O > high

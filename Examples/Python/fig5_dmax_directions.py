@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The obscurance volume for several dmax and numbers of directions (Ruiz et al. 2008, Fig. 5).
 
 The paper's row: 162 directions with dmax 8, 64 and 256 voxels, then dmax 64 with 12 and 42

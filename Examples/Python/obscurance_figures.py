@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """What the figure examples share: the volume (a phantom, or any input the obscurance program
 reads, through the same vtkObscuranceVolumeReader and the same flags), transfer functions, the
 obscurance computation and an offscreen grid of volume renderings written as PNGs.

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Obscurance (and saliency) on N MPI ranks, a piece per rank, from Python.
 
 The Python twin of Examples/Cxx/ObscuranceMPI.cxx, and what a ParaView pvbatch script looks

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Plain volume rendering next to obscurance shading (Ruiz et al. 2008, eq. 5).
 
 Three panels of the same view: VTK's plain Blinn-Phong shading (plain.png), the same shading

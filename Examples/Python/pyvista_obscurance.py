@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A CT shaded with obscurance in PyVista, with pip's vtk: plain and shaded side by side.
 
     pip install . pyvista        # from a checkout, in a venv (docs/python.md)

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Colour-coded saliency map of a volume (Ruiz et al. 2008, Fig. 6), rendered to a PNG.
 
 The volume's obscurance (vtkImageObscurance) gives its saliency (vtkImageSaliency, the

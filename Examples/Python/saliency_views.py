@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The most and least salient views and saliency-driven opacity (Ruiz et al. 2008, Figs. 6, 7).
 
 The voxel saliency is the magnitude of the obscurance gradient (vtkImageSaliency); the

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Spectral obscurance: colour bleeding from occluders (Ruiz et al. 2008, section 3, Fig. 4).
 
 With a colour transfer function, vtkImageObscurance also computes the spectral obscurance

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkObscuranceVDBByteCursor
  * @brief Private: reads little-endian values from a file, never past a given end.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkObscuranceVDBFileChecksum.h"
 
 #include <algorithm>
@@ -19,7 +21,8 @@ constexpr std::size_t SearchLimit = 1 << 16;
 std::string RecordPrefix()
 {
   const std::string name = vtkObscuranceVDBFileChecksum::MetadataName();
-  auto u32 = [](std::uint32_t v) {
+  auto u32 = [](std::uint32_t v)
+  {
     std::string s(4, '\0');
     for (int i = 0; i < 4; ++i)
     {
@@ -62,8 +65,8 @@ long long vtkObscuranceVDBFileChecksum::FindValueOffset(
   return static_cast<long long>(at + prefix.size());
 }
 
-bool vtkObscuranceVDBFileChecksum::Hash(const std::string& fileName, long long valueOffset,
-  unsigned long long& hash, std::string& error)
+bool vtkObscuranceVDBFileChecksum::Hash(
+  const std::string& fileName, long long valueOffset, unsigned long long& hash, std::string& error)
 {
   std::ifstream in(fileName, std::ios::binary);
   if (!in)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkObscuranceVDBFileChecksum
  * @brief Private: the whole-file checksum of the .vdb files of vtkObscuranceVDBWriter.
@@ -44,8 +46,8 @@ private:
   // Offset of the 16 checksum characters, or -1 when the record is not found.
   static long long FindValueOffset(const std::string& fileName, std::string& error);
   // The hash of the whole file, with the 16 bytes at valueOffset read as '0'.
-  static bool Hash(const std::string& fileName, long long valueOffset,
-    unsigned long long& hash, std::string& error);
+  static bool Hash(const std::string& fileName, long long valueOffset, unsigned long long& hash,
+    std::string& error);
 };
 
 #endif

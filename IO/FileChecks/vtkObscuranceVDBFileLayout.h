@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkObscuranceVDBFileLayout
  * @brief Private: a bounds-checked walk over the header of a .vdb file before OpenVDB opens it.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkObscuranceVDBFormatScope.h
  * @brief  What the pre-validation of OpenVDB files was written for, in one place (private).

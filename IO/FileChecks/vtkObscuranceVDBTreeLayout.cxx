@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkObscuranceVDBTreeLayout.h"
 
 #include "vtkObscuranceVDBByteCursor.h"
@@ -35,8 +37,8 @@ constexpr int MaskAndNoInactiveVals = 3;
 constexpr int MaskAndOneInactiveVal = 4;
 constexpr int MaskAndTwoInactiveVals = 5;
 constexpr int NoMaskAndAllVals = 6;
-constexpr std::uint64_t BloscHeaderBytes = 16;    // BLOSC_MIN_HEADER_LENGTH
-constexpr std::uint64_t BloscPadBytes = 128;      // points/StreamCompression.h BLOSC_PAD_BYTES
+constexpr std::uint64_t BloscHeaderBytes = 16; // BLOSC_MIN_HEADER_LENGTH
+constexpr std::uint64_t BloscPadBytes = 128;   // points/StreamCompression.h BLOSC_PAD_BYTES
 
 // Tree_*_5_4_3: log2 of the node widths from the top internal node down to the leaves.
 constexpr int Log2Dims[3] = { 5, 4, 3 };
@@ -85,8 +87,8 @@ std::string DisplayName(const std::string& uniqueName)
 std::string BaseType(const std::string& type, bool* half = nullptr)
 {
   const std::string suffix = "_HalfFloat";
-  const bool suffixed =
-    type.size() > suffix.size() && type.compare(type.size() - suffix.size(), suffix.size(), suffix) == 0;
+  const bool suffixed = type.size() > suffix.size() &&
+    type.compare(type.size() - suffix.size(), suffix.size(), suffix) == 0;
   if (half)
     *half = suffixed;
   return suffixed ? type.substr(0, type.size() - suffix.size()) : type;
@@ -97,12 +99,11 @@ std::string BaseType(const std::string& type, bool* half = nullptr)
 // -1 for types it does not register (read as raw bytes).
 int RegisteredMetadataBytes(const std::string& type)
 {
-  static const std::map<std::string, int> sizes = { { "bool", 1 }, { "double", 8 },
-    { "float", 4 }, { "int32", 4 }, { "int64", 8 }, { "string", 0 }, { "vec2i", 8 },
-    { "vec2s", 8 }, { "vec2d", 16 }, { "vec3i", 12 }, { "vec3s", 12 }, { "vec3d", 24 },
-    { "vec4i", 16 }, { "vec4s", 16 }, { "vec4d", 32 }, { "mat4s", 64 }, { "mat4d", 128 },
-    { "__delayedload", 0 }, { "ptidx32", 4 }, { "ptidx64", 8 }, { "ptdataidx32", 4 },
-    { "ptdataidx64", 8 } };
+  static const std::map<std::string, int> sizes = { { "bool", 1 }, { "double", 8 }, { "float", 4 },
+    { "int32", 4 }, { "int64", 8 }, { "string", 0 }, { "vec2i", 8 }, { "vec2s", 8 },
+    { "vec2d", 16 }, { "vec3i", 12 }, { "vec3s", 12 }, { "vec3d", 24 }, { "vec4i", 16 },
+    { "vec4s", 16 }, { "vec4d", 32 }, { "mat4s", 64 }, { "mat4d", 128 }, { "__delayedload", 0 },
+    { "ptidx32", 4 }, { "ptidx64", 8 }, { "ptdataidx32", 4 }, { "ptdataidx64", 8 } };
   auto it = sizes.find(type);
   return it == sizes.end() ? -1 : it->second;
 }
@@ -146,15 +147,15 @@ private:
   }
   bool Metadata();
   bool DelayedLoadRecord(std::uint64_t at, std::uint32_t numBytes, DelayedLoad& out);
-  bool BloscArray(std::uint64_t at, std::uint32_t bytes, std::uint64_t expected,
-    std::vector<unsigned char>& out);
+  bool BloscArray(
+    std::uint64_t at, std::uint32_t bytes, std::uint64_t expected, std::vector<unsigned char>& out);
   bool Transform();
   bool Topology();
   bool InternalTopology(int level);
   bool Buffers();
   bool Mask(int log2Dim, NodeMask& mask);
-  bool Values(std::uint64_t count, const NodeMask& valueMask, int& metadata,
-    std::int64_t& chunkBytes);
+  bool Values(
+    std::uint64_t count, const NodeMask& valueMask, int& metadata, std::int64_t& chunkBytes);
   bool Chunk(std::uint64_t expected, std::int64_t& chunkBytes);
   bool CheckDelayedLoad();
 
@@ -181,7 +182,8 @@ bool GridWalk::Walk(std::string& error)
   this->HalfBytes = this->ValueBytes / 2;
 
   const std::uint64_t fileEnd = this->C.FileSize();
-  const bool ok = [&] {
+  const bool ok = [&]
+  {
     if (!this->C.Seek(g.GridPos))
       return this->Truncated(g.GridPos, "the grid");
     this->C.SetEnd(g.EndPos);
@@ -246,8 +248,8 @@ bool GridWalk::Metadata()
     return this->Truncated(at, "the metadata count");
   if (static_cast<std::uint64_t>(count) * 12 > this->C.Left())
   {
-    return this->Fail("metadata count " + std::to_string(count) + " at byte " +
-      std::to_string(at) + " does not fit in the grid");
+    return this->Fail("metadata count " + std::to_string(count) + " at byte " + std::to_string(at) +
+      " does not fit in the grid");
   }
   for (std::uint32_t i = 0; i < count; ++i)
   {
@@ -306,8 +308,8 @@ bool GridWalk::Metadata()
   return true;
 }
 
-bool GridWalk::BloscArray(std::uint64_t at, std::uint32_t bytes, std::uint64_t expected,
-  std::vector<unsigned char>& out)
+bool GridWalk::BloscArray(
+  std::uint64_t at, std::uint32_t bytes, std::uint64_t expected, std::vector<unsigned char>& out)
 {
   // points/StreamCompression.cc: arrays under 128 bytes are compressed padded to 128.
   std::vector<unsigned char> compressed;
@@ -318,11 +320,10 @@ bool GridWalk::BloscArray(std::uint64_t at, std::uint32_t bytes, std::uint64_t e
     return this->Truncated(at, "the delayed-load metadata");
 #ifdef OBSCURANCE_HAS_BLOSC
   std::size_t nbytes = 0, cbytes = 0, blocksize = 0;
-  if (bytes < BloscHeaderBytes ||
-    blosc_cbuffer_validate(compressed.data(), bytes, &nbytes) != 0)
+  if (bytes < BloscHeaderBytes || blosc_cbuffer_validate(compressed.data(), bytes, &nbytes) != 0)
   {
-    return this->Fail("the delayed-load metadata at byte " + std::to_string(at) +
-      " holds an invalid blosc buffer");
+    return this->Fail(
+      "the delayed-load metadata at byte " + std::to_string(at) + " holds an invalid blosc buffer");
   }
   blosc_cbuffer_sizes(compressed.data(), &nbytes, &cbytes, &blocksize);
   const bool padded = nbytes == BloscPadBytes && expected <= BloscPadBytes;
@@ -333,8 +334,7 @@ bool GridWalk::BloscArray(std::uint64_t at, std::uint32_t bytes, std::uint64_t e
       std::to_string(expected) + " in " + std::to_string(bytes));
   }
   out.resize(nbytes);
-  if (blosc_decompress_ctx(compressed.data(), out.data(), nbytes, 1) !=
-    static_cast<int>(nbytes))
+  if (blosc_decompress_ctx(compressed.data(), out.data(), nbytes, 1) != static_cast<int>(nbytes))
   {
     return this->Fail(
       "the delayed-load metadata at byte " + std::to_string(at) + " does not decompress");
@@ -435,8 +435,7 @@ bool GridWalk::Transform()
   }
   if (bytes == 0 || !openvdb::math::MapRegistry::isRegistered(type))
   {
-    return this->Fail(
-      "unknown transform map type '" + type + "' at byte " + std::to_string(at));
+    return this->Fail("unknown transform map type '" + type + "' at byte " + std::to_string(at));
   }
   if (!this->C.Skip(bytes))
     return this->Truncated(at, "the transform");
@@ -454,8 +453,8 @@ bool GridWalk::Topology()
   const std::uint64_t at = this->C.Position();
   std::int32_t bufferCount = 0;
   std::uint32_t numTiles = 0, numChildren = 0;
-  if (!this->C.Value(bufferCount) || !this->C.Skip(this->ValueBytes) ||
-    !this->C.Value(numTiles) || !this->C.Value(numChildren))
+  if (!this->C.Value(bufferCount) || !this->C.Skip(this->ValueBytes) || !this->C.Value(numTiles) ||
+    !this->C.Value(numChildren))
     return this->Truncated(at, "the root node");
   if (bufferCount != 1)
   {
@@ -472,7 +471,8 @@ bool GridWalk::Topology()
   }
   const std::int32_t align = (1 << TotalLog2(0)) - 1;
   std::set<std::tuple<std::int32_t, std::int32_t, std::int32_t>> origins;
-  auto origin = [&](const char* what, std::tuple<std::int32_t, std::int32_t, std::int32_t>& key) {
+  auto origin = [&](const char* what, std::tuple<std::int32_t, std::int32_t, std::int32_t>& key)
+  {
     const std::uint64_t originAt = this->C.Position();
     std::int32_t xyz[3];
     for (auto& v : xyz)
@@ -602,8 +602,8 @@ bool GridWalk::Values(
     return this->Truncated(at, "a node's values");
   metadata = byte;
   if (metadata < NoMaskOrInactiveVals || metadata > NoMaskAndAllVals ||
-    (!maskCompressed && metadata != NoMaskOrInactiveVals &&
-      metadata != NoMaskAndMinusBackground && metadata != NoMaskAndAllVals))
+    (!maskCompressed && metadata != NoMaskOrInactiveVals && metadata != NoMaskAndMinusBackground &&
+      metadata != NoMaskAndAllVals))
   {
     // Without mask compression OpenVDB skips the extra data when it seeks but reads it
     // otherwise: only the values that need none are consistent.
@@ -632,7 +632,8 @@ bool GridWalk::Values(
 bool GridWalk::Chunk(std::uint64_t expected, std::int64_t& chunkBytes)
 {
   const std::uint64_t at = this->C.Position();
-  auto claims = [&](const std::string& what, std::uint64_t claimed) {
+  auto claims = [&](const std::string& what, std::uint64_t claimed)
+  {
     std::ostringstream os;
     os << "chunk at byte " << at << " claims " << claimed << " " << what << ", the node holds "
        << expected;
@@ -652,9 +653,9 @@ bool GridWalk::Chunk(std::uint64_t expected, std::int64_t& chunkBytes)
     // Uncompressed: OpenVDB reads the claimed size into the node before comparing.
     if (stored == std::numeric_limits<std::int64_t>::min() ||
       static_cast<std::uint64_t>(-stored) != expected)
-      return claims("bytes", stored == std::numeric_limits<std::int64_t>::min()
-          ? std::uint64_t(1) << 63
-          : static_cast<std::uint64_t>(-stored));
+      return claims("bytes",
+        stored == std::numeric_limits<std::int64_t>::min() ? std::uint64_t(1) << 63
+                                                           : static_cast<std::uint64_t>(-stored));
     if (!this->C.Skip(expected))
       return this->Truncated(at, "an uncompressed chunk");
     chunkBytes = 8 + static_cast<std::int64_t>(expected);
@@ -693,9 +694,8 @@ bool GridWalk::Chunk(std::uint64_t expected, std::int64_t& chunkBytes)
     inflateEnd(&z);
     if (status != Z_STREAM_END || produced != expected)
     {
-      return this->Fail("zip chunk at byte " + std::to_string(at) + " of " +
-        std::to_string(size) + " bytes does not inflate to the node's " +
-        std::to_string(expected) + " bytes");
+      return this->Fail("zip chunk at byte " + std::to_string(at) + " of " + std::to_string(size) +
+        " bytes does not inflate to the node's " + std::to_string(expected) + " bytes");
     }
     return true;
   }
@@ -704,8 +704,8 @@ bool GridWalk::Chunk(std::uint64_t expected, std::int64_t& chunkBytes)
   if (size < BloscHeaderBytes || blosc_cbuffer_validate(compressed.data(), size, &nbytes) != 0)
   {
     // (blosc_cbuffer_validate reads the 16-byte header only.)
-    return this->Fail("blosc chunk at byte " + std::to_string(at) + " of " +
-      std::to_string(size) + " bytes has no valid blosc header");
+    return this->Fail("blosc chunk at byte " + std::to_string(at) + " of " + std::to_string(size) +
+      " bytes has no valid blosc header");
   }
   blosc_cbuffer_sizes(compressed.data(), &nbytes, &cbytes, &blocksize);
   if (nbytes != expected)
@@ -724,8 +724,8 @@ bool GridWalk::Chunk(std::uint64_t expected, std::int64_t& chunkBytes)
   }
   return true;
 #else
-  return this->Fail("blosc chunk at byte " + std::to_string(at) +
-    ": this build has no blosc to verify it");
+  return this->Fail(
+    "blosc chunk at byte " + std::to_string(at) + ": this build has no blosc to verify it");
 #endif
 }
 
@@ -752,9 +752,8 @@ bool GridWalk::CheckDelayedLoad()
     const LeafRecord& leaf = this->Leaves[i];
     if (maskCompressed && d.Masks[i] != leaf.Metadata)
     {
-      return this->Fail("its delayed-load metadata gives leaf " + std::to_string(i) +
-        " metadata " + std::to_string(d.Masks[i]) + ", the leaf has " +
-        std::to_string(leaf.Metadata));
+      return this->Fail("its delayed-load metadata gives leaf " + std::to_string(i) + " metadata " +
+        std::to_string(d.Masks[i]) + ", the leaf has " + std::to_string(leaf.Metadata));
     }
     if (compressed && leaf.ChunkBytes >= 0 && d.Sizes[i] != leaf.ChunkBytes)
     {

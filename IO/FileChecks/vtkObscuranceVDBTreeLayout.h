@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkObscuranceVDBTreeLayout
  * @brief Private: a bounds-checked walk over every grid of a .vdb file before OpenVDB reads it.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkObscuranceDICOMSeries.h"
 
 #include "vtkCommand.h"
@@ -25,31 +27,33 @@
 vtkObscuranceErrorCatcher::vtkObscuranceErrorCatcher()
 {
   this->Callback->SetClientData(this);
-  this->Callback->SetCallback([](vtkObject*, unsigned long event, void* self, void* data) {
-    auto catcher = static_cast<vtkObscuranceErrorCatcher*>(self);
-    std::string text = data ? static_cast<const char*>(data) : "";
-    // "ERROR: In file, line N\nvtkClass (0x...): message": keep the message.
-    const auto at = text.rfind("): ");
-    if (at != std::string::npos)
+  this->Callback->SetCallback(
+    [](vtkObject*, unsigned long event, void* self, void* data)
     {
-      text = text.substr(at + 3);
-    }
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-    {
-      text.pop_back();
-    }
-    if (event == vtkCommand::ErrorEvent)
-    {
-      if (catcher->Error.empty())
+      auto catcher = static_cast<vtkObscuranceErrorCatcher*>(self);
+      std::string text = data ? static_cast<const char*>(data) : "";
+      // "ERROR: In file, line N\nvtkClass (0x...): message": keep the message.
+      const auto at = text.rfind("): ");
+      if (at != std::string::npos)
       {
-        catcher->Error = text.empty() ? "unknown error" : text;
+        text = text.substr(at + 3);
       }
-    }
-    else
-    {
-      catcher->Warnings.push_back(text);
-    }
-  });
+      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+      {
+        text.pop_back();
+      }
+      if (event == vtkCommand::ErrorEvent)
+      {
+        if (catcher->Error.empty())
+        {
+          catcher->Error = text.empty() ? "unknown error" : text;
+        }
+      }
+      else
+      {
+        catcher->Warnings.push_back(text);
+      }
+    });
 }
 
 void vtkObscuranceErrorCatcher::Watch(vtkObject* object)
@@ -127,8 +131,7 @@ std::vector<std::string> FolderFiles(const std::string& folder)
     for (unsigned long i = 0; i < listing.GetNumberOfFiles(); ++i)
     {
       const std::string name = listing.GetFile(i);
-      if (name != "." && name != ".." &&
-        !vtksys::SystemTools::FileIsDirectory(folder + "/" + name))
+      if (name != "." && name != ".." && !vtksys::SystemTools::FileIsDirectory(folder + "/" + name))
       {
         files.push_back(name);
       }
@@ -276,7 +279,8 @@ vtkSmartPointer<vtkImageReader2> vtkObscuranceDICOMSeries::Open(const std::strin
     }
     else
     {
-      error = folder + ": cannot read it as DICOM: " + (readError.empty() ? "read error" : readError);
+      error =
+        folder + ": cannot read it as DICOM: " + (readError.empty() ? "read error" : readError);
     }
     return nullptr;
   }
@@ -322,8 +326,9 @@ vtkSmartPointer<vtkImageReader2> vtkObscuranceDICOMSeries::Open(const std::strin
   }
   if (!positioned)
   {
-    warnings.push_back(folder + ": slices without ImagePositionPatient: their order and "
-                                "spacing cannot be checked");
+    warnings.push_back(folder +
+      ": slices without ImagePositionPatient: their order and "
+      "spacing cannot be checked");
   }
   else if (along.size() >= 3)
   {
@@ -371,7 +376,8 @@ vtkSmartPointer<vtkImageReader2> vtkObscuranceDICOMSeries::Open(const std::strin
 }
 
 //------------------------------------------------------------------------------
-void vtkObscuranceDICOMSeries::Geometry(vtkImageReader2* reader, double origin[3], double direction[9])
+void vtkObscuranceDICOMSeries::Geometry(
+  vtkImageReader2* reader, double origin[3], double direction[9])
 {
   // vtkDICOMReader gives origin 0 and puts ImagePositionPatient and the orientation in the
   // patient matrix: world = M * (ijk * spacing + readerOrigin).

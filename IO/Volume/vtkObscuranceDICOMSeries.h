@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkObscuranceVolumeReader's DICOM half (private): finds one series in a folder with
 // vtkDICOMDirectory, checks it slice by slice and opens it with vtkDICOMReader.  Also the
 // small error catcher that both halves use to turn VTK's error events into one line.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkObscuranceVolumeReader.h"
 
 #include "vtkDataArray.h"
@@ -283,8 +285,8 @@ bool vtkObscuranceVolumeReader::PrepareReader()
   {
     return this->Fail(path + ": no such file or folder", vtkErrorCode::CannotOpenFileError);
   }
-  const bool raw = this->RawDimensions[0] != 0 || this->RawDimensions[1] != 0 ||
-    this->RawDimensions[2] != 0;
+  const bool raw =
+    this->RawDimensions[0] != 0 || this->RawDimensions[1] != 0 || this->RawDimensions[2] != 0;
   const std::string extension = LowerExtension(path);
   if (raw)
   {
@@ -328,8 +330,8 @@ bool vtkObscuranceVolumeReader::PrepareReader()
     in.Format = parallel ? "VTK parallel XML image" : "VTK XML image";
     if (!readable)
     {
-      return this->Fail(path + ": not a " + in.Format + " (" + extension + ") file",
-        vtkErrorCode::FileFormatError);
+      return this->Fail(
+        path + ": not a " + in.Format + " (" + extension + ") file", vtkErrorCode::FileFormatError);
     }
     const std::string pieceProblem = parallel ? CheckParallelPieces(path) : std::string();
     if (!pieceProblem.empty())
@@ -410,7 +412,8 @@ int vtkObscuranceVolumeReader::RequestInformation(
   }
   if (!error.empty())
   {
-    return this->Fail(std::string(this->FileName) + ": cannot read it as " + in.Format + ": " + error,
+    return this->Fail(
+      std::string(this->FileName) + ": cannot read it as " + in.Format + ": " + error,
       vtkErrorCode::FileFormatError);
   }
   vtkInformation* inner = in.Reader->GetOutputInformation(0);

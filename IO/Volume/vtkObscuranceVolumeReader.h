@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkObscuranceVolumeReader
  * @brief Reads a volume from any format the project's programs accept, into vtkImageData.
@@ -5,8 +7,9 @@
  * One reader for the `obscurance` program, the viewer and the examples, so that every one of
  * them reads the same formats the same way:
  * - `.vti` (VTK XML image; only the requested extent is read), `.pvti` (its parallel form: only
- *   the pieces that the requested extent needs, as for an MPI rank), `.mha`/`.mhd` (MetaImage), `.nrrd`/`.nhdr` (NRRD), `.vdb`
- *   (OpenVDB, in builds with the Obscurance::IO module), chosen by the file's extension;
+ *   the pieces that the requested extent needs, as for an MPI rank), `.mha`/`.mhd` (MetaImage),
+ * `.nrrd`/`.nhdr` (NRRD), `.vdb` (OpenVDB, in builds with the Obscurance::IO module), chosen by the
+ * file's extension;
  * - raw voxels, when RawDimensions is set (the file's size must match exactly);
  * - a DICOM folder, through vtk-dicom: the series is found and sorted by vtkDICOMDirectory
  *   and vtkDICOMReader (slice order from ImagePositionPatient, never from file names),

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # ParaView macro (Macros > Import new macro...): puts the active view's camera on the most
 # salient view of the active Viewpoint Saliency filter (Ruiz et al. 2008, eq. 6).  For the
 # least salient or the most salient per unit area, call

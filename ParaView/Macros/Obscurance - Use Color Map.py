@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # ParaView macro (Macros > Import new macro...): the active Obscurance (or Obscurance Preview,
 # Sparse Obscurance, Saliency Opacity, Viewpoint Saliency) filter takes the opacity function
 # (and, where it has a Color Function, the colours) of its density array's colour map, the

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # One plugin: the library's two modules (built here against ParaView's VTK), the
 # representation module, and the server-manager XML that puts them in ParaView's menus.
 set(repository "${CMAKE_CURRENT_SOURCE_DIR}/../..")

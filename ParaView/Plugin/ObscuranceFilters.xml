@@ -1,3 +1,5 @@
+<!-- SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers -->
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <!-- The obscurance filters of Obscurance::Filters, in the Filters menu under "Obscurance".
        Python names come from the labels (Obscurance(NumberOfDirections=162, ...)). -->

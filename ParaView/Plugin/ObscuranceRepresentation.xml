@@ -1,3 +1,5 @@
+<!-- SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers -->
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <!-- "Obscurance Volume": ParaView's image volume rendering with obscurance shading, next to
        "Volume" in the representation list of image data. -->

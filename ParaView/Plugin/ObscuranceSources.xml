@@ -1,3 +1,5 @@
+<!-- SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers -->
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <!-- The paper's phantoms, in the Sources menu under "Obscurance". -->
   <ProxyGroup name="sources">

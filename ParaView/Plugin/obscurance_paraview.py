@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Helpers of the Obscurance plugin for pvpython, pvbatch and ParaView's Python shell.
 
 After ``LoadPlugin(...)``::

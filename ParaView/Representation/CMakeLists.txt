@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 vtk_module_add_module(Obscurance::ParaViewRepresentation
   CLASSES vtkObscuranceVolumeRepresentation)
 vtk_module_set_properties(Obscurance::ParaViewRepresentation

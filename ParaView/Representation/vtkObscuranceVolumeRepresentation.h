@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkObscuranceVolumeRepresentation
  * @brief   ParaView's "Obscurance Volume": image volume rendering shaded by obscurance.
@@ -67,8 +69,8 @@ public:
   /// Why the last frame rendered without obscurance, empty when it did not.
   const char* GetShadingRefusalReason();
 
-  int ProcessViewRequest(vtkInformationRequestKey* request, vtkInformation* inInfo,
-    vtkInformation* outInfo) override;
+  int ProcessViewRequest(
+    vtkInformationRequestKey* request, vtkInformation* inInfo, vtkInformation* outInfo) override;
 
 protected:
   vtkObscuranceVolumeRepresentation();

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The plugin under MPI: `mpirun -np 2 pvbatch` gives the serial results (ctest label paraview).
 
     python3 TestObscuranceParallel.py --pvbatch pvbatch --mpiexec mpiexec \

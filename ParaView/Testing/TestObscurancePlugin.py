@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The Obscurance plugin in ParaView 5.11, run by pvbatch under Xvfb (ctest label paraview).
 
     pvbatch --force-offscreen-rendering TestObscurancePlugin.py \

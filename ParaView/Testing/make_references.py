@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The library's own results, computed outside ParaView, for the plugin's tests.
 
 Run with Debian's python3 and the VTK 9.1 build of the vtkobscurance package:

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkobscurance._core's phantoms: the phantom sources' generators (Core/Phantoms.cxx) as
 // uint8 numpy arrays of a piece of the cubic volume.
 #include "Bindings.h"
@@ -60,48 +62,57 @@ void CheckPiece(int size, const std::array<int, 6>& extent)
 void BindPhantoms(nb::module_& m)
 {
   m.def("cube_wall_thickness", &obscurance::CubeWallThickness);
-  m.def("cube_phantom", [](int size, int wall, std::array<int, 6> extent, int threads) {
-    CheckPiece(size, extent);
-    obscurance::SetNumberOfThreads(threads);
-    return Labels(extent, [&](std::uint8_t* out) {
-      obscurance::FillCubePhantom(size, wall, extent.data(), out);
-    });
-  });
-  m.def("concentric_spheres_problem", [](std::array<double, 3> radii, std::array<int, 3> d) {
-    return obscurance::ConcentricSpheresProblem(radii.data(), d.data());
-  });
-  m.def("concentric_spheres", [](int size, std::array<double, 3> radii,
-                                std::array<int, 3> densities, std::array<int, 6> extent,
-                                int threads) {
-    CheckPiece(size, extent);
-    const std::string problem = obscurance::ConcentricSpheresProblem(radii.data(), densities.data());
-    if (!problem.empty())
+  m.def("cube_phantom",
+    [](int size, int wall, std::array<int, 6> extent, int threads)
     {
-      throw nb::value_error(problem.c_str());
-    }
-    obscurance::SetNumberOfThreads(threads);
-    return Labels(extent, [&](std::uint8_t* out) {
-      obscurance::FillConcentricSpheres(size, radii.data(), densities.data(), extent.data(), out);
+      CheckPiece(size, extent);
+      obscurance::SetNumberOfThreads(threads);
+      return Labels(extent,
+        [&](std::uint8_t* out) { obscurance::FillCubePhantom(size, wall, extent.data(), out); });
     });
-  });
+  m.def("concentric_spheres_problem",
+    [](std::array<double, 3> radii, std::array<int, 3> d)
+    { return obscurance::ConcentricSpheresProblem(radii.data(), d.data()); });
+  m.def("concentric_spheres",
+    [](int size, std::array<double, 3> radii, std::array<int, 3> densities,
+      std::array<int, 6> extent, int threads)
+    {
+      CheckPiece(size, extent);
+      const std::string problem =
+        obscurance::ConcentricSpheresProblem(radii.data(), densities.data());
+      if (!problem.empty())
+      {
+        throw nb::value_error(problem.c_str());
+      }
+      obscurance::SetNumberOfThreads(threads);
+      return Labels(extent,
+        [&](std::uint8_t* out) {
+          obscurance::FillConcentricSpheres(
+            size, radii.data(), densities.data(), extent.data(), out);
+        });
+    });
   nb::class_<obscurance::VesselTree>(m, "VesselTree")
     .def(nb::init<>())
     .def("build", &obscurance::VesselTree::Build, nb::arg("size"), nb::arg("seed"),
       nb::arg("generations"))
     .def("number_of_vessels", &obscurance::VesselTree::GetNumberOfVessels)
-    .def("aneurysm_center", [](const obscurance::VesselTree& tree) {
-      std::array<double, 3> c;
-      tree.GetAneurysmCenter(c.data());
-      return c;
-    })
+    .def("aneurysm_center",
+      [](const obscurance::VesselTree& tree)
+      {
+        std::array<double, 3> c;
+        tree.GetAneurysmCenter(c.data());
+        return c;
+      })
     .def("aneurysm_radius", &obscurance::VesselTree::GetAneurysmRadius)
     .def("aneurysm_vessel_radius", &obscurance::VesselTree::GetAneurysmVesselRadius)
-    .def("fill", [](const obscurance::VesselTree& tree, int size, int seed, int noise,
-                   int intensity, bool aneurysm, std::array<int, 6> extent, int threads) {
-      CheckPiece(size, extent);
-      obscurance::SetNumberOfThreads(threads);
-      return Labels(extent, [&](std::uint8_t* out) {
-        tree.Fill(seed, noise, intensity, aneurysm, extent.data(), out);
+    .def("fill",
+      [](const obscurance::VesselTree& tree, int size, int seed, int noise, int intensity,
+        bool aneurysm, std::array<int, 6> extent, int threads)
+      {
+        CheckPiece(size, extent);
+        obscurance::SetNumberOfThreads(threads);
+        return Labels(extent,
+          [&](std::uint8_t* out)
+          { tree.Fill(seed, noise, intensity, aneurysm, extent.data(), out); });
       });
-    });
 }

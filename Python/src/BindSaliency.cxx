@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkobscurance._core's saliency functions: the core's voxel saliency, saliency opacity and
 // viewpoint saliency for numpy arrays.  As in CoreModule.cxx, the Python package
 // (vtkobscurance/saliency.py) checks and converts the arguments; these only move arrays in
@@ -23,8 +25,8 @@
 #include <cstring>
 #include <functional>
 #include <new>
-#include <string>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace nb = nanobind;
@@ -87,11 +89,10 @@ nb::tuple Saliency(ReadOnlyArray obscurance, int offset, int stride, std::array<
     result.NumberOfNonFiniteVoxels, result.Aborted);
 }
 
-nb::tuple SaliencyOpacity(ReadOnlyArray scalars, int offset, int stride,
-  std::array<int, 6> extent, ReadOnlyArray saliency, int saliencyOffset, int saliencyStride,
-  std::array<int, 6> saliencyExtent, std::array<int, 6> outExtent, Nodes opacityNodes,
-  bool clamping, bool logScale, int mode, double threshold, double gain, int threads,
-  nb::object progress)
+nb::tuple SaliencyOpacity(ReadOnlyArray scalars, int offset, int stride, std::array<int, 6> extent,
+  ReadOnlyArray saliency, int saliencyOffset, int saliencyStride, std::array<int, 6> saliencyExtent,
+  std::array<int, 6> outExtent, Nodes opacityNodes, bool clamping, bool logScale, int mode,
+  double threshold, double gain, int threads, nb::object progress)
 {
   const std::array<double, 3> unit = { 1.0, 1.0, 1.0 };
   const obscurance::ImageView volume = ViewOf(scalars, offset, stride, extent, unit, "scalars");
@@ -106,9 +107,10 @@ nb::tuple SaliencyOpacity(ReadOnlyArray scalars, int offset, int stride,
   bool interrupted = false;
   options.Progress = ProgressOf(progress, interrupted);
   obscurance::SaliencyOpacityResult result =
-    Run<obscurance::SaliencyOpacityResult>(threads, interrupted, [&] {
-      return obscurance::ComputeSaliencyOpacity(volume, saliencyView, outExtent.data(), options);
-    });
+    Run<obscurance::SaliencyOpacityResult>(threads, interrupted,
+      [&] {
+        return obscurance::ComputeSaliencyOpacity(volume, saliencyView, outExtent.data(), options);
+      });
   nb::object modulated = nb::none();
   if (!result.Aborted)
   {
@@ -123,8 +125,7 @@ nb::tuple ViewpointSaliency(ReadOnlyArray scalars, int offset, int stride,
   int saliencyOffset, int saliencyStride, Nodes opacityNodes, bool clamping, bool logScale,
   int viewpoints, double areaOpacityThreshold, int threads, nb::object progress)
 {
-  const obscurance::ImageView volume =
-    ViewOf(scalars, offset, stride, extent, spacing, "scalars");
+  const obscurance::ImageView volume = ViewOf(scalars, offset, stride, extent, spacing, "scalars");
   const obscurance::ImageView saliencyView =
     ViewOf(saliency, saliencyOffset, saliencyStride, extent, spacing, "saliency values");
   const obscurance::PiecewiseFunction opacity = FunctionOf(opacityNodes, clamping, logScale);
@@ -162,8 +163,7 @@ std::string CheckSaliency(std::array<int, 6> extent, std::array<double, 3> spaci
   options.ScaleToUnitRange = scaleToUnitRange;
   options.ScaleMaximum = scaleMaximum;
   options.WholeExtent = wholeExtent ? wholeExtent->data() : nullptr;
-  return obscurance::CheckSaliencyRequest(
-    extent.data(), spacing.data(), outExtent.data(), options);
+  return obscurance::CheckSaliencyRequest(extent.data(), spacing.data(), outExtent.data(), options);
 }
 
 std::string CheckSaliencyOpacity(std::array<int, 6> extent, std::array<int, 6> saliencyExtent,
@@ -193,11 +193,10 @@ std::string CheckViewpointSaliency(std::array<int, 6> extent, std::array<int, 6>
 void BindSaliency(nb::module_& m)
 {
   m.def("saliency", &Saliency, nb::arg("obscurance"), nb::arg("offset"), nb::arg("stride"),
-    nb::arg("extent"), nb::arg("spacing"), nb::arg("out_extent"),
-    nb::arg("whole_extent").none(), nb::arg("radius"), nb::arg("weight_function"),
-    nb::arg("normalize_gradient"), nb::arg("scale_to_unit_range"), nb::arg("scale_maximum"),
-    nb::arg("output_gradient"), nb::arg("luminance"), nb::arg("threads"),
-    nb::arg("progress").none());
+    nb::arg("extent"), nb::arg("spacing"), nb::arg("out_extent"), nb::arg("whole_extent").none(),
+    nb::arg("radius"), nb::arg("weight_function"), nb::arg("normalize_gradient"),
+    nb::arg("scale_to_unit_range"), nb::arg("scale_maximum"), nb::arg("output_gradient"),
+    nb::arg("luminance"), nb::arg("threads"), nb::arg("progress").none());
   m.def("saliency_opacity", &SaliencyOpacity, nb::arg("scalars"), nb::arg("offset"),
     nb::arg("stride"), nb::arg("extent"), nb::arg("saliency"), nb::arg("saliency_offset"),
     nb::arg("saliency_stride"), nb::arg("saliency_extent"), nb::arg("out_extent"),
@@ -215,13 +214,14 @@ void BindSaliency(nb::module_& m)
   m.def("check_saliency_opacity", &CheckSaliencyOpacity, nb::arg("extent"),
     nb::arg("saliency_extent"), nb::arg("out_extent"), nb::arg("has_opacity"), nb::arg("mode"));
   m.def("check_viewpoint_saliency", &CheckViewpointSaliency, nb::arg("extent"),
-    nb::arg("saliency_extent"), nb::arg("spacing"), nb::arg("has_opacity"),
-    nb::arg("viewpoints"), nb::arg("area_opacity_threshold"));
-  m.def("modulate_opacity", &obscurance::ModulateOpacity, nb::arg("opacity"),
-    nb::arg("saliency"), nb::arg("mode"), nb::arg("threshold"), nb::arg("gain"));
+    nb::arg("saliency_extent"), nb::arg("spacing"), nb::arg("has_opacity"), nb::arg("viewpoints"),
+    nb::arg("area_opacity_threshold"));
+  m.def("modulate_opacity", &obscurance::ModulateOpacity, nb::arg("opacity"), nb::arg("saliency"),
+    nb::arg("mode"), nb::arg("threshold"), nb::arg("gain"));
   m.def(
     "saliency_normalization",
-    [](int radius, int weightFunction, std::array<double, 3> spacing) {
+    [](int radius, int weightFunction, std::array<double, 3> spacing)
+    {
       std::array<double, 3> normalization{};
       if (!obscurance::ComputeSaliencyNormalization(
             radius, weightFunction, spacing.data(), normalization.data()))

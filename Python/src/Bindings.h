@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // What the files of vtkobscurance._core share: the conversions between numpy and the core
 // (Conversions.cxx) and the parts defined in files of their own (CoreModule.cxx calls them).
 #ifndef vtkobscurance_Bindings_h
@@ -16,8 +18,8 @@
 
 /// A read-only C-contiguous array of any dtype, and opacity nodes (x, y, midpoint, sharpness).
 using ReadOnlyArray = nanobind::ndarray<nanobind::ro, nanobind::c_contig, nanobind::device::cpu>;
-using Nodes =
-  nanobind::ndarray<const double, nanobind::shape<-1, 4>, nanobind::c_contig, nanobind::device::cpu>;
+using Nodes = nanobind::ndarray<const double, nanobind::shape<-1, 4>, nanobind::c_contig,
+  nanobind::device::cpu>;
 
 /// The core's type of a numpy dtype; TypeError for the others.
 obscurance::ScalarType TypeOf(const nanobind::dlpack::dtype& dtype);

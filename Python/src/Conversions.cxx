@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The conversions every part of vtkobscurance._core uses (Bindings.h declares them).
 #include "Bindings.h"
 
@@ -116,7 +118,8 @@ std::function<bool(double)> ProgressOf(const nb::object& progress, bool& interru
 {
   // By reference: the callable is the caller's argument, alive for the whole call, and an
   // nb::object must not be copied without the GIL.
-  return [&progress, &interrupted](double fraction) {
+  return [&progress, &interrupted](double fraction)
+  {
     nb::gil_scoped_acquire gil;
     if (PyErr_CheckSignals() != 0)
     {

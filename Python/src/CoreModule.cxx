@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkobscurance._core: the core (Core/, no VTK) for numpy arrays.  The Python package
 // (vtkobscurance/__init__.py) checks and converts the arguments; this module only moves
 // arrays in and out, releases the GIL while the core works, and turns the core's messages
@@ -114,7 +116,8 @@ nb::tuple Obscurance(ReadOnlyArray scalars, int offset, int stride, std::array<i
   {
     throw nb::value_error(result.Error.c_str());
   }
-  const std::size_t outVoxels = static_cast<std::size_t>(obscurance::NumberOfVoxels(outExtent.data()));
+  const std::size_t outVoxels =
+    static_cast<std::size_t>(obscurance::NumberOfVoxels(outExtent.data()));
   nb::object obscuranceArray = nb::none(), spectralArray = nb::none();
   if (!result.Aborted)
   {
@@ -124,8 +127,8 @@ nb::tuple Obscurance(ReadOnlyArray scalars, int offset, int stride, std::array<i
       spectralArray = AdoptFloats(std::move(result.Spectral), outVoxels, 3);
     }
   }
-  return nb::make_tuple(obscuranceArray, spectralArray, result.NumberOfNaNVoxels,
-    result.MaxDistance, result.Aborted);
+  return nb::make_tuple(
+    obscuranceArray, spectralArray, result.NumberOfNaNVoxels, result.MaxDistance, result.Aborted);
 }
 
 nb::tuple Preview(ReadOnlyArray scalars, int offset, int stride, std::array<int, 6> extent,
@@ -172,8 +175,8 @@ nb::tuple Preview(ReadOnlyArray scalars, int offset, int stride, std::array<int,
     density = AdoptFloats(std::move(result.CoarseDensity), voxels, 1);
   }
   return nb::make_tuple(obscuranceArray, density,
-    nb::make_tuple(result.CoarseDimensions[0], result.CoarseDimensions[1],
-      result.CoarseDimensions[2]),
+    nb::make_tuple(
+      result.CoarseDimensions[0], result.CoarseDimensions[1], result.CoarseDimensions[2]),
     result.Obscurance.MaxDistance, result.Obscurance.Aborted);
 }
 
@@ -208,16 +211,18 @@ NB_MODULE(_core, m)
     nb::arg("automatic_max_distance"), nb::arg("max_distance"), nb::arg("distance_function"),
     nb::arg("density_mode"), nb::arg("opacity_nodes").none(), nb::arg("clamping"),
     nb::arg("log_scale"), nb::arg("threads"), nb::arg("progress").none());
-  m.def("coarse_grid", [](std::array<int, 6> extent, std::array<double, 3> spacing,
-                         std::array<double, 3> origin, std::array<double, 9> direction, int f) {
-    const obscurance::CoarseGrid g =
-      obscurance::CoarseGridOf(extent.data(), spacing.data(), origin.data(), direction.data(), f);
-    const std::array<int, 6> e = { g.Extent[0], g.Extent[1], g.Extent[2], g.Extent[3],
-      g.Extent[4], g.Extent[5] };
-    const std::array<double, 3> s = { g.Spacing[0], g.Spacing[1], g.Spacing[2] };
-    const std::array<double, 3> o = { g.Origin[0], g.Origin[1], g.Origin[2] };
-    return nb::make_tuple(e, s, o);
-  });
+  m.def("coarse_grid",
+    [](std::array<int, 6> extent, std::array<double, 3> spacing, std::array<double, 3> origin,
+      std::array<double, 9> direction, int f)
+    {
+      const obscurance::CoarseGrid g =
+        obscurance::CoarseGridOf(extent.data(), spacing.data(), origin.data(), direction.data(), f);
+      const std::array<int, 6> e = { g.Extent[0], g.Extent[1], g.Extent[2], g.Extent[3],
+        g.Extent[4], g.Extent[5] };
+      const std::array<double, 3> s = { g.Spacing[0], g.Spacing[1], g.Spacing[2] };
+      const std::array<double, 3> o = { g.Origin[0], g.Origin[1], g.Origin[2] };
+      return nb::make_tuple(e, s, o);
+    });
   m.attr("DEFAULT_SHRINK_FACTOR") = obscurance::DefaultShrinkFactor;
   m.attr("MINIMUM_SHRINK_FACTOR") = obscurance::MinimumShrinkFactor;
   m.attr("MAXIMUM_SHRINK_FACTOR") = obscurance::MaximumShrinkFactor;
@@ -229,9 +234,8 @@ NB_MODULE(_core, m)
   m.def("directions", &Directions, nb::arg("count"));
   m.def("is_valid_direction_count", &obscurance::IsValidDirectionCount, nb::arg("count"));
   m.def("direction_counts_text", &obscurance::DirectionCountsText);
-  m.def("automatic_max_distance", [](std::array<double, 3> spacing) {
-    return obscurance::AutomaticMaxDistance(spacing.data());
-  });
+  m.def("automatic_max_distance",
+    [](std::array<double, 3> spacing) { return obscurance::AutomaticMaxDistance(spacing.data()); });
   m.def("distance_function_name", &obscurance::DistanceFunctionName);
   m.def("distance_function_from_name", &obscurance::DistanceFunctionFromName);
   nb::list counts;

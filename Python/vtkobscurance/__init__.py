@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkobscurance: obscurance-based volume rendering (Ruiz et al. 2008) for pip's vtk.
 
 The pip package of the project: the same computation as the C++ VTK modules (a core with

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The saliency filters for pip's vtk: the C++ classes' API and pipelines, on the core.
 
 vtkImageSaliency and vtkImageSaliencyOpacity as VTKPythonAlgorithmBase subclasses (PyPI's vtk

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Private: the checks obscurance shading makes before a frame, and what they find.
 
 The Python twin of Rendering/vtkObscuranceShadingInputs.cxx.  check_shading_inputs looks at

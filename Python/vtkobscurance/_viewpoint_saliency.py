@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkViewpointSaliency for pip's vtk: the C++ class's API, table and cameras, on the core.
 
 The saliency of viewpoints (Ruiz et al. 2008, eq. 6) as a VTKPythonAlgorithmBase; the

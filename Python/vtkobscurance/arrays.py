@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Obscurance of numpy arrays: the core (vtkobscurance._core) with Python's conveniences.
 
 A volume is a numpy array indexed ``[z, y, x]`` (VTK's memory order: x varies fastest), or

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkImageObscurance for pip's vtk: the C++ class's API and pipeline, in Python, on the core.
 
 PyPI's vtk wheels ship no C++ headers, so the VTK side of the pip package is Python

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The phantoms for pip's vtk: numpy functions and the C++ sources' classes, on the core.
 
 cube_phantom, concentric_spheres and vessel_tree return uint8 arrays [z, y, x] of the cubic

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkImageObscurancePreview for pip's vtk: the C++ class's API, in Python, on the core.
 
 APPROXIMATE obscurance for interaction (editing a transfer function on a large volume): the

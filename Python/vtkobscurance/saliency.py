@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Saliency on numpy arrays, and the saliency filters for pip's vtk, on the core.
 
 numpy functions: ``saliency(obscurance, ...)`` (the voxel saliency, Ruiz et al. 2008, sec.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Obscurance shading of a vtkVolume for pip's VTK (9.3 to 9.7), in pure Python.
 
 ``vtkObscuranceVolumeShading`` is the Python twin of the C++ class of the same name

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // OBSCURANCE_ASAN is defined when AddressSanitizer instruments this translation unit (gcc
 // defines __SANITIZE_ADDRESS__, clang answers __has_feature): tests whose allocations ASan
 // handles differently (operator new aborts instead of throwing, huge mappings) check it.

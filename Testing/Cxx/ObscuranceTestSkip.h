@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Skipping a Catch2 test case so that ctest reports it as skipped, never as passed, and the
 // optional real volumes such cases need.
 #ifndef ObscuranceTestSkip_h

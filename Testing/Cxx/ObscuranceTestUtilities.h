@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Small helpers shared by the unit tests: synthetic images and an error-event catcher.
 #ifndef ObscuranceTestUtilities_h
 #define ObscuranceTestUtilities_h
@@ -53,9 +55,8 @@ inline vtkSmartPointer<vtkImageData> MakeImage(const int extent[6], int type,
 inline std::function<double(int, int, int, int)> RandomLevels(unsigned seed, int levels)
 {
   auto engine = std::make_shared<std::mt19937>(seed);
-  return [engine, levels](int, int, int, int) {
-    return static_cast<double>(std::uniform_int_distribution<int>(0, levels - 1)(*engine));
-  };
+  return [engine, levels](int, int, int, int)
+  { return static_cast<double>(std::uniform_int_distribution<int>(0, levels - 1)(*engine)); };
 }
 
 /// Counts error (and warning) events of an object.
@@ -66,20 +67,22 @@ public:
   {
     this->Callback = vtkSmartPointer<vtkCallbackCommand>::New();
     this->Callback->SetClientData(this);
-    this->Callback->SetCallback([](vtkObject*, unsigned long event, void* self, void* data) {
-      auto counter = static_cast<EventCounter*>(self);
-      const std::string text = data ? static_cast<const char*>(data) : "";
-      if (event == vtkCommand::ErrorEvent)
+    this->Callback->SetCallback(
+      [](vtkObject*, unsigned long event, void* self, void* data)
       {
-        ++counter->Errors;
-        counter->LastError = text;
-      }
-      else
-      {
-        ++counter->Warnings;
-        counter->LastWarning = text;
-      }
-    });
+        auto counter = static_cast<EventCounter*>(self);
+        const std::string text = data ? static_cast<const char*>(data) : "";
+        if (event == vtkCommand::ErrorEvent)
+        {
+          ++counter->Errors;
+          counter->LastError = text;
+        }
+        else
+        {
+          ++counter->Warnings;
+          counter->LastWarning = text;
+        }
+      });
     object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
     object->AddObserver(vtkCommand::WarningEvent, this->Callback);
   }
@@ -92,8 +95,8 @@ private:
   vtkSmartPointer<vtkCallbackCommand> Callback;
 };
 
-inline double MaxAbsDifference(vtkDataArray* array, const std::vector<double>& reference,
-  int components = 1)
+inline double MaxAbsDifference(
+  vtkDataArray* array, const std::vector<double>& reference, int components = 1)
 {
   double worst = 0.0;
   for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)

@@ -1,9 +1,10 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The core's parallel loop (obscurance::ParallelFor) and its obscurance called directly:
 // every index once, nested and concurrent loops, exceptions, and results that do not depend
 // on the thread count and equal vtkImageObscurance's (which calls the core) bit for bit.
 #include "obscurance/Obscurance.h"
 #include "obscurance/Parallel.h"
-
 
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -35,12 +36,14 @@ struct ThreadCount
 bool CoversOnce(obscurance::Index first, obscurance::Index last)
 {
   std::vector<std::atomic<int>> hits(static_cast<std::size_t>(last - first));
-  obscurance::ParallelFor(first, last, [&](obscurance::Index b, obscurance::Index e) {
-    for (obscurance::Index i = b; i < e; ++i)
+  obscurance::ParallelFor(first, last,
+    [&](obscurance::Index b, obscurance::Index e)
     {
-      ++hits[static_cast<std::size_t>(i - first)];
-    }
-  });
+      for (obscurance::Index i = b; i < e; ++i)
+      {
+        ++hits[static_cast<std::size_t>(i - first)];
+      }
+    });
   for (auto& h : hits)
   {
     if (h != 1)
@@ -88,14 +91,15 @@ TEST_CASE("core parallel loop: nested and concurrent loops finish, exceptions re
   ThreadCount restore;
   obscurance::SetNumberOfThreads(4);
   std::atomic<long> total(0);
-  obscurance::ParallelFor(0, 50, [&](obscurance::Index b, obscurance::Index e) {
-    for (obscurance::Index i = b; i < e; ++i)
+  obscurance::ParallelFor(0, 50,
+    [&](obscurance::Index b, obscurance::Index e)
     {
-      obscurance::ParallelFor(0, 100, [&](obscurance::Index b2, obscurance::Index e2) {
-        total += static_cast<long>(e2 - b2);
-      });
-    }
-  });
+      for (obscurance::Index i = b; i < e; ++i)
+      {
+        obscurance::ParallelFor(0, 100,
+          [&](obscurance::Index b2, obscurance::Index e2) { total += static_cast<long>(e2 - b2); });
+      }
+    });
   CHECK(total == 5000);
 
   // Two threads of the caller's at once: one gets the pool, the other runs alone.
@@ -108,7 +112,8 @@ TEST_CASE("core parallel loop: nested and concurrent loops finish, exceptions re
   CHECK(covered[1]);
 
   CHECK_THROWS_AS(obscurance::ParallelFor(0, 1000,
-                    [](obscurance::Index b2, obscurance::Index) {
+                    [](obscurance::Index b2, obscurance::Index)
+                    {
                       if (b2 >= 500)
                       {
                         throw std::runtime_error("chunk failed");
@@ -118,16 +123,18 @@ TEST_CASE("core parallel loop: nested and concurrent loops finish, exceptions re
   CHECK(CoversOnce(0, 10000)); // the pool still works
 
   obscurance::ThreadLocal<std::vector<int>> local;
-  obscurance::ParallelFor(0, 1000, [&](obscurance::Index b2, obscurance::Index e2) {
-    local.Local().push_back(static_cast<int>(e2 - b2));
-  });
+  obscurance::ParallelFor(0, 1000,
+    [&](obscurance::Index b2, obscurance::Index e2)
+    { local.Local().push_back(static_cast<int>(e2 - b2)); });
   long sum = 0;
-  local.ForEach([&](std::vector<int>& v) {
-    for (int x : v)
+  local.ForEach(
+    [&](std::vector<int>& v)
     {
-      sum += x;
-    }
-  });
+      for (int x : v)
+      {
+        sum += x;
+      }
+    });
   CHECK(sum == 1000);
 }
 
@@ -150,7 +157,8 @@ TEST_CASE("core obscurance: the same bits for 1, 2 and 5 threads, and as vtkImag
   options.DensityMode = obscurance::Opacity;
   options.Opacity = &opacity;
   options.VisibleVoxelsOnly = true;
-  options.Colour = [](double v, double* rgb) {
+  options.Colour = [](double v, double* rgb)
+  {
     rgb[0] = v / 60.0;
     rgb[1] = 0.5;
     rgb[2] = 1.0 - v / 60.0;
@@ -205,32 +213,33 @@ TEST_CASE("core obscurance: bad requests give a message and no result")
   view.Scalars = values.data();
   view.Extent[1] = view.Extent[3] = view.Extent[5] = 2;
   const int out[6] = { 0, 2, 0, 2, 0, 2 };
-  auto errorOf = [&](const obscurance::ImageView& v, const int* e,
-                   const obscurance::ObscuranceOptions& o) {
+  auto errorOf =
+    [&](const obscurance::ImageView& v, const int* e, const obscurance::ObscuranceOptions& o)
+  {
     const obscurance::ObscuranceResult r = obscurance::ComputeObscurance(v, e, o);
     CHECK_FALSE(r.Obscurance);
     return r.Error;
   };
   obscurance::ObscuranceOptions options;
   options.NumberOfDirections = 13;
-  CHECK(errorOf(view, out, options) ==
-    "NumberOfDirections must be 12, 42, 162, 642 or 2562, not 13");
+  CHECK(
+    errorOf(view, out, options) == "NumberOfDirections must be 12, 42, 162, 642 or 2562, not 13");
   options.NumberOfDirections = 12;
   options.AutomaticMaxDistance = false;
   options.MaxDistance = -1;
   CHECK(errorOf(view, out, options) == "MaxDistance must be positive and finite, got -1");
   options.AutomaticMaxDistance = true;
   options.DensityMode = obscurance::Opacity;
-  CHECK(errorOf(view, out, options) ==
-    "DensityMode is Opacity but no OpacityTransferFunction is set");
+  CHECK(
+    errorOf(view, out, options) == "DensityMode is Opacity but no OpacityTransferFunction is set");
   options.DensityMode = obscurance::Intensity;
   options.VisibleVoxelsOnly = true;
   CHECK(errorOf(view, out, options) ==
     "VisibleVoxelsOnly needs an OpacityTransferFunction (what is visible)");
   options.VisibleVoxelsOnly = false;
   const int outside[6] = { 0, 3, 0, 2, 0, 2 };
-  CHECK(errorOf(view, outside, options) ==
-    "Input extent does not cover the requested output extent");
+  CHECK(
+    errorOf(view, outside, options) == "Input extent does not cover the requested output extent");
   obscurance::ImageView flat = view;
   flat.Spacing[1] = 0.0;
   CHECK(errorOf(flat, out, options) == "Input spacing must be positive and finite, got (1, 0, 1)");

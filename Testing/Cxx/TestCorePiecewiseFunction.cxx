@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The core's own arithmetic against the libraries it replaces: obscurance::PiecewiseFunction
 // against vtkPiecewiseFunction::GetValue, and obscurance::Vector3 against GLM, bit for bit.
 #include "obscurance/PiecewiseFunction.h"

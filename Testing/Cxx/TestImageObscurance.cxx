@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkImageObscurance against the brute-force reference written from the definition, plus
 // known values, streaming and bad input.
 #include "ObscuranceReference.h"
@@ -6,17 +8,17 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
 #include "vtkImageConcentricSpheresSource.h"
 #include "vtkImageCubePhantomSource.h"
-#include "vtkImageVesselTreeSource.h"
-#include "vtkPolyData.h"
-#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkImageDataStreamer.h"
 #include "vtkImageObscurance.h"
+#include "vtkImageVesselTreeSource.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtksys/SystemTools.hxx"
@@ -47,8 +49,8 @@ struct Case
 };
 
 /// Runs filter and reference on `image`; returns the filter output for further checks.
-vtkSmartPointer<vtkImageData> CheckAgainstReference(vtkImageData* image, const Case& c,
-  double tolerance = 1e-5)
+vtkSmartPointer<vtkImageData> CheckAgainstReference(
+  vtkImageData* image, const Case& c, double tolerance = 1e-5)
 {
   vtkNew<vtkImageObscurance> filter;
   filter->SetInputData(image);
@@ -149,8 +151,7 @@ TEST_CASE("obscurance equals the definition: anisotropic spacing, offset extent,
   const int extent[6] = { 3, 12, -4, 5, 7, 13 };
   const double spacing[3] = { 1.0, 1.5, 3.2 };
   const double origin[3] = { -12.5, 4.0, 100.0 };
-  auto image =
-    MakeImage(extent, VTK_FLOAT, ObscuranceTest::RandomLevels(3, 6), 1, spacing, origin);
+  auto image = MakeImage(extent, VTK_FLOAT, ObscuranceTest::RandomLevels(3, 6), 1, spacing, origin);
   for (int f = 0; f <= 3; ++f)
   {
     Case c;
@@ -187,9 +188,9 @@ TEST_CASE("obscurance equals the definition: Opacity density mode")
   for (int type : { VTK_UNSIGNED_CHAR, VTK_SHORT, VTK_FLOAT, VTK_INT })
   {
     INFO("type " << type);
-    auto image = MakeImage(extent, type, [](int x, int y, int z, int) {
-      return static_cast<double>((x * 37 + y * 11 + z * 53) % 240);
-    });
+    auto image = MakeImage(extent, type,
+      [](int x, int y, int z, int)
+      { return static_cast<double>((x * 37 + y * 11 + z * 53) % 240); });
     Case c;
     c.Opacity = ramp;
     c.MaxDistance = 5.0;
@@ -231,9 +232,9 @@ TEST_CASE("obscurance: known values")
   SECTION("voxels inside a homogeneous block are fully open")
   {
     const int extent[6] = { 0, 19, 0, 19, 0, 19 };
-    auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, [](int x, int y, int z, int) {
-      return (x >= 5 && x < 15 && y >= 5 && y < 15 && z >= 5 && z < 15) ? 200.0 : 0.0;
-    });
+    auto image = MakeImage(extent, VTK_UNSIGNED_CHAR,
+      [](int x, int y, int z, int)
+      { return (x >= 5 && x < 15 && y >= 5 && y < 15 && z >= 5 && z < 15) ? 200.0 : 0.0; });
     vtkNew<vtkImageObscurance> filter;
     filter->SetInputData(image);
     filter->SetNumberOfDirections(162);
@@ -251,9 +252,8 @@ TEST_CASE("obscurance: known values")
     // Three walls meeting at the origin corner (left, right, floor).
     const int n = 24;
     const int extent[6] = { 0, n - 1, 0, n - 1, 0, n - 1 };
-    auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, [](int x, int y, int z, int) {
-      return (x < 2 || y < 2 || z < 2) ? 255.0 : 0.0;
-    });
+    auto image = MakeImage(extent, VTK_UNSIGNED_CHAR,
+      [](int x, int y, int z, int) { return (x < 2 || y < 2 || z < 2) ? 255.0 : 0.0; });
     vtkNew<vtkImageObscurance> filter;
     filter->SetInputData(image);
     filter->SetNumberOfDirections(162);
@@ -280,8 +280,10 @@ TEST_CASE("obscurance: streamed pieces equal the whole volume")
   whole->SetColorTransferFunction(colour);
   whole->Update();
   vtkPointData* reference = whole->GetOutput()->GetPointData();
-  auto at = [&](const char* name, const int ijk[3], int c) {
-    return reference->GetArray(name)->GetComponent(whole->GetOutput()->ComputePointId(const_cast<int*>(ijk)), c);
+  auto at = [&](const char* name, const int ijk[3], int c)
+  {
+    return reference->GetArray(name)->GetComponent(
+      whole->GetOutput()->ComputePointId(const_cast<int*>(ijk)), c);
   };
 
   SECTION("vtkImageDataStreamer, 8 pieces")
@@ -343,7 +345,8 @@ TEST_CASE("obscurance: single threaded equals multithreaded")
 {
   const int extent[6] = { 0, 30, 0, 25, 0, 20 };
   auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(99, 12));
-  auto run = [&](int threads) {
+  auto run = [&](int threads)
+  {
     vtkSMPTools::Initialize(threads);
     vtkNew<vtkImageObscurance> filter;
     filter->SetInputData(image);
@@ -366,8 +369,9 @@ TEST_CASE("obscurance: single threaded equals multithreaded")
 
 TEST_CASE("obscurance: thin and tiny volumes")
 {
-  for (auto extent : { std::array<int, 6>{ 0, 0, 0, 0, 0, 0 }, std::array<int, 6>{ 0, 0, 0, 0, 0, 15 },
-         std::array<int, 6>{ 0, 15, 0, 0, 0, 0 }, std::array<int, 6>{ 0, 9, 0, 8, 4, 4 } })
+  for (auto extent :
+    { std::array<int, 6>{ 0, 0, 0, 0, 0, 0 }, std::array<int, 6>{ 0, 0, 0, 0, 0, 15 },
+      std::array<int, 6>{ 0, 15, 0, 0, 0, 0 }, std::array<int, 6>{ 0, 9, 0, 8, 4, 4 } })
   {
     auto image = MakeImage(extent.data(), VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(4, 3));
     Case c;
@@ -380,11 +384,13 @@ TEST_CASE("obscurance: thin and tiny volumes")
 TEST_CASE("obscurance: NaN voxels never occlude, get 1, and are counted in one warning")
 {
   const int extent[6] = { 0, 7, 0, 7, 0, 7 };
-  auto image = MakeImage(extent, VTK_FLOAT, [](int x, int y, int z, int) {
-    if ((x + 2 * y + 3 * z) % 7 == 0)
-      return std::numeric_limits<double>::quiet_NaN();
-    return static_cast<double>((x * y + z) % 5);
-  });
+  auto image = MakeImage(extent, VTK_FLOAT,
+    [](int x, int y, int z, int)
+    {
+      if ((x + 2 * y + 3 * z) % 7 == 0)
+        return std::numeric_limits<double>::quiet_NaN();
+      return static_cast<double>((x * y + z) % 5);
+    });
   vtkNew<vtkImageObscurance> filter;
   ObscuranceTest::EventCounter events(filter);
   filter->SetInputData(image);
@@ -407,13 +413,15 @@ TEST_CASE("obscurance: NaN voxels never occlude, get 1, and are counted in one w
 TEST_CASE("obscurance: a chosen component of a multi-component array")
 {
   const int extent[6] = { 0, 6, 0, 6, 0, 6 };
-  auto image = MakeImage(extent, VTK_UNSIGNED_SHORT, [](int x, int y, int z, int c) {
-    return c == 1 ? static_cast<double>((x * 3 + y * 5 + z * 7) % 6) : 1000.0 * x;
-  }, 2);
-  auto single = MakeImage(extent, VTK_UNSIGNED_SHORT, [](int x, int y, int z, int) {
-    return static_cast<double>((x * 3 + y * 5 + z * 7) % 6);
-  });
-  auto run = [](vtkImageData* input, int component) {
+  auto image = MakeImage(
+    extent, VTK_UNSIGNED_SHORT,
+    [](int x, int y, int z, int c)
+    { return c == 1 ? static_cast<double>((x * 3 + y * 5 + z * 7) % 6) : 1000.0 * x; },
+    2);
+  auto single = MakeImage(extent, VTK_UNSIGNED_SHORT,
+    [](int x, int y, int z, int) { return static_cast<double>((x * 3 + y * 5 + z * 7) % 6); });
+  auto run = [](vtkImageData* input, int component)
+  {
     vtkNew<vtkImageObscurance> filter;
     filter->SetInputData(input);
     filter->SetInputComponent(component);
@@ -436,7 +444,8 @@ TEST_CASE("obscurance: bad parameters and input give an error, not a crash")
   const int extent[6] = { 0, 4, 0, 4, 0, 4 };
   auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(1, 3));
   auto expectError = [&](const std::function<void(vtkImageObscurance*)>& configure,
-                       const std::string& words, vtkImageData* input) {
+                       const std::string& words, vtkImageData* input)
+  {
     vtkNew<vtkImageObscurance> filter;
     ObscuranceTest::EventCounter events(filter);
     filter->SetInputData(input);
@@ -454,10 +463,10 @@ TEST_CASE("obscurance: bad parameters and input give an error, not a crash")
   expectError([=](vtkImageObscurance* f) { f->SetMaxDistance(nan); }, "MaxDistance", image);
   expectError([=](vtkImageObscurance* f) { f->SetMaxDistance(inf); }, "MaxDistance", image);
   for (int nd : { 0, 13, 100, 10242, -12 })
-    expectError([=](vtkImageObscurance* f) { f->SetNumberOfDirections(nd); }, "NumberOfDirections",
-      image);
-  expectError([](vtkImageObscurance* f) { f->SetDensityModeToOpacity(); }, "OpacityTransferFunction",
-    image);
+    expectError(
+      [=](vtkImageObscurance* f) { f->SetNumberOfDirections(nd); }, "NumberOfDirections", image);
+  expectError(
+    [](vtkImageObscurance* f) { f->SetDensityModeToOpacity(); }, "OpacityTransferFunction", image);
   expectError([=](vtkImageObscurance* f) { f->SetAmbientColor(nan, 1, 1); }, "AmbientColor", image);
   expectError([](vtkImageObscurance* f) { f->SetInputComponent(3); }, "InputComponent", image);
 
@@ -491,10 +500,14 @@ TEST_CASE("obscurance: a crop of a real volume equals the definition")
   const int cx = (e[0] + e[1]) / 2, cy = (e[2] + e[3]) / 2, cz = (e[4] + e[5]) / 2;
   const int crop[6] = { cx - 7, cx + 6, cy - 7, cy + 6, cz - 7, cz + 6 };
   vtkDataArray* source = full->GetPointData()->GetScalars();
-  auto image = MakeImage(crop, source->GetDataType(), [&](int x, int y, int z, int) {
-    int ijk[3] = { x, y, z };
-    return source->GetTuple1(full->ComputePointId(ijk));
-  }, 1, full->GetSpacing());
+  auto image = MakeImage(
+    crop, source->GetDataType(),
+    [&](int x, int y, int z, int)
+    {
+      int ijk[3] = { x, y, z };
+      return source->GetTuple1(full->ComputePointId(ijk));
+    },
+    1, full->GetSpacing());
   Case c;
   c.MaxDistance = 20;
   c.Directions = 42;
@@ -569,12 +582,13 @@ TEST_CASE("obscurance: the cube phantom's corner is darker than a wall's middle"
   filter->Update();
   vtkImageData* out = filter->GetOutput();
   const int t = cube->GetEffectiveWallThickness();
-  auto at = [&](int x, int y, int z) {
+  auto at = [&](int x, int y, int z)
+  {
     int ijk[3] = { x, y, z };
     return out->GetPointData()->GetScalars()->GetTuple1(out->ComputePointId(ijk));
   };
-  CHECK(at(t, t, t) < at(16, t, 16));  // corner vs middle of the right wall
-  CHECK(at(t, t, t) < at(t, 16, 16));  // corner vs middle of the left wall
+  CHECK(at(t, t, t) < at(16, t, 16));    // corner vs middle of the right wall
+  CHECK(at(t, t, t) < at(t, 16, 16));    // corner vs middle of the left wall
   CHECK(at(16, t, 16) < at(20, 20, 20)); // beside a wall vs in the open
 }
 
@@ -590,10 +604,12 @@ TEST_CASE("obscurance: progress events and AbortExecute")
     std::vector<double> seen;
     vtkNew<vtkCallbackCommand> progress;
     progress->SetClientData(&seen);
-    progress->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
-      static_cast<std::vector<double>*>(data)->push_back(
-        static_cast<vtkAlgorithm*>(caller)->GetProgress());
-    });
+    progress->SetCallback(
+      [](vtkObject* caller, unsigned long, void* data, void*)
+      {
+        static_cast<std::vector<double>*>(data)->push_back(
+          static_cast<vtkAlgorithm*>(caller)->GetProgress());
+      });
     filter->AddObserver(vtkCommand::ProgressEvent, progress);
     filter->Update();
     REQUIRE(seen.size() >= 21);
@@ -608,13 +624,15 @@ TEST_CASE("obscurance: progress events and AbortExecute")
     int calls = 0;
     vtkNew<vtkCallbackCommand> abort;
     abort->SetClientData(&calls);
-    abort->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
-      auto* algorithm = static_cast<vtkAlgorithm*>(caller);
-      if (++*static_cast<int*>(data) == 3 && algorithm->GetProgress() < 1.0)
+    abort->SetCallback(
+      [](vtkObject* caller, unsigned long, void* data, void*)
       {
-        algorithm->SetAbortExecute(1);
-      }
-    });
+        auto* algorithm = static_cast<vtkAlgorithm*>(caller);
+        if (++*static_cast<int*>(data) == 3 && algorithm->GetProgress() < 1.0)
+        {
+          algorithm->SetAbortExecute(1);
+        }
+      });
     filter->AddObserver(vtkCommand::ProgressEvent, abort);
     filter->Update();
     CHECK(calls < 10); // 321 direction pairs, stopped after the third
@@ -657,12 +675,14 @@ TEST_CASE("obscurance equals the definition on piecewise-constant blocks (empty-
   for (int shift : { 0, 3 })
   {
     const int extent[6] = { shift, shift + 23, -shift, 20 - shift, 2, 26 };
-    auto image = MakeImage(extent, VTK_SHORT, [shift](int x, int y, int z, int) {
-      if ((x * 7 + y * 13 + z * 3) % 97 == 0)
-        return 50.0; // a spike
-      const int bx = (x - shift) / 8, by = (y + shift) / 8, bz = (z - 2) / 8;
-      return static_cast<double>((bx * 5 + by * 3 + bz * 7) % 3) * 10.0;
-    });
+    auto image = MakeImage(extent, VTK_SHORT,
+      [shift](int x, int y, int z, int)
+      {
+        if ((x * 7 + y * 13 + z * 3) % 97 == 0)
+          return 50.0; // a spike
+        const int bx = (x - shift) / 8, by = (y + shift) / 8, bz = (z - 2) / 8;
+        return static_cast<double>((bx * 5 + by * 3 + bz * 7) % 3) * 10.0;
+      });
     INFO("shift " << shift);
     Case c;
     c.MaxDistance = 9;
@@ -680,8 +700,10 @@ TEST_CASE("obscurance equals the definition on sparse volumes (lines skipped as 
   const double spacing[3] = { 1.0, 1.3, 0.9 };
   for (double background : { 3.0, 0.0 })
   {
-    auto image = MakeImage(extent, VTK_FLOAT,
-      [background](int x, int y, int z, int) {
+    auto image = MakeImage(
+      extent, VTK_FLOAT,
+      [background](int x, int y, int z, int)
+      {
         const int phase = (x * 7 + y * 13 + z * 29 + 1000) % 173;
         if (phase == 0)
           return 9.0;
@@ -763,10 +785,10 @@ TEST_CASE("obscurance equals the definition on sawtooth lines (long runs of pops
   const double spacing[3] = { 0.7, 1.0, 1.3 };
   for (int period : { 3, 7, 19 })
   {
-    auto image = MakeImage(extent, VTK_UNSIGNED_SHORT,
-      [period](int x, int y, int z, int) {
-        return static_cast<double>(1000 - 10 * (((x + 40) + 2 * y + z) % period) + (y % 3));
-      },
+    auto image = MakeImage(
+      extent, VTK_UNSIGNED_SHORT,
+      [period](int x, int y, int z, int)
+      { return static_cast<double>(1000 - 10 * (((x + 40) + 2 * y + z) % period) + (y % 3)); },
       1, spacing);
     INFO("period " << period);
     Case c;
@@ -787,8 +809,10 @@ TEST_CASE("obscurance equals the definition on plateaus broken by spikes, dmax s
   const double spacing[3] = { 1.0, 0.8, 1.7 };
   for (int period : { 5, 23, 41 })
   {
-    auto image = MakeImage(extent, VTK_SHORT,
-      [period](int x, int y, int z, int) {
+    auto image = MakeImage(
+      extent, VTK_SHORT,
+      [period](int x, int y, int z, int)
+      {
         const int phase = (x + 3 * y + 5 * z + 100) % period;
         return phase == 0 ? 700.0 : (phase == period / 2 ? 300.0 : -20.0);
       },
@@ -815,18 +839,20 @@ TEST_CASE("obscurance equals the definition on long sparse lines, with NaN insid
   for (int length : { 1300, 2100 })
   {
     const int extent[6] = { 0, length - 1, -1, 0, 0, 2 };
-    auto image = MakeImage(extent, VTK_FLOAT, [](int x, int y, int z, int) {
-      const int phase = (x + 5 * y + 11 * z) % 211;
-      if (phase == 17)
-        return std::numeric_limits<double>::quiet_NaN();
-      if (phase < 9)
-        return static_cast<double>((phase * 7 + x) % 4); // a noisy stretch
-      return phase % 53 == 0 ? 3.5 : 0.0;                 // spikes in empty space
-    });
+    auto image = MakeImage(extent, VTK_FLOAT,
+      [](int x, int y, int z, int)
+      {
+        const int phase = (x + 5 * y + 11 * z) % 211;
+        if (phase == 17)
+          return std::numeric_limits<double>::quiet_NaN();
+        if (phase < 9)
+          return static_cast<double>((phase * 7 + x) % 4); // a noisy stretch
+        return phase % 53 == 0 ? 3.5 : 0.0;                // spikes in empty space
+      });
     INFO("length " << length);
     auto colour = Rainbow(0, 4);
-    for (vtkColorTransferFunction* withColour : { static_cast<vtkColorTransferFunction*>(nullptr),
-           colour.GetPointer() })
+    for (vtkColorTransferFunction* withColour :
+      { static_cast<vtkColorTransferFunction*>(nullptr), colour.GetPointer() })
     {
       // 642 directions: some are close enough to an axis that an occluder dmax / spacing
       // steps away is still within dmax (the last step the sweep must reach).

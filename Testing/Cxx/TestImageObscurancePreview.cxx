@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkImageObscurancePreview against its definition: the block means of the per-voxel
 // densities, computed here from the definition, on the coarse grid, then vtkImageObscurance of
 // that; the preview must equal it bit for bit (values and geometry).
@@ -67,7 +69,8 @@ void RequireSameBits(vtkImageData* a, vtkImageData* b, const char* name)
   auto* y = vtkFloatArray::SafeDownCast(b->GetPointData()->GetArray(name));
   REQUIRE(x);
   REQUIRE(y);
-  REQUIRE(std::memcmp(x->GetPointer(0), y->GetPointer(0), sizeof(float) * x->GetNumberOfValues()) == 0);
+  REQUIRE(
+    std::memcmp(x->GetPointer(0), y->GetPointer(0), sizeof(float) * x->GetNumberOfValues()) == 0);
 }
 } // namespace
 
@@ -117,8 +120,8 @@ TEST_CASE("Preview: intensity density, automatic dmax from the fine spacing", "[
 {
   const int extent[6] = { 0, 11, 0, 8, 0, 7 };
   const double spacing[3] = { 0.5, 0.5, 1.0 };
-  vtkSmartPointer<vtkImageData> fine = ObscuranceTest::MakeImage(
-    extent, VTK_FLOAT, ObscuranceTest::RandomLevels(5, 7), 1, spacing);
+  vtkSmartPointer<vtkImageData> fine =
+    ObscuranceTest::MakeImage(extent, VTK_FLOAT, ObscuranceTest::RandomLevels(5, 7), 1, spacing);
   vtkNew<vtkImageObscurancePreview> preview;
   preview->SetInputData(fine);
   preview->Update();

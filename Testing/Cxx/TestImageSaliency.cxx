@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkImageSaliency against the brute-force reference written from the definition, closed
 // forms for linear fields, symmetry, streaming and bad input.
 #include "ObscuranceTestUtilities.h"
@@ -119,9 +121,9 @@ void CheckAgainstReference(vtkImageData* image, const Settings& s)
 TEST_CASE("saliency equals the definition: random fields, every radius, weight and mode")
 {
   const int extent[6] = { 0, 9, 0, 8, 0, 7 };
-  auto image = MakeObscurance(extent, [](int x, int y, int z) {
-    return std::fmod(std::sin(12.9898 * x + 78.233 * y + 37.719 * z) * 43758.5453, 1.0);
-  });
+  auto image = MakeObscurance(extent,
+    [](int x, int y, int z)
+    { return std::fmod(std::sin(12.9898 * x + 78.233 * y + 37.719 * z) * 43758.5453, 1.0); });
   for (int radius : { 1, 2 })
     for (int weight : { 0, 1, 2 })
       for (bool normalize : { true, false })
@@ -182,7 +184,8 @@ TEST_CASE("saliency of a linear field: the exact gradient in the interior")
   const double g[3] = { 0.03, -0.02, 0.05 }; // obscurance per world unit
   auto image = MakeObscurance(
     extent,
-    [&](int x, int y, int z) {
+    [&](int x, int y, int z)
+    {
       return 0.2 + g[0] * (origin[0] + x * spacing[0]) + g[1] * (origin[1] + y * spacing[1]) +
         g[2] * (origin[2] + z * spacing[2]);
     },
@@ -324,10 +327,12 @@ TEST_CASE("symmetric fields give symmetric saliency")
     const int n = 15;
     const int extent[6] = { 0, n - 1, 0, n - 1, 0, n - 1 };
     const double c = 0.5 * (n - 1);
-    auto image = MakeObscurance(extent, [&](int x, int y, int z) {
-      const double r = std::sqrt((x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c));
-      return r < 4.5 ? 1.0 : 0.5 + 0.5 * std::exp(-(r - 4.5));
-    });
+    auto image = MakeObscurance(extent,
+      [&](int x, int y, int z)
+      {
+        const double r = std::sqrt((x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c));
+        return r < 4.5 ? 1.0 : 0.5 + 0.5 * std::exp(-(r - 4.5));
+      });
     for (int weight : { 0, 1, 2 })
     {
       Settings s;
@@ -336,7 +341,8 @@ TEST_CASE("symmetric fields give symmetric saliency")
       filter->Update();
       vtkImageData* out = filter->GetOutput();
       vtkDataArray* saliency = out->GetPointData()->GetScalars();
-      auto at = [&](int x, int y, int z) {
+      auto at = [&](int x, int y, int z)
+      {
         int ijk[3] = { x, y, z };
         return saliency->GetTuple1(out->ComputePointId(ijk));
       };
@@ -361,7 +367,8 @@ TEST_CASE("symmetric fields give symmetric saliency")
     const double spacing[3] = { 0.8, 1.7, 2.5 };
     auto image = MakeObscurance(
       extent,
-      [](int x, int y, int z) {
+      [](int x, int y, int z)
+      {
         const int m = std::min(x, 12 - x);
         return 0.1 * ((m * 5 + y * 3 + z * z) % 7);
       },
@@ -391,9 +398,8 @@ TEST_CASE("saliency: streamed pieces equal the whole volume")
   const double spacing[3] = { 1.0, 1.4, 0.9 };
   auto image = MakeObscurance(
     extent,
-    [](int x, int y, int z) {
-      return std::fmod(std::sin(1.9898 * x + 7.233 * y + 3.719 * z) * 437.5453, 1.0);
-    },
+    [](int x, int y, int z)
+    { return std::fmod(std::sin(1.9898 * x + 7.233 * y + 3.719 * z) * 437.5453, 1.0); },
     spacing);
   for (bool scale : { true, false })
   {
@@ -468,17 +474,18 @@ TEST_CASE("saliency of SpectralObscurance: the luminance of the colour")
   const int extent[6] = { 0, 9, 0, 8, 0, 7 };
   auto colour = MakeImage(
     extent, VTK_FLOAT,
-    [](int x, int y, int z, int c) {
-      return 0.1 * ((x * (c + 1) + y * (3 - c) + z * z * (c + 2)) % 9);
-    },
+    [](int x, int y, int z, int c)
+    { return 0.1 * ((x * (c + 1) + y * (3 - c) + z * z * (c + 2)) % 9); },
     3);
   colour->GetPointData()->GetScalars()->SetName("SpectralObscurance");
-  auto luminance = MakeObscurance(extent, [&](int x, int y, int z) {
-    int ijk[3] = { x, y, z };
-    const double* rgb =
-      colour->GetPointData()->GetScalars()->GetTuple3(colour->ComputePointId(ijk));
-    return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
-  });
+  auto luminance = MakeObscurance(extent,
+    [&](int x, int y, int z)
+    {
+      int ijk[3] = { x, y, z };
+      const double* rgb =
+        colour->GetPointData()->GetScalars()->GetTuple3(colour->ComputePointId(ijk));
+      return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
+    });
   vtkNew<vtkImageSaliency> spectral;
   spectral->SetInputData(colour);
   spectral->SetInputArrayToProcess(
@@ -514,7 +521,8 @@ TEST_CASE("saliency of an obscurance volume: the pipeline on a phantom")
   vtkDataArray* s = out->GetPointData()->GetScalars();
   CHECK(s->GetRange()[0] >= 0.0);
   CHECK(s->GetRange()[1] == 1.0);
-  auto at = [&](int x, int y, int z) {
+  auto at = [&](int x, int y, int z)
+  {
     int ijk[3] = { x, y, z };
     return s->GetTuple1(out->ComputePointId(ijk));
   };
@@ -527,10 +535,11 @@ TEST_CASE("saliency of an obscurance volume: the pipeline on a phantom")
 TEST_CASE("saliency: single threaded equals multithreaded")
 {
   const int extent[6] = { 0, 40, 0, 33, 0, 29 };
-  auto image = MakeObscurance(extent, [](int x, int y, int z) {
-    return std::fmod(std::sin(2.9898 * x + 8.233 * y + 1.719 * z) * 4375.5453, 1.0);
-  });
-  auto run = [&](int threads) {
+  auto image = MakeObscurance(extent,
+    [](int x, int y, int z)
+    { return std::fmod(std::sin(2.9898 * x + 8.233 * y + 1.719 * z) * 4375.5453, 1.0); });
+  auto run = [&](int threads)
+  {
     vtkSMPTools::Initialize(threads);
     auto filter = MakeFilter(image, Settings());
     filter->Update();
@@ -550,16 +559,18 @@ TEST_CASE("saliency: single threaded equals multithreaded")
 TEST_CASE("saliency: non-finite obscurance gives 0 and one warning")
 {
   const int extent[6] = { 0, 11, 0, 11, 0, 11 };
-  auto image = MakeObscurance(extent, [](int x, int y, int z) {
-    if (x == 6 && y == 6 && z == 6)
-      return std::numeric_limits<double>::quiet_NaN();
-    // A NaN with its sign bit set (as inf - inf makes), alone in its rows, and an infinity.
-    if (x == 2 && y == 9 && z == 2)
-      return -std::numeric_limits<double>::quiet_NaN();
-    if (x == 9 && y == 2 && z == 10)
-      return std::numeric_limits<double>::infinity();
-    return 0.05 * x + 0.01 * y * z;
-  });
+  auto image = MakeObscurance(extent,
+    [](int x, int y, int z)
+    {
+      if (x == 6 && y == 6 && z == 6)
+        return std::numeric_limits<double>::quiet_NaN();
+      // A NaN with its sign bit set (as inf - inf makes), alone in its rows, and an infinity.
+      if (x == 2 && y == 9 && z == 2)
+        return -std::numeric_limits<double>::quiet_NaN();
+      if (x == 9 && y == 2 && z == 10)
+        return std::numeric_limits<double>::infinity();
+      return 0.05 * x + 0.01 * y * z;
+    });
   vtkNew<vtkImageSaliency> filter;
   ObscuranceTest::EventCounter events(filter);
   filter->SetInputData(image);

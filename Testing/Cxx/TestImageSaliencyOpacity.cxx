@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkImageSaliencyOpacity: the paper's two modulations (sec. 5.2, Figs. 6 and 7) against
 // the formulas written out here, streaming, pass-through arrays and bad input.
 #include "ObscuranceTestUtilities.h"
@@ -187,7 +189,8 @@ TEST_CASE("saliency-driven opacity: bad input gives a clear error, no crash", "[
 {
   auto ramp = Ramp();
   auto volume = MakeVolume(VTK_UNSIGNED_CHAR);
-  auto run = [](vtkImageSaliencyOpacity* filter, const char* expected) {
+  auto run = [](vtkImageSaliencyOpacity* filter, const char* expected)
+  {
     ObscuranceTest::EventCounter events(filter);
     filter->Update();
     CHECK(events.Errors >= 1);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The icosphere directions of the filter against the reference's independent construction.
 #include "ObscuranceReference.h"
 #include "vtkDoubleArray.h"

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The nearest-occluder stack sweep of one line (ObscuranceLineSweep.h, the paper's
 // section 3.1) against the brute-force search of ObscuranceReference::NearestOccluders, on
 // plain std::vector lines: random lines with ties and NaN, both sweeps, both directions.
@@ -18,11 +20,11 @@ namespace
 /// Records what a sweep reports, per position.
 struct RecordingOcclusion
 {
-  mutable std::vector<int> Behind, Ahead;     // -1 until reported
-  mutable std::vector<int> Reports;           // Run reports per position
+  mutable std::vector<int> Behind, Ahead;               // -1 until reported
+  mutable std::vector<int> Reports;                     // Run reports per position
   mutable std::vector<int> BehindReports, AheadReports; // Voxel reports per position
-  mutable std::vector<int> Marked;            // 1 where a report named an occluder
-  mutable int BadReports = 0;                 // an occluder on the wrong side, or itself
+  mutable std::vector<int> Marked;                      // 1 where a report named an occluder
+  mutable int BadReports = 0;                           // an occluder on the wrong side, or itself
 
   explicit RecordingOcclusion(std::size_t n)
     : Behind(n, -1)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkObscuranceVDBWriter / vtkObscuranceVDBReader: exact round trips (random, synthetic,
 // filter outputs, real volumes), the file conventions checked with OpenVDB directly,
 // foreign files, and bad input (missing, foreign, truncated and bit-flipped files).
@@ -25,13 +27,13 @@
 
 #include <catch2/catch.hpp>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <functional>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <random>
@@ -46,7 +48,8 @@ namespace fs = std::filesystem;
 // A scratch folder per test process.
 std::string Scratch(const std::string& name)
 {
-  static const fs::path dir = [] {
+  static const fs::path dir = []
+  {
     fs::path d = fs::temp_directory_path() /
       ("vtkobscurance-vdbio-" + std::to_string(static_cast<long>(::getpid())));
     fs::create_directories(d);
@@ -89,8 +92,8 @@ struct ReadResult
   std::string LastError;
 };
 
-ReadResult Read(const std::string& file,
-  const std::function<void(vtkObscuranceVDBReader*)>& configure = {})
+ReadResult Read(
+  const std::string& file, const std::function<void(vtkObscuranceVDBReader*)>& configure = {})
 {
   vtkNew<vtkObscuranceVDBReader> reader;
   EventCounter events(reader);
@@ -114,8 +117,8 @@ ReadResult Read(const std::string& file,
 
 // Reference semantics: inactive iff every component is within tolerance of the
 // background (compared in float); active voxels keep their float value exactly.
-void CheckRoundTrip(vtkDataArray* original, vtkDataArray* read, double background,
-  double tolerance = 0.0)
+void CheckRoundTrip(
+  vtkDataArray* original, vtkDataArray* read, double background, double tolerance = 0.0)
 {
   REQUIRE(read);
   REQUIRE(read->GetNumberOfTuples() == original->GetNumberOfTuples());
@@ -190,13 +193,14 @@ bool SameArrays(vtkImageData* a, vtkImageData* b)
 }
 
 // A sparse random volume: mostly background, some random values, with an extent offset.
-vtkSmartPointer<vtkImageData> SparseRandom(unsigned seed, const int extent[6], int components,
-  double background = 0.0)
+vtkSmartPointer<vtkImageData> SparseRandom(
+  unsigned seed, const int extent[6], int components, double background = 0.0)
 {
   auto engine = std::make_shared<std::mt19937>(seed);
   return MakeImage(
     extent, VTK_FLOAT,
-    [engine, background](int, int, int, int) {
+    [engine, background](int, int, int, int)
+    {
       std::uniform_real_distribution<double> u(0.0, 1.0);
       return u(*engine) < 0.7 ? background : u(*engine) * 100.0 - 50.0;
     },
@@ -217,9 +221,8 @@ TEST_CASE("VDB round trip of random float volumes is exact for active voxels", "
       image->SetSpacing(spacing);
       image->SetOrigin(origin);
       const std::string file = Scratch("random.vdb");
-      const auto w = Write(image, file, [&](vtkObscuranceVDBWriter* writer) {
-        writer->SetBackgroundValue(background);
-      });
+      const auto w = Write(image, file,
+        [&](vtkObscuranceVDBWriter* writer) { writer->SetBackgroundValue(background); });
       REQUIRE(w.Status == 1);
       REQUIRE(w.Errors == 0);
       const auto r = Read(file);
@@ -234,8 +237,8 @@ TEST_CASE("VDB round trip of random float volumes is exact for active voxels", "
         CHECK(r.Image->GetOrigin()[k] == Approx(origin[k]).epsilon(1e-12));
       }
       CHECK(std::string(r.Image->GetPointData()->GetScalars()->GetName()) == "scalars");
-      CheckRoundTrip(image->GetPointData()->GetScalars(),
-        r.Image->GetPointData()->GetScalars(), background);
+      CheckRoundTrip(
+        image->GetPointData()->GetScalars(), r.Image->GetPointData()->GetScalars(), background);
 
       // The file itself, seen by OpenVDB: only the non-background voxels are active, and
       // the transform maps index to world as the image does.
@@ -263,10 +266,11 @@ TEST_CASE("VDB writer converts other types to float by static_cast", "[vdbio]")
 {
   const int extent[6] = { 0, 9, 0, 8, 0, 7 };
   auto engine = std::make_shared<std::mt19937>(5);
-  auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, [engine](int, int, int, int) {
-    return static_cast<double>(std::uniform_int_distribution<int>(0, 3)(*engine) * 60);
-  });
-  auto addArray = [&](vtkDataArray* a, const char* name, std::function<double(vtkIdType)> v) {
+  auto image = MakeImage(extent, VTK_UNSIGNED_CHAR,
+    [engine](int, int, int, int)
+    { return static_cast<double>(std::uniform_int_distribution<int>(0, 3)(*engine) * 60); });
+  auto addArray = [&](vtkDataArray* a, const char* name, std::function<double(vtkIdType)> v)
+  {
     a->SetName(name);
     a->SetNumberOfTuples(image->GetNumberOfPoints());
     for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
@@ -285,8 +289,8 @@ TEST_CASE("VDB writer converts other types to float by static_cast", "[vdbio]")
   for (const char* name : { "scalars", "int16", "double" })
   {
     INFO(name);
-    CheckRoundTrip(image->GetPointData()->GetArray(name), r.Image->GetPointData()->GetArray(name),
-      0.0);
+    CheckRoundTrip(
+      image->GetPointData()->GetArray(name), r.Image->GetPointData()->GetArray(name), 0.0);
   }
   auto grids = ReadWithOpenVDB(file);
   std::map<std::string, std::string> types;
@@ -317,11 +321,13 @@ TEST_CASE("VDB round trip of obscurance and spectral obscurance", "[vdbio]")
   for (double background : { 0.0, 1.0 })
   {
     const std::string file = Scratch("obscurance.vdb");
-    const auto w = Write(o, file, [&](vtkObscuranceVDBWriter* writer) {
-      writer->AddArrayName("Obscurance");
-      writer->AddArrayName("SpectralObscurance");
-      writer->SetBackgroundValue(background);
-    });
+    const auto w = Write(o, file,
+      [&](vtkObscuranceVDBWriter* writer)
+      {
+        writer->AddArrayName("Obscurance");
+        writer->AddArrayName("SpectralObscurance");
+        writer->SetBackgroundValue(background);
+      });
     REQUIRE(w.Status == 1);
     const auto r = Read(file);
     REQUIRE(r.Image);
@@ -399,22 +405,27 @@ TEST_CASE("VDB several grids in one file with selection and the query API", "[vd
     CheckRoundTrip(image->GetPointData()->GetArray(name), all->GetPointData()->GetArray(name), 0);
 
   // A subset, in the given order, with the active scalars chosen by name.
-  const auto r = Read(file, [](vtkObscuranceVDBReader* rd) {
-    rd->AddGridName("colour");
-    rd->SetScalarsGridName("saliency");
-  });
+  const auto r = Read(file,
+    [](vtkObscuranceVDBReader* rd)
+    {
+      rd->AddGridName("colour");
+      rd->SetScalarsGridName("saliency");
+    });
   REQUIRE(r.Image);
   CHECK(r.Image->GetPointData()->GetNumberOfArrays() == 2);
   CHECK(std::string(r.Image->GetPointData()->GetScalars()->GetName()) == "saliency");
   CHECK(r.Image->GetPointData()->GetArray("scalars") == nullptr);
-  CheckRoundTrip(image->GetPointData()->GetArray("colour"),
-    r.Image->GetPointData()->GetArray("colour"), 0);
+  CheckRoundTrip(
+    image->GetPointData()->GetArray("colour"), r.Image->GetPointData()->GetArray("colour"), 0);
 
   // Writer selection: only the named arrays, in order; errors for wrong names/components.
-  REQUIRE(Write(image, file, [](vtkObscuranceVDBWriter* w) {
-    w->AddArrayName("saliency");
-    w->AddArrayName("colour");
-  }).Status == 1);
+  REQUIRE(Write(image, file,
+            [](vtkObscuranceVDBWriter* w)
+            {
+              w->AddArrayName("saliency");
+              w->AddArrayName("colour");
+            })
+            .Status == 1);
   vtkNew<vtkObscuranceVDBReader> order;
   order->SetFileName(file.c_str());
   order->UpdateInformation();
@@ -467,9 +478,10 @@ TEST_CASE("VDB grids of different extents read into their union", "[vdbio]")
       {
         int ijk[3] = { x, y, z };
         const vtkIdType id = r.Image->ComputePointId(ijk);
-        auto expect = [&](vtkImageData* src, const int* se) {
-          const bool inside = x >= se[0] && x <= se[1] && y >= se[2] && y <= se[3] &&
-            z >= se[4] && z <= se[5];
+        auto expect = [&](vtkImageData* src, const int* se)
+        {
+          const bool inside =
+            x >= se[0] && x <= se[1] && y >= se[2] && y <= se[3] && z >= se[4] && z <= se[5];
           return inside ? src->GetScalarComponentAsDouble(x, y, z, 0) : 0.0;
         };
         bad += ra->GetTuple1(id) != expect(a, ea);
@@ -484,13 +496,16 @@ TEST_CASE("VDB background tolerance: voxels within it inactive and the others ex
   auto engine = std::make_shared<std::mt19937>(31);
   // Values near the background 2 (noise) and far from it, and nearly constant blocks that
   // OpenVDB's own tolerance would merge into tiles.
-  auto image = MakeImage(extent, VTK_FLOAT, [engine](int x, int, int, int) {
-    std::uniform_real_distribution<double> u(-0.2, 0.2);
-    return x < 4 ? 2.0 + u(*engine) : (x < 8 ? 5.0 + 0.01 * u(*engine) : 9.0 + u(*engine));
-  });
+  auto image = MakeImage(extent, VTK_FLOAT,
+    [engine](int x, int, int, int)
+    {
+      std::uniform_real_distribution<double> u(-0.2, 0.2);
+      return x < 4 ? 2.0 + u(*engine) : (x < 8 ? 5.0 + 0.01 * u(*engine) : 9.0 + u(*engine));
+    });
   auto vec = MakeImage(
     extent, VTK_FLOAT,
-    [engine](int x, int, int, int c) {
+    [engine](int x, int, int, int c)
+    {
       // (2.05, 7, 2): first component within the tolerance, second not: active.
       std::uniform_real_distribution<double> u(-0.05, 0.05);
       return x < 6 ? 2.0 + u(*engine) : (c == 1 ? 7.0 : 2.0 + u(*engine));
@@ -503,14 +518,17 @@ TEST_CASE("VDB background tolerance: voxels within it inactive and the others ex
   {
     INFO("tolerance " << tolerance);
     const std::string file = Scratch("tolerance.vdb");
-    REQUIRE(Write(image, file, [&](vtkObscuranceVDBWriter* w) {
-      w->SetBackgroundValue(2.0);
-      w->SetTolerance(tolerance);
-    }).Status == 1);
+    REQUIRE(Write(image, file,
+              [&](vtkObscuranceVDBWriter* w)
+              {
+                w->SetBackgroundValue(2.0);
+                w->SetTolerance(tolerance);
+              })
+              .Status == 1);
     const auto r = Read(file);
     REQUIRE(r.Image);
-    CheckRoundTrip(image->GetPointData()->GetScalars(), r.Image->GetPointData()->GetScalars(),
-      2.0, tolerance);
+    CheckRoundTrip(
+      image->GetPointData()->GetScalars(), r.Image->GetPointData()->GetScalars(), 2.0, tolerance);
     CheckRoundTrip(image->GetPointData()->GetArray("vec"), r.Image->GetPointData()->GetArray("vec"),
       2.0, tolerance);
     // A huge tolerance leaves nothing active, and the extent is still the image's.
@@ -534,9 +552,9 @@ TEST_CASE("VDB round trip keeps NaN and infinities", "[vdbio]")
   const int extent[6] = { 0, 7, 0, 7, 0, 7 };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  auto image = MakeImage(extent, VTK_FLOAT, [&](int x, int y, int z, int) {
-    return (x + y + z) % 5 == 0 ? nan : ((x * y) % 7 == 1 ? -inf : (z == 3 ? 4.0 : 0.0));
-  });
+  auto image = MakeImage(extent, VTK_FLOAT,
+    [&](int x, int y, int z, int)
+    { return (x + y + z) % 5 == 0 ? nan : ((x * y) % 7 == 1 ? -inf : (z == 3 ? 4.0 : 0.0)); });
   auto vec = MakeImage(
     extent, VTK_FLOAT, [&](int x, int y, int, int c) { return (x == y && c == 1) ? nan : 0.0; }, 3);
   vec->GetPointData()->GetScalars()->SetName("vec");
@@ -546,8 +564,8 @@ TEST_CASE("VDB round trip keeps NaN and infinities", "[vdbio]")
   const auto r = Read(file);
   REQUIRE(r.Image);
   CheckRoundTrip(image->GetPointData()->GetScalars(), r.Image->GetPointData()->GetScalars(), 0.0);
-  CheckRoundTrip(image->GetPointData()->GetArray("vec"), r.Image->GetPointData()->GetArray("vec"),
-    0.0);
+  CheckRoundTrip(
+    image->GetPointData()->GetArray("vec"), r.Image->GetPointData()->GetArray("vec"), 0.0);
 
   auto bad = Write(image, file, [&](vtkObscuranceVDBWriter* w) { w->SetBackgroundValue(nan); });
   CHECK(bad.Status == 0);
@@ -673,7 +691,8 @@ TEST_CASE("VDB reader on foreign OpenVDB files", "[vdbio][valgrind]")
   velocity->setTransform(density->transform().copy());
   velocity->tree().setValueOn(openvdb::Coord(0, 0, 0), openvdb::Vec3s(1, 2, 3));
   openvdb::io::File(file).write({ density, velocity });
-  auto vecScalars = Read(file, [](vtkObscuranceVDBReader* r) { r->SetScalarsGridName("velocity"); });
+  auto vecScalars =
+    Read(file, [](vtkObscuranceVDBReader* r) { r->SetScalarsGridName("velocity"); });
   CHECK_FALSE(vecScalars.Image);
   CHECK(vecScalars.LastError.find("vec3s") != std::string::npos);
 
@@ -825,8 +844,8 @@ TEST_CASE("VDB truncated and bit-flipped files are refused", "[vdbio][corrupt]")
     const std::string name = "vtk_file_checksum";
     const auto at = std::search(bytes.begin(), bytes.end(), name.begin(), name.end());
     REQUIRE(at != bytes.end());
-    const std::size_t recordEnd = static_cast<std::size_t>(at - bytes.begin()) + name.size() +
-      4 + 6 + 4 + 16; // type name length, "string", value size, 16 digits
+    const std::size_t recordEnd = static_cast<std::size_t>(at - bytes.begin()) + name.size() + 4 +
+      6 + 4 + 16; // type name length, "string", value size, 16 digits
     int refused = 0, silent = 0, unexplained = 0, lateAccepted = 0;
     for (const auto& flip : flips)
     {
@@ -921,13 +940,26 @@ typename GridT::Ptr ForeignGrid(const std::string& name, unsigned seed, bool den
       ValueT inactive = bg;
       switch (pattern)
       {
-        case 1: inactive = -bg; break;
-        case 2: inactive = other1; break;
-        case 3: inactive = (i & 1) ? bg : -bg; break;
-        case 4: inactive = (i & 1) ? bg : other1; break;
-        case 5: inactive = (i & 1) ? other2 : other1; break;
-        case 6: inactive = ValueT(float(i % 5)); break;
-        default: break;
+        case 1:
+          inactive = -bg;
+          break;
+        case 2:
+          inactive = other1;
+          break;
+        case 3:
+          inactive = (i & 1) ? bg : -bg;
+          break;
+        case 4:
+          inactive = (i & 1) ? bg : other1;
+          break;
+        case 5:
+          inactive = (i & 1) ? other2 : other1;
+          break;
+        case 6:
+          inactive = ValueT(float(i % 5));
+          break;
+        default:
+          break;
       }
       if (i % 9 == 0)
         acc.setValueOn(ijk, ValueT(u(engine)));
@@ -988,15 +1020,15 @@ const ForeignCase ForeignCases[] = { { "none", openvdb::io::COMPRESS_NONE, false
   { "active mask", openvdb::io::COMPRESS_ACTIVE_MASK, false },
   { "zip + active mask", openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK, false },
   { "blosc", openvdb::io::COMPRESS_BLOSC, false },
-  { "blosc + active mask", openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK,
-    false },
+  { "blosc + active mask", openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK, false },
   { "half", openvdb::io::COMPRESS_NONE, true },
-  { "half + zip + active mask",
-    openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK, true },
-  { "half + blosc + active mask",
-    openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK, true } };
+  { "half + zip + active mask", openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK,
+    true },
+  { "half + blosc + active mask", openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK,
+    true } };
 
-void WriteForeign(const std::string& file, const openvdb::GridPtrVec& grids, std::uint32_t compression)
+void WriteForeign(
+  const std::string& file, const openvdb::GridPtrVec& grids, std::uint32_t compression)
 {
   openvdb::io::File out(file);
   out.setCompression(compression);
@@ -1146,8 +1178,7 @@ TEST_CASE("VDB tree walk refuses a chunk larger than its node", "[vdbio][corrupt
   }
 }
 
-TEST_CASE("VDB damaged foreign files are refused or read as OpenVDB reads them",
-  "[vdbio][corrupt]")
+TEST_CASE("VDB damaged foreign files are refused or read as OpenVDB reads them", "[vdbio][corrupt]")
 {
   // Small foreign files of each kind, truncated at every length, and with single bit flips
   // and byte overwrites all over.  Without a checksum a damaged voxel value cannot be told
@@ -1302,7 +1333,8 @@ TEST_CASE("VDB index extents up to +-2^30", "[vdbio][limits]")
   const int limit = 1 << 30;
   const std::string file = Scratch("far.vdb");
   // A foreign file with voxels at (x, 0, 0) and `second`.
-  auto writeVoxels = [&](int x, const openvdb::Coord& second, float secondValue) {
+  auto writeVoxels = [&](int x, const openvdb::Coord& second, float secondValue)
+  {
     auto grid = openvdb::FloatGrid::create(0.0f);
     grid->setName("density");
     grid->tree().setValueOn(openvdb::Coord(x, 0, 0), 1.0f);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The ParaView plugin's server-manager XML against the library's one definition of each
 // setting (Core/obscurance/Settings.h, Directions.h): the direction counts offered, the
 // defaults, the distance functions' order, and what the documentation says of them.
@@ -29,8 +31,10 @@ std::string ReadFile(const std::string& path)
 std::vector<std::string> Properties(const std::string& xml, const std::string& name)
 {
   std::vector<std::string> found;
-  const std::regex property("<(Int|Double)VectorProperty name=\"" + name + "\"[\\s\\S]*?</\\1VectorProperty>");
-  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), property); it != std::sregex_iterator(); ++it)
+  const std::regex property(
+    "<(Int|Double)VectorProperty name=\"" + name + "\"[\\s\\S]*?</\\1VectorProperty>");
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), property);
+       it != std::sregex_iterator(); ++it)
   {
     found.push_back(it->str());
   }
@@ -63,7 +67,8 @@ std::vector<std::string> EntryValues(const std::string& element, const std::stri
 {
   std::vector<std::string> values;
   const std::regex entry("<Entry value=\"([^\"]*)\" text=\"([^\"]*)\"/>");
-  for (auto it = std::sregex_iterator(element.begin(), element.end(), entry); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(element.begin(), element.end(), entry);
+       it != std::sregex_iterator(); ++it)
   {
     values.push_back((*it)[what == "value" ? 1 : 2].str());
   }
@@ -116,7 +121,8 @@ TEST_CASE("ParaView XML: the settings' enumerations and defaults are the library
   }
 
   // What Automatic Max Distance is said to do, wherever it is documented.
-  const std::string factor = std::to_string(static_cast<int>(obscurance::AutomaticMaxDistanceFactor));
+  const std::string factor =
+    std::to_string(static_cast<int>(obscurance::AutomaticMaxDistanceFactor));
   int documented = 0;
   for (const std::string& p : Properties(xml, "AutomaticMaxDistance"))
   {
@@ -139,9 +145,8 @@ TEST_CASE("ParaView XML: Visible Voxels Only and the preview's settings are the 
   REQUIRE(!xml.empty());
   const obscurance::ObscuranceOptions exact;
   const obscurance::PreviewOptions preview;
-  auto defaultOf = [](const std::string& property) {
-    return Attribute(property, "default_values");
-  };
+  auto defaultOf = [](const std::string& property)
+  { return Attribute(property, "default_values"); };
   auto flag = [](bool on) { return std::string(on ? "1" : "0"); };
 
   // Visible Voxels Only: the exact filter's, a boolean, shown only with an opacity function
@@ -193,7 +198,8 @@ TEST_CASE("docs/paraview.md says what Automatic Max Distance does")
 {
   const std::string page = ReadFile(OBSCURANCE_SOURCE_DIR "/docs/paraview.md");
   REQUIRE(!page.empty());
-  const std::string factor = std::to_string(static_cast<int>(obscurance::AutomaticMaxDistanceFactor));
+  const std::string factor =
+    std::to_string(static_cast<int>(obscurance::AutomaticMaxDistanceFactor));
   const std::size_t at = page.find("*Automatic Max Distance*");
   REQUIRE(at != std::string::npos);
   // Markdown wraps lines: compare with the whitespace collapsed.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // PassInputArrays: the obscurance and saliency filters keep their input's point arrays
 // beside what they add (whole volume and a streamed piece), and their results do not change.
 #include <vtkDataArray.h>

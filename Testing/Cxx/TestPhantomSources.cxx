@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The phantom sources: closed-form label counts and values, streaming (pieces equal the
 // whole), parameter validation, and the vessel tree's determinism, sparsity and aneurysm.
 #include "ObscuranceTestUtilities.h"
@@ -103,8 +105,8 @@ void CheckPiecesMatchWhole(vtkAlgorithm* source, const std::vector<Extent>& piec
   const auto whole = Whole(source);
   for (const Extent& e : pieces)
   {
-    INFO("piece " << e[0] << " " << e[1] << " " << e[2] << " " << e[3] << " " << e[4] << " "
-                  << e[5]);
+    INFO(
+      "piece " << e[0] << " " << e[1] << " " << e[2] << " " << e[3] << " " << e[4] << " " << e[5]);
     source->Modified(); // otherwise the executive serves the piece from the whole volume
     source->UpdateExtent(e.data());
     vtkImageData* piece = vtkImageData::SafeDownCast(source->GetOutputDataObject(0));
@@ -153,7 +155,8 @@ TEST_CASE("Cube phantom: label counts follow the closed form", "[phantoms][cube]
     CHECK(cube->GetEffectiveWallThickness() == t);
     cube->Update();
     const auto counts = Count(cube->GetOutput());
-    auto count = [&](int label) {
+    auto count = [&](int label)
+    {
       const auto found = counts.find(label);
       return found == counts.end() ? vtkIdType(0) : found->second;
     };
@@ -190,9 +193,9 @@ TEST_CASE("Cube phantom: labels, defaults and information", "[phantoms][cube]")
   const int floor = vtkImageCubePhantomSource::FloorLabel;
   const int left = vtkImageCubePhantomSource::LeftWallLabel;
   const int right = vtkImageCubePhantomSource::RightWallLabel;
-  CHECK(At(out, 0, 0, 0) == floor);    // the corner: floor wins
-  CHECK(At(out, 31, 31, 3) == floor);  // far floor corner, top layer
-  CHECK(At(out, 0, 0, 4) == left);     // above the floor, on the x-y edge: left wins
+  CHECK(At(out, 0, 0, 0) == floor);   // the corner: floor wins
+  CHECK(At(out, 31, 31, 3) == floor); // far floor corner, top layer
+  CHECK(At(out, 0, 0, 4) == left);    // above the floor, on the x-y edge: left wins
   CHECK(At(out, 3, 31, 31) == left);
   CHECK(At(out, 4, 0, 4) == right);
   CHECK(At(out, 31, 3, 31) == right);
@@ -206,9 +209,9 @@ TEST_CASE("Cube phantom: pieces equal the whole volume", "[phantoms][cube][strea
   vtkNew<vtkImageCubePhantomSource> cube;
   cube->SetSize(24);
   cube->SetWallThickness(5);
-  CheckPiecesMatchWhole(cube, { { 0, 23, 0, 23, 0, 11 }, { 0, 23, 0, 23, 12, 23 },
-                                { 3, 7, 2, 9, 4, 6 }, { 5, 5, 0, 23, 0, 23 },
-                                { 0, 4, 0, 4, 0, 4 }, { 10, 23, 4, 4, 23, 23 } });
+  CheckPiecesMatchWhole(cube,
+    { { 0, 23, 0, 23, 0, 11 }, { 0, 23, 0, 23, 12, 23 }, { 3, 7, 2, 9, 4, 6 },
+      { 5, 5, 0, 23, 0, 23 }, { 0, 4, 0, 4, 0, 4 }, { 10, 23, 4, 4, 23, 23 } });
 }
 
 //==============================================================================
@@ -251,8 +254,8 @@ TEST_CASE("Concentric spheres: densities by radius", "[phantoms][spheres]")
     CHECK(At(out, 32, 32, 32 + 19) == 128); // r = 19
     CHECK(At(out, 32, 32, 32 + 20) == 64);  // r = 20
     CHECK(At(out, 32 + 25, 32, 32) == 64);
-    CHECK(At(out, 32, 32, 32 - 28) == 64); // r = 28
-    CHECK(At(out, 32, 32, 32 - 29) == 0);  // r = 29
+    CHECK(At(out, 32, 32, 32 - 28) == 64);           // r = 28
+    CHECK(At(out, 32, 32, 32 - 29) == 0);            // r = 29
     CHECK(At(out, 32 + 12, 32 + 12, 32 + 12) == 64); // r = 20.8 on the diagonal
     CHECK(At(out, 32 + 17, 32 + 17, 32 + 17) == 0);  // r = 29.4
     CHECK(At(out, 0, 32, 32) == 0);
@@ -298,9 +301,8 @@ TEST_CASE("Concentric spheres: density never increases outwards", "[phantoms][sp
       for (int x = 0; x < 33; ++x, ++i)
         samples.emplace_back((x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c), v[i]);
   std::sort(samples.begin(), samples.end(),
-    [](const std::pair<double, int>& a, const std::pair<double, int>& b) {
-      return a.first < b.first;
-    });
+    [](const std::pair<double, int>& a, const std::pair<double, int>& b)
+    { return a.first < b.first; });
   int increases = 0;
   for (std::size_t k = 1; k < samples.size(); ++k)
   {
@@ -315,8 +317,9 @@ TEST_CASE("Concentric spheres: pieces equal the whole volume", "[phantoms][spher
 {
   vtkNew<vtkImageConcentricSpheresSource> spheres;
   spheres->SetSize(30);
-  CheckPiecesMatchWhole(spheres, { { 0, 29, 0, 29, 0, 14 }, { 0, 29, 0, 29, 15, 29 },
-                                   { 7, 21, 3, 16, 10, 12 }, { 15, 15, 15, 15, 0, 29 } });
+  CheckPiecesMatchWhole(spheres,
+    { { 0, 29, 0, 29, 0, 14 }, { 0, 29, 0, 29, 15, 29 }, { 7, 21, 3, 16, 10, 12 },
+      { 15, 15, 15, 15, 0, 29 } });
 }
 
 TEST_CASE("Concentric spheres: bad parameters give an error, not a crash", "[phantoms][spheres]")
@@ -342,9 +345,8 @@ TEST_CASE("Concentric spheres: bad parameters give an error, not a crash", "[pha
   };
   for (const Bad& bad : cases)
   {
-    INFO("radii " << bad.Radii[0] << " " << bad.Radii[1] << " " << bad.Radii[2]
-                  << ", densities " << bad.Densities[0] << " " << bad.Densities[1] << " "
-                  << bad.Densities[2]);
+    INFO("radii " << bad.Radii[0] << " " << bad.Radii[1] << " " << bad.Radii[2] << ", densities "
+                  << bad.Densities[0] << " " << bad.Densities[1] << " " << bad.Densities[2]);
     vtkNew<vtkImageConcentricSpheresSource> spheres;
     ObscuranceTest::EventCounter events(spheres);
     ObscuranceTest::EventCounter executive(spheres->GetExecutive()); // "request failed"
@@ -393,7 +395,8 @@ TEST_CASE("Vessel tree: defaults and information", "[phantoms][vessels]")
 
 TEST_CASE("Vessel tree: deterministic, and seeded", "[phantoms][vessels]")
 {
-  auto make = [](int seed) {
+  auto make = [](int seed)
+  {
     vtkNew<vtkImageVesselTreeSource> vessels;
     vessels->SetSize(64);
     vessels->SetSeed(seed);
@@ -431,7 +434,10 @@ TEST_CASE("Vessel tree: pieces equal the whole volume", "[phantoms][vessels][str
   vessels->SetSeed(3);
   const std::vector<Extent> pieces = { { 0, 47, 0, 47, 0, 23 }, { 0, 47, 0, 47, 24, 47 },
     { 5, 30, 11, 40, 7, 33 }, { 0, 47, 20, 20, 0, 47 }, { 47, 47, 0, 47, 0, 47 } };
-  SECTION("plain background") { CheckPiecesMatchWhole(vessels, pieces); }
+  SECTION("plain background")
+  {
+    CheckPiecesMatchWhole(vessels, pieces);
+  }
   SECTION("noisy background")
   {
     vessels->SetBackgroundNoise(8);
@@ -508,7 +514,8 @@ TEST_CASE("Vessel tree: the aneurysm bulges out of its vessel", "[phantoms][vess
 
     // Voxels well inside the sphere: all lumen with the aneurysm; without it only the
     // vessel it sits on crosses the sphere, so many are dark but not all.
-    auto inside = [&](vtkImageData* image, int threshold) {
+    auto inside = [&](vtkImageData* image, int threshold)
+    {
       vtkIdType total = 0;
       vtkIdType above = 0;
       const double r = radius - 1.0;

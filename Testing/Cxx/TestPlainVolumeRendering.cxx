@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image of the plain (VTK-shaded) GPU ray cast of a small synthetic volume: the
 // look that obscurance shading is compared with, and a check that the test driver, the
 // OpenGL overrides and Xvfb work.  Baseline: Testing/Data/Baseline/TestPlainVolumeRendering.png

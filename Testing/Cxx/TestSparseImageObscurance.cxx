@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSparseImageObscurance against the dense filter and the brute-force reference on the
 // active voxels, plus streaming, storage, CopyToImage and bad input.
 #include "ObscuranceReference.h"
@@ -167,7 +169,8 @@ vtkSmartPointer<vtkSparseImageObscurance> CheckAgainstDense(
 std::function<double(int, int, int, int)> SparseLevels(unsigned seed, double fill, int levels)
 {
   auto engine = std::make_shared<std::mt19937>(seed);
-  return [engine, fill, levels](int, int, int, int) {
+  return [engine, fill, levels](int, int, int, int)
+  {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     if (u(*engine) >= fill)
     {
@@ -223,11 +226,13 @@ TEST_CASE("sparse obscurance: scalar types, large values and NaN")
   {
     INFO("type " << type);
     auto levels = SparseLevels(11 + type, 0.3, 5);
-    auto image = MakeImage(extent, type, [&](int x, int y, int z, int c) {
-      const double v = levels(x, y, z, c);
-      // Values differing only beyond double precision must still compare in their type.
-      return type == VTK_LONG_LONG && v > 0 ? 9.0e15 + v : v;
-    });
+    auto image = MakeImage(extent, type,
+      [&](int x, int y, int z, int c)
+      {
+        const double v = levels(x, y, z, c);
+        // Values differing only beyond double precision must still compare in their type.
+        return type == VTK_LONG_LONG && v > 0 ? 9.0e15 + v : v;
+      });
     Settings s;
     s.Threshold = type == VTK_LONG_LONG ? 9.0e15 : 0.0;
     s.MaxDistance = 6.0;
@@ -391,10 +396,12 @@ TEST_CASE("sparse obscurance equals dense on a crop of the real aneurism")
   // A 64^3 crop around the aneurysm's vessels (uint8 rotational angiography).
   const int crop[6] = { 96, 159, 96, 159, 96, 159 };
   vtkDataArray* source = full->GetPointData()->GetScalars();
-  auto image = MakeImage(crop, source->GetDataType(), [&](int x, int y, int z, int) {
-    int ijk[3] = { x, y, z };
-    return source->GetTuple1(full->ComputePointId(ijk));
-  });
+  auto image = MakeImage(crop, source->GetDataType(),
+    [&](int x, int y, int z, int)
+    {
+      int ijk[3] = { x, y, z };
+      return source->GetTuple1(full->ComputePointId(ijk));
+    });
   for (double threshold : { 40.0, 120.0 })
   {
     Settings s;
@@ -408,7 +415,8 @@ TEST_CASE("sparse obscurance equals dense on a crop of the real aneurism")
 TEST_CASE("sparse obscurance: storage is proportional to the active voxels")
 {
   // The same 12^3 random pattern in volumes of 24^3 and 96^3 (zeros around it).
-  auto pattern = [](int x, int y, int z) {
+  auto pattern = [](int x, int y, int z)
+  {
     std::mt19937 engine(static_cast<unsigned>(x + 31 * y + 977 * z));
     return x < 12 && y < 12 && z < 12 && (engine() % 3 == 0) ? 1.0 + engine() % 3 : 0.0;
   };
@@ -419,8 +427,8 @@ TEST_CASE("sparse obscurance: storage is proportional to the active voxels")
   for (int side : { 24, 96 })
   {
     const int extent[6] = { 0, side - 1, 0, side - 1, 0, side - 1 };
-    auto image = MakeImage(extent, VTK_UNSIGNED_CHAR,
-      [&](int x, int y, int z, int) { return pattern(x, y, z); });
+    auto image = MakeImage(
+      extent, VTK_UNSIGNED_CHAR, [&](int x, int y, int z, int) { return pattern(x, y, z); });
     Settings s;
     s.MaxDistance = 10.0;
     auto sparse = MakeSparse(s);
@@ -523,7 +531,8 @@ TEST_CASE("sparse obscurance: bad parameters and input give an error, not a cras
   const int extent[6] = { 0, 4, 0, 4, 0, 4 };
   auto image = MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(1, 3));
   auto expectError = [&](const std::function<void(vtkSparseImageObscurance*)>& configure,
-                       const std::string& words, vtkImageData* input) {
+                       const std::string& words, vtkImageData* input)
+  {
     vtkNew<vtkSparseImageObscurance> filter;
     ObscuranceTest::EventCounter events(filter);
     filter->SetInputData(input);
@@ -549,10 +558,13 @@ TEST_CASE("sparse obscurance: bad parameters and input give an error, not a cras
   expectError(
     [](vtkSparseImageObscurance* f) { f->SetInputComponent(3); }, "InputComponent", image);
   // A streamed run that fails leaves the filter ready for the next one.
-  expectError([=](vtkSparseImageObscurance* f) {
-    f->SetSlabThickness(2);
-    f->SetThreshold(nan);
-  }, "Threshold", image);
+  expectError(
+    [=](vtkSparseImageObscurance* f)
+    {
+      f->SetSlabThickness(2);
+      f->SetThreshold(nan);
+    },
+    "Threshold", image);
 
   auto noScalars = vtkSmartPointer<vtkImageData>::New();
   noScalars->SetExtent(0, 3, 0, 3, 0, 3);
@@ -592,10 +604,12 @@ TEST_CASE("sparse obscurance: progress and AbortExecute")
     std::vector<double> seen;
     vtkNew<vtkCallbackCommand> progress;
     progress->SetClientData(&seen);
-    progress->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
-      static_cast<std::vector<double>*>(data)->push_back(
-        static_cast<vtkAlgorithm*>(caller)->GetProgress());
-    });
+    progress->SetCallback(
+      [](vtkObject* caller, unsigned long, void* data, void*)
+      {
+        static_cast<std::vector<double>*>(data)->push_back(
+          static_cast<vtkAlgorithm*>(caller)->GetProgress());
+      });
     filter->AddObserver(vtkCommand::ProgressEvent, progress);
     filter->Update();
     REQUIRE(seen.size() >= 21);
@@ -610,13 +624,15 @@ TEST_CASE("sparse obscurance: progress and AbortExecute")
     int calls = 0;
     vtkNew<vtkCallbackCommand> abort;
     abort->SetClientData(&calls);
-    abort->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
-      auto* algorithm = static_cast<vtkAlgorithm*>(caller);
-      if (++*static_cast<int*>(data) == 3 && algorithm->GetProgress() < 1.0)
+    abort->SetCallback(
+      [](vtkObject* caller, unsigned long, void* data, void*)
       {
-        algorithm->SetAbortExecute(1);
-      }
-    });
+        auto* algorithm = static_cast<vtkAlgorithm*>(caller);
+        if (++*static_cast<int*>(data) == 3 && algorithm->GetProgress() < 1.0)
+        {
+          algorithm->SetAbortExecute(1);
+        }
+      });
     filter->AddObserver(vtkCommand::ProgressEvent, abort);
     filter->Update();
     CHECK(calls < 10);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSparseImageObscurance::WriteVDB read back with OpenVDB itself: the grid, its active
 // voxels, values, background and index-to-world transform.  Built only with OpenVDB.
 #include "ObscuranceTestUtilities.h"
@@ -5,9 +7,9 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkObscuranceVDBReader.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkObscuranceVDBReader.h"
 #include "vtkSparseImageObscurance.h"
 #include "vtksys/SystemTools.hxx"
 
@@ -25,9 +27,10 @@ TEST_CASE("sparse obscurance: WriteVDB writes a FloatGrid that OpenVDB reads bac
   const int extent[6] = { -2, 9, 3, 12, 0, 7 };
   const double spacing[3] = { 0.5, 1.0, 2.0 };
   const double origin[3] = { 10.0, -3.0, 1.5 };
-  auto image = ObscuranceTest::MakeImage(extent, VTK_UNSIGNED_CHAR,
-    [&](int, int, int, int) { return engine() % 4 == 0 ? 1.0 + engine() % 3 : 0.0; }, 1,
-    spacing, origin);
+  auto image = ObscuranceTest::MakeImage(
+    extent, VTK_UNSIGNED_CHAR,
+    [&](int, int, int, int) { return engine() % 4 == 0 ? 1.0 + engine() % 3 : 0.0; }, 1, spacing,
+    origin);
   image->SetDirectionMatrix(0, 0, 1, 1, 0, 0, 0, 1, 0);
   vtkNew<vtkSparseImageObscurance> sparse;
   sparse->SetInputData(image);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Index and allocation limits (docs/robustness.md): volumes whose voxel count or global
 // indices overflow 32 bits, handled without allocating them (streamed pieces of a source that
 // only generates what is asked, and inputs mapped without backing memory); outputs that
@@ -73,11 +75,13 @@ void RequestedInput(vtkImageObscurance* filter, const int piece[6], int requeste
   vtkInformation* outInfo = filter->GetOutputInformation(0);
   outInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), piece, 6);
   filter->PropagateUpdateExtent();
-  filter->GetInputInformation(0, 0)->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
+  filter->GetInputInformation(0, 0)->Get(
+    vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
 }
 }
 
-TEST_CASE("limits: a piece of a 2^36-voxel volume at global indices near 4095", "[limits][valgrind]")
+TEST_CASE(
+  "limits: a piece of a 2^36-voxel volume at global indices near 4095", "[limits][valgrind]")
 {
   // The whole extent has 2^36 voxels (its count overflows 32 bits); only the piece and its
   // dmax halo are generated.  The piece equals the definition on the generated input.
@@ -172,7 +176,8 @@ TEST_CASE("limits: halos of 2^31-voxel axes, indices near INT_MAX and at +-2^29"
     1e-5);
 }
 
-TEST_CASE("limits: an output of 2^40 voxels that cannot be allocated gives an error", "[limits][valgrind]")
+TEST_CASE(
+  "limits: an output of 2^40 voxels that cannot be allocated gives an error", "[limits][valgrind]")
 {
   // A 2^40-voxel (1 TiB) 8-bit input mapped without memory; the 4 TiB output cannot be
   // allocated: the filter must say so (with the 64-bit voxel count), not crash.

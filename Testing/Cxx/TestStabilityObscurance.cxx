@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Numerical stability of vtkImageObscurance on stiff and extreme cases (docs/robustness.md):
 // extreme MaxDistance and spacings, scalar values at the limits of every type, non-finite
 // values, constant volumes, the stack's worst case, degenerate shapes, 2562 directions.
@@ -228,11 +230,11 @@ TEST_CASE("spacing ratios up to 1000:1, tiny and huge spacings", "[stability]")
   {
     double S[3];
   };
-  for (const Spacing& s : { Spacing{ { 1, 1, 1000 } }, Spacing{ { 1000, 1, 1 } },
-         Spacing{ { 1, 1e-3, 1 } }, Spacing{ { 1e-3, 1, 1e3 } }, Spacing{ { 1e-9, 1e-9, 1e-9 } },
-         Spacing{ { 1e9, 1e9, 1e9 } }, Spacing{ { 1e-9, 2e-9, 5e-9 } },
-         Spacing{ { 1e9, 3e9, 1e9 } }, Spacing{ { 1e-9, 1, 1e9 } },
-         Spacing{ { 1e-150, 1e-150, 1e-150 } }, Spacing{ { 1e150, 1e150, 1e150 } } })
+  for (const Spacing& s :
+    { Spacing{ { 1, 1, 1000 } }, Spacing{ { 1000, 1, 1 } }, Spacing{ { 1, 1e-3, 1 } },
+      Spacing{ { 1e-3, 1, 1e3 } }, Spacing{ { 1e-9, 1e-9, 1e-9 } }, Spacing{ { 1e9, 1e9, 1e9 } },
+      Spacing{ { 1e-9, 2e-9, 5e-9 } }, Spacing{ { 1e9, 3e9, 1e9 } }, Spacing{ { 1e-9, 1, 1e9 } },
+      Spacing{ { 1e-150, 1e-150, 1e-150 } }, Spacing{ { 1e150, 1e150, 1e150 } } })
   {
     auto image = MakeImage(extent, VTK_FLOAT, ObscuranceTest::RandomLevels(5, 3), 1, s.S);
     const double largest = std::max({ s.S[0], s.S[1], s.S[2] });
@@ -356,9 +358,8 @@ TEST_CASE("strictly decreasing runs along lines (the stack's worst case)", "[sta
   const int line[6] = { 0, 0, 0, 0, 0, 2047 };
   for (int type : { VTK_SHORT, VTK_DOUBLE })
   {
-    auto decreasing = MakeImage(line, type, [](int, int, int z, int) {
-      return z == 2047 ? 4000.0 : 2047.0 - z;
-    });
+    auto decreasing =
+      MakeImage(line, type, [](int, int, int z, int) { return z == 2047 ? 4000.0 : 2047.0 - z; });
     Case c;
     c.MaxDistance = 4096;
     c.Function = vtkImageObscurance::Linear;
@@ -366,9 +367,8 @@ TEST_CASE("strictly decreasing runs along lines (the stack's worst case)", "[sta
   }
   // Decreasing along every axis and diagonal of a small cube.
   const int cube[6] = { 0, 11, 0, 10, 0, 9 };
-  auto image = MakeImage(cube, VTK_INT, [](int x, int y, int z, int) {
-    return static_cast<double>(1000 - (x + 12 * y + 144 * z));
-  });
+  auto image = MakeImage(cube, VTK_INT,
+    [](int x, int y, int z, int) { return static_cast<double>(1000 - (x + 12 * y + 144 * z)); });
   Case c;
   c.MaxDistance = 30;
   c.Directions = 162;
@@ -377,9 +377,9 @@ TEST_CASE("strictly decreasing runs along lines (the stack's worst case)", "[sta
 
 TEST_CASE("1x1xN, Nx1x1, 1xNx1 and 1x1x1 volumes", "[stability]")
 {
-  for (auto extent : { std::array<int, 6>{ 0, 0, 0, 0, 0, 63 }, std::array<int, 6>{ 0, 63, 0, 0, 0, 0 },
-         std::array<int, 6>{ 5, 5, -40, 23, 7, 7 }, std::array<int, 6>{ 0, 0, 0, 0, 0, 0 },
-         std::array<int, 6>{ 0, 1, 0, 0, 0, 0 } })
+  for (auto extent : { std::array<int, 6>{ 0, 0, 0, 0, 0, 63 },
+         std::array<int, 6>{ 0, 63, 0, 0, 0, 0 }, std::array<int, 6>{ 5, 5, -40, 23, 7, 7 },
+         std::array<int, 6>{ 0, 0, 0, 0, 0, 0 }, std::array<int, 6>{ 0, 1, 0, 0, 0, 0 } })
   {
     auto image = MakeImage(extent.data(), VTK_FLOAT, ObscuranceTest::RandomLevels(9, 5));
     auto colour = Colours(0, 4);
@@ -426,8 +426,8 @@ TEST_CASE("exponential rho at d much smaller and much larger than dmax", "[stabi
   }
 }
 
-TEST_CASE("accumulation error with 2562 directions against double precision",
-  "[stability][precision]")
+TEST_CASE(
+  "accumulation error with 2562 directions against double precision", "[stability][precision]")
 {
   // The fixed-point accumulators (32-bit, exact and order independent) against the
   // double-precision definition, on random, ramp and phantom-like volumes, every rho,
@@ -435,12 +435,11 @@ TEST_CASE("accumulation error with 2562 directions against double precision",
   const int extent[6] = { 0, 8, 0, 7, 0, 6 };
   std::vector<vtkSmartPointer<vtkImageData>> images;
   images.push_back(MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(31, 4)));
-  images.push_back(MakeImage(extent, VTK_FLOAT, [](int x, int y, int z, int) {
-    return std::sin(0.7 * x) + std::cos(0.4 * y * z);
-  }));
-  images.push_back(MakeImage(extent, VTK_SHORT, [](int x, int y, int z, int) {
-    return (x - 4) * (x - 4) + (y - 3) * (y - 3) + (z - 3) * (z - 3) < 9 ? 100.0 : 0.0;
-  }));
+  images.push_back(MakeImage(extent, VTK_FLOAT,
+    [](int x, int y, int z, int) { return std::sin(0.7 * x) + std::cos(0.4 * y * z); }));
+  images.push_back(MakeImage(extent, VTK_SHORT,
+    [](int x, int y, int z, int)
+    { return (x - 4) * (x - 4) + (y - 3) * (y - 3) + (z - 3) * (z - 3) < 9 ? 100.0 : 0.0; }));
   auto colour = Colours(0, 3);
   double worst = 0.0, worstSpectral = 0.0, squares = 0.0;
   std::size_t count = 0;
@@ -469,8 +468,8 @@ TEST_CASE("accumulation error with 2562 directions against double precision",
         squares += e * e;
         ++count;
         for (int k = 0; k < 3; ++k)
-          worstSpectral = std::max(
-            worstSpectral, std::abs(w->GetComponent(i, k) - reference.SpectralObscurance[3 * i + k]));
+          worstSpectral = std::max(worstSpectral,
+            std::abs(w->GetComponent(i, k) - reference.SpectralObscurance[3 * i + k]));
       }
     }
   const double rmse = std::sqrt(squares / count);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Numerical stability of vtkImageSaliency (docs/robustness.md): constant and nearly constant
 // fields (variations down to 1e-30), tiny and huge spacings, values at the float limits.
 #include "ObscuranceTestUtilities.h"
@@ -36,9 +38,11 @@ vtkSmartPointer<vtkImageData> Field(const int extent[6], double base, double amp
   unsigned seed, const double spacing[3] = nullptr)
 {
   auto engine = std::make_shared<std::mt19937>(seed);
-  auto image = MakeImage(extent, VTK_FLOAT, [=](int, int, int, int) {
-    return base + amplitude * std::uniform_real_distribution<double>(-1.0, 1.0)(*engine);
-  }, 1, spacing);
+  auto image = MakeImage(
+    extent, VTK_FLOAT,
+    [=](int, int, int, int)
+    { return base + amplitude * std::uniform_real_distribution<double>(-1.0, 1.0)(*engine); },
+    1, spacing);
   image->GetPointData()->GetScalars()->SetName("Obscurance");
   return image;
 }
@@ -165,8 +169,8 @@ TEST_CASE("saliency with tiny, huge and 1000:1 spacings", "[stability][saliency]
   {
     INFO("spacing " << s.S[0] << " " << s.S[1] << " " << s.S[2]);
     auto image = Field(extent, 0.5, 0.5, 5, s.S);
-    for (int weight : { vtkImageSaliency::Distance, vtkImageSaliency::InverseDistance,
-           vtkImageSaliency::Uniform })
+    for (int weight :
+      { vtkImageSaliency::Distance, vtkImageSaliency::InverseDistance, vtkImageSaliency::Uniform })
     {
       CHECK(Check(image, true, weight) > 0.0);
     }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Streaming: the saliency's fixed [0, 1] scale (ScaleMaximum), obscurance and saliency chained
 // under vtkImageDataStreamer, and the input extent each piece asks of the source (what bounds
 // the memory of a piece).
@@ -37,9 +39,10 @@ vtkSmartPointer<vtkImageData> NoisyObscurance(const int extent[6], const double 
 {
   auto image = MakeImage(
     extent, VTK_FLOAT,
-    [](int x, int y, int z, int) {
-      const double noise = std::fmod(std::abs(std::sin(1.9898 * x + 7.233 * y + 3.719 * z)) *
-          437.5453, 1.0);
+    [](int x, int y, int z, int)
+    {
+      const double noise =
+        std::fmod(std::abs(std::sin(1.9898 * x + 7.233 * y + 3.719 * z)) * 437.5453, 1.0);
       return 0.5 + 0.3 * std::sin(0.3 * x + 0.2 * y) * std::cos(0.25 * z) + 0.2 * (noise - 0.5);
     },
     1, spacing);
@@ -212,7 +215,8 @@ TEST_CASE("obscurance and saliency chained under vtkImageDataStreamer equal the 
   source->SetBackgroundNoise(20);
   source->SetSeed(3);
 
-  const auto chain = [&](double scaleMaximum) {
+  const auto chain = [&](double scaleMaximum)
+  {
     auto obscurance = vtkSmartPointer<vtkImageObscurance>::New();
     obscurance->SetInputConnection(source->GetOutputPort());
     obscurance->SetNumberOfDirections(12);
@@ -335,7 +339,8 @@ TEST_CASE("streamed obscurance and saliency of a real CT equal the whole volume"
   // int16, 64 x 64 x 93, anisotropic spacing 3.2 x 3.2 x 1.5: halos differ per axis.
   vtkNew<vtkXMLImageDataReader> reader;
   reader->SetFileName(path.c_str());
-  const auto chain = [&](double scaleMaximum) {
+  const auto chain = [&](double scaleMaximum)
+  {
     auto obscurance = vtkSmartPointer<vtkImageObscurance>::New();
     obscurance->SetInputConnection(reader->GetOutputPort());
     obscurance->SetNumberOfDirections(12);
@@ -420,8 +425,8 @@ TEST_CASE("piece requests by number (the distributed pipeline's) give the execut
               int ijk[3] = { x, y, z };
               const vtkIdType j = reference->ComputePointId(ijk);
               covered[j] = 1;
-              worst = std::max(
-                worst, std::abs(a->GetTuple1(out->ComputePointId(ijk)) - b->GetTuple1(j)));
+              worst =
+                std::max(worst, std::abs(a->GetTuple1(out->ComputePointId(ijk)) - b->GetTuple1(j)));
             }
         CHECK(worst <= 1e-6);
       }
@@ -434,7 +439,8 @@ TEST_CASE("piece requests by number (the distributed pipeline's) give the execut
     scaled->SetInputConnection(wholeObscurance->GetOutputPort());
     REQUIRE(scaled->UpdatePiece(1, 4, 0) == 1);
     int requested[6];
-    scaled->GetInputInformation()->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
+    scaled->GetInputInformation()->Get(
+      vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
     CHECK(std::equal(whole, whole + 6, requested));
     CHECK(scaled->GetInputInformation()->Get(
             vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) == 1);

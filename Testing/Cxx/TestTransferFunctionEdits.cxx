@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // A transfer function edited in place (AddPoint on the function the filter holds, the way
 // VTK applications and interactive editing work) must make the next Update() recompute, and
 // give what a fresh filter computes with the edited function; an edit of an object the
@@ -82,8 +84,8 @@ std::vector<double> Values(vtkDataArray* array)
   return values;
 }
 
-void ConfigureDense(vtkImageObscurance* filter, vtkImageData* image,
-  vtkPiecewiseFunction* opacity, vtkColorTransferFunction* colour)
+void ConfigureDense(vtkImageObscurance* filter, vtkImageData* image, vtkPiecewiseFunction* opacity,
+  vtkColorTransferFunction* colour)
 {
   filter->SetInputData(image);
   filter->SetNumberOfDirections(12);
@@ -94,9 +96,8 @@ void ConfigureDense(vtkImageObscurance* filter, vtkImageData* image,
 }
 
 /// Obscurance and spectral obscurance of a fresh dense filter.
-std::vector<double> FreshDense(
-  vtkImageData* image, vtkPiecewiseFunction* opacity, vtkColorTransferFunction* colour,
-  const char* array)
+std::vector<double> FreshDense(vtkImageData* image, vtkPiecewiseFunction* opacity,
+  vtkColorTransferFunction* colour, const char* array)
 {
   vtkNew<vtkImageObscurance> fresh;
   ConfigureDense(fresh, image, opacity, colour);
@@ -104,8 +105,8 @@ std::vector<double> FreshDense(
   return Values(fresh->GetOutput()->GetPointData()->GetArray(array));
 }
 
-void ConfigureSparse(vtkSparseImageObscurance* filter, vtkImageData* image,
-  vtkPiecewiseFunction* opacity)
+void ConfigureSparse(
+  vtkSparseImageObscurance* filter, vtkImageData* image, vtkPiecewiseFunction* opacity)
 {
   filter->SetInputData(image);
   filter->SetNumberOfDirections(12);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkObscuranceTransferFunctionPresets: names, the properties each preset promises (air
 // transparent, bone opaque...), the nominal-to-scalar-range mapping written out here, the
 // Automatic rule, and bad input.
@@ -42,8 +44,8 @@ TEST_CASE("Presets: names round-trip; unknown names are refused", "[presets]")
   CHECK(presets->GetPreset() == Presets::MRI); // clamped
 }
 
-TEST_CASE("Presets: every preset is a valid, monotone, transparent-background function",
-  "[presets]")
+TEST_CASE(
+  "Presets: every preset is a valid, monotone, transparent-background function", "[presets]")
 {
   for (int preset = 0; preset < Presets::GetNumberOfPresets(); ++preset)
   {
@@ -107,8 +109,7 @@ TEST_CASE("Presets: the Relative mode maps the nominal range linearly", "[preset
   {
     for (const auto& range : ranges)
     {
-      INFO("preset " << Presets::GetPresetName(preset) << " range " << range[0] << " "
-                     << range[1]);
+      INFO("preset " << Presets::GetPresetName(preset) << " range " << range[0] << " " << range[1]);
       vtkNew<Presets> presets;
       presets->SetPreset(preset);
       vtkNew<vtkPiecewiseFunction> dataOpacity, mappedOpacity;
@@ -124,8 +125,8 @@ TEST_CASE("Presets: the Relative mode maps the nominal range linearly", "[preset
       for (int i = 0; i <= 50; ++i)
       {
         const double x = nominal[0] + (nominal[1] - nominal[0]) * i / 50.0;
-        const double y = range[0] + (x - nominal[0]) * (range[1] - range[0]) /
-            (nominal[1] - nominal[0]);
+        const double y =
+          range[0] + (x - nominal[0]) * (range[1] - range[0]) / (nominal[1] - nominal[0]);
         CHECK(mappedOpacity->GetValue(y) == Approx(dataOpacity->GetValue(x)).margin(1e-9));
         double a[3], b[3];
         dataColor->GetColor(x, a);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkObscuranceTransferFunctionReader: what a valid file gives (against the points written
 // in the test), each error with its line and column, relative units, files, and random and
 // mutated buffers (never a crash; every failure has a position).
@@ -222,7 +224,8 @@ TEST_CASE("Transfer-function file: random and mutated buffers", "[tf-file]")
       const std::size_t length = std::uniform_int_distribution<std::size_t>(0, 200)(engine);
       for (std::size_t i = 0; i < length; ++i)
       {
-        text += alphabet[std::uniform_int_distribution<std::size_t>(0, alphabet.size() - 1)(engine)];
+        text +=
+          alphabet[std::uniform_int_distribution<std::size_t>(0, alphabet.size() - 1)(engine)];
       }
       text = "obscurance-transfer-function 1\n" + text;
     }

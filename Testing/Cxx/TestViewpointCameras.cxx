@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkViewpointSaliency's table carries PlaceCamera's camera for every view and the rows of
 // the best views, so that a client holding only the table (ParaView) can place its camera.
 #include <vtkCamera.h>
@@ -51,8 +53,7 @@ TEST_CASE("Viewpoint saliency tables hold each view's camera", "[unit][viewpoint
   vtkDataArray* position = vtkDataArray::SafeDownCast(table->GetColumnByName("CameraPosition"));
   vtkDataArray* focal = vtkDataArray::SafeDownCast(table->GetColumnByName("CameraFocalPoint"));
   vtkDataArray* up = vtkDataArray::SafeDownCast(table->GetColumnByName("CameraViewUp"));
-  vtkDataArray* scale =
-    vtkDataArray::SafeDownCast(table->GetColumnByName("CameraParallelScale"));
+  vtkDataArray* scale = vtkDataArray::SafeDownCast(table->GetColumnByName("CameraParallelScale"));
   REQUIRE(position);
   REQUIRE(focal);
   REQUIRE(up);

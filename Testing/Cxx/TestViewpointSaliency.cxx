@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkViewpointSaliency against the brute-force per-view reference written from the
 // definition, phantoms whose salient detail faces +x, the camera helper and bad input.
 #include "ObscuranceTestSkip.h"
@@ -176,9 +178,9 @@ TEST_CASE("viewpoint saliency: an opaque sphere whose +x half is salient is best
   const int extent[6] = { 0, n - 1, 0, n - 1, 0, n - 1 };
   const double c = 0.5 * (n - 1);
   const double r = 12.0;
-  auto volume = MakeImage(extent, VTK_UNSIGNED_CHAR, [&](int x, int y, int z, int) {
-    return (x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c) <= r * r ? 200.0 : 0.0;
-  });
+  auto volume = MakeImage(extent, VTK_UNSIGNED_CHAR,
+    [&](int x, int y, int z, int)
+    { return (x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c) <= r * r ? 200.0 : 0.0; });
   AddSaliency(volume, [&](int x, int, int) { return std::max(0.0, (x - c) / r); });
   auto opacity = Step(100);
   for (int count : { 42, 162 })
@@ -208,15 +210,17 @@ TEST_CASE("viewpoint saliency of the pipeline: craters on a wall's +x face")
   const int n = 32;
   const int face = 15;
   const int extent[6] = { 0, n - 1, 0, n - 1, 0, n - 1 };
-  auto volume = MakeImage(extent, VTK_UNSIGNED_CHAR, [&](int x, int y, int z, int) {
-    if (x > face)
-      return 0.0;
-    for (int cy = 4; cy < n; cy += 8)
-      for (int cz = 4; cz < n; cz += 8)
-        if ((x - face - 0.5) * (x - face - 0.5) + (y - cy) * (y - cy) + (z - cz) * (z - cz) < 16)
-          return 0.0;
-    return 200.0;
-  });
+  auto volume = MakeImage(extent, VTK_UNSIGNED_CHAR,
+    [&](int x, int y, int z, int)
+    {
+      if (x > face)
+        return 0.0;
+      for (int cy = 4; cy < n; cy += 8)
+        for (int cz = 4; cz < n; cz += 8)
+          if ((x - face - 0.5) * (x - face - 0.5) + (y - cy) * (y - cy) + (z - cz) * (z - cz) < 16)
+            return 0.0;
+      return 200.0;
+    });
   vtkNew<vtkImageObscurance> obscurance;
   obscurance->SetInputData(volume);
   obscurance->SetNumberOfDirections(42);
@@ -375,7 +379,8 @@ TEST_CASE("viewpoint saliency: bad input gives a clear error, no crash", "[valgr
   auto volume = MakeImage(extent, VTK_UNSIGNED_CHAR, ObscuranceTest::RandomLevels(1, 4));
   AddSaliency(volume, [](int x, int, int) { return 0.1 * x; });
   auto ramp = Ramp(0, 3);
-  auto run = [&](vtkViewpointSaliency* views, const char* expected) {
+  auto run = [&](vtkViewpointSaliency* views, const char* expected)
+  {
     ObscuranceTest::EventCounter events(views);
     views->Update();
     CHECK(events.Errors >= 1);

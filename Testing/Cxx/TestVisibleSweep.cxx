@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The core's sweep of VisibleVoxelsOnly without colour (Core/Kernel/ObscuranceVisibleSweep.h),
 // which sweeps only the seen voxels and those that can occlude them: on every seen voxel
 // of the output extent it gives the bits of the full computation, and 1 everywhere else.
@@ -124,9 +126,9 @@ double Value(std::mt19937& random, int x, int y, int z, bool sparse)
   const double wave = std::sin(0.37 * x) * std::cos(0.29 * y + 0.4 * z);
   if (sparse)
   {
-    return wave > 0.8 ? std::max(0.0, std::min(80.0, std::round(35.0 + 40.0 * (wave - 0.8) / 0.2 +
-                                                       noise(random))))
-                      : 0.0;
+    return wave > 0.8
+      ? std::max(0.0, std::min(80.0, std::round(35.0 + 40.0 * (wave - 0.8) / 0.2 + noise(random))))
+      : 0.0;
   }
   const double v = std::round(40.0 + 25.0 * wave + noise(random));
   return std::max(0.0, std::min(80.0, v > 58 ? 62.0 : v)); // a plateau of equal values
@@ -171,7 +173,7 @@ TEST_CASE("visible sweep: the seen voxels equal the full computation, bit for bi
             shorts[i] = static_cast<std::int16_t>(v);
             bytes[i] = static_cast<std::uint8_t>(v);
             floats[i] = random() % 97 == 0 ? std::numeric_limits<float>::quiet_NaN()
-                                          : static_cast<float>(v + 0.25 * (random() % 3));
+                                           : static_cast<float>(v + 0.25 * (random() % 3));
           }
         }
       }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkImageObscurance::VisibleVoxelsOnly: what a rendering through the opacity function can
 // see is computed exactly as without it, the rest is 1 (and the ambient colour).
 //
@@ -62,14 +64,17 @@ int CheckSeenVoxels(vtkImageData* image, vtkPiecewiseFunction* opacity, const Ru
   int dims[3];
   image->GetDimensions(dims);
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  auto id = [&](int x, int y, int z) { return x + dims[0] * (y + dims[1] * static_cast<vtkIdType>(z)); };
-  auto same = [&](vtkIdType i) {
+  auto id = [&](int x, int y, int z)
+  { return x + dims[0] * (y + dims[1] * static_cast<vtkIdType>(z)); };
+  auto same = [&](vtkIdType i)
+  {
     bool equal = full.Obscurance()->GetTuple1(i) == visible.Obscurance()->GetTuple1(i);
     if (full.Spectral())
     {
       for (int c = 0; c < 3; ++c)
       {
-        equal = equal && full.Spectral()->GetComponent(i, c) == visible.Spectral()->GetComponent(i, c);
+        equal =
+          equal && full.Spectral()->GetComponent(i, c) == visible.Spectral()->GetComponent(i, c);
       }
     }
     return equal;
@@ -152,7 +157,8 @@ TEST_CASE("visible voxels only: what a rendering sees equals the full computatio
       // Smooth blobs with noise: bright cores in a dim background, as in a CT.
       std::mt19937 noise(seed);
       std::uniform_real_distribution<double> jitter(-6.0, 6.0);
-      auto value = [&](int x, int y, int z, int) {
+      auto value = [&](int x, int y, int z, int)
+      {
         const double a = std::sin(0.31 * x + seed) + std::cos(0.27 * y) + std::sin(0.23 * z * seed);
         return std::round(std::max(0.0, std::min(255.0, 60.0 + 45.0 * a + jitter(noise))));
       };
@@ -174,7 +180,8 @@ TEST_CASE("visible voxels only: what a rendering sees equals the full computatio
         for (vtkColorTransferFunction* c : { static_cast<vtkColorTransferFunction*>(nullptr),
                static_cast<vtkColorTransferFunction*>(colour) })
         {
-          INFO("type " << type << ", seed " << seed << (opacityDensity ? ", opacity" : ", intensity")
+          INFO("type " << type << ", seed " << seed
+                       << (opacityDensity ? ", opacity" : ", intensity")
                        << (c ? ", spectral" : ""));
           const Run full = Compute(image, opacity, opacityDensity, c, false);
           const Run visible = Compute(image, opacity, opacityDensity, c, true);

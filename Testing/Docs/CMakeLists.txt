@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Checks of the docs themselves (issue 19): every measured figure in README.md and docs/*.md
 # against the committed JSON it names, and each gallery picture's effect measured on a small
 # version of its scene.  Kept apart from Testing/CMakeLists.txt, which registers the library's

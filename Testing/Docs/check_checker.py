@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The docs' figure checker must fail when it should: a page whose figure matches its JSON
 passes; the same page with the figure changed, with the marker removed, or naming a missing
 JSON file fails.

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Small versions of the gallery's scenes: does each picture show its effect?
 
     check_gallery_effects.py --exe PATH --work DIR FIGURE [--json FILE]

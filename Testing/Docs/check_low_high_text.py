@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The pages that describe Low/High say what the shader does.
 
     check_low_high_text.py SOURCE_DIR

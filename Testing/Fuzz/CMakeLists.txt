@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzz targets for the parsers the project owns (docs/robustness.md).  Two ways in:
 #  * from the project's build (Testing/CMakeLists.txt), any compiler: the regression driver
 #    ObscuranceFuzzRegressions runs every seed and every kept regression input through each

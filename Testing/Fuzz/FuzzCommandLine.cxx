@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The `obscurance` program's argument parser (ParseObscuranceCommandLine), raw-volume header
 // flags included: the bytes are the argument list, NUL-separated.  The parser must return
 // (never exit, throw or crash); when it accepts, the options must be in their documented

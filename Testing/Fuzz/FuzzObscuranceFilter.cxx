@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Differential fuzzing of vtkImageObscurance: the bytes choose a small volume (dimensions,
 // offset extent, scalar type, spacing, voxel values including NaN, infinities and type
 // limits) and the parameters (directions, MaxDistance, rho, density mode, colours); the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Runs inputs through a fuzz target without libFuzzer, so that every build (gcc included)
 // checks the seeds and the inputs that once crashed a parser:
 //
@@ -54,9 +56,9 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "\n");
     return 2;
   }
-  const auto* target = std::find_if(std::begin(ObscuranceFuzzTargets),
-    std::end(ObscuranceFuzzTargets),
-    [&](const ObscuranceFuzzTargetEntry& t) { return std::strcmp(t.Name, argv[1]) == 0; });
+  const auto* target =
+    std::find_if(std::begin(ObscuranceFuzzTargets), std::end(ObscuranceFuzzTargets),
+      [&](const ObscuranceFuzzTargetEntry& t) { return std::strcmp(t.Name, argv[1]) == 0; });
   if (target == std::end(ObscuranceFuzzTargets))
   {
     std::fprintf(stderr, "unknown fuzz target '%s'\n", argv[1]);

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The fuzz targets (see CMakeLists.txt here): Fuzz<Name>.cxx, seeds/<Name>/, regressions/<Name>/.
 # The filter itself, differentially against the definition.  Its seeds run in every build;
 # no libFuzzer run in the suite: clang takes long to instrument the filter's template

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The transfer-function file parser (vtkObscuranceTransferFunctionReader::Parse, and Read()
 // from a string with relative units) and the preset names.  Accepted files must give
 // functions that follow the format's rules (positions strictly increasing, values in

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkObscuranceVDBReader on arbitrary file contents (checksummed or not, OpenVDB or not):
 // the bytes are written to an in-memory file, then read with and without checksum
 // verification.  The reader must fail with an error or give an image whose arrays match

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // One fuzz target per parser: a file Fuzz<Name>.cxx defines
 //
 //   OBSCURANCE_FUZZ_TARGET(Name)(const std::uint8_t* data, std::size_t size) { ... return 0; }

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The pip package against the C++ VTK modules: the same inputs give the same bits.
 
 Two runs of this script, one per front end:

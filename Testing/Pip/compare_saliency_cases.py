@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Saliency cases for compare_front_ends.py: the same pipeline through either package.
 
 ``cases(data_dir)`` returns name -> callable(vtkobscurance module) -> dict of numpy arrays.

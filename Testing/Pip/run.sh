@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The pip package's tests, as a user gets it: a wheel built from the checkout, installed into
 # a virtual environment with PyPI's vtk (and numpy, PyVista), then the tests run there.
 #

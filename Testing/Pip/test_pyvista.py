@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Rendering test of the PyVista helpers (add_obscurance_volume, shade_volume) on pip's VTK.
 
 PyVista screenshots (200x200) of a 48^3 volume with and without obscurance: O = 0.5 gives

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The pip package's saliency: the numpy functions, the VTK classes, and what bad input gets.
 
 Run in a venv where the pip package is installed (Testing/Pip/run.sh):

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Rendering test of the pure-Python vtkObscuranceVolumeShading on pip's VTK (9.3 .. 9.7).
 
 Renders a small synthetic volume (a 48^3 radial ramp, GPU ray casting, semi-transparent

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The code shown in the documentation is the code that is tested.
 
     TestDocSnippets.py --cpp docs/api-cxx.md Examples/Cxx/ObscuranceApiTour.cxx

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Runs one of the figure examples of Examples/Python at a small size and checks what its
 PNGs show, not only that they exist: each check is a property the figure is meant to
 demonstrate (obscurance darkens, rho orders the brightness, dmax darkens, low/high move it,

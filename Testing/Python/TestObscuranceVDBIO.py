@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The wrapped OpenVDB reader and writer: round trips, the query API, errors seen in Python.
 
 Run by ctest (only in builds with OpenVDB) with PYTHONPATH=<build>/<python destination>:

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The vtkobscurance Python package: import, re-exports, every class, known values.
 
 Run by ctest with PYTHONPATH=<build>/<OBSCURANCE_PYTHON_DESTINATION>:

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkSparseImageObscurance from Python: equals vtkImageObscurance on the active voxels,
 CopyToImage gives a dense crop, WriteVDB and bad input report through ErrorEvent.
 

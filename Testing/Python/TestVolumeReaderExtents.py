@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkObscuranceVolumeReader reads VTK XML images by extent, the way the MPI example's ranks
 and VTK's streaming ask for them: a .vti and its parallel form .pvti (pieces written by
 vtkXMLPImageDataWriter) give, for any requested extent, exactly the voxels of that extent of

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Brute-force references written from the definitions (obscurance, saliency, viewpoint
 # saliency), shared by the unit tests and the benchmarks.
 add_library(ObscuranceReference STATIC ObscuranceReference.cxx SaliencyReference.cxx)

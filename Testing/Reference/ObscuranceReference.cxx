@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "ObscuranceReference.h"
 
 #include "vtkColorTransferFunction.h"
@@ -74,11 +76,12 @@ void Run(vtkImageData* input, const T* scalars, int components, const Parameters
       intensity[i] = scalars[i * components + p.Component];
     }
   }
-  auto greater = [&](vtkIdType q, vtkIdType i) {
-    return p.OpacityMode ? opacity[q] > opacity[i] : intensity[q] > intensity[i];
-  };
-  auto linear = [&](const int g[3]) {
-    return (g[0] - ext[0]) + static_cast<vtkIdType>(dims[0]) *
+  auto greater = [&](vtkIdType q, vtkIdType i)
+  { return p.OpacityMode ? opacity[q] > opacity[i] : intensity[q] > intensity[i]; };
+  auto linear = [&](const int g[3])
+  {
+    return (g[0] - ext[0]) +
+      static_cast<vtkIdType>(dims[0]) *
       ((g[1] - ext[2]) + static_cast<vtkIdType>(dims[1]) * (g[2] - ext[4]));
   };
 
@@ -97,95 +100,98 @@ void Run(vtkImageData* input, const T* scalars, int components, const Parameters
     r.SpectralObscurance.assign(3 * on, 0.0);
   }
 
-  vtkSMPTools::For(0, on, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType oi = begin; oi < end; ++oi)
+  vtkSMPTools::For(0, on,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const int i[3] = { oext[0] + static_cast<int>(oi % odims[0]),
-        oext[2] + static_cast<int>((oi / odims[0]) % odims[1]),
-        oext[4] + static_cast<int>(oi / (static_cast<vtkIdType>(odims[0]) * odims[1])) };
-      const vtkIdType self = linear(i);
-      double sum = 0.0;
-      double colour[3] = { 0, 0, 0 };
-      for (const Vec& u : directions)
+      for (vtkIdType oi = begin; oi < end; ++oi)
       {
-        const double v[3] = { u[0] / sp[0], u[1] / sp[1], u[2] / sp[2] };
-        int m = 0;
-        for (int j = 1; j < 3; ++j)
+        const int i[3] = { oext[0] + static_cast<int>(oi % odims[0]),
+          oext[2] + static_cast<int>((oi / odims[0]) % odims[1]),
+          oext[4] + static_cast<int>(oi / (static_cast<vtkIdType>(odims[0]) * odims[1])) };
+        const vtkIdType self = linear(i);
+        double sum = 0.0;
+        double colour[3] = { 0, 0, 0 };
+        for (const Vec& u : directions)
         {
-          if (std::abs(v[j]) > std::abs(v[m]))
+          const double v[3] = { u[0] / sp[0], u[1] / sp[1], u[2] / sp[2] };
+          int m = 0;
+          for (int j = 1; j < 3; ++j)
           {
-            m = j;
+            if (std::abs(v[j]) > std::abs(v[m]))
+            {
+              m = j;
+            }
           }
-        }
-        const int sigma = v[m] > 0 ? 1 : -1;
-        double slope[3];
-        int key[3];
-        for (int j = 0; j < 3; ++j)
-        {
-          slope[j] = v[j] / v[m];
-          key[j] = i[j] - static_cast<int>(std::floor(i[m] * slope[j] + 0.5));
-        }
-        double contribution = 1.0;
-        const double* occluderColour = nullptr;
-        double rgb[3];
-        for (int k = 1;; ++k)
-        {
-          int q[3];
-          q[m] = i[m] + sigma * k;
-          bool inside = true;
+          const int sigma = v[m] > 0 ? 1 : -1;
+          double slope[3];
+          int key[3];
           for (int j = 0; j < 3; ++j)
           {
-            if (j != m)
-            {
-              q[j] = key[j] + static_cast<int>(std::floor(q[m] * slope[j] + 0.5));
-            }
-            inside = inside && q[j] >= ext[2 * j] && q[j] <= ext[2 * j + 1];
+            slope[j] = v[j] / v[m];
+            key[j] = i[j] - static_cast<int>(std::floor(i[m] * slope[j] + 0.5));
           }
-          if (!inside)
+          double contribution = 1.0;
+          const double* occluderColour = nullptr;
+          double rgb[3];
+          for (int k = 1;; ++k)
           {
-            break;
-          }
-          const vtkIdType qi = linear(q);
-          if (greater(qi, self))
-          {
-            double d2 = 0.0;
+            int q[3];
+            q[m] = i[m] + sigma * k;
+            bool inside = true;
             for (int j = 0; j < 3; ++j)
             {
-              const double dj = sp[j] * (q[j] - i[j]);
-              d2 += dj * dj;
-            }
-            const double d = std::sqrt(d2);
-            if (d <= p.MaxDistance)
-            {
-              contribution = Rho(p.DistanceFunction, d, p.MaxDistance);
-              if (p.Colour)
+              if (j != m)
               {
-                p.Colour->GetColor(static_cast<double>(scalars[qi * components + p.Component]), rgb);
-                occluderColour = rgb;
+                q[j] = key[j] + static_cast<int>(std::floor(q[m] * slope[j] + 0.5));
               }
+              inside = inside && q[j] >= ext[2 * j] && q[j] <= ext[2 * j + 1];
             }
-            break;
+            if (!inside)
+            {
+              break;
+            }
+            const vtkIdType qi = linear(q);
+            if (greater(qi, self))
+            {
+              double d2 = 0.0;
+              for (int j = 0; j < 3; ++j)
+              {
+                const double dj = sp[j] * (q[j] - i[j]);
+                d2 += dj * dj;
+              }
+              const double d = std::sqrt(d2);
+              if (d <= p.MaxDistance)
+              {
+                contribution = Rho(p.DistanceFunction, d, p.MaxDistance);
+                if (p.Colour)
+                {
+                  p.Colour->GetColor(
+                    static_cast<double>(scalars[qi * components + p.Component]), rgb);
+                  occluderColour = rgb;
+                }
+              }
+              break;
+            }
+          }
+          sum += contribution;
+          if (p.Colour)
+          {
+            for (int c = 0; c < 3; ++c)
+            {
+              colour[c] += occluderColour ? contribution * occluderColour[c] : p.Ambient[c];
+            }
           }
         }
-        sum += contribution;
+        r.Obscurance[oi] = sum / nd;
         if (p.Colour)
         {
           for (int c = 0; c < 3; ++c)
           {
-            colour[c] += occluderColour ? contribution * occluderColour[c] : p.Ambient[c];
+            r.SpectralObscurance[3 * oi + c] = colour[c] / nd;
           }
         }
       }
-      r.Obscurance[oi] = sum / nd;
-      if (p.Colour)
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          r.SpectralObscurance[3 * oi + c] = colour[c] / nd;
-        }
-      }
-    }
-  });
+    });
 }
 } // namespace
 

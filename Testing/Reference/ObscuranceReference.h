@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Brute-force obscurance, written straight from the definition in vtkImageObscurance.h and
 // independent of the filter's code (its own icosphere, its own line walk, no stack, no
 // tables).  Slow on purpose: O(voxels x directions x line length).  Used by the unit tests
@@ -31,7 +33,7 @@ struct Parameters
 
 struct Result
 {
-  std::vector<double> Obscurance;        // one per output voxel, x fastest
+  std::vector<double> Obscurance;         // one per output voxel, x fastest
   std::vector<double> SpectralObscurance; // three per output voxel when a colour is set
 };
 

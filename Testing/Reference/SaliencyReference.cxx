@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "SaliencyReference.h"
 
 #include <algorithm>
@@ -141,9 +143,8 @@ View Viewpoint(const std::vector<double>& alpha, const std::vector<double>& sali
   {
     slope[j] = v[j] / v[major];
   }
-  auto offset = [&](int j, int t) {
-    return j == major ? t : static_cast<int>(std::floor(t * slope[j] + 0.5));
-  };
+  auto offset = [&](int j, int t)
+  { return j == major ? t : static_cast<int>(std::floor(t * slope[j] + 0.5)); };
 
   View view;
   std::map<std::pair<int, int>, double> rays; // key -> prod(1 - alpha) over the line

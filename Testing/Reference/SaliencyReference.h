@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Brute-force voxel saliency and viewpoint saliency, written straight from the definitions in
 // vtkImageSaliency.h and vtkViewpointSaliency.h and independent of the filters' code (no
 // slice decomposition, no sweeps: every voxel's neighbourhood and every voxel's line to the

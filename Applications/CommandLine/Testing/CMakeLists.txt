@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests of the `obscurance` program: the option parser (Catch2), runs of the program on small
 # volumes in every input format written by make_test_volumes.py (outputs re-read and compared
 # with the library's result by check_cli.py), every render mode, and the error messages for

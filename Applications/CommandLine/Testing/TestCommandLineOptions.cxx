@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The `obscurance` option parser: defaults, every option's effect, the error for each kind
 // of bad input (named flag, value, range, combination), and random argument lists (never a
 // crash; every error names something).
@@ -13,8 +15,8 @@
 
 namespace
 {
-ParseOutcome Parse(const std::vector<std::string>& arguments, ObscuranceCommandLineOptions& o,
-  std::string& error)
+ParseOutcome Parse(
+  const std::vector<std::string>& arguments, ObscuranceCommandLineOptions& o, std::string& error)
 {
   return ParseObscuranceCommandLine(arguments, o, error);
 }
@@ -68,17 +70,16 @@ TEST_CASE("Options: every option reaches the struct", "[cli]")
   ObscuranceCommandLineOptions o;
   std::string error;
   const std::vector<std::string> arguments = { "--input", "ct.raw", "--raw-dims", "4,5,6",
-    "--raw-type", "int16", "--raw-spacing", "0.5,1,2.5", "--raw-origin", "-1,0,1e2",
-    "--raw-endian", "big", "--raw-header-bytes", "128", "--array", "density", "--component",
-    "0", "--preset", "ct-soft-tissue", "--tf-units", "relative", "--directions", "162",
-    "--dmax", "12.5", "--rho", "exponential", "--density", "opacity", "--spectral",
-    "--ambient", "1,0.5,0", "--saliency", "--saliency-radius", "1", "--saliency-weight",
-    "uniform", "--viewpoints", "42", "--output", "out.VTI", "--png", "img.png", "--mode",
-    "plain,spectral", "--mode", "saliency-map", "--size", "320x200", "--azimuth", "-45",
-    "--elevation", "89.5", "--roll", "180", "--zoom", "1.5", "--background", "0,0,0", "--low", "0.25",
-    "--high=0.75", "--ambient-only", "--saliency-opacity", "multiply", "--saliency-threshold",
-    "0.3", "--saliency-gain", "2", "--sample-distance", "0.25", "--report-json", "r.json",
-    "--quiet", "--no-progress" };
+    "--raw-type", "int16", "--raw-spacing", "0.5,1,2.5", "--raw-origin", "-1,0,1e2", "--raw-endian",
+    "big", "--raw-header-bytes", "128", "--array", "density", "--component", "0", "--preset",
+    "ct-soft-tissue", "--tf-units", "relative", "--directions", "162", "--dmax", "12.5", "--rho",
+    "exponential", "--density", "opacity", "--spectral", "--ambient", "1,0.5,0", "--saliency",
+    "--saliency-radius", "1", "--saliency-weight", "uniform", "--viewpoints", "42", "--output",
+    "out.VTI", "--png", "img.png", "--mode", "plain,spectral", "--mode", "saliency-map", "--size",
+    "320x200", "--azimuth", "-45", "--elevation", "89.5", "--roll", "180", "--zoom", "1.5",
+    "--background", "0,0,0", "--low", "0.25", "--high=0.75", "--ambient-only", "--saliency-opacity",
+    "multiply", "--saliency-threshold", "0.3", "--saliency-gain", "2", "--sample-distance", "0.25",
+    "--report-json", "r.json", "--quiet", "--no-progress" };
   REQUIRE(Parse(arguments, o, error) == ParseOutcome::Run);
   CHECK(o.Input == "ct.raw");
   CHECK(o.Raw);
@@ -127,8 +128,7 @@ TEST_CASE("Options: every option reaches the struct", "[cli]")
   CHECK(o.Quiet);
   CHECK(o.Progress == 0);
 
-  REQUIRE(Parse({ "--phantom", "cube", "--phantom-size", "32", "--output", "c.vti",
-                  "--best-view" },
+  REQUIRE(Parse({ "--phantom", "cube", "--phantom-size", "32", "--output", "c.vti", "--best-view" },
             o, error) == ParseOutcome::Run);
   CHECK(o.Phantom == "cube");
   CHECK(o.PhantomSize == 32);
@@ -152,7 +152,8 @@ TEST_CASE("Options: every option reaches the struct", "[cli]")
 TEST_CASE("Options: bad flags and values name what is wrong", "[cli]")
 {
   const std::vector<std::string> base = { "in.vti", "--png", "a.png" };
-  auto with = [&](std::vector<std::string> extra) {
+  auto with = [&](std::vector<std::string> extra)
+  {
     std::vector<std::string> all = base;
     all.insert(all.end(), extra.begin(), extra.end());
     return all;
@@ -222,8 +223,8 @@ TEST_CASE("Options: bad flags and values name what is wrong", "[cli]")
   ExpectError(with({ "--dicom-series", "" }), "--dicom-series: empty series");
   ExpectError({ "--phantom", "cube", "--dicom-series", "2", "--png", "a.png" },
     "--dicom-series: needs a DICOM folder");
-  ExpectError(with({ "--raw-dims", "2,2,2", "--dicom-series", "2" }),
-    "--dicom-series: needs a DICOM folder");
+  ExpectError(
+    with({ "--raw-dims", "2,2,2", "--dicom-series", "2" }), "--dicom-series: needs a DICOM folder");
 }
 
 TEST_CASE("Options: the view-up vector and the DICOM series", "[cli]")
@@ -247,9 +248,9 @@ TEST_CASE("Options: extreme but valid values", "[cli]")
 {
   ObscuranceCommandLineOptions o;
   std::string error;
-  REQUIRE(Parse({ "in.vti", "--png", "a.png", "--directions", "2562", "--dmax", "1e-300",
-                  "--size", "16x8192", "--azimuth", "-360", "--elevation", "-90", "--zoom",
-                  "100", "--low", "0.5", "--high", "0.5", "--saliency-gain", "0" },
+  REQUIRE(Parse({ "in.vti", "--png", "a.png", "--directions", "2562", "--dmax", "1e-300", "--size",
+                  "16x8192", "--azimuth", "-360", "--elevation", "-90", "--zoom", "100", "--low",
+                  "0.5", "--high", "0.5", "--saliency-gain", "0" },
             o, error) == ParseOutcome::Run);
   CHECK(o.MaxDistance == 1e-300);
   CHECK(o.Height == 8192);
@@ -259,10 +260,10 @@ TEST_CASE("Options: extreme but valid values", "[cli]")
 TEST_CASE("Options: random argument lists never crash and errors name something", "[cli]")
 {
   const std::vector<std::string> words = { "--png", "a.png", "--output", "o.vti", "in.vti",
-    "--phantom", "cube", "--mode", "plain,obscurance", "--directions", "42", "12", "--dmax",
-    "nan", "-1", "1e9", "--size", "64x64", "--best-view", "--azimuth", "--raw-dims", "2,2,2",
-    "--tf", "--preset", "mri", "", "=", "--", "-", "--low=0.2", "--high", "0.1", "--quiet",
-    "--spectral", "\xff\xfe", "--ambient", "1,1,1", "--use-input-obscurance" };
+    "--phantom", "cube", "--mode", "plain,obscurance", "--directions", "42", "12", "--dmax", "nan",
+    "-1", "1e9", "--size", "64x64", "--best-view", "--azimuth", "--raw-dims", "2,2,2", "--tf",
+    "--preset", "mri", "", "=", "--", "-", "--low=0.2", "--high", "0.1", "--quiet", "--spectral",
+    "\xff\xfe", "--ambient", "1,1,1", "--use-input-obscurance" };
   std::mt19937 engine(11);
   int runs = 0;
   for (int trial = 0; trial < 5000; ++trial)
@@ -271,7 +272,8 @@ TEST_CASE("Options: random argument lists never crash and errors name something"
     const int count = std::uniform_int_distribution<int>(0, 8)(engine);
     for (int i = 0; i < count; ++i)
     {
-      arguments.push_back(words[std::uniform_int_distribution<std::size_t>(0, words.size() - 1)(engine)]);
+      arguments.push_back(
+        words[std::uniform_int_distribution<std::size_t>(0, words.size() - 1)(engine)]);
     }
     ObscuranceCommandLineOptions o;
     std::string error;
@@ -299,11 +301,12 @@ TEST_CASE("ObscuranceArgumentParser: the rules every program shares", "[cli]")
   bool flag = false;
   ObscuranceArgumentParser p;
   p.AddSwitch("-f,--flag", [&] { flag = true; });
-  p.AddOption("--count", [&](const std::string& f, const std::string& v) {
-    return p.Int(f, v, -5, 5, count);
-  });
+  p.AddOption("--count",
+    [&](const std::string& f, const std::string& v) { return p.Int(f, v, -5, 5, count); });
   p.AddOption(
-    "--name", [&](const std::string&, const std::string& v) {
+    "--name",
+    [&](const std::string&, const std::string& v)
+    {
       names.push_back(v);
       return true;
     },

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Measures wood-grain banding in the program's renders, with and without jittering.
 
     check_banding.py --exe PATH --work FOLDER [--json FILE]

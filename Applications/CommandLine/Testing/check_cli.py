@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Runs the `obscurance` program on the test volumes and checks what it writes.
 
     check_cli.py --exe PATH --data FOLDER --work FOLDER CASE

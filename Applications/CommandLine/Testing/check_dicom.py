@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Checks DICOM reading against series written independently with pydicom.
 
     check_dicom.py --exe PATH --series FOLDER CASE

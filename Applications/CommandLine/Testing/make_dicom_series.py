@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Writes DICOM CT series of known geometry with pydicom, independently of VTK and vtk-dicom.
 
 Each series is a 40 x 36 (columns x rows) int16 image per slice, 12 slices (PixelSpacing

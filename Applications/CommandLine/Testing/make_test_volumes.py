@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Writes the small volumes the `obscurance` program's tests read, in every input format.
 
     make_test_volumes.py OUTPUT_FOLDER

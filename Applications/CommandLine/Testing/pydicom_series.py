@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Writes the pydicom test series (make_dicom_series.py) with pydicom from the package registry.
 
     pydicom_series.py VENV OUT

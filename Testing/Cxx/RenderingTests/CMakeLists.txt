@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Obscurance-shading rendering tests (vtkObscuranceVolumeShading), VTK style: functions
 # `int Test<Name>(int argc, char* argv[])` in one driver executable.  Tests with a baseline
 # compare the window with Testing/Data/Baseline/<Name>.png (-V) through

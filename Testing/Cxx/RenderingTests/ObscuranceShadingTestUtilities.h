@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Helpers shared by the obscurance-shading rendering tests: small phantom scenes, their
 // obscurance, frame capture without re-rendering, and an error catcher.
 #ifndef ObscuranceShadingTestUtilities_h

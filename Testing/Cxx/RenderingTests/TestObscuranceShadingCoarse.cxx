@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // An obscurance on a coarser grid (vtkImageObscurancePreview's) is sampled through the affine
 // map between the two grids' texture coordinates: the image equals, within 8-bit tolerance,
 // the one rendered with the same obscurance upsampled on the CPU (trilinear, clamped at the
@@ -128,8 +130,8 @@ int TestObscuranceShadingCoarse(int, char*[])
   coarse->GetDimensions(N);
   padded->SetDimensions(N[0] + 1, N[1], N[2]);
   padded->SetSpacing(coarse->GetSpacing());
-  padded->SetOrigin(
-    coarse->GetOrigin()[0] - coarse->GetSpacing()[0], coarse->GetOrigin()[1], coarse->GetOrigin()[2]);
+  padded->SetOrigin(coarse->GetOrigin()[0] - coarse->GetSpacing()[0], coarse->GetOrigin()[1],
+    coarse->GetOrigin()[2]);
   vtkNew<vtkFloatArray> paddedValues;
   paddedValues->SetName("Obscurance");
   paddedValues->SetNumberOfTuples(padded->GetNumberOfPoints());

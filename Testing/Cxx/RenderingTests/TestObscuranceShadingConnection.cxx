@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // A shading connected to the obscurance filter's output port follows the pipeline: an
 // upstream change (a new input size, an edited transfer function) shows on the next frame
 // with no manual Update(), where a shading given the filter's output image would refuse
@@ -41,7 +43,8 @@ int TestObscuranceShadingConnection(int, char*[])
   resize->SetOutputDimensions(40, 40, 40);
   window->Render();
   ok &= Check(view.Shading->IsActive(),
-    std::string("a new input size is followed (refusal: ") + view.Shading->GetRefusalReason() + ")");
+    std::string("a new input size is followed (refusal: ") + view.Shading->GetRefusalReason() +
+      ")");
   ok &= Check(obscurance->GetOutput()->GetDimensions()[0] == 40, "the filter was updated");
 
   // An in-place edit of the opacity function: a new obscurance, no manual update.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The concave corner of the cube phantom is darker with obscurance than without, and darker
 // relative to the plain image than the middle of the floor is: pixels are read back at the
 // screen positions of two points of the floor's surface.

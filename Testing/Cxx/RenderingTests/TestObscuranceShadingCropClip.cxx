@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Cropping and clipping planes keep working with obscurance shading: the vessel-tree phantom
 // cropped to half its x range and cut by an oblique clipping plane, obscurance-modulated.
 // (TestObscuranceShadingIdentity checks that with O = 1 the same set-up gives the plain

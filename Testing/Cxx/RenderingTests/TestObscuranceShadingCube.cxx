@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Fig. 4, first row: the cube phantom (three opaque walls, green, blue and white) shaded with
 // spectral obscurance (colour bleeding) for the four rho functions, left to right
 // all-or-nothing, linear, exponential and square root.  64^3 here (the paper's is 128^3).

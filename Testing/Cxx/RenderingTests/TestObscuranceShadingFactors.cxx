@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The shading multiplies by the obscurance for real, pixel by pixel, on a 64^3 vessel phantom
 // in 128x128 windows:
 // - Modulate with a constant O = c: the image is c times the plain one, for several c;
@@ -37,12 +39,12 @@ double TexelFactor(double c)
 struct ScaledComparison
 {
   double MaxError = 0.0;
-  int PlainMaximum = 0;       ///< the brightest plain value compared
+  int PlainMaximum = 0;      ///< the brightest plain value compared
   std::size_t LitPixels = 0; ///< pixels whose plain value is not black
 };
 
-ScaledComparison CompareScaled(const Pixels& shaded, const Pixels& plain, int width,
-  const double factor[3], int x0, int x1)
+ScaledComparison CompareScaled(
+  const Pixels& shaded, const Pixels& plain, int width, const double factor[3], int x0, int x1)
 {
   ScaledComparison r;
   const std::size_t pixels = plain.size() / 3;
@@ -71,8 +73,8 @@ bool CheckScaled(const ScaledComparison& r, double tolerance, const std::string&
 {
   std::printf("%s: largest error %.3f levels, brightest plain value %d, %zu lit pixels\n",
     what.c_str(), r.MaxError, r.PlainMaximum, r.LitPixels);
-  return ObscuranceShadingTest::Check(r.PlainMaximum >= 128 && r.LitPixels >= 100,
-           what + ": bright enough to test a factor") &
+  return ObscuranceShadingTest::Check(
+           r.PlainMaximum >= 128 && r.LitPixels >= 100, what + ": bright enough to test a factor") &
     ObscuranceShadingTest::Check(r.MaxError <= tolerance, what + ": within the tolerance");
 }
 
@@ -131,16 +133,16 @@ int TestObscuranceShadingFactors(int, char*[])
   // Modulate: the whole shaded colour times O.
   for (const double c : { 0.25, 0.5, 0.8 })
   {
-    view.Shading->SetObscuranceImage(
-      Obscurance(vessels, [c](int) { return static_cast<float>(c); }, white));
+    view.Shading->SetObscuranceImage(Obscurance(
+      vessels, [c](int) { return static_cast<float>(c); }, white));
     const double f = TexelFactor(c);
     compare(f, f, f, 1.0, "Modulate, O = " + std::to_string(c));
   }
 
   // AmbientOnly: ambient lighting only gives c x plain; diffuse and specular only, plain.
   const double c = 0.4, f = TexelFactor(c);
-  view.Shading->SetObscuranceImage(
-    Obscurance(vessels, [c](int) { return static_cast<float>(c); }, white));
+  view.Shading->SetObscuranceImage(Obscurance(
+    vessels, [c](int) { return static_cast<float>(c); }, white));
   view.Shading->AmbientOnlyOn();
   view.Property->SetAmbient(1.0);
   view.Property->SetDiffuse(0.0);
@@ -186,7 +188,8 @@ int TestObscuranceShadingFactors(int, char*[])
 
   // Spectral: a factor per channel.
   const float spectral[3] = { 1.0f, 0.6f, 0.3f };
-  view.Shading->SetObscuranceImage(Obscurance(vessels, [](int) { return 1.0f; }, spectral));
+  view.Shading->SetObscuranceImage(Obscurance(
+    vessels, [](int) { return 1.0f; }, spectral));
   view.Shading->SetModeToSpectral();
   compare(TexelFactor(spectral[0]), TexelFactor(spectral[1]), TexelFactor(spectral[2]), 1.0,
     "Spectral, SO = (1, 0.6, 0.3)");

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Textures and uniforms hold on every frame: the first one (install + shader build), frames
 // that reuse the shader, frames after a rebuild forced by us (AmbientOnly) or by VTK (the
 // volume property's Shade), and parameter changes that must not rebuild.  VTK 9.1 raises

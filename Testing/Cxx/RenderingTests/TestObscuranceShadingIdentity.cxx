@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // With O = 1 everywhere the image equals the plain rendering exactly (pixel buffers compared
 // byte for byte), whatever the options: shading on or off, AmbientOnly, Spectral with SO = 1,
 // Low = High, saliency that keeps the opacity, cropping and clipping planes, and a

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Low = High (section 5.1's hard split) in the real shader: obscurance above the split becomes
 // 1, below it 0, at it (0 or 1) keeps its value, with no division anywhere (the remap is two
 // comparisons); a constant field renders exactly like the field it is mapped to.  NaN
@@ -21,7 +23,8 @@ int TestObscuranceShadingLowEqualsHigh(int, char*[])
   view.Shading->SetVolume(view.Volume);
   bool ok = true;
 
-  auto render = [&](float o, double low, double high) {
+  auto render = [&](float o, double low, double high)
+  {
     view.Shading->SetObscuranceImage(ConstantObscurance(vessels, o));
     view.Shading->SetLowHigh(low, high);
     window->Render();
@@ -45,8 +48,8 @@ int TestObscuranceShadingLowEqualsHigh(int, char*[])
   view.Shading->SetLowHigh(0.3, 0.3);
   view.Shading->SetLow(nan);
   view.Shading->SetHigh(nan);
-  ok &= Check(view.Shading->GetLow() == 0.3 && view.Shading->GetHigh() == 0.3,
-    "NaN Low or High is ignored");
+  ok &= Check(
+    view.Shading->GetLow() == 0.3 && view.Shading->GetHigh() == 0.3, "NaN Low or High is ignored");
   view.Shading->SetLowHigh(nan, 0.6);
   ok &= Check(view.Shading->GetLow() == 0.3 && view.Shading->GetHigh() == 0.3,
     "SetLowHigh with a NaN is ignored");

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Fig. 1: the low/high thresholds of section 5.1 on the vessel-tree phantom (a stand-in for
 // the paper's CT body), left to right (low, high) = (0, 1), (0.4, 0.6), and (0.6, 0.7) with
 // every structure white.  Baseline: Testing/Data/Baseline/TestObscuranceShadingLowHigh.png

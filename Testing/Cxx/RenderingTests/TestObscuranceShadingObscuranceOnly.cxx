@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // A Fig. 5-like view: the obscurance volume itself (ObscuranceOnly: grey O with the volume's
 // opacity) of the vessel-tree phantom (a stand-in for the aneurism) for three maximum
 // distances, left to right dmax = 4, 16 and 64 voxels: larger dmax, darker obscurance.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkObscuranceVolumeShading is wrapped: it imports with the system Python and its API
 (enums, clamping, defaults) behaves as documented.  No rendering (no display needed)."""
 import sys

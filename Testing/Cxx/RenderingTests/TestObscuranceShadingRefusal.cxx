@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Set-ups the shading cannot honour are refused with a clear error and the volume then
 // renders exactly as without obscurance: block splitting (SetPartitions), an obscurance of
 // other dimensions, a missing array, a CPU mapper.  Missing optional data gives a warning

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Fig. 7: saliency-driven opacity on the GPU, on the vessel-tree phantom: (a) obscurance
 // shading without saliency, (b) ThresholdGain with threshold 0.2 and gain 1 (voxels of low
 // saliency transparent, the others unchanged), (c) threshold 0.2 and gain 2 (the others twice

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The GPU saliency-opacity modes (Multiply; ThresholdGain with gain 1 and 2) equal
 // vtkImageSaliencyOpacity followed by a plain rendering of its "ModulatedOpacity", on a 64^3
 // vessel phantom whose saliency comes from vtkImageSaliency.  The plain rendering draws a
@@ -176,8 +178,7 @@ int TestObscuranceShadingSaliencyOpacity(int, char*[])
     cpuFilter->SetThreshold(0.21);
     cpuFilter->SetGain(mode.Gain);
     cpuFilter->Update();
-    vtkDataArray* modulated =
-      cpuFilter->GetOutput()->GetPointData()->GetArray("ModulatedOpacity");
+    vtkDataArray* modulated = cpuFilter->GetOutput()->GetPointData()->GetArray("ModulatedOpacity");
     ok &= Check(modulated != nullptr, what + ": vtkImageSaliencyOpacity ran");
     if (!modulated)
     {
@@ -195,8 +196,8 @@ int TestObscuranceShadingSaliencyOpacity(int, char*[])
     std::printf("%s: GPU against CPU + plain rendering: largest %d levels, mean %.4f; "
                 "against the unmodulated image: largest %d, %zu values by more than 2\n",
       what.c_str(), d.Maximum, d.Mean, effect.Maximum, effect.Beyond2);
-    ok &= Check(
-      effect.Maximum >= 50 && effect.Beyond2 >= 300, what + ": the mode changes the image");
+    ok &=
+      Check(effect.Maximum >= 50 && effect.Beyond2 >= 300, what + ": the mode changes the image");
     ok &= Check(d.Maximum <= 2 && d.Mean < 0.05, what + ": GPU equals CPU + plain rendering");
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
