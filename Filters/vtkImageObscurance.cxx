@@ -55,6 +55,88 @@ vtkMTimeType vtkImageObscurance::GetMTime()
 }
 
 //------------------------------------------------------------------------------
+namespace vtkObscuranceDefaults
+{
+int NumberOfDirections()
+{
+  return obscurance::DefaultNumberOfDirections;
+}
+
+double MaxDistance()
+{
+  return obscurance::AutomaticMaxDistanceFactor;
+}
+
+int DistanceFunction()
+{
+  return obscurance::DefaultDistanceFunction;
+}
+}
+
+//------------------------------------------------------------------------------
+bool vtkImageObscurance::IsValidNumberOfDirections(int count)
+{
+  return obscurance::IsValidDirectionCount(count);
+}
+
+int vtkImageObscurance::GetNumberOfValidDirectionCounts()
+{
+  return obscurance::NumberOfDirectionCounts;
+}
+
+int vtkImageObscurance::GetValidDirectionCount(int index)
+{
+  return index >= 0 && index < obscurance::NumberOfDirectionCounts
+    ? obscurance::DirectionCounts[index]
+    : 0;
+}
+
+const char* vtkImageObscurance::GetValidDirectionCountsAsString()
+{
+  return obscurance::DirectionCountsText();
+}
+
+int vtkImageObscurance::GetDefaultNumberOfDirections()
+{
+  return obscurance::DefaultNumberOfDirections;
+}
+
+const char* vtkImageObscurance::GetDistanceFunctionName(int function)
+{
+  return obscurance::DistanceFunctionName(function);
+}
+
+const char* vtkImageObscurance::GetDistanceFunctionOptionName(int function)
+{
+  return obscurance::DistanceFunctionOptionName(function);
+}
+
+const char* vtkImageObscurance::GetDistanceFunctionOptionNamesAsString()
+{
+  return obscurance::DistanceFunctionOptionNamesText();
+}
+
+int vtkImageObscurance::GetDistanceFunctionFromName(const char* name)
+{
+  return obscurance::DistanceFunctionFromName(name);
+}
+
+double vtkImageObscurance::ComputeAutomaticMaxDistance(const double spacing[3])
+{
+  return obscurance::AutomaticMaxDistance(spacing);
+}
+
+const char* vtkImageObscurance::GetObscuranceArrayName()
+{
+  return obscurance::ObscuranceArrayName;
+}
+
+const char* vtkImageObscurance::GetSpectralObscuranceArrayName()
+{
+  return obscurance::SpectralObscuranceArrayName;
+}
+
+//------------------------------------------------------------------------------
 bool vtkImageObscurance::GetDirections(int count, vtkDoubleArray* directions)
 {
   if (!directions)

@@ -97,6 +97,38 @@ public:
 
   ///@{
   /**
+   * The settings every front end shares, as the core defines them once
+   * (Core/obscurance/Settings.h and Directions.h): the programs, the Python wrapping and the
+   * ParaView plugin's tests read them here rather than keeping a copy.
+   * - IsValidNumberOfDirections: true for 12, 42, 162, 642 and 2562;
+   *   GetNumberOfValidDirectionCounts and GetValidDirectionCount(i) list them, lowest first
+   *   (0 outside the range); GetValidDirectionCountsAsString: "12, 42, 162, 642 or 2562".
+   * - GetDefaultNumberOfDirections: 42.
+   * - GetDistanceFunctionName(f): "AllOrNothing", "Linear", "Exponential", "SquareRoot";
+   *   GetDistanceFunctionOptionName(f): the command line's "all-or-nothing", "linear",
+   *   "exponential", "sqrt", and GetDistanceFunctionOptionNamesAsString the list of them;
+   *   GetDistanceFunctionFromName: the function of either spelling (any case, with or
+   *   without spaces or hyphens), -1 for any other text.
+   * - ComputeAutomaticMaxDistance(spacing): the automatic dmax, 64 times the smallest
+   *   spacing's magnitude.
+   * - GetObscuranceArrayName, GetSpectralObscuranceArrayName: the output arrays' names.
+   */
+  static bool IsValidNumberOfDirections(int count);
+  static int GetNumberOfValidDirectionCounts();
+  static int GetValidDirectionCount(int index);
+  static const char* GetValidDirectionCountsAsString();
+  static int GetDefaultNumberOfDirections();
+  static const char* GetDistanceFunctionName(int function);
+  static const char* GetDistanceFunctionOptionName(int function);
+  static const char* GetDistanceFunctionOptionNamesAsString();
+  static int GetDistanceFunctionFromName(const char* name);
+  static double ComputeAutomaticMaxDistance(const double spacing[3]);
+  static const char* GetObscuranceArrayName();
+  static const char* GetSpectralObscuranceArrayName();
+  ///@}
+
+  ///@{
+  /**
    * On: the output also carries the input's point arrays (for the output extent), so that
    * one image holds the scalars to render and their obscurance (ParaView's Obscurance filter
    * turns it on).  "Obscurance" stays the active scalars.  Default off.

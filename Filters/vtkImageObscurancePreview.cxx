@@ -28,6 +28,10 @@ vtkCxxSetObjectMacro(vtkImageObscurancePreview, OpacityTransferFunction, vtkPiec
 
 //------------------------------------------------------------------------------
 vtkImageObscurancePreview::vtkImageObscurancePreview()
+  : ShrinkFactor(obscurance::DefaultShrinkFactor)
+  , NumberOfDirections(obscurance::DefaultPreviewDirections)
+  , MaxDistance(obscurance::AutomaticMaxDistanceFactor)
+  , DistanceFunction(obscurance::DefaultDistanceFunction)
 {
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);

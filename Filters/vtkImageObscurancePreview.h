@@ -123,11 +123,12 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int ShrinkFactor = 2;
-  int NumberOfDirections = 12;
-  double MaxDistance = 64.0;
+  // The defaults are the core's (obscurance/Preview.h, Settings.h), set by the constructor.
+  int ShrinkFactor;
+  int NumberOfDirections;
+  double MaxDistance;
   bool AutomaticMaxDistance = true;
-  int DistanceFunction = 3;
+  int DistanceFunction;
   int DensityMode = 0;
   vtkPiecewiseFunction* OpacityTransferFunction = nullptr;
   int InputComponent = 0;

@@ -18,8 +18,10 @@
  *   scalar itself, independent of any transfer function), Opacity = 1 (the scalar's opacity
  *   under OpacityTransferFunction);
  * - NumberOfDirections: 12, 42, 162, 642 or 2562 (icosphere levels 0..4); any other value
- *   makes RequestData fail with an error.  Default 42.  From the rendered images' error
- *   (docs/error-vs-runtime.md): 42 while editing a transfer function (12 while a slider
+ *   makes RequestData fail with an error.  Default 42 (vtkImageObscurance's static
+ *   GetDefaultNumberOfDirections and IsValidNumberOfDirections give the core's).  From
+ *   the rendered images' error (docs/error-vs-runtime.md): 42 while editing a transfer
+ *   function (12 while a slider
  *   moves still puts the shadows in the right places), 162 for a final image;
  * - MaxDistance: dmax in world units, positive and finite (anything else makes RequestData
  *   fail with an error); setting it turns AutomaticMaxDistance off;
@@ -41,9 +43,19 @@
 #ifndef vtkObscuranceParameterMacros_h
 #define vtkObscuranceParameterMacros_h
 
+#include "vtkObscuranceFiltersModule.h" // for export macro
 #include "vtkSetGet.h"
 
 class vtkPiecewiseFunction;
+
+/// The shared parameters' defaults, as the core defines them (obscurance/Settings.h).
+namespace vtkObscuranceDefaults
+{
+VTKOBSCURANCEFILTERS_EXPORT int NumberOfDirections();
+/// MaxDistance before an input resolves the automatic one: the automatic factor (spacing 1).
+VTKOBSCURANCEFILTERS_EXPORT double MaxDistance();
+VTKOBSCURANCEFILTERS_EXPORT int DistanceFunction();
+}
 
 // clang-format off
 #define vtkObscuranceParametersMacro()                                                         \
@@ -85,10 +97,10 @@ class vtkPiecewiseFunction;
 #define vtkObscuranceParameterMembersMacro()                                                   \
   /* MaxDistance for the given spacing, resolving the automatic default. */                    \
   double ResolveMaxDistance(const double spacing[3]) const;                                    \
-  int NumberOfDirections = 42;                                                                 \
-  double MaxDistance = 64.0;                                                                   \
+  int NumberOfDirections = vtkObscuranceDefaults::NumberOfDirections();                        \
+  double MaxDistance = vtkObscuranceDefaults::MaxDistance();                                   \
   bool AutomaticMaxDistance = true;                                                            \
-  int DistanceFunction = SquareRoot;                                                           \
+  int DistanceFunction = vtkObscuranceDefaults::DistanceFunction();                            \
   int DensityMode = Intensity;                                                                 \
   vtkPiecewiseFunction* OpacityTransferFunction = nullptr;                                     \
   int InputComponent = 0

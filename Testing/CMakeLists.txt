@@ -25,7 +25,8 @@ set(unit_tests
   Cxx/TestVisibleSweep.cxx
   Cxx/TestCoreParallel.cxx
   Cxx/TestCorePiecewiseFunction.cxx
-  Cxx/TestParaViewSettings.cxx)
+  Cxx/TestParaViewSettings.cxx
+  Cxx/TestSharedSettings.cxx)
 if (OBSCURANCE_USE_OPENVDB)
   list(APPEND unit_tests Cxx/TestObscuranceVDBIO.cxx)
   # Reads vtkSparseImageObscurance's .vdb back with OpenVDB itself.

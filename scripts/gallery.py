@@ -26,6 +26,14 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import gallery_measures as measures  # noqa: E402
 
 
+def import_library(build):
+    """The build's vtkobscurance: the gallery asks the library for its settings' names."""
+    import glob
+    sys.path[:0] = glob.glob(os.path.join(build, "lib", "python3*", "dist-packages"))
+    import vtkobscurance
+    return vtkobscurance
+
+
 class Gallery:
     def __init__(self, args):
         self.exe = os.path.join(args.build, "bin", "obscurance")
@@ -39,10 +47,15 @@ class Gallery:
         self.renderer = ""
         # Every number the page prints, with the run it comes from (gallery/gallery.json).
         self.record = {"runs": {}, "measures": {}}
+        # The machine's load: a gallery timed on a loaded machine is refused by the docs test
+        # 'docs: the gallery was timed on an idle machine' (Testing/Docs/check_gallery_load.py).
+        self.load = {"cores": os.cpu_count(), "start": list(os.getloadavg()),
+                     "max_1min": os.getloadavg()[0]}
 
     def run(self, name, arguments):
         """Runs the program; returns its JSON report."""
         report = os.path.join(self.work, name + ".json")
+        self.load["max_1min"] = max(self.load["max_1min"], os.getloadavg()[0])
         command = [self.exe] + arguments + ["--report-json", report, "--size", str(self.size),
                                             "--no-progress"]
         print("$ " + " ".join(os.path.relpath(a, ROOT) if a.startswith(ROOT) else a
@@ -125,10 +138,11 @@ def main():
     g = Gallery(args)
     if not os.path.exists(g.exe):
         raise SystemExit("no %s: build the project first (scripts/setup.sh)" % g.exe)
+    library = import_library(args.build)
     os.makedirs(g.images, exist_ok=True)
     started = time.time()
     all_scenes = scenes(args)
-    directions = "12" if args.quick else "42"
+    directions = "12" if args.quick else str(library.DEFAULT_NUMBER_OF_DIRECTIONS)
 
     g.lines.append("<!-- all numbers from: gallery/gallery.json -->")
     g.text("# Gallery",
@@ -139,9 +153,10 @@ def main():
            "wood-grain bands: [banding.md](banding.md)) with obscurance shading "
            "(`vtkObscuranceVolumeShading`); obscurance by `vtkImageObscurance`. Unless a "
            "caption says otherwise: %s directions, dmax 64 voxels, rho = sqrt(d/dmax), "
-           "intensity densities. Seconds are wall-clock times of this run on a shared, "
-           "loaded 2-core machine without a GPU (Mesa llvmpipe): compare them within a "
-           "table, not with benchmarks." % (args.size, args.size, directions))
+           "intensity densities. Seconds are wall-clock times of this run, whole program "
+           "runs on a %d-core machine without a GPU (Mesa llvmpipe; the load is given at the "
+           "end): compare them within a table; the benchmarks time the filters alone." %
+           (args.size, args.size, directions, os.cpu_count()))
     commands = []
     real_run = g.run
 
@@ -164,10 +179,11 @@ def main():
     volumes = {}
     for name, title, source, look, camera in all_scenes:
         volumes[name] = os.path.join(g.work, name + ".vti")
+        # The CT head is the README's picture: plain, obscurance and spectral side by side.
+        modes = "plain,obscurance,obscurance-only" + (",spectral" if name == "cthead" else "")
         r = g.run(name, source + look + camera + [
             "--directions", directions, "--saliency", "--spectral", "--viewpoints", "42",
-            "--output", volumes[name], "--png", g.png(name),
-            "--mode", "plain,obscurance,obscurance-only"])
+            "--output", volumes[name], "--png", g.png(name), "--mode", modes])
         g.run(name + "-unshaded", [volumes[name]] + look + camera + [
             "--no-shading", "--png", g.png(name + "-unshaded"), "--mode", "plain"])
         shaded = measures.difference(measures.load(g.png(name + "-plain")),
@@ -186,7 +202,8 @@ def main():
         g.table([(name + "-unshaded", "VTK default (unshaded)"),
                  (name + "-plain", "VTK Blinn-Phong"),
                  (name + "-obscurance", "obscurance (eq. 5)"),
-                 (name + "-obscurance-only", "obscurance only")])
+                 (name + "-obscurance-only", "obscurance only")] +
+                ([(name + "-spectral", "spectral obscurance")] if name == "cthead" else []))
     sweep_name, sweep_title, sweep_source, sweep_look, sweep_camera = next(
         s for s in reversed(all_scenes) if s[0] in ("aneurism", "vessels"))
     sweep_source = sweep_source + sweep_look
@@ -204,10 +221,10 @@ def main():
     # voxels most occluders are near (d << dmax), where the four functions nearly agree.
     rho_dmax = str(max(2, (256 if sweep_name == "aneurism" else args.phantom_size) // 8))
     cells, tags = [], []
-    for rho, label in (("all-or-nothing", "all-or-nothing (rho = 0)"),
-                       ("linear", "linear (d/dmax)"),
-                       ("exponential", "exponential (1 - exp(-d/dmax))"),
-                       ("sqrt", "square root (sqrt(d/dmax))")):
+    formulas = ("rho = 0", "d/dmax", "1 - exp(-d/dmax)", "sqrt(d/dmax)")
+    for function, formula in enumerate(formulas):
+        rho = library.DISTANCE_FUNCTION_OPTION_NAMES[function]  # the --rho value
+        label = "%s (%s)" % (("square root" if rho == "sqrt" else rho), formula)
         g.run("rho-" + rho, sweep_source + sweep_camera + [
             "--directions", directions, "--rho", rho, "--dmax", rho_dmax,
             "--png", g.png("rho-" + rho),
@@ -328,7 +345,12 @@ def main():
 
     g.record["total_seconds"] = round(time.time() - started)
     g.record["size"] = args.size
-    g.text("Total time for the gallery: %d s." % g.record["total_seconds"])
+    g.load["end"] = list(os.getloadavg())
+    g.load["max_1min"] = max(g.load["max_1min"], g.load["end"][0])
+    g.record["load"] = g.load
+    g.text("Total time for the gallery: %d s. The 1-minute load average was at most %.2f on "
+           "%d cores during the run." % (g.record["total_seconds"], g.load["max_1min"],
+                                          g.load["cores"]))
     with open(os.path.join(g.images, "commands.txt"), "w") as f:
         f.write("\n".join(commands) + "\n")
     with open(os.path.join(g.images, "gallery.json"), "w") as f:

@@ -58,19 +58,71 @@ inline const char* DistanceFunctionName(int function)
   }
 }
 
-/// The function named `name` (as DistanceFunctionName writes it, any case), or -1.
+/// The distance function's name on command lines ("all-or-nothing", "linear", "exponential",
+/// "sqrt"): the `obscurance` program's --rho, the viewer and the figure scripts.
+inline const char* DistanceFunctionOptionName(int function)
+{
+  switch (function)
+  {
+    case AllOrNothing:
+      return "all-or-nothing";
+    case Linear:
+      return "linear";
+    case Exponential:
+      return "exponential";
+    default:
+      return "sqrt";
+  }
+}
+
+/// The option names as text, "all-or-nothing, linear, exponential or sqrt" (for messages).
+inline const char* DistanceFunctionOptionNamesText()
+{
+  return "all-or-nothing, linear, exponential or sqrt";
+}
+
+namespace detail
+{
+inline bool IsNameSeparator(char c)
+{
+  return c == ' ' || c == '-' || c == '_';
+}
+
+/// True when `name` spells `known`, ignoring ASCII case and the separators ' ', '-' and '_'
+/// ("Square Root", "square-root" and "SQUAREROOT" spell "SquareRoot").
+inline bool SpellsName(const char* known, const char* name)
+{
+  for (;; ++known, ++name)
+  {
+    while (IsNameSeparator(*known))
+    {
+      ++known;
+    }
+    while (IsNameSeparator(*name))
+    {
+      ++name;
+    }
+    if (!*known || !*name)
+    {
+      return !*known && !*name;
+    }
+    if ((*known | 0x20) != (*name | 0x20)) // ASCII letters only
+    {
+      return false;
+    }
+  }
+}
+}
+
+/// The function named `name`: its name (DistanceFunctionName, in any case, with or without
+/// spaces, hyphens or underscores between the words) or its option name
+/// (DistanceFunctionOptionName, any case); -1 for anything else.
 inline int DistanceFunctionFromName(const char* name)
 {
-  for (int f = 0; name && f < NumberOfDistanceFunctions; ++f)
+  for (int f = 0; name && *name && f < NumberOfDistanceFunctions; ++f)
   {
-    const char* known = DistanceFunctionName(f);
-    std::size_t i = 0;
-    while (known[i] && name[i] &&
-      (known[i] | 0x20) == (name[i] | 0x20)) // ASCII letters only: case-insensitive
-    {
-      ++i;
-    }
-    if (!known[i] && !name[i])
+    if (detail::SpellsName(DistanceFunctionName(f), name) ||
+      detail::SpellsName(DistanceFunctionOptionName(f), name))
     {
       return f;
     }

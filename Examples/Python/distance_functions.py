@@ -36,9 +36,9 @@ def main(argv=None):
                         default="spectral",
                         help="spectral: colour bleeding (default, Fig. 4 row 1); modulate: "
                              "obscurance x Blinn-Phong (row 3); obscurance: the volume (row 2)")
-    parser.add_argument("--directions", type=figures.direction_count, default=42,
-                        help="obscurance directions: 12, 42, 162, 642 (default 42; the "
-                             "paper uses 162)")
+    parser.add_argument("--directions", type=figures.direction_count,
+                        default=figures.DEFAULT_DIRECTIONS,
+                        help=figures.directions_help() + "; the paper uses 162")
     parser.add_argument("--dmax", type=float,
                         help="maximum occluder distance, world units (default: 64 voxels, "
                              "as in the paper)")

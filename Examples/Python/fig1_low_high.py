@@ -51,8 +51,8 @@ def main(argv=None):
                         default=[(0.0, 1.0, False), (0.4, 0.6, False), (0.6, 0.7, True)],
                         metavar="LOW:HIGH[:white]",
                         help="one panel per setting (default 0:1 0.4:0.6 0.6:0.7:white)")
-    parser.add_argument("--directions", type=figures.direction_count, default=42,
-                        help="obscurance directions: 12, 42, 162, 642 (default 42)")
+    parser.add_argument("--directions", type=figures.direction_count,
+                        default=figures.DEFAULT_DIRECTIONS, help=figures.directions_help())
     args = parser.parse_args(argv)
     figures.check_common_arguments(parser, args)
 

@@ -36,16 +36,25 @@ import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 import vtkobscurance
 
 PHANTOMS = ("cube", "spheres", "vessels")
-RHO_NAMES = ("AllOrNothing", "Linear", "Exponential", "SquareRoot")
-DIRECTION_COUNTS = (12, 42, 162, 642, 2562)
+# The library's definitions (vtkImageObscurance's static methods), not copies of them.
+RHO_NAMES = vtkobscurance.DISTANCE_FUNCTIONS
+DIRECTION_COUNTS = vtkobscurance.DIRECTION_COUNTS
+DEFAULT_DIRECTIONS = vtkobscurance.DEFAULT_NUMBER_OF_DIRECTIONS
 
 
 def direction_count(text):
     """argparse type: a number of directions that vtkImageObscurance accepts."""
-    if not text.isdigit() or int(text) not in DIRECTION_COUNTS:
+    if not text.isdigit() or not vtkobscurance.vtkImageObscurance.IsValidNumberOfDirections(
+            int(text)):
         raise argparse.ArgumentTypeError("%s is not one of %s" % (
             text, ", ".join(str(n) for n in DIRECTION_COUNTS)))
     return int(text)
+
+
+def directions_help(what="obscurance directions", default=DEFAULT_DIRECTIONS):
+    """The help text of a number-of-directions option."""
+    return "%s: %s (default %d)" % (
+        what, vtkobscurance.vtkImageObscurance.GetValidDirectionCountsAsString(), default)
 
 
 PRESETS = vtkobscurance.vtkObscuranceTransferFunctionPresets
@@ -214,7 +223,7 @@ def transfer_functions(look, scalar_range, white=False):
     return colour, opacity
 
 
-def obscurance(image, directions=42, max_distance=None, rho="SquareRoot", opacity=None,
+def obscurance(image, directions=DEFAULT_DIRECTIONS, max_distance=None, rho="SquareRoot", opacity=None,
                colour=None):
     """vtkImageObscurance's output.  With an opacity function the density is the opacity
     (as the paper does for the CT body), else the intensity; with a colour function the
@@ -225,14 +234,14 @@ def obscurance(image, directions=42, max_distance=None, rho="SquareRoot", opacit
     f.SetNumberOfDirections(directions)
     if max_distance is not None:
         f.SetMaxDistance(max_distance)
-    f.SetDistanceFunction(RHO_NAMES.index(rho))
+    f.SetDistanceFunction(vtkobscurance.distance_function_from_name(rho))
     if opacity is not None:
         f.SetDensityModeToOpacity()
         f.SetOpacityTransferFunction(opacity)
     if colour is not None:
         f.SetColorTransferFunction(colour)
     f.Update()
-    if f.GetOutput().GetPointData().GetArray("Obscurance") is None:
+    if f.GetOutput().GetPointData().GetArray(vtkobscurance.OBSCURANCE_ARRAY_NAME) is None:
         raise SystemExit("the obscurance computation failed (see the error above)")
     return f.GetOutput()
 

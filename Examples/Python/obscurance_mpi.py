@@ -43,7 +43,9 @@ def parse(argv):
     obscurance_figures.add_input_arguments(parser)
     parser.add_argument("--size", type=int, default=64, help="phantom size N^3 (default 64)")
     parser.add_argument("--noise", type=int, default=0, help="phantom background noise 0..20")
-    parser.add_argument("--directions", type=int, default=42, help="12, 42 (default), 162")
+    parser.add_argument("--directions", type=obscurance_figures.direction_count,
+                        default=obscurance_figures.DEFAULT_DIRECTIONS,
+                        help=obscurance_figures.directions_help())
     parser.add_argument("--max-distance", type=float, default=0.0,
                         help="dmax in world units (default: 64 x the smallest spacing)")
     parser.add_argument("--saliency", action="store_true", help="also compute the saliency")
@@ -167,7 +169,7 @@ def main(argv):
             serial = build_pipeline(args)[2 if args.saliency else 1]
             serial.UpdateWholeExtent()
             whole = serial.GetOutputDataObject(0)
-            name = "Saliency" if args.saliency else "Obscurance"
+            name = "Saliency" if args.saliency else vtkobscurance.OBSCURANCE_ARRAY_NAME
             pieces = [mine]
             for other in range(1, ranks):
                 received = vtkImageData()

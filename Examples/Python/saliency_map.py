@@ -41,6 +41,7 @@ import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 import vtkobscurance
 # The input flags and reader that every example shares (obscurance_figures.py, next to this).
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import obscurance_figures as figures  # noqa: E402
 from obscurance_figures import add_input_arguments, read_input  # noqa: E402
 
 
@@ -126,10 +127,10 @@ def main(argv=None):
                         help="synthetic volume (default: vessels)")
     add_input_arguments(parser)  # --input FILE and the obscurance program's input flags
     parser.add_argument("--size", type=int, default=96, help="phantom size N (N^3 voxels)")
-    parser.add_argument("--directions", type=int, default=42,
-                        help="obscurance directions: 12, 42, 162, 642 (default 42)")
-    parser.add_argument("--viewpoints", type=int, default=42,
-                        help="candidate viewpoints: 12, 42, 162, 642 (default 42)")
+    parser.add_argument("--directions", type=figures.direction_count,
+                        default=figures.DEFAULT_DIRECTIONS, help=figures.directions_help())
+    parser.add_argument("--viewpoints", type=figures.direction_count, default=42,
+                        help=figures.directions_help("candidate viewpoints", 42))
     parser.add_argument("--view", choices=("most", "least", "per-area"), default="most",
                         help="most salient, least salient or most salient per unit area view")
     parser.add_argument("--modulated", choices=("none", "multiply", "threshold"),

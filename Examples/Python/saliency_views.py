@@ -64,10 +64,10 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     figures.add_common_arguments(parser, phantom="vessels", output="out/saliency_views")
-    parser.add_argument("--directions", type=figures.direction_count, default=42,
-                        help="obscurance directions: 12, 42, 162, 642 (default 42)")
+    parser.add_argument("--directions", type=figures.direction_count,
+                        default=figures.DEFAULT_DIRECTIONS, help=figures.directions_help())
     parser.add_argument("--viewpoints", type=figures.direction_count, default=42,
-                        help="candidate viewpoints: 12, 42, 162, 642 (default 42)")
+                        help=figures.directions_help("candidate viewpoints", 42))
     parser.add_argument("--threshold", type=float, default=0.2,
                         help="Fig. 7 saliency threshold, in [0, 1] (default 0.2)")
     args = parser.parse_args(argv)

@@ -31,8 +31,8 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     figures.add_common_arguments(parser, phantom="cube", output="out/spectral_obscurance")
-    parser.add_argument("--directions", type=figures.direction_count, default=42,
-                        help="obscurance directions: 12, 42, 162, 642 (default 42)")
+    parser.add_argument("--directions", type=figures.direction_count,
+                        default=figures.DEFAULT_DIRECTIONS, help=figures.directions_help())
     parser.add_argument("--dmax", type=float,
                         help="maximum occluder distance, world units (default: 64 voxels)")
     parser.add_argument("--ambient-only", action="store_true",

@@ -16,6 +16,7 @@ no VTK inside, compiled), offered two ways:
 docs/python.md has the guide; ``vtkobscurance.pyvista`` the PyVista helpers.
 """
 from . import _core
+from . import arrays as _arrays
 from .arrays import directions, obscurance, obscurance_preview, spectral_obscurance
 from .filters import vtkImageObscurance
 from .phantoms import (concentric_spheres, cube_phantom, vessel_tree,
@@ -35,6 +36,20 @@ except Exception:  # not installed (a source tree on sys.path)
 DIRECTION_COUNTS = tuple(_core.DIRECTION_COUNTS)
 #: The default number of directions.
 DEFAULT_NUMBER_OF_DIRECTIONS = _core.DEFAULT_NUMBER_OF_DIRECTIONS
+#: The distance functions' names ("AllOrNothing", ...), in the order of their numbers, and
+#: their command-line names ("all-or-nothing", "linear", "exponential", "sqrt").
+DISTANCE_FUNCTIONS = _arrays.DISTANCE_FUNCTIONS
+DISTANCE_FUNCTION_OPTION_NAMES = _arrays.DISTANCE_FUNCTION_OPTION_NAMES
+
+
+def distance_function_from_name(name):
+    """The distance function's number for either of its names (any case), or ValueError."""
+    function = _core.distance_function_from_name(str(name))
+    if function < 0:
+        raise ValueError("distance function must be one of %s, not %r"
+                         % (", ".join(DISTANCE_FUNCTION_OPTION_NAMES), name))
+    return function
+
 #: The output arrays' names.
 OBSCURANCE_ARRAY_NAME = _core.OBSCURANCE_ARRAY_NAME
 SPECTRAL_OBSCURANCE_ARRAY_NAME = _core.SPECTRAL_OBSCURANCE_ARRAY_NAME
@@ -56,4 +71,5 @@ __all__ = ["obscurance", "spectral_obscurance", "obscurance_preview", "direction
            "vtkImageSaliencyOpacity", "vtkViewpointSaliency",
            "vtkObscuranceVolumeShading", "ObscuranceShadingWarning", "DIRECTION_COUNTS",
            "DEFAULT_NUMBER_OF_DIRECTIONS", "OBSCURANCE_ARRAY_NAME",
-           "SPECTRAL_OBSCURANCE_ARRAY_NAME", "__version__"]
+           "SPECTRAL_OBSCURANCE_ARRAY_NAME", "DISTANCE_FUNCTIONS", "DISTANCE_FUNCTION_OPTION_NAMES",
+           "distance_function_from_name", "__version__"]

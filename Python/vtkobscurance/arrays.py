@@ -18,7 +18,10 @@ SUPPORTED_DTYPES = tuple(np.dtype(t) for t in (
     np.int8, np.uint8, np.int16, np.uint16, np.int32, np.uint32, np.int64, np.uint64,
     np.float32, np.float64))
 
-DISTANCE_FUNCTIONS = tuple(_core.distance_function_name(f) for f in range(4))
+DISTANCE_FUNCTIONS = tuple(_core.distance_function_name(f)
+                           for f in range(_core.NUMBER_OF_DISTANCE_FUNCTIONS))
+DISTANCE_FUNCTION_OPTION_NAMES = tuple(_core.distance_function_option_name(f)
+                                       for f in range(_core.NUMBER_OF_DISTANCE_FUNCTIONS))
 DENSITY_MODES = ("Intensity", "Opacity")
 
 

@@ -368,6 +368,58 @@ class vtkImageObscurance(_ObscuranceParameters, _Algorithm):
             directions.SetTuple3(i, *u)
         return True
 
+    # The shared settings, as the core defines them (the C++ class's static methods).
+    @staticmethod
+    def IsValidNumberOfDirections(count):
+        return bool(_core.is_valid_direction_count(int(count)))
+
+    @staticmethod
+    def GetNumberOfValidDirectionCounts():
+        return len(_core.DIRECTION_COUNTS)
+
+    @staticmethod
+    def GetValidDirectionCount(index):
+        counts = _core.DIRECTION_COUNTS
+        return counts[index] if 0 <= index < len(counts) else 0
+
+    @staticmethod
+    def GetValidDirectionCountsAsString():
+        return _core.direction_counts_text()
+
+    @staticmethod
+    def GetDefaultNumberOfDirections():
+        return _core.DEFAULT_NUMBER_OF_DIRECTIONS
+
+    @staticmethod
+    def GetDistanceFunctionName(function):
+        return _core.distance_function_name(int(function))
+
+    @staticmethod
+    def GetDistanceFunctionOptionName(function):
+        return _core.distance_function_option_name(int(function))
+
+    @staticmethod
+    def GetDistanceFunctionOptionNamesAsString():
+        names = [_core.distance_function_option_name(f)
+                 for f in range(_core.NUMBER_OF_DISTANCE_FUNCTIONS)]
+        return ", ".join(names[:-1]) + " or " + names[-1]
+
+    @staticmethod
+    def GetDistanceFunctionFromName(name):
+        return _core.distance_function_from_name(str(name))
+
+    @staticmethod
+    def ComputeAutomaticMaxDistance(spacing):
+        return _core.automatic_max_distance([float(s) for s in spacing])
+
+    @staticmethod
+    def GetObscuranceArrayName():
+        return _core.OBSCURANCE_ARRAY_NAME
+
+    @staticmethod
+    def GetSpectralObscuranceArrayName():
+        return _core.SPECTRAL_OBSCURANCE_ARRAY_NAME
+
     def _resolve_max_distance(self, spacing):
         return _core.automatic_max_distance(tuple(spacing)) if self.AutomaticMaxDistance \
             else self.MaxDistance

@@ -51,3 +51,27 @@ foreach (_figure IN ITEMS bleeding rho dmax directions lowhigh)
       REASON "numpy, scipy or PIL missing for ${Python3_EXECUTABLE} (python3-numpy, python3-scipy, python3-pil)")
   endif ()
 endforeach ()
+
+# The habits of an open-source tree: a licence line in every source file, C++ formatted as
+# .clang-format says (VTK's style; clang-format-14, which scripts/setup.sh installs).
+add_test(NAME "style: every source file names its licence (SPDX)"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/scripts/check_spdx.py")
+set_tests_properties("style: every source file names its licence (SPDX)" PROPERTIES
+  LABELS "docs;style" TIMEOUT 60)
+find_program(OBSCURANCE_CLANG_FORMAT NAMES clang-format-14)
+if (OBSCURANCE_CLANG_FORMAT)
+  add_test(NAME "style: C++ formatted as .clang-format says"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/scripts/check_format.py"
+      --clang-format "${OBSCURANCE_CLANG_FORMAT}")
+  set_tests_properties("style: C++ formatted as .clang-format says" PROPERTIES
+    LABELS "docs;style" TIMEOUT 300)
+  add_test(NAME "style: the checkers catch a missing licence, bad format, a loaded gallery"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_style_checkers.py"
+      "${CMAKE_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/style")
+  set_tests_properties(
+    "style: the checkers catch a missing licence, bad format, a loaded gallery" PROPERTIES
+    LABELS "docs;style" TIMEOUT 120)
+else ()
+  obscurance_add_skipped_test(NAME "style: C++ formatted as .clang-format says"
+    LABELS docs style REASON "clang-format-14 not found (scripts/setup.sh installs it)")
+endif ()

@@ -382,6 +382,34 @@ class TestImageObscurance(unittest.TestCase):
                                         NumberOfDirections=13)
         self.assertTrue(any("NumberOfDirections" in m for m in errors), errors)
 
+    def test_shared_settings_are_the_librarys(self):
+        # The names scripts use (the pip package's, too) against the definitions: 10 * 4^k + 2
+        # directions, the rho names parsed back by the library, 64 x the smallest spacing.
+        self.assertEqual(vtkobscurance.DIRECTION_COUNTS, tuple(10 * 4 ** k + 2 for k in range(5)))
+        f = vtkobscurance.vtkImageObscurance
+        for count in range(0, 3000):
+            self.assertEqual(f.IsValidNumberOfDirections(count),
+                             count in vtkobscurance.DIRECTION_COUNTS)
+        self.assertEqual(vtkobscurance.DEFAULT_NUMBER_OF_DIRECTIONS,
+                         f().GetNumberOfDirections())
+        self.assertEqual(vtkobscurance.DISTANCE_FUNCTIONS,
+                         ("AllOrNothing", "Linear", "Exponential", "SquareRoot"))
+        for number, (name, option) in enumerate(zip(
+                vtkobscurance.DISTANCE_FUNCTIONS, vtkobscurance.DISTANCE_FUNCTION_OPTION_NAMES)):
+            self.assertEqual(getattr(f, name), number)
+            self.assertEqual(vtkobscurance.distance_function_from_name(name), number)
+            self.assertEqual(vtkobscurance.distance_function_from_name(option), number)
+        self.assertEqual(vtkobscurance.distance_function_from_name("Square Root"), f.SquareRoot)
+        with self.assertRaisesRegex(ValueError, "all-or-nothing, linear, exponential, sqrt"):
+            vtkobscurance.distance_function_from_name("cubic")
+        self.assertEqual(f.ComputeAutomaticMaxDistance((2.0, -0.5, 1.0)), 32.0)
+        image = make_image(np.zeros((3, 3, 3), dtype=np.float32))
+        obscurance = f()
+        obscurance.SetInputData(image)
+        obscurance.Update()
+        self.assertIsNotNone(obscurance.GetOutput().GetPointData().GetArray(
+            vtkobscurance.OBSCURANCE_ARRAY_NAME))
+
     def test_readme_example(self):
         # The README's Python example, run as written.
         with open(ARGS.readme, encoding="utf-8") as readme:
