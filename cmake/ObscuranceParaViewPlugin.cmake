@@ -84,6 +84,14 @@ add_test(NAME "paraview: example obscurance_volume.py"
     --output "${_screenshots}/example.png")
 set_tests_properties("paraview: example obscurance_volume.py" PROPERTIES
   LABELS "paraview;rendering" TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${_paraview_python}")
+# A count the filter does not list is refused with the filter's own list.
+obscurance_add_status_test(NAME "paraview: example obscurance_volume.py bad directions"
+  STATUS 1 EXPECTED "--directions must be one of 12, 42, 162, 642, 2562, not 13" TIMEOUT 120
+  COMMAND "${OBSCURANCE_PVBATCH}" --force-offscreen-rendering
+    "${CMAKE_SOURCE_DIR}/Examples/ParaView/obscurance_volume.py"
+    --plugin "${_plugin}" --size 16 --directions 13 --output "${_screenshots}/refused.png")
+set_tests_properties("paraview: example obscurance_volume.py bad directions" PROPERTIES
+  LABELS paraview ENVIRONMENT "PYTHONPATH=${_paraview_python}")
 # pvbatch under MPI (ParaView/Testing/TestObscuranceParallel.py): 2 ranks against a serial
 # run, the written .pvti and the rendering.  A real CT when the data folder is there, else
 # the plugin's Vessel Tree Phantom: the test runs either way.

@@ -24,7 +24,8 @@ def parse_arguments():
     parser.add_argument("--input", help="an image file ParaView reads (.vti, .mha, .nrrd, ...)")
     parser.add_argument("--array", help="the point array to render (default: the first)")
     parser.add_argument("--size", type=int, default=96, help="phantom size without --input")
-    parser.add_argument("--directions", type=int, default=42, choices=[12, 42, 162, 642, 2562])
+    parser.add_argument("--directions", type=int,
+                        help="obscurance directions (default: the filter's, 42)")
     parser.add_argument("--spectral", action="store_true", help="colour bleeding")
     parser.add_argument("--low", type=float, default=0.0)
     parser.add_argument("--high", type=float, default=1.0)
@@ -58,7 +59,15 @@ def main():
     opacity = simple.GetOpacityTransferFunction(array)
     opacity.Points = [low, 0.0, 0.5, 0.0, low + 0.35 * (high - low), 0.0, 0.5, 0.0,
                       high, 0.9, 0.5, 0.0]
-    obscurance = simple.Obscurance(Input=source, NumberOfDirections=arguments.directions)
+    obscurance = simple.Obscurance(Input=source)
+    if arguments.directions is not None:
+        # The filter's own list (its XML, which a test checks against the library's).
+        counts = obscurance.GetProperty("NumberOfDirections").Available
+        if str(arguments.directions) not in counts:
+            print("error: --directions must be one of %s, not %d"
+                  % (", ".join(counts), arguments.directions), file=sys.stderr)
+            return 1
+        obscurance.NumberOfDirections = arguments.directions
     obscurance.DensityArray = ["POINTS", array]
     op.use_color_map(obscurance, array, spectral=arguments.spectral)
 
