@@ -86,7 +86,9 @@ void Usage(std::ostream& os)
         "  --voxels LIST       all (every voxel exact), visible (VisibleVoxelsOnly: the\n"
         "                      voxels the preset shows; intensity rows use ct-bone's)\n"
         "                      (default all)\n"
-        "  --directions LIST   each 12, 42, 162, 642 or 2562 (default 12,162)\n"
+        "  --directions LIST   each "
+     << vtkImageObscurance::GetValidDirectionCountsAsString()
+     << " (default 12,162)\n"
         "  --repeat N          runs per timing, the median is reported (default 3)\n"
         "  --dmax D            world units (default 64)\n"
         "  --no-memory         skip the peak-memory child processes\n"
@@ -158,9 +160,10 @@ bool Parse(int argc, char* argv[], Options& o, int& status)
       }
       for (int count : o.Directions)
       {
-        if (count != 12 && count != 42 && count != 162 && count != 642 && count != 2562)
+        if (!vtkImageObscurance::IsValidNumberOfDirections(count))
         {
-          return p.Fail(f + ": 12, 42, 162, 642 or 2562, got " + std::to_string(count));
+          return p.Fail(f + ": " + vtkImageObscurance::GetValidDirectionCountsAsString() +
+            ", got " + std::to_string(count));
         }
       }
       return true;

@@ -54,7 +54,7 @@ struct Options
   // --single (child) mode
   bool Single = false;
   std::string SingleVolume;
-  int Directions = 42;
+  int Directions = vtkImageObscurance::GetDefaultNumberOfDirections();
   double MaxDistance = 64.0;
   bool Spectral = false;
 };

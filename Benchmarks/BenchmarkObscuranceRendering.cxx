@@ -58,7 +58,8 @@ void Usage(std::ostream& os, const char* program)
      << "                       shells, most samples non-transparent; default both)\n"
      << "  --window WxH         window size (default 512x512)\n"
      << "  --frames N           timed frames per case and variant (default 7)\n"
-     << "  --directions N       obscurance directions, 12/42/162 (default 12; the values do not\n"
+     << "  --directions N       obscurance directions, "
+     << vtkImageObscurance::GetValidDirectionCountsAsString() << " (default 12; the values do not\n"
      << "                       change the rendering cost)\n"
      << "  --json FILE          also write the results as JSON\n"
      << "  --help               this text\n";

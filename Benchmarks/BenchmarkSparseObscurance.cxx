@@ -43,7 +43,7 @@ struct Options
   int Size = 1024;
   int CheckSize = 256;
   double Threshold = 20.0;
-  int Directions = 42;
+  int Directions = vtkImageObscurance::GetDefaultNumberOfDirections();
   double MaxDistance = 64.0;
   int Slab = 64;
   int Repeat = 3;
@@ -61,7 +61,10 @@ void Usage(std::ostream& os)
         "  --size N         side of the large phantom (default 1024)\n"
         "  --check-size N   side of the phantom compared with the dense filter (default 256)\n"
         "  --threshold T    active voxels: intensity > T (default 20)\n"
-        "  --directions N   12, 42, 162, 642 or 2562 (default 42)\n"
+        "  --directions N   "
+     << vtkImageObscurance::GetValidDirectionCountsAsString() << " (default "
+     << vtkImageObscurance::GetDefaultNumberOfDirections()
+     << ")\n"
         "  --dmax D         MaxDistance in voxels (default 64)\n"
         "  --slab N         z slices per streamed slab of the large run (default 64)\n"
         "  --repeat N       interleaved sparse/dense rounds at the check size (default 3)\n"

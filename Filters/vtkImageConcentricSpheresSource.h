@@ -4,25 +4,20 @@
  * @class   vtkImageConcentricSpheresSource
  * @brief   Three nested spheres of increasing density: the phantom of Ruiz et al. 2008, Fig. 2.
  *
- * The paper uses this model to contrast obscurances with local volumetric shadowing: an
- * obscurance only sees the distance to the first denser voxel (the next sphere inwards),
- * whereas shadowing integrates everything in between.  Nested shells of strictly increasing
- * density make every shell occlude the ones outside it and nothing else.
- *
- * Geometry: an N x N x N volume (extent [0, N-1], spacing 1, origin 0) with centre
- * c = ((N - 1) / 2, ...) and half-size h = (N - 1) / 2.  A voxel at distance r from c gets
- * Densities[2] if r <= Radii[2] h (innermost), else Densities[1] if r <= Radii[1] h, else
- * Densities[0] if r <= Radii[0] h (outermost), else 0.  The steps are sharp on purpose:
- * obscurance compares densities, and a ramp would make every voxel occlude its neighbours.
- *
- * Output: unsigned char point scalars named "scalars", generated for the requested update
- * extent only (the source streams), slices in parallel with vtkSMPTools.
+ * The paper uses this model to contrast obscurances with local volumetric shadowing.  An
+ * N x N x N volume (Size; extent [0, N-1], spacing 1, origin 0) holds three nested spheres
+ * about its centre, of radii Radii times the half-size (N - 1) / 2; a voxel gets the
+ * density of the innermost sphere that holds it (Densities[0] outermost, Densities[2]
+ * innermost), 0 outside them all.  Output: unsigned char point scalars named "scalars",
+ * generated for the requested update extent only (the source streams).
  *
  * Usage: `spheres->SetRadii(0.9, 0.6, 0.3); spheres->SetDensities(64, 128, 255);`
  *
  * @warning Radii must satisfy 1 >= Radii[0] > Radii[1] > Radii[2] > 0 and densities
  * 0 <= Densities[0] < Densities[1] < Densities[2] <= 255; otherwise RequestData reports an
  * error and produces no output.
+ *
+ * Details (the geometry, why the steps are sharp): docs/user-guide.md, "Phantom sources"
  *
  * @sa vtkImageCubePhantomSource vtkImageVesselTreeSource vtkImageObscurance
  */

@@ -4,28 +4,20 @@
  * @class   vtkImageCubePhantomSource
  * @brief   The cube phantom of Ruiz et al. 2008, Fig. 4 (first row): three opaque walls.
  *
- * An N x N x N volume (extent [0, N-1] on each axis, spacing 1, origin 0) in which three
- * adjacent faces of the cube, meeting at the corner at the origin, are slabs of thickness t
- * and everything else is empty.  Each face carries its own label so that a colour transfer
- * function can paint it as the paper does (left wall green, right wall blue, floor white)
- * and the corner shows how each rho function darkens, and bleeds colour into, a concave
- * edge:
- *
- * | label            | value | voxels             | colour in the paper |
- * |------------------|-------|--------------------|---------------------|
- * | FloorLabel       | 3     | z < t              | white               |
- * | LeftWallLabel    | 1     | x < t and z >= t   | green               |
- * | RightWallLabel   | 2     | y < t, x, z >= t   | blue                |
- * | EmptyLabel       | 0     | everything else    | transparent         |
- *
- * On shared edges the floor wins over the walls and the left wall over the right one, so
- * the label counts are t N^2 (floor), (N - t) t N (left), (N - t)^2 t (right) and
- * (N - t)^3 (empty).
+ * An N x N x N volume (Size; extent [0, N-1] on each axis, spacing 1, origin 0) in which
+ * three adjacent faces of the cube, meeting at the corner at the origin, are slabs of
+ * thickness t (WallThickness) and everything else is empty.  Each face carries its own
+ * label (LeftWallLabel 1, RightWallLabel 2, FloorLabel 3; EmptyLabel 0) so that a colour
+ * transfer function can paint it as the paper does, and the corner shows how each rho
+ * function darkens, and bleeds colour into, a concave edge.
  *
  * Output: unsigned char point scalars named "scalars".  Only the requested update extent is
- * generated (the source streams); slices are filled in parallel with vtkSMPTools.
+ * generated (the source streams).
  *
  * Usage: `cube->SetSize(128); obscurance->SetInputConnection(cube->GetOutputPort());`
+ *
+ * Details (which voxels carry which label, the paper's colours): docs/user-guide.md,
+ * "Phantom sources"
  *
  * @sa vtkImageConcentricSpheresSource vtkImageVesselTreeSource vtkImageObscurance
  */

@@ -8,49 +8,19 @@
  * Framework" (2008), section 3: for every voxel, the mean over a set of world-space
  * directions of rho(d), d being the distance to the nearest occluder along the direction
  * (the first voxel of strictly higher density on the voxel's Bresenham line), or 1 when
- * there is no occluder within MaxDistance.
+ * there is no occluder within MaxDistance.  The cost is proportional to voxels x directions.
  *
- * Definition, exactly as implemented:
- * - Directions: the vertices of an icosahedron subdivided k times (12, 42, 162, 642, 2562).
- * - Lines: for a direction u, v = u / spacing; the major axis m = argmax |v_j| (lowest
- *   index on ties), slope_j = v_j / v_m.  Voxel i (global structured index) lies on the line
- *   with key o_j = i_j - floor(i_m * slope_j + 0.5); its k-th successor along u is
- *   q_m = i_m + sign(v_m) k, q_j = o_j + floor(q_m * slope_j + 0.5).
- * - q occludes i iff density(q) > density(i); d = |spacing * (q - i)|.
- * - rho: AllOrNothing 0, Linear d/dmax, Exponential 1 - exp(-d/dmax), SquareRoot sqrt(d/dmax).
- * - Spectral obscurance (only with a ColorTransferFunction): the mean over directions of
- *   rho(d) C(q) for an occluded direction, AmbientColor otherwise.
+ * Input: the first component of the point scalars by default (choose another array with
+ * SetInputArrayToProcess and SetInputComponent), any VTK scalar type.  Output: the input's
+ * geometry with the point arrays "Obscurance" (float, active scalars) and, only when a
+ * ColorTransferFunction is set, "SpectralObscurance" (float, 3 components).  The parameters
+ * shared with vtkSparseImageObscurance are declared once, in vtkObscuranceParameterMacros.h;
+ * bad values make RequestData fail with an error.  The filter streams: piecewise results
+ * equal the whole-volume result.
  *
- * The algorithm is the nearest-occluder stack sweep of the paper: every line is swept once
- * per antipodal direction pair, so the cost is proportional to voxels x directions and does
- * not depend on MaxDistance.  Lines run in parallel with vtkSMPTools.
+ * Details (the exact definition, algorithm, memory, streaming): docs/obscurance.md
  *
- * Output: the input's geometry with the point arrays "Obscurance" (float, active scalars)
- * and, only when a colour function is set, "SpectralObscurance" (float, 3 components).
- *
- * Parameters shared with vtkSparseImageObscurance (declared once, in
- * vtkObscuranceParameterMacros.h, which describes each): NumberOfDirections (12, 42, 162,
- * 642 or 2562; default 42), MaxDistance (dmax in world units, positive and finite; setting
- * it turns AutomaticMaxDistance off), AutomaticMaxDistance (default on: 64 times the
- * smallest spacing, resolved when the pipeline runs), DistanceFunction (AllOrNothing,
- * Linear, Exponential or SquareRoot, the default), DensityMode (Intensity, the default, or
- * Opacity, which needs an OpacityTransferFunction), OpacityTransferFunction and
- * InputComponent (default 0).  Bad values make RequestData fail with an error.
- *
- * Streaming: the filter asks for its output extent grown by ceil(MaxDistance / spacing_j)
- * voxels on each axis and uses the global line definition, so piecewise results equal the
- * whole-volume result.
- *
- * Input array: the first component of the point scalars by default; choose another with
- * SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name) and
- * SetInputComponent().  Any VTK scalar type; Intensity densities compare in the input's own
- * type.  NaN voxels never occlude and get obscurance 1 (reported in one warning).
- *
- * @warning Memory: besides input and output, Opacity mode with a non 8/16-bit input keeps
- * one float per voxel (the opacities), and spectral mode with such an input keeps three
- * (the colours).  8 and 16-bit integer inputs use lookup tables instead.
- *
- * @sa vtkPiecewiseFunction vtkColorTransferFunction
+ * @sa vtkSparseImageObscurance vtkPiecewiseFunction vtkColorTransferFunction
  */
 #ifndef vtkImageObscurance_h
 #define vtkImageObscurance_h

@@ -4,34 +4,20 @@
  * @class   vtkImageObscurancePreview
  * @brief   APPROXIMATE obscurance for interaction: the exact obscurance of a coarser density.
  *
- * While a transfer-function slider moves, the full-resolution obscurance of a clinical CT
- * (512 x 512 x 226, opacity density) costs over a second; this filter gives a preview in a
- * fraction of that.  It is an approximation of vtkImageObscurance's result, labelled as one:
- * its error against the exact obscurance is measured in docs/benchmarks/clinical.md.
+ * A preview of vtkImageObscurance's result while a transfer-function slider moves, in a
+ * fraction of its time.  It is an approximation, labelled as one: the input's voxel
+ * densities (scalars, or opacities applied per voxel) are averaged over blocks of
+ * ShrinkFactor^3, and the output is vtkImageObscurance's obscurance of that coarse density,
+ * with the same directions, rho and MaxDistance in world units: exact for the coarse
+ * volume, bit for bit.  Its error against the exact obscurance is measured in
+ * docs/benchmarks/clinical.md.
  *
- * Definition, exactly as implemented:
- * - Coarse density: the input's voxels are grouped in blocks of ShrinkFactor^3 (index
- *   f I .. f I + f - 1 from the extent's first voxel on each axis; the last block of an axis
- *   may be thinner).  A block's density is the mean, in double, over its voxels in memory
- *   order (x fastest) of the voxel densities, rounded to float.  A voxel's density is its
- *   scalar (Intensity) or its scalar's opacity OpacityTransferFunction->GetValue(scalar)
- *   rounded to float, as vtkImageObscurance compares opacities (Opacity): the opacity is
- *   applied per voxel before averaging, so thin bright structures keep a share of their
- *   opacity instead of vanishing between two blocks.
- * - Coarse grid: one point per block, spacing f times the input's, origin at the centre of
- *   the first full block (input origin + (f - 1) / 2 spacings along the direction matrix),
- *   extent 0 .. ceil(n / f) - 1.
- * - Output: vtkImageObscurance (Intensity mode, float comparisons) of the coarse density on
- *   the coarse grid, with the same directions, rho and MaxDistance in world units: exact for
- *   the coarse volume, bit for bit.  The output is on the coarse grid; upsample it, or give
- *   it to vtkObscuranceVolumeShading, which samples an obscurance on a coarser grid that
- *   covers the volume through its texture coordinates.
+ * Output: on the coarse grid (one point per block, spacing ShrinkFactor times the input's);
+ * upsample it, or give it to vtkObscuranceVolumeShading, which samples it through its
+ * texture coordinates.  The input array is chosen as in vtkImageObscurance.
+ * SetAbortExecute(1) from a progress observer leaves an empty output and no error.
  *
- * Progress events are those of the coarse obscurance; SetAbortExecute(1) from a progress
- * observer aborts it (the output is then empty, and no error is reported).
- *
- * The input array is chosen as in vtkImageObscurance (SetInputArrayToProcess, InputComponent).
- * 8 and 16-bit inputs use a per-value opacity table; wider types call GetValue per voxel.
+ * Details (the exact definition of the coarse density and grid): docs/obscurance.md
  *
  * @sa vtkImageObscurance vtkObscuranceVolumeShading
  */

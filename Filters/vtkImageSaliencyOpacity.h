@@ -7,22 +7,15 @@
  * For every voxel, alpha = OpacityTransferFunction(scalar) and S is its saliency in [0, 1]
  * (vtkImageSaliency with ScaleToUnitRange on).  The modulated opacity is
  * - Multiply: alpha S (Fig. 6 c, e, g: "multiplying the opacity by the saliency");
- * - ThresholdGain: 0 where S < Threshold, min(1, alpha Gain) elsewhere (Fig. 7: Threshold
- *   0.2 with Gain 1 keeps the opacity of the salient voxels, Gain 2 doubles it).
- * alpha is clamped to [0, 1] first and the result is clamped to [0, 1]; a NaN scalar or
- * saliency gives 0.  ModulateOpacity() is that formula, for anyone who needs it per sample
- * (the GPU shading in Obscurance::Rendering uses the same parameter names and formula).
+ * - ThresholdGain: 0 where S < Threshold, min(1, alpha Gain) elsewhere (Fig. 7).
  *
- * Inputs: port 0 is the volume: array 0 (default: the active point scalars), component
- * InputComponent.  Port 1 (optional, SetSaliencyInputConnection) is the saliency image:
- * array 1, the point array "Saliency" by default, one component.  Without a port 1
- * connection the saliency array is looked up on the volume.  Both inputs must cover the
- * output extent, which is the requested update extent (the filter streams, no halo).
+ * Inputs: port 0 is the volume (array 0, default: the active point scalars); port 1
+ * (optional, SetSaliencyInputConnection) is the saliency image ("Saliency" by default),
+ * else the saliency array is looked up on the volume.  Both must cover the output extent
+ * (the filter streams).  Output: the volume plus "ModulatedOpacity" (float, the active
+ * scalars).  Errors make RequestData fail with a message.
  *
- * Output: the volume's geometry and point arrays, plus "ModulatedOpacity" (float, one
- * component), which becomes the active scalars.  Errors (no opacity function, missing or
- * multi-component arrays, extents that do not cover the output) make RequestData fail with
- * a message.
+ * Details (clamping, NaN, inputs, errors): docs/user-guide.md, "vtkImageSaliencyOpacity"
  *
  * @sa vtkImageSaliency vtkViewpointSaliency
  */

@@ -6,40 +6,19 @@
  *
  * A stand-in for the paper's aneurism data set (256^3, Table 1) when the real volume is not
  * at hand: bright contrast-filled vessels on a dark background, mostly empty, so that
- * obscurance and sparse storage behave as they would on the real scan.
+ * obscurance and sparse storage behave as they would on the real scan.  The N^3 volume
+ * (Size; extent [0, N-1], spacing 1, origin 0) holds a root trunk entering through the
+ * z = 0 face, NumberOfGenerations levels of bifurcations and one saccular aneurysm (see
+ * GetAneurysmCenter()).  With the defaults about 0.3 to 0.5% of the voxels are brighter
+ * than 20 at sizes 128 to 2048 (the wall ramp, a fixed 1.5 voxels, weighs less in larger
+ * volumes): 1024^3 stays sparse.
  *
- * The tree, in voxel coordinates of an N^3 volume (extent [0, N-1], spacing 1, origin 0):
- * - a root trunk of radius 0.03 N and length 0.3 N entering through the z = 0 face;
- * - NumberOfGenerations levels of bifurcations.  Each vessel ends in two children whose
- *   radii follow Murray's law (r^3 = r1^3 + r2^3, an asymmetric split), the larger child
- *   deviating less from the parent's direction; lengths shrink by 0.6 to 0.85 per
- *   generation, vessels taper by 8% along their length and no radius goes below half a
- *   voxel;
- * - every vessel is a cubic Bezier curve, tangent to its parent where it starts and bent by
- *   10 to 25 degrees, steered back when it would leave the volume;
- * - one saccular aneurysm: a sphere of radius max(2.5 r, 2) voxels, r being the radius of a
- *   vessel of generation max(1, NumberOfGenerations / 2) (the trunk if there are no
- *   bifurcations), centred 0.75 sphere radii off that vessel's axis at its middle so that it
- *   bulges out of the wall; a vessel on which it fits inside the volume is preferred (see
- *   GetAneurysmCenter()).
- *
- * Intensity: VesselIntensity inside the lumen, falling smoothly (a smoothstep of the signed
- * distance to the wall) to the background over 1.5 voxels centred on the wall, where
- * overlapping vessels take the maximum.  The background is 0, or, with BackgroundNoise > 0,
- * a hash of the voxel index in [0, BackgroundNoise].
- *
- * The geometry is a function of Size, Seed and NumberOfGenerations only (the pseudo-random
- * numbers are generated here, not by the standard library's distributions, so they do not
- * change with it) and each voxel a function of the geometry and its global index: any update
- * extent gives the same voxels as the whole volume.  Only
- * the requested extent is filled, slices in parallel with vtkSMPTools, and each vessel is
- * rasterised only within its bounding box: 256^3 takes a fraction of a second.  With the
- * defaults about 0.3 to 0.5% of the voxels are brighter than 20 at sizes 128 to 2048 (the
- * wall ramp, a fixed 1.5 voxels, weighs less in larger volumes): 1024^3 stays sparse.
- *
- * Output: unsigned char point scalars named "scalars".
- *
+ * Output: unsigned char point scalars named "scalars".  The geometry is a function of Size,
+ * Seed and NumberOfGenerations only, and each voxel of the geometry and its global index:
+ * any update extent gives the same voxels as the whole volume.
  * Usage: `vessels->SetSize(1024); vessels->SetSeed(7); vessels->Update();`
+ *
+ * Details (the tree, the intensity profile): docs/user-guide.md, "Phantom sources"
  *
  * @sa vtkImageCubePhantomSource vtkImageConcentricSpheresSource vtkImageObscurance
  */

@@ -4,43 +4,21 @@
  * @class   vtkSparseImageObscurance
  * @brief   Obscurance of the visible voxels only, with storage proportional to them.
  *
- * Computes the obscurance of vtkImageObscurance (same definition, same directions, lines,
+ * Computes the obscurance of vtkImageObscurance (same definition, directions, lines,
  * distances and rho) for the *active* voxels only: those whose density is strictly above
- * Threshold.  A voxel at or below the threshold can never occlude an active one (an
- * occluder must be denser than the voxel it occludes), so along every line only the active
- * voxels matter, and their distances stay exact: the values on the active voxels equal the
- * dense filter's.  Inactive voxels (and NaN voxels) get no value.
+ * Threshold.  An occluder must be denser than the voxel it occludes, so the values on the
+ * active voxels equal the dense filter's; inactive (and NaN) voxels get no value.  Time and
+ * memory follow the active voxels, and with SlabThickness > 0 the input is read in slabs of
+ * z slices: a 1024^3 source never exists as a whole.
  *
- * Cost and memory: per direction pair the active voxels are bucketed by line (the key of
- * vtkImageObscurance's Bresenham lines) and each line's active voxels are swept with the
- * nearest-occluder stack, so the time is proportional to active voxels x directions (plus
- * one scan of the input) and empty space costs nothing at all.  The filter keeps about 40
- * bytes per active voxel (besides the input), independent of the volume's size.
+ * Output: a vtkPolyData, one point per active voxel (no cells, x fastest) at the voxel
+ * centre in world coordinates, with the point arrays "Obscurance" (float, active scalars)
+ * and "VoxelIndex" (int, 3 components).  CopyToImage() fills a dense vtkImageData of any
+ * sub-extent; WriteVDB() saves an OpenVDB FloatGrid (through Obscurance::IO).  Parameters:
+ * vtkImageObscurance's (vtkObscuranceParameterMacros.h), Threshold, SlabThickness and
+ * InactiveValue; no spectral obscurance.  Bad parameters or input fail RequestData with an error.
  *
- * Streaming: with SlabThickness > 0 the filter asks its input for slabs of that many z
- * slices, one after the other (the pipeline re-executes the upstream for each slab), and
- * keeps only the active voxels of each: a 1024^3 source never exists as a whole.
- *
- * Output (vtkPolyData, one point per active voxel, no cells, in increasing voxel-index
- * order: x fastest, then y, then z):
- * - points: the voxel centres in world coordinates (origin, spacing and direction matrix
- *   of the input);
- * - point array "Obscurance" (float, the active scalars);
- * - point array "VoxelIndex" (int, 3 components): the voxel's global structured index.
- *
- * CopyToImage() fills a dense vtkImageData of any sub-extent from the result, and WriteVDB()
- * saves it as an OpenVDB FloatGrid (through Obscurance::IO, built with OpenVDB).
- *
- * Parameters are those of vtkImageObscurance (NumberOfDirections, MaxDistance,
- * AutomaticMaxDistance, DistanceFunction, DensityMode, OpacityTransferFunction,
- * InputComponent, input array selection: declared once for both, in
- * vtkObscuranceParameterMacros.h, with the same defaults) plus Threshold, SlabThickness
- * and InactiveValue.
- * Spectral obscurance is not computed by this filter (use vtkImageObscurance).
- *
- * Bad parameters or input (NaN threshold, dmax <= 0, a wrong number of directions, Opacity
- * mode without a function, a missing array or component, non-positive spacing,
- * more than 2^32 - 1 active voxels) give a vtkErrorMacro message and a failed RequestData.
+ * Details (algorithm, memory, errors): docs/sparse-obscurance.md
  *
  * @sa vtkImageObscurance
  */

@@ -4,78 +4,21 @@
  * @class   vtkViewpointSaliency
  * @brief   Saliency of viewpoints (Ruiz et al. 2008, eq. 6) and the most salient views.
  *
- * For each of K viewpoints on a sphere around the volume, S(v) = sum_p S(p) V(p), where
- * S(p) is the voxel saliency (vtkImageSaliency) and V(p) the visibility of voxel p from v
- * under orthographic projection: p's contribution to the image, its own opacity times the
- * transmittance of the voxels in front of it, over the image area of its ray.
+ * For each of K viewpoints on a sphere around the volume (the vertices of
+ * vtkImageObscurance's icosphere), S(v) = sum_p S(p) V(p), where S(p) is the voxel saliency
+ * (vtkImageSaliency) and V(p) the visibility of voxel p from v under orthographic
+ * projection: p's contribution to the image, its own opacity times the transmittance of the
+ * voxels in front of it, over the image area of its ray.  The cost is voxels x K.
  *
- * Definition, exactly as implemented:
- * - Viewpoints: the K vertices u of the icosphere used by vtkImageObscurance (K = 12, 42,
- *   162, 642, or 2562), in the same order (vtkImageObscurance::GetDirections).  u is the
- *   unit vector, in the image's axis frame, from the volume's centre towards the viewer;
- *   the camera looks along -u.
- * - Opacity: alpha(p) = OpacityTransferFunction(scalar(p)) clamped to [0, 1], the transfer
- *   function's value itself (no sample-distance correction).  A NaN scalar, and a NaN or
- *   negative saliency, count as 0.
- * - The voxels in front of p: the voxels of p's line for u, towards the viewer, inside the
- *   extent, with vtkImageObscurance's line definition: v = u / spacing, major axis
- *   m = argmax |v_j| (lowest index on ties), minor axes a < b, slope_j = v_j / v_m, line
- *   key o_j = i_j - floor(i_m slope_j + 0.5), and the k-th voxel in front of p is
- *   q_m = i_m + sign(v_m) k, q_j = o_j + floor(q_m slope_j + 0.5), k = 1, 2, ...
- * - Compositing weight: w(p) = alpha(p) prod_{q in front of p} (1 - alpha(q)).
- * - Rays: the lines (one per key (o_a, o_b) holding at least one voxel) are the rays of
- *   the orthographic image.  A ray's footprint on the image plane is the cell of the line
- *   lattice (s_a by s_b on the plane i_m = const) projected along u: a_v = s_a s_b |u_m|;
- *   the footprints tile the projection of the volume.
- * - VoxelSaliency(v) = sum_p S(p) w(p): eq. 6 read literally, V(p) = w(p).
- * - Saliency(v) = a_v VoxelSaliency(v), V(p) = w(p) a_v: the integral over the image
- *   plane of the composited saliency (world units squared).  This is the value ranked.
- *   The literal sum counts rays, not image area, and an oblique view has up to sqrt(3)
- *   times as many rays per unit of image area as an axis-aligned one: a sphere whose +x
- *   half is salient would then look best from 50 degrees off +x.
- * - ProjectedArea(v) = (number of rays whose accumulated opacity 1 - prod (1 - alpha) is
- *   greater than AreaOpacityThreshold) x a_v, in world units squared.
- * - SaliencyPerUnitArea(v) = Saliency(v) / ProjectedArea(v) (the mean composited saliency
- *   of the covered image), or 0 where the area is 0.
+ * Inputs: port 0 is the volume, whose array 0 (default: the active point scalars) gives the
+ * opacity through OpacityTransferFunction; port 1 (optional, SetSaliencyInputConnection) is
+ * the saliency image, with the volume's extent ("Saliency" by default), else the saliency
+ * array is looked up on the volume.  Output: a vtkTable with one row per viewpoint (its
+ * direction, Saliency, VoxelSaliency, ProjectedArea, SaliencyPerUnitArea, a camera);
+ * GetMostSalientView(), GetLeastSalientView() and GetMostSalientPerUnitAreaView() give rows,
+ * PlaceCamera(camera, row) sets a camera to one.  Errors make RequestData fail.
  *
- * The algorithm composites every ray front to back: the volume is swept row by row with
- * each axis run from the viewer's side, which visits every line's voxels in front to back
- * order, keeping one transmittance per ray; the fastest axis of the sweep is the view's
- * first minor axis, so a row's voxels lie on consecutive rays (views of major axis x sweep a
- * y-fastest copy).  The cost is voxels x K, with the transparent ends of rows skipped; views
- * that sweep in the same order share each row while it is in cache, and groups of views run
- * in parallel with vtkSMPTools.
- *
- * Inputs: port 0 is the volume: array 0 (default: the active point scalars), component
- * InputComponent, gives the opacity.  Port 1 (optional, SetSaliencyInputConnection) is the
- * saliency image, with the same extent as the volume: array 1, the point array "Saliency"
- * by default, one component.  Without a port 1 connection the saliency array is looked up
- * on the volume.  The filter asks both inputs for their whole extent.
- *
- * Output: a vtkTable with one row per viewpoint and the columns "ViewpointDirection" (3
- * components: u), "Saliency", "VoxelSaliency", "ProjectedArea" and "SaliencyPerUnitArea"
- * (all double), then PlaceCamera's camera for the view: "CameraPosition", "CameraFocalPoint",
- * "CameraViewUp" (3 components) and "CameraParallelScale".  The table's field data holds
- * the rows of the best views: "MostSalientView", "LeastSalientView" and
- * "MostSalientPerUnitAreaView" (one int each).  Errors (no opacity function, missing or
- * multi-component saliency array, mismatched extents, K not an icosphere count) make RequestData
- * fail with a message and leave the table empty.
- *
- * Usage:
- * @code
- * vtkNew<vtkViewpointSaliency> views;
- * views->SetInputConnection(reader->GetOutputPort());
- * views->SetSaliencyInputConnection(saliency->GetOutputPort());
- * views->SetOpacityTransferFunction(opacity);
- * views->Update();
- * views->PlaceCamera(renderer->GetActiveCamera(), views->GetMostSalientView());
- * @endcode
- *
- * @warning Memory: four floats per voxel (opacity and opacity x saliency, in an x-fastest
- * and a y-fastest copy; two when no view has major axis x) and, per group of views being
- * processed (at most 8 views, one group per thread), one float per ray and view.
- * Transmittances are single precision: S(v) is accurate to about 1e-5 relative, and an
- * opacity below about 3e-8 does not change a ray's transmittance (nor count in its area).
+ * Details (the exact definition, algorithm, memory): docs/user-guide.md, "vtkViewpointSaliency"
  *
  * @sa vtkImageSaliency vtkImageObscurance vtkImageSaliencyOpacity
  */

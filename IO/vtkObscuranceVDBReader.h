@@ -4,43 +4,21 @@
  * @class vtkObscuranceVDBReader
  * @brief Reads named grids of an OpenVDB file into point arrays of one vtkImageData.
  *
- * Every chosen grid becomes a float point array named after the grid: an
- * `openvdb::FloatGrid` a 1-component array, an `openvdb::Vec3SGrid` a 3-component one.
- * Active voxels keep their values; inactive voxels (and voxels outside a grid's data)
- * get that grid's background, whatever value the file stored for them.  The
- * sparse-to-dense conversion is OpenVDB's parallel `tools::copyToDense`.
+ * Every chosen grid (AddGridName; when none was added, every FloatGrid and Vec3SGrid of the
+ * file) becomes a float point array named after the grid, with 1 or 3 components.  Active
+ * voxels keep their values; the others get the grid's background.  The conventions are
+ * those of vtkObscuranceVDBWriter: the grid's index space is the image's structured index
+ * space, and spacing, origin and direction matrix come from the grid transform, which must
+ * be linear without shear and the same for all chosen grids.  The reader produces
+ * sub-extents: a smaller update extent reads only the tree nodes that intersect it.
  *
- * Conventions (those of vtkObscuranceVDBWriter, see docs/openvdb.md):
- * - The grid's index space is the image's structured index space.
- * - Spacing, origin and direction matrix come from the grid transform, which must be
- *   linear without shear (scale, rotation, reflection, translation); other transforms
- *   (frustum, shear) are refused with an error, since vtkImageData cannot represent them.
- *   All chosen grids must have the same transform.
- * - Whole extent: the union, over the chosen grids, of each grid's extent, which is the
- *   extent recorded by vtkObscuranceVDBWriter (metadata `vtk_extent_min/max`) or, for
- *   grids without it (other writers), the index bounding box of its active voxels.
- *   Grids that are entirely inactive and carry no extent do not widen it; if no chosen
- *   grid has an extent the output is an empty image.
- * - Active scalars: the grid named ScalarsGridName (which must be a FloatGrid), else the
- *   grid the writer marked (`vtk_active_scalars`), else the first FloatGrid.
- * - The reader produces sub-extents: a smaller update extent reads only the tree nodes
- *   that intersect it.
+ * Bad files (missing, foreign, truncated, corrupt, or not representable as an image) fail
+ * RequestInformation / RequestData with an error message, and nothing is output: files of
+ * vtkObscuranceVDBWriter carry a checksum that is verified first (VerifyChecksum), and every
+ * file is walked before OpenVDB reads it (VerifyLayout).  After UpdateInformation(),
+ * GetNumberOfFileGrids(), GetFileGridName(i) and the like describe the file's grids.
  *
- * Grids: those added with AddGridName; when none was added, every FloatGrid and
- * Vec3SGrid of the file (grids of other types are skipped with a warning).  A chosen grid
- * that is missing or of another type is an error.
- *
- * Bad files: a missing, foreign (not OpenVDB), truncated or corrupt file, or one whose
- * grids cannot be represented, fails RequestInformation / RequestData with an error
- * message; nothing is output.  Files written by vtkObscuranceVDBWriter carry a checksum
- * that is verified first (VerifyChecksum), which catches every truncation and flipped bit.
- * Every file, checksummed or not, is then walked before OpenVDB reads it (VerifyLayout):
- * a damaged foreign file is refused, or read exactly as OpenVDB reads it.
- *
- * Query API: after UpdateInformation(), GetNumberOfFileGrids() and GetFileGridName(i) /
- * GetFileGridType(i) / GetFileGridNumberOfComponents(i) describe every grid of the file,
- * in the order vtkObscuranceVDBWriter wrote them (grids of other writers follow, by name).
- * The output's arrays come in that order too (AddGridName order does not matter).
+ * Details (whole extent, active scalars, grid order, the checks): docs/openvdb.md
  *
  * @sa vtkObscuranceVDBWriter
  */

@@ -4,37 +4,20 @@
  * @class vtkObscuranceVDBWriter
  * @brief Writes point arrays of a vtkImageData as named sparse grids of one OpenVDB file.
  *
- * Each chosen point array becomes one grid named after the array: a 1-component array an
+ * Each chosen point array (AddArrayName; when none was added, every point array with 1 or 3
+ * components) becomes one grid named after the array: a 1-component array an
  * `openvdb::FloatGrid`, a 3-component array an `openvdb::Vec3SGrid` (spectral obscurance).
  * A voxel is *inactive* (not stored) when its value lies within Tolerance of
- * BackgroundValue: |v - BackgroundValue| <= Tolerance, for a 3-component array in every
- * component.  Every other voxel is active and keeps its value exactly (NaN included), so
- * that vtkObscuranceVDBReader gives back the active voxels bit for bit and BackgroundValue
- * for the others.  The dense-to-sparse conversion is OpenVDB's parallel
- * `tools::copyFromDense`.
+ * BackgroundValue, for a 3-component array in every component.  Every other voxel is active
+ * and keeps its value exactly (NaN included), so that vtkObscuranceVDBReader gives back the
+ * active voxels bit for bit and BackgroundValue for the others.  Other types than float are
+ * converted to float; the grid keeps the image's index space, extent and index-to-world
+ * transform, and the file carries a checksum that the reader verifies.
  *
- * Conventions (shared with vtkObscuranceVDBReader, see docs/openvdb.md):
- * - Index space is VTK's structured index space: the voxel at structured coordinates
- *   (i, j, k) of the image's extent is the grid voxel (i, j, k), so an extent that does
- *   not start at 0 keeps its offset.
- * - The grid transform maps index to world exactly as the image does:
- *   world = Origin + DirectionMatrix * (Spacing * ijk).  Axis-aligned images get a
- *   scale-translate map, others an affine map; anisotropic spacing is kept.
- * - Types: a float array is stored as is; every other numeric type is converted to float
- *   with static_cast (exact for 8- and 16-bit integers and for integers up to 2^24 in
- *   magnitude; doubles are rounded to the nearest float).
- * - Grid metadata: `vtk_array_name` (the array name), `vtk_source_type` (the VTK type
- *   name of the array before conversion), `vtk_extent_min` / `vtk_extent_max` (the
- *   image's extent, so that the reader restores it even where the border is inactive),
- *   `vtk_active_scalars` (true on the grid of the active scalars), `vtk_grid_index` (the
- *   write order, which OpenVDB, listing grids by name, does not keep).
- * - The file carries a checksum (file metadata `vtk_file_checksum`) that the reader
- *   verifies, so that a truncated or bit-flipped file is refused instead of read.
+ * Write() returns 0 and ErrorCode is set on every error (for example a chosen array that is
+ * missing or has another number of components).
  *
- * Arrays: those added with AddArrayName, in that order; when none was added, every point
- * array with 1 or 3 components (others are skipped with a warning; an unnamed array is
- * written as `array<index>`).  A chosen array that is missing or has another number of
- * components is an error.  Write() returns 0 and ErrorCode is set on every error.
+ * Details (conventions, types, metadata, the checksum): docs/openvdb.md
  *
  * @sa vtkObscuranceVDBReader
  */

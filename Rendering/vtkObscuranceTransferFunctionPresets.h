@@ -7,7 +7,6 @@
  * Fills a vtkPiecewiseFunction (scalar opacity) and a vtkColorTransferFunction with one of
  * four presets, or applies them (with shading coefficients suited to the preset) to a
  * vtkVolumeProperty:
- *
  * @code
  * vtkNew<vtkObscuranceTransferFunctionPresets> presets;
  * presets->SetPreset(vtkObscuranceTransferFunctionPresets::CTBone);
@@ -15,17 +14,11 @@
  * presets->Apply(volume->GetProperty());
  * @endcode
  *
- * Units.  Each preset is written in data units over a nominal range: the CT presets in
- * Hounsfield units over [-1024, 3071] (air -1000, fat -100, water 0, muscle 40, bone 300 and
- * up); angiography and MRI, which have no absolute units, over [0, 255] (an 8-bit scan).
- * RangeMode says how the points reach the volume's scalars:
- * - DataUnits: the points are used as written (a calibrated CT in HU, an 8-bit MRI).
- * - Relative: the nominal range is mapped linearly onto ScalarRange, so that a CT stored
- *   as 0..4095 or 0..255, or a 12-bit MRI, gets the same look at the same relative level.
- * - Automatic (the default): DataUnits for the CT presets when ScalarRange reaches below
- *   -500 (the volume holds air in HU), Relative otherwise; for angiography and MRI,
- *   Relative.  Without a valid ScalarRange (minimum >= maximum, the default) Automatic
- *   means DataUnits.
+ * Each preset is written in data units over a nominal range (HU for the CT presets, [0, 255]
+ * for angiography and MRI); RangeMode places the points as written (DataUnits), maps the
+ * nominal range onto ScalarRange (Relative), or chooses between the two (Automatic).
+ *
+ * Details (the presets, the units, Automatic's rule): docs/transfer-function-format.md
  *
  * @sa vtkObscuranceTransferFunctionReader vtkVolumeProperty vtkImageObscurance
  */

@@ -4,30 +4,21 @@
  * @class   vtkObscuranceTransferFunctionReader
  * @brief   Reads a transfer-function file (opacity, colour, gradient-opacity points).
  *
- * The format (docs/transfer-function-format.md) is plain text, one statement per line,
- * fields separated by spaces or tabs, `#` starts a comment:
- *
+ * The format (docs/transfer-function-format.md) is plain text, one statement per line:
  * @code
  * obscurance-transfer-function 1   # first statement: the format and its version
- * units data                       # optional: data (default) or relative
  * opacity 0    0.0                 # opacity X A
- * opacity 80   0.0
  * opacity 255  0.9
- * color   80   0.6 0.1 0.1         # color X R G B ("colour" too)
- * color   255  1.0 0.9 0.8
- * gradient-opacity 0  0.0          # optional: gradient-opacity G A
- * gradient-opacity 20 1.0
+ * color   255  1.0 0.9 0.8         # color X R G B
  * @endcode
  *
- * Rules: at least one opacity and one color point; positions (X, G) strictly increase
- * within each kind; A, R, G, B lie in [0, 1]; every number is a finite decimal; with
- * `units relative` the positions X lie in [0, 1] and stand for fractions of ScalarRange
- * (gradient positions stay in data units per world unit).  Anything else is an error that
- * names the line and the column (both from 1) of the offending field.
+ * Read() reads FileName, or InputString when ReadFromInputString is on (with `units
+ * relative`, positions are fractions of ScalarRange); GetScalarOpacity(), GetColor() and
+ * GetGradientOpacity() give the functions.  Anything that breaks the format's rules is an
+ * error that names the line and the column, reported by Read() with vtkErrorMacro as
+ * "<file>:<line>:<column>: <message>".  Parse() works on a buffer and never throws.
  *
- * Parse() works on a buffer (not necessarily null-terminated) and never throws; Read()
- * reads FileName, or InputString when ReadFromInputString is on, and reports a failure with
- * vtkErrorMacro as "<file>:<line>:<column>: <message>".
+ * Details (every statement and rule): docs/transfer-function-format.md
  *
  * @sa vtkObscuranceTransferFunctionPresets vtkPiecewiseFunction vtkColorTransferFunction
  */

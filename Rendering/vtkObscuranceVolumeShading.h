@@ -8,89 +8,17 @@
  * Rendering Framework" (2008), section 5.1, to an existing VTK volume rendering, without a
  * forked mapper: the object uploads the obscurance (and, when present, the spectral
  * obscurance and the saliency) as 3D textures and installs vtkShaderProperty replacements
- * on the volume.  Attach it to a vtkVolume whose mapper is a vtkGPUVolumeRayCastMapper, or
- * a vtkSmartVolumeMapper that renders in GPU mode:
+ * on the volume.  Set Volume (its mapper a vtkGPUVolumeRayCastMapper, or a
+ * vtkSmartVolumeMapper that renders in GPU mode) and ObscuranceImage or ObscuranceConnection
+ * (a one-component "Obscurance" array with the mapper input's dimensions, or on a coarser
+ * grid that covers it); it installs itself on the next render.  Mode, Low, High, SaliencyThreshold
+ * and SaliencyGain are uniforms: no shader rebuild.  Turning Enabled off, or clearing Volume or
+ * ObscuranceImage, removes every replacement and uniform it added.  A set-up it cannot shade
+ * (another mapper, mismatched grids, a missing array, a mapper that splits the volume into blocks)
+ * is reported once with vtkErrorMacro, and the volume renders without obscurance until the
+ * set-up is fixed (IsActive(), GetRefusalReason()).
  *
- * @code
- * vtkNew<vtkImageObscurance> obscurance;      // from Obscurance::Filters
- * obscurance->SetInputConnection(reader->GetOutputPort());
- * vtkNew<vtkObscuranceVolumeShading> shading;
- * shading->SetVolume(volume);                  // mapper: vtkGPUVolumeRayCastMapper
- * shading->SetObscuranceConnection(obscurance->GetOutputPort()); // updated every frame
- * renderWindow->Render();                      // installs itself on the first frame
- * shading->SetLowHigh(0.4, 0.6);               // next frame, no shader rebuild
- * renderWindow->Render();
- * @endcode
- *
- * Installation is automatic: once Volume and ObscuranceImage (or ObscuranceConnection)
- * are set (and Enabled is on), the object observes the GPU mapper and, at the start of each
- * of its renders, checks the set-up, uploads what changed, installs or updates the shader
- * replacements and binds its textures (three private pieces, vtkObscuranceShadingInputs,
- * vtkObscuranceShadingTextures and vtkObscuranceShaderReplacements, which ParaView's
- * Obscurance Volume representation drives through this class).  Turning Enabled off, or clearing
- * Volume or ObscuranceImage, removes every replacement and uniform it added: the volume renders
- * exactly as before.
- *
- * Shading, for a sample x with VTK's Blinn-Phong colour C(x) (ambient + kd N.L +
- * ks (N.H)^n, or the unlit colour when the volume property's Shade is off) and the
- * obscurance O'(x) after the Low/High mapping:
- * - Modulate (eq. 5): C(x) O'(x).  With AmbientOnly, only VTK's ambient term is multiplied
- *   by O'(x) (the whole colour when Shade is off, since it has no other term).  The default
- *   is the paper's equation (AmbientOnly off): obscurance stands in for the ambient light,
- *   but the paper multiplies the whole local lighting by it, which also darkens highlights
- *   in occluded creases; AmbientOnly is the classic ambient-occlusion variant, lighter and
- *   with unchanged highlights.
- * - Spectral: colour bleeding, C(x) times the RGB spectral obscurance (each channel through
- *   the Low/High mapping); AmbientOnly applies as for Modulate.  Needs the
- *   SpectralObscurance array; without it Spectral renders as Modulate (with a warning).
- * - ObscuranceOnly (Fig. 5): the grey obscurance O'(x), unlit, with the volume's opacity.
- *
- * Low/High (section 5.1): O < Low becomes 0, O > High becomes 1, values in between keep
- * their value; Low == High gives a hard split.
- *
- * Saliency-driven opacity (section 5.2, Fig. 7), with a saliency S in [0, 1]: Multiply gives
- * opacity x S; ThresholdGain makes samples with S < SaliencyThreshold transparent and
- * multiplies the opacity of the others by SaliencyGain (clamped to 1).  The opacity is the
- * sample's opacity after VTK's transfer functions (and gradient opacity).
- *
- * What needs a shader rebuild and what does not:
- * - Mode, Low, High, SaliencyThreshold, SaliencyGain, and switching between Multiply and
- *   ThresholdGain are uniforms: they show on the next frame without a rebuild.
- * - Features enter the shader only while enabled, so toggling them rebuilds it once: the
- *   spectral texture (only when the SpectralObscurance array is present), saliency (only
- *   with a saliency array and a SaliencyOpacityMode other than NoSaliency), AmbientOnly.
- *
- * Textures are bound on every frame, the first one and those after a rebuild included: the
- * object activates them on the mapper's VolumeMapperRenderStartEvent and passes their texture
- * units as custom uniforms, which the mapper uploads on every draw (it does not raise
- * UpdateShaderEvent on frames where it rebuilds the shader).
- *
- * Requirements, checked before each frame (a failed check is reported with vtkErrorMacro
- * once, and the volume then renders without obscurance until the set-up is fixed):
- * - the mapper is a vtkOpenGLGPUVolumeRayCastMapper (directly, or the GPU mapper of a
- *   vtkSmartVolumeMapper), with a single vtkImageData input of point scalars;
- * - ObscuranceImage has a one-component point array ObscuranceArrayName with the
- *   dimensions of the mapper's input (optional arrays likewise), or lies on another grid
- *   with the input's direction matrix whose texels cover the input's points, such as the
- *   coarse grid of vtkImageObscurancePreview: the obscurance texture is then sampled through
- *   the affine map between the two grids' texture coordinates, so the GPU's trilinear
- *   filtering upsamples it (an approximation of the full-resolution obscurance);
- * - the mapper does not split the volume into blocks (SetPartitions): the obscurance is
- *   sampled at the volume's texture coordinate, which is relative to one block.
- *
- * Values are read as given: obscurance, spectral obscurance and saliency are expected in
- * [0, 1] and are clamped to it; they are stored as 8-bit normalised textures (the output
- * is an 8-bit image; 1 stays exactly 1, so O = 1 reproduces the plain rendering).
- *
- * @warning With a vtkSmartVolumeMapper, both its GPU mappers are observed; when it falls back
- * to its low-resolution GPU mapper (input larger than its GPU memory budget) the resampled
- * volume no longer has the obscurance's dimensions and the shading is refused for those
- * frames; its CPU mode ignores shader properties altogether.  A mapper shared by several
- * volumes is not supported.  One render window at a time: rendering the volume in another
- * window moves the textures there.  The shader replacements own VTK's
- * //VTK::ComputeLighting::Dec tag (pre-replacement) and the computeLighting signature
- * (post-replacement): another replacement of the same text on the same volume is
- * overwritten.
+ * Details (the shading, rebuilds, requirements, limitations): Rendering/README.md
  *
  * @sa vtkImageObscurance vtkGPUVolumeRayCastMapper vtkShaderProperty
  */

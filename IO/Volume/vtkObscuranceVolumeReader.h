@@ -5,24 +5,12 @@
  * @brief Reads a volume from any format the project's programs accept, into vtkImageData.
  *
  * One reader for the `obscurance` program, the viewer and the examples, so that every one of
- * them reads the same formats the same way:
- * - `.vti` (VTK XML image; only the requested extent is read), `.pvti` (its parallel form: only
- *   the pieces that the requested extent needs, as for an MPI rank), `.mha`/`.mhd` (MetaImage),
- * `.nrrd`/`.nhdr` (NRRD), `.vdb` (OpenVDB, in builds with the Obscurance::IO module), chosen by the
- * file's extension;
- * - raw voxels, when RawDimensions is set (the file's size must match exactly);
- * - a DICOM folder, through vtk-dicom: the series is found and sorted by vtkDICOMDirectory
- *   and vtkDICOMReader (slice order from ImagePositionPatient, never from file names),
- *   stored values rescaled to modality units (RescaleSlope/Intercept), pixel spacing in the
- *   right order (DICOM gives row spacing first), and the patient geometry carried as the
- *   image's origin and direction matrix (see docs/dicom.md). Slices that cannot be read
- *   (truncated, not DICOM) or are missing (a gap in the positions) make the read fail with
- *   the file named, instead of a volume with a silently shifted or duplicated slice.
- *
- * On failure the output is empty, the algorithm's ErrorCode is set and GetErrorMessage()
- * gives one line that starts with the file or folder name, for example
- * `scan/: slice006.dcm is not a DICOM image (...)`.
- *
+ * them reads the same formats the same way: `.vti`, `.pvti`, `.mha`/`.mhd`, `.nrrd`/`.nhdr`
+ * and `.vdb` (in builds with the Obscurance::IO module), chosen by the file's extension; raw
+ * voxels when RawDimensions is set; a DICOM folder through vtk-dicom, its patient geometry
+ * carried as the image's origin and direction matrix, refused when a slice is damaged or
+ * missing.  On failure the output is empty, the algorithm's ErrorCode is set and
+ * GetErrorMessage() gives one line that starts with the file or folder name:
  * @code
  * vtkNew<vtkObscuranceVolumeReader> reader;
  * reader->SetFileName("ct-folder");
@@ -30,9 +18,7 @@
  * if (reader->GetErrorMessage()[0]) { std::cerr << reader->GetErrorMessage() << "\n"; }
  * @endcode
  *
- * @warning VTK's volume mapper honours the direction matrix (checked with VTK 9.1), but
- * filters that work in index space only (the obscurance and saliency filters) compute in
- * the image's own axes; that is right for them because the direction is a rotation.
+ * Details (each format, DICOM series and geometry, errors): docs/dicom.md
  *
  * @sa vtkDICOMReader, vtkDICOMDirectory, vtkXMLImageDataReader, vtkImageReader2
  */

@@ -105,8 +105,8 @@ TEST_CASE("shared settings: the filters start from the library's defaults")
   CHECK(dense->GetNumberOfDirections() == vtkImageObscurance::GetDefaultNumberOfDirections());
   CHECK(sparse->GetNumberOfDirections() == vtkImageObscurance::GetDefaultNumberOfDirections());
   CHECK(preview->GetNumberOfDirections() == 12);
-  for (int f : { dense->GetDistanceFunction(), sparse->GetDistanceFunction(),
-         preview->GetDistanceFunction() })
+  for (int f :
+    { dense->GetDistanceFunction(), sparse->GetDistanceFunction(), preview->GetDistanceFunction() })
   {
     CHECK(f == vtkImageObscurance::SquareRoot);
   }
@@ -116,6 +116,5 @@ TEST_CASE("shared settings: the filters start from the library's defaults")
   CHECK(preview->GetMaxDistance() == vtkImageObscurance::ComputeAutomaticMaxDistance(unit));
   CHECK(preview->GetShrinkFactor() == 2);
   CHECK(std::string(vtkImageObscurance::GetObscuranceArrayName()) == "Obscurance");
-  CHECK(std::string(vtkImageObscurance::GetSpectralObscuranceArrayName()) ==
-    "SpectralObscurance");
+  CHECK(std::string(vtkImageObscurance::GetSpectralObscuranceArrayName()) == "SpectralObscurance");
 }

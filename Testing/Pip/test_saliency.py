@@ -72,7 +72,8 @@ class Errors:
 
 
 def brute_force_saliency(o, spacing, radius, weight, normalize=True):
-    """2 |g| of the definition (vtkImageSaliency.h), unscaled, borders replicated."""
+    """2 |g| of the definition (docs/user-guide.md, vtkImageSaliency), unscaled, borders
+    replicated."""
     nz, ny, nx = o.shape
     offsets = list(itertools.product(range(-radius, radius + 1), repeat=3))
     w = {"Distance": lambda d: d, "InverseDistance": lambda d: 1.0 / d if d > 0 else 0.0,

@@ -165,7 +165,7 @@ def directions(count):
 
 
 def brute_force(density, spacing, count, dmax, rho):
-    """The definition of vtkImageObscurance.h, voxel by voxel (small arrays only)."""
+    """The definition (docs/obscurance.md), voxel by voxel (small arrays only)."""
     nz, ny, nx = density.shape
     size = (nx, ny, nz)
     result = np.zeros(density.shape)

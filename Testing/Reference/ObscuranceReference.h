@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
 // SPDX-License-Identifier: BSD-3-Clause
-// Brute-force obscurance, written straight from the definition in vtkImageObscurance.h and
+// Brute-force obscurance, written straight from the definition in docs/obscurance.md and
 // independent of the filter's code (its own icosphere, its own line walk, no stack, no
 // tables).  Slow on purpose: O(voxels x directions x line length).  Used by the unit tests
 // and by the benchmark to prove the fast filter equal to the definition.

@@ -1,8 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
 // SPDX-License-Identifier: BSD-3-Clause
 // Brute-force voxel saliency and viewpoint saliency, written straight from the definitions in
-// vtkImageSaliency.h and vtkViewpointSaliency.h and independent of the filters' code (no
-// slice decomposition, no sweeps: every voxel's neighbourhood and every voxel's line to the
+// docs/user-guide.md (vtkImageSaliency, vtkViewpointSaliency) and independent of the filters' code
+// (no slice decomposition, no sweeps: every voxel's neighbourhood and every voxel's line to the
 // viewer are walked explicitly, in double precision).  Slow on purpose; for small volumes.
 #ifndef SaliencyReference_h
 #define SaliencyReference_h
