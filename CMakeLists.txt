@@ -147,8 +147,11 @@ set(OBSCURANCE_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data"
   CACHE PATH "Folder with the real test volumes (optional)")
 
 add_subdirectory(Testing/Reference)
-add_subdirectory(Examples)
+# The programs: what they share (Applications/Common) before them.
+add_subdirectory(Applications/Common)
 add_subdirectory(Applications/CommandLine)
+add_subdirectory(Applications/Viewer)
+add_subdirectory(Examples)
 add_subdirectory(Benchmarks)
 if (BUILD_TESTING)
   add_subdirectory(Testing)

@@ -9,7 +9,7 @@ foreach (program IN ITEMS BenchmarkObscurance BenchmarkObscuranceUpdate ErrorVsR
   add_executable(${program} ${program}.cxx BenchmarkCommon.h)
   target_link_libraries(${program} PRIVATE
     Obscurance::Filters ObscuranceReference
-    ObscuranceCommandLineOptions # ObscuranceArgumentParser, the project's one parser
+    ObscuranceApplicationsCommon # ObscuranceArgumentParser, the project's one parser
     VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::IOXML VTK::RenderingCore
     VTK::vtksys)
   target_compile_definitions(${program} PRIVATE
@@ -21,7 +21,7 @@ endforeach ()
 # A program, not a test: its numbers depend on the machine.  Run it by hand.
 add_executable(BenchmarkSaliency BenchmarkSaliency.cxx)
 target_link_libraries(BenchmarkSaliency PRIVATE
-  Obscurance::Filters ObscuranceCommandLineOptions
+  Obscurance::Filters ObscuranceApplicationsCommon
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::vtksys)
 target_compile_definitions(BenchmarkSaliency PRIVATE
   "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
@@ -32,7 +32,7 @@ set_target_properties(BenchmarkSaliency PROPERTIES CXX_STANDARD 17 CXX_STANDARD_
 # Its --image-error renders (BenchmarkImageError.h): it needs an X display for that only.
 add_executable(BenchmarkClinical BenchmarkClinical.cxx BenchmarkCommon.h BenchmarkImageError.h)
 target_link_libraries(BenchmarkClinical PRIVATE
-  Obscurance::Filters Obscurance::Rendering ObscuranceCommandLineOptions
+  Obscurance::Filters Obscurance::Rendering ObscuranceApplicationsCommon
   VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::ImagingCore VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
   VTK::vtksys)
@@ -79,7 +79,7 @@ endif ()
 # Needs an X display (xvfb-run).  Not a test.
 add_executable(BenchmarkObscuranceRendering BenchmarkObscuranceRendering.cxx)
 target_link_libraries(BenchmarkObscuranceRendering PRIVATE
-  Obscurance::Filters Obscurance::Rendering ObscuranceCommandLineOptions
+  Obscurance::Filters Obscurance::Rendering ObscuranceApplicationsCommon
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 set_target_properties(BenchmarkObscuranceRendering PROPERTIES CXX_STANDARD 17)
@@ -90,7 +90,7 @@ vtk_module_autoinit(TARGETS BenchmarkObscuranceRendering
 # --- BenchmarkVDBIO (IO/: vtkObscuranceVDBWriter/Reader vs .vti) -----------------------------
 if (OBSCURANCE_USE_OPENVDB)
   add_executable(BenchmarkVDBIO BenchmarkVDBIO.cxx BenchmarkCommon.h)
-  target_link_libraries(BenchmarkVDBIO PRIVATE ObscuranceCommandLineOptions
+  target_link_libraries(BenchmarkVDBIO PRIVATE ObscuranceApplicationsCommon
     Obscurance::Filters Obscurance::IO
     VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::vtksys)
   target_compile_definitions(BenchmarkVDBIO PRIVATE
@@ -102,7 +102,7 @@ endif ()
 # --- BenchmarkStreaming: memory and time against the number of pieces -----------------------
 # A program, not a test: minutes at 512^3 and more.  See docs/benchmarks/streaming.md.
 add_executable(BenchmarkStreaming BenchmarkStreaming.cxx BenchmarkCommon.h)
-target_link_libraries(BenchmarkStreaming PRIVATE ObscuranceCommandLineOptions
+target_link_libraries(BenchmarkStreaming PRIVATE ObscuranceApplicationsCommon
   Obscurance::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem
   VTK::IOXML VTK::vtksys)
@@ -113,7 +113,7 @@ set_target_properties(BenchmarkStreaming PROPERTIES CXX_STANDARD 17 CXX_STANDARD
 # A program, not a test: its numbers depend on the machine.  Run it by hand; see
 # docs/benchmarks/sparse-obscurance.md.
 add_executable(BenchmarkSparseObscurance BenchmarkSparseObscurance.cxx BenchmarkCommon.h)
-target_link_libraries(BenchmarkSparseObscurance PRIVATE ObscuranceCommandLineOptions
+target_link_libraries(BenchmarkSparseObscurance PRIVATE ObscuranceApplicationsCommon
   Obscurance::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem VTK::IOXML
   VTK::vtksys)

@@ -1,7 +1,10 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
 # SPDX-License-Identifier: BSD-3-Clause
-# Examples: small standalone programs, each with --help.  Examples/Consumer/ is a separate
-# project built against an installed tree by the install test (Testing/InstallTest.cmake).
+# Examples: small standalone programs, each with --help, for a user to copy; those that read
+# arguments link ObscuranceApplicationsCommon (Applications/Common: the project's one parser
+# and the input flags).  Examples/Consumer/ is a separate project built against an installed
+# tree by the install test (Testing/InstallTest.cmake).  The interactive viewer is in
+# Applications/Viewer.
 
 # The demo that scripts/demo.sh runs.
 add_executable(ObscuranceDemo Cxx/ObscuranceDemo.cxx)
@@ -10,7 +13,7 @@ target_link_libraries(ObscuranceDemo PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 target_link_libraries(ObscuranceDemo PRIVATE VTK::IOXML VTK::ImagingCore
-  ObscuranceCommandLineOptions) # ObscuranceArgumentParser, the project's one parser
+  ObscuranceApplicationsCommon) # ObscuranceArgumentParser, the project's one parser
 target_compile_definitions(ObscuranceDemo PRIVATE "OBSCURANCE_DATA_DIR=\"${OBSCURANCE_DATA_DIR}\"")
 # Without this the OpenGL overrides (vtkGPUVolumeRayCastMapper's included) are not registered.
 vtk_module_autoinit(TARGETS ObscuranceDemo
@@ -71,11 +74,10 @@ endif ()
 
 # --- ObscuranceRenderingExample (Rendering/: vtkObscuranceVolumeShading) --------------------
 # Plain vs obscurance-shaded GPU ray cast of a phantom or a .vti volume, written as PNGs.
-add_executable(ObscuranceRenderingExample Cxx/ObscuranceRenderingExample.cxx
-  Cxx/ObscuranceInputOptions.h)
+add_executable(ObscuranceRenderingExample Cxx/ObscuranceRenderingExample.cxx)
 target_link_libraries(ObscuranceRenderingExample PRIVATE
   Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume VTK::CommonExecutionModel
-  ObscuranceCommandLineOptions # ObscuranceArgumentParser, the project's one parser
+  ObscuranceApplicationsCommon # the project's one parser and the input flags
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::IOImage VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 set_target_properties(ObscuranceRenderingExample PROPERTIES CXX_STANDARD 17)
@@ -98,66 +100,20 @@ if (OBSCURANCE_BUILD_MPI)
   if (NOT _obscurance_mpi_default)
     message(FATAL_ERROR "OBSCURANCE_BUILD_MPI is ON but MPI or VTK::ParallelMPI was not found")
   endif ()
-  add_executable(ObscuranceMPI Cxx/ObscuranceMPI.cxx Cxx/ObscuranceInputOptions.h)
+  add_executable(ObscuranceMPI Cxx/ObscuranceMPI.cxx)
   target_link_libraries(ObscuranceMPI PRIVATE
-    Obscurance::Filters Obscurance::IOVolume ObscuranceCommandLineOptions
+    Obscurance::Filters Obscurance::IOVolume ObscuranceApplicationsCommon
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML
     VTK::IOParallelXML VTK::ParallelCore VTK::ParallelMPI)
   set_target_properties(ObscuranceMPI PROPERTIES CXX_STANDARD 17)
 endif ()
 # --- end ObscuranceMPI ------------------------------------------------------------------------
 
-# --- ObscuranceViewer: interactive editing with background recomputation ---------------------
-find_package(Threads REQUIRED)
-add_executable(ObscuranceViewer Cxx/ObscuranceViewer.cxx Cxx/ObscuranceWorker.h
-  Cxx/ObscuranceInputOptions.h)
-target_link_libraries(ObscuranceViewer PRIVATE
-  Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume Threads::Threads
-  ObscuranceCommandLineOptions # ObscuranceArgumentParser, the project's one parser
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage
-  VTK::InteractionStyle VTK::InteractionWidgets VTK::RenderingCore VTK::RenderingFreeType
-  VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
-# Installed in bin/, next to lib/ (the project's default RPATH is $ORIGIN, for libraries).
-set_target_properties(ObscuranceViewer PROPERTIES CXX_STANDARD 17
-  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-vtk_module_autoinit(TARGETS ObscuranceViewer
-  MODULES VTK::InteractionStyle VTK::RenderingFreeType VTK::RenderingOpenGL2
-    VTK::RenderingVolumeOpenGL2)
-install(TARGETS ObscuranceViewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
-if (BUILD_TESTING)
-  obscurance_add_status_test(NAME "example: ObscuranceViewer --help" STATUS 0
-    EXPECTED "Usage: .*--test" COMMAND ObscuranceViewer --help)
-  obscurance_add_status_test(NAME "example: ObscuranceViewer bad arguments" STATUS 1
-    EXPECTED "--coarse and --fine must be 12, 42, 162, 642 or 2562"
-    COMMAND ObscuranceViewer --coarse 13)
-  # Scripted interaction under the suite's X display: drags the threshold slider, waits for
-  # the coarse and the refined obscurance, moves low, presses keys, checks and writes a
-  # screenshot and the timings (it fails when either cannot be written).
-  add_test(NAME "example: ObscuranceViewer --test"
-    COMMAND ObscuranceViewer --test --volume 48 --width 200 --timeout 150
-      --screenshot "${CMAKE_BINARY_DIR}/Testing/Temporary/ObscuranceViewer.png"
-      --timings "${CMAKE_BINARY_DIR}/Testing/Temporary/ObscuranceViewer-timings.json")
-  set_tests_properties("example: ObscuranceViewer --test" PROPERTIES
-    LABELS "rendering;interactive" TIMEOUT 180
-    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;FAILED;texels")
-  # A budget no preview can meet: after the first (2x2x2 blocks), the previews average 4x4x4
-  # blocks, and the test's checks still pass on them.
-  add_test(NAME "example: ObscuranceViewer --test coarsens previews beyond --preview-budget"
-    COMMAND ObscuranceViewer --test --volume 48 --width 200 --timeout 150
-      --preview-budget 1e-9)
-  set_tests_properties("example: ObscuranceViewer --test coarsens previews beyond --preview-budget"
-    PROPERTIES LABELS "rendering;interactive" TIMEOUT 180
-    PASS_REGULAR_EXPRESSION "preview .approximate: 2x-downsampled.*preview .approximate: 4x-downsampled.*viewer test passed"
-    FAIL_REGULAR_EXPRESSION "(\n|^)ERROR: ;FAILED;texels")
-  obscurance_add_status_test(NAME "example: ObscuranceViewer --preview-budget below 0"
-    STATUS 1 EXPECTED "--preview-budget" COMMAND ObscuranceViewer --preview-budget -1)
-endif ()
-
 # --- ObscuranceApiTour: the snippets of docs/api-cxx.md, compiled and run --------------------
 add_executable(ObscuranceApiTour Cxx/ObscuranceApiTour.cxx)
 target_link_libraries(ObscuranceApiTour PRIVATE
   Obscurance::Filters Obscurance::Rendering
-  ObscuranceCommandLineOptions # ObscuranceArgumentParser, the project's one parser
+  ObscuranceApplicationsCommon # ObscuranceArgumentParser, the project's one parser
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS ObscuranceApiTour

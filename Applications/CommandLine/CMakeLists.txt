@@ -1,19 +1,30 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
 # SPDX-License-Identifier: BSD-3-Clause
 # obscurance: the command-line renderer (read a volume, compute obscurance, spectral
-# obscurance and saliency, write .vti, render PNGs).  The option parser is a library of its
-# own so that the unit tests (and fuzzers) can call it without the program.
-# ObscuranceArgumentParser: the project's one argument parser (CLI11, Debian libcli11-dev,
-# header-only, kept out of the public header), also used by the examples and benchmarks.
-find_package(CLI11 CONFIG REQUIRED)
+# obscurance and saliency, write .vti, render PNGs).  The option parser, one file per group
+# of options, is a library of its own so that the unit tests (and fuzzers) can call it
+# without the program; the parser underneath and the input flags are the programs' common
+# ones (Applications/Common).
 add_library(ObscuranceCommandLineOptions STATIC
-  ObscuranceCommandLineOptions.cxx ObscuranceArgumentParser.cxx)
-target_link_libraries(ObscuranceCommandLineOptions PRIVATE CLI11::CLI11)
+  ObscuranceCommandLineOptions.cxx
+  ObscuranceCommandLineInputOptions.cxx
+  ObscuranceCommandLineComputeOptions.cxx
+  ObscuranceCommandLineRenderOptions.cxx
+  ObscuranceCommandLineOutputOptions.cxx
+  ObscuranceCommandLineHelp.cxx)
+target_link_libraries(ObscuranceCommandLineOptions PUBLIC ObscuranceApplicationsCommon)
 target_include_directories(ObscuranceCommandLineOptions PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 set_target_properties(ObscuranceCommandLineOptions PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 
-add_executable(obscurance main.cxx ObscuranceCommandLineRun.cxx)
+# The run, one file per step (ObscuranceCommand.h), and main.cxx.
+add_executable(obscurance main.cxx
+  ObscuranceCommandLineRun.cxx
+  ObscuranceCommandLineRead.cxx
+  ObscuranceCommandLineTransferFunction.cxx
+  ObscuranceCommandLineCompute.cxx
+  ObscuranceCommandLineWrite.cxx
+  ObscuranceCommandLineRender.cxx)
 target_link_libraries(obscurance PRIVATE
   ObscuranceCommandLineOptions
   Obscurance::Filters Obscurance::Rendering Obscurance::IOVolume

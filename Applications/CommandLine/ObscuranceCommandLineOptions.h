@@ -6,6 +6,8 @@
 #ifndef ObscuranceCommandLineOptions_h
 #define ObscuranceCommandLineOptions_h
 
+#include "ObscuranceInputOptions.h"
+
 #include <string>
 #include <vector>
 
@@ -29,25 +31,15 @@ enum class ViewChoice
   Worst
 };
 
-struct ObscuranceCommandLineOptions
+/// The input flags (--input, DICOM, raw) are those of every program: ObscuranceInputOptions.
+struct ObscuranceCommandLineOptions : public ObscuranceInputOptions
 {
-  // Input: a file or DICOM folder, or a built-in phantom.
-  std::string Input;
+  // Input: a file or DICOM folder (ObscuranceInputOptions), or a built-in phantom.
   std::string Phantom; ///< "cube", "vessels" or "spheres"; empty: Input
   int PhantomSize = 96;
   std::string ArrayName; ///< point array to use; empty: the active scalars
   int Component = 0;
   bool UseInputObscurance = false; ///< take Obscurance/Saliency arrays from the input
-  std::string DICOMSeries; ///< a DICOM folder's series: its number or UID; empty: the only one
-
-  // Raw input (given by --raw-dims).
-  bool Raw = false;
-  int RawDimensions[3] = { 0, 0, 0 };
-  std::string RawType = "uint8";
-  double RawSpacing[3] = { 1.0, 1.0, 1.0 };
-  double RawOrigin[3] = { 0.0, 0.0, 0.0 };
-  bool RawBigEndian = false;
-  long long RawHeaderBytes = 0;
 
   // Transfer function.
   std::string Preset; ///< empty: the phantom's own look, else ct-bone

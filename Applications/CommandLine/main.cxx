@@ -1,7 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the VTK Obscurance developers
 // SPDX-License-Identifier: BSD-3-Clause
 // obscurance: the command-line renderer of VTK Obscurance.  `obscurance --help` lists the
-// options; ObscuranceCommandLineOptions.cxx parses them, ObscuranceCommandLineRun.cxx runs.
+// options; ObscuranceCommandLineOptions.cxx parses them (a file per group of options) and
+// ObscuranceCommandLineRun.cxx runs the steps (a file per step, ObscuranceCommand.h).
 #include "ObscuranceArgumentParser.h"
 #include "ObscuranceCommandLineOptions.h"
 #include "ObscuranceCommandLineRun.h"

@@ -28,6 +28,7 @@
 #include "vtkInformation.h"
 #include "vtkMPIController.h"
 #include "vtkNew.h"
+#include "vtkObscuranceVolumeReader.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"

@@ -11,10 +11,18 @@ obscurance_fuzz_target(ObscuranceFilter NO_SHORT_RUN
     Testing/Reference/ObscuranceReference.cxx
   EXPORT_HEADERS vtkObscuranceFiltersModule
   VTK CommonCore CommonDataModel CommonExecutionModel RenderingCore)
+# The obscurance program's option parser: its groups and the programs' common parser and
+# input flags (ObscuranceInputOptions.cxx needs CommonCore only: its reader is apart).
 obscurance_fuzz_target(CommandLine
   MODULE ObscuranceCommandLineOptions
   SOURCES Applications/CommandLine/ObscuranceCommandLineOptions.cxx
-    Applications/CommandLine/ObscuranceArgumentParser.cxx) # CLI11: header-only, /usr/include
+    Applications/CommandLine/ObscuranceCommandLineInputOptions.cxx
+    Applications/CommandLine/ObscuranceCommandLineComputeOptions.cxx
+    Applications/CommandLine/ObscuranceCommandLineRenderOptions.cxx
+    Applications/CommandLine/ObscuranceCommandLineOutputOptions.cxx
+    Applications/CommandLine/ObscuranceCommandLineHelp.cxx
+    Applications/Common/ObscuranceArgumentParser.cxx # CLI11: header-only, /usr/include
+    Applications/Common/ObscuranceInputOptions.cxx)
 obscurance_fuzz_target(TransferFunction
   MODULE Obscurance::Rendering
   SOURCES Rendering/vtkObscuranceTransferFunctionReader.cxx
