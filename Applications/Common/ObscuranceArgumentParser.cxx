@@ -73,6 +73,66 @@ std::string OptionName(const std::string& text)
   return text.compare(0, 2, "--") == 0 && equals != std::string::npos ? text.substr(0, equals)
                                                                       : text;
 }
+
+/// The arguments last to first, as CLI11 reads them, with the marks (above) on a single-dash
+/// word and on "--switch=...".
+template <typename Entries>
+std::vector<std::string> MarkReversed(
+  const std::vector<std::string>& arguments, const Entries& switches)
+{
+  std::vector<std::string> reversed;
+  for (auto it = arguments.rbegin(); it != arguments.rend(); ++it)
+  {
+    const std::string& a = *it;
+    const bool singleDashWord = a.size() > 2 && a[0] == '-' && a[1] != '-' &&
+      a.find_first_not_of("+-0123456789.eE,") != std::string::npos;
+    bool switchValue = false;
+    const auto equals = a.find('=');
+    if (a.compare(0, 2, "--") == 0 && equals != std::string::npos)
+    {
+      const std::string name = a.substr(0, equals);
+      for (const auto& entry : switches)
+      {
+        for (const auto& n : ObscuranceArgumentParser::Split(entry.Names, ','))
+        {
+          switchValue |= n == name;
+        }
+      }
+    }
+    reversed.push_back(singleDashWord ? UnknownMark + a : switchValue ? SwitchValueMark + a : a);
+  }
+  return reversed;
+}
+
+/// The project's message for CLI11's ArgumentMismatch `text`: a switch given a value, an
+/// option without its value (or given twice, `seen`), else CLI11's own text.
+std::string MismatchMessage(const std::string& text, const std::vector<std::string>& switchNames,
+  const std::set<std::string>& seen)
+{
+  const auto colon = text.find(':');
+  const auto over = text.find(" was given a disallowed flag override");
+  if (over != std::string::npos)
+  {
+    // "quiet was given ...": the switch's long name.
+    std::string name = text.substr(0, over);
+    for (const auto& names : switchNames)
+    {
+      if (names.find("--" + name) != std::string::npos)
+      {
+        name = "--" + name;
+      }
+    }
+    return name + ": takes no value";
+  }
+  if (colon != std::string::npos && text.find("required", colon) != std::string::npos)
+  {
+    // A second one without its value is given twice before it misses its value.
+    const std::string flag = text.substr(0, colon);
+    const bool twice = seen.count(flag) != 0;
+    return flag + (twice ? ": given twice" : ": missing value");
+  }
+  return text;
+}
 } // namespace
 
 struct ObscuranceArgumentParser::Internals
@@ -259,27 +319,7 @@ ObscuranceArgumentParser::Result ObscuranceArgumentParser::Parse(
   }
 
   // The marks (above); CLI11 reads its arguments last to first from a vector.
-  std::vector<std::string> reversed;
-  for (auto it = arguments.rbegin(); it != arguments.rend(); ++it)
-  {
-    const std::string& a = *it;
-    const bool singleDashWord = a.size() > 2 && a[0] == '-' && a[1] != '-' &&
-      a.find_first_not_of("+-0123456789.eE,") != std::string::npos;
-    bool switchValue = false;
-    const auto equals = a.find('=');
-    if (a.compare(0, 2, "--") == 0 && equals != std::string::npos)
-    {
-      const std::string name = a.substr(0, equals);
-      for (const auto& entry : in.Switches)
-      {
-        for (const auto& n : Split(entry.Names, ','))
-        {
-          switchValue |= n == name;
-        }
-      }
-    }
-    reversed.push_back(singleDashWord ? UnknownMark + a : switchValue ? SwitchValueMark + a : a);
-  }
+  std::vector<std::string> reversed = MarkReversed(arguments, in.Switches);
   try
   {
     try
@@ -290,33 +330,7 @@ ObscuranceArgumentParser::Result ObscuranceArgumentParser::Parse(
     catch (const CLI::ArgumentMismatch& mismatch)
     {
       drain(); // an unknown option or a bad plain argument before it comes first
-      const std::string text = mismatch.what();
-      const auto colon = text.find(':');
-      const auto over = text.find(" was given a disallowed flag override");
-      if (over != std::string::npos)
-      {
-        // "quiet was given ...": the switch's long name.
-        std::string name = text.substr(0, over);
-        for (const auto& names : switchNames)
-        {
-          if (names.find("--" + name) != std::string::npos)
-          {
-            name = "--" + name;
-          }
-        }
-        in.Error = name + ": takes no value";
-      }
-      else if (colon != std::string::npos && text.find("required", colon) != std::string::npos)
-      {
-        // A second one without its value is given twice before it misses its value.
-        const std::string flag = text.substr(0, colon);
-        const bool twice = seen.count(flag) != 0;
-        in.Error = flag + (twice ? ": given twice" : ": missing value");
-      }
-      else
-      {
-        in.Error = text;
-      }
+      in.Error = MismatchMessage(mismatch.what(), switchNames, seen);
       result = Result::Error;
     }
     catch (const CLI::ParseError& other)
