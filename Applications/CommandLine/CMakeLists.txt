@@ -12,7 +12,9 @@ add_library(ObscuranceCommandLineOptions STATIC
   ObscuranceCommandLineRenderOptions.cxx
   ObscuranceCommandLineOutputOptions.cxx
   ObscuranceCommandLineHelp.cxx)
-target_link_libraries(ObscuranceCommandLineOptions PUBLIC ObscuranceApplicationsCommon)
+# The settings (valid counts, defaults, names) are the core's (Core/obscurance/).
+target_link_libraries(ObscuranceCommandLineOptions PUBLIC ObscuranceApplicationsCommon
+  ObscuranceCore)
 target_include_directories(ObscuranceCommandLineOptions PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 set_target_properties(ObscuranceCommandLineOptions PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)

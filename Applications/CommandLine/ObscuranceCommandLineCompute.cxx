@@ -11,6 +11,9 @@
 #include "vtkMatrix3x3.h"
 #include "vtkPointData.h"
 
+#include "obscurance/Saliency.h"
+#include "obscurance/Settings.h"
+
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -23,7 +26,7 @@ void ObscuranceCommand::ComputeObscurance()
   if (o.UseInputObscurance)
   {
     vtkPointData* points = this->Input->GetPointData();
-    vtkDataArray* obscurance = points->GetArray("Obscurance");
+    vtkDataArray* obscurance = points->GetArray(obscurance::ObscuranceArrayName);
     if (!obscurance || obscurance->GetNumberOfComponents() != 1)
     {
       throw Failure{ ObscuranceExitBadInput,
@@ -33,7 +36,7 @@ void ObscuranceCommand::ComputeObscurance()
     this->Obscurance = vtkSmartPointer<vtkImageData>::New();
     this->Obscurance->CopyStructure(this->Input);
     this->Obscurance->GetPointData()->SetScalars(obscurance);
-    vtkDataArray* spectral = points->GetArray("SpectralObscurance");
+    vtkDataArray* spectral = points->GetArray(obscurance::SpectralObscuranceArrayName);
     if (spectral && spectral->GetNumberOfComponents() == 3)
     {
       this->Obscurance->GetPointData()->AddArray(spectral);
@@ -44,7 +47,7 @@ void ObscuranceCommand::ComputeObscurance()
         "--use-input-obscurance: " + this->InputName +
           " has no SpectralObscurance array (write one with --spectral --output)" };
     }
-    vtkDataArray* saliency = points->GetArray("Saliency");
+    vtkDataArray* saliency = points->GetArray(obscurance::SaliencyArrayName);
     if (saliency && saliency->GetNumberOfComponents() == 1)
     {
       this->Saliency = vtkSmartPointer<vtkImageData>::New();
@@ -75,7 +78,8 @@ void ObscuranceCommand::ComputeObscurance()
        << (this->NeedSpectral ? ", spectral" : "") << ")";
   this->Timed(step.str(), [&] { filter->Update(); });
   const std::string error = this->Messages.Take();
-  if (!error.empty() || !filter->GetOutput()->GetPointData()->GetArray("Obscurance"))
+  if (!error.empty() ||
+    !filter->GetOutput()->GetPointData()->GetArray(obscurance::ObscuranceArrayName))
   {
     throw Failure{ ObscuranceExitFailure, "vtkImageObscurance: " + error };
   }
@@ -94,19 +98,21 @@ void ObscuranceCommand::ComputeSaliency()
   this->Messages.Watch(filter);
   this->Progress.Watch(filter, "saliency");
   filter->SetInputData(this->Obscurance);
-  filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Obscurance");
+  filter->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, obscurance::ObscuranceArrayName);
   filter->SetNeighborhoodRadius(o.SaliencyRadius);
   filter->SetWeightFunction(o.SaliencyWeight);
   this->Timed("saliency", [&] { filter->Update(); });
   const std::string error = this->Messages.Take();
-  if (!error.empty() || !filter->GetOutput()->GetPointData()->GetArray("Saliency"))
+  if (!error.empty() ||
+    !filter->GetOutput()->GetPointData()->GetArray(obscurance::SaliencyArrayName))
   {
     throw Failure{ ObscuranceExitFailure, "vtkImageSaliency: " + error };
   }
   this->Saliency = vtkSmartPointer<vtkImageData>::New();
   this->Saliency->CopyStructure(this->Volume);
   this->Saliency->GetPointData()->SetScalars(
-    filter->GetOutput()->GetPointData()->GetArray("Saliency"));
+    filter->GetOutput()->GetPointData()->GetArray(obscurance::SaliencyArrayName));
 }
 
 void ObscuranceCommand::ComputeViews()

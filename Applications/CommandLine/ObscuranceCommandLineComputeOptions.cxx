@@ -5,6 +5,9 @@
 #include "ObscuranceArgumentParser.h"
 #include "ObscuranceCommandLineOptionGroups.h"
 
+#include "obscurance/Directions.h"
+#include "obscurance/Settings.h"
+
 namespace
 {
 /// The icosphere's direction counts, which vtkImageObscurance and vtkViewpointSaliency take.
@@ -13,9 +16,9 @@ bool IcosphereCount(
 {
   long long n = 0;
   if (!CommandLineInteger(v, 1, 1 << 30, n) ||
-    !(n == 12 || n == 42 || n == 162 || n == 642 || n == 2562))
+    !obscurance::IsValidDirectionCount(static_cast<int>(n)))
   {
-    return p.Fail(f + ": expected 12, 42, 162, 642 or 2562, got '" + v + "'");
+    return p.Fail(f + ": expected " + obscurance::DirectionCountsText() + ", got '" + v + "'");
   }
   count = static_cast<int>(n);
   return true;
@@ -68,8 +71,12 @@ void AddObscuranceOptions(ObscuranceArgumentParser& p, ObscuranceCommandLineOpti
   p.AddOption("--rho",
     [&](const std::string& f, const std::string& v)
     {
-      return p.Choice(
-        f, v, { "all-or-nothing", "linear", "exponential", "sqrt" }, o.DistanceFunction);
+      std::vector<std::string> names; // in the enum's order: the index is the function
+      for (int function = 0; function < obscurance::NumberOfDistanceFunctions; ++function)
+      {
+        names.emplace_back(obscurance::DistanceFunctionOptionName(function));
+      }
+      return p.Choice(f, v, names, o.DistanceFunction);
     });
   p.AddOption("--density",
     [&](const std::string& f, const std::string& v) {

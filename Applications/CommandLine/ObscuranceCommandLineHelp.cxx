@@ -4,6 +4,37 @@
 // ObscuranceCommandLine{Input,Compute,Render,Output}Options.cxx.
 #include "ObscuranceCommandLineOptions.h"
 
+#include "obscurance/Directions.h"
+#include "obscurance/Settings.h"
+#include "obscurance/ViewpointSaliency.h"
+
+namespace
+{
+/// The valid direction counts with the default marked: "12, 42 (default), 162, 642, 2562".
+std::string DirectionCounts(int defaultCount)
+{
+  std::string text;
+  for (int count : obscurance::DirectionCounts)
+  {
+    text += (text.empty() ? "" : ", ") + std::to_string(count) +
+      (count == defaultCount ? " (default)" : "");
+  }
+  return text;
+}
+
+/// The --rho names with the default marked: "all-or-nothing, ..., sqrt (default)".
+std::string DistanceFunctionNames()
+{
+  std::string text;
+  for (int function = 0; function < obscurance::NumberOfDistanceFunctions; ++function)
+  {
+    text += std::string(function ? ", " : "") + obscurance::DistanceFunctionOptionName(function) +
+      (function == obscurance::DefaultDistanceFunction ? " (default)" : "");
+  }
+  return text;
+}
+}
+
 //------------------------------------------------------------------------------
 std::string ObscuranceCommandLineHelp(const std::string& program)
 {
@@ -39,10 +70,12 @@ Transfer function (opacity and colour of the rendering; opacity of --density opa
   --tf FILE                 a transfer-function file (docs/transfer-function-format.md)
   --tf-units U              how a preset meets the data: auto (default), data, relative
 Obscurance (vtkImageObscurance):
-  --directions N            12, 42 (default), 162, 642, 2562
+  --directions N            )" +
+    DirectionCounts(obscurance::DefaultNumberOfDirections) + R"(
   --dmax D                  maximum occluder distance in world units (default 64 x the
                             smallest spacing)
-  --rho F                   all-or-nothing, linear, exponential, sqrt (default)
+  --rho F                   )" +
+    DistanceFunctionNames() + R"(
   --density D               intensity (default) or opacity (through the transfer function)
   --spectral                also compute the spectral obscurance (colour bleeding) with the
                             transfer function's colours
@@ -52,8 +85,9 @@ Saliency (vtkImageSaliency, vtkViewpointSaliency):
                             the view choices); --output then writes it
   --saliency-radius R       1 or 2 (default)
   --saliency-weight W       distance (default), inverse-distance, uniform
-  --viewpoints K            viewpoints ranked by --best-view/--worst-view: 12, 42, 162
-                            (default), 642, 2562
+  --viewpoints K            viewpoints ranked by --best-view/--worst-view:
+                            )" +
+    DirectionCounts(obscurance::DefaultNumberOfViewpoints) + R"(
 Outputs:
   --output FILE             .vti (or .vdb): the volume with the arrays Obscurance and, when
                             computed, SpectralObscurance and Saliency (LZ4-compressed)

@@ -8,6 +8,9 @@
 
 #include "ObscuranceInputOptions.h"
 
+#include "obscurance/Settings.h"          // the defaults
+#include "obscurance/ViewpointSaliency.h" // DefaultNumberOfViewpoints
+
 #include <string>
 #include <vector>
 
@@ -47,10 +50,10 @@ struct ObscuranceCommandLineOptions : public ObscuranceInputOptions
   std::string TransferFunctionUnits = "auto"; ///< auto, data or relative (presets)
 
   // Obscurance (vtkImageObscurance).
-  int Directions = 42;
+  int Directions = obscurance::DefaultNumberOfDirections;
   double MaxDistance = 0.0; ///< world units; 0: automatic (64 x the smallest spacing)
-  int DistanceFunction = 3; ///< vtkImageObscurance::DistanceFunctions (SquareRoot)
-  int DensityMode = 0;      ///< vtkImageObscurance::DensityModes (Intensity)
+  int DistanceFunction = obscurance::DefaultDistanceFunction; ///< SquareRoot
+  int DensityMode = 0; ///< vtkImageObscurance::DensityModes (Intensity)
   bool SpectralObscurance = false;
   double AmbientColor[3] = { 1.0, 1.0, 1.0 };
 
@@ -58,7 +61,7 @@ struct ObscuranceCommandLineOptions : public ObscuranceInputOptions
   bool ComputeSaliency = false;
   int SaliencyRadius = 2;
   int SaliencyWeight = 0; ///< vtkImageSaliency::WeightFunctions (Distance)
-  int Viewpoints = 162;
+  int Viewpoints = obscurance::DefaultNumberOfViewpoints;
 
   // Outputs.
   std::string Output; ///< .vti or .vdb: the input with the computed arrays

@@ -14,6 +14,9 @@
 #include "vtkPointData.h"
 #include "vtksys/SystemTools.hxx"
 
+#include "obscurance/Saliency.h"
+#include "obscurance/Settings.h"
+
 #include <cmath>
 #include <string>
 
@@ -90,8 +93,9 @@ void ObscuranceCommand::SelectArray()
       const char* name = points->GetArrayName(i);
       if (points->GetArray(i) &&
         (!name ||
-          (std::string(name) != "Obscurance" && std::string(name) != "SpectralObscurance" &&
-            std::string(name) != "Saliency")))
+          (std::string(name) != obscurance::ObscuranceArrayName &&
+            std::string(name) != obscurance::SpectralObscuranceArrayName &&
+            std::string(name) != obscurance::SaliencyArrayName)))
       {
         array = points->GetArray(i);
       }

@@ -15,6 +15,8 @@
 #include "vtkXMLImageDataWriter.h"
 #include "vtksys/SystemTools.hxx"
 
+#include "obscurance/Settings.h"
+
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -63,7 +65,8 @@ void ObscuranceCommand::WriteOutput()
   }
   vtkPointData* points = output->GetPointData();
   points->ShallowCopy(this->Input->GetPointData());
-  for (const char* name : { "Obscurance", "SpectralObscurance" })
+  for (const char* name :
+    { obscurance::ObscuranceArrayName, obscurance::SpectralObscuranceArrayName })
   {
     if (vtkDataArray* array = this->Obscurance->GetPointData()->GetArray(name))
     {

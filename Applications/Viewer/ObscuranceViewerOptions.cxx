@@ -5,6 +5,7 @@
 
 #include "ObscuranceArgumentParser.h"
 
+#include "vtkImageObscurance.h"
 #include "vtkObscuranceTransferFunctionPresets.h"
 
 #include <iostream>
@@ -20,7 +21,8 @@ void Usage(std::ostream& os, const char* program)
      << "coarse while the slider moves, refined when it stops, in a background thread).\n"
      << "Keys (press h in the window for this list):\n"
      << "  m  shading mode: modulate, spectral (colour bleeding), obscurance only\n"
-     << "  r  rho function: all-or-nothing, linear, exponential, square root\n"
+     << "  r  rho function: " << vtkImageObscurance::GetDistanceFunctionOptionNamesAsString()
+     << "\n"
      << "  d  refined number of directions: 42, 162, 642\n"
      << "  + / -  dmax x2 / /2\n"
      << "  o  obscurance on / off        a  ambient-only on / off\n"
@@ -51,10 +53,6 @@ void Usage(std::ostream& os, const char* program)
      << "  --help              this text\n";
 }
 
-bool IsDirectionCount(int n)
-{
-  return n == 12 || n == 42 || n == 162 || n == 642 || n == 2562;
-}
 } // namespace
 
 bool ParseObscuranceViewerOptions(int argc, char* argv[], ObscuranceViewerOptions& o, int& status)
@@ -114,10 +112,12 @@ bool ParseObscuranceViewerOptions(int argc, char* argv[], ObscuranceViewerOption
       ObscuranceArgumentParser::UsageError(argv[0], std::string("Unknown preset: ") + o.Preset);
     return false;
   }
-  if (!IsDirectionCount(o.Coarse) || !IsDirectionCount(o.Fine))
+  if (!vtkImageObscurance::IsValidNumberOfDirections(o.Coarse) ||
+    !vtkImageObscurance::IsValidNumberOfDirections(o.Fine))
   {
-    status = ObscuranceArgumentParser::UsageError(
-      argv[0], "--coarse and --fine must be 12, 42, 162, 642 or 2562");
+    status = ObscuranceArgumentParser::UsageError(argv[0],
+      std::string("--coarse and --fine must be ") +
+        vtkImageObscurance::GetValidDirectionCountsAsString());
     return false;
   }
   if (o.Volume < 16 || o.Volume > 1024 || o.Width < 200 || o.Width > 4096 || !(o.Timeout > 0))

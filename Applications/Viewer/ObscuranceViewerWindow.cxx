@@ -22,7 +22,6 @@
 
 namespace
 {
-const char* const RhoNames[] = { "all-or-nothing", "linear", "exponential", "square root" };
 const char* const ModeNames[] = { "modulate", "spectral", "obscurance only" };
 const int FineChoices[] = { 42, 162, 642 };
 // The window: the square picture (--width pixels) at the top left, the control panel to its
@@ -57,7 +56,7 @@ ObscuranceViewerWindow::ObscuranceViewerWindow(
 {
   this->Image = volume;
   const double* spacing = volume->GetSpacing();
-  this->MaxDistance = 64.0 * std::min(spacing[0], std::min(spacing[1], spacing[2]));
+  this->MaxDistance = vtkImageObscurance::ComputeAutomaticMaxDistance(spacing);
   this->Fine = options.Fine;
   scene.FillColours(this->Colour);
   scene.FillOpacity(this->Threshold, this->Window, this->Opacity);
@@ -354,7 +353,7 @@ bool ObscuranceViewerWindow::OnKey()
       recompute = this->Shading->GetMode() == vtkObscuranceVolumeShading::Spectral;
       break;
     case 'r':
-      this->Rho = (this->Rho + 1) % 4;
+      this->Rho = (this->Rho + 1) % (vtkImageObscurance::SquareRoot + 1);
       recompute = true;
       break;
     case 'd':
@@ -398,8 +397,9 @@ void ObscuranceViewerWindow::UpdateStatus()
   std::ostringstream s;
   s.precision(3);
   s << ModeNames[this->Shading->GetMode()] << (this->Shading->GetEnabled() ? "" : " (off)")
-    << (this->Shading->GetAmbientOnly() ? ", ambient only" : "") << ", " << RhoNames[this->Rho]
-    << ", dmax " << this->MaxDistance << ", low " << this->Shading->GetLow() << ", high "
+    << (this->Shading->GetAmbientOnly() ? ", ambient only" : "") << ", "
+    << vtkImageObscurance::GetDistanceFunctionOptionName(this->Rho) << ", dmax "
+    << this->MaxDistance << ", low " << this->Shading->GetLow() << ", high "
     << this->Shading->GetHigh() << "\n";
   if (this->Shown.Directions)
   {

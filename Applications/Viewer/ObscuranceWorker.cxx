@@ -4,6 +4,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkImageObscurance.h"
 #include "vtkPointData.h"
 
 #include <chrono>
@@ -170,7 +171,7 @@ bool ObscuranceWorker::Compute(
   filter->RemoveObserver(progress);
   vtkImageData* output = vtkImageData::SafeDownCast(filter->GetOutputDataObject(0));
   if (request.Generation != this->Latest.load() || !output ||
-    !output->GetPointData()->GetArray("Obscurance"))
+    !output->GetPointData()->GetArray(vtkImageObscurance::GetObscuranceArrayName()))
   {
     return false; // cancelled (or failed, with an error already reported)
   }

@@ -22,7 +22,8 @@ obscurance_fuzz_target(CommandLine
     Applications/CommandLine/ObscuranceCommandLineOutputOptions.cxx
     Applications/CommandLine/ObscuranceCommandLineHelp.cxx
     Applications/Common/ObscuranceArgumentParser.cxx # CLI11: header-only, /usr/include
-    Applications/Common/ObscuranceInputOptions.cxx)
+    Applications/Common/ObscuranceInputOptions.cxx
+    Core/Directions.cxx) # the valid direction counts, as the library defines them
 obscurance_fuzz_target(TransferFunction
   MODULE Obscurance::Rendering
   SOURCES Rendering/vtkObscuranceTransferFunctionReader.cxx
