@@ -75,3 +75,9 @@ else ()
   obscurance_add_skipped_test(NAME "style: C++ formatted as .clang-format says"
     LABELS docs style REASON "clang-format-14 not found (scripts/setup.sh installs it)")
 endif ()
+
+# The gallery's captions carry times: they must come from a run on an idle machine.
+add_test(NAME "docs: the gallery was timed on an idle machine"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_gallery_load.py")
+set_tests_properties("docs: the gallery was timed on an idle machine" PROPERTIES
+  LABELS docs TIMEOUT 60)
