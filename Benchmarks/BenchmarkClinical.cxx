@@ -322,7 +322,8 @@ int RunSingle(const Options& o)
   const long before = Bench::ProcStatusKiB("VmRSS");
   filter->Update();
   const long peak = Bench::ProcStatusKiB("VmHWM");
-  vtkDataArray* obscurance = filter->GetOutput()->GetPointData()->GetArray("Obscurance");
+  vtkDataArray* obscurance =
+    filter->GetOutput()->GetPointData()->GetArray(vtkImageObscurance::GetObscuranceArrayName());
   if (!obscurance)
   {
     std::cerr << "BenchmarkClinical --single: the obscurance failed (its error is above)\n";
@@ -580,7 +581,8 @@ int main(int argc, char* argv[])
             }
             const double wall0 = Bench::Now(), cpu0 = Bench::CpuSeconds();
             filter->Update();
-            if (!filter->GetOutput()->GetPointData()->GetArray("Obscurance"))
+            if (!filter->GetOutput()->GetPointData()->GetArray(
+                  vtkImageObscurance::GetObscuranceArrayName()))
             {
               std::cerr << "BenchmarkClinical: the obscurance of " << name << " (" << grid << ", "
                         << density << ", " << directions

@@ -212,7 +212,9 @@ public:
     const double seconds = Bench::Time([&] { this->Filter->Update(); });
     TotalCpu += Bench::CpuSeconds() - cpu;
     TotalWall += seconds;
-    if (this->Failed || !this->Filter->GetOutput()->GetPointData()->GetArray("Obscurance"))
+    if (this->Failed ||
+      !this->Filter->GetOutput()->GetPointData()->GetArray(
+        vtkImageObscurance::GetObscuranceArrayName()))
     {
       throw std::runtime_error("vtkImageObscurance failed");
     }
@@ -646,7 +648,8 @@ struct VolumeBenchmark
       fastTimes.push_back(fast.Run());
     }
     const double fastTime = Bench::Median(fastTimes);
-    vtkDataArray* o = fast.Get()->GetOutput()->GetPointData()->GetArray("Obscurance");
+    vtkDataArray* o = fast.Get()->GetOutput()->GetPointData()->GetArray(
+      vtkImageObscurance::GetObscuranceArrayName());
     const int* oe = fast.Get()->GetOutput()->GetExtent();
     double worst = 0.0;
     vtkIdType index = 0;

@@ -98,7 +98,7 @@ int main(int argc, char* argv[])
   const double start = Bench::CpuSeconds();
   filter->Update();
   const double seconds = Bench::CpuSeconds() - start;
-  if (!filter->GetOutput()->GetPointData()->GetArray("Obscurance"))
+  if (!filter->GetOutput()->GetPointData()->GetArray(vtkImageObscurance::GetObscuranceArrayName()))
   {
     std::fprintf(stderr, "the filter failed\n");
     return 1;

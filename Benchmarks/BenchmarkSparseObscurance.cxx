@@ -226,9 +226,11 @@ Bench::JsonObject Check(
   }
 
   vtkPolyData* out = sparse->GetOutput();
-  vtkDataArray* values = out->GetPointData()->GetArray("Obscurance");
+  vtkDataArray* values =
+    out->GetPointData()->GetArray(vtkImageObscurance::GetObscuranceArrayName());
   vtkDataArray* index = out->GetPointData()->GetArray("VoxelIndex");
-  vtkDataArray* expected = dense->GetOutput()->GetPointData()->GetArray("Obscurance");
+  vtkDataArray* expected =
+    dense->GetOutput()->GetPointData()->GetArray(vtkImageObscurance::GetObscuranceArrayName());
   double worst = 0.0;
   vtkIdType counted = 0;
   vtkDataArray* scalars = image->GetPointData()->GetScalars();

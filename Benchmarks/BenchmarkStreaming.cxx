@@ -243,7 +243,8 @@ int RunChild(const Options& o)
       return EXIT_FAILURE;
     }
     vtkImageData* out = vtkImageData::SafeDownCast(last->GetOutputDataObject(0));
-    vtkDataArray* values = out->GetPointData()->GetArray(saliency ? "Saliency" : "Obscurance");
+    vtkDataArray* values = out->GetPointData()->GetArray(
+      saliency ? "Saliency" : vtkImageObscurance::GetObscuranceArrayName());
     const int* e = out->GetExtent();
     if (!values || !std::equal(block.begin(), block.end(), e))
     {

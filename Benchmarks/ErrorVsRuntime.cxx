@@ -193,8 +193,8 @@ double Run(vtkImageData* image, int directions, std::vector<float>& result)
   filter->SetMaxDistance(64.0);
   filter->SetNumberOfDirections(directions);
   const double seconds = Bench::Time([&] { filter->Update(); });
-  auto* o =
-    vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("Obscurance"));
+  auto* o = vtkFloatArray::SafeDownCast(
+    filter->GetOutput()->GetPointData()->GetArray(vtkImageObscurance::GetObscuranceArrayName()));
   if (failed || !o)
   {
     throw std::runtime_error(

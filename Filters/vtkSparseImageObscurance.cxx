@@ -3,6 +3,7 @@
 #include "vtkSparseImageObscurance.h"
 
 #include "obscurance/Directions.h"
+#include "obscurance/Settings.h"
 #include "vtkObscuranceParameters.h"
 #include "vtkSparseObscuranceInternals.h"
 #include "vtkSparseObscuranceVDB.h"
@@ -313,7 +314,7 @@ int vtkSparseImageObscurance::RequestData(
   output->SetPoints(points);
 
   vtkNew<vtkFloatArray> obscurance;
-  obscurance->SetName("Obscurance");
+  obscurance->SetName(obscurance::ObscuranceArrayName);
   obscurance->SetArray(
     static_cast<float*>(sums.Release()), count, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   output->GetPointData()->SetScalars(obscurance);
@@ -360,7 +361,8 @@ vtkTypeInt64 vtkSparseImageObscurance::GetOutputMemoryBytes()
 bool vtkSparseImageObscurance::CopyToImage(vtkImageData* image)
 {
   vtkPolyData* output = this->GetOutput();
-  vtkDataArray* values = output ? output->GetPointData()->GetArray("Obscurance") : nullptr;
+  vtkDataArray* values =
+    output ? output->GetPointData()->GetArray(obscurance::ObscuranceArrayName) : nullptr;
   vtkIntArray* index =
     output ? vtkIntArray::SafeDownCast(output->GetPointData()->GetArray("VoxelIndex")) : nullptr;
   if (!image)
@@ -384,7 +386,7 @@ bool vtkSparseImageObscurance::CopyToImage(vtkImageData* image)
   image->SetDirectionMatrix(this->Internals->Direction);
   image->AllocateScalars(VTK_FLOAT, 1);
   vtkFloatArray* target = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
-  target->SetName("Obscurance");
+  target->SetName(obscurance::ObscuranceArrayName);
   float* out = target->GetPointer(0);
   std::fill(out, out + target->GetNumberOfValues(), this->InactiveValue);
   const vtkIdType rowStride = e[1] - e[0] + 1;
@@ -411,8 +413,9 @@ bool vtkSparseImageObscurance::CopyToImage(vtkImageData* image)
 bool vtkSparseImageObscurance::WriteVDB(const char* fileName)
 {
   vtkPolyData* output = this->GetOutput();
-  vtkFloatArray* values =
-    output ? vtkFloatArray::SafeDownCast(output->GetPointData()->GetArray("Obscurance")) : nullptr;
+  vtkFloatArray* values = output
+    ? vtkFloatArray::SafeDownCast(output->GetPointData()->GetArray(obscurance::ObscuranceArrayName))
+    : nullptr;
   vtkIntArray* index =
     output ? vtkIntArray::SafeDownCast(output->GetPointData()->GetArray("VoxelIndex")) : nullptr;
   if (!fileName || !*fileName)

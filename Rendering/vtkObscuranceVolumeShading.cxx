@@ -12,6 +12,7 @@
 #include "vtkExecutive.h"
 #include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkImageData.h"
+#include "vtkImageObscurance.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkRenderer.h"
@@ -59,7 +60,9 @@ public:
 
 //------------------------------------------------------------------------------
 vtkObscuranceVolumeShading::vtkObscuranceVolumeShading()
-  : Internals(new vtkInternals)
+  : ObscuranceArrayName(vtkImageObscurance::GetObscuranceArrayName())
+  , SpectralObscuranceArrayName(vtkImageObscurance::GetSpectralObscuranceArrayName())
+  , Internals(new vtkInternals)
 {
 }
 

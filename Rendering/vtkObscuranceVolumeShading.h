@@ -242,8 +242,8 @@ protected:
   vtkVolume* Volume = nullptr;
   vtkImageData* ObscuranceImage = nullptr;
   vtkImageData* SaliencyImage = nullptr;
-  std::string ObscuranceArrayName = "Obscurance";
-  std::string SpectralObscuranceArrayName = "SpectralObscurance";
+  std::string ObscuranceArrayName; // the filters' names (vtkImageObscurance), by the constructor
+  std::string SpectralObscuranceArrayName;
   std::string SaliencyArrayName = "Saliency";
   int InterpolationType = VTK_LINEAR_INTERPOLATION;
   bool Enabled = true;

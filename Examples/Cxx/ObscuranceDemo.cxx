@@ -273,7 +273,8 @@ bool RunScene(Scene& scene, const Options& options, const std::string& out, Timi
   obscurance->SetInputData(image);
   obscurance->SetNumberOfDirections(options.Directions);
   Timed(timings, name + ": vtkImageObscurance", [&] { obscurance->Update(); });
-  vtkDataArray* values = obscurance->GetOutput()->GetPointData()->GetArray("Obscurance");
+  vtkDataArray* values =
+    obscurance->GetOutput()->GetPointData()->GetArray(vtkImageObscurance::GetObscuranceArrayName());
   if (obscurance->GetErrorCode() != 0 || !values)
   {
     std::cerr << name << ": vtkImageObscurance failed\n";

@@ -228,7 +228,8 @@ double CompareOver(vtkImageData* piece, vtkImageData* whole, const char* name,
 /// The "Obscurance" array of `obscurance` (piece plus halo) over the extent of `piece` only.
 vtkSmartPointer<vtkDataArray> CropObscurance(vtkImageData* obscurance, vtkImageData* piece)
 {
-  vtkDataArray* source = obscurance->GetPointData()->GetArray("Obscurance");
+  vtkDataArray* source =
+    obscurance->GetPointData()->GetArray(vtkImageObscurance::GetObscuranceArrayName());
   vtkSmartPointer<vtkDataArray> cropped;
   cropped.TakeReference(source->NewInstance());
   cropped->SetName(source->GetName());
@@ -414,7 +415,7 @@ int main(int argc, char* argv[])
       vtkAlgorithm* serialLast = serial.Last(o);
       serialLast->UpdateWholeExtent(); // the saliency's default scale: the whole maximum
       vtkImageData* whole = vtkImageData::SafeDownCast(serialLast->GetOutputDataObject(0));
-      const char* name = o.Saliency ? "Saliency" : "Obscurance";
+      const char* name = o.Saliency ? "Saliency" : vtkImageObscurance::GetObscuranceArrayName();
       std::vector<unsigned char> covered(whole->GetNumberOfPoints(), 0);
       std::string problem;
       double worst = CompareOver(mineCopy, whole, name, covered, problem);
@@ -450,7 +451,9 @@ int main(int argc, char* argv[])
         for (vtkAlgorithm* reference : { static_cast<vtkAlgorithm*>(serial.Obscurance),
                static_cast<vtkAlgorithm*>(serial.Saliency) })
         {
-          const char* array = reference == serial.Saliency ? "Saliency" : "Obscurance";
+          const char* array = reference == serial.Saliency
+            ? "Saliency"
+            : vtkImageObscurance::GetObscuranceArrayName();
           if (reference == serial.Saliency && !o.Saliency)
           {
             continue;

@@ -209,3 +209,24 @@ TEST_CASE("docs/paraview.md says what Automatic Max Distance does")
   CHECK(sentence.find(factor + " times the smallest spacing") != std::string::npos);
   CHECK(sentence.find("diagonal") == std::string::npos);
 }
+
+TEST_CASE("ParaView XML: the obscurance array's default name is the library's")
+{
+  // Every string property labelled "Obscurance Array" (the saliency filters' input, the
+  // representation's array) defaults to the name the filters give their output.
+  int checked = 0;
+  for (const char* file : { "ObscuranceFilters.xml", "ObscuranceRepresentation.xml" })
+  {
+    const std::string xml = ReadFile(std::string(OBSCURANCE_SOURCE_DIR "/ParaView/Plugin/") + file);
+    const std::regex property("<StringVectorProperty[^>]*label=\"Obscurance Array\"[^>]*>");
+    for (auto it = std::sregex_iterator(xml.begin(), xml.end(), property);
+         it != std::sregex_iterator(); ++it)
+    {
+      INFO(file << ": " << it->str());
+      const std::string defaults = Attribute(it->str(), "default_values");
+      CHECK(defaults == obscurance::ObscuranceArrayName);
+      ++checked;
+    }
+  }
+  CHECK(checked >= 2);
+}
