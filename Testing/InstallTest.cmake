@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Install test (cmake -P): installs BUILD_DIR into a fresh prefix under WORK_DIR, builds the
 # consumer project CONSUMER_DIR against it with find_package(VTKObscurance), runs it, and
-# imports the installed Python package with PYTHON.  Also checks that README shows the
-# consumer's main.cxx verbatim, so the documented example is the tested one.
+# imports the installed Python package with PYTHON.  Also checks that README's C++ block
+# is an excerpt of the consumer's main.cxx, so the documented example is the tested one.
 # Variables: BUILD_DIR WORK_DIR CONSUMER_DIR README GENERATOR CXX_COMPILER PYTHON
 # PYTHON_DESTINATION.
 cmake_minimum_required(VERSION 3.16)
@@ -72,10 +72,24 @@ f.Update()
 assert f.GetOutput().GetPointData().GetArray('Obscurance').GetRange() == (1.0, 1.0)
 print('vtkobscurance', vtkobscurance.__version__, 'from', vtkobscurance.__file__)")
 
-# The README's C++ example is Examples/Consumer/main.cxx, word for word.
+# The README's C++ example is an excerpt of Examples/Consumer/main.cxx, word for word (each
+# line's indentation aside), so the documented code is the tested one.
 file(READ "${CONSUMER_DIR}/main.cxx" main)
 file(READ "${README}" readme)
-string(FIND "${readme}" "${main}" found)
-if (found EQUAL -1)
-  message(FATAL_ERROR "README.md does not show Examples/Consumer/main.cxx verbatim: update it")
+string(FIND "${readme}" "```cpp\n" start)
+if (start EQUAL -1)
+  message(FATAL_ERROR "README.md has no ```cpp block")
+endif ()
+math(EXPR start "${start} + 7")
+string(SUBSTRING "${readme}" ${start} -1 block)
+string(FIND "${block}" "```" stop)
+string(SUBSTRING "${block}" 0 ${stop} block)
+string(REGEX REPLACE "(^|\n)[ ]+" "\\1" block "${block}")
+string(REGEX REPLACE "(^|\n)[ ]+" "\\1" main "${main}")
+string(STRIP "${block}" block)
+string(LENGTH "${block}" length)
+string(FIND "${main}" "${block}" found)
+if (length LESS 100 OR found EQUAL -1)
+  message(FATAL_ERROR "README.md's C++ block is not an excerpt of Examples/Consumer/main.cxx: "
+    "update it")
 endif ()
