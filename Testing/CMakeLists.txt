@@ -150,6 +150,9 @@ endif ()
 
 # --- Examples --------------------------------------------------------------------------------
 add_test(NAME "example: ObscuranceDemo --help" COMMAND ObscuranceDemo --help)
+obscurance_add_status_test(NAME "example: ObscuranceDemo refuses 13 directions" STATUS 1
+  EXPECTED "--directions: expected 12, 42, 162, 642 or 2562, got 13"
+  COMMAND ObscuranceDemo --directions 13)
 add_test(NAME "example: ObscuranceDemo"
   COMMAND ObscuranceDemo --size 128 --volume 32 --directions 12
     --output "${CMAKE_BINARY_DIR}/Testing/Temporary/ObscuranceDemo")

@@ -49,9 +49,9 @@ namespace
 struct Options
 {
   std::string Output = "out/demo";
-  int Size = 512;                         // image width and height in pixels
-  int Volume = 128;                       // voxels along each axis
-  int Directions = 42;                    // obscurance directions
+  int Size = 512;   // image width and height in pixels
+  int Volume = 128; // voxels along each axis
+  int Directions = vtkImageObscurance::GetDefaultNumberOfDirections();
   std::string Data = OBSCURANCE_DATA_DIR; // real volumes, optional
 };
 
@@ -73,7 +73,9 @@ void PrintHelp(std::ostream& os, const char* program)
      << "  --output DIR      output folder, created if needed (default out/demo)\n"
      << "  --size N          image width and height in pixels, 16..4096 (default 512)\n"
      << "  --volume N        voxels along each axis, 16..512 (default 128)\n"
-     << "  --directions N    obscurance directions: 12, 42, 162, 642 or 2562 (default 42)\n"
+     << "  --directions N    obscurance directions: "
+     << vtkImageObscurance::GetValidDirectionCountsAsString() << " (default "
+     << vtkImageObscurance::GetDefaultNumberOfDirections() << ")\n"
      << "  --data DIR        folder with the real volumes (default " OBSCURANCE_DATA_DIR ")\n"
      << "  --help            this text\n"
      << "Needs an X display (run it under xvfb-run without one, as scripts/demo.sh does).\n";
@@ -94,7 +96,12 @@ bool ParseOptions(int argc, char* argv[], Options& options, int& status)
     { return p.Int(f, v, 16, 512, options.Volume); });
   p.AddOption("--directions",
     [&](const std::string& f, const std::string& v)
-    { return p.Int(f, v, 12, 2562, options.Directions); });
+    {
+      return p.Int(f, v, 12, 2562, options.Directions) &&
+        (vtkImageObscurance::IsValidNumberOfDirections(options.Directions) ||
+          p.Fail(f + ": expected " + vtkImageObscurance::GetValidDirectionCountsAsString() +
+            ", got " + v));
+    });
   p.AddHelp("-h,--help");
   return p.ParseProgramArguments(
     argc, argv, [&](std::ostream& os) { PrintHelp(os, argv[0]); }, status);

@@ -47,7 +47,8 @@ def main(argv=None):
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--volume", help="a .vti CT (default: a synthetic head)")
     parser.add_argument("--size", type=int, default=96, help="the synthetic head's size")
-    parser.add_argument("--directions", type=int, default=42, choices=vtkobscurance.DIRECTION_COUNTS)
+    parser.add_argument("--directions", type=int, default=vtkobscurance.DEFAULT_NUMBER_OF_DIRECTIONS,
+                        choices=vtkobscurance.DIRECTION_COUNTS)
     parser.add_argument("--clim", type=float, nargs=2,
                         help="the colour and opacity range (default: the 85th percentile to "
                              "the maximum)")
