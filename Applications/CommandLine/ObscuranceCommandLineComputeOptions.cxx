@@ -15,7 +15,7 @@ bool IcosphereCount(
   ObscuranceArgumentParser& p, const std::string& f, const std::string& v, int& count)
 {
   long long n = 0;
-  if (!CommandLineInteger(v, 1, 1 << 30, n) ||
+  if (!ObscuranceArgumentParser::ParseInteger(v, 1, 1 << 30, n) ||
     !obscurance::IsValidDirectionCount(static_cast<int>(n)))
   {
     return p.Fail(f + ": expected " + obscurance::DirectionCountsText() + ", got '" + v + "'");

@@ -46,10 +46,6 @@ void AddCommandLineOutputOptions(ObscuranceCommandLineParse& parse);
 bool CheckCommandLineOutputOptions(ObscuranceCommandLineParse& parse, std::string& error);
 ///@}
 
-/// A strict integer: optional sign and digits only, within [low, high] (no message: the
-/// caller's says what was expected).
-bool CommandLineInteger(const std::string& text, long long low, long long high, long long& value);
-
 /// The mode of a command-line name ("obscurance-only"); false for an unknown name.
 bool RenderModeFromName(const std::string& name, RenderMode& mode);
 

@@ -53,19 +53,6 @@ bool RenderModeNeedsSaliency(RenderMode mode)
   return mode == RenderMode::Saliency || mode == RenderMode::SaliencyMap;
 }
 
-bool CommandLineInteger(const std::string& text, long long low, long long high, long long& value)
-{
-  if (text.empty() || text.size() > 20 ||
-    text.find_first_not_of("+-0123456789") != std::string::npos)
-  {
-    return false;
-  }
-  errno = 0;
-  char* end = nullptr;
-  value = std::strtoll(text.c_str(), &end, 10);
-  return errno == 0 && end == text.c_str() + text.size() && value >= low && value <= high;
-}
-
 //------------------------------------------------------------------------------
 ParseOutcome ParseObscuranceCommandLine(const std::vector<std::string>& arguments,
   ObscuranceCommandLineOptions& options, std::string& error)

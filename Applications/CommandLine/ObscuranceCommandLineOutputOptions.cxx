@@ -91,8 +91,8 @@ void AddImageOptions(ObscuranceArgumentParser& p, ObscuranceCommandLineOptions& 
         parts.push_back(parts[0]);
       }
       long long w = 0, h = 0;
-      if (parts.size() != 2 || !CommandLineInteger(parts[0], 16, 8192, w) ||
-        !CommandLineInteger(parts[1], 16, 8192, h))
+      if (parts.size() != 2 || !ObscuranceArgumentParser::ParseInteger(parts[0], 16, 8192, w) ||
+        !ObscuranceArgumentParser::ParseInteger(parts[1], 16, 8192, h))
       {
         return p.Fail(f + ": expected N or WxH with sizes in 16..8192, got '" + v + "'");
       }

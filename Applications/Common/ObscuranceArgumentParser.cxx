@@ -20,19 +20,6 @@ struct Stop
 {
 };
 
-bool ToInteger(const std::string& text, long long low, long long high, long long& value)
-{
-  if (text.empty() || text.size() > 20 ||
-    text.find_first_not_of("+-0123456789") != std::string::npos)
-  {
-    return false;
-  }
-  errno = 0;
-  char* end = nullptr;
-  value = std::strtoll(text.c_str(), &end, 10);
-  return errno == 0 && end == text.c_str() + text.size() && value >= low && value <= high;
-}
-
 /// A strict finite decimal number (no nan, inf or hex).
 bool ToNumber(const std::string& text, double& value)
 {
@@ -358,7 +345,7 @@ ObscuranceArgumentParser::Result ObscuranceArgumentParser::Parse(
 bool ObscuranceArgumentParser::Integer(
   const std::string& flag, const std::string& text, long long low, long long high, long long& value)
 {
-  if (!ToInteger(text, low, high, value))
+  if (!ParseInteger(text, low, high, value))
   {
     return this->Fail(flag + ": expected an integer in " + std::to_string(low) + ".." +
       std::to_string(high) + ", got '" + text + "'");
@@ -440,6 +427,21 @@ std::vector<std::string> ObscuranceArgumentParser::Split(const std::string& text
     }
     start = at + 1;
   }
+}
+
+//------------------------------------------------------------------------------
+bool ObscuranceArgumentParser::ParseInteger(
+  const std::string& text, long long low, long long high, long long& value)
+{
+  if (text.empty() || text.size() > 20 ||
+    text.find_first_not_of("+-0123456789") != std::string::npos)
+  {
+    return false;
+  }
+  errno = 0;
+  char* end = nullptr;
+  value = std::strtoll(text.c_str(), &end, 10);
+  return errno == 0 && end == text.c_str() + text.size() && value >= low && value <= high;
 }
 
 //------------------------------------------------------------------------------

@@ -91,6 +91,10 @@ public:
 
   /// The pieces of a separated list ("a,b,c").
   static std::vector<std::string> Split(const std::string& text, char separator);
+  /// A strict integer: optional sign and digits only, within [low, high]; no message (the
+  /// caller's says what was expected).
+  static bool ParseInteger(
+    const std::string& text, long long low, long long high, long long& value);
 
 private:
   struct Internals;
