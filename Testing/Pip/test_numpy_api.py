@@ -145,6 +145,46 @@ class TestResults(unittest.TestCase):
             np.testing.assert_array_equal(u[1::2], -u[0::2])
 
 
+class TestSettings(unittest.TestCase):
+    def test_the_settings_are_the_librarys(self):
+        # The same names and values as the Debian build's package (TestPythonPackage.py),
+        # against the definitions: 10 * 4^k + 2 directions, the four rho names, 64 x spacing.
+        counts = tuple(10 * 4 ** k + 2 for k in range(5))
+        self.assertEqual(vtkobscurance.DIRECTION_COUNTS, counts)
+        f = vtkobscurance.vtkImageObscurance
+        for count in range(3000):
+            self.assertEqual(f.IsValidNumberOfDirections(count), count in counts)
+        self.assertEqual([f.GetValidDirectionCount(i)
+                          for i in range(f.GetNumberOfValidDirectionCounts())], list(counts))
+        self.assertEqual(f.GetValidDirectionCount(5), 0)
+        self.assertEqual(f.GetValidDirectionCountsAsString(), "12, 42, 162, 642 or 2562")
+        self.assertEqual(vtkobscurance.DEFAULT_NUMBER_OF_DIRECTIONS, f().GetNumberOfDirections())
+        self.assertEqual(vtkobscurance.DISTANCE_FUNCTIONS,
+                         ("AllOrNothing", "Linear", "Exponential", "SquareRoot"))
+        self.assertEqual(vtkobscurance.DISTANCE_FUNCTION_OPTION_NAMES,
+                         ("all-or-nothing", "linear", "exponential", "sqrt"))
+        self.assertEqual(f.GetDistanceFunctionOptionNamesAsString(),
+                         "all-or-nothing, linear, exponential or sqrt")
+        for number, name in enumerate(vtkobscurance.DISTANCE_FUNCTIONS):
+            self.assertEqual(getattr(f, name), number)
+            self.assertEqual(f.GetDistanceFunctionName(number), name)
+            self.assertEqual(f.GetDistanceFunctionFromName(
+                f.GetDistanceFunctionOptionName(number)), number)
+            self.assertEqual(vtkobscurance.distance_function_from_name(name.upper()), number)
+        self.assertEqual(f.GetDistanceFunctionFromName("Square Root"), f.SquareRoot)
+        self.assertEqual(f.GetDistanceFunctionFromName("cubic"), -1)
+        with self.assertRaisesRegex(ValueError, "all-or-nothing, linear, exponential, sqrt"):
+            vtkobscurance.distance_function_from_name("cubic")
+        self.assertEqual(f.ComputeAutomaticMaxDistance((2.0, -0.5, 1.0)), 32.0)
+        self.assertEqual(f.GetObscuranceArrayName(), vtkobscurance.OBSCURANCE_ARRAY_NAME)
+        self.assertEqual(f.GetSpectralObscuranceArrayName(), "SpectralObscurance")
+        # The numpy function takes the command line's names too.
+        density = np.zeros((3, 3, 3), dtype=np.float32)
+        np.testing.assert_array_equal(
+            vtkobscurance.obscurance(density, distance_function="sqrt"),
+            vtkobscurance.obscurance(density, distance_function="SquareRoot"))
+
+
 class TestPhantoms(unittest.TestCase):
     def test_cube_labels_and_pieces(self):
         cube = vtkobscurance.cube_phantom(32, wall_thickness=4)
