@@ -243,8 +243,9 @@ int RunChild(const Options& o)
       return EXIT_FAILURE;
     }
     vtkImageData* out = vtkImageData::SafeDownCast(last->GetOutputDataObject(0));
-    vtkDataArray* values = out->GetPointData()->GetArray(
-      saliency ? "Saliency" : vtkImageObscurance::GetObscuranceArrayName());
+    vtkDataArray* values =
+      out->GetPointData()->GetArray(saliency ? vtkImageSaliency::GetSaliencyArrayName()
+                                             : vtkImageObscurance::GetObscuranceArrayName());
     const int* e = out->GetExtent();
     if (!values || !std::equal(block.begin(), block.end(), e))
     {

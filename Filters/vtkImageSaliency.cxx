@@ -30,6 +30,12 @@
 vtkStandardNewMacro(vtkImageSaliency);
 
 //------------------------------------------------------------------------------
+const char* vtkImageSaliency::GetSaliencyArrayName()
+{
+  return obscurance::SaliencyArrayName;
+}
+
+//------------------------------------------------------------------------------
 vtkImageSaliency::vtkImageSaliency()
 {
   this->SetInputArrayToProcess(

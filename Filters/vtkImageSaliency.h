@@ -130,6 +130,9 @@ public:
   static bool ComputeNormalization(
     int radius, int weightFunction, const double spacing[3], double normalization[3]);
 
+  /// The output array's name, "Saliency" (the core's, as the shading and programs read it).
+  static const char* GetSaliencyArrayName();
+
 protected:
   vtkImageSaliency();
   ~vtkImageSaliency() override = default;

@@ -12,6 +12,8 @@
 #ifndef vtkSaliencyInputs_h
 #define vtkSaliencyInputs_h
 
+#include "obscurance/Saliency.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
@@ -35,7 +37,7 @@ inline void SelectDefaultArrays(vtkAlgorithm* self)
   self->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
   self->SetInputArrayToProcess(
-    1, SaliencyPort, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Saliency");
+    1, SaliencyPort, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, obscurance::SaliencyArrayName);
 }
 
 /// FillInputPortInformation: two images, the saliency one optional.

@@ -13,6 +13,7 @@
 #include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkImageData.h"
 #include "vtkImageObscurance.h"
+#include "vtkImageSaliency.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkRenderer.h"
@@ -62,6 +63,7 @@ public:
 vtkObscuranceVolumeShading::vtkObscuranceVolumeShading()
   : ObscuranceArrayName(vtkImageObscurance::GetObscuranceArrayName())
   , SpectralObscuranceArrayName(vtkImageObscurance::GetSpectralObscuranceArrayName())
+  , SaliencyArrayName(vtkImageSaliency::GetSaliencyArrayName())
   , Internals(new vtkInternals)
 {
 }

@@ -242,9 +242,10 @@ protected:
   vtkVolume* Volume = nullptr;
   vtkImageData* ObscuranceImage = nullptr;
   vtkImageData* SaliencyImage = nullptr;
-  std::string ObscuranceArrayName; // the filters' names (vtkImageObscurance), by the constructor
+  // The filters' names (vtkImageObscurance, vtkImageSaliency), set by the constructor.
+  std::string ObscuranceArrayName;
   std::string SpectralObscuranceArrayName;
-  std::string SaliencyArrayName = "Saliency";
+  std::string SaliencyArrayName;
   int InterpolationType = VTK_LINEAR_INTERPOLATION;
   bool Enabled = true;
   int Mode = Modulate;

@@ -415,7 +415,8 @@ int main(int argc, char* argv[])
       vtkAlgorithm* serialLast = serial.Last(o);
       serialLast->UpdateWholeExtent(); // the saliency's default scale: the whole maximum
       vtkImageData* whole = vtkImageData::SafeDownCast(serialLast->GetOutputDataObject(0));
-      const char* name = o.Saliency ? "Saliency" : vtkImageObscurance::GetObscuranceArrayName();
+      const char* name = o.Saliency ? vtkImageSaliency::GetSaliencyArrayName()
+                                    : vtkImageObscurance::GetObscuranceArrayName();
       std::vector<unsigned char> covered(whole->GetNumberOfPoints(), 0);
       std::string problem;
       double worst = CompareOver(mineCopy, whole, name, covered, problem);
@@ -452,7 +453,7 @@ int main(int argc, char* argv[])
                static_cast<vtkAlgorithm*>(serial.Saliency) })
         {
           const char* array = reference == serial.Saliency
-            ? "Saliency"
+            ? vtkImageSaliency::GetSaliencyArrayName()
             : vtkImageObscurance::GetObscuranceArrayName();
           if (reference == serial.Saliency && !o.Saliency)
           {

@@ -169,7 +169,8 @@ def main(argv):
             serial = build_pipeline(args)[2 if args.saliency else 1]
             serial.UpdateWholeExtent()
             whole = serial.GetOutputDataObject(0)
-            name = "Saliency" if args.saliency else vtkobscurance.OBSCURANCE_ARRAY_NAME
+            name = (vtkobscurance.SALIENCY_ARRAY_NAME if args.saliency
+                    else vtkobscurance.OBSCURANCE_ARRAY_NAME)
             pieces = [mine]
             for other in range(1, ranks):
                 received = vtkImageData()

@@ -53,6 +53,7 @@ def distance_function_from_name(name):
 #: The output arrays' names.
 OBSCURANCE_ARRAY_NAME = _core.OBSCURANCE_ARRAY_NAME
 SPECTRAL_OBSCURANCE_ARRAY_NAME = _core.SPECTRAL_OBSCURANCE_ARRAY_NAME
+SALIENCY_ARRAY_NAME = _core.SALIENCY_ARRAY_NAME
 
 
 def __getattr__(name):
@@ -72,4 +73,5 @@ __all__ = ["obscurance", "spectral_obscurance", "obscurance_preview", "direction
            "vtkObscuranceVolumeShading", "ObscuranceShadingWarning", "DIRECTION_COUNTS",
            "DEFAULT_NUMBER_OF_DIRECTIONS", "OBSCURANCE_ARRAY_NAME",
            "SPECTRAL_OBSCURANCE_ARRAY_NAME", "DISTANCE_FUNCTIONS", "DISTANCE_FUNCTION_OPTION_NAMES",
+           "SALIENCY_ARRAY_NAME",
            "distance_function_from_name", "__version__"]

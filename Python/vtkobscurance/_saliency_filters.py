@@ -131,6 +131,10 @@ class vtkImageSaliency(_Algorithm):
         return self.NumberOfNonFiniteVoxels
 
     @staticmethod
+    def GetSaliencyArrayName():
+        return SALIENCY
+
+    @staticmethod
     def ComputeNormalization(radius, weight_function, spacing, normalization):
         """Fills ``normalization`` with M_jj; False for a radius other than 1 or 2 or a
         spacing that is not positive and finite."""

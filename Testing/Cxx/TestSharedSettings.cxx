@@ -5,7 +5,9 @@
 // spelling a front end uses, the automatic dmax, the filters' defaults.
 #include "vtkImageObscurance.h"
 #include "vtkImageObscurancePreview.h"
+#include "vtkImageSaliency.h"
 #include "vtkNew.h"
+#include "vtkObscuranceVolumeShading.h"
 #include "vtkSparseImageObscurance.h"
 
 #include <catch2/catch.hpp>
@@ -117,4 +119,12 @@ TEST_CASE("shared settings: the filters start from the library's defaults")
   CHECK(preview->GetShrinkFactor() == 2);
   CHECK(std::string(vtkImageObscurance::GetObscuranceArrayName()) == "Obscurance");
   CHECK(std::string(vtkImageObscurance::GetSpectralObscuranceArrayName()) == "SpectralObscurance");
+  CHECK(std::string(vtkImageSaliency::GetSaliencyArrayName()) == "Saliency");
+  // The shading reads what the filters write.
+  vtkNew<vtkObscuranceVolumeShading> shading;
+  CHECK(
+    std::string(shading->GetObscuranceArrayName()) == vtkImageObscurance::GetObscuranceArrayName());
+  CHECK(std::string(shading->GetSpectralObscuranceArrayName()) ==
+    vtkImageObscurance::GetSpectralObscuranceArrayName());
+  CHECK(std::string(shading->GetSaliencyArrayName()) == vtkImageSaliency::GetSaliencyArrayName());
 }

@@ -409,6 +409,12 @@ class TestImageObscurance(unittest.TestCase):
         obscurance.Update()
         self.assertIsNotNone(obscurance.GetOutput().GetPointData().GetArray(
             vtkobscurance.OBSCURANCE_ARRAY_NAME))
+        saliency = vtkobscurance.vtkImageSaliency()
+        saliency.SetInputConnection(obscurance.GetOutputPort())
+        saliency.Update()
+        self.assertEqual(vtkobscurance.SALIENCY_ARRAY_NAME, "Saliency")
+        self.assertIsNotNone(saliency.GetOutput().GetPointData().GetArray(
+            vtkobscurance.vtkImageSaliency.GetSaliencyArrayName()))
 
     def test_readme_example(self):
         # The README's Python example, run as written.
