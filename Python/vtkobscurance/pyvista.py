@@ -23,8 +23,10 @@ from vtkmodules.vtkCommonCore import VTK_LINEAR_INTERPOLATION, VTK_NEAREST_INTER
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
 try:
+    from . import _core
     from .shading import vtkObscuranceVolumeShading
 except ImportError:  # imported as a top-level module from this folder
+    import _core
     from shading import vtkObscuranceVolumeShading
 
 __all__ = ["add_obscurance_volume", "shade_volume", "obscurance_image"]
@@ -67,9 +69,9 @@ def obscurance_image(grid, obscurance, spectral=None, saliency=None):
     image = vtkImageData()
     image.CopyStructure(grid)
     dims = grid.GetDimensions()
-    for name, values, components in (("Obscurance", obscurance, 1),
-                                     ("SpectralObscurance", spectral, 3),
-                                     ("Saliency", saliency, 1)):
+    for name, values, components in ((_core.OBSCURANCE_ARRAY_NAME, obscurance, 1),
+                                     (_core.SPECTRAL_OBSCURANCE_ARRAY_NAME, spectral, 3),
+                                     (_core.SALIENCY_ARRAY_NAME, saliency, 1)):
         if values is None:
             continue
         array = numpy_to_vtk(_point_values(values, dims, components, name), deep=True)
@@ -146,7 +148,7 @@ def add_obscurance_volume(plotter, grid, obscurance=None, *, spectral=None, sali
     if mapper != "gpu":
         raise ValueError("obscurance shading needs mapper='gpu' (got %r)" % (mapper,))
     if obscurance is None:
-        if grid.GetPointData().GetArray("Obscurance") is None:
+        if grid.GetPointData().GetArray(_core.OBSCURANCE_ARRAY_NAME) is None:
             raise ValueError("no obscurance given and the grid has no 'Obscurance' point array")
         obscurance = grid
     actor = plotter.add_volume(grid, mapper="gpu", **add_volume_kwargs)

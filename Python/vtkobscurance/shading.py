@@ -38,10 +38,12 @@ from vtkmodules.vtkCommonDataModel import vtkImageData
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401 (the GPU mapper's OpenGL override)
 
 try:
+    from . import _core
     from . import _shader_replacements as _repl
     from . import _shading_inputs as _inputs
     from . import _shading_textures as _textures
 except ImportError:  # imported as a top-level module from this folder
+    import _core
     import _shader_replacements as _repl
     import _shading_inputs as _inputs
     import _shading_textures as _textures
@@ -102,9 +104,10 @@ class vtkObscuranceVolumeShading(vtkObject):
         self._obscurance_connection = None
         self._saliency_connection = None
         self._renderer = None
-        self._obscurance_array_name = "Obscurance"
-        self._spectral_array_name = "SpectralObscurance"
-        self._saliency_array_name = "Saliency"
+        # The filters' names, as the core defines them.
+        self._obscurance_array_name = _core.OBSCURANCE_ARRAY_NAME
+        self._spectral_array_name = _core.SPECTRAL_OBSCURANCE_ARRAY_NAME
+        self._saliency_array_name = _core.SALIENCY_ARRAY_NAME
         self._interpolation_type = VTK_LINEAR_INTERPOLATION
         self._enabled = True
         self._mode = self.Modulate
