@@ -92,6 +92,27 @@ void ScaleToUnitRange(
     });
 }
 
+/// Calls rowFunction(source, row) in parallel for every x row of `out`: `row` numbers the
+/// rows of `out` (y fastest), `source` is the index of the row's first voxel in `extent`.
+template <typename RowFunction>
+void ForEachOutputRow(const int extent[6], const int out[6], RowFunction rowFunction)
+{
+  const Index inNx = extent[1] - extent[0] + 1;
+  const Index inNxy = inNx * (extent[3] - extent[2] + 1);
+  const int ny = out[3] - out[2] + 1;
+  const int nz = out[5] - out[4] + 1;
+  ParallelFor(0, static_cast<Index>(ny) * nz,
+    [&](Index begin, Index end)
+    {
+      for (Index row = begin; row < end; ++row)
+      {
+        const int y = out[2] + static_cast<int>(row % ny);
+        const int z = out[4] + static_cast<int>(row / ny);
+        rowFunction((out[0] - extent[0]) + inNx * (y - extent[2]) + inNxy * (z - extent[4]), row);
+      }
+    });
+}
+
 /// The opacity of every output voxel from the volume's scalars (a table for 8/16-bit types).
 template <typename T>
 void EvaluateOpacity(const T* values, const ImageView& volume, const PiecewiseFunction& function,
@@ -110,33 +131,22 @@ void EvaluateOpacity(const T* values, const ImageView& volume, const PiecewiseFu
       table[v] = static_cast<float>(function.GetValue(static_cast<double>(v + lowest)));
     }
   }
-  const int* in = volume.Extent;
-  const Index inNx = in[1] - in[0] + 1;
-  const Index inNxy = inNx * (in[3] - in[2] + 1);
   const int stride = volume.Stride;
   const int nx = out[1] - out[0] + 1;
-  const int ny = out[3] - out[2] + 1;
-  const int nz = out[5] - out[4] + 1;
-  ParallelFor(0, static_cast<Index>(ny) * nz,
-    [&](Index begin, Index end)
+  ForEachOutputRow(volume.Extent, out,
+    [&](Index source, Index row)
     {
-      for (Index row = begin; row < end; ++row)
+      float* o = opacity + row * nx;
+      for (int i = 0; i < nx; ++i)
       {
-        const int y = out[2] + static_cast<int>(row % ny);
-        const int z = out[4] + static_cast<int>(row / ny);
-        const Index source = (out[0] - in[0]) + inNx * (y - in[2]) + inNxy * (z - in[4]);
-        float* o = opacity + row * nx;
-        for (int i = 0; i < nx; ++i)
+        const double value = static_cast<double>(values[(source + i) * stride]);
+        if constexpr (tabulate)
         {
-          const double value = static_cast<double>(values[(source + i) * stride]);
-          if constexpr (tabulate)
-          {
-            o[i] = table[static_cast<long>(value) - lowest];
-          }
-          else
-          {
-            o[i] = std::isnan(value) ? 0.0f : static_cast<float>(function.GetValue(value));
-          }
+          o[i] = table[static_cast<long>(value) - lowest];
+        }
+        else
+        {
+          o[i] = std::isnan(value) ? 0.0f : static_cast<float>(function.GetValue(value));
         }
       }
     });
@@ -147,28 +157,17 @@ template <typename T>
 void Modulate(const T* values, const ImageView& saliency, const SaliencyOpacityOptions& options,
   const int out[6], float* opacity)
 {
-  const int* in = saliency.Extent;
-  const Index inNx = in[1] - in[0] + 1;
-  const Index inNxy = inNx * (in[3] - in[2] + 1);
   const int stride = saliency.Stride;
   const int nx = out[1] - out[0] + 1;
-  const int ny = out[3] - out[2] + 1;
-  const int nz = out[5] - out[4] + 1;
-  ParallelFor(0, static_cast<Index>(ny) * nz,
-    [&](Index begin, Index end)
+  ForEachOutputRow(saliency.Extent, out,
+    [&](Index source, Index row)
     {
-      for (Index row = begin; row < end; ++row)
+      float* o = opacity + row * nx;
+      for (int i = 0; i < nx; ++i)
       {
-        const int y = out[2] + static_cast<int>(row % ny);
-        const int z = out[4] + static_cast<int>(row / ny);
-        const Index source = (out[0] - in[0]) + inNx * (y - in[2]) + inNxy * (z - in[4]);
-        float* o = opacity + row * nx;
-        for (int i = 0; i < nx; ++i)
-        {
-          o[i] = static_cast<float>(
-            ModulateOpacity(o[i], static_cast<double>(values[(source + i) * stride]), options.Mode,
-              options.Threshold, options.Gain));
-        }
+        o[i] = static_cast<float>(
+          ModulateOpacity(o[i], static_cast<double>(values[(source + i) * stride]), options.Mode,
+            options.Threshold, options.Gain));
       }
     });
 }
