@@ -21,8 +21,8 @@
  *   makes RequestData fail with an error.  Default 42 (vtkImageObscurance's static
  *   GetDefaultNumberOfDirections and IsValidNumberOfDirections give the core's).  From
  *   the rendered images' error (docs/error-vs-runtime.md): 42 while editing a transfer
- *   function (12 while a slider
- *   moves still puts the shadows in the right places), 162 for a final image;
+ *   function (12 while a slider moves still puts the shadows in the right places), 162 for
+ *   a final image;
  * - MaxDistance: dmax in world units, positive and finite (anything else makes RequestData
  *   fail with an error); setting it turns AutomaticMaxDistance off;
  * - AutomaticMaxDistance: on (the default), MaxDistance is 64 times the input's smallest
