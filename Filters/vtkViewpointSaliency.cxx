@@ -33,6 +33,12 @@
 // New, the constructor, destructor, GetMTime and the saliency input plumbing.
 vtkSaliencyInputsCxxMacro(vtkViewpointSaliency);
 
+//------------------------------------------------------------------------------
+int vtkViewpointSaliency::GetDefaultNumberOfViewpoints()
+{
+  return obscurance::DefaultNumberOfViewpoints;
+}
+
 // The computation is the core's (Core/ViewpointSaliency.cxx); this class is its VTK
 // pipeline, its table and its cameras.
 

@@ -50,6 +50,9 @@ public:
   vtkGetMacro(NumberOfViewpoints, int);
   ///@}
 
+  /// The default number of viewpoints, 162 (the core's).
+  static int GetDefaultNumberOfViewpoints();
+
   ///@{
   /**
    * A ray counts in ProjectedArea when its accumulated opacity is greater than this.
@@ -103,7 +106,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkSaliencyInputMembersMacro();
-  int NumberOfViewpoints = 162;
+  int NumberOfViewpoints = GetDefaultNumberOfViewpoints();
   double AreaOpacityThreshold = 0.0;
 
   // Results of the last execution.

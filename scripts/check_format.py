@@ -13,14 +13,13 @@ import shutil
 import subprocess
 import sys
 
+from check_spdx import tracked_files  # the same listing of the tracked files
+
 CXX_SUFFIXES = (".h", ".cxx")
 
 
 def tracked_cxx(root):
-    listed = subprocess.run(["git", "-C", root, "ls-files"], check=True,
-                            capture_output=True, text=True).stdout.splitlines()
-    return [os.path.join(root, path) for path in listed if path.endswith(CXX_SUFFIXES)
-            and os.path.exists(os.path.join(root, path))]
+    return tracked_files(root, lambda path: path.endswith(CXX_SUFFIXES))
 
 
 def formatted(exe, path):

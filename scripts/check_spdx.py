@@ -32,11 +32,17 @@ def problems(path):
             for line in missing]
 
 
-def tracked_sources(root):
+def tracked_files(root, keep):
+    """The files git tracks under ROOT (that exist) whose path `keep` accepts; check_format.py
+    lists the C++ files through it too."""
     listed = subprocess.run(["git", "-C", root, "ls-files"], check=True,
                             capture_output=True, text=True).stdout.splitlines()
-    return [os.path.join(root, path) for path in listed if is_source(path)
+    return [os.path.join(root, path) for path in listed if keep(path)
             and os.path.exists(os.path.join(root, path))]
+
+
+def tracked_sources(root):
+    return tracked_files(root, is_source)
 
 
 def main(argv):

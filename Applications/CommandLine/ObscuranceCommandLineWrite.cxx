@@ -154,14 +154,13 @@ void ObscuranceCommand::Report()
   }
   std::ofstream json(o.ReportJson);
   const int* dims = this->Volume->GetDimensions();
-  static const char* const rho[] = { "all-or-nothing", "linear", "exponential", "sqrt" };
   json << std::setprecision(9) << "{\n  \"input\": " << JsonString(this->InputName)
        << ",\n  \"dimensions\": [" << dims[0] << ", " << dims[1] << ", " << dims[2] << "]"
        << ",\n  \"scalar_range\": [" << this->ScalarRange[0] << ", " << this->ScalarRange[1]
        << "],\n  \"transfer_function\": " << JsonString(this->TransferFunctionName)
        << ",\n  \"obscurance\": " << (this->Obscurance ? "true" : "false")
        << ",\n  \"directions\": " << o.Directions << ",\n  \"max_distance\": " << this->MaxDistance
-       << ",\n  \"rho\": " << JsonString(rho[o.DistanceFunction])
+       << ",\n  \"rho\": " << JsonString(obscurance::DistanceFunctionOptionName(o.DistanceFunction))
        << ",\n  \"density\": " << JsonString(o.DensityMode ? "opacity" : "intensity")
        << ",\n  \"spectral\": " << (this->NeedSpectral ? "true" : "false")
        << ",\n  \"saliency\": " << (this->Saliency ? "true" : "false")

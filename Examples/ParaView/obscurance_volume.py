@@ -25,7 +25,7 @@ def parse_arguments():
     parser.add_argument("--array", help="the point array to render (default: the first)")
     parser.add_argument("--size", type=int, default=96, help="phantom size without --input")
     parser.add_argument("--directions", type=int,
-                        help="obscurance directions (default: the filter's, 42)")
+                        help="obscurance directions (default: the Obscurance filter's)")
     parser.add_argument("--spectral", action="store_true", help="colour bleeding")
     parser.add_argument("--low", type=float, default=0.0)
     parser.add_argument("--high", type=float, default=1.0)

@@ -238,6 +238,7 @@ NB_MODULE(_core, m)
     [](std::array<double, 3> spacing) { return obscurance::AutomaticMaxDistance(spacing.data()); });
   m.def("distance_function_name", &obscurance::DistanceFunctionName);
   m.def("distance_function_option_name", &obscurance::DistanceFunctionOptionName);
+  m.def("distance_function_option_names_text", &obscurance::DistanceFunctionOptionNamesText);
   m.def("distance_function_from_name", &obscurance::DistanceFunctionFromName);
   m.attr("NUMBER_OF_DISTANCE_FUNCTIONS") = obscurance::NumberOfDistanceFunctions;
   nb::list counts;

@@ -34,6 +34,10 @@ class vtkViewpointSaliency(_SaliencyInputs):
     data holds "MostSalientView", "LeastSalientView" and "MostSalientPerUnitAreaView".
     """
 
+    @staticmethod
+    def GetDefaultNumberOfViewpoints():
+        return _core.DEFAULT_NUMBER_OF_VIEWPOINTS
+
     def __init__(self):
         VTKPythonAlgorithmBase.__init__(self, nInputPorts=2, inputType="vtkImageData",
                                         nOutputPorts=1, outputType="vtkTable")

@@ -400,9 +400,7 @@ class vtkImageObscurance(_ObscuranceParameters, _Algorithm):
 
     @staticmethod
     def GetDistanceFunctionOptionNamesAsString():
-        names = [_core.distance_function_option_name(f)
-                 for f in range(_core.NUMBER_OF_DISTANCE_FUNCTIONS)]
-        return ", ".join(names[:-1]) + " or " + names[-1]
+        return _core.distance_function_option_names_text()
 
     @staticmethod
     def GetDistanceFunctionFromName(name):

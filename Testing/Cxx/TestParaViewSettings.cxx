@@ -7,6 +7,7 @@
 #include "obscurance/Obscurance.h" // ObscuranceOptions: the exact filter's defaults
 #include "obscurance/Preview.h"    // PreviewOptions and the shrink factor's range
 #include "obscurance/Settings.h"
+#include "obscurance/ViewpointSaliency.h" // DefaultNumberOfViewpoints
 
 #include <catch2/catch.hpp>
 
@@ -93,6 +94,12 @@ TEST_CASE("ParaView XML: the settings' enumerations and defaults are the library
     CHECK(EntryValues(p, "value") == counts);
     CHECK(EntryValues(p, "text") == counts);
   }
+  // The viewpoints are the same icosphere, with the viewpoint saliency's default.
+  const std::string viewpoints = Property(Proxy(xml, "ViewpointSaliency"), "NumberOfViewpoints");
+  REQUIRE(!viewpoints.empty());
+  CHECK(EntryValues(viewpoints, "value") == counts);
+  CHECK(Attribute(viewpoints, "default_values") ==
+    std::to_string(obscurance::DefaultNumberOfViewpoints));
   // Each filter's default is its own class's: the preview's is for moving sliders.
   for (const char* exact : { "Obscurance", "SparseObscurance" })
   {

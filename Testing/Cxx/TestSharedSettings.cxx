@@ -9,6 +9,7 @@
 #include "vtkNew.h"
 #include "vtkObscuranceVolumeShading.h"
 #include "vtkSparseImageObscurance.h"
+#include "vtkViewpointSaliency.h"
 
 #include <catch2/catch.hpp>
 
@@ -120,6 +121,9 @@ TEST_CASE("shared settings: the filters start from the library's defaults")
   CHECK(std::string(vtkImageObscurance::GetObscuranceArrayName()) == "Obscurance");
   CHECK(std::string(vtkImageObscurance::GetSpectralObscuranceArrayName()) == "SpectralObscurance");
   CHECK(std::string(vtkImageSaliency::GetSaliencyArrayName()) == "Saliency");
+  vtkNew<vtkViewpointSaliency> views;
+  CHECK(vtkViewpointSaliency::GetDefaultNumberOfViewpoints() == 162);
+  CHECK(views->GetNumberOfViewpoints() == vtkViewpointSaliency::GetDefaultNumberOfViewpoints());
   // The shading reads what the filters write.
   vtkNew<vtkObscuranceVolumeShading> shading;
   CHECK(

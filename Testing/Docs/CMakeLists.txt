@@ -58,6 +58,11 @@ add_test(NAME "style: every source file names its licence (SPDX)"
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/scripts/check_spdx.py")
 set_tests_properties("style: every source file names its licence (SPDX)" PROPERTIES
   LABELS "docs;style" TIMEOUT 60)
+add_test(NAME "style: the licence and gallery-load checkers catch bad input"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_style_checkers.py"
+    "${CMAKE_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/style-licence-load" licence-load)
+set_tests_properties("style: the licence and gallery-load checkers catch bad input" PROPERTIES
+  LABELS "docs;style" TIMEOUT 120)
 find_program(OBSCURANCE_CLANG_FORMAT NAMES clang-format-14)
 if (OBSCURANCE_CLANG_FORMAT)
   add_test(NAME "style: C++ formatted as .clang-format says"
@@ -65,15 +70,17 @@ if (OBSCURANCE_CLANG_FORMAT)
       --clang-format "${OBSCURANCE_CLANG_FORMAT}")
   set_tests_properties("style: C++ formatted as .clang-format says" PROPERTIES
     LABELS "docs;style" TIMEOUT 300)
-  add_test(NAME "style: the checkers catch a missing licence, bad format, a loaded gallery"
+  add_test(NAME "style: the format checker catches unformatted C++"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_style_checkers.py"
-      "${CMAKE_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/style")
-  set_tests_properties(
-    "style: the checkers catch a missing licence, bad format, a loaded gallery" PROPERTIES
+      "${CMAKE_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/style-format" format)
+  set_tests_properties("style: the format checker catches unformatted C++" PROPERTIES
     LABELS "docs;style" TIMEOUT 120)
 else ()
-  obscurance_add_skipped_test(NAME "style: C++ formatted as .clang-format says"
-    LABELS docs style REASON "clang-format-14 not found (scripts/setup.sh installs it)")
+  foreach (_name IN ITEMS "style: C++ formatted as .clang-format says"
+                          "style: the format checker catches unformatted C++")
+    obscurance_add_skipped_test(NAME "${_name}"
+      LABELS docs style REASON "clang-format-14 not found (scripts/setup.sh installs it)")
+  endforeach ()
 endif ()
 
 # The gallery's captions carry times: they must come from a run on an idle machine.

@@ -178,6 +178,9 @@ class TestSettings(unittest.TestCase):
         self.assertEqual(f.ComputeAutomaticMaxDistance((2.0, -0.5, 1.0)), 32.0)
         self.assertEqual(f.GetObscuranceArrayName(), vtkobscurance.OBSCURANCE_ARRAY_NAME)
         self.assertEqual(f.GetSpectralObscuranceArrayName(), "SpectralObscurance")
+        views = vtkobscurance.vtkViewpointSaliency
+        self.assertEqual(views.GetDefaultNumberOfViewpoints(), 162)
+        self.assertEqual(views().GetNumberOfViewpoints(), 162)
         # The numpy function takes the command line's names too.
         density = np.zeros((3, 3, 3), dtype=np.float32)
         np.testing.assert_array_equal(

@@ -413,6 +413,8 @@ class TestImageObscurance(unittest.TestCase):
         saliency.SetInputConnection(obscurance.GetOutputPort())
         saliency.Update()
         self.assertEqual(vtkobscurance.SALIENCY_ARRAY_NAME, "Saliency")
+        self.assertEqual(vtkobscurance.vtkViewpointSaliency.GetDefaultNumberOfViewpoints(), 162)
+        self.assertEqual(vtkobscurance.vtkViewpointSaliency().GetNumberOfViewpoints(), 162)
         self.assertIsNotNone(saliency.GetOutput().GetPointData().GetArray(
             vtkobscurance.vtkImageSaliency.GetSaliencyArrayName()))
 
